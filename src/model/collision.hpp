@@ -1,0 +1,102 @@
+#pragma once
+// Inputs and results of a two-body collision, shared by every engine (analytic/, integrate/).
+// Pure data. <vector> is the one library header model/ uses besides <cmath>: the event list of
+// a chattering contact has no fixed bound (docs/architecture.md).
+#include <cmath>
+#include <vector>
+
+#include "branch.hpp"
+#include "params.hpp"
+
+namespace luding::model {
+
+// Oblique impacts, eq. (12). Contact-point tangential mass m_t = 1/(1/m* + Σ R_i²/I_i).
+struct Tangential {
+  double mu = 0.0;           // Coulomb friction coefficient
+  double k_t = 0.0;          // tangential spring stiffness (k1 or 2/7 k1)
+  double gamma_t = 0.0;      // tangential damping (γ_n with tangential_damping on, else 0)
+  double m_t = 0.0;          // effective tangential mass at the contact point [kg]
+  double lever_i = 0.0;      // R_i / I_i: spin-up of body i per unit tangential impulse [1/(kg m)]
+  double lever_j = 0.0;      // R_j / I_j (0 for a wall)
+};
+
+struct Scene {
+  Pair pair;
+  double approach_speed = 0.0;  // v0 > 0: relative normal approach speed far from contact [m/s]
+  double angle_deg = 0.0;       // impact angle from the normal; 0 = head-on
+  Tangential tangential;
+  bool head_on() const { return angle_deg == 0.0; }
+  double normal_speed() const { return approach_speed; }
+  double tangential_speed() const { return approach_speed * std::tan(angle_deg * M_PI / 180.0); }
+};
+
+enum class EventKind {
+  contact_start,  // δ ↑ 0
+  peak,           // maximum overlap of a compression (δ' = 0 on loading / plastic_limit)
+  branch_change,  // any other switch of branch
+  turning_point,  // δ' = 0 without a branch change (on the k2 line)
+  separation,     // δ ↓ 0
+  enter_range,    // δ ↑ −δc
+  leave_range,    // δ ↓ −δc
+  stuck           // capture decided (orbit or rest)
+};
+
+inline const char* event_name(EventKind k) {
+  switch (k) {
+    case EventKind::contact_start: return "contact_start";
+    case EventKind::peak: return "peak";
+    case EventKind::branch_change: return "branch_change";
+    case EventKind::turning_point: return "turning_point";
+    case EventKind::separation: return "separation";
+    case EventKind::enter_range: return "enter_range";
+    case EventKind::leave_range: return "leave_range";
+    case EventKind::stuck: return "stuck";
+  }
+  return "branch_change";
+}
+
+struct Event {
+  double t = 0.0;
+  EventKind kind = EventKind::branch_change;
+  Branch branch = Branch::separated;  // branch the motion continues on after the event
+  double overlap = 0.0;
+  double force = 0.0;  // total normal force F_n at the event
+};
+
+// impact = rebound + plastic + viscous + friction (+ residual when stuck: energy left in the orbit).
+struct Energy {
+  double impact = 0.0, rebound = 0.0, plastic = 0.0, viscous = 0.0, friction = 0.0;
+};
+
+struct SolverStats {
+  const char* method = "";
+  long steps = 0;
+  long rhs_evaluations = 0;
+  long events = 0;
+};
+
+struct Sample {
+  double t, overlap, rate, force;
+  Branch branch;
+};
+
+struct CollisionResult {
+  double restitution = 0.0;       // |v_n out| / |v_n in|, 0 when stuck
+  bool stuck = false;
+  double contact_time = NAN;      // time with δ > 0 (NaN = null when stuck)
+  double max_overlap = 0.0;
+  double max_force = 0.0;
+  double residual_overlap = 0.0;  // δ0 of the line after the last compression peak
+  double exit_velocity = 0.0;     // relative normal speed after leaving the range, 0 when stuck
+  double restitution_tangential = NAN;  // −u_out/u_in at the contact point (NaN: head-on)
+  double spin_out_i = NAN, spin_out_j = NAN;  // rebound angular velocities [rad/s]
+  // Capture: an undamped orbit [orbit_low, orbit_high] on a k2 line, or rest at rest_overlap.
+  bool orbit = false;
+  double orbit_low = NAN, orbit_high = NAN, rest_overlap = NAN;
+  std::vector<Event> events;
+  Energy energy;
+  SolverStats solver;
+  std::vector<Sample> trajectory;  // filled only when asked for (plots)
+};
+
+}  // namespace luding::model

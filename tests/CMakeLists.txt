@@ -1,0 +1,11 @@
+# Tests mirror src/: one executable per module, Catch2 v2 (Debian 12).
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+add_library(luding_test_main STATIC test_main.cpp)
+target_link_libraries(luding_test_main PUBLIC Catch2::Catch2)
+
+foreach(module model analytic integrate engine fit io cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()

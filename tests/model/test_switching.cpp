@@ -1,0 +1,81 @@
+// The switching table (model/switching.hpp): each guard's function vanishes where its branch
+// really ends according to the force law, and commits the right history.
+#include <catch2/catch.hpp>
+
+#include "model/law.hpp"
+#include "model/switching.hpp"
+
+using namespace luding::model;
+using Catch::Matchers::WithinAbs;
+
+namespace {
+LawParams params() {
+  LawParams p;
+  p.k1 = 100; p.kp = 500; p.kc = 100; p.phi_f = 0.05; p.a12 = 0.5;
+  return p;
+}
+bool armed(const Guards& gs, Switch s, int dir, Branch next) {
+  for (int i = 0; i < gs.count; ++i)
+    if (gs.list[i].kind == s && gs.list[i].direction == dir && gs.list[i].next == next) return true;
+  return false;
+}
+}  // namespace
+
+TEST_CASE("switching functions vanish where the law changes branch", "[switching]") {
+  const LawParams p = params();
+  const History h{0.02};
+  const Line l = unloading_line(p, h.delta_max);
+  const double dmin = delta_min(p, l);
+  CHECK_THAT(switch_value(p, h, Switch::adhesion, dmin, 0, 0), WithinAbs(0, 1e-18));
+  CHECK(hysteretic_force(p, h, dmin * (1 + 1e-9)).branch == Branch::unloading);
+  CHECK(hysteretic_force(p, h, dmin * (1 - 1e-9)).branch == Branch::adhesive);
+  CHECK(switch_value(p, h, Switch::reload, 0.02, 0, 0) == 0.0);
+  CHECK(switch_value(p, h, Switch::plastic_limit, delta_star(p), 0, 0) == 0.0);
+  CHECK(switch_value(p, h, Switch::turning, 0.01, -3.0, 0) == -3.0);
+}
+
+TEST_CASE("guard table of every branch", "[switching]") {
+  LawParams p = params();
+  const History h{0.02};
+  CHECK(armed(guards(p, h, Branch::loading), Switch::turning, -1, Branch::unloading));
+  CHECK(armed(guards(p, h, Branch::loading), Switch::plastic_limit, +1, Branch::plastic_limit));
+  CHECK(armed(guards(p, h, Branch::unloading), Switch::reload, +1, Branch::loading));
+  CHECK(armed(guards(p, h, Branch::unloading), Switch::adhesion, -1, Branch::adhesive));
+  CHECK(armed(guards(p, History{0.04}, Branch::unloading), Switch::reload, +1, Branch::plastic_limit));
+  CHECK(armed(guards(p, h, Branch::adhesive), Switch::turning, +1, Branch::unloading));
+  CHECK(armed(guards(p, h, Branch::adhesive), Switch::contact, -1, Branch::separated));
+  p.f0 = -0.1; p.delta_c = 0.01;
+  CHECK(armed(guards(p, h, Branch::adhesive), Switch::contact, -1, Branch::non_contact));
+  CHECK(armed(guards(p, h, Branch::separated), Switch::range, +1, Branch::non_contact));
+  p.conv.above_plastic_limit = AbovePlasticLimit::k1_unbounded;
+  CHECK_FALSE(armed(guards(p, h, Branch::loading), Switch::plastic_limit, +1, Branch::plastic_limit));
+  p.kc = 0;
+  CHECK(armed(guards(p, h, Branch::unloading), Switch::adhesion, -1, Branch::free));
+}
+
+TEST_CASE("branch forces reproduce the law", "[switching]") {
+  const LawParams p = params();
+  const History h{0.02};
+  const Line l = unloading_line(p, 0.02);
+  for (double d : {0.016, 0.015, 0.012}) {
+    const LinearForce f = branch_force(p, h, Branch::unloading, 0.0);
+    CHECK_THAT(f.k * d + f.c, WithinAbs(hysteretic_force(p, h, d).force, 1e-14));
+  }
+  const LinearForce a = branch_force(p, h, Branch::adhesive, 0.0);
+  CHECK_THAT(a.k * 0.005 + a.c, WithinAbs(hysteretic_force(p, h, 0.005).force, 1e-14));
+  const LinearForce k = branch_force(p, h, Branch::plastic_limit, 0.0);
+  CHECK_THAT(k.k * 0.04 + k.c, WithinAbs(7.5, 1e-13));
+  (void)l;
+}
+
+TEST_CASE("commit: adhesive turn resets onto the line, contact clears", "[switching]") {
+  const LawParams p = params();
+  const History h{0.02};
+  const Guard turn{Switch::turning, +1, Branch::unloading};
+  const History n = commit(p, h, Branch::adhesive, turn, 0.005);
+  const Line l = unloading_line(p, n.delta_max);
+  CHECK_THAT(l.k2 * (0.005 - l.delta0), WithinAbs(-0.5, 1e-13));
+  CHECK(commit(p, h, Branch::adhesive, Guard{Switch::contact, -1, Branch::separated}, 0).delta_max == 0);
+  const History top = commit(p, History{0.01}, Branch::loading, Guard{Switch::turning, -1, Branch::unloading}, 0.015);
+  CHECK(top.delta_max == 0.015);
+}
