@@ -79,3 +79,26 @@ TEST_CASE("commit: adhesive turn resets onto the line, contact clears", "[switch
   const History top = commit(p, History{0.01}, Branch::loading, Guard{Switch::turning, -1, Branch::unloading}, 0.015);
   CHECK(top.delta_max == 0.015);
 }
+
+#include "model/trap.hpp"
+
+TEST_CASE("trap: undamped orbit inside the line, escape when it reaches an end", "[trap]") {
+  LawParams p;
+  p.k1 = 100; p.kp = 500; p.kc = 100; p.phi_f = 0.05; p.a12 = 0.5;
+  const History h{0.02};
+  const Line l = unloading_line(p, 0.02);
+  // At rest at δ0 on the line: trapped with a zero orbit.
+  Trap t = trap_on_line(p, h, Branch::unloading, l.delta0, 0.0, 1.0, 0.0, 1e-12);
+  CHECK(t.trapped);
+  CHECK_THAT(t.high - t.low, WithinAbs(0.0, 1e-15));
+  // Starting at the peak with δ' = 0: the lower turning point 2δ0 − δmax lies above δmin here?
+  const double lower = 2 * l.delta0 - 0.02;
+  t = trap_on_line(p, h, Branch::unloading, 0.02, 0.0, 1.0, 0.0, 1e-12);
+  CHECK(t.trapped == (lower >= delta_min(p, l)));
+  // Enough speed to reach the loading line: free.
+  CHECK_FALSE(trap_on_line(p, h, Branch::unloading, l.delta0, 1.0, 1.0, 0.0, 1e-12).trapped);
+  // Damped: rest at the line's equilibrium.
+  t = trap_on_line(p, h, Branch::unloading, l.delta0, 1e-4, 1.0, 0.3, 1e-12);
+  CHECK(t.trapped);
+  CHECK_THAT(t.rest, WithinAbs(l.delta0, 1e-15));
+}
