@@ -1,0 +1,180 @@
+#include "case.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "contact.hpp"
+#include "error.hpp"
+#include "json_read.hpp"
+#include "parameters.hpp"
+
+namespace luding::io {
+
+model::Conventions parse_conventions(const json& j, const std::string& path) {
+  model::Conventions c;
+  if (j.is_null()) return c;
+  expect_object(j, path);
+  reject_unknown_keys(j, path, {"above_plastic_limit", "adhesive_reset", "limit_force", "stokes", "tangential_stiffness"});
+  if (auto a = optional_choice(j, "above_plastic_limit", path, {"kp_line", "k1_unbounded"}))
+    c.above_plastic_limit = *a == "kp_line" ? model::AbovePlasticLimit::kp_line : model::AbovePlasticLimit::k1_unbounded;
+  if (auto r = optional_choice(j, "adhesive_reset", path, {"consistent", "fixed_k2", "none"}))
+    c.adhesive_reset = *r == "consistent" ? model::AdhesiveReset::consistent
+                       : *r == "fixed_k2" ? model::AdhesiveReset::fixed_k2 : model::AdhesiveReset::none;
+  if (auto l = optional_switch(j, "limit_force", path)) c.limit_force = *l;
+  if (auto s = optional_choice(j, "stokes", path, {"local", "impact"}))
+    c.stokes = *s == "local" ? model::StokesMode::local : model::StokesMode::impact;
+  return c;
+}
+
+engine::SolverConfig parse_solver(const json& j, const std::string& path) {
+  engine::SolverConfig s;
+  if (j.is_null()) return s;
+  expect_object(j, path);
+  reject_unknown_keys(j, path, {"method", "rel_tol", "abs_tol", "dt", "steps_per_period"});
+  std::optional<std::string> method;
+  if (j.contains("method")) {
+    if (!j.at("method").is_string()) throw InputError(join_path(path, "method"), "must be a string, got " + show(j.at("method")));
+    method = j.at("method").get<std::string>();
+  }
+  override_solver(s, method, optional_number(j, "rel_tol", path), optional_number(j, "abs_tol", path));
+  if (auto dt = optional_number(j, "dt", path)) s.dt = check_bound(join_path(path, "dt"), {0, 1e308, true, false}, *dt);
+  if (auto n = optional_number(j, "steps_per_period", path))
+    s.steps_per_period = check_bound(join_path(path, "steps_per_period"), {1, 1e9, false, false}, *n);
+  return s;
+}
+
+void override_solver(engine::SolverConfig& s, const std::optional<std::string>& method,
+                     const std::optional<double>& rel_tol, const std::optional<double>& abs_tol) {
+  if (method) {
+    const auto& known = engine::known_methods();
+    if (std::find(known.begin(), known.end(), *method) == known.end()) {
+      const std::string hint = closest(*method, known);
+      throw InputError("solver.method", "unknown method \"" + *method + "\"" +
+                                            (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
+    }
+    s.method = *method;
+  }
+  if (rel_tol) s.rel_tol = check_bound("solver.rel_tol", {1e-16, 1, false, true}, *rel_tol);
+  if (abs_tol) s.abs_tol = check_bound("solver.abs_tol", {0, 1, true, true}, *abs_tol);
+}
+
+namespace {
+constexpr std::size_t kMaxPoints = 1000000;  // path / sweep length guard (huge arrays)
+
+std::vector<double> parse_path(const json& j, const std::string& path) {
+  if (!j.is_array() || j.empty()) throw InputError(path, "must be a non-empty array of overlaps, got " + show(j));
+  if (j.size() > kMaxPoints) throw InputError(path, "too many points (" + std::to_string(j.size()) + " > 1000000)");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < j.size(); ++i) out.push_back(as_number(j[i], join_path(path, i)));
+  return out;
+}
+
+void parse_impact(const json& j, const std::string& path, model::Scene& scene) {
+  expect_object(j, path);
+  reject_unknown_keys(j, path, {"velocity", "angle_deg"});
+  const auto v = optional_number(j, "velocity", path);
+  if (!v) throw InputError(join_path(path, "velocity"), "missing (the normal approach speed, > 0)");
+  scene.approach_speed = check_bound(join_path(path, "velocity"), {0, 1e308, true, false}, *v);
+  scene.angle_deg = check_bound(join_path(path, "angle_deg"), {0, 90, false, true},
+                                optional_number(j, "angle_deg", path).value_or(0.0));
+}
+
+// Contact-point tangential mass and spin levers for solid spheres, I = 2/5 m R² (eq. 12).
+void tangential_inertia(const std::vector<Body>& b, model::Scene& s) {
+  auto lever = [](const Body& x) { return x.wall ? 0.0 : x.radius / (0.4 * x.mass() * x.radius * x.radius); };
+  s.tangential.lever_i = lever(b[0]);
+  s.tangential.lever_j = lever(b[1]);
+  const double rr = s.tangential.lever_i * b[0].radius + (b[1].wall ? 0.0 : s.tangential.lever_j * b[1].radius);
+  s.tangential.m_t = 1.0 / (1.0 / s.pair.m_eff + rr);
+}
+}  // namespace
+
+std::vector<double> parse_velocity_list(const json& j, const std::string& path) {
+  if (j.is_array()) {
+    std::vector<double> v = parse_path(j, path);
+    for (std::size_t i = 0; i < v.size(); ++i) check_bound(join_path(path, i), {0, 1e308, true, false}, v[i]);
+    return v;
+  }
+  expect_object(j, path);
+  reject_unknown_keys(j, path, {"from", "to", "count", "spacing"});
+  auto need = [&](const char* k) {
+    auto x = optional_number(j, k, path);
+    if (!x) throw InputError(join_path(path, k), "missing");
+    return check_bound(join_path(path, k), {0, 1e308, true, false}, *x);
+  };
+  const double a = need("from"), b = need("to");
+  const double n = check_bound(join_path(path, "count"), {2, double(kMaxPoints), false, false}, need("count"));
+  if (n != std::floor(n)) throw InputError(join_path(path, "count"), "must be an integer, got " + show(j.at("count")));
+  const bool log = optional_choice(j, "spacing", path, {"log", "linear"}).value_or("log") == "log";
+  std::vector<double> v;
+  for (int i = 0; i < int(n); ++i) {
+    const double s = i / (n - 1.0);
+    v.push_back(log ? a * std::pow(b / a, s) : a + (b - a) * s);
+  }
+  v.back() = b;
+  return v;
+}
+
+Case parse_case(const json& j, const Needs& needs, const std::string& path) {
+  expect_object(j, path.empty() ? "(top level)" : path);
+  reject_unknown_keys(j, path, {"description", "bodies", "contact", "conventions", "impact", "path", "sweep", "solver"});
+  Case c;
+  const std::string bp = join_path(path, "bodies");
+  if (!j.contains("bodies")) throw InputError(bp, "missing (required here)");
+  const Geometry g = parse_bodies(j.at("bodies"), bp, needs.mass, c.bodies);
+  c.pair = g.pair;
+  const std::string cp = join_path(path, "conventions");
+  const json& conv = j.contains("conventions") ? j.at("conventions") : json();
+  const model::Conventions conventions = parse_conventions(conv, cp);
+  const bool two_sevenths = optional_choice(conv.is_object() ? conv : json::object(), "tangential_stiffness", cp,
+                                            {"k1", "two_sevenths"}).value_or("k1") == "two_sevenths";
+  const json& contact = require_object(j, "contact", path);
+  c.resolved["contact"] = parse_contact(contact, join_path(path, "contact"), g, c.law, c.scene.tangential,
+                                        conventions, two_sevenths);
+  c.scene.pair = c.pair;
+  if (needs.impact || j.contains("impact")) {
+    if (!j.contains("impact")) throw InputError(join_path(path, "impact"), "missing (required here)");
+    parse_impact(j.at("impact"), join_path(path, "impact"), c.scene);
+  }
+  if (needs.mass) tangential_inertia(c.bodies, c.scene);
+  if (needs.path || j.contains("path")) {
+    if (!j.contains("path")) throw InputError(join_path(path, "path"), "missing (required here)");
+    c.path = parse_path(j.at("path"), join_path(path, "path"));
+  }
+  if (needs.sweep || j.contains("sweep")) {
+    const json& s = require_object(j, "sweep", path);
+    reject_unknown_keys(s, join_path(path, "sweep"), {"velocities"});
+    if (!s.contains("velocities")) throw InputError(join_path(path, "sweep.velocities"), "missing");
+    c.sweep_velocities = parse_velocity_list(s.at("velocities"), join_path(path, "sweep.velocities"));
+  }
+  c.solver = parse_solver(j.contains("solver") ? j.at("solver") : json(), join_path(path, "solver"));
+  if (c.law.f0 != 0.0 && c.law.delta_c > 0.0)
+    c.notes.push_back("non-contact force f0 (1 + δ/δc) is a reconstruction of the manual's lost formula (docs/model.md eq. 8)");
+  c.resolved["input"] = j;
+  c.resolved["pair"] = {{"m_eff", c.pair.m_eff}, {"r_eff", c.pair.r_eff}};
+  return c;
+}
+
+json read_json_file(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError("", "cannot read " + file);
+  std::stringstream buf;
+  buf << in.rdbuf();
+  try {
+    return json::parse(buf.str());
+  } catch (const json::parse_error& e) {
+    throw InputError("", file + ": invalid JSON: " + e.what());
+  }
+}
+
+Case load_case(const std::string& file, const Needs& needs) {
+  try {
+    return parse_case(read_json_file(file), needs);
+  } catch (const InputError& e) {
+    throw InputError(e.path(), std::string(e.what()) + " (in " + file + ")");
+  }
+}
+
+}  // namespace luding::io

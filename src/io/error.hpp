@@ -1,0 +1,18 @@
+#pragma once
+// Invalid input: names the JSON path and the offending value (interface.md, exit code 2).
+#include <stdexcept>
+#include <string>
+
+namespace luding::io {
+
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string path, const std::string& message)
+      : std::runtime_error(path.empty() ? message : path + ": " + message), path_(std::move(path)) {}
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+}  // namespace luding::io

@@ -1,0 +1,36 @@
+#pragma once
+// Typed, path-aware reads from nlohmann::json with the checks every key needs: type, finiteness,
+// unknown keys with a "did you mean" hint.
+#include <initializer_list>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace luding::io {
+
+using nlohmann::json;
+
+std::string join_path(const std::string& parent, const std::string& key);
+std::string join_path(const std::string& parent, std::size_t index);
+std::string show(const json& value);  // compact JSON text of a value, for messages
+
+// Throws InputError on any key of `object` not in `known`, with the closest known key as a hint.
+void reject_unknown_keys(const json& object, const std::string& path,
+                         const std::vector<std::string>& known);
+const json& require_object(const json& parent, const std::string& key, const std::string& path);
+void expect_object(const json& value, const std::string& path);
+
+// A finite number (rejects strings such as "NaN", booleans, null, overflowed 1e999).
+double as_number(const json& value, const std::string& path);
+std::optional<double> optional_number(const json& object, const std::string& key,
+                                      const std::string& path);
+std::optional<std::string> optional_choice(const json& object, const std::string& key,
+                                           const std::string& path,
+                                           std::initializer_list<const char*> choices);
+std::optional<bool> optional_switch(const json& object, const std::string& key,
+                                    const std::string& path);  // "on"/"off" or true/false
+
+std::string closest(const std::string& word, const std::vector<std::string>& candidates);
+
+}  // namespace luding::io
