@@ -1,0 +1,22 @@
+#include "commands.hpp"
+
+#include "cmd_params.hpp"
+
+namespace luding::cli {
+
+void prepare_libraries() {}
+
+void setup_all(CLI::App& app, Commands& c) {
+  c.curve_cmd = setup_curve(app, c.curve);
+  c.check_cmd = setup_check(app, c.check);
+  c.params_cmd = setup_params(app);
+}
+
+int run_selected(const Commands& c) {
+  if (c.curve_cmd->parsed()) return run_curve(c.curve);
+  if (c.check_cmd->parsed()) return run_check(c.check);
+  if (c.params_cmd->parsed()) return run_params();
+  return 2;
+}
+
+}  // namespace luding::cli

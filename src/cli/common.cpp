@@ -1,0 +1,66 @@
+#include "common.hpp"
+
+#include <iostream>
+
+#include "io/error.hpp"
+#include "io/output.hpp"
+
+namespace luding::cli {
+
+void add_output_options(CLI::App& app, OutputOptions& o, bool with_csv) {
+  app.add_option("-o,--output", o.output, "Write the result to FILE (atomically) instead of stdout");
+  app.add_option("--plot", o.plot, "Also draw a plot into FILE.svg or FILE.png (needs gnuplot)");
+  if (with_csv) app.add_flag("--csv", o.csv, "Write CSV instead of JSON");
+  app.add_flag("-q,--quiet", o.quiet, "No progress output on stderr");
+}
+
+void add_solver_options(CLI::App& app, SolverOverrides& o) {
+  app.add_option("--method", o.method, "Solver: auto, exact, verlet or a GSL stepper (rk8pd, rkf45, msbdf, ...)");
+  app.add_option("--rel-tol", o.rel_tol, "GSL relative tolerance (scaled variables)");
+  app.add_option("--abs-tol", o.abs_tol, "GSL absolute tolerance (scaled variables)");
+}
+
+void apply(const SolverOverrides& o, io::Case& c) {
+  io::override_solver(c.solver, o.method, o.rel_tol, o.abs_tol);
+  c.resolved["solver"] = {{"method", c.solver.method}, {"rel_tol", c.solver.rel_tol}, {"abs_tol", c.solver.abs_tol}};
+}
+
+nlohmann::json result_header(const std::string& command, const io::Case& c) {
+  nlohmann::json j{{"ludingcal", {{"version", LUDINGCAL_VERSION}, {"command", command}}},
+                   {"configuration", c.resolved}};
+  if (!c.notes.empty()) j["notes"] = c.notes;
+  return j;
+}
+
+std::string dump(const nlohmann::json& j) { return j.dump(2) + "\n"; }
+
+void emit(const OutputOptions& o, const std::string& text) {
+  if (o.output.empty()) {
+    std::cout << text << std::flush;
+  } else {
+    io::write_atomic(o.output, text);
+  }
+}
+
+int guarded(const std::function<void()>& body) {
+  try {
+    body();
+    return 0;
+  } catch (const io::InputError& e) {
+    std::cerr << "ludingcal: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "ludingcal: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "ludingcal: failed: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+void progress(const OutputOptions& o, const std::string& what, std::size_t done, std::size_t total) {
+  if (o.quiet) return;
+  std::cerr << "\r" << what << " " << done << "/" << total << (done == total ? "\n" : "") << std::flush;
+}
+
+}  // namespace luding::cli

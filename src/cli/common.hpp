@@ -1,0 +1,41 @@
+#pragma once
+// What every subcommand shares: output options, solver overrides, the error → exit-code map.
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "io/case.hpp"
+
+namespace luding::cli {
+
+struct OutputOptions {
+  std::string output;  // -o FILE (atomic); stdout when empty
+  std::string plot;    // --plot FILE.svg|png
+  bool csv = false;    // --csv: CSV instead of JSON
+  bool quiet = false;  // no progress on stderr
+};
+void add_output_options(CLI::App& app, OutputOptions& o, bool with_csv = true);
+
+struct SolverOverrides {
+  std::optional<std::string> method;
+  std::optional<double> rel_tol, abs_tol;
+};
+void add_solver_options(CLI::App& app, SolverOverrides& o);
+void apply(const SolverOverrides& o, io::Case& c);
+
+// Header of every JSON result: tool, version, command, fully resolved configuration.
+nlohmann::json result_header(const std::string& command, const io::Case& c);
+
+// Writes text to -o (atomically) or stdout.
+void emit(const OutputOptions& o, const std::string& text);
+std::string dump(const nlohmann::json& j);
+
+// Runs a command body: InputError / std::invalid_argument → 2, other exceptions → 1.
+int guarded(const std::function<void()>& body);
+
+// Progress line on stderr (overwritten in place), unless quiet.
+void progress(const OutputOptions& o, const std::string& what, std::size_t done, std::size_t total);
+
+}  // namespace luding::cli

@@ -1,0 +1,84 @@
+#include "results.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace luding::io {
+
+using nlohmann::json;
+
+json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+
+namespace {
+json vertex_json(const engine::Vertex& v, bool with_kind) {
+  json j{{"overlap", v.overlap}, {"force", v.force}, {"f_hys", v.f_hys},
+         {"branch", model::branch_name(v.branch)}};
+  if (with_kind) j["kind"] = engine::vertex_kind_name(v.kind), j["delta_max"] = v.delta_max;
+  return j;
+}
+}  // namespace
+
+json curve_json(const engine::Curve& c) {
+  json out{{"vertices", json::array()}};
+  for (const auto& v : c.vertices) out["vertices"].push_back(vertex_json(v, true));
+  if (!c.points.empty()) {
+    out["points"] = json::array();
+    for (const auto& v : c.points) out["points"].push_back(vertex_json(v, false));
+  }
+  return out;
+}
+
+std::string curve_csv(const engine::Curve& c) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "overlap,force,f_hys,branch,kind\n";
+  const auto& rows = c.points.empty() ? c.vertices : c.points;
+  for (const auto& v : rows)
+    s << v.overlap << ',' << v.force << ',' << v.f_hys << ',' << model::branch_name(v.branch) << ','
+      << (c.points.empty() ? engine::vertex_kind_name(v.kind) : "point") << '\n';
+  return s.str();
+}
+
+json derived_json(const model::LawParams& p, const model::Pair& pair) {
+  return {{"k1", p.k1}, {"kp", p.kp}, {"kc", p.kc}, {"phi_f", p.phi_f}, {"f0", p.f0},
+          {"gamma_n", p.gamma_n}, {"delta_star", model::delta_star(p)}, {"delta_c", p.delta_c},
+          {"m_eff", number_or_null(pair.m_eff)}, {"r_eff", pair.r_eff}};
+}
+
+json collision_json(const model::CollisionResult& r, bool with_events) {
+  json j{{"restitution", r.restitution},
+         {"stuck", r.stuck},
+         {"contact_time", number_or_null(r.contact_time)},
+         {"max_overlap", r.max_overlap},
+         {"max_force", r.max_force},
+         {"residual_overlap", r.residual_overlap},
+         {"exit_velocity", r.exit_velocity},
+         {"restitution_tangential", number_or_null(r.restitution_tangential)},
+         {"energy", {{"impact", r.energy.impact}, {"rebound", r.energy.rebound}, {"plastic", r.energy.plastic},
+                     {"viscous", r.energy.viscous}, {"friction", r.energy.friction}}},
+         {"solver", {{"method", r.solver.method}, {"steps", r.solver.steps},
+                     {"rhs_evaluations", r.solver.rhs_evaluations}, {"events", r.solver.events}}}};
+  if (std::isfinite(r.spin_out_i)) j["spin_out"] = {number_or_null(r.spin_out_i), number_or_null(r.spin_out_j)};
+  if (r.stuck) {
+    j["capture"] = r.orbit ? json{{"kind", "orbit"}, {"overlap_low", r.orbit_low}, {"overlap_high", r.orbit_high}}
+                           : json{{"kind", "rest"}, {"rest_overlap", number_or_null(r.rest_overlap)}};
+  }
+  if (with_events) {
+    j["events"] = json::array();
+    for (const auto& e : r.events)
+      j["events"].push_back({{"t", e.t}, {"kind", model::event_name(e.kind)}, {"branch", model::branch_name(e.branch)},
+                             {"overlap", e.overlap}, {"force", e.force}});
+  }
+  return j;
+}
+
+std::string trajectory_csv(const model::CollisionResult& r) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "t,overlap,rate,force,branch\n";
+  for (const auto& x : r.trajectory)
+    s << x.t << ',' << x.overlap << ',' << x.rate << ',' << x.force << ',' << model::branch_name(x.branch) << '\n';
+  return s.str();
+}
+
+}  // namespace luding::io

@@ -1,0 +1,20 @@
+#pragma once
+// Results → JSON / CSV (interface.md "Results"). NaN is written as null.
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "engine/curve.hpp"
+#include "model/collision.hpp"
+#include "model/params.hpp"
+
+namespace luding::io {
+
+nlohmann::json number_or_null(double x);
+nlohmann::json curve_json(const engine::Curve& c);
+std::string curve_csv(const engine::Curve& c);
+
+nlohmann::json derived_json(const model::LawParams& p, const model::Pair& pair);
+nlohmann::json collision_json(const model::CollisionResult& r, bool with_events);
+std::string trajectory_csv(const model::CollisionResult& r);
+
+}  // namespace luding::io
