@@ -164,7 +164,7 @@ json read_json_file(const std::string& file) {
   buf << in.rdbuf();
   try {
     return json::parse(buf.str());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e999
     throw InputError("", file + ": invalid JSON: " + e.what());
   }
 }
