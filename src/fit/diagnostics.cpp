@@ -1,0 +1,210 @@
+#include "diagnostics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "model/params.hpp"
+
+namespace luding::fit {
+
+namespace {
+
+std::string num(double v, int digits = 4) {
+  std::ostringstream s;
+  s.precision(digits);
+  s << v;
+  return s.str();
+}
+
+// Exponents come out of an SVD: snap them to the nearest 1/12 (−0.4999 → −0.5).
+double snap(double w) {
+  const double q = std::round(w * 12.0) / 12.0;
+  return std::fabs(q - w) < 0.01 ? q : w;
+}
+
+std::string times_power(const std::string& sym, double a) {
+  if (a == 1.0) return "*" + sym;
+  if (a == -1.0) return "/" + sym;
+  if (a == 0.5) return "*sqrt(" + sym + ")";
+  if (a == -0.5) return "/sqrt(" + sym + ")";
+  return "*" + sym + "^" + num(a, 3);
+}
+
+std::vector<Param> params_of(const Evaluator& e) {
+  std::vector<Param> p;
+  for (const auto& c : e.coordinates()) p.push_back(c.param());
+  return p;
+}
+
+bool has_target(const Problem& p, const std::string& t) {
+  return std::any_of(p.residuals.begin(), p.residuals.end(),
+                     [&](const auto& r) { return r->datum().target == t; });
+}
+
+// Which data would constrain a degenerate direction (docs/fit.md "Identifiability").
+std::string advice(const Evaluator& e, const Degeneracy& d, const model::LawParams& law) {
+  const Problem& p = e.problem();
+  const auto params = params_of(e);
+  auto involves = [&](Param q) {
+    for (std::size_t j = 0; j < params.size(); ++j)
+      if (params[j] == q && d.direction[j] != 0.0) return true;
+    return false;
+  };
+  std::vector<std::string> tips;
+  if (involves(Param::k1) && !has_target(p, "contact_time"))
+    tips.push_back("contact_time targets (they set the time scale sqrt(m*/k1))");
+  if ((involves(Param::kc) || involves(Param::phi_f) || involves(Param::k1) || involves(Param::f0)) &&
+      !has_target(p, "pull_off"))
+    tips.push_back("pull_off targets (the pull-off force f0 - kc*delta_min after a known preload is a force scale)");
+  if (involves(Param::kp) && std::isfinite(p.m_eff)) {
+    const double v_star = model::delta_star(law) * std::sqrt(law.k1 / p.m_eff);
+    bool beyond = false;
+    for (const auto& r : p.residuals)
+      beyond |= r->datum().abscissa_name == "velocity" && r->datum().abscissa > v_star;
+    if (!beyond)
+      tips.push_back("restitution above v* = " + num(v_star) +
+                     " m/s (beyond delta*, where kp separates from phi_f)");
+  }
+  if (tips.empty()) return "more data of another kind, or fixing one of them, would resolve it";
+  std::string s = "it would be resolved by ";
+  for (std::size_t i = 0; i < tips.size(); ++i) s += (i ? " or " : "") + tips[i];
+  return s;
+}
+
+std::string degeneracy_warning(const Evaluator& e, const std::vector<double>& u, const Degeneracy& d) {
+  const auto params = params_of(e);
+  const auto x = e.physical(u);
+  const model::LawParams law = e.law(u);
+  if (d.single) {
+    std::size_t j = 0;
+    while (j < d.direction.size() && d.direction[j] == 0.0) ++j;
+    return std::string("not identifiable: ") + param_symbol(params[j]) +
+           " has no influence on the fitted data at the optimum; " + advice(e, d, law);
+  }
+  std::map<double, std::string> by_exponent;
+  for (std::size_t j = 0; j < params.size(); ++j)
+    if (d.direction[j] != 0.0) {
+      std::string& names = by_exponent[snap(d.direction[j])];
+      if (!names.empty()) names += ", ";
+      names += param_symbol(params[j]);
+    }
+  std::string moves;
+  for (auto it = by_exponent.rbegin(); it != by_exponent.rend(); ++it)
+    moves += (moves.empty() ? "" : " and ") + it->second + " by s" +
+             (it->first == 1.0 ? "" : "^" + num(it->first, 3));
+  return "not identifiable: the data fix only " + determined_combinations(d, params, x) +
+         " (scaling " + moves + " leaves every model value unchanged, relative singular value " +
+         num(d.singular_value, 2) + "); " + advice(e, d, law);
+}
+
+}  // namespace
+
+std::string determined_combinations(const Degeneracy& d, const std::vector<Param>& params,
+                                    const std::vector<double>& x) {
+  std::vector<std::size_t> inv;
+  for (std::size_t j = 0; j < params.size(); ++j)
+    if (d.direction[j] != 0.0) inv.push_back(j);
+  std::size_t ref = inv.empty() ? 0 : inv[0];  // k1 comes first when free; else the largest
+  for (std::size_t j : inv)
+    if (params[j] == Param::k1 || (params[ref] != Param::k1 && std::fabs(d.direction[j]) > std::fabs(d.direction[ref])))
+      ref = j;
+  const bool at_zero = std::any_of(inv.begin(), inv.end(), [&](std::size_t j) { return x[j] == 0.0; });
+  std::string out;
+  for (std::size_t j : inv) {
+    if (j == ref) continue;
+    const std::string term = at_zero ? "a combination of " + std::string(param_symbol(params[j])) + " and " + param_symbol(params[ref])
+                                     : param_symbol(params[j]) + times_power(param_symbol(params[ref]), snap(-d.direction[j] / d.direction[ref]));
+    out += (out.empty() ? "" : ", ") + term;
+  }
+  return out;
+}
+
+std::vector<std::string> reachability_warnings(const Problem& p) {
+  std::vector<std::string> w;
+  for (const auto& r : p.residuals) {
+    const Datum& d = r->datum();
+    const auto [lo, hi] = r->attainable();
+    if (d.measured < lo - 3 * d.sigma || d.measured > hi + 3 * d.sigma)
+      w.push_back("unreachable: targets." + d.target + "[" + std::to_string(d.index) + "] value " +
+                  num(d.measured, 6) + " lies more than 3 sigma outside what the law can give [" +
+                  num(lo, 6) + ", " + num(hi, 6) + "]");
+  }
+  return w;
+}
+
+std::vector<std::string> fit_warnings(const Evaluator& e, const std::vector<double>& u,
+                                      const OptimizerSummary& s, const Uncertainty& unc,
+                                      long max_evaluations) {
+  std::vector<std::string> w;
+  const auto params = params_of(e);
+  const auto x = e.physical(u);
+  for (const auto& d : unc.degeneracies) w.push_back(degeneracy_warning(e, u, d));
+  for (std::size_t i = 0; i < params.size(); ++i)
+    for (std::size_t j = i + 1; j < params.size(); ++j)
+      if (std::fabs(unc.correlation[i][j]) > 0.99)
+        w.push_back(std::string("strongly correlated: ") + param_symbol(params[i]) + " and " +
+                    param_symbol(params[j]) + " (correlation " + num(unc.correlation[i][j], 5) +
+                    "): only a combination of them is well determined");
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    const Coordinate& c = e.coordinates()[i];
+    if (u[i] < 1e-6 || u[i] > 1.0 - 1e-6)
+      w.push_back(std::string("on bound: ") + param_symbol(params[i]) + " = " + num(x[i], 8) +
+                  " is at its " + (u[i] < 0.5 ? "lower" : "upper") + " bound (free." +
+                  param_symbol(params[i]) + " = [" + num(c.lo(), 6) + ", " + num(c.hi(), 6) +
+                  "]); its uncertainty assumes the bound is not active");
+  }
+  if (unc.dof > 0 && unc.reduced_chi2 > std::max(2.0, 1.0 + 4.0 * std::sqrt(2.0 / unc.dof))) {
+    const Point pt = e.evaluate(u);
+    std::vector<std::size_t> order(pt.weighted.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return std::fabs(pt.weighted[a]) > std::fabs(pt.weighted[b]); });
+    std::string worst;
+    for (std::size_t k = 0; k < std::min<std::size_t>(3, order.size()); ++k) {
+      const Datum& d = e.problem().residuals[order[k]]->datum();
+      worst += (k ? ", " : "") + d.target + "[" + std::to_string(d.index) + "] (measured " +
+               num(d.measured, 6) + ", model " + num(pt.model[order[k]], 6) + ", " +
+               num(pt.weighted[order[k]], 3) + " sigma)";
+    }
+    w.push_back("poor fit: reduced chi^2 = " + num(unc.reduced_chi2) + " with " +
+                std::to_string(unc.dof) + " degrees of freedom (contradictory data, too small sigmas, "
+                "or a model that cannot follow them); worst: " + worst);
+  }
+  if (!s.converged)
+    w.push_back("not converged: the optimizer stopped with status " + s.status +
+                (s.evaluations >= max_evaluations ? " after the whole budget (optimizer.max_evaluations = " +
+                 std::to_string(max_evaluations) + ")" : std::string()));
+  // Local searches from the other starts: an equally good fit elsewhere means the data do not
+  // pin the parameters down; worse minima mean the landscape is multimodal.
+  std::string worse;
+  int n_worse = 0;
+  for (const auto& m : s.minima) {
+    // Apart: by more than 1e-3 of the box and more than 3 standard errors in some coordinate.
+    bool apart = false;
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      const double su = unc.std[i] / std::fabs(e.coordinates()[i].dx_du(u[i]));
+      apart |= std::fabs(m.u[i] - u[i]) > std::max(1e-3, std::isfinite(su) ? 3.0 * su : 0.0);
+    }
+    if (!apart) continue;
+    const auto xm = e.physical(m.u);
+    std::string at;
+    for (std::size_t i = 0; i < xm.size(); ++i)
+      at += (i ? ", " : "") + std::string(param_symbol(params[i])) + " = " + num(xm[i], 6);
+    if (m.objective - s.objective < 1.0) {
+      w.push_back("starts disagree: the local search from " + m.origin +
+                  " ends at an equally good fit (objective " + num(m.objective, 6) +
+                  ") at different parameters (" + at + "): the data do not pin them down");
+    } else {
+      ++n_worse;
+      worse += (worse.empty() ? "" : "; ") + m.origin + ": objective " + num(m.objective, 6) + " at " + at;
+    }
+  }
+  if (n_worse > 0)
+    w.push_back("local minima: " + std::to_string(n_worse) + " of " + std::to_string(s.minima.size()) +
+                " local searches ended in worse minima than the best (objective " + num(s.objective, 6) +
+                "): " + worse + "; the result relies on the global stage and the multi-start");
+  return w;
+}
+
+}  // namespace luding::fit

@@ -1,0 +1,47 @@
+#pragma once
+// One calibration run (docs/fit.md): reachability check, optimisation, uncertainty,
+// identifiability and the other warnings, derived quantities. Never prints.
+#include <string>
+#include <vector>
+
+#include "fit/diagnostics.hpp"
+#include "fit/optimizer.hpp"
+#include "fit/problem.hpp"
+#include "fit/uncertainty.hpp"
+
+namespace luding::fit {
+
+struct FitOptions {
+  OptimizerOptions optimizer;
+  UncertaintyOptions uncertainty;
+};
+
+struct ResidualReport {
+  Datum datum;
+  double model = NAN;     // NaN: undefined (a contact time of a pair that sticks)
+  double weighted = NAN;  // (model − measured)/σ as it enters the objective
+  std::string method;     // engine used ("" when none)
+};
+
+struct FitResult {
+  std::vector<Param> params;
+  std::vector<double> values;  // fitted, physical units, in `params` order
+  model::LawParams law;        // complete fitted parameter set
+  bool converged = false;
+  double objective = NAN;      // Σ ((model − measured)/σ)²
+  long evaluations = 0;        // objective calls by the optimizer
+  std::vector<ResidualReport> residuals;
+  Uncertainty uncertainty;
+  std::vector<std::string> warnings;
+  OptimizerSummary optimizer;
+  std::vector<std::string> methods;  // distinct engines of the forward model
+  double delta_star = NAN;           // eq. (2) at the fitted parameters
+  double contact_time_kp = NAN;      // t_c = π √(m*/kp) (needs Problem::m_eff)
+  double dem_time_step = NAN;        // t_c / 50 (model.md §6)
+};
+
+// Throws std::invalid_argument for a malformed problem (bounds, kp > k1 impossible) or
+// algorithm, EvaluationError when the forward model fails.
+FitResult fit(const Problem& p, const FitOptions& o);
+
+}  // namespace luding::fit

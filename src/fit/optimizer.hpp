@@ -1,0 +1,69 @@
+#pragma once
+// Minimisation of an Evaluator's objective with NLopt (docs/fit.md "Optimizer"): an optional
+// global stage on the unit cube, then local polishes from several starts. Never prints;
+// progress goes through OptimizerOptions::progress.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "fit/problem.hpp"
+
+namespace luding::fit {
+
+struct Progress {
+  std::string stage;     // e.g. "global GN_DIRECT_L", "local LN_SBPLX from start"
+  long evaluations = 0;  // objective calls so far (all stages)
+  double best = 0.0;     // best feasible objective so far
+};
+
+struct OptimizerOptions {
+  // "auto", or stages joined by '+': an optional global stage (direct_l, direct_l_rand, direct,
+  // crs2, mlsl_lds, isres, esch) followed by local ones (sbplx, bobyqa, neldermead, cobyla,
+  // praxis) run in sequence from every start, e.g. "direct_l+sbplx", "crs2+bobyqa", "sbplx".
+  std::string algorithm = "auto";
+  long max_evaluations = 4000;       // objective calls over all stages
+  unsigned seed = 1;                 // nlopt::srand before every stochastic stage
+  double global_fraction = 0.5;      // share of the budget for the global stage
+  int starts = 3;                    // local starts: global best, the given start, other minima
+  double xtol = 1e-10;               // last local stage's stop: step in unit-cube coordinates
+  double polish_xtol = 1e-6;         // earlier local stages (they only have to reach the basin)
+  double primary_share = 2.0 / 3.0;  // of the local budget for the first start (global best)
+  std::function<void(const Progress&)> progress;  // optional
+};
+
+// The pipeline "auto" stands for (chosen by the robustness study in docs/fit.md).
+std::string auto_algorithm();
+
+struct StageReport {
+  std::string role;       // "global" or "local"
+  std::string algorithm;  // NLopt name, e.g. "GN_DIRECT_L"
+  std::string origin;     // local: "global_best", "start", "candidate_2", ...
+  long evaluations = 0;
+  std::string status;     // "xtol_reached", "maxeval_reached", "roundoff_limited", ...
+  double objective = 0.0; // best value this stage returned
+  std::vector<double> u;  // where it ended (unit cube)
+};
+
+struct LocalMinimum {
+  std::string origin;
+  std::vector<double> u;  // unit cube
+  double objective = 0.0;
+};
+
+struct OptimizerSummary {
+  std::string algorithm;             // resolved pipeline, e.g. "direct_l+sbplx+bobyqa"
+  std::vector<StageReport> stages;
+  std::vector<LocalMinimum> minima;  // end of the local chain from each start
+  std::vector<double> u_best;        // best feasible point seen (empty if none)
+  double objective = 0.0;
+  long evaluations = 0;
+  bool converged = false;            // the best start's last stage met its tolerance
+  std::string status;                // that stage's status
+  double seconds = 0.0;
+};
+
+// Throws std::invalid_argument for an unknown algorithm; rethrows what the objective threw
+// (EvaluationError) after stopping NLopt.
+OptimizerSummary minimize(Evaluator& e, const OptimizerOptions& o);
+
+}  // namespace luding::fit

@@ -1,0 +1,65 @@
+#pragma once
+// Free parameters of a fit (docs/fit.md "Coordinates"): which law parameter, its bounds, and the
+// map onto the optimizer's unit cube u ∈ [0, 1]. Decades-wide bounds are fitted in log space,
+// a bound at 0 (kc) in log(x + s), anything else linearly.
+#include <cmath>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "model/params.hpp"
+
+namespace luding::fit {
+
+// The law parameters a fit may free (model.md §2, in symbols: kp and kc absolute).
+enum class Param { k1, kp, kc, phi_f, f0 };
+
+const char* param_symbol(Param p);  // "k1", "kp", "kc", "phi_f", "f0"
+std::optional<Param> param_from_symbol(std::string_view s);
+double get(const model::LawParams& law, Param p);
+void set(model::LawParams& law, Param p, double value);
+
+enum class Scale { linear, log, shifted_log };
+const char* scale_name(Scale s);
+
+struct FreeParameter {
+  Param param = Param::k1;
+  double lo = NAN, hi = NAN;
+  double start = NAN;          // NaN: the base value if inside the bounds, else the centre
+  std::optional<Scale> scale;  // empty: default_scale()
+};
+
+// log when 0 < lo and hi/lo ≥ 10, shifted_log when lo = 0 and hi > 0, linear otherwise.
+Scale default_scale(double lo, double hi);
+
+// Throws std::invalid_argument ("free.kc: ...") when the bounds leave the parameter's domain
+// (k1, kp, φf > 0; kc ≥ 0; f0 ≤ 0) or lo ≥ hi.
+void validate_bounds(const FreeParameter& f);
+
+// u = (g(x) − g(lo)) / (g(hi) − g(lo)) with g = identity, log, or log(x + s), s = shift_fraction·hi.
+class Coordinate {
+ public:
+  static constexpr double shift_fraction = 1e-3;
+
+  explicit Coordinate(const FreeParameter& f);  // validates (see validate_bounds)
+  double to_unit(double x) const;               // clamps to [0, 1]
+  double to_physical(double u) const;           // clamps u to [0, 1]; exact at both bounds
+  double dx_du(double u) const;                 // for the chain rule of the covariance
+  Param param() const { return param_; }
+  Scale scale() const { return scale_; }
+  double lo() const { return lo_; }
+  double hi() const { return hi_; }
+
+ private:
+  double g(double x) const;
+  double g_inverse(double y) const;
+  Param param_;
+  Scale scale_;
+  double lo_, hi_, shift_ = 0.0, g_lo_, g_hi_;
+};
+
+// kp > k1 is the one constraint between parameters (model.md §2). Returns the violation
+// ln(k1 (1 + 1e-9) / kp) > 0 and moves kp onto the feasible side, or returns 0.
+double repair_kp(model::LawParams& law);
+
+}  // namespace luding::fit

@@ -1,0 +1,114 @@
+#include "problem.hpp"
+
+#include <sstream>
+
+namespace luding::fit {
+
+namespace {
+void validate(const Problem& p) {
+  if (p.free.empty()) throw std::invalid_argument("free: at least one parameter must be fitted");
+  for (std::size_t i = 0; i < p.free.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (p.free[i].param == p.free[j].param)
+        throw std::invalid_argument(std::string("free.") + param_symbol(p.free[i].param) +
+                                    ": listed twice");
+  if (p.residuals.empty()) throw std::invalid_argument("targets: no data to fit");
+  for (const auto& r : p.residuals) {
+    const Datum& d = r->datum();
+    if (!(d.sigma > 0.0) || !std::isfinite(d.sigma) || !std::isfinite(d.measured)) {
+      std::ostringstream msg;
+      msg << "targets." << d.target << "[" << d.index << "]: needs a finite value and sigma > 0";
+      throw std::invalid_argument(msg.str());
+    }
+  }
+}
+
+std::string describe(const Evaluator& e, const std::vector<double>& u) {
+  std::ostringstream s;
+  s.precision(10);
+  const auto x = e.physical(u);
+  for (std::size_t i = 0; i < x.size(); ++i)
+    s << (i ? ", " : "") << param_symbol(e.coordinates()[i].param()) << " = " << x[i];
+  return s.str();
+}
+}  // namespace
+
+Evaluator::Evaluator(Problem p) : problem_(std::move(p)) {
+  validate(problem_);
+  for (const auto& f : problem_.free) coords_.emplace_back(f);
+}
+
+std::vector<double> Evaluator::start() const {
+  std::vector<double> u;
+  for (std::size_t i = 0; i < coords_.size(); ++i) {
+    const FreeParameter& f = problem_.free[i];
+    const double base = get(problem_.base, f.param);
+    const double x = !std::isnan(f.start) ? f.start
+                     : (base >= f.lo && base <= f.hi) ? base
+                                                      : coords_[i].to_physical(0.5);
+    u.push_back(coords_[i].to_unit(x));
+  }
+  return u;
+}
+
+std::vector<double> Evaluator::physical(const std::vector<double>& u) const {
+  std::vector<double> x;
+  for (std::size_t i = 0; i < coords_.size(); ++i) x.push_back(coords_[i].to_physical(u[i]));
+  return x;
+}
+
+model::LawParams Evaluator::law(const std::vector<double>& u) const {
+  model::LawParams law = problem_.base;
+  for (std::size_t i = 0; i < coords_.size(); ++i) set(law, coords_[i].param(), coords_[i].to_physical(u[i]));
+  repair_kp(law);
+  if (problem_.derive) problem_.derive(law);
+  return law;
+}
+
+double Evaluator::evaluate_law_violation(const std::vector<double>& u) const {
+  model::LawParams law = problem_.base;
+  for (std::size_t i = 0; i < coords_.size(); ++i) set(law, coords_[i].param(), coords_[i].to_physical(u[i]));
+  return repair_kp(law);
+}
+
+Point Evaluator::evaluate(const std::vector<double>& u) const {
+  model::LawParams law = problem_.base;
+  for (std::size_t i = 0; i < coords_.size(); ++i) set(law, coords_[i].param(), coords_[i].to_physical(u[i]));
+  Point pt;
+  pt.violation = repair_kp(law);
+  if (problem_.derive) problem_.derive(law);
+  pt.chi2 = 0.0;
+  for (const auto& r : problem_.residuals) {
+    const Datum& d = r->datum();
+    double m = NAN;
+    try {
+      m = r->model(law);
+    } catch (const std::exception& ex) {
+      std::ostringstream msg;
+      msg << "targets." << d.target << "[" << d.index << "] at " << describe(*this, u) << ": "
+          << ex.what();
+      throw EvaluationError(msg.str());
+    }
+    const double w = std::isfinite(m) ? (m - d.measured) / d.sigma : missing_penalty;
+    pt.model.push_back(m);
+    pt.weighted.push_back(w);
+    pt.chi2 += w * w;
+  }
+  // kp ≤ k1 is evaluated at the repaired kp = k1 (1 + 1e-9) plus a penalty that grows linearly
+  // with the violation, so the objective is continuous across the constraint and points back.
+  pt.objective = pt.chi2 + 100.0 * (1.0 + pt.chi2) * pt.violation;
+  return pt;
+}
+
+double Evaluator::objective(const std::vector<double>& u, bool accept_tie) {
+  const Point pt = evaluate(u);
+  ++evaluations_;
+  if (pt.violation == 0.0 && (pt.objective < best_f_ || (accept_tie && pt.objective == best_f_))) {
+    best_f_ = pt.objective;
+    best_u_ = u;
+  }
+  if (observer_) observer_(evaluations_, best_f_);
+  return pt.objective;
+}
+
+}  // namespace luding::fit

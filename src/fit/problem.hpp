@@ -1,0 +1,104 @@
+#pragma once
+// A fitting problem (docs/fit.md): the parameter vector ↔ LawParams map plus one residual
+// functor per datum (Ceres / pagmo style). The objective is Σ ((model − measured)/σ)².
+#include <functional>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "fit/parameters.hpp"
+#include "model/params.hpp"
+
+namespace luding::fit {
+
+struct Datum {
+  std::string target;          // "restitution", "pull_off", "contact_time", ...
+  int index = 0;               // position in its target list
+  double measured = 0.0;
+  double sigma = 1.0;          // > 0
+  std::string abscissa_name;   // "velocity", "preload_force", ... (reports and plots)
+  double abscissa = NAN;
+};
+
+// One datum and how the model predicts it. model() may return NaN when the quantity does not
+// exist for these parameters (the contact time of a pair that sticks).
+class Residual {
+ public:
+  explicit Residual(Datum d) : datum_(std::move(d)) {}
+  virtual ~Residual() = default;
+  virtual double model(const model::LawParams& p) const = 0;
+  // Which engine computes it ("" when no collision is involved).
+  virtual std::string method(const model::LawParams&) const { return ""; }
+  // The values model() can take for any parameters: data far outside are unreachable.
+  virtual std::pair<double, double> attainable() const {
+    return {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  }
+  const Datum& datum() const { return datum_; }
+
+ private:
+  Datum datum_;
+};
+
+using ResidualPtr = std::shared_ptr<const Residual>;
+
+struct Problem {
+  model::LawParams base;               // every parameter that is not fitted
+  std::vector<FreeParameter> free;     // fitted parameters, in this order
+  std::vector<ResidualPtr> residuals;
+  // Recomputes quantities derived from fitted ones (γ_n from coefficientRestitution and k1,
+  // eq. 10); called after the free values are set. Optional.
+  std::function<void(model::LawParams&)> derive;
+  double m_eff = NAN;  // m* of the collisions, if any: for v* in advice and the DEM time step
+};
+
+// A residual threw: names the datum and the parameters (the original message follows).
+class EvaluationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Point {
+  double objective = NAN;          // χ² + penalty (kp ≤ k1 is penalised, see problem.cpp)
+  double chi2 = NAN;               // Σ weighted² at the repaired parameters
+  double violation = 0.0;          // > 0: infeasible (kp ≤ k1)
+  std::vector<double> model;       // model values (NaN: undefined)
+  std::vector<double> weighted;    // (model − measured)/σ, missing_penalty when undefined
+};
+
+// Evaluates a problem in unit-cube coordinates u; counts objective calls and keeps the best
+// feasible point seen, so an interrupted optimizer still leaves its best result.
+class Evaluator {
+ public:
+  static constexpr double missing_penalty = 1e3;  // weighted residual of an undefined value
+
+  explicit Evaluator(Problem p);  // throws std::invalid_argument for a malformed problem
+  std::size_t size() const { return coords_.size(); }
+  const Problem& problem() const { return problem_; }
+  const std::vector<Coordinate>& coordinates() const { return coords_; }
+  std::vector<double> start() const;                                // unit coordinates
+  std::vector<double> physical(const std::vector<double>& u) const;
+  model::LawParams law(const std::vector<double>& u) const;         // derived, kp repaired
+  Point evaluate(const std::vector<double>& u) const;               // not counted
+  double evaluate_law_violation(const std::vector<double>& u) const;  // kp ≤ k1 measure, 0 if ok
+
+  // Counted; tracks the best (a tie replaces it only with accept_tie).
+  double objective(const std::vector<double>& u, bool accept_tie = false);
+  long evaluations() const { return evaluations_; }
+  bool has_best() const { return !best_u_.empty(); }
+  const std::vector<double>& best_u() const { return best_u_; }
+  double best_objective() const { return best_f_; }
+  void set_observer(std::function<void(long evaluations, double best)> f) { observer_ = std::move(f); }
+
+ private:
+  Problem problem_;
+  std::vector<Coordinate> coords_;
+  long evaluations_ = 0;
+  std::vector<double> best_u_;
+  double best_f_ = std::numeric_limits<double>::infinity();
+  std::function<void(long, double)> observer_;
+};
+
+}  // namespace luding::fit
