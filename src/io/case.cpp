@@ -152,6 +152,9 @@ Case parse_case(const json& j, const Needs& needs, const std::string& path) {
   c.solver = parse_solver(j.contains("solver") ? j.at("solver") : json(), join_path(path, "solver"));
   if (c.law.f0 != 0.0 && c.law.delta_c > 0.0)
     c.notes.push_back("non-contact force f0 (1 + δ/δc) is a reconstruction of the manual's lost formula (docs/model.md eq. 8)");
+  if (c.law.conv.adhesive_reset == model::AdhesiveReset::fixed_k2)
+    c.notes.push_back("adhesive_reset fixed_k2 is applied once per step by verlet and once per vertex by curve; "
+                      "the exact and GSL engines use its dt -> 0 limit, the consistent reset (docs/model.md A2)");
   c.resolved["input"] = j;
   c.resolved["pair"] = {{"m_eff", c.pair.m_eff}, {"r_eff", c.pair.r_eff}};
   return c;
