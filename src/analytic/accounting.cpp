@@ -1,0 +1,91 @@
+// What every piece adds to the result, each quantity computed on its own (so that the energy
+// balance impact = rebound + plastic + viscous (+ energy_left) is a real check):
+// plastic = ∫ f_hys dδ of the piecewise-linear f_hys, viscous = ∫ γ δ'² dt of the closed form.
+#include <algorithm>
+#include <utility>
+
+#include "model/law.hpp"
+#include "solver.hpp"
+
+namespace luding::analytic::detail {
+
+using model::Branch;
+
+Oscillator Solver::scaled(const model::LinearForce& lf) const {
+  return {lf.k / sc_.k1, lf.gamma / (2.0 * std::sqrt(sc_.m * sc_.k1)), -lf.c / (sc_.k1 * sc_.D)};
+}
+
+// f_hys = k δ + (c − f0) on the branches in contact (F_n = f_hys + f0 + γ δ', eq. 7); scaled.
+double Solver::hysteretic_offset(const model::LinearForce& lf) const {
+  return (lf.c - p_.f0) / (sc_.k1 * sc_.D);
+}
+
+double Solver::force_si(Branch b, double x, double v) const {
+  const model::LinearForce lf = model::branch_force(p_, h_, b, gamma_);
+  return lf.k * x * sc_.D + lf.c + lf.gamma * v * sc_.v0;
+}
+
+// ∫ (F_n − f_hys − γ δ') dδ from the start level: f0 δ in contact + f0 δc/2 over the ramp (eq. 8).
+double Solver::conservative_potential(double x) const {
+  const double f = p_.f0 / (sc_.k1 * sc_.D);
+  const bool ramp = model::branch_outside(p_) == Branch::non_contact;
+  return f * x + (ramp ? 0.5 * f * p_.delta_c / sc_.D : 0.0);
+}
+
+void Solver::account(const Motion& mo, double t_end, const Phase& end) {
+  ++pieces_;
+  if (o_.record_trajectory) sample(mo, t_end);
+  const Oscillator& o = mo.oscillator();
+  const double x0 = mo.x0();
+  max_x_ = std::fmax(max_x_, std::fmax(x0, end.x));  // x is monotone on the piece
+  // F_n / (k1 D) = −x'': undamped it is monotone in x; damped its extrema are zeros of x'''.
+  max_f_ = std::fmax(max_f_, std::fmax(-mo.a0(), -mo.accel(end)));
+  if (o.eta > 0.0) {
+    Zero z = mo.next_zero(mo.j0(), mo.s0());
+    for (int k = 0; k < 2 && z.t < t_end; ++k, z.t += z.period) {
+      max_f_ = std::fmax(max_f_, -mo.accel(mo.at(z.t)));
+    }
+    viscous_ += 2.0 * o.eta * mo.speed_squared_integral(t_end);
+  }
+  if (model::in_contact(b_)) {
+    contact_ += t_end;
+    plastic_ += (end.x - x0) * (o.w2 * 0.5 * (x0 + end.x) + hysteretic_offset(lf_));
+  }
+}
+
+void Solver::sample(const Motion& mo, double t_end) {
+  const int n = std::max(1, o_.samples_per_piece);
+  for (int i = 0; i < n; ++i) {
+    const double t = t_end * i / n;
+    const Phase ph = mo.at(t);
+    res_.trajectory.push_back({(t_ + t) * sc_.T, ph.x * sc_.D, ph.v * sc_.v0,
+                               -mo.accel(ph) * sc_.k1 * sc_.D, b_});
+  }
+}
+
+model::CollisionResult Solver::finish(ExactReport& report) {
+  const double energy = sc_.k1 * sc_.D * sc_.D;  // = m* v0²
+  res_.restitution = res_.stuck ? 0.0 : exit_v_;
+  res_.exit_velocity = res_.stuck ? 0.0 : exit_v_ * sc_.v0;
+  res_.contact_time = res_.stuck ? NAN : contact_ * sc_.T;
+  res_.max_overlap = max_x_ * sc_.D;
+  res_.max_force = max_f_ * sc_.k1 * sc_.D;
+  res_.energy.impact = 0.5 * energy;
+  res_.energy.rebound = 0.5 * energy * exit_v_ * exit_v_ * (res_.stuck ? 0.0 : 1.0);
+  res_.energy.plastic = plastic_ * energy;
+  res_.energy.viscous = viscous_ * energy;
+  res_.energy.friction = 0.0;
+  res_.solver.method = "exact";
+  res_.solver.steps = pieces_;
+  res_.solver.rhs_evaluations = evals_ + pieces_;
+  res_.solver.events = static_cast<long>(res_.events.size());
+  if (o_.record_trajectory) {
+    res_.trajectory.push_back({t_ * sc_.T, x_ * sc_.D, v_ * sc_.v0,
+                               force_si(b_, x_, v_), b_});
+  }
+  report.energy_left = left_ * energy;
+  report.pieces = pieces_;
+  return std::move(res_);
+}
+
+}  // namespace luding::analytic::detail

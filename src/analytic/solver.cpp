@@ -1,0 +1,183 @@
+// The event loop: one monotone piece of one branch per step (docs/exact-solver.md "Events").
+#include <cfloat>
+#include <stdexcept>
+#include <string>
+
+#include "model/damping.hpp"
+#include "model/law.hpp"
+#include "roots.hpp"
+#include "solver.hpp"
+
+namespace luding::analytic::detail {
+
+using model::Branch;
+using model::EventKind;
+using model::Switch;
+
+namespace {
+EventKind event_kind(const model::Guard& g, Branch from) {
+  switch (g.kind) {
+    case Switch::contact: return g.direction > 0 ? EventKind::contact_start : EventKind::separation;
+    case Switch::range: return g.direction > 0 ? EventKind::enter_range : EventKind::leave_range;
+    case Switch::turning:
+      if (g.direction < 0 && (from == Branch::loading || from == Branch::plastic_limit)) {
+        return EventKind::peak;  // a compression peak (δ' ↓ 0 while δmax grows)
+      }
+      return g.next == from ? EventKind::turning_point : EventKind::branch_change;
+    default: return EventKind::branch_change;
+  }
+}
+}  // namespace
+
+Solver::Solver(const model::LawParams& p, const model::Scene& s, const ExactOptions& o)
+    : p_(p), s_(s), o_(o) {
+  sc_.m = s.pair.m_eff;
+  sc_.k1 = p.k1;
+  sc_.v0 = s.normal_speed();
+  sc_.T = std::sqrt(sc_.m / sc_.k1);
+  sc_.D = sc_.v0 * sc_.T;
+  gamma_ = p.gamma_n;
+}
+
+// t = 0 where the pair enters the interaction range (brief: shared conventions).
+void Solver::start() {
+  v_ = 1.0;
+  if (model::branch_outside(p_) == Branch::non_contact) {
+    b_ = Branch::non_contact;
+    x_ = -p_.delta_c / sc_.D;
+    record(EventKind::enter_range);
+  } else {
+    b_ = Branch::loading;
+    x_ = 0.0;
+    touch();
+    record(EventKind::contact_start);
+  }
+}
+
+// γ for the whole run: constant, or eq. (11) with the Stokes number of the first touch.
+void Solver::touch() {
+  if (touched_) return;
+  touched_ = true;
+  if (p_.viscous.on) gamma_ = model::damping_at(p_, s_.pair, std::fabs(v_) * sc_.v0);
+}
+
+bool Solver::step() {
+  lf_ = model::branch_force(p_, h_, b_, gamma_);
+  const Motion mo(scaled(lf_), x_, v_);
+  const Zero turn = mo.next_turning();  // the monotone piece is [0, turn.t]
+  const Phase end = std::isfinite(turn.t) ? mo.at(turn.t) : Phase{};
+  const model::Guards gs = model::guards(p_, h_, b_);
+  const Hit hit = earliest(gs, mo, turn, end);
+  if (hit.guard < 0 && !std::isfinite(turn.t)) return settle(mo);
+  const double t_end = hit.guard >= 0 ? hit.t : turn.t;
+  const Phase at = t_end == turn.t ? end : mo.at(t_end);
+  account(mo, t_end, at);
+  t_ += t_end;
+  if (hit.guard >= 0) return fire(gs.list[hit.guard], at);
+  x_ = at.x;  // a turning point that ends no branch (non-contact zone, kp line)
+  v_ = 0.0;
+  return !trapped_on_line();
+}
+
+Solver::Hit Solver::earliest(const model::Guards& gs, const Motion& mo, const Zero& turn,
+                             const Phase& end) const {
+  Hit best;
+  for (int i = 0; i < gs.count; ++i) {
+    const model::Guard& g = gs.list[i];
+    double t = INFINITY;
+    if (g.kind == Switch::turning) {
+      if (turn.direction == g.direction) t = turn.t;
+    } else if (g.kind == Switch::force_zero) {
+      // g = F_n = −m* δ'': its zeros are those of the homogeneous x'' (closed form).
+      Zero z = mo.next_zero(mo.a0(), mo.j0());
+      if (z.direction != -g.direction) z.t += z.period;
+      if (z.t <= turn.t) t = z.t;
+    } else {
+      t = level_time(mo, level_of(g), g.direction, turn.t, end);
+    }
+    if (t < best.t) best = {t, i};  // ties: the earlier guard of the table wins
+  }
+  return best;
+}
+
+// Every level guard is g = δ − L (model/switching.hpp); L read off the table itself.
+double Solver::level_of(const model::Guard& g) const {
+  return 0.0 - model::switch_value(p_, h_, g.kind, 0.0, 0.0, gamma_) / sc_.D;  // +0 at δ = 0
+}
+
+// Crossing of x = level in direction dir on the monotone piece [0, tau]. A guard that starts
+// (within rounding) on its level only fires when the piece moves through it in its direction.
+double Solver::level_time(const Motion& mo, double level, int dir, double tau,
+                          const Phase& end) const {
+  if (mo.direction() != dir) return INFINITY;
+  const double s0 = dir * (mo.x0() - level);
+  const double tol = 64.0 * DBL_EPSILON * (std::fabs(level) + std::fabs(mo.x0()));
+  if (s0 > tol) return INFINITY;  // already beyond: no crossing ahead
+  if (s0 >= 0.0) return 0.0;
+  if (std::isfinite(tau)) {
+    const double s1 = dir * (end.x - level);
+    return s1 < 0.0 ? INFINITY : crossing(mo, level, dir, s0, tau, s1);
+  }
+  if (!(dir * (mo.limit() - level) > 0.0)) return INFINITY;  // the final piece stops short
+  double t1 = 1.0;
+  for (int i = 0; i < 2100; ++i, t1 *= 2.0) {
+    const double s1 = dir * (mo.at(t1).x - level);
+    ++evals_;
+    if (s1 >= 0.0) return crossing(mo, level, dir, s0, t1, s1);
+  }
+  throw std::runtime_error("luding::analytic::collide: no bracket for a level crossing");
+}
+
+double Solver::crossing(const Motion& mo, double level, int dir, double s0, double t1,
+                        double s1) const {
+  auto fn = [&](double t) {
+    const Phase ph = mo.at(t);
+    return ValueSlope{dir * (ph.x - level), dir * ph.v};
+  };
+  return increasing_root(fn, 0.0, s0, t1, s1, evals_);
+}
+
+bool Solver::fire(const model::Guard& g, Phase at) {
+  if (g.kind == Switch::turning) at.v = 0.0;
+  else if (g.kind != Switch::force_zero) at.x = level_of(g);  // exactly on the level
+  const Branch from = b_;
+  h_ = model::commit(p_, h_, from, g, at.x * sc_.D);
+  b_ = g.next;
+  x_ = at.x;
+  v_ = at.v;
+  const EventKind kind = event_kind(g, from);
+  if (kind == EventKind::contact_start) touch();
+  record(kind);
+  if (kind == EventKind::peak) {
+    res_.residual_overlap = model::unloading_line(p_, h_.delta_max).delta0;
+  }
+  if (b_ == Branch::separated) {
+    exit_v_ = std::fabs(v_);
+    return false;
+  }
+  return !trapped_on_line();
+}
+
+void Solver::record(EventKind kind) {
+  if (static_cast<long>(res_.events.size()) >= o_.max_events) {
+    throw std::runtime_error("luding::analytic::collide: more than max_events = " +
+                             std::to_string(o_.max_events) + " events (t = " +
+                             std::to_string(t_ * sc_.T) + " s) without exit or capture");
+  }
+  res_.events.push_back(
+      {t_ * sc_.T, kind, b_, x_ * sc_.D, force_si(b_, x_, v_)});
+}
+
+model::CollisionResult Solver::run(ExactReport& report) {
+  res_.events.reserve(8);
+  start();
+  while (step()) {
+    if (pieces_ > 4 * o_.max_events + 16) {
+      throw std::runtime_error("luding::analytic::collide: piece count exceeds 4 max_events = " +
+                               std::to_string(4 * o_.max_events));
+    }
+  }
+  return finish(report);
+}
+
+}  // namespace luding::analytic::detail

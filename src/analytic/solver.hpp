@@ -1,0 +1,69 @@
+#pragma once
+// Internal: the event loop of the exact solver (docs/exact-solver.md). One Solver per collision.
+#include <cmath>
+
+#include "collide.hpp"
+#include "model/switching.hpp"
+#include "oscillator.hpp"
+
+namespace luding::analytic::detail {
+
+// Scales of one collision (numerics.md): T = √(m*/k1), D = v0 T; forces in k1 D, energies in
+// k1 D² = m* v0². Every tolerance below is relative to these.
+struct Scales {
+  double T = 0.0, D = 0.0, v0 = 0.0, m = 0.0, k1 = 0.0;
+};
+
+class Solver {
+ public:
+  Solver(const model::LawParams& p, const model::Scene& s, const ExactOptions& o);
+  model::CollisionResult run(ExactReport& report);
+
+ private:
+  struct Hit {
+    double t = INFINITY;
+    int guard = -1;  // index into the branch's Guards; −1: none
+  };
+  // solver.cpp: the branch pieces and their events.
+  void start();
+  bool step();
+  Hit earliest(const model::Guards& gs, const Motion& mo, const Zero& turn, const Phase& end) const;
+  double level_time(const Motion& mo, double level, int dir, double tau, const Phase& end) const;
+  double crossing(const Motion& mo, double level, int dir, double s0, double t1, double s1) const;
+  double level_of(const model::Guard& g) const;
+  bool fire(const model::Guard& g, Phase at);
+  void touch();
+  void record(model::EventKind kind);
+  // capture.cpp: capture decided by model::trap_on_line, or by the closed form settling.
+  bool trapped_on_line();
+  bool settle(const Motion& mo);
+  void tail(const Motion& mo, double x_end);
+  void finish_capture(double x_end, double v_end);
+  // accounting.cpp: what every piece adds to the result (exact per piece).
+  void account(const Motion& mo, double t_end, const Phase& end);
+  void sample(const Motion& mo, double t_end);
+  Oscillator scaled(const model::LinearForce& lf) const;
+  double hysteretic_offset(const model::LinearForce& lf) const;
+  double force_si(model::Branch b, double x, double v) const;
+  double conservative_potential(double x) const;
+  model::CollisionResult finish(ExactReport& report);
+
+  const model::LawParams& p_;
+  const model::Scene& s_;
+  const ExactOptions& o_;
+  Scales sc_;
+  double gamma_ = 0.0;  // SI damping, frozen at first touch
+  bool touched_ = false;
+  model::Branch b_ = model::Branch::separated;
+  model::History h_;
+  model::LinearForce lf_;  // force law of the current branch b_
+  double x_ = 0.0, v_ = 0.0, t_ = 0.0;  // scaled state and time
+  // Scaled accumulators.
+  double contact_ = 0.0, plastic_ = 0.0, viscous_ = 0.0, left_ = 0.0;
+  double max_x_ = -INFINITY, max_f_ = -INFINITY, exit_v_ = 0.0;
+  long pieces_ = 0;
+  mutable long evals_ = 0;
+  model::CollisionResult res_;
+};
+
+}  // namespace luding::analytic::detail
