@@ -1,0 +1,224 @@
+#include "target.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "error.hpp"
+#include "json_read.hpp"
+#include "parameters.hpp"
+
+namespace luding::io {
+
+namespace {
+
+constexpr double kInf = 1e308;
+constexpr std::size_t kMaxTargets = 100000;
+const Bound kPositive{0, kInf, true, false};
+
+// Keys by which case.contact can give each fitted symbol (manual name, symbol, eq. 1 for k1).
+std::vector<std::string> contact_keys_of(const std::string& symbol) {
+  if (symbol == "k1") return {"elasticStiffness", "k1", "characteristicVelocity"};
+  if (symbol == "kp") return {"coefficientMaxElasticStiffness", "kp"};
+  if (symbol == "kc") return {"coefficientAdhesionStiffness", "kc"};
+  if (symbol == "phi_f") return {"coefficientPlasticityDepth", "phi_f"};
+  return {"pullOffForce", "f0"};
+}
+
+double centre(const FreeBound& f) {
+  if (!std::isnan(f.start)) return f.start;
+  return f.lo > 0.0 ? std::sqrt(f.lo * f.hi) : 0.5 * (f.lo + f.hi);
+}
+
+// Domain of each symbol (model.md §2): the bounds must stay inside it.
+void check_domain(const FreeBound& f, const std::string& path) {
+  auto fail = [&](const std::string& what, double x) {
+    throw InputError(path, what + ", got " + show(json(x)));
+  };
+  if (!(f.lo < f.hi)) throw InputError(path, "bounds must satisfy lo < hi, got [" + show(json(f.lo)) + ", " + show(json(f.hi)) + "]");
+  if ((f.symbol == "k1" || f.symbol == "kp" || f.symbol == "phi_f") && !(f.lo > 0.0)) fail("lower bound must be > 0", f.lo);
+  if (f.symbol == "kc" && f.lo < 0.0) fail("lower bound must be >= 0", f.lo);
+  if (f.symbol == "f0" && f.hi > 0.0) fail("upper bound must be <= 0 (f0 is attractive)", f.hi);
+  if (!std::isnan(f.start) && !(f.start >= f.lo && f.start <= f.hi))
+    throw InputError(join_path(path, "start"), "must lie inside the bounds [" + show(json(f.lo)) + ", " +
+                                                   show(json(f.hi)) + "], got " + show(json(f.start)));
+  if (f.scale == "log" && !(f.lo > 0.0)) throw InputError(join_path(path, "scale"), "log needs a lower bound > 0");
+}
+
+std::pair<double, double> parse_bounds(const json& b, const std::string& path) {
+  if (!b.is_array() || b.size() != 2) throw InputError(path, "must be [lo, hi], got " + show(b));
+  return {as_number(b[0], join_path(path, 0)), as_number(b[1], join_path(path, 1))};
+}
+
+FreeBound parse_free_entry(const std::string& symbol, const json& v, const std::string& path) {
+  FreeBound f;
+  f.symbol = symbol;
+  if (v.is_array()) {
+    std::tie(f.lo, f.hi) = parse_bounds(v, path);
+  } else {
+    expect_object(v, path);
+    reject_unknown_keys(v, path, {"bounds", "start", "scale"});
+    if (!v.contains("bounds")) throw InputError(join_path(path, "bounds"), "missing ([lo, hi])");
+    std::tie(f.lo, f.hi) = parse_bounds(v.at("bounds"), join_path(path, "bounds"));
+    f.start = optional_number(v, "start", path).value_or(NAN);
+    f.scale = optional_choice(v, "scale", path, {"log", "linear", "shifted_log"});
+  }
+  check_domain(f, path);
+  return f;
+}
+
+std::vector<FreeBound> parse_free(const json& j) {
+  expect_object(j, "free");
+  if (j.empty()) throw InputError("free", "must list at least one parameter (k1, kp, kc, phi_f, f0)");
+  reject_unknown_keys(j, "free", fit_symbols());
+  std::vector<FreeBound> out;
+  for (const auto& s : fit_symbols())  // output order, whatever the file's order
+    if (j.contains(s)) out.push_back(parse_free_entry(s, j.at(s), join_path("free", s)));
+  return out;
+}
+
+// One list of target objects with the given keys; `read` fills the datum of entry i.
+template <class T, class F>
+std::vector<T> parse_list(const json& t, const char* name, const std::vector<std::string>& keys, F read) {
+  std::vector<T> out;
+  if (!t.contains(name)) return out;
+  const std::string path = join_path("targets", name);
+  const json& a = t.at(name);
+  if (!a.is_array()) throw InputError(path, "must be an array of objects, got " + show(a));
+  if (a.size() > kMaxTargets) throw InputError(path, "too many entries (> 100000)");
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const std::string p = join_path(path, i);
+    expect_object(a[i], p);
+    reject_unknown_keys(a[i], p, keys);
+    auto need = [&](const char* k) {
+      if (!a[i].contains(k)) throw InputError(join_path(p, k), "missing");
+      return as_number(a[i].at(k), join_path(p, k));
+    };
+    auto positive = [&](const char* k) { return check_bound(join_path(p, k), kPositive, need(k)); };
+    out.push_back(read(a[i], p, need, positive));
+  }
+  return out;
+}
+
+void parse_targets(const json& t, Target& out) {
+  expect_object(t, "targets");
+  reject_unknown_keys(t, "targets", {"restitution", "pull_off", "contact_time"});
+  out.restitution = parse_list<RestitutionDatum>(t, "restitution", {"velocity", "value", "sigma"},
+      [](const json&, const std::string&, auto need, auto positive) {
+        return RestitutionDatum{positive("velocity"), need("value"), positive("sigma")};
+      });
+  out.contact_time = parse_list<ContactTimeDatum>(t, "contact_time", {"velocity", "value", "sigma"},
+      [](const json&, const std::string&, auto, auto positive) {
+        return ContactTimeDatum{positive("velocity"), positive("value"), positive("sigma")};
+      });
+  out.pull_off = parse_list<PullOffDatum>(t, "pull_off", {"preload_force", "preload_overlap", "value", "sigma"},
+      [](const json& e, const std::string& p, auto need, auto positive) {
+        PullOffDatum d;
+        const bool f = e.contains("preload_force"), o = e.contains("preload_overlap");
+        if (f == o) throw InputError(p, "give exactly one of preload_force and preload_overlap");
+        (f ? d.preload_force : d.preload_overlap) = positive(f ? "preload_force" : "preload_overlap");
+        d.value = need("value");
+        d.sigma = positive("sigma");
+        return d;
+      });
+  if (out.restitution.empty() && out.pull_off.empty() && out.contact_time.empty())
+    throw InputError("targets", "no data: give restitution, pull_off or contact_time entries");
+}
+
+long parse_integer(const json& o, const char* key, const std::string& path, double lo, double hi, long fallback) {
+  const auto x = optional_number(o, key, path);
+  if (!x) return fallback;
+  if (*x != std::floor(*x)) throw InputError(join_path(path, key), "must be an integer, got " + show(o.at(key)));
+  return static_cast<long>(check_bound(join_path(path, key), {lo, hi, false, false}, *x));
+}
+
+OptimizerSettings parse_optimizer(const json& j) {
+  OptimizerSettings s;
+  if (j.is_null()) return s;
+  expect_object(j, "optimizer");
+  reject_unknown_keys(j, "optimizer", {"algorithm", "max_evaluations", "seed", "starts", "global_fraction"});
+  if (j.contains("algorithm")) {
+    if (!j.at("algorithm").is_string() || j.at("algorithm").get<std::string>().empty())
+      throw InputError("optimizer.algorithm", "must be a non-empty string (\"auto\", \"crs2+bobyqa\", ...), got " + show(j.at("algorithm")));
+    s.algorithm = j.at("algorithm").get<std::string>();
+  }
+  s.max_evaluations = parse_integer(j, "max_evaluations", "optimizer", 10, 1e8, s.max_evaluations);
+  s.seed = static_cast<unsigned>(parse_integer(j, "seed", "optimizer", 0, 4294967295.0, s.seed));
+  if (j.contains("starts")) s.starts = static_cast<int>(parse_integer(j, "starts", "optimizer", 1, 50, 3));
+  if (auto g = optional_number(j, "global_fraction", "optimizer"))
+    s.global_fraction = check_bound("optimizer.global_fraction", {0, 1, false, true}, *g);
+  return s;
+}
+
+// case.contact with a placeholder for each free parameter it does not give (parse_case needs a
+// complete contact); those parameters are NaN afterwards, so the fit starts from the box.
+json complete_contact(json contact, const std::vector<FreeBound>& free, std::vector<std::string>& placeholders) {
+  if (!contact.is_object()) return contact;  // parse_case reports it
+  for (const auto& f : free) {
+    const auto keys = contact_keys_of(f.symbol);
+    if (std::any_of(keys.begin(), keys.end(), [&](const std::string& k) { return contact.contains(k); })) continue;
+    placeholders.push_back(f.symbol);
+    if (f.symbol == "kp") contact["coefficientMaxElasticStiffness"] = 2.0;  // any valid kp > k1
+    else contact[f.symbol] = centre(f);
+  }
+  return contact;
+}
+
+double number_at(const json& contact, const char* key) {
+  return contact.is_object() && contact.contains(key) && contact.at(key).is_number() ? contact.at(key).get<double>() : NAN;
+}
+
+}  // namespace
+
+const std::vector<std::string>& fit_symbols() {
+  static const std::vector<std::string> s = {"k1", "kp", "kc", "phi_f", "f0"};
+  return s;
+}
+
+Target parse_target(const json& j) {
+  expect_object(j, "(top level)");
+  reject_unknown_keys(j, "", {"description", "case", "free", "targets", "optimizer", "truth", "synthetic"});
+  Target t;
+  if (!j.contains("free")) throw InputError("free", "missing (the parameters to fit, with bounds)");
+  t.free = parse_free(j.at("free"));
+  if (!j.contains("targets")) throw InputError("targets", "missing (the measured data)");
+  parse_targets(j.at("targets"), t);
+  t.optimizer = parse_optimizer(j.contains("optimizer") ? j.at("optimizer") : json());
+  json c = require_object(j, "case", "");
+  std::vector<std::string> placeholders;
+  if (c.contains("contact")) c["contact"] = complete_contact(c.at("contact"), t.free, placeholders);
+  const bool collisions = !t.restitution.empty() || !t.contact_time.empty();
+  t.c = parse_case(c, Needs{.mass = collisions}, "case");
+  auto set_nan = [&](const std::string& s) {
+    model::LawParams& l = t.c.law;
+    (s == "k1" ? l.k1 : s == "kp" ? l.kp : s == "kc" ? l.kc : s == "phi_f" ? l.phi_f : l.f0) = NAN;
+  };
+  for (const auto& s : placeholders) set_nan(s);
+  const json& contact = c.at("contact");
+  t.kp_ratio = number_at(contact, "coefficientMaxElasticStiffness");
+  t.kc_ratio = number_at(contact, "coefficientAdhesionStiffness");
+  const double e = number_at(contact, "coefficientRestitution");
+  t.restitution_coefficient = e < 1.0 ? e : NAN;
+  if (std::find(placeholders.begin(), placeholders.end(), "kp") != placeholders.end()) t.kp_ratio = NAN;
+  if (j.contains("truth")) {
+    expect_object(j.at("truth"), "truth");
+    reject_unknown_keys(j.at("truth"), "truth", fit_symbols());
+    for (auto it = j.at("truth").begin(); it != j.at("truth").end(); ++it) as_number(it.value(), join_path("truth", it.key()));
+    t.truth = j.at("truth");
+  }
+  if (j.contains("synthetic")) {
+    expect_object(j.at("synthetic"), "synthetic");
+    t.synthetic = j.at("synthetic");
+  }
+  t.c.resolved["fit"] = {{"placeholders", placeholders}};
+  return t;
+}
+
+Target load_target(const std::string& file) {
+  try {
+    return parse_target(read_json_file(file));
+  } catch (const InputError& e) {
+    throw InputError(e.path(), std::string(e.what()) + " (in " + file + ")");
+  }
+}
+
+}  // namespace luding::io

@@ -1,0 +1,57 @@
+#pragma once
+// TARGET.json (interface.md "TARGET.json") → validated inputs of a fit: the embedded case (parsed
+// by parse_case), the free parameters with bounds, the measured targets, the optimizer settings.
+// Plain data: the fit problem is assembled from it in cli/cmd_fit (io does not depend on fit/).
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "io/case.hpp"
+
+namespace luding::io {
+
+struct FreeBound {
+  std::string symbol;               // k1, kp, kc, phi_f, f0
+  double lo = NAN, hi = NAN;
+  double start = NAN;               // NaN: the case's value when inside, else the box centre
+  std::optional<std::string> scale; // "log", "linear", "shifted_log" (default: by the bounds)
+};
+
+struct RestitutionDatum { double velocity = NAN, value = NAN, sigma = NAN; };
+struct ContactTimeDatum { double velocity = NAN, value = NAN, sigma = NAN; };
+struct PullOffDatum {
+  double preload_force = NAN, preload_overlap = NAN;  // exactly one is set
+  double value = NAN, sigma = NAN;
+};
+
+struct OptimizerSettings {
+  std::string algorithm = "auto";
+  long max_evaluations = 4000;
+  unsigned seed = 1;
+  std::optional<int> starts;
+  std::optional<double> global_fraction;
+};
+
+struct Target {
+  Case c;                              // case.*; free parameters hold a placeholder or NaN
+  std::vector<FreeBound> free;
+  std::vector<RestitutionDatum> restitution;
+  std::vector<PullOffDatum> pull_off;
+  std::vector<ContactTimeDatum> contact_time;
+  OptimizerSettings optimizer;
+  // How case.contact gave the parameters that stay fixed (they follow a fitted k1 when given as
+  // ratios: docs/fit.md "Fixed parameters"). NaN: absolute, or not applicable.
+  double kp_ratio = NAN, kc_ratio = NAN, restitution_coefficient = NAN;
+  nlohmann::json truth;                // true parameters of synthetic data (null if absent)
+  nlohmann::json synthetic;            // how `ludingcal synth` made the data (null if absent)
+};
+
+// Throws InputError naming the JSON path (exit 2).
+Target parse_target(const nlohmann::json& j);
+Target load_target(const std::string& file);
+
+// The symbols a fit can free, in output order.
+const std::vector<std::string>& fit_symbols();
+
+}  // namespace luding::io
