@@ -118,7 +118,13 @@ double Solver::level_time(const Motion& mo, double level, int dir, double tau,
     const double s1 = dir * (end.x - level);
     return s1 < 0.0 ? INFINITY : crossing(mo, level, dir, s0, tau, s1);
   }
-  if (!(dir * (mo.limit() - level) > 0.0)) return INFINITY;  // the final piece stops short
+  // The final piece settles at mo.limit(): no crossing when that stops short of the level, or
+  // reaches it only asymptotically (e.g. an overdamped line creeping to δ0 = δmin, kc = 0).
+  const double lim = mo.limit();
+  if (std::isfinite(lim) &&
+      !(dir * (lim - level) > 64.0 * DBL_EPSILON * (std::fabs(level) + std::fabs(lim)))) {
+    return INFINITY;
+  }
   double t1 = 1.0;
   for (int i = 0; i < 2100; ++i, t1 *= 2.0) {
     const double s1 = dir * (mo.at(t1).x - level);
