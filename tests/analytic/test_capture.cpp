@@ -130,3 +130,30 @@ TEST_CASE("viscous sticking in the dent: the drift stops at delta + m* delta'/ga
   CHECK_THAT(r.rest_overlap, WithinRel(d0 - u / 12.0, 1e-12));
   CHECK(r.events.back().branch == model::Branch::free);
 }
+
+TEST_CASE("pull-off force with the non-contact zone: e_far and the capture test", "[capture]") {
+  model::LawParams p = table(20);
+  p.f0 = -0.02; p.delta_c = 0.004;
+  // §4: the only loss is the loop area W(δmax); e_far² = 1 − 2W/(m* v0²) while the loop closes
+  // (the line's lower turn 2 δeq − δmax lies below δmin, δeq = δ0 − f0/k2).
+  for (double v0 : {0.005, 0.011, 0.03, 0.1, 0.25}) {
+    const double dm = closed::delta_max_f0(p, 1.0, v0), k2 = p.k1 + (p.kp - p.k1) * dm / 0.03125;
+    const double d0 = (1 - p.k1 / k2) * dm, eq = d0 - p.f0 / k2, dmin = k2 * d0 / (k2 + p.kc);
+    REQUIRE(2 * eq - dm < dmin);
+    const model::CollisionResult r = collide(p, scene(v0));
+    INFO("v0 = " << v0);
+    REQUIRE_FALSE(r.stuck);
+    CHECK_THAT(r.restitution * r.restitution, WithinRel(closed::e2_far(p, 1.0, v0), 1e-12));
+    CHECK_THAT(r.max_overlap, WithinRel(dm, 1e-13));
+  }
+  // Capture iff W ≥ ½ m* v0²: the threshold from the closed form (bisection on W − ½ v0²).
+  double lo = 0.003, hi = 0.006;  // W > ½ v0² at lo, < at hi
+  REQUIRE(closed::captured_f0(p, 1.0, lo));
+  REQUIRE_FALSE(closed::captured_f0(p, 1.0, hi));
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (closed::captured_f0(p, 1.0, mid) ? lo : hi) = mid;
+  }
+  CHECK(collide(p, scene(lo * (1 - 1e-9))).stuck);
+  CHECK_FALSE(collide(p, scene(hi * (1 + 1e-9))).stuck);
+}
