@@ -4,7 +4,9 @@
 #include <filesystem>
 #include <iostream>
 
+#include "cmd_collide.hpp"
 #include "cmd_curve.hpp"
+#include "cmd_sweep.hpp"
 #include "common.hpp"
 #include "io/compare.hpp"
 #include "io/error.hpp"
@@ -20,6 +22,10 @@ std::map<std::string, ReplayEntry>& replays() {
   static std::map<std::string, ReplayEntry> table = {
       {"curve", {io::Needs{.path = true}, [](io::Case& c, const json& opt) {
                    return curve_result(c, opt.value("points", 0));
+                 }}},
+      {"collide", {io::Needs{.mass = true, .impact = true}, [](io::Case& c, const json&) { return collide_result(c); }}},
+      {"sweep", {io::Needs{.mass = true, .sweep = true}, [](io::Case& c, const json&) {
+                   return sweep_result(c, engine::SweepOptions{});
                  }}},
   };
   return table;

@@ -3,19 +3,24 @@
 #include <CLI/CLI.hpp>
 
 #include "cmd_check.hpp"
+#include "cmd_collide.hpp"
 #include "cmd_curve.hpp"
+#include "cmd_sweep.hpp"
 
 namespace luding::cli {
 
 struct Commands {
   CurveOptions curve;
   CheckOptions check;
+  CollideOptions collide;
+  SweepOptions sweep;
   CLI::App* curve_cmd = nullptr;
+  CLI::App* collide_cmd = nullptr;
+  CLI::App* sweep_cmd = nullptr;
   CLI::App* check_cmd = nullptr;
   CLI::App* params_cmd = nullptr;
 };
 
-void prepare_libraries();  // library-wide settings once at start (GSL error handler off)
 void setup_all(CLI::App& app, Commands& c);
 int run_selected(const Commands& c);
 

@@ -6,7 +6,6 @@
 #include "cli/commands.hpp"
 
 int main(int argc, char** argv) {
-  luding::cli::prepare_libraries();
   CLI::App app{"ludingcal " LUDINGCAL_VERSION
                " - reference tool for the Luding (2008) adhesive, elasto-plastic, hysteretic normal contact "
                "model: exact force-overlap curves, collisions, sweeps and calibration.",

@@ -1,0 +1,51 @@
+#include "collide.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "analytic/collide.hpp"
+#include "integrate/collide.hpp"
+
+namespace luding::engine {
+
+namespace {
+// Default GSL stepper and tolerances of `auto` where the exact solver cannot go (oblique impacts,
+// local Stokes number): chosen from the work-precision benchmark (docs/benchmarks.md).
+constexpr const char* kDefaultStepper = "rk8pd";
+}  // namespace
+
+std::string resolve_method(const model::LawParams& p, const model::Scene& s, const SolverConfig& c) {
+  if (c.method != "auto") return c.method;
+  return analytic::supports(p, s) ? "exact" : kDefaultStepper;
+}
+
+model::CollisionResult collide(const model::LawParams& p, const model::Scene& s, const SolverConfig& c) {
+  const std::string m = resolve_method(p, s, c);
+  if (m == "exact") {
+    if (!analytic::supports(p, s))
+      throw std::invalid_argument(
+          "solver.method exact: this scene has no closed form (oblique impact or viscous with a local Stokes "
+          "number); use a GSL method such as rk8pd, or conventions.stokes = impact");
+    analytic::ExactOptions o;
+    o.record_trajectory = c.record_trajectory;
+    return analytic::collide(p, s, o);
+  }
+  if (m == "verlet") {
+    integrate::VerletOptions o;
+    o.dt = c.dt;
+    o.steps_per_period = c.steps_per_period;
+    o.record_trajectory = c.record_trajectory;
+    return integrate::collide_verlet(p, s, o);
+  }
+  const auto names = integrate::gsl_steppers();
+  if (std::find(names.begin(), names.end(), m) == names.end())
+    throw std::invalid_argument("solver.method: unknown method \"" + m + "\"");
+  integrate::GslOptions o;
+  o.stepper = m;
+  o.rel_tol = c.rel_tol;
+  o.abs_tol = c.abs_tol;
+  o.record_trajectory = c.record_trajectory;
+  return integrate::collide_gsl(p, s, o);
+}
+
+}  // namespace luding::engine
