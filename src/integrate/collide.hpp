@@ -1,0 +1,54 @@
+#pragma once
+// Numerical collision engines (docs/integrator.md): a GSL odeiv2 event loop whose right-hand side
+// is fixed to the current branch of the law (switches located as events with the switching table
+// of model/switching.hpp), and the fixed-step velocity-Verlet baseline that DEM codes run.
+// Both return the same model::CollisionResult as the exact solver (analytic/).
+#include <string>
+#include <vector>
+
+#include "model/collision.hpp"
+#include "model/params.hpp"
+
+namespace luding::integrate {
+
+struct GslOptions {
+  std::string stepper = "rk8pd";  // any name of gsl_steppers()
+  double rel_tol = 1e-10;         // on the scaled variables (δ/D, δ'/v0, energies/(m* v0²))
+  double abs_tol = 1e-14;
+  bool record_trajectory = false;
+  double max_time_periods = 1e7;  // real time limit in units of 2π√(m*/k1): hitting it throws
+};
+
+// What the engines know beyond model::CollisionResult (as analytic::ExactReport).
+struct IntegrateReport {
+  // Stuck runs: the energy the captured pair keeps [J] — kinetic + the elastic energy stored on
+  // its line (f_hys²/(2 k2), taken out of `plastic`) + the potential of f0 and of the non-contact
+  // force relative to the start level (+ the tangential ½ m_t u² + ½ k_t ξ²). Then
+  // impact = rebound + plastic + viscous + friction + energy_left. Zero for runs that exit.
+  double energy_left = 0.0;
+};
+
+// Throws std::invalid_argument for bad options or scene, std::runtime_error when GSL fails or
+// the time / event limit is hit (never a silent result).
+model::CollisionResult collide_gsl(const model::LawParams& p, const model::Scene& s,
+                                   const GslOptions& o = {});
+model::CollisionResult collide_gsl(const model::LawParams& p, const model::Scene& s,
+                                   const GslOptions& o, IntegrateReport& report);
+
+struct VerletOptions {
+  double dt = 0.0;                 // fixed step [s]; if 0, use steps_per_period
+  double steps_per_period = 50.0;  // dt = t_c/N, t_c = π √(m*/kp) (model.md §6, MercuryDPM)
+  bool record_trajectory = false;
+  long max_steps = 100000000;      // real limit: throws
+};
+
+// Head-on only (oblique scenes: std::invalid_argument).
+model::CollisionResult collide_verlet(const model::LawParams& p, const model::Scene& s,
+                                      const VerletOptions& o = {});
+model::CollisionResult collide_verlet(const model::LawParams& p, const model::Scene& s,
+                                      const VerletOptions& o, IntegrateReport& report);
+
+// Names accepted by GslOptions::stepper.
+std::vector<std::string> gsl_steppers();
+
+}  // namespace luding::integrate

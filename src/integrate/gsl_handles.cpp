@@ -1,0 +1,68 @@
+#include "gsl_handles.hpp"
+
+#include <gsl/gsl_errno.h>
+
+#include <mutex>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "collide.hpp"
+
+namespace luding::integrate {
+
+namespace {
+struct NamedStepper {
+  const char* name;
+  const gsl_odeiv2_step_type* const* type;  // GSL's types are globals: take their address
+  bool implicit;  // uses the Jacobian (documented in docs/integrator.md)
+};
+const std::vector<NamedStepper>& table() {
+  static const std::vector<NamedStepper> t = {
+      {"rk2", &gsl_odeiv2_step_rk2, false},         {"rk4", &gsl_odeiv2_step_rk4, false},
+      {"rkf45", &gsl_odeiv2_step_rkf45, false},     {"rkck", &gsl_odeiv2_step_rkck, false},
+      {"rk8pd", &gsl_odeiv2_step_rk8pd, false},     {"msadams", &gsl_odeiv2_step_msadams, false},
+      {"msbdf", &gsl_odeiv2_step_msbdf, true},      {"rk4imp", &gsl_odeiv2_step_rk4imp, true},
+      {"rk2imp", &gsl_odeiv2_step_rk2imp, true},    {"rk1imp", &gsl_odeiv2_step_rk1imp, true},
+      {"bsimp", &gsl_odeiv2_step_bsimp, true}};
+  return t;
+}
+const NamedStepper& find(const std::string& name) {
+  for (const NamedStepper& s : table())
+    if (name == s.name) return s;
+  std::string known;
+  for (const NamedStepper& s : table()) known += std::string(known.empty() ? "" : ", ") + s.name;
+  throw std::invalid_argument("unknown GSL stepper '" + name + "' (known: " + known + ")");
+}
+}  // namespace
+
+std::vector<std::string> gsl_steppers() {
+  std::vector<std::string> names;
+  for (const NamedStepper& s : table()) names.emplace_back(s.name);
+  return names;
+}
+
+namespace detail {
+
+const gsl_odeiv2_step_type* stepper_type(const std::string& name) { return *find(name).type; }
+const char* stepper_name(const std::string& name) { return find(name).name; }
+
+Driver make_driver(const gsl_odeiv2_system* sys, const gsl_odeiv2_step_type* type, double h0,
+                   double abs_tol, double rel_tol) {
+  Driver d(gsl_odeiv2_driver_alloc_y_new(sys, type, h0, abs_tol, rel_tol));
+  if (!d || !d->s || !d->c || !d->e) throw std::runtime_error("GSL: cannot allocate an odeiv2 driver");
+  return d;
+}
+
+void silence_gsl_errors() {
+  static std::once_flag once;
+  std::call_once(once, [] { gsl_set_error_handler_off(); });
+}
+
+void throw_gsl(const char* what, int status, const std::string& context) {
+  throw std::runtime_error(std::string("GSL ") + what + ": " + gsl_strerror(status) + " (" +
+                           context + ")");
+}
+
+}  // namespace detail
+}  // namespace luding::integrate

@@ -1,0 +1,31 @@
+#pragma once
+// RAII for the GSL odeiv2 handles and the table of steppers selectable by name.
+#include <gsl/gsl_odeiv2.h>
+
+#include <memory>
+#include <string>
+
+namespace luding::integrate::detail {
+
+struct DriverDeleter {
+  void operator()(gsl_odeiv2_driver* d) const { gsl_odeiv2_driver_free(d); }
+};
+using Driver = std::unique_ptr<gsl_odeiv2_driver, DriverDeleter>;
+
+// The stepper type of a name of gsl_steppers(); std::invalid_argument otherwise.
+const gsl_odeiv2_step_type* stepper_type(const std::string& name);
+// The table's name (a static string, for SolverStats::method).
+const char* stepper_name(const std::string& name);
+
+// A driver (stepper + y_new control + evolve, linked as msadams/msbdf require), never null.
+Driver make_driver(const gsl_odeiv2_system* sys, const gsl_odeiv2_step_type* type, double h0,
+                   double abs_tol, double rel_tol);
+
+// Turns GSL's abort-on-error handler off once per process: the engine checks every return code
+// itself (the CLI also does this in main; library users get the same safety).
+void silence_gsl_errors();
+
+// "GSL <function>: <gsl_strerror(status)>" with context, as a std::runtime_error.
+[[noreturn]] void throw_gsl(const char* what, int status, const std::string& context);
+
+}  // namespace luding::integrate::detail

@@ -1,0 +1,229 @@
+#include "loop.hpp"
+
+#include <gsl/gsl_errno.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "model/damping.hpp"
+
+namespace luding::integrate::detail {
+
+namespace {
+// A step spans at most this fraction of the branch's half period π/ω, so δ' vanishes at most
+// once inside a step (zeros of δ' are π/ω_d ≥ π/ω apart) and no branch can hide inside it.
+constexpr double kCapFraction = 0.25;
+
+double step_cap(const BranchForce& bf, const TangentialModel& tm, bool oblique) {
+  double w = std::sqrt(std::fabs(bf.k));
+  double g = bf.local ? 2.0 : bf.g;  // eq. (10): γ ≤ 2 √(m* k1), i.e. 2 scaled
+  if (oblique && bf.contact) {
+    w = std::max(w, std::sqrt(tm.kt * tm.r));
+    g = std::max(g, tm.gt * tm.r);
+  }
+  const double rate = std::max(w, 0.5 * g);
+  return rate > 0.0 ? kCapFraction * M_PI / rate : INFINITY;
+}
+
+void validate(const model::LawParams& p, const model::Scene& s, const GslOptions& o) {
+  auto need = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("collide_gsl: " + what);
+  };
+  need(p.k1 > 0.0 && p.kp > p.k1 && p.kc >= 0.0, "needs k1 > 0, kp > k1, kc >= 0");
+  need(p.phi_f > 0.0 && p.a12 > 0.0 && p.f0 <= 0.0 && p.delta_c >= 0.0 && p.gamma_n >= 0.0,
+       "needs phi_f > 0, a12 > 0, f0 <= 0, delta_c >= 0, gamma_n >= 0");
+  need(s.pair.m_eff > 0.0 && std::isfinite(s.pair.m_eff), "needs a finite m_eff > 0");
+  need(s.approach_speed > 0.0 && std::isfinite(s.approach_speed), "needs an approach speed > 0");
+  need(o.rel_tol > 0.0 && o.abs_tol >= 0.0 && o.max_time_periods > 0.0,
+       "needs rel_tol > 0, abs_tol >= 0, max_time_periods > 0");
+  if (s.head_on()) return;
+  need(s.angle_deg > 0.0 && s.angle_deg < 90.0, "impact angle must be in [0, 90) degrees");
+  need(s.tangential.m_t > 0.0 && s.tangential.k_t >= 0.0 && s.tangential.gamma_t >= 0.0 &&
+           s.tangential.mu >= 0.0,
+       "oblique impact needs m_t > 0, k_t >= 0, gamma_t >= 0, mu >= 0");
+}
+}  // namespace
+
+EventLoop::EventLoop(const model::LawParams& p, const model::Scene& s, const GslOptions& o)
+    : p_(p), s_(s), o_(o), rec_(p, s, o.record_trajectory, stepper_name(o.stepper)) {
+  validate(p, s, o);
+  sc_ = make_scaling(p, s);
+  local_ = {&p_, s.pair, sc_};
+  ctx_.oblique = !s.head_on();
+  if (ctx_.oblique) ctx_.tm = make_tangential(s, sc_);
+  sys_ = make_system(ctx_);
+  const gsl_odeiv2_step_type* type = stepper_type(o.stepper);
+  main_ = make_driver(&sys_, type, h_, o.abs_tol, o.rel_tol);
+  refine_ = make_driver(&sys_, type, h_, o.abs_tol, o.rel_tol);
+  t_limit_ = o.max_time_periods * 2.0 * M_PI;
+  gamma_const_ = p.gamma_n;
+}
+
+model::CollisionResult EventLoop::run() {
+  start();
+  while (!done_) {
+    if (entry_decides()) break;
+    while (!step()) {
+    }
+  }
+  model::CollisionResult& r = rec_.result();
+  r.solver.steps = steps_;
+  r.solver.rhs_evaluations = ctx_.rhs_calls;
+  r.solver.events = events_;
+  return std::move(r);
+}
+
+void EventLoop::start() {
+  const bool range = p_.f0 != 0.0 && p_.delta_c > 0.0;  // t = 0 where the interaction begins
+  y_.fill(0.0);
+  y_[V] = 1.0;
+  if (ctx_.oblique) y_[U] = s_.tangential_speed() / sc_.v0;
+  if (range) {
+    y_[X] = -p_.delta_c / sc_.D;
+    branch_ = model::Branch::non_contact;
+    configure(true);
+    record_event(0.0, model::EventKind::enter_range);
+    return;
+  }
+  branch_ = model::Branch::loading;
+  freeze_damping();
+  configure(true);
+  record_event(0.0, model::EventKind::contact_start);
+}
+
+void EventLoop::freeze_damping() {
+  touched_ = true;  // eq. (11) `impact`: St frozen at the speed of first touch
+  if (p_.viscous.on && p_.conv.stokes == model::StokesMode::impact)
+    gamma_const_ = model::damping_at(p_, s_.pair, std::fabs(y_[V]) * sc_.v0);
+}
+
+void EventLoop::configure(bool decide_tangential) {
+  ctx_.bf = make_branch_force(p_, sc_, hist_, branch_, gamma_const_, local_stokes(p_) ? &local_ : nullptr);
+  if (ctx_.oblique && decide_tangential) ctx_.ts = decide_mode(ctx_.tm, ctx_.bf, ctx_.ts, y_.data());
+  armed_ = armed_guards(env(), branch_, y_.data());
+  cap_ = step_cap(ctx_.bf, ctx_.tm, ctx_.oblique);
+  check(gsl_odeiv2_step_reset(main_->s), "odeiv2_step_reset");
+  check(gsl_odeiv2_evolve_reset(main_->e), "odeiv2_evolve_reset");
+}
+
+void EventLoop::check(int status, const char* what) {
+  if (ctx_.error) std::rethrow_exception(std::exchange(ctx_.error, nullptr));
+  if (status == GSL_SUCCESS) return;
+  throw_gsl(what, status, "stepper " + o_.stepper + ", t = " + std::to_string(t_ * sc_.T) +
+                              " s on branch " + model::branch_name(branch_));
+}
+
+bool EventLoop::step() {
+  const State ya = y_;
+  const double ta = t_;
+  double fa[kMaxDim], fb[kMaxDim];
+  ctx_.rhs(ya.data(), fa);
+  h_ = std::min(h_, cap_);
+  const double t1 = std::min(t_ + cap_, t_limit_);
+  check(gsl_odeiv2_evolve_apply(main_->e, main_->c, main_->s, &sys_, &t_, t1, &h_, y_.data()),
+        "odeiv2_evolve_apply");
+  ++steps_;
+  if (t_ >= t_limit_)
+    throw std::runtime_error("collide_gsl: time limit of " + std::to_string(o_.max_time_periods) +
+                             " periods 2π√(m*/k1) hit on branch " + model::branch_name(branch_) +
+                             " (neither separated nor decided captured)");
+  ctx_.rhs(y_.data(), fb);
+  const Quintic q = hermite(t_ - ta, ya[X], ya[V], fa[V], y_[X], y_[V], fb[V]);
+  std::optional<Hit> hit = first_crossing(env(), armed_, ya.data(), y_.data(), q);
+  if (!hit) {
+    observe_step(ta, ya, q, 1.0, y_);
+    rec_.sample(t_ * sc_.T, y_[X] * sc_.D, y_[V] * sc_.v0, force_si(y_), branch_);
+    return try_settle(t_);  // γ(|δ'|) of a local Stokes number changes along the motion
+  }
+  double t = 0.0;
+  State y;
+  locate_earliest(*hit, ta, ya, q, t, y);
+  observe_step(ta, ya, q, (t - ta) / q.h, y);
+  apply(armed_[hit->index], t, y);
+  return true;
+}
+
+// The crossing chosen on estimates may, once refined, come after another guard's crossing:
+// then that one is the earliest; re-check the shortened step until the choice is stable.
+void EventLoop::locate_earliest(Hit& hit, double ta, const State& ya, const Quintic& q, double& t,
+                                State& y) {
+  for (int round = 0; round < 8; ++round) {
+    locate(hit, ta, ya, q.h, t, y);
+    double fa[kMaxDim], fb[kMaxDim];
+    ctx_.rhs(ya.data(), fa);
+    ctx_.rhs(y.data(), fb);
+    const Quintic qs = hermite(t - ta, ya[X], ya[V], fa[V], y[X], y[V], fb[V]);
+    std::vector<Armed> others = armed_;
+    others[hit.index].kind_disabled = true;
+    const std::optional<Hit> earlier = first_crossing(env(), others, ya.data(), y.data(), qs);
+    if (!earlier) return;
+    const double f = (t - ta) / q.h;  // fractions of the shortened step → of the whole step
+    hit = {earlier->index, earlier->s * f, earlier->lo * f, earlier->hi * f};
+  }
+  throw std::runtime_error("collide_gsl: no stable earliest event in a step");
+}
+
+EventLoop::State EventLoop::integrate_to(double ta, const State& ya, double t) {
+  State y = ya;
+  if (!(t > ta)) return y;
+  double tt = ta;
+  check(gsl_odeiv2_driver_reset_hstart(refine_.get(), t - ta), "odeiv2_driver_reset_hstart");
+  check(gsl_odeiv2_driver_apply(refine_.get(), &tt, t, y.data()), "odeiv2_driver_apply (event)");
+  if (tt != t) throw std::runtime_error("collide_gsl: event re-integration stopped short");
+  return y;
+}
+
+void EventLoop::locate(const Hit& hit, double ta, const State& ya, double h, double& t, State& y) {
+  const Armed& a = armed_[hit.index];
+  const GuardEnv e = env();
+  const int dir = a.direction();
+  double lo = ta + hit.lo * h, hi = ta + hit.hi * h;
+  t = ta + hit.s * h;
+  const double tol = 4.0 * 2.2e-16 * (std::fabs(t) + h);
+  for (int it = 0; it < 60; ++it) {
+    y = integrate_to(ta, ya, t);
+    const double g = e.value(a, y.data());
+    if (g == 0.0) return;
+    (dir * g >= 0.0 ? hi : lo) = t;
+    // Newton on τ with dg/dτ = ∇g · ẏ by a central difference along the flow.
+    double f[kMaxDim];
+    ctx_.rhs(y.data(), f);
+    const double eps = 1e-6 * h;
+    State yp = y, ym = y;
+    for (int i = 0; i < ctx_.dim(); ++i) {
+      yp[i] += eps * f[i];
+      ym[i] -= eps * f[i];
+    }
+    const double dg = (e.value(a, yp.data()) - e.value(a, ym.data())) / (2.0 * eps);
+    double tn = t - g / dg;
+    if (std::isfinite(tn) && std::fabs(tn - t) <= tol) {  // converged to round-off
+      if (tn != t) y = integrate_to(ta, ya, t = tn);
+      return;
+    }
+    if (!(tn > lo && tn < hi)) tn = 0.5 * (lo + hi);  // safeguard: bisect the bracket
+    if (hi - lo <= tol) {
+      y = integrate_to(ta, ya, t = hi);
+      return;
+    }
+    t = tn;
+  }
+  throw std::runtime_error("collide_gsl: event location did not converge");
+}
+
+void EventLoop::observe_step(double ta, const State& ya, const Quintic& q, double s_end,
+                             const State& yb) {
+  rec_.observe(yb[X] * sc_.D, force_si(yb));
+  const BranchForce& bf = ctx_.bf;
+  if (!bf.contact || !(bf.local || bf.g > 0.0)) return;  // undamped: maxima sit at the events
+  // Damped: F_n peaks where dF/dt = k δ' + γ δ'' changes sign from + to − inside the step.
+  auto rate = [&](double s) { return bf.force_rate(q.x(s), q.v(s)); };
+  if (!(bf.force_rate(ya[X], ya[V]) > 0.0 && rate(s_end) <= 0.0)) return;
+  const double s = bisect_crossing(rate, 0.0, s_end, -1);
+  const State y = integrate_to(ta, ya, ta + s * q.h);
+  rec_.observe(y[X] * sc_.D, force_si(y));
+}
+
+}  // namespace luding::integrate::detail

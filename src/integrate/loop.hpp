@@ -1,0 +1,69 @@
+#pragma once
+// The GSL odeiv2 event loop (docs/integrator.md): integrate on one branch with its RHS fixed,
+// test the armed switching functions after every accepted step, locate the earliest crossing by
+// re-integration from the saved state, commit the history there, reset the stepper, continue.
+#include <array>
+#include <vector>
+
+#include "collide.hpp"
+#include "gsl_handles.hpp"
+#include "guards.hpp"
+#include "outcome.hpp"
+#include "state.hpp"
+
+namespace luding::integrate::detail {
+
+class EventLoop {
+ public:
+  EventLoop(const model::LawParams& p, const model::Scene& s, const GslOptions& o);
+  EventLoop(const EventLoop&) = delete;
+  EventLoop& operator=(const EventLoop&) = delete;
+  model::CollisionResult run();
+  double energy_left() const { return rec_.energy_left(); }
+
+ private:
+  using State = std::array<double, kMaxDim>;
+  void start();
+  void configure(bool decide_tangential);
+  bool entry_decides();                  // capture decided at a branch entry
+  bool step();                           // one accepted step; true when the branch ended
+  void locate_earliest(Hit& hit, double ta, const State& ya, const Quintic& q, double& t, State& y);
+  void locate(const Hit& hit, double ta, const State& ya, double h, double& t, State& y);
+  State integrate_to(double ta, const State& ya, double t);
+  void apply(const Armed& a, double t, State y);
+  void apply_normal(const model::Guard& g, double t, State y);
+  void apply_tangential(const TGuard& g, double t, State y);
+  void freeze_damping();
+  void observe_step(double ta, const State& ya, const Quintic& q, double s_end, const State& yb);
+  bool try_trap(double t);
+  bool try_settle(double t);
+  void finish_exit(double t);
+  void finish_stuck(double t, Capture c);
+  void check(int status, const char* what);
+  double gamma_si(double v) const { return ctx_.bf.g_at(v) * sc_.gamma_unit(); }
+  double force_si(const State& y) const { return ctx_.bf.force(y[X], y[V]) * sc_.force_unit(); }
+  void record_event(double t, model::EventKind k);
+  Work work() const;
+  GuardEnv env() const { return {&p_, &sc_, &hist_, &ctx_}; }
+
+  const model::LawParams& p_;
+  const model::Scene& s_;
+  GslOptions o_;
+  Scaling sc_;
+  LocalDamping local_;
+  OdeContext ctx_;
+  gsl_odeiv2_system sys_;
+  Driver main_, refine_;
+  Recorder rec_;
+  double t_ = 0.0, h_ = 1e-2, cap_ = 1.0, t_limit_ = 0.0;
+  State y_{};
+  model::Branch branch_ = model::Branch::separated;
+  model::History hist_;
+  double gamma_const_ = 0.0;  // γ where it is constant (viscous off, or frozen at first touch)
+  bool touched_ = false;
+  bool done_ = false;
+  long steps_ = 0, events_ = 0;
+  std::vector<Armed> armed_;
+};
+
+}  // namespace luding::integrate::detail

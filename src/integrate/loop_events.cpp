@@ -1,0 +1,150 @@
+// What happens at an event of the GSL loop: history commit and branch switch (the switching
+// table of model/switching.hpp), tangential mode switches, and the capture decisions.
+#include <cmath>
+#include <stdexcept>
+
+#include "loop.hpp"
+#include "model/trap.hpp"
+
+namespace luding::integrate::detail {
+
+namespace {
+// A chattering contact that keeps switching without end is a real error, not a result.
+constexpr long kMaxEvents = 1000000;
+}  // namespace
+
+void EventLoop::record_event(double t, model::EventKind k) {
+  rec_.event(t * sc_.T, k, branch_, y_[X] * sc_.D, force_si(y_));
+}
+
+Work EventLoop::work() const {
+  const double e = sc_.energy_unit();
+  return {y_[WP] * e, y_[WV] * e, ctx_.oblique ? y_[WF] * e : 0.0};
+}
+
+void EventLoop::apply(const Armed& a, double t, State y) {
+  if (++events_ > kMaxEvents)
+    throw std::runtime_error("collide_gsl: more than " + std::to_string(kMaxEvents) +
+                             " switches in one collision (chattering contact?)");
+  if (a.tangential) {
+    apply_tangential(a.tang, t, y);
+  } else if (a.silent) {
+    t_ = t;
+    y_ = y;
+    y_[V] = 0.0;
+    configure(false);
+  } else {
+    apply_normal(a.normal, t, y);
+  }
+}
+
+void EventLoop::apply_tangential(const TGuard& g, double t, State y) {
+  t_ = t;
+  y_ = y;
+  int forbid = 0;
+  if (g.kind == TSwitch::slip_end) {  // the stick force stays inside: ξ continues from the cone
+    y_[XI] = slaved_spring(ctx_.tm, ctx_.bf, ctx_.ts.s, y_[X], y_[V], y_[U]);
+    forbid = ctx_.ts.s;
+    ctx_.ts = {TMode::stick, 0, 0};
+  } else if (g.kind == TSwitch::coulomb_zero) {  // F_C = 0: d|A|/dt flips sign
+    ctx_.ts.a_side = g.direction;
+  }
+  // Stick guards: the force reached the cone; it slides only if it keeps leaving it.
+  ctx_.ts = decide_mode(ctx_.tm, ctx_.bf, ctx_.ts, y_.data(), forbid);
+  configure(false);
+}
+
+void EventLoop::apply_normal(const model::Guard& g, double t, State y) {
+  const model::Branch from = branch_;
+  // Put the state exactly on the switching surface: δ' = 0 for turning points, the level for
+  // the level switches (all of the form g = δ − level, model/switching.hpp).
+  if (g.kind == model::Switch::turning) {
+    y[V] = 0.0;
+  } else if (g.kind != model::Switch::force_zero) {
+    const double d = y[X] * sc_.D;
+    y[X] = (d - env().value_xv(g, y[X], y[V])) / sc_.D;
+  }
+  hist_ = model::commit(p_, hist_, from, g, y[X] * sc_.D);
+  branch_ = g.next;
+  t_ = t;
+  y_ = y;
+  const model::EventKind kind = event_kind(from, g);
+  if (kind == model::EventKind::contact_start && !touched_) freeze_damping();
+  configure(true);
+  if (kind == model::EventKind::peak) rec_.peak(hist_);
+  record_event(t_, kind);
+  if (branch_ == model::Branch::separated) finish_exit(t_);
+}
+
+// Capture decisions at a branch entry (and at turning points, which enter the same line):
+// trap_on_line on un/reloading lines, the creep of an overdamped branch, the damped dent.
+bool EventLoop::entry_decides() {
+  if ((branch_ == model::Branch::unloading || branch_ == model::Branch::plastic_limit) && try_trap(t_))
+    return true;
+  if (try_settle(t_)) return true;
+  const bool clipping = p_.conv.limit_force && model::cohesionless(p_);
+  if (branch_ != model::Branch::free || p_.f0 != 0.0 || clipping) return false;
+  // Force-free dent (kc = 0): only damping acts; it stops the pair inside if the coasting
+  // distance does not reach δ = 0 (numerics.md "viscous sticking").
+  const double delta = y_[X] * sc_.D;
+  const double dist = dent_stopping_distance(p_, s_.pair, std::fabs(y_[V]) * sc_.v0, gamma_si(y_[V]));
+  if (!(dist <= delta * (1.0 + kTrapRelTol))) return false;  // stops before δ = 0
+  Capture c;
+  c.rest = std::max(delta - dist, 0.0);
+  finish_stuck(t_, c);
+  return true;
+}
+
+bool EventLoop::try_trap(double t) {
+  const model::Trap tr = model::trap_on_line(p_, hist_, branch_, y_[X] * sc_.D, y_[V] * sc_.v0,
+                                             s_.pair.m_eff, gamma_si(y_[V]), kTrapRelTol);
+  if (!tr.trapped) return false;
+  Capture c;
+  c.orbit = !std::isfinite(tr.rest);
+  c.low = tr.low;
+  c.high = tr.high;
+  c.rest = tr.rest;
+  finish_stuck(t, c);
+  return true;
+}
+
+// Over- or critically damped branches that creep to rest (outcome.hpp creep_rest).
+bool EventLoop::try_settle(double t) {
+  const double eq = creep_rest(p_, hist_, branch_, s_.pair.m_eff, gamma_si(y_[V]), y_[X] * sc_.D,
+                               y_[V] * sc_.v0);
+  if (!std::isfinite(eq)) return false;
+  Capture c;
+  c.rest = eq;
+  if (branch_ == model::Branch::loading) {  // δmax → δeq: the line of the rest point
+    hist_.delta_max = c.rest;
+    rec_.peak(hist_);
+  }
+  finish_stuck(t, c);
+  return true;
+}
+
+void EventLoop::finish_stuck(double t, Capture c) {
+  c.branch = branch_;
+  c.h = hist_;
+  c.delta = y_[X] * sc_.D;
+  c.rate = y_[V] * sc_.v0;
+  c.force = force_si(y_);
+  if (ctx_.oblique) {
+    const double xi = ctx_.ts.mode == TMode::slip
+                          ? slaved_spring(ctx_.tm, ctx_.bf, ctx_.ts.s, y_[X], y_[V], y_[U])
+                          : y_[XI];
+    const double u = y_[U] * sc_.v0, spring = xi * sc_.D;
+    c.tangential_kinetic = 0.5 * s_.tangential.m_t * u * u;
+    c.tangential_spring = 0.5 * s_.tangential.k_t * spring * spring;
+  }
+  rec_.finish_stuck(t * sc_.T, c, work());
+  done_ = true;
+}
+
+void EventLoop::finish_exit(double t) {
+  const double u_out = ctx_.oblique ? y_[U] * sc_.v0 : NAN;
+  rec_.finish_exit(t * sc_.T, std::fabs(y_[V]) * sc_.v0, u_out, work());
+  done_ = true;
+}
+
+}  // namespace luding::integrate::detail

@@ -1,0 +1,31 @@
+#pragma once
+// The ODE right-hand side fixed to the current branch (and tangential mode), its Jacobian, and
+// the C callbacks GSL calls. No exception crosses a callback: it is stored and GSL_EBADFUNC
+// returned; the loop rethrows it after the GSL call (docs/integrator.md).
+#include <gsl/gsl_odeiv2.h>
+
+#include <exception>
+
+#include "scaled.hpp"
+#include "tangential.hpp"
+
+namespace luding::integrate::detail {
+
+struct OdeContext {
+  BranchForce bf;
+  TangentialModel tm;
+  TState ts;
+  bool oblique = false;
+  long rhs_calls = 0;
+  std::exception_ptr error;  // set by a callback that failed
+
+  // dy/dτ on the current branch: x' = v, v' = −F, W_p' = f_hys v, W_v' = (F − f_hys − f_cons) v,
+  // and, oblique, u' = (m*/m_t) F_t, ξ' = u (stick), W_f' = −F_t u.
+  void rhs(const double* y, double* dydt) const;
+  void jacobian(const double* y, double* dfdy) const;  // row-major, dim × dim
+  int dim() const;
+};
+
+gsl_odeiv2_system make_system(OdeContext& ctx);
+
+}  // namespace luding::integrate::detail

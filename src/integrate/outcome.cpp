@@ -1,0 +1,194 @@
+#include "outcome.hpp"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include "gsl_handles.hpp"
+#include "model/damping.hpp"
+#include "model/law.hpp"
+
+namespace luding::integrate::detail {
+
+model::EventKind event_kind(model::Branch from, const model::Guard& g) {
+  using model::Branch;
+  using model::EventKind;
+  switch (g.kind) {
+    case model::Switch::turning:
+      if (from == Branch::loading || from == Branch::plastic_limit) return EventKind::peak;
+      return from == Branch::unloading ? EventKind::turning_point : EventKind::branch_change;
+    case model::Switch::contact:
+      return g.direction > 0 ? EventKind::contact_start : EventKind::separation;
+    case model::Switch::range: return g.direction > 0 ? EventKind::enter_range : EventKind::leave_range;
+    default: return EventKind::branch_change;
+  }
+}
+
+Recorder::Recorder(const model::LawParams& p, const model::Scene& s, bool trajectory,
+                   const char* method)
+    : p_(p), s_(s), trajectory_(trajectory) {
+  r_.solver.method = method;
+}
+
+void Recorder::event(double t, model::EventKind k, model::Branch b, double overlap, double force) {
+  r_.events.push_back({t, k, b, overlap, force});
+  if (k == model::EventKind::contact_start) contact_since_ = t;
+  if (k == model::EventKind::separation) contact_time_ += t - contact_since_;
+  observe(overlap, force);
+  sample(t, overlap, NAN, force, b);
+}
+
+void Recorder::sample(double t, double overlap, double rate, double force, model::Branch b) {
+  if (trajectory_) r_.trajectory.push_back({t, overlap, rate, force, b});
+}
+
+void Recorder::observe(double overlap, double force) {
+  if (overlap > r_.max_overlap) r_.max_overlap = overlap;
+  if (force > r_.max_force) r_.max_force = force;
+}
+
+void Recorder::peak(const model::History& after) {
+  r_.residual_overlap = model::unloading_line(p_, after.delta_max).delta0;
+}
+
+void Recorder::finish_exit(double, double exit_speed, double u_out, const Work& w) {
+  const double m = s_.pair.m_eff, v0 = s_.approach_speed;
+  r_.exit_velocity = exit_speed;
+  r_.restitution = exit_speed / v0;
+  r_.contact_time = contact_time_;
+  r_.energy = {0.5 * m * v0 * v0, 0.5 * m * exit_speed * exit_speed, w.plastic, w.viscous, w.friction};
+  if (s_.head_on()) return;
+  // Tangential work changes ½ m_t u² exactly (d/dt(½ m* v_t² + ½ Σ I ω²) = F_t u).
+  const double mt = s_.tangential.m_t, u_in = s_.tangential_speed();
+  const double impulse = mt * (u_out - u_in);
+  r_.restitution_tangential = -u_out / u_in;
+  r_.spin_out_i = s_.tangential.lever_i * impulse;
+  r_.spin_out_j = s_.tangential.lever_j * impulse;
+  r_.energy.impact += 0.5 * mt * u_in * u_in;
+  r_.energy.rebound += 0.5 * mt * u_out * u_out;
+}
+
+namespace {
+// Potential of the conservative forces (f0 in contact, eq. 8 outside), 0 at the start level.
+double conservative_potential(const model::LawParams& p, double delta) {
+  const bool range = p.f0 != 0.0 && p.delta_c > 0.0;
+  return p.f0 * delta + (range ? 0.5 * p.f0 * p.delta_c : 0.0);
+}
+
+// f_hys along the capture branch, its potential Φ (f_hys = dΦ/dδ) and the elastic energy a
+// state keeps, ½ f_hys²/k2 (what unloading along its k2 line would give back).
+struct BranchEnergy {
+  const model::LawParams& p;
+  const Capture& c;
+  model::Line line() const {
+    const bool core = p.conv.above_plastic_limit == model::AbovePlasticLimit::kp_line &&
+                      (c.branch == model::Branch::plastic_limit || c.h.delta_max >= model::delta_star(p));
+    return model::unloading_line(p, core ? model::delta_star(p) : c.h.delta_max);
+  }
+  double f(double d) const {
+    if (c.branch == model::Branch::loading) return p.k1 * d;
+    if (c.branch == model::Branch::free) return 0.0;
+    const model::Line l = line();
+    return l.k2 * (d - l.delta0);
+  }
+  double potential(double d) const {
+    if (c.branch == model::Branch::loading) return 0.5 * p.k1 * d * d;
+    if (c.branch == model::Branch::free) return 0.0;
+    const model::Line l = line();
+    return 0.5 * l.k2 * (d - l.delta0) * (d - l.delta0);
+  }
+  double stored(double d) const {
+    if (c.branch == model::Branch::free) return 0.0;
+    const double k2 = c.branch == model::Branch::loading ? model::unloading_line(p, d).k2 : line().k2;
+    return 0.5 * f(d) * f(d) / k2;
+  }
+};
+}  // namespace
+
+void Recorder::finish_stuck(double t, const Capture& c, const Work& w) {
+  const double m = s_.pair.m_eff, v0 = s_.approach_speed;
+  const BranchEnergy be{p_, c};
+  const bool rest = std::isfinite(c.rest);
+  const double end = rest ? c.rest : c.delta, v_end = rest ? 0.0 : c.rate;
+  // The tail to rest (all on the capture branch): hysteretic work Φ(end) − Φ(δ), the rest of
+  // the mechanical energy goes to the damping.
+  const double tail_p = be.potential(end) - be.potential(c.delta);
+  const double tail_v = 0.5 * m * (c.rate * c.rate - v_end * v_end) - tail_p +
+                        conservative_potential(p_, c.delta) - conservative_potential(p_, end);
+  const double stored = be.stored(end);
+  energy_left_ = 0.5 * m * v_end * v_end + stored + conservative_potential(p_, end) +
+                 c.tangential_kinetic + c.tangential_spring;
+  r_.energy = {0.5 * m * v0 * v0, 0.0, w.plastic + tail_p - stored, w.viscous + tail_v,
+              w.friction - c.tangential_spring};
+  if (!s_.head_on()) {
+    const double u_in = s_.tangential_speed();
+    r_.energy.impact += 0.5 * s_.tangential.m_t * u_in * u_in;
+  }
+  r_.stuck = true;
+  r_.restitution = 0.0;
+  r_.exit_velocity = 0.0;
+  r_.contact_time = NAN;
+  r_.orbit = c.orbit;
+  r_.orbit_low = c.low;
+  r_.orbit_high = c.high;
+  r_.rest_overlap = c.rest;
+  event(t, model::EventKind::stuck, c.branch, c.delta, c.force);
+  if (c.orbit) observe(c.high, be.f(c.high) + p_.f0);  // the orbit's top is still to come
+}
+
+double creep_rest(const model::LawParams& p, const model::History& h, model::Branch b, double m,
+                  double gamma, double delta, double rate) {
+  if (!model::in_contact(b) || b == model::Branch::free) return NAN;
+  const model::LinearForce lf = model::branch_force(p, h, b, gamma);
+  const double disc = lf.gamma * lf.gamma - 4.0 * m * lf.k;
+  if (!(lf.k > 0.0) || disc < 0.0) return NAN;
+  const double eq = -lf.c / lf.k, s2 = (-lf.gamma - std::sqrt(disc)) / (2.0 * m);
+  // δ − δeq = A e^{s1 t} + B e^{s2 t}: δ' has a zero ahead iff it has the sign of
+  // A ∝ δ' − s2 (δ − δeq) (the bracket of δ' moves monotonically from δ' to s1 A).
+  if (rate * (rate - s2 * (delta - eq)) > 0.0) return NAN;
+  const model::Guards gs = model::guards(p, h, b);
+  for (int i = 0; i < gs.count; ++i) {
+    const model::Guard& g = gs.list[i];
+    if (g.kind == model::Switch::turning) continue;
+    if (g.kind == model::Switch::force_zero) return NAN;
+    const double now = model::switch_value(p, h, g.kind, delta, rate, gamma);
+    const double there = model::switch_value(p, h, g.kind, eq, 0.0, gamma);
+    if (g.direction * now < 0.0 && g.direction * there > 0.0) return NAN;
+  }
+  return eq;
+}
+
+namespace {
+struct WorkspaceDeleter {
+  void operator()(gsl_integration_workspace* w) const { gsl_integration_workspace_free(w); }
+};
+struct DentIntegrand {
+  const model::LawParams* p;
+  model::Pair pair;
+};
+double inverse_damping(double v, void* params) {
+  const auto* d = static_cast<const DentIntegrand*>(params);
+  return 1.0 / model::damping_at(*d->p, d->pair, v);  // γ > 0 on [0, speed]: no throw, finite
+}
+}  // namespace
+
+double dent_stopping_distance(const model::LawParams& p, const model::Pair& pair, double speed,
+                              double gamma_const) {
+  if (speed == 0.0) return 0.0;
+  if (!(p.viscous.on && p.conv.stokes == model::StokesMode::local))
+    return gamma_const > 0.0 ? pair.m_eff * speed / gamma_const : INFINITY;
+  constexpr size_t kIntervals = 200;
+  std::unique_ptr<gsl_integration_workspace, WorkspaceDeleter> ws(gsl_integration_workspace_alloc(kIntervals));
+  if (!ws) throw std::runtime_error("GSL: cannot allocate an integration workspace");
+  DentIntegrand data{&p, pair};
+  gsl_function f{inverse_damping, &data};
+  double value = 0.0, error = 0.0;
+  const int st = gsl_integration_qags(&f, 0.0, speed, 0.0, 1e-12, kIntervals, ws.get(), &value, &error);
+  if (st != GSL_SUCCESS && st != GSL_EROUND) throw_gsl("integration_qags", st, "dent stopping distance");
+  return pair.m_eff * value;
+}
+
+}  // namespace luding::integrate::detail

@@ -1,0 +1,72 @@
+#pragma once
+// Bookkeeping shared by the GSL loop and the Verlet baseline: events, contact time, maxima,
+// residual overlap, and the final result of an exit or a capture (brief conventions, SI units).
+#include "model/collision.hpp"
+#include "model/history.hpp"
+#include "model/switching.hpp"
+#include "model/trap.hpp"
+#include "model/params.hpp"
+
+namespace luding::integrate::detail {
+
+// Event reported when guard g fires on branch `from` (model/collision.hpp EventKind).
+model::EventKind event_kind(model::Branch from, const model::Guard& g);
+
+// Work integrals as integrated [J]: ∫ f_hys δ' dt, ∫ (damping force) δ' dt, −∫ F_t u dt.
+struct Work {
+  double plastic = 0.0, viscous = 0.0, friction = 0.0;
+};
+
+// State at a capture decision (SI): an undamped orbit on a line (trap_on_line), or rest at
+// `rest` — on a damped line, at the equilibrium an overdamped branch creeps to, or where the
+// damping stops the drift through the force-free dent.
+struct Capture {
+  model::Branch branch = model::Branch::unloading;
+  model::History h;
+  double delta = 0.0, rate = 0.0, force = 0.0;
+  bool orbit = false;
+  double low = NAN, high = NAN;  // orbit bounds
+  double rest = NAN;
+  double tangential_kinetic = 0.0;  // ½ m_t u² still in the pair
+  double tangential_spring = 0.0;   // ½ k_t ξ² stored (taken out of `friction`)
+};
+
+class Recorder {
+ public:
+  Recorder(const model::LawParams& p, const model::Scene& s, bool trajectory, const char* method);
+  void event(double t, model::EventKind k, model::Branch b, double overlap, double force);
+  void sample(double t, double overlap, double rate, double force, model::Branch b);
+  void observe(double overlap, double force);  // running maxima
+  void peak(const model::History& after);      // residual overlap: δ0 of the line after a peak
+  // Left the interaction range at exit_speed; u_out: tangential contact-point velocity (oblique).
+  void finish_exit(double t, double exit_speed, double u_out, const Work& w);
+  void finish_stuck(double t, const Capture& c, const Work& w);
+  // Energy a captured pair keeps [J] (0 after an exit): impact = rebound + plastic + viscous +
+  // friction + energy_left.
+  double energy_left() const { return energy_left_; }
+  model::CollisionResult& result() { return r_; }
+
+ private:
+  const model::LawParams& p_;
+  const model::Scene& s_;
+  bool trajectory_;
+  double contact_since_ = NAN, contact_time_ = 0.0, energy_left_ = 0.0;
+  model::CollisionResult r_;
+};
+
+// Relative width admitted by trap_on_line for grazing orbits: those graze by construction
+// (δ' = 0 is snapped at turning points), so round-off is all that needs admitting.
+constexpr double kTrapRelTol = 1e-12;
+
+// An over- or critically damped branch (m* δ'' + γ δ' + k (δ − δeq) = 0, γ² ≥ 4 m* k) whose
+// rate has no zero ahead creeps monotonically to δeq; if no armed level (model::guards) lies
+// strictly between, the pair comes to rest there without any further event: returns δeq, else NaN.
+double creep_rest(const model::LawParams& p, const model::History& h, model::Branch b, double m,
+                  double gamma, double delta, double rate);
+
+// Distance the force-free dent (kc = 0, f0 = 0) lets a pair coast at `speed` before the damping
+// stops it: m* ∫0^speed dv / γ(v) (γ constant: m* speed/γ; ∞ when undamped).
+double dent_stopping_distance(const model::LawParams& p, const model::Pair& pair, double speed,
+                              double gamma_const);
+
+}  // namespace luding::integrate::detail

@@ -1,0 +1,61 @@
+#pragma once
+// Scaled variables (numerics.md) and the normal force of one branch in them.
+// τ = t/T with T = √(m*/k1); x = δ/D with D = v0 T; v = δ'/v0 = dx/dτ; forces F/(k1 D);
+// energies E/(m* v0²) (= E/(k1 D²)). In these units the loading line is x'' = −x.
+#include "model/branch.hpp"
+#include "model/collision.hpp"
+#include "model/history.hpp"
+#include "model/params.hpp"
+
+namespace luding::integrate::detail {
+
+struct Scaling {
+  double T = 1.0, D = 1.0, v0 = 1.0, m = 1.0, k1 = 1.0;
+  double force_unit() const { return k1 * D; }
+  double energy_unit() const { return m * v0 * v0; }
+  double gamma_unit() const { return m / T; }  // γ_scaled = γ T / m*
+};
+Scaling make_scaling(const model::LawParams& p, const model::Scene& s);
+
+// Speed-dependent damping of eq. (11), local Stokes number (viscous on, stokes = local).
+struct LocalDamping {
+  const model::LawParams* p = nullptr;
+  model::Pair pair;
+  Scaling sc;
+  double g(double v) const;  // scaled γ at scaled speed |v|
+};
+
+// Normal force on one branch (model/switching.hpp branch_force, eq. 7, 8), scaled:
+// F = k x + c + g(v) v; f_hys = hk x + hc (clipped at 0 from below on the limitForce dent).
+struct BranchForce {
+  model::Branch branch = model::Branch::separated;
+  double k = 0.0, c = 0.0;
+  double g = 0.0;                        // constant damping (γ T/m*)
+  const LocalDamping* local = nullptr;   // set: damping depends on |v| (eq. 11 local)
+  bool contact = false;                  // δ > 0 here: f0, Coulomb force and tangential act
+  double hk = 0.0, hc = 0.0;
+  bool hclip = false;
+  double f0 = 0.0, kc = 0.0;             // scaled f0 and kc/k1 (for F_C, eq. 12)
+
+  double g_at(double v) const { return local ? local->g(v) : g; }
+  double damping(double v) const { return g_at(v) * v; }
+  double damping_slope(double v) const;  // d(g(v) v)/dv
+  double force(double x, double v) const { return k * x + c + damping(v); }
+  double hysteretic(double x) const;
+  double conservative(double x) const;   // f0 in contact, eq. (8) outside (both conservative)
+  double force_rate(double x, double v) const;  // dF/dτ along the motion
+  // A = F_n + kc δ − f0 (the Coulomb normal force of eq. 12 is μ|A|) and dA/dτ.
+  double coulomb_base(double x, double v) const { return force(x, v) + kc * x - f0; }
+  double coulomb_base_rate(double x, double v) const { return force_rate(x, v) + kc * v; }
+};
+
+// gamma_si: the damping of branches where it is constant (γ_n, or γ frozen at first touch).
+BranchForce make_branch_force(const model::LawParams& p, const Scaling& sc, const model::History& h,
+                              model::Branch b, double gamma_si, const LocalDamping* local);
+
+// Whether γ depends on the instantaneous speed (viscous on, local Stokes number).
+inline bool local_stokes(const model::LawParams& p) {
+  return p.viscous.on && p.conv.stokes == model::StokesMode::local;
+}
+
+}  // namespace luding::integrate::detail
