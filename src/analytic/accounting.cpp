@@ -45,7 +45,7 @@ void Solver::account(const Motion& mo, double t_end, const Phase& end) {
     for (int k = 0; k < 2 && z.t < t_end; ++k, z.t += z.period) {
       max_f_ = std::fmax(max_f_, -mo.accel(mo.at(z.t)));
     }
-    viscous_ += 2.0 * o.eta * mo.speed_squared_integral(t_end);
+    viscous_ += 2.0 * o.eta * mo.speed_squared_integral(t_end, end);
   }
   if (model::in_contact(b_)) {
     contact_ += t_end;

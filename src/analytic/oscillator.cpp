@@ -21,6 +21,7 @@ Shape::Shape(double eta, double w2) : eta_(eta), w2_(w2) {
   const double q = eta * eta - w2;  // discriminant; the solutions are analytic in q
   trig_ = q < 0.0;
   r_ = std::sqrt(std::fabs(q));
+  inv_r_ = r_ > 0.0 ? 1.0 / r_ : INFINITY;
   lp_ = (trig_ || eta + r_ == 0.0) ? 0.0 : -w2 / (eta + r_);  // λ+ without cancellation
 }
 
@@ -29,18 +30,21 @@ Basis Shape::at(double t) const {
   double c;  // e^{−ηt} cos(rt) or e^{−ηt} cosh(rt)
   if (trig_) {
     const double e = eta_ == 0.0 ? 1.0 : std::exp(-eta_ * t);
-    const double s = std::sin(r_ * t) / r_;
+    const double s = std::sin(r_ * t) * inv_r_;
     c = e * std::cos(r_ * t);
     b.y1 = e * s;
-    b.dy1 = c - eta_ * b.y1;
+  } else if (eta_ == 0.0) {
+    // Undamped, k ≤ 0: cosh and sinh/r from one expm1 (exact for small rt).
+    const double em = std::expm1(r_ * t), inv = 0.5 / (1.0 + em);
+    c = 1.0 + em * em * inv;
+    b.y1 = r_ > 0.0 ? em * (em + 2.0) * inv * inv_r_ : t;
   } else {
     // e^{−ηt} sinh(rt)/r = e^{λ+ t} (1 − e^{−2rt})/(2r): expm1 keeps r → 0 (critical) exact.
-    const double ep = std::exp(lp_ * t);
-    const double s2 = r_ > 0.0 ? -std::expm1(-2.0 * r_ * t) / (2.0 * r_) : t;
-    c = 0.5 * ep * (1.0 + std::exp(-2.0 * r_ * t));
-    b.y1 = ep * s2;
-    b.dy1 = c - eta_ * b.y1;
+    const double ep = std::exp(lp_ * t), em2 = std::expm1(-2.0 * r_ * t);
+    c = 0.5 * ep * (2.0 + em2);
+    b.y1 = ep * (r_ > 0.0 ? -0.5 * em2 * inv_r_ : t);
   }
+  b.dy1 = c - eta_ * b.y1;
   b.i1 = i1(t, c, b);
   return b;
 }
@@ -78,9 +82,9 @@ Zero Shape::next_zero(double y0, double dy0) const {
   const double A = y0, B = dy0 + eta_ * y0;
   if (trig_) {
     if (A == 0.0 && B == 0.0) return z;
-    z.period = M_PI / r_;
+    z.period = M_PI * inv_r_;
     // A cos + (B/r) sin = R sin(rt + φ): the first positive zero without π − φ cancellation.
-    z.t = A == 0.0 ? z.period : std::atan2(std::fabs(A) * r_, -sign(A) * B) / r_;
+    z.t = A == 0.0 ? z.period : std::atan2(std::fabs(A) * r_, -sign(A) * B) * inv_r_;
     if (!(z.t > 0.0)) z.t = std::fabs(A / B);  // A denormal against B: the zero is at ~0+
     z.direction = -(A != 0.0 ? sign(A) : sign(B));
     return z;
@@ -134,7 +138,9 @@ double Motion::exponential_square(double t, double& mag) const {
   return t1 + t2 + t3;
 }
 
-double Motion::speed_squared_integral(double t) const {
+double Motion::speed_squared_integral(double t) const { return speed_squared_integral(t, at(t)); }
+
+double Motion::speed_squared_integral(double t, const Phase& e) const {
   if (t <= 0.0) return 0.0;
   if (o_.eta > 0.0 && o_.w2 == 0.0 && o_.beta == 0.0) {
     return v0_ * v0_ * phi(-4.0 * o_.eta, t);  // free drift: x' = v0 e^{−2ηt}
@@ -144,7 +150,6 @@ double Motion::speed_squared_integral(double t) const {
   const double scale = o_.eta > 0.0 ? 0.25 / o_.eta : 0.0;
   double mag = 0.0;
   if (o_.eta > 0.0 && o_.w2 != 0.0) {
-    const Phase e = at(t);
     const double res = lyapunov(v0_, a0_, mag) - lyapunov(e.v, accel(e), mag);
     if (mag <= 1e3 * std::fmax(std::fabs(res), scale)) return res;
   }

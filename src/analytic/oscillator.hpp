@@ -45,7 +45,7 @@ class Shape {
  private:
   double i1(double t, double c, const Basis& b) const;
   double i1_taylor(double t) const;
-  double eta_, w2_, r_, lp_;
+  double eta_, w2_, r_, inv_r_, lp_;
   bool trig_;
 };
 
@@ -72,6 +72,7 @@ class Motion {
   // ∫0^t x'² dt in closed form (Lyapunov or exponential form; Gauss–Legendre on the closed
   // form where both would lose more than 3 digits).
   double speed_squared_integral(double t) const;
+  double speed_squared_integral(double t, const Phase& at_t) const;  // at_t = at(t), known
   // ∫0^∞ x'² dt for a motion settling to rest (w2 > 0, η > 0; or w2 = β = 0, η > 0).
   double speed_squared_integral_to_rest() const;
   const Oscillator& oscillator() const { return o_; }

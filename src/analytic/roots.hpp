@@ -1,34 +1,44 @@
 #pragma once
-// Bracketed root of a monotone function: safeguarded Newton with bisection fallback (rtsafe).
+// Bracketed root of a monotone function: safeguarded Halley/Newton with bisection fallback.
 // Every level crossing of the exact solver lies on a monotone piece between turning points, so
-// a bracket always exists and the iteration converges to machine precision in time.
+// a bracket always exists and the iteration converges to machine precision in time. The closed
+// form gives f, f' and f'' at the cost of one evaluation, so the step is Halley's (cubic).
 #include <cfloat>
 #include <cmath>
 
 namespace luding::analytic {
 
-struct ValueSlope {
-  double value = 0.0, slope = 0.0;
+struct Jet {
+  double value = 0.0, slope = 0.0, curvature = 0.0;
 };
 
-// Root of an increasing f on [a, b] with f(a) = fa < 0 ≤ fb = f(b); fn(t) → {f(t), f'(t)}.
+// Root of an increasing f on [a, b] with f(a) = fa < 0 ≤ fb = f(b); fn(t) → Jet of f at t.
+// `start`: a first guess (regula falsi when it is not inside the bracket). Returns the last
+// point evaluated (within 2 ulp of the root), so that the caller may keep its evaluation.
 // `evals` counts the evaluations of fn.
 template <class Fn>
-double increasing_root(Fn&& fn, double a, double fa, double b, double fb, long& evals) {
+double increasing_root(Fn&& fn, double a, double fa, double b, double fb, long& evals,
+                       double start = NAN) {
   if (fb == 0.0) return b;
-  double t = a - fa * (b - a) / (fb - fa);  // regula falsi start
+  double t = start;
+  if (!(t > a && t < b)) t = a - fa * (b - a) / (fb - fa);  // regula falsi start
   if (!(t > a && t < b)) t = 0.5 * (a + b);
   double step_old = b - a;
   for (int i = 0; i < 400; ++i) {
-    const ValueSlope f = fn(t);
+    const Jet f = fn(t);
     ++evals;
     if (f.value == 0.0) return t;
     (f.value < 0.0 ? a : b) = t;
-    const double newton = f.slope > 0.0 ? f.value / f.slope : INFINITY;
-    if (std::fabs(newton) <= 2.0 * DBL_EPSILON * std::fabs(t) + DBL_MIN) return t - newton;
-    double next = t - newton;
-    // Newton only while it stays inside the bracket and keeps shrinking fast enough.
-    if (!(next > a && next < b) || std::fabs(newton) > 0.5 * step_old) next = 0.5 * (a + b);
+    double step = INFINITY;
+    if (f.slope > 0.0) {
+      step = f.value / f.slope;                                  // Newton
+      const double halley = 1.0 - 0.5 * step * f.curvature / f.slope;
+      if (halley > 0.5 && halley < 2.0) step /= halley;          // Halley, when it is a refinement
+    }
+    if (std::fabs(step) <= 2.0 * DBL_EPSILON * std::fabs(t) + DBL_MIN) return t;
+    double next = t - step;
+    // The step only while it stays inside the bracket and keeps shrinking fast enough.
+    if (!(next > a && next < b) || std::fabs(step) > 0.5 * step_old) next = 0.5 * (a + b);
     step_old = std::fabs(next - t);
     if (b - a <= 2.0 * DBL_EPSILON * std::fmax(std::fabs(a), std::fabs(b)) + DBL_MIN) return next;
     t = next;

@@ -70,7 +70,7 @@ bool Solver::step() {
   const Hit hit = earliest(gs, mo, turn, end);
   if (hit.guard < 0 && !std::isfinite(turn.t)) return settle(mo);
   const double t_end = hit.guard >= 0 ? hit.t : turn.t;
-  const Phase at = t_end == turn.t ? end : mo.at(t_end);
+  const Phase at = t_end == turn.t ? end : (t_end == hit_.t ? hit_.at : mo.at(t_end));
   account(mo, t_end, at);
   t_ += t_end;
   if (hit.guard >= 0) return fire(gs.list[hit.guard], at);
@@ -136,11 +136,21 @@ double Solver::level_time(const Motion& mo, double level, int dir, double tau,
 
 double Solver::crossing(const Motion& mo, double level, int dir, double s0, double t1,
                         double s1) const {
+  // First guess on an oscillating piece ending at its turning point t1 (as here): the undamped
+  // half cosine x = eq + (x(t1) − eq) cos(ωd (t − t1)), exact when η = 0.
+  double guess = NAN;
+  const Oscillator& o = mo.oscillator();
+  if (mo.shape().trig()) {
+    const double eq = o.beta / o.w2, amp = dir * s1 + level - eq;  // x(t1) − eq
+    const double c = std::fmax(-1.0, std::fmin(1.0, (level - eq) / amp));
+    guess = t1 - std::acos(c) / mo.shape().r();
+  }
   auto fn = [&](double t) {
     const Phase ph = mo.at(t);
-    return ValueSlope{dir * (ph.x - level), dir * ph.v};
+    hit_ = {t, ph};
+    return Jet{dir * (ph.x - level), dir * ph.v, dir * mo.accel(ph)};
   };
-  return increasing_root(fn, 0.0, s0, t1, s1, evals_);
+  return increasing_root(fn, 0.0, s0, t1, s1, evals_, guess);
 }
 
 bool Solver::fire(const model::Guard& g, Phase at) {

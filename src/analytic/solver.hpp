@@ -63,6 +63,11 @@ class Solver {
   double max_x_ = -INFINITY, max_f_ = -INFINITY, exit_v_ = 0.0;
   long pieces_ = 0;
   mutable long evals_ = 0;
+  struct Evaluated {
+    double t = NAN;
+    Phase at;
+  };
+  mutable Evaluated hit_;  // the last point evaluated by crossing(): reused as the event state
   model::CollisionResult res_;
 };
 
