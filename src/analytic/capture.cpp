@@ -22,7 +22,7 @@ bool Solver::trapped_on_line() {
     const Motion mo(scaled(lf_), x_, v_);
     tail(mo, t.rest / sc_.D);
     res_.rest_overlap = t.rest;
-    finish_capture(t.rest / sc_.D, 0.0);
+    finish_capture(t.rest / sc_.D, 0.0, stored_energy(t.rest / sc_.D));
   } else {  // undamped: the orbit [low, high] on the line, for ever
     res_.orbit = true;
     res_.orbit_low = t.low;
@@ -30,9 +30,58 @@ bool Solver::trapped_on_line() {
     const double high = t.high / sc_.D;
     max_x_ = std::fmax(max_x_, high);
     max_f_ = std::fmax(max_f_, (lf_.k * t.high + lf_.c) / (sc_.k1 * sc_.D));
-    finish_capture(x_, v_);
+    finish_capture(x_, v_, stored_energy(x_));
   }
   return true;
+}
+
+// Reset `none` (model.md A2): the adhesive branch (or the dent, kc = 0) keeps the line, so the
+// potential is fixed. After a turn there the motion comes back to δmin with the speed it left
+// with and climbs the line to eq + amp; unless that reaches the line's top (reload), the pair is
+// captured: undamped, a periodic orbit through both branches; damped, it can only lose energy
+// and settles at the line's equilibrium δ0 − f0/k2 (> δmin for f0 ≤ 0) after infinitely many
+// passes, whose work is path independent here (fixed f_hys(δ)): the tail's viscous loss is the
+// drop of the mechanical energy. Not covered by model::trap_on_line (orbits inside a line).
+bool Solver::trapped_through_adhesion() {
+  if (p_.conv.adhesive_reset != model::AdhesiveReset::none) return false;
+  if (b_ != Branch::adhesive && b_ != Branch::free) return false;
+  if (p_.conv.limit_force && model::cohesionless(p_)) return false;
+  const model::Line l = model::unloading_line(p_, h_.delta_max);
+  const double kc = p_.kc / sc_.k1, f = p_.f0 / (sc_.k1 * sc_.D), k2 = l.k2 / sc_.k1;
+  const double dmin = model::delta_min(p_, l) / sc_.D, d0 = l.delta0 / sc_.D;
+  const double eq = d0 - f / k2, high = climb(l, x_);
+  const bool core = p_.conv.above_plastic_limit == model::AbovePlasticLimit::kp_line &&
+                    h_.delta_max >= model::delta_star(p_);
+  const double top = core ? INFINITY : h_.delta_max / sc_.D;
+  if (!(high <= top + o_.trap_rel_tol * (d0 + high))) return false;
+  lf_ = model::branch_force(p_, h_, b_, gamma_);
+  max_x_ = std::fmax(max_x_, high);  // reached on the first climb (damped: bounded by it)
+  if (gamma_ > 0.0) {
+    // ∫ f_hys dδ from x_ to eq: adhesive part, then the line (f_hys = k2 (δ − δ0)).
+    const double work = -0.5 * kc * (dmin * dmin - x_ * x_) +
+                        0.5 * k2 * ((eq - d0) * (eq - d0) - (dmin - d0) * (dmin - d0));
+    plastic_ += work;
+    viscous_ += -work - f * (eq - x_);  // ½ v² = 0 at both ends
+    res_.rest_overlap = eq * sc_.D;
+    finish_capture(eq, 0.0, 0.5 * k2 * (eq - d0) * (eq - d0));
+    return true;
+  }
+  res_.orbit = true;
+  res_.orbit_low = x_ * sc_.D;
+  res_.orbit_high = high * sc_.D;
+  max_f_ = std::fmax(max_f_, k2 * (high - d0) + f);
+  finish_capture(x_, 0.0, stored_energy(x_));
+  return true;
+}
+
+// Upper turning point on line l of the undamped motion from rest at x below δmin (scaled):
+// u² at δmin is twice the work of −F = kc δ − f0 from x up to δmin (m* = 1), then the line's
+// orbit about δeq = δ0 − f0/k2 has amplitude √((δmin − δeq)² + u²/k2).
+double Solver::climb(const model::Line& l, double x) const {
+  const double kc = p_.kc / sc_.k1, f = p_.f0 / (sc_.k1 * sc_.D), k2 = l.k2 / sc_.k1;
+  const double dmin = model::delta_min(p_, l) / sc_.D, eq = l.delta0 / sc_.D - f / k2;
+  const double u2 = kc * (dmin * dmin - x * x) - 2.0 * f * (dmin - x);
+  return eq + std::sqrt((dmin - eq) * (dmin - eq) + u2 / k2);
 }
 
 // No armed guard is crossed on the final piece: the motion settles at its limit (the
@@ -51,7 +100,7 @@ bool Solver::settle(const Motion& mo) {
     res_.residual_overlap = model::unloading_line(p_, h_.delta_max).delta0;
   }
   res_.rest_overlap = x_end * sc_.D;
-  finish_capture(x_end, 0.0);
+  finish_capture(x_end, 0.0, stored_energy(x_end));
   return false;
 }
 
@@ -73,16 +122,26 @@ void Solver::tail(const Motion& mo, double x_end) {
   max_x_ = std::fmax(max_x_, std::fmax(x_, x_end));
 }
 
-// Energy the captured pair keeps (ExactReport::energy_left): kinetic + the elastic energy on the
-// line (not dissipated: taken out of `plastic`) + the potential of f0 and the non-contact force.
-void Solver::finish_capture(double x_end, double v_end) {
-  res_.stuck = true;
-  double stored = 0.0;
+// Elastic energy the hysteretic force would give back from x_end to the line's force-free δ0
+// along the current branch: ½ f_hys²/k2 on a line (the loading rest point is its line's top);
+// below δmin on the adhesive branch (reset none) also the adhesive part ½ kc (δmin² − δ²).
+double Solver::stored_energy(double x_end) const {
   if (b_ == Branch::loading || b_ == Branch::unloading || b_ == Branch::plastic_limit) {
     const double k2 = b_ == Branch::loading ? model::unloading_line(p_, h_.delta_max).k2 : lf_.k;
     const double fh = lf_.k / sc_.k1 * x_end + hysteretic_offset(lf_);  // f_hys / (k1 D)
-    stored = 0.5 * fh * fh / (k2 / sc_.k1);
+    return 0.5 * fh * fh / (k2 / sc_.k1);
   }
+  if (p_.conv.adhesive_reset != model::AdhesiveReset::none) return 0.0;  // dent: f_hys = 0
+  const model::Line l = model::unloading_line(p_, h_.delta_max);
+  const double dmin = model::delta_min(p_, l) / sc_.D, d0 = l.delta0 / sc_.D;
+  return 0.5 * l.k2 / sc_.k1 * (dmin - d0) * (dmin - d0) +
+         0.5 * p_.kc / sc_.k1 * (dmin * dmin - x_end * x_end);
+}
+
+// Energy the captured pair keeps (ExactReport::energy_left): kinetic + the stored elastic energy
+// (not dissipated: taken out of `plastic`) + the potential of f0 and the non-contact force.
+void Solver::finish_capture(double x_end, double v_end, double stored) {
+  res_.stuck = true;
   plastic_ -= stored;
   left_ = 0.5 * v_end * v_end + stored + conservative_potential(x_end);
   record(model::EventKind::stuck);

@@ -74,9 +74,9 @@ bool Solver::step() {
   account(mo, t_end, at);
   t_ += t_end;
   if (hit.guard >= 0) return fire(gs.list[hit.guard], at);
-  x_ = at.x;  // a turning point that ends no branch (non-contact zone, kp line)
+  x_ = at.x;  // a turning point that ends no branch (non-contact zone, kp line, reset none)
   v_ = 0.0;
-  return !trapped_on_line();
+  return !trapped_on_line() && !trapped_through_adhesion();
 }
 
 Solver::Hit Solver::earliest(const model::Guards& gs, const Motion& mo, const Zero& turn,

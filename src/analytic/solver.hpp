@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "collide.hpp"
+#include "model/history.hpp"
 #include "model/switching.hpp"
 #include "oscillator.hpp"
 
@@ -36,9 +37,12 @@ class Solver {
   void record(model::EventKind kind);
   // capture.cpp: capture decided by model::trap_on_line, or by the closed form settling.
   bool trapped_on_line();
+  bool trapped_through_adhesion();
+  double climb(const model::Line& l, double x) const;
   bool settle(const Motion& mo);
   void tail(const Motion& mo, double x_end);
-  void finish_capture(double x_end, double v_end);
+  void finish_capture(double x_end, double v_end, double stored);
+  double stored_energy(double x_end) const;
   // accounting.cpp: what every piece adds to the result (exact per piece).
   void account(const Motion& mo, double t_end, const Phase& end);
   void sample(const Motion& mo, double t_end);

@@ -157,3 +157,32 @@ TEST_CASE("pull-off force with the non-contact zone: e_far and the capture test"
   CHECK(collide(p, scene(lo * (1 - 1e-9))).stuck);
   CHECK_FALSE(collide(p, scene(hi * (1 + 1e-9))).stuck);
 }
+
+TEST_CASE("reset none: orbit through the adhesive branch, or rest on the line", "[capture]") {
+  model::LawParams p = table();
+  p.conv.adhesive_reset = model::AdhesiveReset::none;
+  const double v0 = 0.25, dmax = 0.025, k2 = p.k1 + (p.kp - p.k1) * dmax / 0.03125;
+  const double d0 = (1 - p.k1 / k2) * dmax, dmin = k2 * d0 / (k2 + p.kc);  // eq. (3)–(5)
+  // The adhesive branch turns at δt² = δmin² − u²/kc (as with the consistent reset), but the
+  // line is kept: back through δmin, the motion climbs it to δmax again (energy), for ever.
+  const double u2 = k2 * (std::pow(dmax - d0, 2) - std::pow(dmin - d0, 2));
+  const model::CollisionResult r = collide(p, scene(v0));
+  REQUIRE(r.stuck);
+  CHECK(r.orbit);
+  CHECK_THAT(r.orbit_low, WithinRel(std::sqrt(dmin * dmin - u2 / p.kc), 1e-13));
+  CHECK_THAT(r.orbit_high, WithinRel(dmax, 1e-13));
+  CHECK(r.events.back().branch == model::Branch::adhesive);
+  // Damped: energy only decreases in the fixed potential, so the pair settles at the line's
+  // equilibrium δ0 (f0 = 0), δmax from the damped loading: (v0/ω1) e^{−η tp}, tan(ωd tp) = ωd/η.
+  p.gamma_n = 0.5;
+  const double eta = 0.25, wd = std::sqrt(100 - eta * eta);
+  const double dm = v0 / 10 * std::exp(-eta * std::atan2(wd, eta) / wd);
+  const double k2d = p.k1 + (p.kp - p.k1) * dm / 0.03125;
+  ExactReport rep;
+  const model::CollisionResult d = collide(p, scene(v0), {}, rep);
+  REQUIRE(d.stuck);
+  CHECK_FALSE(d.orbit);
+  CHECK_THAT(d.max_overlap, WithinRel(dm, 1e-13));
+  CHECK_THAT(d.rest_overlap, WithinRel((1 - p.k1 / k2d) * dm, 1e-13));
+  CHECK_THAT(rep.energy_left, WithinAbs(0.0, 1e-16));  // at δ0: no stored energy, no f0
+}
