@@ -32,6 +32,8 @@ void validate(const model::LawParams& p, const model::Scene& s, const GslOptions
   auto need = [](bool ok, const std::string& what) {
     if (!ok) throw std::invalid_argument("collide_gsl: " + what);
   };
+  for (double x : {p.k1, p.kp, p.kc, p.phi_f, p.a12, p.f0, p.delta_c, p.gamma_n, s.pair.r_eff})
+    need(std::isfinite(x), "law parameters and R* must be finite");
   need(p.k1 > 0.0 && p.kp > p.k1 && p.kc >= 0.0, "needs k1 > 0, kp > k1, kc >= 0");
   need(p.phi_f > 0.0 && p.a12 > 0.0 && p.f0 <= 0.0 && p.delta_c >= 0.0 && p.gamma_n >= 0.0,
        "needs phi_f > 0, a12 > 0, f0 <= 0, delta_c >= 0, gamma_n >= 0");
@@ -148,10 +150,12 @@ bool EventLoop::step() {
 
 // The crossing chosen on estimates may, once refined, come after another guard's crossing:
 // then that one is the earliest; re-check the shortened step until the choice is stable.
+// Crossings closer than kTie of the step count as simultaneous: a normal switch then wins.
 void EventLoop::locate_earliest(Hit& hit, double ta, const State& ya, const Quintic& q, double& t,
                                 State& y) {
-  for (int round = 0; round < 8; ++round) {
-    locate(hit, ta, ya, q.h, t, y);
+  constexpr double kTie = 1e-9;
+  locate(hit, ta, ya, q.h, t, y);
+  for (int round = 0; round < 4; ++round) {
     double fa[kMaxDim], fb[kMaxDim];
     ctx_.rhs(ya.data(), fa);
     ctx_.rhs(y.data(), fb);
@@ -160,10 +164,22 @@ void EventLoop::locate_earliest(Hit& hit, double ta, const State& ya, const Quin
     others[hit.index].kind_disabled = true;
     const std::optional<Hit> earlier = first_crossing(env(), others, ya.data(), y.data(), qs);
     if (!earlier) return;
+    if (earlier->s > 1.0 - kTie) {
+      // Simultaneous (e.g. A = γ δ' vanishes with δ' on the adhesive branch): the normal
+      // switch goes first, the tangential mode is then decided afresh on the new branch.
+      if (armed_[hit.index].tangential && !armed_[earlier->index].tangential) hit.index = earlier->index;
+      return;
+    }
     const double f = (t - ta) / q.h;  // fractions of the shortened step → of the whole step
-    hit = {earlier->index, earlier->s * f, earlier->lo * f, earlier->hi * f};
+    Hit h = {earlier->index, earlier->s * f, earlier->lo * f, earlier->hi * f};
+    double t2 = 0.0;
+    State y2;
+    locate(h, ta, ya, q.h, t2, y2);
+    if (!(t2 < t)) return;
+    hit = h;
+    t = t2;
+    y = y2;
   }
-  throw std::runtime_error("collide_gsl: no stable earliest event in a step");
 }
 
 EventLoop::State EventLoop::integrate_to(double ta, const State& ya, double t) {

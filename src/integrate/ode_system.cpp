@@ -85,6 +85,9 @@ int rhs_callback(double, const double y[], double dydt[], void* params) {
   auto* c = static_cast<OdeContext*>(params);
   try {
     ++c->rhs_calls;
+    // A trial state that overflowed (an implicit stepper's Newton iterate, a too long step on
+    // the unstable adhesive branch): GSL_FAILURE makes the evolve retry with a shorter step.
+    if (!all_finite(y, c->dim())) return GSL_FAILURE;
     c->rhs(y, dydt);
     if (!all_finite(dydt, c->dim()))
       throw std::runtime_error("non-finite derivative on branch " +
