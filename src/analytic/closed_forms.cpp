@@ -16,7 +16,9 @@ double k2_after(const LawParams& p, double m, double v0) {
   return p.k1 + (p.kp - p.k1) * v0 / v_star(p, m);
 }
 
-double e_kc0(const LawParams& p, double m, double v0) { return std::sqrt(p.k1 / k2_after(p, m, v0)); }
+double e_kc0(const LawParams& p, double m, double v0) {
+  return std::sqrt(p.k1 / k2_after(p, m, v0));
+}
 
 double contact_time_kc0(const LawParams& p, double m, double v0) {
   const double k2 = k2_after(p, m, v0), e = std::sqrt(p.k1 / k2);

@@ -25,7 +25,8 @@ double e2_below(const model::LawParams& p, double m, double v0);
 double v_s1(const model::LawParams& p, double m);
 // The §4 bracket (1 − k1/kp) + kc (kp − k1)²/(k1 kp (kp + kc)).
 double above_bracket(const model::LawParams& p);
-// v0 > v*: kp_line e² = 1 − (v*/v0)² [bracket]; k1_unbounded e² = k1/kp − kc (kp − k1)²/(k1 kp (kp + kc)).
+// v0 > v*: kp_line e² = 1 − (v*/v0)² [bracket];
+// k1_unbounded e² = k1/kp − kc (kp − k1)²/(k1 kp (kp + kc)).
 double e2_above(const model::LawParams& p, double m, double v0);
 // kp_line: a contact that sticks at δ* rebounds again above v_r2 = v* √[bracket].
 double v_r2(const model::LawParams& p, double m);

@@ -29,7 +29,9 @@ std::string unsupported(const model::LawParams& p, const model::Scene& s) {
 }
 }  // namespace
 
-bool supports(const model::LawParams& p, const model::Scene& s) { return unsupported(p, s).empty(); }
+bool supports(const model::LawParams& p, const model::Scene& s) {
+  return unsupported(p, s).empty();
+}
 
 model::CollisionResult collide(const model::LawParams& p, const model::Scene& s,
                                const ExactOptions& o, ExactReport& report) {

@@ -188,7 +188,7 @@ model::CollisionResult Solver::run(ExactReport& report) {
   res_.events.reserve(8);
   start();
   while (step()) {
-    if (pieces_ > 4 * o_.max_events + 16) {
+    if (pieces_ / 4 > o_.max_events + 4) {
       throw std::runtime_error("luding::analytic::collide: piece count exceeds 4 max_events = " +
                                std::to_string(4 * o_.max_events));
     }

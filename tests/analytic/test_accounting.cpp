@@ -34,8 +34,9 @@ double imbalance(const model::CollisionResult& r, const ExactReport& rep) {
 
 TEST_CASE("energy balance: damped, adhesive, pull-off, non-contact, stuck or not", "[accounting]") {
   struct Case { double kc, gamma, f0, dc, v0; };
-  const Case cases[] = {{100, 3, 0, 0, 0.1},      {100, 3, 0, 0, 0.6},     {100, 3, -0.2, 0.004, 1.0},
-                        {100, 3, -0.2, 0.004, 0.1}, {100, 0, -0.2, 0.004, 0.3}, {0, 2, 0, 0, 0.2},
+  const Case cases[] = {{100, 3, 0, 0, 0.1},         {100, 3, 0, 0, 0.6},
+                        {100, 3, -0.2, 0.004, 1.0}, {100, 3, -0.2, 0.004, 0.1},
+                        {100, 0, -0.2, 0.004, 0.3}, {0, 2, 0, 0, 0.2},
                         {300, 0, 0, 0, 0.234375},   {100, 0.5, -0.5, 0.01, 0.05}};
   for (const Case& c : cases) {
     model::LawParams p = table(c.kc);
@@ -87,7 +88,8 @@ TEST_CASE("max force of the damped elastic contact", "[accounting]") {
   }
 }
 
-TEST_CASE("contact time: time with delta > 0, the approach through the range excluded", "[accounting]") {
+TEST_CASE("contact time: time with delta > 0, not the approach through the range",
+          "[accounting]") {
   model::LawParams p = table();
   p.f0 = -0.5; p.delta_c = 0.01;
   const double v0 = 0.5;

@@ -116,7 +116,8 @@ TEST_CASE("viscous sticking in the dent: the drift stops at delta + m* delta'/ga
   model::LawParams p = table(0);
   p.gamma_n = 12.0;  // η = 6: underdamped (ω1 = 10)
   const double v0 = 0.3, eta = 6.0, w1d = 8.0;
-  // Damped loading δ = (v0/ω1d) e^{−ηt} sin(ω1d t) peaks at tan(ω1d tp) = ω1d/η, δmax = v0 e^{−η tp}/ω1.
+  // Damped loading δ = (v0/ω1d) e^{−ηt} sin(ω1d t) peaks at tan(ω1d tp) = ω1d/η, where
+  // δmax = v0 e^{−η tp}/ω1.
   const double dmax = v0 * std::exp(-eta * std::atan2(w1d, eta) / w1d) / 10;
   const double k2 = p.k1 + (p.kp - p.k1) * dmax / 0.03125, d0 = (1 - p.k1 / k2) * dmax;
   // From rest at δmax on the line, δ − δ0 = A e^{−ηt}(cos ωd t + η/ωd sin ωd t) reaches δ0 at

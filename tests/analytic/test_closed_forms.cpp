@@ -36,7 +36,9 @@ TEST_CASE("e^2 below v*: kc = 0 limit and the sticking onset", "[closed_forms]")
   CHECK(e2_below(p, 1.0, 0.99 * v_s1(p, 1.0)) > 0.0);
   CHECK(e2_below(p, 1.0, 1.01 * v_s1(p, 1.0)) < 0.0);
   p.kc = 0;
-  for (double v : {0.01, 0.1, 0.3}) CHECK_THAT(e2_below(p, 1.0, v), WithinRel(std::pow(e_kc0(p, 1.0, v), 2), 1e-15));
+  for (double v : {0.01, 0.1, 0.3}) {
+    CHECK_THAT(e2_below(p, 1.0, v), WithinRel(std::pow(e_kc0(p, 1.0, v), 2), 1e-15));
+  }
 }
 
 TEST_CASE("e^2 above v*: continuity at v*, v_r2, k1_unbounded", "[closed_forms]") {

@@ -56,7 +56,8 @@ TEST_CASE("kc = 0 below v*: e = sqrt(k1/k2), contact time, peak", "[collide]") {
     CHECK_THAT(r.max_force, WithinRel(v0 * std::sqrt(p.k1), 1e-14));           // v0 √(m* k1)
     const double k2 = closed::k2_after(p, 1.0, v0);
     CHECK_THAT(r.residual_overlap, WithinRel((1 - p.k1 / k2) * v0 / 10, 1e-14));  // eq. (4)
-    CHECK_THAT(event_time(r, model::EventKind::peak), WithinRel(closed::time_to_peak(p, 1.0), 1e-14));
+    CHECK_THAT(event_time(r, model::EventKind::peak),
+               WithinRel(closed::time_to_peak(p, 1.0), 1e-14));
     CHECK_THAT(r.exit_velocity, WithinRel(r.restitution * v0, 1e-15));
   }
 }
@@ -69,7 +70,8 @@ TEST_CASE("above v*: both conventions, with and without adhesion", "[collide]") 
       for (double v0 : {0.4, 2.0, 20.0}) {
         const double e2 = closed::e2_above(p, 1.0, v0);
         const model::CollisionResult r = run(p, v0);
-        INFO("kc = " << kc << " k1_unbounded = " << (conv != model::AbovePlasticLimit::kp_line) << " v0 = " << v0);
+        INFO("kc = " << kc << " k1_unbounded = " << (conv != model::AbovePlasticLimit::kp_line)
+                     << " v0 = " << v0);
         REQUIRE(r.stuck == (e2 <= 0));
         if (e2 > 0) CHECK_THAT(r.restitution * r.restitution, WithinRel(e2, 1e-12));
         // kp_line: the dent is δ0* = φf a12; k1_unbounded: δ0 = (1 − k1/kp) v0/ω1 (eq. 4).
@@ -145,7 +147,8 @@ TEST_CASE("viscous on, stokes = impact: e(St) in the elastic limit (eq. 11)", "[
   p.conv.stokes = model::StokesMode::impact;
   const model::Scene s = scene(0.3);
   REQUIRE(supports(p, s));
-  const double e = model::legendre_restitution(p.viscous, model::stokes_number(p.viscous, s.pair, 0.3));
+  const double st = model::stokes_number(p.viscous, s.pair, 0.3);
+  const double e = model::legendre_restitution(p.viscous, st);
   CHECK_THAT(collide(p, s).restitution, WithinRel(e, 1e-12));
 }
 
@@ -169,7 +172,7 @@ TEST_CASE("the same dimensionless collision in any SI magnitudes", "[collide]") 
   CHECK_THAT(b.max_overlap, WithinRel(ref.max_overlap * 1e-3, 1e-13));
 }
 
-TEST_CASE("adhesive reset conventions: fixed_k2 is consistent (dt -> 0), none keeps e^2", "[collide]") {
+TEST_CASE("adhesive resets: fixed_k2 is consistent (dt -> 0), none keeps e^2", "[collide]") {
   model::LawParams p = table();
   const model::CollisionResult c = run(p, 0.25);
   p.conv.adhesive_reset = model::AdhesiveReset::fixed_k2;

@@ -62,7 +62,8 @@ TEST_CASE("closed form matches the ODE series in every regime", "[oscillator]") 
       // Scale: the size of the motion (|x0| + |v0| t + |x| is O(1) in scaled units).
       const double scale = std::fabs(c.x0) + std::fabs(c.v0) * t + std::fabs((double)r.x);
       CHECK_THAT(ph.x, WithinAbs((double)r.x, 4e-15 * scale));
-      CHECK_THAT(ph.v, WithinAbs((double)r.v, 4e-15 * (std::fabs(c.v0) + std::fabs((double)r.v) + t)));
+      const double vscale = std::fabs(c.v0) + std::fabs((double)r.v) + t;
+      CHECK_THAT(ph.v, WithinAbs((double)r.v, 4e-15 * vscale));
     }
   }
 }
@@ -154,7 +155,8 @@ TEST_CASE("integral of the squared speed", "[oscillator]") {
     auto phi = [](long double l, long double t) { return std::expm1(l * t) / l; };
     for (double t : {0.5, 3.0, 12.0}) {
       const long double ref = cp * cp * lp * lp * phi(2 * lp, t) +
-                              2 * cp * cm * lp * lm * phi(lp + lm, t) + cm * cm * lm * lm * phi(2 * lm, t);
+                              2 * cp * cm * lp * lm * phi(lp + lm, t) +
+                              cm * cm * lm * lm * phi(2 * lm, t);
       INFO("w2 = " << o.w2 << " eta = " << o.eta << " t = " << t);
       CHECK_THAT(Motion(o, x0, v0).speed_squared_integral(t), WithinRel((double)ref, 1e-12));
     }

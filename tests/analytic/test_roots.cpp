@@ -19,7 +19,9 @@ TEST_CASE("simple root to machine precision in a few evaluations", "[roots]") {
 TEST_CASE("root at a turning point (zero slope) by bisection", "[roots]") {
   // (t − 1)³ has a triple root: f is known to ~1e-16 only, so t to ~(1e-16)^(1/3).
   long evals = 0;
-  auto f = [](double t) { return Jet{std::pow(t - 1.0, 3), 3.0 * (t - 1.0) * (t - 1.0), 6.0 * (t - 1.0)}; };
+  auto f = [](double t) {
+    return Jet{std::pow(t - 1.0, 3), 3.0 * (t - 1.0) * (t - 1.0), 6.0 * (t - 1.0)};
+  };
   const double r = increasing_root(f, 0.0, -1.0, 3.0, 8.0, evals);
   CHECK(std::fabs(r - 1.0) < 1e-5);
   CHECK(evals < 400);
