@@ -16,6 +16,7 @@ namespace {
 // A step spans at most this fraction of the branch's half period π/ω, so δ' vanishes at most
 // once inside a step (zeros of δ' are π/ω_d ≥ π/ω apart) and no branch can hide inside it.
 constexpr double kCapFraction = 0.25;
+constexpr int kSamplesPerStep = 8;  // trajectory samples per accepted step (record_trajectory)
 
 double step_cap(const BranchForce& bf, const TangentialModel& tm, bool oblique) {
   double w = std::sqrt(std::fabs(bf.k));
@@ -233,6 +234,12 @@ void EventLoop::observe_step(double ta, const State& ya, const Quintic& q, doubl
                              const State& yb) {
   rec_.observe(yb[X] * sc_.D, force_si(yb));
   const BranchForce& bf = ctx_.bf;
+  if (o_.record_trajectory) {  // dense output for plots: the step's quintic interpolant
+    for (int k = 1; k < kSamplesPerStep; ++k) {
+      const double s = s_end * k / kSamplesPerStep, x = q.x(s), v = q.v(s);
+      rec_.sample((ta + s * q.h) * sc_.T, x * sc_.D, v * sc_.v0, bf.force(x, v) * sc_.force_unit(), branch_);
+    }
+  }
   if (!bf.contact || !(bf.local || bf.g > 0.0)) return;  // undamped: maxima sit at the events
   // Damped: F_n peaks where dF/dt = k δ' + γ δ'' changes sign from + to − inside the step.
   auto rate = [&](double s) { return bf.force_rate(q.x(s), q.v(s)); };

@@ -15,6 +15,7 @@ constexpr long kMaxEvents = 1000000;
 
 void EventLoop::record_event(double t, model::EventKind k) {
   rec_.event(t * sc_.T, k, branch_, y_[X] * sc_.D, force_si(y_));
+  rec_.sample(t * sc_.T, y_[X] * sc_.D, y_[V] * sc_.v0, force_si(y_), branch_);
 }
 
 Work EventLoop::work() const {

@@ -38,7 +38,6 @@ void Recorder::event(double t, model::EventKind k, model::Branch b, double overl
   if (k == model::EventKind::contact_start) contact_since_ = t;
   if (k == model::EventKind::separation) contact_time_ += t - contact_since_;
   observe(overlap, force);
-  sample(t, overlap, NAN, force, b);
 }
 
 void Recorder::sample(double t, double overlap, double rate, double force, model::Branch b) {

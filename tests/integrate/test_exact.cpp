@@ -131,3 +131,24 @@ TEST_CASE("limitForce, elastic limit: the force is lost where k x + gamma x' = 0
   CHECK_THAT(r.contact_time, WithinRel(tf + x / -xd, 1e-9));
   CHECK(r.max_force >= 0.0);
 }
+
+TEST_CASE("record_trajectory: ordered samples on the exact solution", "[exact]") {
+  integrate::GslOptions o;
+  o.record_trajectory = true;
+  const model::LawParams p = table(100);
+  const model::CollisionResult r = integrate::collide_gsl(p, scene(0.1), o);
+  REQUIRE(r.trajectory.size() > 50);  // step ends, events and the interpolant in between
+  for (std::size_t i = 1; i < r.trajectory.size(); ++i) CHECK(r.trajectory[i].t >= r.trajectory[i - 1].t);
+  // Loading from δ = 0 at v0: δ(t) = (v0/ω1) sin ω1 t until the peak at (π/2)/ω1; between
+  // step ends the samples come from the quintic Hermite interpolant (error ~h⁶).
+  double worst = 0.0;
+  for (const model::Sample& s : r.trajectory) {
+    if (s.branch != model::Branch::loading) continue;
+    worst = std::fmax(worst, std::fabs(s.overlap - 0.01 * std::sin(10 * s.t)) / 0.01);
+    CHECK(std::fabs(s.force - p.k1 * s.overlap) < 1e-12);
+  }
+  INFO("worst relative deviation " << worst);
+  CHECK(worst < 1e-6);
+  CHECK(r.trajectory.back().t == r.events.back().t);
+  CHECK(integrate::collide_gsl(p, scene(0.1)).trajectory.empty());
+}

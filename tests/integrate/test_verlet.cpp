@@ -10,6 +10,7 @@
 #include "analytic/collide.hpp"
 #include "cases.hpp"
 #include "integrate/collide.hpp"
+#include "model/law.hpp"
 
 using namespace luding;
 using namespace itest;
@@ -119,5 +120,29 @@ TEST_CASE("local Stokes number: GSL and Verlet agree as dt -> 0", "[verlet]") {
     CHECK(d < 0.5 / n);  // first order (damped), coefficient measured ~0.05
     CHECK(d < prev);
     prev = d;
+  }
+}
+
+TEST_CASE("the per-step fixed_k2 reset lags the consistent one by O(step) on the adhesive branch",
+          "[verlet]") {
+  // Walk down the adhesive branch in overlap steps Δ as a Verlet run does (one law evaluation,
+  // one history commit per step): δmax lags model::consistent_reset by ~0.8 Δ — first order in
+  // the history. The lag vanishes where the motion turns (Δ = |δ'| dt → 0), which is why the
+  // outcomes above still converge at second order with fixed_k2.
+  model::LawParams p = table(100);
+  p.conv.adhesive_reset = model::AdhesiveReset::fixed_k2;
+  double prev = NAN;
+  for (double step : {1e-4, 5e-5, 2.5e-5}) {
+    model::History h{0.02};
+    double lag = 0.0;
+    for (double d = 0.0112; d > 0.002; d -= step) {  // from just below δmin(0.02) = 0.01123
+      h = model::hysteretic_force(p, h, d).next;
+      lag = std::fmax(lag, std::fabs(h.delta_max - model::consistent_reset(p, d)));
+    }
+    INFO("step " << step << " lag " << lag);
+    CHECK(lag > 0.5 * step);
+    CHECK(lag < 1.0 * step);
+    if (std::isfinite(prev)) CHECK_THAT(prev / lag, WithinRel(2.0, 0.05));
+    prev = lag;
   }
 }
