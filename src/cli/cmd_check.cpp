@@ -25,7 +25,15 @@ std::map<std::string, ReplayEntry>& replays() {
                  }}},
       {"collide", {io::Needs{.mass = true, .impact = true}, [](io::Case& c, const json&) { return collide_result(c); }}},
       {"sweep", {io::Needs{.mass = true, .sweep = true}, [](io::Case& c, const json&) {
-                   return sweep_result(c, engine::SweepOptions{});
+                   // Pin the physics of every point, not solver statistics.
+                   json j = sweep_result(c, engine::SweepOptions{});
+                   for (auto& p : j["points"]) {
+                     json keep;
+                     for (const char* k : {"velocity", "restitution", "stuck", "contact_time", "max_overlap", "residual_overlap"})
+                       keep[k] = p[k];
+                     p = keep;
+                   }
+                   return j;
                  }}},
   };
   return table;

@@ -72,7 +72,7 @@ int run_sweep(const SweepOptions& o) {
     so.threads = o.threads;
     so.keep_events = o.events;
     so.progress = [&](std::size_t done, std::size_t total) {
-      if (done == total || done % std::max<std::size_t>(1, total / 20) == 0) progress(o.out, "sweep: collisions", done, total);
+      progress(o.out, "sweep: collisions", done, total);
     };
     engine::SweepResult r;
     const nlohmann::json j = sweep_result(c, so, &r);

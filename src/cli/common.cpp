@@ -1,6 +1,7 @@
 #include "common.hpp"
 
 #include <iostream>
+#include <unistd.h>
 
 #include "io/error.hpp"
 #include "io/output.hpp"
@@ -60,7 +61,12 @@ int guarded(const std::function<void()>& body) {
 
 void progress(const OutputOptions& o, const std::string& what, std::size_t done, std::size_t total) {
   if (o.quiet) return;
-  std::cerr << "\r" << what << " " << done << "/" << total << (done == total ? "\n" : "") << std::flush;
+  static const bool tty = ::isatty(2);
+  if (tty) {
+    std::cerr << "\r" << what << " " << done << "/" << total << (done == total ? "\n" : "") << std::flush;
+  } else if (done == total || (10 * done / total) != (10 * (done - 1) / total)) {
+    std::cerr << what << " " << done << "/" << total << "\n";  // logs: one line per 10 %
+  }
 }
 
 }  // namespace luding::cli
