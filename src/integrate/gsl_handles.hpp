@@ -22,7 +22,7 @@ Driver make_driver(const gsl_odeiv2_system* sys, const gsl_odeiv2_step_type* typ
                    double abs_tol, double rel_tol);
 
 // Turns GSL's abort-on-error handler off once per process: the engine checks every return code
-// itself (the CLI also does this in main; library users get the same safety).
+// itself, and GSL stays inside integrate/ (no caller has to remember it).
 void silence_gsl_errors();
 
 // "GSL <function>: <gsl_strerror(status)>" with context, as a std::runtime_error.
