@@ -15,15 +15,6 @@ constexpr double kInf = 1e308;
 constexpr std::size_t kMaxTargets = 100000;
 const Bound kPositive{0, kInf, true, false};
 
-// Keys by which case.contact can give each fitted symbol (manual name, symbol, eq. 1 for k1).
-std::vector<std::string> contact_keys_of(const std::string& symbol) {
-  if (symbol == "k1") return {"elasticStiffness", "k1", "characteristicVelocity"};
-  if (symbol == "kp") return {"coefficientMaxElasticStiffness", "kp"};
-  if (symbol == "kc") return {"coefficientAdhesionStiffness", "kc"};
-  if (symbol == "phi_f") return {"coefficientPlasticityDepth", "phi_f"};
-  return {"pullOffForce", "f0"};
-}
-
 double centre(const FreeBound& f) {
   if (!std::isnan(f.start)) return f.start;
   return f.lo > 0.0 ? std::sqrt(f.lo * f.hi) : 0.5 * (f.lo + f.hi);
@@ -168,6 +159,14 @@ double number_at(const json& contact, const char* key) {
 }
 
 }  // namespace
+
+std::vector<std::string> contact_keys_of(const std::string& symbol) {
+  if (symbol == "k1") return {"elasticStiffness", "k1", "characteristicVelocity"};
+  if (symbol == "kp") return {"coefficientMaxElasticStiffness", "kp"};
+  if (symbol == "kc") return {"coefficientAdhesionStiffness", "kc"};
+  if (symbol == "phi_f") return {"coefficientPlasticityDepth", "phi_f"};
+  return {"pullOffForce", "f0"};
+}
 
 const std::vector<std::string>& fit_symbols() {
   static const std::vector<std::string> s = {"k1", "kp", "kc", "phi_f", "f0"};
