@@ -1,4 +1,7 @@
 file(GLOB ENGINE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+if(NOT (TARGET luding_analytic AND TARGET luding_integrate))
+  list(REMOVE_ITEM ENGINE_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/test_collide_sweep.cpp)
+endif()
 add_executable(test_engine ${ENGINE_TESTS})
 target_link_libraries(test_engine PRIVATE luding_engine luding_test_main luding_warnings)
 catch_discover_tests(test_engine TEST_PREFIX "engine/")

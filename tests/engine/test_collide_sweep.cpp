@@ -1,0 +1,72 @@
+// Dispatch by solver.method and the sweep's sticking windows against the closed-form onset
+// v_s1 = v* k1 (k1 + kc)/(kc (kp − k1)) and re-bounce v_r2 (model.md §4, kp_line, undamped).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "engine/collide.hpp"
+#include "engine/sweep.hpp"
+
+using namespace luding;
+using Catch::Matchers::WithinRel;
+
+namespace {
+struct Setup {
+  model::LawParams p;
+  model::Scene s;
+};
+Setup sticky() {
+  Setup x;
+  x.p.k1 = 1000; x.p.kp = 5000; x.p.kc = 2000; x.p.phi_f = 0.05; x.p.a12 = 1e-3;
+  x.s.pair = {4.18879020478639e-6, 5e-4};
+  x.s.approach_speed = 0.5;
+  return x;
+}
+double v_star(const Setup& x) { return model::delta_star(x.p) * std::sqrt(x.p.k1 / x.s.pair.m_eff); }
+}  // namespace
+
+TEST_CASE("auto picks the exact solver head-on and a GSL stepper when oblique", "[collide]") {
+  Setup x = sticky();
+  engine::SolverConfig c;
+  CHECK(engine::resolve_method(x.p, x.s, c) == "exact");
+  x.s.angle_deg = 30;
+  x.s.tangential = {0.3, 1000, 0, 2.0 / 7 * x.s.pair.m_eff, 1, 1};
+  CHECK(engine::resolve_method(x.p, x.s, c) != "exact");
+  c.method = "exact";
+  CHECK_THROWS_AS(engine::collide(x.p, x.s, c), std::invalid_argument);
+  c.method = "rk9000";
+  CHECK_THROWS_AS(engine::collide(x.p, x.s, c), std::invalid_argument);
+}
+
+TEST_CASE("sweep: sticking window bounds match the closed forms to 1e-9", "[sweep]") {
+  const Setup x = sticky();
+  std::vector<double> v;
+  for (int i = 0; i <= 20; ++i) v.push_back(0.01 * std::pow(1000.0, i / 20.0));
+  const engine::SweepResult r = engine::sweep(x.p, x.s, v, engine::SolverConfig{});
+  REQUIRE(r.sticking_windows.size() == 1);
+  const double k1 = x.p.k1, kp = x.p.kp, kc = x.p.kc, vs = v_star(x);
+  const double v_s1 = vs * k1 * (k1 + kc) / (kc * (kp - k1));
+  const double v_r2 = vs * std::sqrt((1 - k1 / kp) + kc * (kp - k1) * (kp - k1) / (k1 * kp * (kp + kc)));
+  CHECK_THAT(r.sticking_windows[0].first, WithinRel(v_s1, 2e-9));
+  CHECK_THAT(r.sticking_windows[0].second, WithinRel(v_r2, 2e-9));
+  CHECK(r.collisions > long(v.size()));
+  // Same points on one thread as on all cores.
+  engine::SweepOptions one;
+  one.threads = 1;
+  const engine::SweepResult r1 = engine::sweep(x.p, x.s, v, engine::SolverConfig{}, one);
+  for (std::size_t i = 0; i < v.size(); ++i) CHECK(r1.points[i].restitution == r.points[i].restitution);
+}
+
+TEST_CASE("sweep: a window open at the top ends at the last velocity", "[sweep]") {
+  Setup x = sticky();
+  x.p.conv.above_plastic_limit = model::AbovePlasticLimit::k1_unbounded;  // no re-bounce (numerics.md)
+  const std::vector<double> v{0.1, 1.0, 3.0, 10.0};
+  const engine::SweepResult r = engine::sweep(x.p, x.s, v, engine::SolverConfig{});
+  REQUIRE(r.sticking_windows.size() == 1);
+  CHECK(r.sticking_windows[0].second == 10.0);
+}
+
+TEST_CASE("parallel_for rethrows the first exception", "[sweep]") {
+  CHECK_THROWS_AS(engine::parallel_for(10, 2, [](std::size_t i) { if (i == 3) throw std::runtime_error("x"); }),
+                  std::runtime_error);
+}
