@@ -55,7 +55,8 @@ json collision_json(const model::CollisionResult& r, bool with_events) {
          {"exit_velocity", r.exit_velocity},
          {"restitution_tangential", number_or_null(r.restitution_tangential)},
          {"energy", {{"impact", r.energy.impact}, {"rebound", r.energy.rebound}, {"plastic", r.energy.plastic},
-                     {"viscous", r.energy.viscous}, {"friction", r.energy.friction}}},
+                     {"viscous", r.energy.viscous}, {"friction", r.energy.friction},
+                     {"left", r.energy.left}}},
          {"solver", {{"method", r.solver.method}, {"steps", r.solver.steps},
                      {"rhs_evaluations", r.solver.rhs_evaluations}, {"events", r.solver.events}}}};
   if (std::isfinite(r.spin_out_i)) j["spin_out"] = {number_or_null(r.spin_out_i), number_or_null(r.spin_out_j)};

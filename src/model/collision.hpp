@@ -63,9 +63,10 @@ struct Event {
   double force = 0.0;  // total normal force F_n at the event
 };
 
-// impact = rebound + plastic + viscous + friction (+ residual when stuck: energy left in the orbit).
+// impact = rebound + plastic + viscous + friction + left, where `left` is the mechanical energy a
+// captured pair keeps (kinetic + elastic on its line; 0 when the pair separates).
 struct Energy {
-  double impact = 0.0, rebound = 0.0, plastic = 0.0, viscous = 0.0, friction = 0.0;
+  double impact = 0.0, rebound = 0.0, plastic = 0.0, viscous = 0.0, friction = 0.0, left = 0.0;
 };
 
 struct SolverStats {
