@@ -25,6 +25,7 @@ struct IntegrateReport {
   // its line (f_hys²/(2 k2), taken out of `plastic`) + the potential of f0 and of the non-contact
   // force relative to the start level (+ the tangential ½ m_t u² + ½ k_t ξ²). Then
   // impact = rebound + plastic + viscous + friction + energy_left. Zero for runs that exit.
+  // The same number as CollisionResult::energy.left.
   double energy_left = 0.0;
 };
 

@@ -15,16 +15,15 @@ namespace {
 struct NamedStepper {
   const char* name;
   const gsl_odeiv2_step_type* const* type;  // GSL's types are globals: take their address
-  bool implicit;  // uses the Jacobian (documented in docs/integrator.md)
 };
 const std::vector<NamedStepper>& table() {
   static const std::vector<NamedStepper> t = {
-      {"rk2", &gsl_odeiv2_step_rk2, false},         {"rk4", &gsl_odeiv2_step_rk4, false},
-      {"rkf45", &gsl_odeiv2_step_rkf45, false},     {"rkck", &gsl_odeiv2_step_rkck, false},
-      {"rk8pd", &gsl_odeiv2_step_rk8pd, false},     {"msadams", &gsl_odeiv2_step_msadams, false},
-      {"msbdf", &gsl_odeiv2_step_msbdf, true},      {"rk4imp", &gsl_odeiv2_step_rk4imp, true},
-      {"rk2imp", &gsl_odeiv2_step_rk2imp, true},    {"rk1imp", &gsl_odeiv2_step_rk1imp, true},
-      {"bsimp", &gsl_odeiv2_step_bsimp, true}};
+      {"rk2", &gsl_odeiv2_step_rk2},         {"rk4", &gsl_odeiv2_step_rk4},
+      {"rkf45", &gsl_odeiv2_step_rkf45},     {"rkck", &gsl_odeiv2_step_rkck},
+      {"rk8pd", &gsl_odeiv2_step_rk8pd},     {"msadams", &gsl_odeiv2_step_msadams},
+      {"msbdf", &gsl_odeiv2_step_msbdf},      {"rk4imp", &gsl_odeiv2_step_rk4imp},
+      {"rk2imp", &gsl_odeiv2_step_rk2imp},    {"rk1imp", &gsl_odeiv2_step_rk1imp},
+      {"bsimp", &gsl_odeiv2_step_bsimp}};
   return t;
 }
 const NamedStepper& find(const std::string& name) {

@@ -121,7 +121,7 @@ void Recorder::finish_stuck(double t, const Capture& c, const Work& w) {
   energy_left_ = 0.5 * m * v_end * v_end + stored + conservative_potential(p_, end) +
                  c.tangential_kinetic + c.tangential_spring;
   r_.energy = {0.5 * m * v0 * v0, 0.0, w.plastic + tail_p - stored, w.viscous + tail_v,
-              w.friction - c.tangential_spring};
+              w.friction - c.tangential_spring, energy_left_};
   if (!s_.head_on()) {
     const double u_in = s_.tangential_speed();
     r_.energy.impact += 0.5 * s_.tangential.m_t * u_in * u_in;

@@ -41,8 +41,8 @@ class Recorder {
   // Left the interaction range at exit_speed; u_out: tangential contact-point velocity (oblique).
   void finish_exit(double t, double exit_speed, double u_out, const Work& w);
   void finish_stuck(double t, const Capture& c, const Work& w);
-  // Energy a captured pair keeps [J] (0 after an exit): impact = rebound + plastic + viscous +
-  // friction + energy_left.
+  // Energy a captured pair keeps [J] (0 after an exit), also model::Energy::left:
+  // impact = rebound + plastic + viscous + friction + left.
   double energy_left() const { return energy_left_; }
   model::CollisionResult& result() { return r_; }
 

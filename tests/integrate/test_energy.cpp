@@ -20,8 +20,9 @@ TEST_CASE("energy balance of every standard regime to 1e-9", "[energy]") {
     const model::CollisionResult r = integrate::collide_gsl(c.p, c.s, {}, rep);
     const model::Energy& e = r.energy;
     CHECK_THAT(e.impact, WithinRel(0.5 * c.s.pair.m_eff * c.s.approach_speed * c.s.approach_speed, 1e-15));
-    const double out = e.rebound + e.plastic + e.viscous + e.friction + rep.energy_left;
+    const double out = e.rebound + e.plastic + e.viscous + e.friction + e.left;
     CHECK(std::fabs(out - e.impact) <= 1e-9 * e.impact);
+    CHECK(e.left == rep.energy_left);
     CHECK(e.plastic >= -1e-12 * e.impact);  // the loop work of a closed (or captured) cycle
     CHECK(e.viscous >= -1e-12 * e.impact);
     CHECK(e.friction == 0.0);  // head-on: no tangential state at all

@@ -112,7 +112,8 @@ TEST_CASE("oblique energy balance through stick/slip switches, every stepper", "
       const model::Energy& e = r.energy;
       // impact includes ½ m_t u_in²: the tangential work changes ½ m* v_t² + ½ I ω² by ∫ F_t u dt.
       CHECK_THAT(e.impact, WithinRel(0.5 * v0 * v0 * (1 + std::pow(std::tan(M_PI / 6), 2) * 2 / 7), 1e-14));
-      const double out = e.rebound + e.plastic + e.viscous + e.friction + rep.energy_left;
+      const double out = e.rebound + e.plastic + e.viscous + e.friction + e.left;
+      CHECK(e.left == rep.energy_left);
       CHECK(std::fabs(out - e.impact) <= (name == "rk1imp" ? 1e-3 : 1e-8) * e.impact);
       CHECK(e.friction > 0.0);
     }
