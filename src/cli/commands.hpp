@@ -5,7 +5,9 @@
 #include "cmd_check.hpp"
 #include "cmd_collide.hpp"
 #include "cmd_curve.hpp"
+#include "cmd_fit.hpp"
 #include "cmd_sweep.hpp"
+#include "cmd_synth.hpp"
 
 namespace luding::cli {
 
@@ -14,9 +16,13 @@ struct Commands {
   CheckOptions check;
   CollideOptions collide;
   SweepOptions sweep;
+  FitCommandOptions fit;
+  SynthOptions synth;
   CLI::App* curve_cmd = nullptr;
   CLI::App* collide_cmd = nullptr;
   CLI::App* sweep_cmd = nullptr;
+  CLI::App* fit_cmd = nullptr;
+  CLI::App* synth_cmd = nullptr;
   CLI::App* check_cmd = nullptr;
   CLI::App* params_cmd = nullptr;
 };
