@@ -24,6 +24,8 @@ mkdir -p "$OUT"
   echo "date: $(date -u +%Y-%m-%dT%H:%M:%SZ)"
   echo "cpu: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ //')"
   echo "cores (nproc): $(nproc)"
+  lscpu 2>/dev/null | grep -E '^(CPU family|Model:|Thread|Core|Socket|Hypervisor vendor|L2 cache|L3 cache)' || true
+  echo "cpu MHz: $(grep -m1 'cpu MHz' /proc/cpuinfo | cut -d: -f2- | sed 's/^ //')"
   echo "kernel: $(uname -sr)"
   echo "compiler: $(c++ --version | head -1)"
   for p in libgsl-dev libbenchmark-dev gnuplot-nox cmake; do

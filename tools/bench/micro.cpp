@@ -22,6 +22,7 @@ namespace engine = luding::engine;
 namespace {
 
 double min_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+double max_of(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
 
 const lb::Case& case_named(const char* name) {
   static const std::vector<lb::Case> cases = lb::standard_cases();
@@ -98,21 +99,27 @@ void BM_QuasiStaticCurve(benchmark::State& st) {
 }
 BENCHMARK(BM_QuasiStaticCurve)->Unit(benchmark::kMillisecond)->ComputeStatistics("min", min_of);
 
-// engine::sweep over 2000 velocities (kc0 case: no sticking windows, so no serial bisection).
-void BM_Sweep(benchmark::State& st, engine::SolverConfig cfg) {
+// engine::sweep over n velocities 0.01 .. 1 m/s (kc0 case: no sticking windows, so no serial
+// bisection); n = 20000 for exact, 2000 for GSL, so that thread start-up is a small part.
+// Wall time (UseRealTime); the rate of the fastest repetition is the "_max" row of collisions_per_s.
+// The CPU column is the CPU time of the whole process (all threads): on a loaded machine, equal
+// CPU per collision on 1 and 2 threads shows the sweep itself adds no contention.
+void BM_Sweep(benchmark::State& st, engine::SolverConfig cfg, int n) {
   const lb::Case& c = case_named("kc0");
   std::vector<double> v;
-  for (int i = 0; i < 2000; ++i) v.push_back(0.01 * std::pow(100.0, i / 1999.0));
+  for (int i = 0; i < n; ++i) v.push_back(0.01 * std::pow(100.0, i / (n - 1.0)));
   engine::SweepOptions o;
   o.threads = static_cast<unsigned>(st.range(0));
   long collisions = 0;
   for (auto _ : st) collisions += engine::sweep(c.law, c.scene, v, cfg, o).collisions;
   st.counters["collisions_per_s"] = benchmark::Counter(double(collisions), benchmark::Counter::kIsRate);
 }
-BENCHMARK_CAPTURE(BM_Sweep, exact, lb::exact_config())
-    ->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)->ComputeStatistics("min", min_of);
-BENCHMARK_CAPTURE(BM_Sweep, rk8pd_1e-10, lb::gsl_config("rk8pd", 1e-10, 1e-14))
-    ->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)->ComputeStatistics("min", min_of);
+BENCHMARK_CAPTURE(BM_Sweep, exact, lb::exact_config(), 20000)
+    ->Arg(1)->Arg(2)->UseRealTime()->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", min_of)->ComputeStatistics("max", max_of);
+BENCHMARK_CAPTURE(BM_Sweep, rk8pd_1e-10, lb::gsl_config("rk8pd", 1e-10, 1e-14), 2000)
+    ->Arg(1)->Arg(2)->UseRealTime()->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", min_of)->ComputeStatistics("max", max_of);
 
 }  // namespace
 

@@ -34,8 +34,11 @@ std::string style(const std::string& m) {
   return "with linespoints";
 }
 
+// gnuplot work_precision.gp → SVG; gnuplot -e "fmt='png'" work_precision.gp → PNG (pngcairo).
 const char* kHeader =
-    "set terminal svg size 1100,750 dynamic enhanced font 'Helvetica,12' background rgb 'white'\n"
+    "if (!exists('fmt')) fmt = 'svg'\n"
+    "term(w, h, fs) = sprintf(\"set terminal %s size %d,%d %s enhanced font 'Helvetica,%d' background rgb 'white'\", "
+    "fmt eq 'png' ? 'pngcairo' : 'svg', w, h, fmt eq 'png' ? '' : 'dynamic', fs)\n"
     "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset grid\n";
 
 // Aggregated plot: one block per method (complete points only), then the script lines.
@@ -45,16 +48,20 @@ void summary_plot(const std::string& dir, const Summary& s, std::ofstream& gp) {
   std::vector<std::string> methods;
   for (const Aggregate& a : s.aggregates)
     if (std::find(methods.begin(), methods.end(), a.method) == methods.end()) methods.push_back(a.method);
-  gp << "set output 'work_precision.svg'\nset key outside right\n"
-        "set title 'Work-precision, 7 head-on cases (docs/benchmarks.md)'\n"
-        "set xlabel 'time per collision [s], mean over the cases'\n"
+  int head_on = 0;
+  for (const Aggregate& a : s.aggregates) head_on = std::max(head_on, a.cases);
+  gp << "eval term(1100, 750, 12)\nset output 'work_precision.'.fmt\nset key outside right\n"
+        "set title 'Work-precision over " << head_on << " head-on cases (exact: vs closed forms; "
+        "errors of 0 drawn at 1e-17)'\n"
+        "set xlabel '" << (s.cpu_metric ? "CPU" : "wall") << " time per collision [s], mean over the cases'\n"
         "set ylabel 'max relative error in e_n, t_c, {/Symbol d}_{max} over the cases'\nplot ";
   for (std::size_t i = 0; i < methods.size(); ++i) {
     f << "# " << methods[i] << "\n";
+    int n = 0;
     for (const Aggregate& a : s.aggregates)
-      if (a.method == methods[i] && a.complete)
-        f << a.param << " " << a.time_mean << " " << floor_err(a.err_max) << " " << floor_err(a.err_e_max) << "\n";
-    f << "\n\n";
+      if (a.method == methods[i] && a.complete && a.failures == 0)
+        f << a.param << " " << a.time_mean << " " << floor_err(a.err_max) << " " << floor_err(a.err_e_max) << "\n", ++n;
+    f << (n ? "" : "nan nan nan nan\n") << "\n\n";
     gp << (i ? ", \\\n  " : "") << "'work_precision.dat' index " << i << " using 2:3 " << style(methods[i])
        << " title '" << methods[i] << "'";
   }
@@ -64,8 +71,8 @@ void summary_plot(const std::string& dir, const Summary& s, std::ofstream& gp) {
 void cases_plot(const std::string& dir, const std::vector<CaseResult>& cases, bool cpu, std::ofstream& gp) {
   std::ofstream f = open(dir + "/work_precision_cases.dat");
   f << "# param time[s] err err_e   (blocks: case x method)\n";
-  gp << "set output 'work_precision_cases.svg'\nset terminal svg size 1400,1800 dynamic enhanced font 'Helvetica,10'"
-        " background rgb 'white'\nset multiplot layout 4,2\nset key inside top right font ',8'\n"
+  gp << "eval term(1400, 1800, 10)\nset output 'work_precision_cases.'.fmt\n"
+        "set multiplot layout 4,2\nset key inside top right font ',8'\n"
         "set xlabel 'time per collision [s]'\nset ylabel 'relative error (max of e_n, t_c, {/Symbol d}_{max})'\n";
   int block = 0;
   for (const CaseResult& cr : cases) {
@@ -73,9 +80,11 @@ void cases_plot(const std::string& dir, const std::vector<CaseResult>& cases, bo
     const std::vector<std::string> methods = methods_of(cr.points);
     for (std::size_t i = 0; i < methods.size(); ++i, ++block) {
       f << "# " << cr.c.name << " " << methods[i] << "\n";
-      for (const Point& p : cr.points)
-        if (p.run.method == methods[i] && p.ok())
-          f << p.run.param << " " << p.time.cost(cpu) << " " << floor_err(p.err.combined) << " " << floor_err(p.err.e) << "\n";
+      for (const Point& p : cr.points) {
+        if (p.run.method != methods[i] || !p.ok()) continue;
+        const Errors& e = p.run.method == "exact" && cr.closed ? cr.exact_vs_closed : p.err;
+        f << p.run.param << " " << p.time.cost(cpu) << " " << floor_err(e.combined) << " " << floor_err(e.e) << "\n";
+      }
       f << "\n\n";
       gp << (i ? ", \\\n  " : "") << "'work_precision_cases.dat' index " << block << " using 2:3 " << style(methods[i])
          << " title '" << methods[i] << "'";
@@ -95,8 +104,8 @@ void grid_plot(const std::string& dir, const std::vector<GridPoint>& grid, bool 
     if (std::find(methods.begin(), methods.end(), g.method) == methods.end()) methods.push_back(g.method);
     if (std::find(ratios.begin(), ratios.end(), g.kp_ratio) == ratios.end()) ratios.push_back(g.kp_ratio);
   }
-  gp << "set output 'cost_grid.svg'\nset terminal svg size 1500,500 dynamic enhanced font 'Helvetica,11'"
-        " background rgb 'white'\nset multiplot layout 1," << methods.size() << "\nset key inside top left font ',9'\n"
+  gp << "eval term(1500, 500, 11)\nset output 'cost_grid.'.fmt\n"
+        "set multiplot layout 1," << methods.size() << "\nset key inside top left font ',9'\n"
         "set xlabel 'impact velocity v_0 [m/s]'\nset ylabel 'time per collision [s]'\n";
   int block = 0;
   for (const std::string& m : methods) {

@@ -32,8 +32,10 @@ std::vector<Aggregate> aggregate(const std::vector<CaseResult>& cases, bool cpu)
       ++a.cases;
       a.time_mean += p.time.cost(cpu);
       a.time_max = std::max(a.time_max, p.time.cost(cpu));
-      a.err_max = std::max(a.err_max, p.err.combined);
-      a.err_e_max = std::max(a.err_e_max, p.err.e);
+      // The exact solver is its own reference: its error is the one against the closed forms.
+      const Errors& e = p.run.method == "exact" ? cr.exact_vs_closed : p.err;
+      a.err_max = std::max(a.err_max, e.combined);
+      a.err_e_max = std::max(a.err_e_max, e.e);
     }
   }
   std::vector<Aggregate> out;
