@@ -9,3 +9,4 @@ foreach(module model analytic integrate engine fit io cli)
     add_subdirectory(${module})
   endif()
 endforeach()
+add_subdirectory(fuzz)  # fuzz_replay of tests/fuzz/regressions (always); libFuzzer targets with LUDINGCAL_FUZZ=ON + Clang
