@@ -1,5 +1,5 @@
 // What every piece adds to the result, each quantity computed on its own (so that the energy
-// balance impact = rebound + plastic + viscous (+ energy_left) is a real check):
+// balance impact = rebound + plastic + viscous + left is a real check):
 // plastic = ∫ f_hys dδ of the piecewise-linear f_hys, viscous = ∫ γ δ'² dt of the closed form.
 #include <algorithm>
 #include <utility>
@@ -83,7 +83,8 @@ model::CollisionResult Solver::finish(ExactReport& report) {
     res_.trajectory.push_back({t_ * sc_.T, x_ * sc_.D, v_ * sc_.v0,
                                force_si(b_, x_, v_), b_});
   }
-  report.energy_left = left_ * energy;
+  res_.energy.left = left_ * energy;
+  report.energy_left = res_.energy.left;
   report.pieces = pieces_;
   return std::move(res_);
 }
