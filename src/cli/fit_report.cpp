@@ -200,6 +200,7 @@ io::Plot velocity_panel(const io::Target& t, const fit::FitResult& r, const std:
     hi = std::max(hi, x.velocity);
   }
   p.series = {collision_curve(t, r, lo / 1.5, hi * 1.5, time), d};
+  if (time) p.extra.push_back("set format y '%.4g'");
   return p;
 }
 

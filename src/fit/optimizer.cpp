@@ -3,138 +3,25 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <exception>
-#include <nlopt.hpp>
-#include <sstream>
-#include <stdexcept>
+
+#include "fit/nlopt_stage.hpp"
 
 namespace luding::fit {
 
-std::string auto_algorithm() { return "crs2+bobyqa"; }
+std::string auto_algorithm() { return "crs2+neldermead+bobyqa"; }
 
 namespace {
 
-struct Named { const char* name; const char* nlopt_name; nlopt::algorithm alg; bool global; };
-constexpr Named algorithms[] = {
-    {"direct_l", "GN_DIRECT_L", nlopt::GN_DIRECT_L, true},
-    {"direct_l_rand", "GN_DIRECT_L_RAND", nlopt::GN_DIRECT_L_RAND, true},
-    {"direct", "GN_DIRECT", nlopt::GN_DIRECT, true},
-    {"crs2", "GN_CRS2_LM", nlopt::GN_CRS2_LM, true},
-    {"mlsl_lds", "G_MLSL_LDS", nlopt::G_MLSL_LDS, true},
-    {"isres", "GN_ISRES", nlopt::GN_ISRES, true},
-    {"esch", "GN_ESCH", nlopt::GN_ESCH, true},
-    {"sbplx", "LN_SBPLX", nlopt::LN_SBPLX, false},
-    {"bobyqa", "LN_BOBYQA", nlopt::LN_BOBYQA, false},
-    {"neldermead", "LN_NELDERMEAD", nlopt::LN_NELDERMEAD, false},
-    {"cobyla", "LN_COBYLA", nlopt::LN_COBYLA, false},
-    {"praxis", "LN_PRAXIS", nlopt::LN_PRAXIS, false}};
+using detail::Stage;
 
-struct Pipeline { std::vector<Named> global, local; };
-
-Pipeline parse(const std::string& spec) {
-  Pipeline p;
-  std::stringstream in(spec == "auto" ? auto_algorithm() : spec);
-  std::string token;
-  std::string known;
-  for (const Named& n : algorithms) known += std::string(known.empty() ? "" : ", ") + n.name;
-  while (std::getline(in, token, '+')) {
-    const auto* it = std::find_if(std::begin(algorithms), std::end(algorithms),
-                                  [&](const Named& n) { return token == n.name; });
-    if (it == std::end(algorithms))
-      throw std::invalid_argument("optimizer.algorithm: unknown stage '" + token + "' (known: auto, " + known + ")");
-    if (it->global && (!p.local.empty() || !p.global.empty()))
-      throw std::invalid_argument("optimizer.algorithm: a global stage must come first, once: '" + spec + "'");
-    (it->global ? p.global : p.local).push_back(*it);
-  }
-  if (p.global.empty() && p.local.empty())
-    throw std::invalid_argument("optimizer.algorithm: empty");
-  return p;
-}
-
-const char* status_name(nlopt::result r) {
-  switch (r) {
-    case nlopt::SUCCESS: return "success";
-    case nlopt::STOPVAL_REACHED: return "stopval_reached";
-    case nlopt::FTOL_REACHED: return "ftol_reached";
-    case nlopt::XTOL_REACHED: return "xtol_reached";
-    case nlopt::MAXEVAL_REACHED: return "maxeval_reached";
-    case nlopt::MAXTIME_REACHED: return "maxtime_reached";
-    case nlopt::ROUNDOFF_LIMITED: return "roundoff_limited";
-    case nlopt::FORCED_STOP: return "forced_stop";
-    default: return "failure";
-  }
-}
-
-// Carries the objective into NLopt's C callback; no exception crosses it (numerics.md).
-struct Trampoline {
-  Evaluator* eval = nullptr;
-  nlopt::opt* opt = nullptr;
-  std::exception_ptr error;
-  std::vector<std::pair<double, std::vector<double>>>* record = nullptr;  // global stage points
-  std::function<void()> progress;
+struct Start {
+  std::string origin;
+  std::vector<double> u;
 };
 
-double trampoline(const std::vector<double>& x, std::vector<double>& /*grad*/, void* data) {
-  auto* t = static_cast<Trampoline*>(data);
-  if (t->error) return HUGE_VAL;
-  try {
-    const double f = t->eval->objective(x);
-    if (t->record) t->record->emplace_back(f, x);
-    if (t->progress) t->progress();
-    return std::isfinite(f) ? f : HUGE_VAL;
-  } catch (...) {
-    t->error = std::current_exception();
-    t->opt->force_stop();
-    return HUGE_VAL;
-  }
-}
-
-// One NLopt run on the unit cube; roundoff_limited and forced stops are statuses, not errors.
-StageReport run_stage(Evaluator& e, const Named& alg, std::vector<double> u, long budget,
-                      double xtol, const OptimizerOptions& o, Trampoline& t) {
-  const std::size_t n = e.size();
-  nlopt::opt opt(alg.alg, static_cast<unsigned>(n));
-  opt.set_lower_bounds(std::vector<double>(n, 0.0));
-  opt.set_upper_bounds(std::vector<double>(n, 1.0));
-  opt.set_maxeval(static_cast<int>(std::max<long>(budget, 1)));
-  if (alg.alg == nlopt::G_MLSL_LDS) {
-    nlopt::opt sub(nlopt::LN_SBPLX, static_cast<unsigned>(n));
-    sub.set_xtol_abs(1e-6);
-    opt.set_local_optimizer(sub);
-  }
-  if (!alg.global) {
-    opt.set_xtol_abs(xtol);
-    opt.set_initial_step(0.02);
-  }
-  if (alg.global) nlopt::srand(o.seed);
-  t.opt = &opt;
-  opt.set_min_objective(trampoline, &t);
-  const long before = e.evaluations();
-  StageReport r{alg.global ? "global" : "local", alg.nlopt_name, "", 0, "", 0.0, {}};
-  double f = HUGE_VAL;
-  nlopt::result res = nlopt::FAILURE;
-  try {
-    res = opt.optimize(u, f);
-  } catch (const nlopt::roundoff_limited&) {
-    res = nlopt::ROUNDOFF_LIMITED;
-  } catch (const nlopt::forced_stop&) {
-    res = nlopt::FORCED_STOP;
-  } catch (const std::runtime_error&) {
-    res = nlopt::FAILURE;
-  }
-  if (t.error) std::rethrow_exception(t.error);
-  for (double& x : u) x = std::clamp(x, 0.0, 1.0);  // BOBYQA may step out by round-off
-  r.evaluations = e.evaluations() - before;
-  r.status = status_name(res);
-  r.u = u;
-  r.objective = e.evaluate(u).objective;
-  return r;
-}
-
 // Good global points far apart (∞-norm > 0.1 in the unit cube) from each other and from `taken`.
-std::vector<std::vector<double>> distinct_candidates(
-    std::vector<std::pair<double, std::vector<double>>> pts, std::vector<std::vector<double>> taken,
-    std::size_t want) {
+std::vector<std::vector<double>> distinct_candidates(std::vector<std::pair<double, std::vector<double>>> pts,
+                                                     std::vector<std::vector<double>> taken, std::size_t want) {
   std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<std::vector<double>> out;
   for (const auto& [f, u] : pts) {
@@ -152,94 +39,174 @@ std::vector<std::vector<double>> distinct_candidates(
   return out;
 }
 
-// Coordinates within 1e-8 of a bound are tried on it (kc = 0 exactly when the data are
-// cohesionless); the evaluator keeps the point only if it is at least as good.
-void snap_to_bounds(Evaluator& e, const std::function<void()>& progress) {
-  std::vector<double> u = e.best_u();
-  bool moved = false;
-  for (double& x : u) {
-    if (x > 0.0 && x < 1e-8) x = 0.0, moved = true;
-    if (x < 1.0 && x > 1.0 - 1e-8) x = 1.0, moved = true;
+// Halton point `index` (bases 2, 3, 5, ...): deterministic, low-discrepancy restart points.
+std::vector<double> halton(std::size_t dim, unsigned long index) {
+  static constexpr unsigned bases[] = {2, 3, 5, 7, 11, 13, 17, 19};
+  std::vector<double> u(dim);
+  for (std::size_t d = 0; d < dim; ++d) {
+    double f = 1.0, r = 0.0;
+    for (unsigned long i = index; i > 0; i /= bases[d % 8]) {
+      f /= bases[d % 8];
+      r += f * static_cast<double>(i % bases[d % 8]);
+    }
+    u[d] = r;
   }
-  if (!moved) return;
-  e.objective(u, true);
-  if (progress) progress();
+  return u;
 }
 
 bool met_tolerance(const std::string& s) {
   return s == "xtol_reached" || s == "ftol_reached" || s == "success" || s == "roundoff_limited";
 }
 
+class Driver {
+ public:
+  Driver(Evaluator& e, const OptimizerOptions& o) : e_(e), o_(o), pipe_(detail::parse_pipeline(o.algorithm)) {
+    t_.eval = &e_;
+    t_.progress = [this] {
+      if (o_.progress) o_.progress({stage_name_, e_.evaluations(), e_.best_objective()});
+    };
+    start_evals_ = e_.evaluations();
+    s_.algorithm = o.algorithm == "auto" ? auto_algorithm() : o.algorithm;
+  }
+
+  OptimizerSummary run() {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<std::pair<double, std::vector<double>>> global_points;
+    if (!pipe_.global.empty()) global_stage(global_points);
+    if (!pipe_.local.empty()) {
+      const long reserve = o_.repolish ? std::lround(o_.repolish_share * remaining()) : 0;
+      local_starts(starts(global_points), reserve);
+      restarts(reserve);
+      if (o_.repolish && e_.has_best()) repolish();
+    }
+    if (e_.has_best() && remaining() > 0) snap_to_bounds();
+    finish();
+    s_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return s_;
+  }
+
+ private:
+  long remaining() const { return o_.max_evaluations - (e_.evaluations() - start_evals_); }
+
+  StageReport stage(const Stage& st, const std::vector<double>& u, long budget, double xtol, const std::string& origin) {
+    stage_name_ = std::string(st.global ? "global " : "local ") + st.nlopt_name + (origin.empty() ? "" : " from " + origin);
+    StageReport r = detail::run_stage(e_, st, u, budget, xtol, o_, t_);
+    r.origin = origin;
+    s_.stages.push_back(r);
+    return r;
+  }
+
+  void global_stage(std::vector<std::pair<double, std::vector<double>>>& points) {
+    t_.record = &points;
+    const long budget = pipe_.local.empty() ? remaining() : std::lround(o_.global_fraction * remaining());
+    stage(pipe_.global[0], e_.start(), budget, 0.0, "");
+    t_.record = nullptr;
+  }
+
+  // The global best, the given start, then distinct good points of the global stage.
+  std::vector<Start> starts(const std::vector<std::pair<double, std::vector<double>>>& points) const {
+    std::vector<Start> out;
+    if (!pipe_.global.empty() && e_.has_best()) out.push_back({"global_best", e_.best_u()});
+    out.push_back({"start", e_.start()});
+    std::vector<std::vector<double>> taken;
+    for (const auto& st : out) taken.push_back(st.u);
+    const int want = std::max(0, o_.starts - static_cast<int>(out.size()));
+    int k = 2;
+    for (auto& u : distinct_candidates(points, taken, static_cast<std::size_t>(want)))
+      out.push_back({"candidate_" + std::to_string(k++), u});
+    if (out.size() > static_cast<std::size_t>(std::max(1, o_.starts))) out.resize(std::max(1, o_.starts));
+    return out;
+  }
+
+  // The local stages in sequence from u, within `budget` evaluations.
+  void chain(const Start& from, long budget) {
+    const long stop_at = (o_.max_evaluations - remaining()) + budget;
+    std::vector<double> u = from.u;
+    for (std::size_t a = 0; a < pipe_.local.size(); ++a) {
+      const long left = stop_at - (o_.max_evaluations - remaining());
+      if (left <= 0) break;
+      const double xtol = a + 1 == pipe_.local.size() ? o_.xtol : o_.polish_xtol;
+      u = stage(pipe_.local[a], u, left, xtol, from.origin).u;
+    }
+    s_.minima.push_back({from.origin, u, e_.evaluate(u).objective});
+  }
+
+  void local_starts(const std::vector<Start>& starts, long reserve) {
+    for (std::size_t i = 0; i < starts.size() && remaining() > reserve; ++i) {
+      const double share = i == 0 && starts.size() > 1 ? o_.primary_share : 1.0 / double(starts.size() - i);
+      chain(starts[i], std::lround(share * double(remaining() - reserve)));
+    }
+  }
+
+  // While the best fit is implausibly poor (χ² far above its degrees of freedom: the global
+  // stage missed the basin), more local searches from Halton points, as the budget allows.
+  void restarts(long reserve) {
+    const double dof = std::max<double>(1.0, double(e_.problem().residuals.size()) - double(e_.size()));
+    const double poor = dof + 4.0 * std::sqrt(2.0 * dof) + 1.0;
+    const long each = std::max<long>(100, 60 * static_cast<long>(e_.size() + 1));
+    for (int k = 0; k < o_.restarts && remaining() - reserve >= each / 2; ++k) {
+      if (e_.has_best() && e_.best_objective() <= poor) return;
+      const unsigned long index = 1 + 37ul * o_.seed + static_cast<unsigned long>(k);
+      chain({"restart_" + std::to_string(k + 1), halton(e_.size(), index)}, std::min(each, remaining() - reserve));
+    }
+  }
+
+  // From the best point, a fresh Nelder–Mead simplex (it steps across the kinks where a datum
+  // starts or stops sticking, which can stall a quadratic model), then the last local stage.
+  void repolish() {
+    std::vector<double> u = e_.best_u();
+    const Stage& nm = detail::stage_named("neldermead");
+    for (const Stage* st : std::initializer_list<const Stage*>{&nm, &pipe_.local.back()}) {
+      if (remaining() <= 1) return;  // one evaluation stays for snap_to_bounds
+      u = stage(*st, u, remaining() - 1, st == &nm ? o_.polish_xtol : o_.xtol, "repolish").u;
+    }
+  }
+
+  // Coordinates within 1e-8 of a bound are tried on it (kc = 0 exactly when the data are
+  // cohesionless); the evaluator keeps the point only if it is at least as good.
+  void snap_to_bounds() {
+    std::vector<double> u = e_.best_u();
+    bool moved = false;
+    for (double& x : u) {
+      if (x > 0.0 && x < 1e-8) x = 0.0, moved = true;
+      if (x < 1.0 && x > 1.0 - 1e-8) x = 1.0, moved = true;
+    }
+    if (!moved) return;
+    e_.objective(u, true);
+    t_.progress();
+  }
+
+  // Converged: a local stage that met its tolerance ended at the best objective (to 1e-9
+  // relative), so the best point is a confirmed local minimum; the status is that stage's.
+  void finish() {
+    s_.evaluations = e_.evaluations() - start_evals_;
+    if (e_.has_best()) {
+      s_.u_best = e_.best_u();
+      s_.objective = e_.best_objective();
+    }
+    const double tol = 1e-9 * (1.0 + std::fabs(s_.objective));
+    const StageReport *confirmed = nullptr, *lowest = nullptr;
+    for (const auto& st : s_.stages) {
+      if (st.role != "local") continue;
+      if (e_.has_best() && met_tolerance(st.status) && st.objective <= s_.objective + tol) confirmed = &st;
+      if (!lowest || st.objective <= lowest->objective) lowest = &st;
+    }
+    const StageReport* pick = confirmed ? confirmed : lowest ? lowest : s_.stages.empty() ? nullptr : &s_.stages.back();
+    if (pick) s_.status = pick->status;
+    s_.converged = confirmed != nullptr;
+  }
+
+  Evaluator& e_;
+  const OptimizerOptions& o_;
+  detail::Pipeline pipe_;
+  detail::Trampoline t_;
+  OptimizerSummary s_;
+  std::string stage_name_;
+  long start_evals_ = 0;
+};
+
 }  // namespace
 
-OptimizerSummary minimize(Evaluator& e, const OptimizerOptions& o) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const Pipeline pipe = parse(o.algorithm);
-  OptimizerSummary s;
-  s.algorithm = o.algorithm == "auto" ? auto_algorithm() : o.algorithm;
-  std::string stage_name;
-  Trampoline t;
-  t.eval = &e;
-  t.progress = [&] {
-    if (o.progress) o.progress({stage_name, e.evaluations(), e.best_objective()});
-  };
-  const long start_evals = e.evaluations();
-  auto remaining = [&] { return o.max_evaluations - (e.evaluations() - start_evals); };
-
-  std::vector<std::pair<std::string, std::vector<double>>> starts;
-  std::vector<std::pair<double, std::vector<double>>> global_points;
-  if (!pipe.global.empty()) {
-    stage_name = std::string("global ") + pipe.global[0].nlopt_name;
-    t.record = &global_points;
-    const long budget = pipe.local.empty() ? remaining() : std::lround(o.global_fraction * remaining());
-    s.stages.push_back(run_stage(e, pipe.global[0], e.start(), budget, 0.0, o, t));
-    t.record = nullptr;
-    if (e.has_best()) starts.emplace_back("global_best", e.best_u());
-  }
-  starts.emplace_back("start", e.start());
-  std::vector<std::vector<double>> taken;
-  for (const auto& st : starts) taken.push_back(st.second);
-  const std::size_t extra = static_cast<std::size_t>(std::max(0, o.starts - static_cast<int>(starts.size())));
-  int k = 2;
-  for (auto& u : distinct_candidates(global_points, taken, extra))
-    starts.emplace_back("candidate_" + std::to_string(k++), u);
-  if (starts.size() > static_cast<std::size_t>(std::max(1, o.starts))) starts.resize(std::max(1, o.starts));
-
-  for (std::size_t i = 0; i < starts.size() && !pipe.local.empty() && remaining() > 0; ++i) {
-    std::vector<double> u = starts[i].second;
-    const double share = i == 0 && starts.size() > 1 ? o.primary_share : 1.0 / double(starts.size() - i);
-    const long stop_at = o.max_evaluations - remaining() + std::lround(share * remaining());
-    for (std::size_t a = 0; a < pipe.local.size(); ++a) {
-      const Named& alg = pipe.local[a];
-      const long budget = stop_at - (o.max_evaluations - remaining());
-      if (budget <= 0) break;
-      stage_name = std::string("local ") + alg.nlopt_name + " from " + starts[i].first;
-      const double xtol = a + 1 == pipe.local.size() ? o.xtol : o.polish_xtol;
-      StageReport r = run_stage(e, alg, u, budget, xtol, o, t);
-      r.origin = starts[i].first;
-      u = r.u;
-      s.stages.push_back(r);
-    }
-    s.minima.push_back({starts[i].first, u, e.evaluate(u).objective});
-  }
-
-  if (e.has_best() && remaining() > 0) snap_to_bounds(e, t.progress);
-  s.evaluations = e.evaluations() - start_evals;
-  if (e.has_best()) {
-    s.u_best = e.best_u();
-    s.objective = e.best_objective();
-  }
-  // Converged: the chain that ends closest to the best point met its tolerance at its last stage.
-  const StageReport* best_stage = nullptr;
-  for (const auto& st : s.stages)
-    if (st.role == "local" && (!best_stage || st.objective <= best_stage->objective)) best_stage = &st;
-  if (!best_stage && !s.stages.empty()) best_stage = &s.stages.back();
-  if (best_stage) {
-    s.status = best_stage->status;
-    s.converged = e.has_best() && met_tolerance(best_stage->status) && best_stage->role == "local";
-  }
-  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return s;
-}
+OptimizerSummary minimize(Evaluator& e, const OptimizerOptions& o) { return Driver(e, o).run(); }
 
 }  // namespace luding::fit

@@ -23,11 +23,15 @@ struct OptimizerOptions {
   std::string algorithm = "auto";
   long max_evaluations = 4000;       // objective calls over all stages
   unsigned seed = 1;                 // nlopt::srand before every stochastic stage
-  double global_fraction = 0.5;      // share of the budget for the global stage
+  double global_fraction = 0.3;      // share of the budget for the global stage
+  int population_per_dim = 40;       // global population 40 (n + 1) (0: NLopt's default, 10 (n + 1))
   int starts = 3;                    // local starts: global best, the given start, other minima
   double xtol = 1e-10;               // last local stage's stop: step in unit-cube coordinates
   double polish_xtol = 1e-6;         // earlier local stages (they only have to reach the basin)
   double primary_share = 2.0 / 3.0;  // of the local budget for the first start (global best)
+  int restarts = 10;                 // more local searches while the best χ² is implausibly high
+  bool repolish = true;              // then Nelder–Mead + the last local stage from the best point
+  double repolish_share = 0.15;      // of the budget left after the global stage, kept for it
   std::function<void(const Progress&)> progress;  // optional
 };
 

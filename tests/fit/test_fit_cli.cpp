@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "cli/cmd_fit.hpp"
 #include "cli/cmd_synth.hpp"
@@ -93,4 +94,107 @@ TEST_CASE("benchmark: 4 parameters, 12 restitution + 4 pull-off targets in under
   WARN("fit-sticking-window: " << r.evaluations << " evaluations + " << r.uncertainty.evaluations
                                 << " for the Jacobian, " << s << " s wall");
   CHECK(s < 1.0);
+}
+
+TEST_CASE("robustness study on the engine: worked examples x seeds x pipelines", "[.study]") {
+  // Success: the objective within 1e-6 (relative) + 1e-9 of a local polish started at the truth.
+  const char* env = std::getenv("ALGS");
+  std::vector<std::string> algs;
+  std::stringstream in(env ? env : "crs2+bobyqa,direct_l+bobyqa,mlsl_lds+bobyqa,isres+bobyqa,direct_l+neldermead+bobyqa,crs2+sbplx,crs2+neldermead+bobyqa");
+  for (std::string a; std::getline(in, a, ',');) algs.push_back(a);
+  const int seeds = std::getenv("SEEDS") ? std::atoi(std::getenv("SEEDS")) : 10;
+  const long budget = std::getenv("BUDGET") ? std::atol(std::getenv("BUDGET")) : 4000;
+  for (const char* name : kExamples)
+    for (bool noise : {false, true}) {
+      const json spec = io::read_json_file(case_file(std::string(name) + ".synth.json"));
+      std::vector<io::Target> data;
+      for (int s = 1; s <= seeds; ++s) data.push_back(io::parse_target(cli::synthesize(spec, noise, 100 + s)));
+      std::vector<double> ref;
+      for (const auto& t : data) {
+        fit::Problem p = cli::build_problem(t);
+        for (auto& f : p.free) f.start = t.truth.at(fit::param_symbol(f.param)).get<double>();
+        fit::FitOptions o;
+        o.optimizer.algorithm = "bobyqa";
+        ref.push_back(fit::fit(p, o).objective);
+      }
+      // Best known per data set: over the reference and every pipeline (noisy data have several
+      // nearby minima at the sticking kinks); success = within Δχ² ≤ 0.01 of it.
+      std::vector<std::vector<double>> obj(algs.size(), std::vector<double>(seeds));
+      std::vector<long> evals(algs.size(), 0);
+      std::vector<double> secs(algs.size(), 0.0);
+      for (std::size_t a = 0; a < algs.size(); ++a)
+        for (int s = 0; s < seeds; ++s) {
+          fit::FitOptions o = cli::fit_options(data[s].optimizer);
+          o.optimizer.algorithm = algs[a];
+          o.optimizer.max_evaluations = budget;
+          o.optimizer.seed = static_cast<unsigned>(s + 1);
+          if (std::getenv("FRACTION")) o.optimizer.global_fraction = std::atof(std::getenv("FRACTION"));
+          if (std::getenv("POP")) o.optimizer.population_per_dim = std::atoi(std::getenv("POP"));
+          const auto t0 = std::chrono::steady_clock::now();
+          const fit::FitResult r = fit::fit(cli::build_problem(data[s]), o);
+          secs[a] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          obj[a][s] = r.objective;
+          evals[a] += r.evaluations;
+          ref[s] = std::min(ref[s], r.objective);
+        }
+      for (std::size_t a = 0; a < algs.size(); ++a) {
+        int ok = 0;
+        std::string gaps;
+        for (int s = 0; s < seeds; ++s) {
+          ok += obj[a][s] <= ref[s] + 0.01;
+          if (obj[a][s] > ref[s] + 0.01) gaps += " " + std::to_string(s + 1) + ":+" + std::to_string(obj[a][s] - ref[s]);
+        }
+        const std::string& alg = algs[a];
+        const double ms = 1e3 * secs[a] / seeds;
+        const double mean_evals = evals[a] / double(seeds);
+        std::printf("%-22s noise %-3s %-28s ok %2d/%d  mean evals %5.0f  mean ms %6.1f  misses (seed:+chi2)%s\n", name,
+                    noise ? "on" : "off", alg.c_str(), ok, seeds, mean_evals, ms, gaps.c_str());
+      }
+    }
+}
+
+TEST_CASE("stage detail of one engine fit", "[.detail]") {
+  const std::string name = std::getenv("CASE") ? std::getenv("CASE") : "fit-noisy";
+  const int s = std::getenv("SEED") ? std::atoi(std::getenv("SEED")) : 1;
+  const bool noise = !std::getenv("NOISE_OFF");
+  const json spec = io::read_json_file(case_file(name + ".synth.json"));
+  const io::Target t = io::parse_target(cli::synthesize(spec, noise, 100 + s));
+  fit::FitOptions o = cli::fit_options(t.optimizer);
+  if (std::getenv("ALG")) o.optimizer.algorithm = std::getenv("ALG");
+  o.optimizer.seed = static_cast<unsigned>(s);
+  const fit::FitResult r = fit::fit(cli::build_problem(t), o);
+  std::printf("objective %.10g converged %d\n", r.objective, r.converged);
+  for (const auto& st : r.optimizer.stages)
+    std::printf("  %-6s %-14s %-12s evals %5ld  status %-16s f %.6e\n", st.role.c_str(), st.algorithm.c_str(),
+                st.origin.c_str(), st.evaluations, st.status.c_str(), st.objective);
+  fit::Problem p = cli::build_problem(t);
+  for (auto& f : p.free) f.start = t.truth.at(fit::param_symbol(f.param)).get<double>();
+  o.optimizer.algorithm = "bobyqa";
+  const fit::FitResult ref = fit::fit(p, o);
+  std::printf("reference from truth: %.10g\n", ref.objective);
+  for (std::size_t i = 0; i < r.values.size(); ++i) std::printf("  %g vs ref %g\n", r.values[i], ref.values[i]);
+  for (const auto& w : r.warnings) std::printf("  warning: %s\n", w.c_str());
+}
+
+TEST_CASE("2 sigma coverage on the engine, worked examples re-synthesised with other seeds", "[.coverage]") {
+  const int reps = std::getenv("REPS") ? std::atoi(std::getenv("REPS")) : 50;
+  for (const char* name : kExamples) {
+    const json spec = io::read_json_file(case_file(std::string(name) + ".synth.json"));
+    int in1 = 0, in2 = 0, all2 = 0, n = 0;
+    for (int s = 1; s <= reps; ++s) {
+      const io::Target t = io::parse_target(cli::synthesize(spec, true, 5000 + s));
+      const fit::FitResult r = fit::fit(cli::build_problem(t), cli::fit_options(t.optimizer));
+      bool every = true;
+      for (std::size_t i = 0; i < r.params.size(); ++i) {
+        const double d = std::fabs(r.values[i] - t.truth.at(fit::param_symbol(r.params[i])).get<double>());
+        in1 += d <= r.uncertainty.std[i];
+        in2 += d <= 2 * r.uncertainty.std[i];
+        every &= d <= 2 * r.uncertainty.std[i];
+        ++n;
+      }
+      all2 += every;
+    }
+    std::printf("%-22s %d replicates: 1 sigma %.3f, 2 sigma %.3f (per parameter); all four within 2 sigma %.3f\n", name,
+                reps, in1 / double(n), in2 / double(n), all2 / double(reps));
+  }
 }

@@ -65,6 +65,7 @@ TEST_CASE("optimizer robustness study", "[.study]") {
         o.optimizer.max_evaluations = std::atol(b.c_str());
         if (std::getenv("STARTS")) o.optimizer.starts = std::atoi(std::getenv("STARTS"));
         if (std::getenv("FRACTION")) o.optimizer.global_fraction = std::atof(std::getenv("FRACTION"));
+        if (std::getenv("POP")) o.optimizer.population_per_dim = std::atoi(std::getenv("POP"));
         const auto t0 = std::chrono::steady_clock::now();
         const FitResult r = fit(synthetic::problem(ex, false), o);
         secs += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
