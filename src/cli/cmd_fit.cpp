@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 
 #include "fit/targets.hpp"
 #include "fit_report.hpp"
@@ -88,6 +89,9 @@ std::function<void(const fit::Progress&)> progress_printer(const OutputOptions& 
 
 int run_fit(const FitCommandOptions& o) {
   return guarded([&] {
+    const std::string ext = o.out.plot.size() >= 4 ? o.out.plot.substr(o.out.plot.size() - 4) : "";
+    if (!o.out.plot.empty() && ext != ".svg" && ext != ".png")
+      throw std::invalid_argument("--plot: file must end in .svg or .png, got " + o.out.plot);
     io::Target t = io::load_target(o.target_file);
     apply(o.solver, t.c);
     if (o.algorithm) t.optimizer.algorithm = *o.algorithm;

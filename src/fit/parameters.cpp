@@ -127,7 +127,7 @@ double Coordinate::dx_du(double u) const {
 }
 
 double repair_kp(model::LawParams& law) {
-  const double floor = law.k1 * (1.0 + 1e-9);
+  const double floor = law.k1 * (1.0 + 1e-6);
   if (law.kp >= floor) return 0.0;
   const double violation = std::log(floor / law.kp);
   law.kp = floor;

@@ -59,7 +59,8 @@ class Coordinate {
 };
 
 // kp > k1 is the one constraint between parameters (model.md §2). Returns the violation
-// ln(k1 (1 + 1e-9) / kp) > 0 and moves kp onto the feasible side, or returns 0.
+// ln(k1 (1 + 1e-6) / kp) > 0 and moves kp onto the feasible side, or returns 0. (1e-6, not less:
+// a line that close to k1 is still well conditioned for every engine.)
 double repair_kp(model::LawParams& law);
 
 }  // namespace luding::fit

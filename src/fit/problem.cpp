@@ -94,7 +94,7 @@ Point Evaluator::evaluate(const std::vector<double>& u) const {
     pt.weighted.push_back(w);
     pt.chi2 += w * w;
   }
-  // kp ≤ k1 is evaluated at the repaired kp = k1 (1 + 1e-9) plus a penalty that grows linearly
+  // kp ≤ k1 is evaluated at the repaired kp = k1 (1 + 1e-6) plus a penalty that grows linearly
   // with the violation, so the objective is continuous across the constraint and points back.
   pt.objective = pt.chi2 + 100.0 * (1.0 + pt.chi2) * pt.violation;
   return pt;

@@ -48,6 +48,37 @@ TEST_CASE("worked examples: noise-free synthetic data are recovered to 1e-6", "[
   }
 }
 
+TEST_CASE("f0 free and damping that follows k1: noise-free data recovered", "[fit_cli]") {
+  // Two 1 mm spheres; truth k1 = 1000, kp/k1 = 5, kc/k1 = 0.5, φf = 0.05. (a) f0 = −2 mN free,
+  // with the non-contact zone of cdf = 1.01 (eq. 8); (b) coefficientRestitution = 0.8 fixed:
+  // γ_n follows the fitted k1 through eq. (10), kp stays a ratio to k1.
+  json spec = json::parse(R"({"case": {"bodies": [{"radius": 1e-3, "density": 2000}, {"radius": 1e-3, "density": 2000}],
+      "contact": {"elasticStiffness": 1000, "coefficientMaxElasticStiffness": 5, "coefficientAdhesionStiffness": 0.5,
+                  "coefficientPlasticityDepth": 0.05, "pullOffForce": -2e-3, "contact_distance_factor": 1.01}},
+    "free": {"k1": [100, 1e5], "kp": [1.01e2, 1e7], "kc": [0, 1e5], "phi_f": [1e-4, 0.5], "f0": [-0.01, 0]},
+    "optimizer": {"max_evaluations": 6000},
+    "synth": {"seed": 3, "restitution": {"velocities": {"from": 0.05, "to": 3, "count": 14}, "sigma": 0.005},
+              "pull_off": {"preload_forces": [0.005, 0.02, 0.05, 0.1], "relative_sigma": 0.01}}})");
+  SECTION("f0") {
+    const io::Target t = io::parse_target(cli::synthesize(spec, false));
+    const fit::FitResult r = fit::fit(cli::build_problem(t), cli::fit_options(t.optimizer));
+    CHECK(r.params.size() == 5);
+    CHECK(max_truth_error(t, r) <= 1e-6);
+  }
+  SECTION("damping") {
+    spec["case"]["contact"].erase("pullOffForce");
+    spec["case"]["contact"]["coefficientRestitution"] = 0.8;
+    spec["free"].erase("f0");
+    spec["free"].erase("kp");  // kp = 5 k1 follows the fitted k1
+    const io::Target t = io::parse_target(cli::synthesize(spec, false));
+    REQUIRE(t.kp_ratio == 5);
+    REQUIRE(t.restitution_coefficient == 0.8);
+    const fit::FitResult r = fit::fit(cli::build_problem(t), cli::fit_options(t.optimizer));
+    CHECK(max_truth_error(t, r) <= 1e-6);
+    CHECK(r.law.kp == 5 * r.law.k1);
+  }
+}
+
 TEST_CASE("checked-in TARGET files are exactly what `ludingcal synth` makes of their SPEC", "[fit_cli]") {
   // Regenerate: ludingcal synth cases/NAME.synth.json -o cases/NAME.json (never hand-edit).
   for (const char* name : kExamples) {

@@ -72,7 +72,7 @@ TEST_CASE("kp <= k1 is repaired onto the feasible side and measured", "[paramete
   law.k1 = 100;
   law.kp = 50;
   const double v = repair_kp(law);
-  CHECK_THAT(v, WithinRel(std::log(2.0 * (1 + 1e-9)), 1e-12));  // ln(k1 (1 + 1e-9) / kp)
+  CHECK_THAT(v, WithinRel(std::log(2.0 * (1 + 1e-6)), 1e-12));  // ln(k1 (1 + 1e-6) / kp)
   CHECK(law.kp > law.k1);
   law.kp = 500;
   CHECK(repair_kp(law) == 0.0);
