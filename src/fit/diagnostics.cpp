@@ -134,49 +134,52 @@ std::vector<std::string> reachability_warnings(const Problem& p) {
   return w;
 }
 
-std::vector<std::string> fit_warnings(const Evaluator& e, const std::vector<double>& u,
-                                      const OptimizerSummary& s, const Uncertainty& unc,
-                                      long max_evaluations) {
-  std::vector<std::string> w;
-  const auto params = params_of(e);
-  const auto x = e.physical(u);
-  for (const auto& d : unc.degeneracies) w.push_back(degeneracy_warning(e, u, d));
+namespace {
+
+void correlation_warnings(const std::vector<Param>& params, const Uncertainty& unc, std::vector<std::string>& w) {
   for (std::size_t i = 0; i < params.size(); ++i)
     for (std::size_t j = i + 1; j < params.size(); ++j)
       if (std::fabs(unc.correlation[i][j]) > 0.99)
         w.push_back(std::string("strongly correlated: ") + param_symbol(params[i]) + " and " +
                     param_symbol(params[j]) + " (correlation " + num(unc.correlation[i][j], 5) +
                     "): only a combination of them is well determined");
-  for (std::size_t i = 0; i < params.size(); ++i) {
+}
+
+void bound_warnings(const Evaluator& e, const std::vector<double>& u, std::vector<std::string>& w) {
+  const auto x = e.physical(u);
+  for (std::size_t i = 0; i < u.size(); ++i) {
     const Coordinate& c = e.coordinates()[i];
+    const std::string sym = param_symbol(c.param());
     if (u[i] < 1e-6 || u[i] > 1.0 - 1e-6)
-      w.push_back(std::string("on bound: ") + param_symbol(params[i]) + " = " + num(x[i], 8) +
-                  " is at its " + (u[i] < 0.5 ? "lower" : "upper") + " bound (free." +
-                  param_symbol(params[i]) + " = [" + num(c.lo(), 6) + ", " + num(c.hi(), 6) +
+      w.push_back("on bound: " + sym + " = " + num(x[i], 8) + " is at its " + (u[i] < 0.5 ? "lower" : "upper") +
+                  " bound (free." + sym + " = [" + num(c.lo(), 6) + ", " + num(c.hi(), 6) +
                   "]); its uncertainty assumes the bound is not active");
   }
-  if (unc.dof > 0 && unc.reduced_chi2 > std::max(2.0, 1.0 + 4.0 * std::sqrt(2.0 / unc.dof))) {
-    const Point pt = e.evaluate(u);
-    std::vector<std::size_t> order(pt.weighted.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return std::fabs(pt.weighted[a]) > std::fabs(pt.weighted[b]); });
-    std::string worst;
-    for (std::size_t k = 0; k < std::min<std::size_t>(3, order.size()); ++k) {
-      const Datum& d = e.problem().residuals[order[k]]->datum();
-      worst += (k ? ", " : "") + d.target + "[" + std::to_string(d.index) + "] (measured " +
-               num(d.measured, 6) + ", model " + num(pt.model[order[k]], 6) + ", " +
-               num(pt.weighted[order[k]], 3) + " sigma)";
-    }
-    w.push_back("poor fit: reduced chi^2 = " + num(unc.reduced_chi2) + " with " +
-                std::to_string(unc.dof) + " degrees of freedom (contradictory data, too small sigmas, "
-                "or a model that cannot follow them); worst: " + worst);
+}
+
+// reduced χ² > max(2, 1 + 4 √(2/dof)): four standard deviations of χ²/dof above 1.
+void poor_fit_warning(const Evaluator& e, const std::vector<double>& u, const Uncertainty& unc,
+                      std::vector<std::string>& w) {
+  if (!(unc.dof > 0 && unc.reduced_chi2 > std::max(2.0, 1.0 + 4.0 * std::sqrt(2.0 / unc.dof)))) return;
+  const Point pt = e.evaluate(u);
+  std::vector<std::size_t> order(pt.weighted.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return std::fabs(pt.weighted[a]) > std::fabs(pt.weighted[b]); });
+  std::string worst;
+  for (std::size_t k = 0; k < std::min<std::size_t>(3, order.size()); ++k) {
+    const Datum& d = e.problem().residuals[order[k]]->datum();
+    worst += (k ? ", " : "") + d.target + "[" + std::to_string(d.index) + "] (measured " + num(d.measured, 6) +
+             ", model " + num(pt.model[order[k]], 6) + ", " + num(pt.weighted[order[k]], 3) + " sigma)";
   }
-  if (!s.converged)
-    w.push_back("not converged: the optimizer stopped with status " + s.status +
-                (s.evaluations >= max_evaluations ? " after the whole budget (optimizer.max_evaluations = " +
-                 std::to_string(max_evaluations) + ")" : std::string()));
-  // Local searches from the other starts: an equally good fit elsewhere means the data do not
-  // pin the parameters down; worse minima mean the landscape is multimodal.
+  w.push_back("poor fit: reduced chi^2 = " + num(unc.reduced_chi2) + " with " + std::to_string(unc.dof) +
+              " degrees of freedom (contradictory data, too small sigmas, or a model that cannot follow them); worst: " +
+              worst);
+}
+
+// Local searches from the other starts: an equally good fit elsewhere means the data do not pin
+// the parameters down; worse minima mean the landscape is multimodal.
+void start_warnings(const Evaluator& e, const std::vector<double>& u, const OptimizerSummary& s,
+                    const Uncertainty& unc, std::vector<std::string>& w) {
   std::string worse;
   int n_worse = 0;
   for (const auto& m : s.minima) {
@@ -190,11 +193,10 @@ std::vector<std::string> fit_warnings(const Evaluator& e, const std::vector<doub
     const auto xm = e.physical(m.u);
     std::string at;
     for (std::size_t i = 0; i < xm.size(); ++i)
-      at += (i ? ", " : "") + std::string(param_symbol(params[i])) + " = " + num(xm[i], 6);
+      at += (i ? ", " : "") + std::string(param_symbol(e.coordinates()[i].param())) + " = " + num(xm[i], 6);
     if (m.objective - s.objective < 1.0) {
-      w.push_back("starts disagree: the local search from " + m.origin +
-                  " ends at an equally good fit (objective " + num(m.objective, 6) +
-                  ") at different parameters (" + at + "): the data do not pin them down");
+      w.push_back("starts disagree: the local search from " + m.origin + " ends at an equally good fit (objective " +
+                  num(m.objective, 6) + ") at different parameters (" + at + "): the data do not pin them down");
     } else {
       ++n_worse;
       worse += (worse.empty() ? "" : "; ") + m.origin + ": objective " + num(m.objective, 6) + " at " + at;
@@ -202,8 +204,26 @@ std::vector<std::string> fit_warnings(const Evaluator& e, const std::vector<doub
   }
   if (n_worse > 0)
     w.push_back("local minima: " + std::to_string(n_worse) + " of " + std::to_string(s.minima.size()) +
-                " local searches ended in worse minima than the best (objective " + num(s.objective, 6) +
-                "): " + worse + "; the result relies on the global stage and the multi-start");
+                " local searches ended in worse minima than the best (objective " + num(s.objective, 6) + "): " +
+                worse + "; the result relies on the global stage and the multi-start");
+}
+
+}  // namespace
+
+std::vector<std::string> fit_warnings(const Evaluator& e, const std::vector<double>& u,
+                                      const OptimizerSummary& s, const Uncertainty& unc,
+                                      long max_evaluations) {
+  std::vector<std::string> w;
+  for (const auto& d : unc.degeneracies) w.push_back(degeneracy_warning(e, u, d));
+  correlation_warnings(params_of(e), unc, w);
+  bound_warnings(e, u, w);
+  poor_fit_warning(e, u, unc, w);
+  if (!s.converged)
+    w.push_back("not converged: the optimizer stopped with status " + s.status +
+                (s.evaluations >= max_evaluations
+                     ? " after the whole budget (optimizer.max_evaluations = " + std::to_string(max_evaluations) + ")"
+                     : std::string()));
+  start_warnings(e, u, s, unc, w);
   return w;
 }
 

@@ -73,75 +73,95 @@ Degeneracy exponents(const Evaluator& e, const std::vector<double>& u, const Eig
 
 }  // namespace
 
-Uncertainty analyse(const Evaluator& e, const std::vector<double>& u, const UncertaintyOptions& o) {
-  Uncertainty out;
-  out.step = o.step;
-  const Eigen::MatrixXd J = jacobian(e, u, o.step, out.evaluations);
-  const auto n = J.cols();
-  out.jacobian = to_rows(J);
-  out.chi2 = e.evaluate(u).chi2;
-  out.dof = static_cast<int>(J.rows() - n);
-  out.reduced_chi2 = out.dof > 0 ? out.chi2 / out.dof : NAN;
-  out.scaled = out.dof > 0;
+namespace {
 
-  // Column-normalised J is invariant to the units and scale of each coordinate: its singular
-  // values measure collinearity (identifiability), not sensitivity.
-  const Eigen::VectorXd norm = J.colwise().norm().transpose();
-  const double biggest = norm.size() ? norm.maxCoeff() : 0.0;
-  std::vector<int> cols;
-  std::vector<bool> undetermined(n, false);
+// The sensitive columns, normalised, with the pseudo-inverse of their JᵀJ over the
+// non-degenerate singular directions (Cn), and what is undetermined.
+struct Spectrum {
+  Eigen::VectorXd norm;           // column norms of J
+  std::vector<int> cols;          // columns with an influence (norm > 1e-10 max)
+  Eigen::MatrixXd Cn;             // (JnᵀJn)⁺ on those columns
+  std::vector<bool> undetermined;
+};
+
+// Column-normalised J is invariant to the units and scale of each coordinate: its singular
+// values measure collinearity (identifiability), not sensitivity.
+Spectrum spectrum(const Evaluator& e, const std::vector<double>& u, const Eigen::MatrixXd& J,
+                  const UncertaintyOptions& o, Uncertainty& out) {
+  const auto n = J.cols();
+  Spectrum sp{J.colwise().norm().transpose(), {}, {}, std::vector<bool>(n, false)};
+  const double biggest = n ? sp.norm.maxCoeff() : 0.0;
   for (Eigen::Index j = 0; j < n; ++j) {
-    if (norm(j) > 1e-10 * biggest && norm(j) > 0.0) {
-      cols.push_back(static_cast<int>(j));
-    } else {
-      undetermined[j] = true;
-      Degeneracy d;
-      d.direction.assign(n, 0.0);
-      d.direction[j] = 1.0;
-      d.single = true;
-      out.degeneracies.push_back(d);
+    if (sp.norm(j) > 1e-10 * biggest && sp.norm(j) > 0.0) {
+      sp.cols.push_back(static_cast<int>(j));
+      continue;
     }
+    sp.undetermined[j] = true;
+    Degeneracy d;
+    d.direction.assign(n, 0.0);
+    d.direction[j] = 1.0;
+    d.single = true;
+    out.degeneracies.push_back(d);
   }
-  const auto k = static_cast<Eigen::Index>(cols.size());
+  const auto k = static_cast<Eigen::Index>(sp.cols.size());
+  sp.Cn = Eigen::MatrixXd::Zero(k, k);
+  if (k == 0) return sp;
   Eigen::MatrixXd Jn(J.rows(), k);
-  for (Eigen::Index c = 0; c < k; ++c) Jn.col(c) = J.col(cols[c]) / norm(cols[c]);
-  Eigen::MatrixXd Cn = Eigen::MatrixXd::Zero(k, k);
-  if (k > 0) {
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jn, Eigen::ComputeFullV);
-    const Eigen::VectorXd s = svd.singularValues();
-    const Eigen::MatrixXd& V = svd.matrixV();
-    const double smax = s.size() ? s(0) : 0.0;
-    for (Eigen::Index i = 0; i < k; ++i) {
-      const double rel = (i < s.size() && smax > 0.0) ? s(i) / smax : 0.0;
-      out.singular_values.push_back(rel);
-      if (rel < o.degenerate_below) {
-        Degeneracy d = exponents(e, u, V.col(i), norm, cols, rel);
-        for (std::size_t j = 0; j < d.direction.size(); ++j)
-          if (std::fabs(d.direction[j]) > 1e-3) undetermined[j] = true;
-        out.degeneracies.push_back(d);
-      } else {
-        Cn += V.col(i) * V.col(i).transpose() / (s(i) * s(i));  // pseudo-inverse of JnᵀJn
-      }
+  for (Eigen::Index c = 0; c < k; ++c) Jn.col(c) = J.col(sp.cols[c]) / sp.norm(sp.cols[c]);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jn, Eigen::ComputeFullV);
+  const Eigen::VectorXd sv = svd.singularValues();
+  const double smax = sv.size() ? sv(0) : 0.0;
+  for (Eigen::Index i = 0; i < k; ++i) {
+    const double rel = (i < sv.size() && smax > 0.0) ? sv(i) / smax : 0.0;  // fewer data than columns: 0
+    out.singular_values.push_back(rel);
+    const auto v = svd.matrixV().col(i);
+    if (rel >= o.degenerate_below) {
+      sp.Cn += v * v.transpose() / (sv(i) * sv(i));
+      continue;
     }
+    Degeneracy d = exponents(e, u, v, sp.norm, sp.cols, rel);
+    for (std::size_t j = 0; j < d.direction.size(); ++j)
+      if (std::fabs(d.direction[j]) > 1e-3) sp.undetermined[j] = true;
+    out.degeneracies.push_back(d);
   }
-  // Back to physical units: C_x = D N⁻¹ Cn N⁻¹ D, D = dx/du, N = column norms.
+  return sp;
+}
+
+// Back to physical units: C_x = D N⁻¹ Cn N⁻¹ D, D = dx/du, N = column norms; correlations before
+// the χ² scaling (a perfect fit, χ² = 0, keeps them), std after.
+void covariance(const Evaluator& e, const std::vector<double>& u, const Spectrum& sp, Uncertainty& out) {
+  const auto n = static_cast<Eigen::Index>(u.size());
+  const auto k = static_cast<Eigen::Index>(sp.cols.size());
   Eigen::MatrixXd C = Eigen::MatrixXd::Zero(n, n);
   for (Eigen::Index a = 0; a < k; ++a)
     for (Eigen::Index b = 0; b < k; ++b) {
-      const int i = cols[a], j = cols[b];
-      C(i, j) = Cn(a, b) / (norm(i) * norm(j)) * e.coordinates()[i].dx_du(u[i]) *
+      const int i = sp.cols[a], j = sp.cols[b];
+      C(i, j) = sp.Cn(a, b) / (sp.norm(i) * sp.norm(j)) * e.coordinates()[i].dx_du(u[i]) *
                 e.coordinates()[j].dx_du(u[j]);
     }
   out.correlation.assign(n, std::vector<double>(n, NAN));
-  for (Eigen::Index i = 0; i < n; ++i)  // before scaling: a perfect fit (χ² = 0) keeps them
+  for (Eigen::Index i = 0; i < n; ++i)
     for (Eigen::Index j = 0; j < n; ++j)
-      if (!undetermined[i] && !undetermined[j])
-        out.correlation[i][j] = C(i, j) / std::sqrt(C(i, i) * C(j, j));
+      if (!sp.undetermined[i] && !sp.undetermined[j]) out.correlation[i][j] = C(i, j) / std::sqrt(C(i, i) * C(j, j));
   if (out.scaled) C *= out.reduced_chi2;
   out.covariance = to_rows(C);
   out.std.assign(n, NAN);
   for (Eigen::Index i = 0; i < n; ++i)
-    if (!undetermined[i]) out.std[i] = std::sqrt(C(i, i));
+    if (!sp.undetermined[i]) out.std[i] = std::sqrt(C(i, i));
+}
+
+}  // namespace
+
+Uncertainty analyse(const Evaluator& e, const std::vector<double>& u, const UncertaintyOptions& o) {
+  Uncertainty out;
+  out.step = o.step;
+  const Eigen::MatrixXd J = jacobian(e, u, o.step, out.evaluations);
+  out.jacobian = to_rows(J);
+  out.chi2 = e.evaluate(u).chi2;
+  out.dof = static_cast<int>(J.rows() - J.cols());
+  out.reduced_chi2 = out.dof > 0 ? out.chi2 / out.dof : NAN;
+  out.scaled = out.dof > 0;
+  covariance(e, u, spectrum(e, u, J, o, out), out);
   return out;
 }
 

@@ -158,6 +158,20 @@ double number_at(const json& contact, const char* key) {
   return contact.is_object() && contact.contains(key) && contact.at(key).is_number() ? contact.at(key).get<double>() : NAN;
 }
 
+// truth (true parameters of synthetic data) and synthetic (how synth made them).
+void parse_metadata(const json& j, Target& t) {
+  if (j.contains("truth")) {
+    expect_object(j.at("truth"), "truth");
+    reject_unknown_keys(j.at("truth"), "truth", fit_symbols());
+    for (auto it = j.at("truth").begin(); it != j.at("truth").end(); ++it) as_number(it.value(), join_path("truth", it.key()));
+    t.truth = j.at("truth");
+  }
+  if (j.contains("synthetic")) {
+    expect_object(j.at("synthetic"), "synthetic");
+    t.synthetic = j.at("synthetic");
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> contact_keys_of(const std::string& symbol) {
@@ -198,16 +212,7 @@ Target parse_target(const json& j) {
   const double e = number_at(contact, "coefficientRestitution");
   t.restitution_coefficient = e < 1.0 ? e : NAN;
   if (std::find(placeholders.begin(), placeholders.end(), "kp") != placeholders.end()) t.kp_ratio = NAN;
-  if (j.contains("truth")) {
-    expect_object(j.at("truth"), "truth");
-    reject_unknown_keys(j.at("truth"), "truth", fit_symbols());
-    for (auto it = j.at("truth").begin(); it != j.at("truth").end(); ++it) as_number(it.value(), join_path("truth", it.key()));
-    t.truth = j.at("truth");
-  }
-  if (j.contains("synthetic")) {
-    expect_object(j.at("synthetic"), "synthetic");
-    t.synthetic = j.at("synthetic");
-  }
+  parse_metadata(j, t);
   t.c.resolved["fit"] = {{"placeholders", placeholders}};
   return t;
 }
