@@ -31,7 +31,8 @@ mkdir -p "$OUT"
   for p in libgsl-dev libbenchmark-dev gnuplot-nox cmake; do
     echo "$p: $(dpkg-query -W -f='${Version}' "$p" 2>/dev/null || echo unknown)"
   done
-  echo "git: $(git rev-parse --short HEAD 2>/dev/null || echo unknown)"
+  echo "git: $(git rev-parse --short HEAD 2>/dev/null || echo unknown)" \
+       "($(git status --porcelain src 2>/dev/null | wc -l) files modified under src/)"
   echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
 } >"$OUT/machine.txt"
 if [ "$wp" = 1 ]; then

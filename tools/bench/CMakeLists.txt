@@ -7,7 +7,7 @@ target_link_libraries(luding_bench_common PUBLIC luding_engine PRIVATE luding_wa
 add_executable(bench_work_precision work_precision.cpp grid.cpp summary.cpp report.cpp plot.cpp)
 target_link_libraries(bench_work_precision PRIVATE luding_bench_common luding_warnings)
 
-add_executable(bench_micro micro.cpp)
+add_executable(bench_micro EXCLUDE_FROM_ALL micro.cpp)  # built by tools/work_precision.sh
 target_link_libraries(bench_micro PRIVATE luding_bench_common benchmark::benchmark luding_warnings)
 
 if(BUILD_TESTING)

@@ -28,9 +28,17 @@ std::vector<std::string> methods_of(const std::vector<Point>& points) {
   return m;
 }
 
+// A fixed colour and point type per method, so the curves stay distinct and match across plots.
 std::string style(const std::string& m) {
   if (m == "exact") return "with points pt 3 ps 2.5 lc rgb 'black'";
   if (m == "verlet") return "with linespoints lw 3 pt 7 lc rgb 'black'";
+  static const char* names[] = {"rk2", "rk4", "rkf45", "rkck", "rk8pd", "msadams", "msbdf", "rk4imp", "rk2imp", "rk1imp", "bsimp"};
+  static const char* colours[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#0047ab", "#66a61e",
+                                  "#e6ab02", "#a6761d", "#999999", "#17becf", "#dc143c"};
+  for (int i = 0; i < 11; ++i)
+    if (m == names[i])
+      return std::string("with linespoints pt ") + std::to_string(i + 1) + " lw " + (m == "rk8pd" ? "2.5" : "1.2") +
+             " lc rgb '" + colours[i] + "'";
   return "with linespoints";
 }
 
@@ -104,8 +112,8 @@ void grid_plot(const std::string& dir, const std::vector<GridPoint>& grid, bool 
     if (std::find(methods.begin(), methods.end(), g.method) == methods.end()) methods.push_back(g.method);
     if (std::find(ratios.begin(), ratios.end(), g.kp_ratio) == ratios.end()) ratios.push_back(g.kp_ratio);
   }
-  gp << "eval term(1500, 500, 11)\nset output 'cost_grid.'.fmt\n"
-        "set multiplot layout 1," << methods.size() << "\nset key inside top left font ',9'\n"
+  gp << "eval term(1500, 560, 11)\nset output 'cost_grid.'.fmt\n"
+        "set multiplot layout 1," << methods.size() << "\nset key below font ',9' maxrows 3\n"
         "set xlabel 'impact velocity v_0 [m/s]'\nset ylabel 'time per collision [s]'\n";
   int block = 0;
   for (const std::string& m : methods) {

@@ -82,10 +82,20 @@ void summary(JsonWriter& j, const Summary& s) {
   for (const Aggregate& a : s.aggregates) {
     j.begin_object(true);
     j.field("method", a.method), j.field("param", a.param), j.field("complete", a.complete);
-    j.field("failures", static_cast<long>(a.failures));
+    j.field("cases", static_cast<long>(a.cases)), j.field("failures", static_cast<long>(a.failures));
     j.field("time_mean", a.time_mean), j.field("time_max", a.time_max), j.field("err_max", a.err_max);
     j.field("err_e_max", a.err_e_max);
     if (a.err_oblique >= 0.0) j.field("err_oblique", a.err_oblique), j.field("time_oblique", a.time_oblique);
+    j.end_object();
+  }
+  j.end_array();
+  j.key("case_costs");
+  j.begin_array();
+  for (const CaseCosts& k : s.case_costs) {
+    j.begin_object(true);
+    j.field("case", k.case_name), j.field("exact", k.exact), j.field("rk8pd_1e-10", k.gsl);
+    j.field("verlet_50", k.verlet50), j.field("rk8pd_err_e", k.gsl_err_e), j.field("rk8pd_err", k.gsl_err);
+    j.field("verlet_50_err", k.verlet50_err);
     j.end_object();
   }
   j.end_array();
@@ -175,6 +185,10 @@ void print_summary(const Summary& s) {
     std::printf("%-8s %-9.3g %5d %12.4e %12.4e %10.2e %10.2e %10.2e\n", a.method.c_str(), a.param, a.cases,
                 a.time_mean, a.time_max, a.err_max, a.err_e_max, a.err_oblique);
   std::printf("\nexact vs closed forms: max combined error %.2e\n", s.exact_err_closed);
+  std::printf("\nper case: exact, rk8pd 1e-10, verlet t_c/50 [s]; rk8pd/verlet, exact/verlet; rk8pd e_n error\n");
+  for (const CaseCosts& k : s.case_costs)
+    std::printf("  %-18s %10.3e %10.3e %10.3e | %6.2f %6.2f | %.1e\n", k.case_name.c_str(), k.exact, k.gsl, k.verlet50,
+                k.gsl / k.verlet50, k.exact / k.verlet50, k.gsl_err_e);
   std::printf("\nequal accuracy 1e-8: case, cheapest GSL (tol, s), Verlet (N, s), ratio\n");
   for (const EqualAccuracy& q : s.equal_accuracy)
     std::printf("  %-18s %-8s %-8.0e %10.3e | N %9.3g %10.3e%s | %8.1f\n", q.case_name.c_str(), q.gsl_method.c_str(),

@@ -67,6 +67,14 @@ struct EqualAccuracy {
   double ratio = 0.0;           // verlet_time / gsl_time
 };
 
+// The cost targets per case: exact and the default GSL configuration (rk8pd, 1e-10 /
+// 1e-14) against Verlet at t_c/50. NaN where a point is missing or failed.
+struct CaseCosts {
+  std::string case_name;
+  double exact = 0.0 / 0.0, gsl = 0.0 / 0.0, verlet50 = 0.0 / 0.0;  // seconds per collision
+  double gsl_err_e = 0.0 / 0.0, gsl_err = 0.0 / 0.0, verlet50_err = 0.0 / 0.0;
+};
+
 struct Recommendation {
   double target = 0.0;  // required combined error over all cases (head-on + oblique)
   std::string stepper;
@@ -79,6 +87,7 @@ struct Summary {
   bool cpu_metric = true;  // which Timing the costs below are (Timing::cost)
   std::vector<Aggregate> aggregates;
   std::vector<EqualAccuracy> equal_accuracy;
+  std::vector<CaseCosts> case_costs;
   std::vector<Recommendation> recommendations;
   double exact_err_closed = 0.0;  // max combined error of exact vs closed forms
   double grid_spread_exact = 0.0, grid_spread_gsl = 0.0, grid_spread_verlet = 0.0;  // max/min time

@@ -104,6 +104,21 @@ Recommendation recommend(const std::vector<Aggregate>& agg, double target) {
   return r;
 }
 
+const Point* find(const CaseResult& cr, const std::string& method, double param) {
+  for (const Point& p : cr.points)
+    if (p.run.method == method && p.ok() && std::fabs(p.run.param - param) <= 1e-9 * std::fabs(param)) return &p;
+  return nullptr;
+}
+
+CaseCosts case_costs(const CaseResult& cr, bool cpu) {
+  CaseCosts k;
+  k.case_name = cr.c.name;
+  if (const Point* p = find(cr, "exact", 0.0)) k.exact = p->time.cost(cpu);
+  if (const Point* p = find(cr, "rk8pd", 1e-10)) k.gsl = p->time.cost(cpu), k.gsl_err_e = p->err.e, k.gsl_err = p->err.combined;
+  if (const Point* p = find(cr, "verlet", 50)) k.verlet50 = p->time.cost(cpu), k.verlet50_err = p->err.combined;
+  return k;
+}
+
 double spread(const std::vector<GridPoint>& grid, const std::string& method, bool cpu) {
   double lo = INFINITY, hi = 0.0;
   for (const GridPoint& g : grid)
@@ -119,6 +134,7 @@ Summary summarize(const std::vector<CaseResult>& cases, const std::vector<GridPo
   s.cpu_metric = cpu;
   s.aggregates = aggregate(cases, cpu);
   for (const CaseResult& cr : cases) {
+    s.case_costs.push_back(case_costs(cr, cpu));
     if (cr.c.head_on) s.equal_accuracy.push_back(equal_accuracy(cr, 1e-8, cpu));
     if (cr.closed) s.exact_err_closed = std::max(s.exact_err_closed, cr.exact_vs_closed.combined);
   }

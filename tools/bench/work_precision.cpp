@@ -111,6 +111,15 @@ int main(int argc, char** argv) {
     const lb::Summary s = lb::summarize(cases, grid, o.cpu_metric);
     lb::write_report(o, cases, grid, s, load_before);
     lb::print_summary(s);
+    // Smoke test (ctest bench/work_precision_quick): every point ran and exact matches the closed forms.
+    int failed = 0;
+    for (const lb::CaseResult& cr : cases)
+      for (const lb::Point& p : cr.points) failed += !p.ok() && p.failure.rfind("skipped", 0) != 0;
+    if (o.quick && (failed > 0 || !(s.exact_err_closed <= 1e-12))) {
+      std::fprintf(stderr, "bench_work_precision --quick: %d failed points, exact vs closed forms %.2e\n", failed,
+                   s.exact_err_closed);
+      return 1;
+    }
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_work_precision: %s\n", e.what());
