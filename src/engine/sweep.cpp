@@ -72,7 +72,7 @@ SweepResult sweep(const model::LawParams& p, const model::Scene& base, const std
   parallel_for(velocities.size(), o.threads, [&](std::size_t i) {
     r.points[i] = run(p, base, velocities[i], c, o.keep_events);
     ++count;
-  }, [&] { if (o.progress) o.progress(++done, velocities.size()); });
+  }, o.progress ? std::function<void()>([&] { o.progress(++done, velocities.size()); }) : std::function<void()>());
   // Transitions of the stuck flag between neighbours in increasing velocity.
   std::vector<std::size_t> order(velocities.size());
   std::iota(order.begin(), order.end(), 0);

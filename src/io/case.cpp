@@ -67,7 +67,8 @@ std::vector<double> parse_path(const json& j, const std::string& path) {
   if (!j.is_array() || j.empty()) throw InputError(path, "must be a non-empty array of overlaps, got " + show(j));
   if (j.size() > kMaxPoints) throw InputError(path, "too many points (" + std::to_string(j.size()) + " > 1000000)");
   std::vector<double> out;
-  for (std::size_t i = 0; i < j.size(); ++i) out.push_back(as_number(j[i], join_path(path, i)));
+  for (std::size_t i = 0; i < j.size(); ++i)
+    out.push_back(check_bound(join_path(path, i), {-1e3, 1e3, false, false}, as_number(j[i], join_path(path, i))));
   return out;
 }
 
@@ -76,7 +77,7 @@ void parse_impact(const json& j, const std::string& path, model::Scene& scene) {
   reject_unknown_keys(j, path, {"velocity", "angle_deg"});
   const auto v = optional_number(j, "velocity", path);
   if (!v) throw InputError(join_path(path, "velocity"), "missing (the normal approach speed, > 0)");
-  scene.approach_speed = check_bound(join_path(path, "velocity"), {0, 1e308, true, false}, *v);
+  scene.approach_speed = check_bound(join_path(path, "velocity"), {0, 1e6, true, false}, *v);
   scene.angle_deg = check_bound(join_path(path, "angle_deg"), {0, 90, false, true},
                                 optional_number(j, "angle_deg", path).value_or(0.0));
 }
@@ -89,12 +90,28 @@ void tangential_inertia(const std::vector<Body>& b, model::Scene& s) {
   const double rr = s.tangential.lever_i * b[0].radius + (b[1].wall ? 0.0 : s.tangential.lever_j * b[1].radius);
   s.tangential.m_t = 1.0 / (1.0 / s.pair.m_eff + rr);
 }
+// Every derived quantity must be a finite, positive double (the table's limits ensure it; this
+// is the last line of defence, found necessary by fuzzing).
+void check_derived(const Case& c, const Needs& needs, const std::string& path) {
+  auto need = [&](const char* what, double x, const char* key) {
+    if (!(std::isfinite(x) && x > 0.0 && std::isnormal(x)))
+      throw InputError(join_path(path, key), std::string("derived ") + what + " = " + std::to_string(x) +
+                                                 " is out of the representable range; check the magnitudes");
+  };
+  need("R*", c.pair.r_eff, "bodies");
+  need("plastic limit overlap delta*", model::delta_star(c.law), "contact.coefficientPlasticityDepth");
+  if (needs.mass) {
+    need("m*", c.pair.m_eff, "bodies");
+    need("tangential mass m_t", c.scene.tangential.m_t, "bodies");
+  }
+  if (!std::isfinite(c.law.gamma_n)) throw InputError(join_path(path, "contact.coefficientRestitution"), "derived gamma_n is not finite");
+}
 }  // namespace
 
 std::vector<double> parse_velocity_list(const json& j, const std::string& path) {
   if (j.is_array()) {
     std::vector<double> v = parse_path(j, path);
-    for (std::size_t i = 0; i < v.size(); ++i) check_bound(join_path(path, i), {0, 1e308, true, false}, v[i]);
+    for (std::size_t i = 0; i < v.size(); ++i) check_bound(join_path(path, i), {0, 1e6, true, false}, v[i]);
     return v;
   }
   expect_object(j, path);
@@ -102,7 +119,7 @@ std::vector<double> parse_velocity_list(const json& j, const std::string& path) 
   auto need = [&](const char* k) {
     auto x = optional_number(j, k, path);
     if (!x) throw InputError(join_path(path, k), "missing");
-    return check_bound(join_path(path, k), {0, 1e308, true, false}, *x);
+    return check_bound(join_path(path, k), {0, 1e6, true, false}, *x);
   };
   const double a = need("from"), b = need("to");
   const double n = check_bound(join_path(path, "count"), {2, double(kMaxPoints), false, false}, need("count"));
@@ -150,6 +167,7 @@ Case parse_case(const json& j, const Needs& needs, const std::string& path) {
     c.sweep_velocities = parse_velocity_list(s.at("velocities"), join_path(path, "sweep.velocities"));
   }
   c.solver = parse_solver(j.contains("solver") ? j.at("solver") : json(), join_path(path, "solver"));
+  check_derived(c, needs, path);
   if (c.law.f0 != 0.0 && c.law.delta_c > 0.0)
     c.notes.push_back("non-contact force f0 (1 + δ/δc) is a reconstruction of the manual's lost formula (docs/model.md eq. 8)");
   if (c.law.conv.adhesive_reset == model::AdhesiveReset::fixed_k2)
@@ -176,7 +194,7 @@ Case load_case(const std::string& file, const Needs& needs) {
   try {
     return parse_case(read_json_file(file), needs);
   } catch (const InputError& e) {
-    throw InputError(e.path(), std::string(e.what()) + " (in " + file + ")");
+    throw InputError(e.path(), e.message() + " (in " + file + ")");
   }
 }
 

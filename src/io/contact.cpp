@@ -36,7 +36,7 @@ double resolve_k1(const json& c, const std::string& path, const Geometry& g, jso
   const auto by_value = quantity(c, path, "elasticStiffness");
   std::optional<double> k1 = by_value;
   if (!k1 && c.contains("k1"))
-    k1 = check_bound(join_path(path, "k1"), {0, 1e308, true, false}, *optional_number(c, "k1", path));
+    k1 = check_bound(join_path(path, "k1"), parameter("k1").bound, *optional_number(c, "k1", path));
   const auto v = quantity(c, path, "characteristicVelocity");
   const bool use_v = optional_switch(c, "useCharacteristicVelocity", path).value_or(false);
   if (v && (!k1 || use_v)) {
@@ -64,8 +64,8 @@ double ratio_or_absolute(const json& c, const std::string& path, const char* nam
   if (c.contains(spec.symbol)) {
     const double x = *optional_number(c, spec.symbol, path);
     if (std::string(spec.symbol) == "kp")
-      return check_bound(join_path(path, "kp"), {k1, 1e308, true, false}, x);  // kp > k1
-    return check_bound(join_path(path, spec.symbol), {0, 1e308, false, false}, x);
+      return check_bound(join_path(path, "kp"), {k1, 1e12 * k1, true, false}, x);  // kp > k1
+    return check_bound(join_path(path, spec.symbol), {0, 1e12 * k1, false, false}, x);
   }
   if (fallback_ratio) return *fallback_ratio * k1;
   throw InputError(join_path(path, spec.name), std::string("missing (or give ") + spec.symbol + ")");
@@ -96,10 +96,10 @@ json parse_contact(const json& c, const std::string& path, const Geometry& g, mo
   law.kc = ratio_or_absolute(c, path, "coefficientAdhesionStiffness", law.k1, 0.0);
   if (auto phi = quantity(c, path, "coefficientPlasticityDepth")) law.phi_f = *phi;
   else if (c.contains("phi_f"))
-    law.phi_f = check_bound(join_path(path, "phi_f"), {0, 1e308, true, false}, *optional_number(c, "phi_f", path));
+    law.phi_f = check_bound(join_path(path, "phi_f"), parameter("phi_f").bound, *optional_number(c, "phi_f", path));
   else throw InputError(join_path(path, "coefficientPlasticityDepth"), "missing (or give phi_f)");
   law.f0 = quantity(c, path, "pullOffForce").value_or(0.0);
-  if (c.contains("f0")) law.f0 = check_bound(join_path(path, "f0"), {-1e308, 0, false, false}, *optional_number(c, "f0", path));
+  if (c.contains("f0")) law.f0 = check_bound(join_path(path, "f0"), parameter("f0").bound, *optional_number(c, "f0", path));
   law.a12 = 2.0 * g.pair.r_eff;
   const double cdf = quantity(c, path, "contact_distance_factor").value_or(1.01);
   law.delta_c = (cdf - 1.0) * (g.wall ? g.r_i : g.r_i + g.r_j);  // eq. (8)

@@ -221,7 +221,7 @@ Target load_target(const std::string& file) {
   try {
     return parse_target(read_json_file(file));
   } catch (const InputError& e) {
-    throw InputError(e.path(), std::string(e.what()) + " (in " + file + ")");
+    throw InputError(e.path(), e.message() + " (in " + file + ")");
   }
 }
 
