@@ -25,7 +25,11 @@ std::vector<Armed> armed_guards(const GuardEnv& env, model::Branch b, const doub
     a.normal = gs.list[i];
     out.push_back(a);
   }
-  if (b == model::Branch::plastic_limit) {
+  // Turning points that end no branch but where capture is checked: δ' ↑ 0 on the kp line, and
+  // below the line with reset `none` (no turning guard there).
+  const bool none = env.p->conv.adhesive_reset == model::AdhesiveReset::none;
+  const bool clipping = env.p->conv.limit_force && model::cohesionless(*env.p);
+  if (b == model::Branch::plastic_limit || (none && !clipping && (b == model::Branch::adhesive || b == model::Branch::free))) {
     Armed a;
     a.normal = {model::Switch::turning, +1, b};
     a.silent = true;

@@ -15,8 +15,8 @@ struct Armed {
   bool tangential = false;
   model::Guard normal;
   TGuard tang{TSwitch::stick_plus, +1};
-  // A turning point that ends no branch (δ' ↑ 0 on the kp line): no event, but the capture
-  // check of a line runs there, as at every turning point on a line.
+  // A turning point that ends no branch (δ' ↑ 0 on the kp line, or below the line with reset
+  // `none`): no event, but the capture checks run there.
   bool silent = false;
   bool kind_disabled = false;  // left out of a re-check (the crossing just located)
   int direction() const { return tangential ? tang.direction : normal.direction; }

@@ -16,7 +16,8 @@ namespace {
 // A step spans at most this fraction of the branch's half period π/ω, so δ' vanishes at most
 // once inside a step (zeros of δ' are π/ω_d ≥ π/ω apart) and no branch can hide inside it.
 constexpr double kCapFraction = 0.25;
-constexpr int kSamplesPerStep = 8;  // trajectory samples per accepted step (record_trajectory)
+constexpr int kSamplesPerStep = 8;
+constexpr int kNewtonIterations = 8;  // then bisection (converges on jumps too)  // trajectory samples per accepted step (record_trajectory)
 
 double step_cap(const BranchForce& bf, const TangentialModel& tm, bool oblique) {
   double w = std::sqrt(std::fabs(bf.k));
@@ -139,7 +140,9 @@ bool EventLoop::step() {
   if (!hit) {
     observe_step(ta, ya, q, 1.0, y_);
     rec_.sample(t_ * sc_.T, y_[X] * sc_.D, y_[V] * sc_.v0, force_si(y_), branch_);
-    return try_settle(t_);  // γ(|δ'|) of a local Stokes number changes along the motion
+    // γ(|δ'|) of a local Stokes number changes along the motion; a damped motion may also have
+    // converged to its equilibrium before the next turning point (a vanishing oscillation).
+    return try_settle(t_) || try_converged(t_);
   }
   double t = 0.0;
   State y;
@@ -151,26 +154,34 @@ bool EventLoop::step() {
 
 // The crossing chosen on estimates may, once refined, come after another guard's crossing:
 // then that one is the earliest; re-check the shortened step until the choice is stable.
-// Crossings closer than kTie of the step count as simultaneous: a normal switch then wins.
+// Crossings closer than kTie of the step are simultaneous: a normal switch then goes first
+// (e.g. on the adhesive branch A = F_n + kc δ − f0 = γ δ' vanishes exactly with δ').
 void EventLoop::locate_earliest(Hit& hit, double ta, const State& ya, const Quintic& q, double& t,
                                 State& y) {
   constexpr double kTie = 1e-9;
   locate(hit, ta, ya, q.h, t, y);
-  for (int round = 0; round < 4; ++round) {
+  for (int round = 0; round < 6; ++round) {
     double fa[kMaxDim], fb[kMaxDim];
     ctx_.rhs(ya.data(), fa);
     ctx_.rhs(y.data(), fb);
     const Quintic qs = hermite(t - ta, ya[X], ya[V], fa[V], y[X], y[V], fb[V]);
-    std::vector<Armed> others = armed_;
-    others[hit.index].kind_disabled = true;
-    const std::optional<Hit> earlier = first_crossing(env(), others, ya.data(), y.data(), qs);
-    if (!earlier) return;
-    if (earlier->s > 1.0 - kTie) {
-      // Simultaneous (e.g. A = γ δ' vanishes with δ' on the adhesive branch): the normal
-      // switch goes first, the tangential mode is then decided afresh on the new branch.
-      if (armed_[hit.index].tangential && !armed_[earlier->index].tangential) hit.index = earlier->index;
-      return;
+    std::optional<Hit> earlier;
+    for (const bool tangential : {false, true}) {
+      std::vector<Armed> some = armed_;
+      for (std::size_t i = 0; i < some.size(); ++i)
+        some[i].kind_disabled = static_cast<int>(i) == hit.index || some[i].tangential != tangential;
+      const std::optional<Hit> c = first_crossing(env(), some, ya.data(), y.data(), qs);
+      if (!c) continue;
+      if (c->s > 1.0 - kTie) {  // simultaneous
+        if (!tangential && armed_[hit.index].tangential) {
+          hit.index = c->index;
+          return;
+        }
+        continue;
+      }
+      if (!earlier || c->s < earlier->s) earlier = c;
     }
+    if (!earlier) return;
     const double f = (t - ta) / q.h;  // fractions of the shortened step → of the whole step
     Hit h = {earlier->index, earlier->s * f, earlier->lo * f, earlier->hi * f};
     double t2 = 0.0;
@@ -189,7 +200,10 @@ EventLoop::State EventLoop::integrate_to(double ta, const State& ya, double t) {
   double tt = ta;
   check(gsl_odeiv2_driver_reset_hstart(refine_.get(), t - ta), "odeiv2_driver_reset_hstart");
   check(gsl_odeiv2_driver_apply(refine_.get(), &tt, t, y.data()), "odeiv2_driver_apply (event)");
-  if (tt != t) throw std::runtime_error("collide_gsl: event re-integration stopped short");
+  // evolve_apply lands on t1 when its last step is clamped; a step that just fits may round
+  // to an ulp beyond it.
+  if (std::fabs(tt - t) > 8.0 * 2.2e-16 * std::fabs(t))
+    throw std::runtime_error("collide_gsl: event re-integration stopped short of its end time");
   return y;
 }
 
@@ -200,7 +214,7 @@ void EventLoop::locate(const Hit& hit, double ta, const State& ya, double h, dou
   double lo = ta + hit.lo * h, hi = ta + hit.hi * h;
   t = ta + hit.s * h;
   const double tol = 4.0 * 2.2e-16 * (std::fabs(t) + h);
-  for (int it = 0; it < 60; ++it) {
+  for (int it = 0; it < 120; ++it) {
     y = integrate_to(ta, ya, t);
     const double g = e.value(a, y.data());
     if (g == 0.0) return;
@@ -220,7 +234,9 @@ void EventLoop::locate(const Hit& hit, double ta, const State& ya, double h, dou
       if (tn != t) y = integrate_to(ta, ya, t = tn);
       return;
     }
-    if (!(tn > lo && tn < hi)) tn = 0.5 * (lo + hi);  // safeguard: bisect the bracket
+    // Safeguard: bisect when Newton leaves the bracket, and after a few iterations (a switching
+    // function that jumps — S where A = 0 flips sign(A) — makes Newton crawl).
+    if (!(tn > lo && tn < hi) || it >= kNewtonIterations) tn = 0.5 * (lo + hi);
     if (hi - lo <= tol) {
       y = integrate_to(ta, ya, t = hi);
       return;

@@ -33,10 +33,13 @@ class EventLoop {
   void apply(const Armed& a, double t, State y);
   void apply_normal(const model::Guard& g, double t, State y);
   void apply_tangential(const TGuard& g, double t, State y);
+  bool leaves_cone(const TGuard& g);
   void freeze_damping();
   void observe_step(double ta, const State& ya, const Quintic& q, double s_end, const State& yb);
   bool try_trap(double t);
   bool try_settle(double t);
+  bool try_converged(double t);
+  void settle_at(double t, double rest);
   void finish_exit(double t);
   void finish_stuck(double t, Capture c);
   void check(int status, const char* what);

@@ -42,17 +42,39 @@ void EventLoop::apply(const Armed& a, double t, State y) {
 void EventLoop::apply_tangential(const TGuard& g, double t, State y) {
   t_ = t;
   y_ = y;
-  int forbid = 0;
-  if (g.kind == TSwitch::slip_end) {  // the stick force stays inside: ξ continues from the cone
-    y_[XI] = slaved_spring(ctx_.tm, ctx_.bf, ctx_.ts.s, y_[X], y_[V], y_[U]);
-    forbid = ctx_.ts.s;
-    ctx_.ts = {TMode::stick, 0, 0};
-  } else if (g.kind == TSwitch::coulomb_zero) {  // F_C = 0: d|A|/dt flips sign
-    ctx_.ts.a_side = g.direction;
+  switch (g.kind) {
+    case TSwitch::slip_end: {  // the stick force stays inside: ξ continues from the cone
+      y_[XI] = slaved_spring(ctx_.tm, ctx_.bf, ctx_.ts.s, y_[X], y_[V], y_[U]);
+      const int ended = ctx_.ts.s;
+      ctx_.ts = decide_mode(ctx_.tm, ctx_.bf, {TMode::stick, 0, 0}, y_.data(), ended);
+      break;
+    }
+    case TSwitch::coulomb_zero:  // F_C = 0: d|A|/dt flips sign, decide afresh on the other side
+      ctx_.ts.a_side = g.direction;
+      ctx_.ts = decide_mode(ctx_.tm, ctx_.bf, ctx_.ts, y_.data());
+      break;
+    case TSwitch::stick_plus:
+    case TSwitch::stick_minus: {
+      // The stick force reached the cone (on it by construction, whatever the round-off of a
+      // nearly vanishing F_C): it slides if it keeps leaving the cone.
+      const int side = g.kind == TSwitch::stick_plus ? +1 : -1;
+      if (slip_persistence(ctx_.tm, ctx_.bf, side, y_[X], y_[V], y_[U]) > 0.0 || leaves_cone(g))
+        ctx_.ts = {TMode::slip, side, 0};
+      break;
+    }
   }
-  // Stick guards: the force reached the cone; it slides only if it keeps leaving it.
-  ctx_.ts = decide_mode(ctx_.tm, ctx_.bf, ctx_.ts, y_.data(), forbid);
   configure(false);
+}
+
+// Grazing contact with the cone (S ≈ 0 where the stick force reaches it): the first-order test
+// of decide_mode is blind, so look an instant ahead along the stick motion.
+bool EventLoop::leaves_cone(const TGuard& g) {
+  double f[kMaxDim];
+  ctx_.rhs(y_.data(), f);
+  State ahead = y_;
+  const double eps = 1e-7 * (cap_ < 1.0 ? cap_ : 1.0);
+  for (int i = 0; i < ctx_.dim(); ++i) ahead[i] += eps * f[i];
+  return tangential_switch_value(ctx_.tm, ctx_.bf, ctx_.ts, g.kind, ahead.data()) > 0.0;
 }
 
 void EventLoop::apply_normal(const model::Guard& g, double t, State y) {
@@ -83,6 +105,20 @@ bool EventLoop::entry_decides() {
   if ((branch_ == model::Branch::unloading || branch_ == model::Branch::plastic_limit) && try_trap(t_))
     return true;
   if (try_settle(t_)) return true;
+  if (y_[V] == 0.0 && (branch_ == model::Branch::adhesive || branch_ == model::Branch::free)) {
+    const AdhesionTrap a = trap_through_adhesion(p_, hist_, y_[X] * sc_.D, gamma_si(0.0),
+                                                   trap_tolerance(o_.rel_tol));
+    if (a.trapped) {  // a turn below the line with reset none (the only turning point there)
+      Capture c;
+      c.through_adhesion = true;
+      c.orbit = !std::isfinite(a.rest);
+      c.low = y_[X] * sc_.D;
+      c.high = a.high;
+      c.rest = a.rest;
+      finish_stuck(t_, c);
+      return true;
+    }
+  }
   const bool clipping = p_.conv.limit_force && model::cohesionless(p_);
   if (branch_ != model::Branch::free || p_.f0 != 0.0 || clipping) return false;
   // Force-free dent (kc = 0): only damping acts; it stops the pair inside if the coasting
@@ -98,7 +134,7 @@ bool EventLoop::entry_decides() {
 
 bool EventLoop::try_trap(double t) {
   const model::Trap tr = model::trap_on_line(p_, hist_, branch_, y_[X] * sc_.D, y_[V] * sc_.v0,
-                                             s_.pair.m_eff, gamma_si(y_[V]), kTrapRelTol);
+                                             s_.pair.m_eff, gamma_si(y_[V]), trap_tolerance(o_.rel_tol));
   if (!tr.trapped) return false;
   Capture c;
   c.orbit = !std::isfinite(tr.rest);
@@ -114,13 +150,29 @@ bool EventLoop::try_settle(double t) {
   const double eq = creep_rest(p_, hist_, branch_, s_.pair.m_eff, gamma_si(y_[V]), y_[X] * sc_.D,
                                y_[V] * sc_.v0);
   if (!std::isfinite(eq)) return false;
+  settle_at(t, eq);
+  return true;
+}
+
+void EventLoop::settle_at(double t, double rest) {
   Capture c;
-  c.rest = eq;
+  c.rest = rest;
   if (branch_ == model::Branch::loading) {  // δmax → δeq: the line of the rest point
-    hist_.delta_max = c.rest;
+    hist_.delta_max = rest;
     rec_.peak(hist_);
   }
   finish_stuck(t, c);
+}
+
+// A damped branch (k > 0) whose motion has died out to its equilibrium within the trap tolerance
+// is at rest there, even if the next turning point of the closed form is still far (a barely
+// under-damped creep, e.g. γ(|δ'|) → 2 √(m* k1) with the equilibrium on the dent's edge).
+bool EventLoop::try_converged(double t) {
+  const double eq = converged_rest(p_, hist_, branch_, s_.pair.m_eff, gamma_si(y_[V]), y_[X] * sc_.D,
+                                   y_[V] * sc_.v0, trap_tolerance(o_.rel_tol));
+  if (!std::isfinite(eq)) return false;
+  if (branch_ != model::Branch::loading) return try_trap(t);
+  settle_at(t, eq);
   return true;
 }
 

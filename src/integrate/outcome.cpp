@@ -87,19 +87,22 @@ struct BranchEnergy {
                       (c.branch == model::Branch::plastic_limit || c.h.delta_max >= model::delta_star(p));
     return model::unloading_line(p, core ? model::delta_star(p) : c.h.delta_max);
   }
+  double below() const { return c.through_adhesion ? model::delta_min(p, line()) : -INFINITY; }
   double f(double d) const {
     if (c.branch == model::Branch::loading) return p.k1 * d;
-    if (c.branch == model::Branch::free) return 0.0;
+    if (c.branch == model::Branch::free && !c.through_adhesion) return 0.0;
     const model::Line l = line();
-    return l.k2 * (d - l.delta0);
+    return d >= below() ? l.k2 * (d - l.delta0) : -p.kc * d;
   }
   double potential(double d) const {
     if (c.branch == model::Branch::loading) return 0.5 * p.k1 * d * d;
-    if (c.branch == model::Branch::free) return 0.0;
+    if (c.branch == model::Branch::free && !c.through_adhesion) return 0.0;
     const model::Line l = line();
-    return 0.5 * l.k2 * (d - l.delta0) * (d - l.delta0);
+    const double m = std::fmax(d, below());  // the line part, then −kc δ below δmin (reset none)
+    return 0.5 * l.k2 * (m - l.delta0) * (m - l.delta0) + (d < m ? 0.5 * p.kc * (m * m - d * d) : 0.0);
   }
   double stored(double d) const {
+    if (c.through_adhesion) return potential(d);
     if (c.branch == model::Branch::free) return 0.0;
     const double k2 = c.branch == model::Branch::loading ? model::unloading_line(p, d).k2 : line().k2;
     return 0.5 * f(d) * f(d) / k2;
@@ -131,11 +134,11 @@ void Recorder::finish_stuck(double t, const Capture& c, const Work& w) {
   r_.exit_velocity = 0.0;
   r_.contact_time = NAN;
   r_.orbit = c.orbit;
-  r_.orbit_low = c.low;
-  r_.orbit_high = c.high;
+  r_.orbit_low = c.orbit ? c.low : NAN;
+  r_.orbit_high = c.orbit ? c.high : NAN;
   r_.rest_overlap = c.rest;
   event(t, model::EventKind::stuck, c.branch, c.delta, c.force);
-  if (c.orbit) observe(c.high, be.f(c.high) + p_.f0);  // the orbit's top is still to come
+  if (std::isfinite(c.high)) observe(c.high, be.f(c.high) + p_.f0);  // an orbit's top is to come
 }
 
 double creep_rest(const model::LawParams& p, const model::History& h, model::Branch b, double m,
@@ -158,6 +161,33 @@ double creep_rest(const model::LawParams& p, const model::History& h, model::Bra
     if (g.direction * now < 0.0 && g.direction * there > 0.0) return NAN;
   }
   return eq;
+}
+
+double converged_rest(const model::LawParams& p, const model::History& h, model::Branch b, double m,
+                      double gamma, double delta, double rate, double rel_tol) {
+  if (!model::in_contact(b) || b == model::Branch::free) return NAN;
+  const model::LinearForce lf = model::branch_force(p, h, b, gamma);
+  if (!(lf.k > 0.0) || !(lf.gamma > 0.0)) return NAN;
+  const double eq = -lf.c / lf.k, dx = delta - eq;
+  const double amp = std::sqrt(dx * dx + m * rate * rate / lf.k);
+  return amp <= rel_tol * std::fabs(eq) ? eq : NAN;
+}
+
+AdhesionTrap trap_through_adhesion(const model::LawParams& p, const model::History& h, double delta,
+                                   double gamma, double rel_tol) {
+  AdhesionTrap t;
+  if (p.conv.adhesive_reset != model::AdhesiveReset::none || (p.conv.limit_force && model::cohesionless(p)))
+    return t;
+  const model::Line l = model::unloading_line(p, h.delta_max);
+  const double dmin = model::delta_min(p, l), eq = l.delta0 - p.f0 / l.k2;
+  const double mu2 = p.kc * (dmin * dmin - delta * delta) - 2.0 * p.f0 * (dmin - delta);  // m* u²
+  t.high = eq + std::sqrt((dmin - eq) * (dmin - eq) + mu2 / l.k2);
+  const bool core = p.conv.above_plastic_limit == model::AbovePlasticLimit::kp_line &&
+                    h.delta_max >= model::delta_star(p);
+  const double top = core ? INFINITY : h.delta_max;
+  t.trapped = t.high <= top + rel_tol * (l.delta0 + t.high);
+  if (gamma > 0.0) t.rest = eq;
+  return t;
 }
 
 namespace {

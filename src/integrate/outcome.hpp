@@ -27,6 +27,7 @@ struct Capture {
   bool orbit = false;
   double low = NAN, high = NAN;  // orbit bounds
   double rest = NAN;
+  bool through_adhesion = false;  // reset `none`: the orbit runs through the adhesive branch
   double tangential_kinetic = 0.0;  // ½ m_t u² still in the pair
   double tangential_spring = 0.0;   // ½ k_t ξ² stored (taken out of `friction`)
 };
@@ -54,15 +55,38 @@ class Recorder {
   model::CollisionResult r_;
 };
 
-// Relative width admitted by trap_on_line for grazing orbits: those graze by construction
-// (δ' = 0 is snapped at turning points), so round-off is all that needs admitting.
+// Relative width admitted by trap_on_line for grazing orbits. Orbits that graze by construction
+// (δ' = 0 is snapped at turning points) need round-off only; orbits that approach a grazing
+// limit cycle geometrically (strong f0) are only known to the integration accuracy, so the GSL
+// loop admits kTrapRelTol or 10 rel_tol, whichever is larger.
 constexpr double kTrapRelTol = 1e-12;
+inline double trap_tolerance(double rel_tol) { return rel_tol * 10.0 > kTrapRelTol ? rel_tol * 10.0 : kTrapRelTol; }
 
 // An over- or critically damped branch (m* δ'' + γ δ' + k (δ − δeq) = 0, γ² ≥ 4 m* k) whose
 // rate has no zero ahead creeps monotonically to δeq; if no armed level (model::guards) lies
 // strictly between, the pair comes to rest there without any further event: returns δeq, else NaN.
 double creep_rest(const model::LawParams& p, const model::History& h, model::Branch b, double m,
                   double gamma, double delta, double rate);
+
+// A damped branch (k > 0) whose motion has died out to its equilibrium δeq within rel_tol |δeq|
+// (amplitude √((δ − δeq)² + m* δ'²/k)) is at rest there, even if the next turning point is still
+// far (a barely under-damped creep, e.g. γ(|δ'|) → 2 √(m* k1) with δeq on the dent's edge):
+// returns δeq, else NaN.
+double converged_rest(const model::LawParams& p, const model::History& h, model::Branch b, double m,
+                      double gamma, double delta, double rate, double rel_tol);
+
+// Reset `none` (model.md A2): below the line the history is kept, so after a turn at δt on the
+// adhesive branch (or in the dent) the motion climbs back through δmin onto the same line, to
+// δeq + √((δmin − δeq)² + u²/k2) with ½ m* u² = ∫ (kc δ − f0) dδ from δt to δmin. If that stays
+// below the line's top the pair is captured: undamped, an orbit [δt, high] through both branches;
+// damped, rest at δeq = δ0 − f0/k2 (as the exact solver decides; model::trap_on_line only knows
+// orbits inside one line).
+struct AdhesionTrap {
+  bool trapped = false;
+  double high = NAN, rest = NAN;
+};
+AdhesionTrap trap_through_adhesion(const model::LawParams& p, const model::History& h, double delta,
+                                   double gamma, double rel_tol);
 
 // Distance the force-free dent (kc = 0, f0 = 0) lets a pair coast at `speed` before the damping
 // stops it: m* ∫0^speed dv / γ(v) (γ constant: m* speed/γ; ∞ when undamped).

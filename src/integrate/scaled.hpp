@@ -44,9 +44,12 @@ struct BranchForce {
   double hysteretic(double x) const;
   double conservative(double x) const;   // f0 in contact, eq. (8) outside (both conservative)
   double force_rate(double x, double v) const;  // dF/dτ along the motion
-  // A = F_n + kc δ − f0 (the Coulomb normal force of eq. 12 is μ|A|) and dA/dτ.
-  double coulomb_base(double x, double v) const { return force(x, v) + kc * x - f0; }
-  double coulomb_base_rate(double x, double v) const { return force_rate(x, v) + kc * v; }
+  // A = F_n + kc δ − f0 (the Coulomb normal force of eq. 12 is μ|A|) and dA/dτ, summed so that
+  // A = γ δ' holds exactly on the adhesive branch and in the dent (k + kc = 0, c − f0 = 0).
+  double coulomb_base(double x, double v) const { return (k + kc) * x + (c - f0) + damping(v); }
+  double coulomb_base_rate(double x, double v) const {
+    return (k + kc) * v - damping_slope(v) * force(x, v);
+  }
 };
 
 // gamma_si: the damping of branches where it is constant (γ_n, or γ frozen at first touch).

@@ -177,7 +177,29 @@ bool Verlet::decide(Branch from, double v_half) {
       return true;
     }
   }
+  const bool below = b_ == Branch::adhesive || b_ == Branch::free;
+  if (below && turned && v_half > 0.0) {  // reset none: the orbit may run through both branches
+    const detail::AdhesionTrap a = detail::trap_through_adhesion(p_, h_, x1_, gamma, trap_tol_);
+    if (a.trapped) {
+      c.through_adhesion = true;
+      c.orbit = !std::isfinite(a.rest);
+      c.low = x1_;
+      c.high = a.high;
+      c.rest = a.rest;
+      stuck(c);
+      return true;
+    }
+  }
   c.rest = detail::creep_rest(p_, h_, b_, m_, gamma, x1_, v1_);
+  if (!std::isfinite(c.rest)) {
+    const double eq = detail::converged_rest(p_, h_, b_, m_, gamma, x1_, v1_, trap_tol_);
+    if (std::isfinite(eq) && line) {
+      const model::Trap tr = model::trap_on_line(p_, h_, b_, x1_, v1_, m_, gamma, trap_tol_);
+      if (tr.trapped) c.rest = tr.rest;
+    } else if (std::isfinite(eq)) {
+      c.rest = eq;
+    }
+  }
   const bool clipping = p_.conv.limit_force && model::cohesionless(p_);
   if (!std::isfinite(c.rest) && b_ == Branch::free && from != b_ && p_.f0 == 0.0 && !clipping) {
     const double dist = detail::dent_stopping_distance(p_, s_.pair, std::fabs(v1_), gamma);
@@ -189,6 +211,10 @@ bool Verlet::decide(Branch from, double v_half) {
 }
 
 void Verlet::stuck(detail::Capture c) {
+  if (b_ == Branch::loading && std::isfinite(c.rest)) {  // δmax → δeq: the line of the rest point
+    h_.delta_max = c.rest;
+    rec_.peak(h_);
+  }
   c.branch = b_;
   c.h = h_;
   c.delta = x1_;

@@ -36,7 +36,8 @@ struct Case {
 
 // The regimes the brief lists: kc = 0 below/above δ*, kc > 0 bouncing, sticking (orbit and rest),
 // both conventions above δ*, damped, f0 with a non-contact range (rebound and capture),
-// limitForce, the impact Stokes number, the damped dent, an overdamped creep.
+// limitForce, the impact Stokes number, the damped dent, reset none (capture through the adhesive
+// branch), an overdamped creep.
 inline std::vector<Case> standard_cases() {
   std::vector<Case> c;
   auto add = [&](const std::string& n, model::LawParams p, double v0) { c.push_back({n, p, scene(v0)}); };
@@ -72,6 +73,11 @@ inline std::vector<Case> standard_cases() {
   add("damped dent crossed", dent, 0.1);
   dent.gamma_n = 12;
   add("damped dent stops", dent, 0.1);
+  model::LawParams none = table(100);
+  none.conv.adhesive_reset = model::AdhesiveReset::none;
+  add("reset none: orbit through adhesion", none, 0.25);
+  none.gamma_n = 1;
+  add("reset none: damped rest", none, 0.25);
   model::LawParams creep = table(30);
   creep.gamma_n = 60;  // > 2 √(m* kp) = 44.7: every line overdamped
   add("overdamped creep", creep, 0.3);

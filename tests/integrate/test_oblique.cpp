@@ -119,3 +119,36 @@ TEST_CASE("oblique energy balance through stick/slip switches, every stepper", "
     }
   }
 }
+
+TEST_CASE("stick/slip on a vanishing or grazing cone: regressions from random scenes", "[oblique]") {
+  // Found by a randomized comparison: F_C ≡ 0 on the undamped adhesive branch (A = γ δ' = 0),
+  // A = 0 at the adhesive turning point together with δ' = 0 (local Stokes number), the stick
+  // force reaching the cone just before it collapses at the dent's edge, and a grazing touch.
+  struct Scene {
+    double kp, kc, phi, gamma, f0, dc;
+    model::AdhesiveReset reset;
+    bool viscous;
+    double v0, angle, mu, kt;
+  };
+  const Scene scenes[] = {
+      {1024.28, 68.9212, 0.0615441, 0, -0.68657, 0.0079011, model::AdhesiveReset::consistent, false, 7.49577, 17.1476, 0.629554, 100},
+      {1073.4719426238198, 29.738324064073968, 0.094613466810247751, 0, 0, 0, model::AdhesiveReset::fixed_k2, true, 2.938590364542303, 45.567424666828096, 0.18015003268054977, 100.0 * 2 / 7},
+      {1088.7202134726501, 0, 0.013513983480770484, 0, -1.4647560294534898, 0.0043350366060939897, model::AdhesiveReset::consistent, false, 0.046477925896630842, 48.975785987648273, 0.72509649278709876, 100.0 * 2 / 7},
+      {1144.7078933526529, 175.26147937499408, 0.012409351443324852, 0, -1.5666037435675071, 0.0048425656912066137, model::AdhesiveReset::fixed_k2, false, 0.01794969515129272, 25.7366617312437, 0.015415036399310666, 100.0 * 2 / 7},
+  };
+  for (const Scene& c : scenes) {
+    model::LawParams p = table(c.kc);
+    p.kp = c.kp; p.phi_f = c.phi; p.gamma_n = c.gamma; p.f0 = c.f0; p.delta_c = c.dc;
+    p.conv.adhesive_reset = c.reset;
+    if (c.viscous) {
+      p.viscous = {true, 0.0017567096785919578, 2.0924461403688372, 0.56392196238489078};
+      p.conv.above_plastic_limit = model::AbovePlasticLimit::k1_unbounded;
+    }
+    INFO("v0 " << c.v0 << " angle " << c.angle);
+    model::CollisionResult r;
+    REQUIRE_NOTHROW(r = integrate::collide_gsl(p, oblique(c.v0, c.angle, c.kt, c.mu)));
+    const model::Energy& e = r.energy;
+    CHECK(std::fabs(e.rebound + e.plastic + e.viscous + e.friction + e.left - e.impact) <= 1e-8 * e.impact);
+    CHECK(r.solver.events < 2000);
+  }
+}
