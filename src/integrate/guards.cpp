@@ -29,7 +29,8 @@ std::vector<Armed> armed_guards(const GuardEnv& env, model::Branch b, const doub
   // below the line with reset `none` (no turning guard there).
   const bool none = env.p->conv.adhesive_reset == model::AdhesiveReset::none;
   const bool clipping = env.p->conv.limit_force && model::cohesionless(*env.p);
-  if (b == model::Branch::plastic_limit || (none && !clipping && (b == model::Branch::adhesive || b == model::Branch::free))) {
+  const bool below = b == model::Branch::adhesive || b == model::Branch::free;
+  if (b == model::Branch::plastic_limit || (none && !clipping && below)) {
     Armed a;
     a.normal = {model::Switch::turning, +1, b};
     a.silent = true;

@@ -16,8 +16,8 @@ namespace {
 // A step spans at most this fraction of the branch's half period π/ω, so δ' vanishes at most
 // once inside a step (zeros of δ' are π/ω_d ≥ π/ω apart) and no branch can hide inside it.
 constexpr double kCapFraction = 0.25;
-constexpr int kSamplesPerStep = 8;
-constexpr int kNewtonIterations = 8;  // then bisection (converges on jumps too)  // trajectory samples per accepted step (record_trajectory)
+constexpr int kSamplesPerStep = 8;     // trajectory samples per accepted step (record_trajectory)
+constexpr int kNewtonIterations = 8;   // then bisection (converges on jumps too)
 
 double step_cap(const BranchForce& bf, const TangentialModel& tm, bool oblique) {
   double w = std::sqrt(std::fabs(bf.k));
@@ -105,7 +105,8 @@ void EventLoop::freeze_damping() {
 }
 
 void EventLoop::configure(bool decide_tangential) {
-  ctx_.bf = make_branch_force(p_, sc_, hist_, branch_, gamma_const_, local_stokes(p_) ? &local_ : nullptr);
+  const LocalDamping* local = local_stokes(p_) ? &local_ : nullptr;
+  ctx_.bf = make_branch_force(p_, sc_, hist_, branch_, gamma_const_, local);
   if (ctx_.oblique && decide_tangential) ctx_.ts = decide_mode(ctx_.tm, ctx_.bf, ctx_.ts, y_.data());
   armed_ = armed_guards(env(), branch_, y_.data());
   cap_ = step_cap(ctx_.bf, ctx_.tm, ctx_.oblique);
@@ -253,7 +254,8 @@ void EventLoop::observe_step(double ta, const State& ya, const Quintic& q, doubl
   if (o_.record_trajectory) {  // dense output for plots: the step's quintic interpolant
     for (int k = 1; k < kSamplesPerStep; ++k) {
       const double s = s_end * k / kSamplesPerStep, x = q.x(s), v = q.v(s);
-      rec_.sample((ta + s * q.h) * sc_.T, x * sc_.D, v * sc_.v0, bf.force(x, v) * sc_.force_unit(), branch_);
+      const double f = bf.force(x, v) * sc_.force_unit();
+      rec_.sample((ta + s * q.h) * sc_.T, x * sc_.D, v * sc_.v0, f, branch_);
     }
   }
   if (!bf.contact || !(bf.local || bf.g > 0.0)) return;  // undamped: maxima sit at the events

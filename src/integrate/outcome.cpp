@@ -83,8 +83,8 @@ struct BranchEnergy {
   const model::LawParams& p;
   const Capture& c;
   model::Line line() const {
-    const bool core = p.conv.above_plastic_limit == model::AbovePlasticLimit::kp_line &&
-                      (c.branch == model::Branch::plastic_limit || c.h.delta_max >= model::delta_star(p));
+    const bool beyond = c.branch == model::Branch::plastic_limit || c.h.delta_max >= model::delta_star(p);
+    const bool core = p.conv.above_plastic_limit == model::AbovePlasticLimit::kp_line && beyond;
     return model::unloading_line(p, core ? model::delta_star(p) : c.h.delta_max);
   }
   double below() const { return c.through_adhesion ? model::delta_min(p, line()) : -INFINITY; }
@@ -176,8 +176,8 @@ double converged_rest(const model::LawParams& p, const model::History& h, model:
 AdhesionTrap trap_through_adhesion(const model::LawParams& p, const model::History& h, double delta,
                                    double gamma, double rel_tol) {
   AdhesionTrap t;
-  if (p.conv.adhesive_reset != model::AdhesiveReset::none || (p.conv.limit_force && model::cohesionless(p)))
-    return t;
+  const bool clipping = p.conv.limit_force && model::cohesionless(p);
+  if (p.conv.adhesive_reset != model::AdhesiveReset::none || clipping) return t;
   const model::Line l = model::unloading_line(p, h.delta_max);
   const double dmin = model::delta_min(p, l), eq = l.delta0 - p.f0 / l.k2;
   const double mu2 = p.kc * (dmin * dmin - delta * delta) - 2.0 * p.f0 * (dmin - delta);  // m* u²
@@ -210,7 +210,8 @@ double dent_stopping_distance(const model::LawParams& p, const model::Pair& pair
   if (!(p.viscous.on && p.conv.stokes == model::StokesMode::local))
     return gamma_const > 0.0 ? pair.m_eff * speed / gamma_const : INFINITY;
   constexpr size_t kIntervals = 200;
-  std::unique_ptr<gsl_integration_workspace, WorkspaceDeleter> ws(gsl_integration_workspace_alloc(kIntervals));
+  std::unique_ptr<gsl_integration_workspace, WorkspaceDeleter> ws(
+      gsl_integration_workspace_alloc(kIntervals));
   if (!ws) throw std::runtime_error("GSL: cannot allocate an integration workspace");
   DentIntegrand data{&p, pair};
   gsl_function f{inverse_damping, &data};

@@ -60,7 +60,9 @@ class Recorder {
 // limit cycle geometrically (strong f0) are only known to the integration accuracy, so the GSL
 // loop admits kTrapRelTol or 10 rel_tol, whichever is larger.
 constexpr double kTrapRelTol = 1e-12;
-inline double trap_tolerance(double rel_tol) { return rel_tol * 10.0 > kTrapRelTol ? rel_tol * 10.0 : kTrapRelTol; }
+inline double trap_tolerance(double rel_tol) {
+  return rel_tol * 10.0 > kTrapRelTol ? rel_tol * 10.0 : kTrapRelTol;
+}
 
 // An over- or critically damped branch (m* δ'' + γ δ' + k (δ − δeq) = 0, γ² ≥ 4 m* k) whose
 // rate has no zero ahead creeps monotonically to δeq; if no armed level (model::guards) lies

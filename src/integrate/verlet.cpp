@@ -29,6 +29,8 @@ class Verlet {
   double crossing_time(double level) const { return t_ + dt_ * (level - x_) / (x1_ - x_); }
   void events(Branch from, Branch to, double v_half);
   bool decide(Branch from, double v_half);
+  bool trapped(Branch from, bool turned, double v_half, double gamma, detail::Capture& c) const;
+  double rest_point(Branch from, double gamma) const;
   void stuck(detail::Capture c);
 
   const model::LawParams& p_;
@@ -163,51 +165,55 @@ void Verlet::events(Branch from, Branch to, double v_half) {
 // branches, the damped dent), with the tolerance of the discrete orbit.
 bool Verlet::decide(Branch from, double v_half) {
   const double gamma = damping(v_half);
-  const bool line = b_ == Branch::unloading || b_ == Branch::plastic_limit;
   const bool turned = (v_half_prev_ > 0.0) != (v_half > 0.0);
   detail::Capture c;
-  if (line && (from != b_ || turned)) {
-    const model::Trap tr = model::trap_on_line(p_, h_, b_, x1_, v1_, m_, gamma, trap_tol_);
-    if (tr.trapped) {
-      c.orbit = !std::isfinite(tr.rest);
-      c.low = tr.low;
-      c.high = tr.high;
-      c.rest = tr.rest;
-      stuck(c);
-      return true;
-    }
+  if (trapped(from, turned, v_half, gamma, c)) {
+    stuck(c);
+    return true;
   }
-  const bool below = b_ == Branch::adhesive || b_ == Branch::free;
-  if (below && turned && v_half > 0.0) {  // reset none: the orbit may run through both branches
-    const detail::AdhesionTrap a = detail::trap_through_adhesion(p_, h_, x1_, gamma, trap_tol_);
-    if (a.trapped) {
-      c.through_adhesion = true;
-      c.orbit = !std::isfinite(a.rest);
-      c.low = x1_;
-      c.high = a.high;
-      c.rest = a.rest;
-      stuck(c);
-      return true;
-    }
-  }
-  c.rest = detail::creep_rest(p_, h_, b_, m_, gamma, x1_, v1_);
-  if (!std::isfinite(c.rest)) {
-    const double eq = detail::converged_rest(p_, h_, b_, m_, gamma, x1_, v1_, trap_tol_);
-    if (std::isfinite(eq) && line) {
-      const model::Trap tr = model::trap_on_line(p_, h_, b_, x1_, v1_, m_, gamma, trap_tol_);
-      if (tr.trapped) c.rest = tr.rest;
-    } else if (std::isfinite(eq)) {
-      c.rest = eq;
-    }
-  }
-  const bool clipping = p_.conv.limit_force && model::cohesionless(p_);
-  if (!std::isfinite(c.rest) && b_ == Branch::free && from != b_ && p_.f0 == 0.0 && !clipping) {
-    const double dist = detail::dent_stopping_distance(p_, s_.pair, std::fabs(v1_), gamma);
-    if (dist <= x1_) c.rest = x1_ - dist;
-  }
+  c.rest = rest_point(from, gamma);
   if (!std::isfinite(c.rest)) return false;
   stuck(c);
   return true;
+}
+
+// Orbits: on a line at its entries and turning points; through the adhesive branch (reset none)
+// at a turn below the line.
+bool Verlet::trapped(Branch from, bool turned, double v_half, double gamma, detail::Capture& c) const {
+  const bool line = b_ == Branch::unloading || b_ == Branch::plastic_limit;
+  if (line && (from != b_ || turned)) {
+    const model::Trap tr = model::trap_on_line(p_, h_, b_, x1_, v1_, m_, gamma, trap_tol_);
+    c.orbit = tr.trapped && !std::isfinite(tr.rest);
+    c.low = tr.low;
+    c.high = tr.high;
+    c.rest = tr.rest;
+    return tr.trapped;
+  }
+  const bool below = b_ == Branch::adhesive || b_ == Branch::free;
+  if (!(below && turned && v_half > 0.0)) return false;
+  const detail::AdhesionTrap a = detail::trap_through_adhesion(p_, h_, x1_, gamma, trap_tol_);
+  c.through_adhesion = a.trapped;
+  c.orbit = a.trapped && !std::isfinite(a.rest);
+  c.low = x1_;
+  c.high = a.high;
+  c.rest = a.rest;
+  return a.trapped;
+}
+
+// Rest: an overdamped creep, a damped motion that has died out, the damped dent (GSL loop alike).
+double Verlet::rest_point(Branch from, double gamma) const {
+  double rest = detail::creep_rest(p_, h_, b_, m_, gamma, x1_, v1_);
+  if (std::isfinite(rest)) return rest;
+  rest = detail::converged_rest(p_, h_, b_, m_, gamma, x1_, v1_, trap_tol_);
+  if (std::isfinite(rest) && b_ != Branch::loading)
+    rest = model::trap_on_line(p_, h_, b_, x1_, v1_, m_, gamma, trap_tol_).rest;
+  if (std::isfinite(rest)) return rest;
+  const bool clipping = p_.conv.limit_force && model::cohesionless(p_);
+  if (b_ == Branch::free && from != b_ && p_.f0 == 0.0 && !clipping) {
+    const double dist = detail::dent_stopping_distance(p_, s_.pair, std::fabs(v1_), gamma);
+    if (dist <= x1_) return x1_ - dist;
+  }
+  return NAN;
 }
 
 void Verlet::stuck(detail::Capture c) {
