@@ -10,3 +10,4 @@ foreach(module model analytic integrate engine fit io cli)
   endif()
 endforeach()
 add_subdirectory(fuzz)  # fuzz_replay of tests/fuzz/regressions (always); libFuzzer targets with LUDINGCAL_FUZZ=ON + Clang
+add_subdirectory(stress)  # numerical stress suite: test_stress (exact vs GSL grid, thresholds, long quasi-static cycles)
