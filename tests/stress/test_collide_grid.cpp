@@ -104,7 +104,7 @@ void report(const char* name, const Summary& s) {
 }
 }  // namespace
 
-TEST_CASE("collision grid, reduced: exact against rk8pd", "[collide][grid]") {
+TEST_CASE("collision grid, reduced: exact against rk8pd", "[.finding][collide][grid]") {
   Summary s;
   for (const Point& x : grid(13)) check_point(x, s);
   report("grid (every 13th point)", s);

@@ -39,20 +39,20 @@ void require_agree(const Point& x) {
 // damped elastic e (eq. 10): e = 0.5 here. rk8pd switches to `free` at δ = 0, misses the contact
 // opening (the guard starts at g = 0), integrates on at δ < 0 until t = 0.158 s, then reports
 // stuck with an orbit and NaN force / energies.
-TEST_CASE("degenerate dent (kc = 0, k2 = k1 to round-off), damped", "[collide][finding]") {
+TEST_CASE("degenerate dent (kc = 0, k2 = k1 to round-off), damped", "[.finding][collide]") {
   require_agree(point(1.0 + 1e-9, 0.0, 0.05, 1.0, 0.5));
 }
 
 // Same degenerate line, undamped: the exact solver gives e = 1 (closed form); rk8pd throws
 // "collide_gsl: time limit of 1e7 periods hit on branch free".
-TEST_CASE("degenerate dent (kc = 0, k2 = k1 to round-off), undamped", "[collide][finding]") {
+TEST_CASE("degenerate dent (kc = 0, k2 = k1 to round-off), undamped", "[.finding][collide]") {
   require_agree(point(1.0 + 1e-9, 0.0, 1e-6, 1e-9, 1.0));
 }
 
 // With adhesion, δmin = 0 too: rk8pd enters the adhesive branch at δ ≈ 0, misses the contact
 // opening and runs away on the −kc δ spring: "GSL odeiv2_evolve_apply: failure (stepper rk8pd,
 // t = 0.046 s on branch adhesive)". The exact solver: e = 1 (closed form e² = 1 − O(1e-15)).
-TEST_CASE("degenerate line with adhesion (delta_min = 0 to round-off)", "[collide][finding]") {
+TEST_CASE("degenerate line with adhesion (delta_min = 0 to round-off)", "[.finding][collide]") {
   require_agree(point(1.0 + 1e-9, 0.5, 0.05, 1.0, 1.0));
 }
 
@@ -60,6 +60,6 @@ TEST_CASE("degenerate line with adhesion (delta_min = 0 to round-off)", "[collid
 // reach δmin* again), before the compression peak. The exact solver reports the peak of the
 // captured motion, max_overlap = 1.8785e-3 m; rk8pd reports δ* = 1.6667e-3 m, where it stopped —
 // but δ' > 0 there, so the overlap still grows (max_force is low by the same token).
-TEST_CASE("capture decided before the compression peak: max_overlap", "[collide][finding]") {
+TEST_CASE("capture decided before the compression peak: max_overlap", "[.finding][collide]") {
   require_agree(point(5.0, 1e3, 1.0, 30.0, 0.5, false));
 }

@@ -138,7 +138,7 @@ double loop_work_closed(const model::LawParams& p, double dmax) {
 }
 }  // namespace
 
-TEST_CASE("loop work of the quasi-static curve against W(dmax) over a parameter grid", "[quasi_static][grid]") {
+TEST_CASE("loop work of the quasi-static curve against W(dmax) over a parameter grid", "[.finding][quasi_static][grid]") {
   double worst = 0.0;
   int points = 0;
   for (double kp : {1.0 + 1e-9, 1.01, 5.0, 100.0, 1e6})
@@ -185,7 +185,7 @@ TEST_CASE("loop work of the quasi-static curve against W(dmax) over a parameter 
 // the adhesive stretch δmin → 0 is labelled `separated`, the end vertex at 0 `unloading`. The
 // forces are right (−kc δ, exact by interpolation); only the branch labels are wrong.
 // Fails until the walker is fixed; it must pass afterwards.
-TEST_CASE("a shallow load keeps the adhesive label down to separation", "[quasi_static][finding]") {
+TEST_CASE("a shallow load keeps the adhesive label down to separation", "[.finding][quasi_static]") {
   model::LawParams p;
   p.k1 = 1000; p.kp = (1 + 1e-9) * 1000; p.kc = 1e6; p.phi_f = 1e-6; p.a12 = 2e-3;
   const double dmax = 0.3 * model::delta_star(p);

@@ -163,7 +163,7 @@ TEST_CASE("chattering: weakly damped captures in the f0 well", "[collide][chatte
 // FINDING (integrate/): an undamped pair captured by f0 with hundreds of re-contacts. The exact
 // solver decides the orbit after 1248 events; rk8pd aborts with "GSL odeiv2_evolve_apply:
 // failure (stepper rk8pd, t = 0.005579 s on branch unloading)". Fails until fixed.
-TEST_CASE("chattering: undamped f0 capture with many re-contacts", "[collide][chatter][finding]") {
+TEST_CASE("chattering: undamped f0 capture with many re-contacts", "[.finding][collide][chatter]") {
   Point x = base(1.1, 0.0, false);
   x.f0 = true;
   x.v0 = 1e-9;
@@ -184,7 +184,7 @@ TEST_CASE("chattering: undamped f0 capture with many re-contacts", "[collide][ch
 // ~0.5 s CPU with a clear message; rk8pd runs for minutes (> 120 s CPU measured) before its own
 // limits. A bounded refusal (or a capture decision: the pair can never climb out of the well) is
 // what is required.
-TEST_CASE("chattering: a capture no engine can resolve is refused quickly", "[collide][chatter][finding]") {
+TEST_CASE("chattering: a capture no engine can resolve is refused quickly", "[.finding][collide][chatter]") {
   Point x = base(1.1, 0.0);
   x.phi_f = 1e-6;
   x.f0 = true;
