@@ -41,10 +41,6 @@ fi
 stage_done "packages"
 
 # -- 1. sanitized build ------------------------------------------------------------------------------
-# A build dir configured by another compiler cannot switch to clang in place: start it afresh.
-if [ -f "$build/CMakeCache.txt" ] && ! grep -q "^CMAKE_CXX_COMPILER:.*clang++-14" "$build/CMakeCache.txt"; then
-  rm -rf "$build"
-fi
 log "configure + build $build (clang-14, ASan + UBSan + fuzzer coverage, -O0)"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
       -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O0 -g0" -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link" \
