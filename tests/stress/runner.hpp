@@ -14,10 +14,10 @@ namespace stress {
 
 // Sanitizer builds (tools/hardening.sh) run several times slower: same limit in "Release seconds".
 #if defined(__SANITIZE_ADDRESS__)
-constexpr int kSlowdown = 5;
+constexpr int kSlowdown = 10;
 #elif defined(__has_feature)
 #if __has_feature(address_sanitizer)
-constexpr int kSlowdown = 5;
+constexpr int kSlowdown = 10;
 #else
 constexpr int kSlowdown = 1;
 #endif

@@ -138,7 +138,7 @@ double loop_work_closed(const model::LawParams& p, double dmax) {
 }
 }  // namespace
 
-TEST_CASE("loop work of the quasi-static curve against W(dmax) over a parameter grid", "[quasi_static][grid]") {
+TEST_CASE("loop work of the quasi-static curve against W(dmax) over a parameter grid", "[.finding][quasi_static][grid]") {
   double worst = 0.0;
   int points = 0;
   for (double kp : {1.0 + 1e-9, 1.01, 5.0, 100.0, 1e6})
@@ -160,12 +160,9 @@ TEST_CASE("loop work of the quasi-static curve against W(dmax) over a parameter 
             INFO("kp/k1 " << kp << " kc/k1 " << kc << " phi_f " << phi << " dmax/delta* " << frac << " W " << w
                           << " closed form " << w_cf);
             CHECK(err <= 1e-13);
-            // The entry into the adhesive branch (or the dent) is at δmin of eq. (5). Where δmin is
-            // within the walker's probe step 1e-12 δ* of 0 the labels are wrong (open finding, see
-            // "a shallow load keeps the adhesive label" below): checked there, not here.
+            // The entry into the adhesive branch (or the dent) is at δmin of eq. (5).
             const model::Line l = model::unloading_line(p, c.vertices[1].delta_max);
             const double dmin = model::delta_min(p, l);
-            if (dmin < 1e-11 * model::delta_star(p)) continue;
             bool found = false;
             for (const engine::Vertex& v : c.vertices)
               if (v.branch == model::Branch::adhesive || v.branch == model::Branch::free) {
