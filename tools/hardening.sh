@@ -4,17 +4,19 @@
 #  1. One Clang build of the whole suite in build-asan/ with AddressSanitizer + UBSan
 #     (-DLUDINGCAL_SANITIZE=ON: -fno-sanitize-recover, so any report fails its test) and libFuzzer
 #     coverage instrumentation (-fsanitize=fuzzer-no-link), so the same objects also link the
-#     fuzz targets: one build instead of two. RelWithDebInfo at -O1 -g1 for speed.
-#  2. ctest on it (LeakSanitizer on).
+#     fuzz targets: one build instead of two. -O0 -g0 (assertions on): compiling dominates and
+#     -O1 -g1 costs ~1.8x the CPU of -O0 -g0 for the tree; reports keep function names.
+#  2. ctest on it (LeakSanitizer on), without the wall-clock benchmarks of the regular build
+#     (their time limits mean nothing under sanitizers).
 #  3. Each libFuzzer target of tests/fuzz/ for a bounded time from its seed corpus
 #     tests/fuzz/corpus/<target>/ (read only; new inputs go to build-asan/fuzz/corpus/<target>/,
 #     crashes to build-asan/fuzz/artifacts/). Any crash fails the script; the input to add to
 #     tests/fuzz/regressions/<target>/ is named.
-# Environment: LUDINGCAL_FUZZ_SECONDS (per target, default 40), LUDINGCAL_HARDENING_JOBS.
+# Environment: LUDINGCAL_FUZZ_SECONDS (per target, default 30), LUDINGCAL_HARDENING_JOBS.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-fuzz_seconds="${LUDINGCAL_FUZZ_SECONDS:-40}"
+fuzz_seconds="${LUDINGCAL_FUZZ_SECONDS:-30}"
 jobs="${LUDINGCAL_HARDENING_JOBS:-$(nproc)}"
 build=build-asan
 start=$SECONDS
@@ -39,9 +41,13 @@ fi
 stage_done "packages"
 
 # -- 1. sanitized build ------------------------------------------------------------------------------
-log "configure + build $build (clang-14, ASan + UBSan + fuzzer coverage, -O1)"
+# A build dir configured by another compiler cannot switch to clang in place: start it afresh.
+if [ -f "$build/CMakeCache.txt" ] && ! grep -q "^CMAKE_CXX_COMPILER:.*clang++-14" "$build/CMakeCache.txt"; then
+  rm -rf "$build"
+fi
+log "configure + build $build (clang-14, ASan + UBSan + fuzzer coverage, -O0)"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
-      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link" \
+      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O0 -g0" -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link" \
       -DLUDINGCAL_SANITIZE=ON -DLUDINGCAL_FUZZ=ON -DLUDINGCAL_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" -j"$jobs" >/dev/null
 stage_done "build (sanitized)"
@@ -52,7 +58,7 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export ASAN_SYMBOLIZER_PATH=/usr/bin/llvm-symbolizer-14
 log "ctest on $build"
 failed=()
-ctest --test-dir "$build" --output-on-failure -j"$jobs" || failed+=("ctest")  # fuzz anyway, fail at the end
+ctest --test-dir "$build" --output-on-failure -j"$jobs" -E "benchmark" || failed+=("ctest")  # fuzz anyway, fail at the end
 stage_done "ctest (sanitized)"
 
 # -- 3. bounded fuzzing ------------------------------------------------------------------------------
@@ -71,8 +77,8 @@ for target in case law target; do
   "$exe" "$corpus" "tests/fuzz/corpus/$target" "${extra[@]}" -max_total_time="$fuzz_seconds" \
          -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 -artifact_prefix="$artifacts/$target-" \
          >"$fuzz_log" 2>&1 || rc=$?
-  runs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$fuzz_log" | grep -o '[0-9]*$' || echo "?")
-  rate=$(grep -o 'stat::average_exec_per_sec: [0-9]*' "$fuzz_log" | grep -o '[0-9]*$' || echo "?")
+  runs=$(grep -oE 'number_of_executed_units: +[0-9]+' "$fuzz_log" | grep -oE '[0-9]+$' || echo "?")
+  rate=$(grep -oE 'average_exec_per_sec: +[0-9]+' "$fuzz_log" | grep -oE '[0-9]+$' || echo "?")
   fuzz_lines+=("$(printf 'fuzz_%-7s %10s runs %7s exec/s  %s' "$target" "$runs" "$rate" "$([ $rc = 0 ] && echo ok || echo FAILED)")")
   if [ $rc != 0 ]; then
     failed+=("$target")

@@ -29,9 +29,40 @@ struct Walker {
 
   double tol(double delta) const { return 1e-12 * std::max(scale, std::fabs(delta)); }
 
-  // Branch entered when moving from δ in direction s (probe just beyond δ, history uncommitted).
+  // Every level switch is g = δ − L (switching.hpp), so L = −g(0): exact, where δ − g(δ) would
+  // lose the digits of a small L (δmin ~ 1e-13 m) to the round-off of a large δ.
+  double level_of(model::Switch k) const { return -model::switch_value(p, h, k, 0.0, 0.0, 0.0); }
+
+  // A level within a few ulp of δ is the level δ sits on (round-off of δ − g(δ)), not one ahead.
+  static bool ahead(double level, double delta, int s) {
+    const double d = (level - delta) * s;
+    return d > 16.0 * 2.220446049250313e-16 * std::max(std::fabs(level), std::fabs(delta));
+  }
+
+  // Nearest switching level of ANY branch beyond δ in direction s (history uncommitted): no
+  // branch changes strictly between δ and it, so a probe short of it sees the branch entered.
+  double nearest_structure(double delta, int s) const {
+    double best = s > 0 ? INFINITY : -INFINITY;
+    for (Branch b : {Branch::loading, Branch::unloading, Branch::adhesive, Branch::plastic_limit,
+                     Branch::non_contact, Branch::free}) {
+      const model::Guards gs = model::guards(p, h, b);
+      for (int i = 0; i < gs.count; ++i) {
+        const model::Switch k = gs.list[i].kind;
+        if (k == model::Switch::turning || k == model::Switch::force_zero) continue;
+        const double level = level_of(k);
+        if (ahead(level, delta, s)) best = s > 0 ? std::min(best, level) : std::max(best, level);
+      }
+    }
+    return best;
+  }
+
+  // Branch entered when moving from δ in direction s: probe beyond δ, but never past the next
+  // structural level (δmin, δ0, 0, −δc may be far below the 1e-12 δ* tolerance).
   Branch moving_branch(double delta, int s) const {
-    const double x = delta + s * tol(delta);
+    const double next = nearest_structure(delta, s);
+    double step = tol(delta);
+    if (std::isfinite(next)) step = std::min(step, 0.5 * std::fabs(next - delta));
+    const double x = delta + s * step;
     if (x > 0.0) return model::hysteretic_force(p, h, x).branch;
     const Branch out = model::branch_outside(p);
     return (out == Branch::non_contact && x > -p.delta_c) ? Branch::non_contact : Branch::separated;
@@ -45,8 +76,8 @@ struct Walker {
     for (int i = 0; i < gs.count; ++i) {
       const model::Guard& g = gs.list[i];
       if (g.direction != s || g.kind == model::Switch::turning || g.kind == model::Switch::force_zero) continue;
-      const double level = delta - model::switch_value(p, h, g.kind, delta, 0.0, 0.0);
-      if ((level - delta) * s <= tol(delta)) continue;
+      const double level = level_of(g.kind);
+      if (!ahead(level, delta, s)) continue;
       best = s > 0 ? std::min(best, level) : std::max(best, level);
     }
     return best;

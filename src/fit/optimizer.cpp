@@ -24,7 +24,9 @@ std::vector<std::vector<double>> distinct_candidates(std::vector<std::pair<doubl
                                                      std::vector<std::vector<double>> taken, std::size_t want) {
   std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<std::vector<double>> out;
-  for (const auto& [f, u] : pts) {
+  for (const auto& pt : pts) {  // no structured binding: clang 14 cannot capture one in a lambda
+    const double f = pt.first;
+    const std::vector<double>& u = pt.second;
     if (out.size() >= want) break;
     const bool far = std::all_of(taken.begin(), taken.end(), [&](const auto& v) {
       double d = 0.0;

@@ -9,10 +9,13 @@ Line unloading_line(const LawParams& p, double delta_max) {
   const bool beyond = delta_max >= ds;
   if (beyond && p.conv.above_plastic_limit == AbovePlasticLimit::kp_line) {
     // A1 kp_line: the line through (δ*, k1 δ*) with slope kp; δ0* = φf a12 (eq. 4).
-    return {p.kp, (1.0 - p.k1 / p.kp) * ds};
+    return {p.kp, (p.kp - p.k1) / p.kp * ds};
   }
-  const double k2 = beyond ? p.kp : p.k1 + (p.kp - p.k1) * delta_max / ds;  // eq. (3)
-  return {k2, (1.0 - p.k1 / k2) * delta_max};                                // eq. (4)
+  // eq. (3), (4) with δ0 = (k2 − k1)/k2 δmax, k2 − k1 formed without cancellation: for kp/k1 → 1
+  // the textbook (1 − k1/k2) δmax loses all digits of δ0 (and of δmin, eq. 5).
+  const double dk = beyond ? p.kp - p.k1 : (p.kp - p.k1) * (delta_max / ds);
+  const double k2 = beyond ? p.kp : p.k1 + dk;
+  return {k2, dk / k2 * delta_max};
 }
 
 double delta_min(const LawParams& p, const Line& l) { return l.k2 * l.delta0 / (l.k2 + p.kc); }

@@ -19,10 +19,18 @@ target_link_libraries(fuzz_replay PRIVATE luding_fuzz_checks luding_warnings)
 foreach(target ${FUZZ_TARGETS})
   add_test(NAME fuzz/corpus/${target}
            COMMAND fuzz_replay ${target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
-  file(GLOB regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target}/*)
+  file(GLOB regressions LIST_DIRECTORIES false CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target}/*)
   foreach(input ${regressions})
     get_filename_component(name ${input} NAME)
     add_test(NAME fuzz/regression/${target}/${name} COMMAND fuzz_replay ${target} ${input})
+  endforeach()
+  # regressions/<target>/open/: findings not fixed yet. Registered but DISABLED (ctest lists them
+  # as "Not Run (Disabled)"); the fix moves the file up to regressions/<target>/.
+  file(GLOB open_regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target}/open/*)
+  foreach(input ${open_regressions})
+    get_filename_component(name ${input} NAME)
+    add_test(NAME fuzz/regression-open/${target}/${name} COMMAND fuzz_replay ${target} ${input})
+    set_tests_properties(fuzz/regression-open/${target}/${name} PROPERTIES DISABLED TRUE)
   endforeach()
 endforeach()
 

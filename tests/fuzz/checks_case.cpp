@@ -13,6 +13,7 @@
 #include "engine/curve.hpp"
 #include "io/case.hpp"
 #include "io/error.hpp"
+#include "model/branch.hpp"
 #include "model/params.hpp"
 
 namespace luding::fuzz {
@@ -52,6 +53,11 @@ void check_curve(const io::Case& c) {
             "non-finite vertex: force " + num(v.force) + ", f_hys " + num(v.f_hys) + at);
     require(std::isfinite(v.delta_max) && v.delta_max >= 0.0, "vertex delta_max = " + num(v.delta_max) + at);
     require(v.overlap >= *lo && v.overlap <= *hi, "vertex outside the path range" + at);
+    // The branch continued on after a vertex lies on the vertex's side of δ = 0 (interface.md).
+    if (v.overlap > 0.0)
+      require(model::in_contact(v.branch), std::string("open branch ") + model::branch_name(v.branch) + at);
+    if (v.overlap < 0.0)
+      require(!model::in_contact(v.branch), std::string("contact branch ") + model::branch_name(v.branch) + at);
     require(std::fabs(v.force) <= 1.000001 * bound + 1e-300, "vertex force " + num(v.force) +
                                                                  " beyond (kp + kc) max|δ| + |f0|" + at);
   }

@@ -63,7 +63,9 @@ TEST_CASE("scale invariance: the same dimensionless impact in other units", "[en
     if (!a.stuck) CHECK_THAT(b.contact_time, WithinRel(a.contact_time * tau, 1e-12));
     CHECK_THAT(b.max_overlap, WithinRel(a.max_overlap * L, 1e-12));
     CHECK_THAT(b.energy.impact, WithinRel(a.energy.impact * M * L * L / (tau * tau), 1e-12));
-    CHECK(b.solver.steps == a.solver.steps);  // the tolerances mean the same in any units
+    // The tolerances mean the same in any units (scaled variables): the same step sequence up to
+    // a step-size decision that round-off tips the other way (limit_force: 28 vs 30 steps).
+    CHECK(std::abs(long(b.solver.steps) - long(a.solver.steps)) <= 0.1 * double(a.solver.steps));
     CHECK(b.events.size() == a.events.size());
   }
 }

@@ -138,7 +138,7 @@ double loop_work_closed(const model::LawParams& p, double dmax) {
 }
 }  // namespace
 
-TEST_CASE("loop work of the quasi-static curve against W(dmax) over a parameter grid", "[.finding][quasi_static][grid]") {
+TEST_CASE("loop work of the quasi-static curve against W(dmax) over a parameter grid", "[quasi_static][grid]") {
   double worst = 0.0;
   int points = 0;
   for (double kp : {1.0 + 1e-9, 1.01, 5.0, 100.0, 1e6})
@@ -179,13 +179,11 @@ TEST_CASE("loop work of the quasi-static curve against W(dmax) over a parameter 
               points, worst);
 }
 
-// FINDING (engine/curve.cpp, Walker::moving_branch): the branch probe steps tol(δ) = 1e-12 δ*
-// beyond the vertex; when the next level is closer than that to δ = 0 (here δmin = 1.8e-13 m
-// against δ* = 2 m: kp/k1 = 1 + 1e-9, or any load to δmax ≲ 1e-6 δ*), the probe lands at δ < 0 and
-// the adhesive stretch δmin → 0 is labelled `separated`, the end vertex at 0 `unloading`. The
-// forces are right (−kc δ, exact by interpolation); only the branch labels are wrong.
-// Fails until the walker is fixed; it must pass afterwards.
-TEST_CASE("a shallow load keeps the adhesive label down to separation", "[.finding][quasi_static]") {
+// Regression (engine/curve.cpp, Walker::moving_branch): a branch probe of 1e-12 δ* beyond the
+// vertex once stepped past δmin = 1.8e-13 m (δ* = 4 m: kp/k1 = 1 + 1e-9) and labelled the
+// adhesive stretch `separated`; and the level δ − g(δ) taken at δmax lost δmin's digits. The probe
+// now stops short of the next structural level and levels are −g(0); δmin is eq. (5).
+TEST_CASE("a shallow load keeps the adhesive label down to separation", "[quasi_static]") {
   model::LawParams p;
   p.k1 = 1000; p.kp = (1 + 1e-9) * 1000; p.kc = 1e6; p.phi_f = 1e-6; p.a12 = 2e-3;
   const double dmax = 0.3 * model::delta_star(p);
