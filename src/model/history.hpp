@@ -12,6 +12,7 @@ struct History {
 struct Line {
   double k2 = 0.0;
   double delta0 = 0.0;
+  double dk = 0.0;  // k2 − k1, formed without cancellation (eq. 3): (kp − k1) δmax/δ*
 };
 
 }  // namespace luding::model

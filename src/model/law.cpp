@@ -9,13 +9,13 @@ Line unloading_line(const LawParams& p, double delta_max) {
   const bool beyond = delta_max >= ds;
   if (beyond && p.conv.above_plastic_limit == AbovePlasticLimit::kp_line) {
     // A1 kp_line: the line through (δ*, k1 δ*) with slope kp; δ0* = φf a12 (eq. 4).
-    return {p.kp, (p.kp - p.k1) / p.kp * ds};
+    return {p.kp, (p.kp - p.k1) / p.kp * ds, p.kp - p.k1};
   }
   // eq. (3), (4) with δ0 = (k2 − k1)/k2 δmax, k2 − k1 formed without cancellation: for kp/k1 → 1
   // the textbook (1 − k1/k2) δmax loses all digits of δ0 (and of δmin, eq. 5).
   const double dk = beyond ? p.kp - p.k1 : (p.kp - p.k1) * (delta_max / ds);
   const double k2 = beyond ? p.kp : p.k1 + dk;
-  return {k2, dk / k2 * delta_max};
+  return {k2, dk / k2 * delta_max, dk};
 }
 
 double delta_min(const LawParams& p, const Line& l) { return l.k2 * l.delta0 / (l.k2 + p.kc); }
@@ -32,13 +32,17 @@ double consistent_reset(const LawParams& p, double delta) {
 }
 
 double fixed_k2_reset(const LawParams& p, const Line& current, double delta) {
-  return (current.k2 + p.kc) * delta / (current.k2 - p.k1);
+  // k2 − k1 from the line, not k2 − k1 in floats (zero once dk < ulp(k1): δmax' = inf).
+  return (current.k2 + p.kc) * delta / current.dk;
 }
 
 double adhesive_reset(const LawParams& p, const History& h, double delta) {
   switch (p.conv.adhesive_reset) {
     case AdhesiveReset::consistent: return consistent_reset(p, delta);
-    case AdhesiveReset::fixed_k2: return fixed_k2_reset(p, unloading_line(p, h.delta_max), delta);
+    case AdhesiveReset::fixed_k2: {  // dk = 0 (δmax underflows δ*): the elastic line, no dent
+      const Line l = unloading_line(p, h.delta_max);
+      return l.dk > 0.0 ? fixed_k2_reset(p, l, delta) : h.delta_max;
+    }
     case AdhesiveReset::none: return h.delta_max;
   }
   return h.delta_max;

@@ -14,7 +14,8 @@ double delta_min(const LawParams& p, const Line& l);
 
 // eq. (6) A2 `consistent`: the δmax whose line passes through (δ, −kc δ).
 double consistent_reset(const LawParams& p, double delta);
-// eq. (6) A2 `fixed_k2`: δmax' = (k2 + kc) δ / (k2 − k1) with the current k2 (one DEM step).
+// eq. (6) A2 `fixed_k2`: δmax' = (k2 + kc) δ / (k2 − k1) with the current k2 (one DEM step);
+// needs current.dk > 0.
 double fixed_k2_reset(const LawParams& p, const Line& current, double delta);
 // The reset the conventions ask for (none: δmax unchanged).
 double adhesive_reset(const LawParams& p, const History& h, double delta);
