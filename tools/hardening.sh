@@ -12,7 +12,8 @@
 #     tests/fuzz/corpus/<target>/ (read only; new inputs go to build-asan/fuzz/corpus/<target>/,
 #     crashes to build-asan/fuzz/artifacts/). Any crash fails the script; the input to add to
 #     tests/fuzz/regressions/<target>/ is named.
-# Environment: LUDINGCAL_FUZZ_SECONDS (per target, default 30), LUDINGCAL_HARDENING_JOBS.
+# Environment: LUDINGCAL_FUZZ_SECONDS (per target, default 30: time cap / 4, and the exploring time),
+# LUDINGCAL_FUZZ_EXPLORE, LUDINGCAL_FUZZ_SEED, LUDINGCAL_HARDENING_JOBS.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -62,7 +63,13 @@ ctest --test-dir "$build" --output-on-failure -j"$jobs" -E "benchmark" || failed
 stage_done "ctest (sanitized)"
 
 # -- 3. bounded fuzzing ------------------------------------------------------------------------------
-# libFuzzer's own options: bounded time, RSS and per-input time; -max_len for the JSON targets.
+# libFuzzer's own options: bounded runs and time, RSS and per-input time; -max_len for the JSON
+# targets. Reproducible by default: a fixed seed and a fixed number of runs from the checked-in
+# seed corpus, so CI replays exactly the inputs this script ran before the commit (a run-count
+# bound, unlike a time bound, does not depend on the machine's speed). LUDINGCAL_FUZZ_EXPLORE=1
+# searches instead: a random seed for LUDINGCAL_FUZZ_SECONDS per target (local campaigns).
+declare -A fuzz_runs=([case]=5000 [law]=40000 [target]=5000)
+explore="${LUDINGCAL_FUZZ_EXPLORE:-0}"
 declare -a fuzz_lines=()
 for target in case law target; do
   exe="$build/tests/fuzz/fuzz_$target"
@@ -71,10 +78,17 @@ for target in case law target; do
   mkdir -p "$corpus" "$artifacts"
   extra=()
   [ "$target" != law ] && extra=(-dict=tests/fuzz/case.dict -max_len=8192)
-  log "fuzz_$target for ${fuzz_seconds} s"
+  if [ "$explore" = 1 ]; then
+    bound=(-seed=0 -max_total_time="$fuzz_seconds")
+    log "fuzz_$target exploring for ${fuzz_seconds} s"
+  else
+    rm -rf "$corpus"; mkdir -p "$corpus"  # the checked-in corpus only: the same inputs everywhere
+    bound=(-seed="${LUDINGCAL_FUZZ_SEED:-1}" -runs="${fuzz_runs[$target]}" -max_total_time=$((4 * fuzz_seconds)))
+    log "fuzz_$target: ${fuzz_runs[$target]} runs, seed ${LUDINGCAL_FUZZ_SEED:-1}"
+  fi
   fuzz_log="$build/fuzz/$target.log"
   rc=0
-  "$exe" "$corpus" "tests/fuzz/corpus/$target" "${extra[@]}" -max_total_time="$fuzz_seconds" \
+  "$exe" "$corpus" "tests/fuzz/corpus/$target" "${extra[@]}" "${bound[@]}" \
          -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 -artifact_prefix="$artifacts/$target-" \
          >"$fuzz_log" 2>&1 || rc=$?
   runs=$(grep -oE 'number_of_executed_units: +[0-9]+' "$fuzz_log" | grep -oE '[0-9]+$' || echo "?")

@@ -6,8 +6,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup.sh
 ctest --test-dir build --output-on-failure -j"$(nproc)"
-# The hardening stage (clang ASan + UBSan build of the suite, bounded libFuzzer runs) is opt-in
-# until it has been verified on a fresh CI machine: LUDINGCAL_HARDENING=1 tools/test.sh
-if [ -x tools/hardening.sh ] && [ "${LUDINGCAL_HARDENING:-0}" = 1 ]; then
+# The hardening stage (clang ASan + UBSan build of the whole suite, reproducible bounded libFuzzer
+# runs; ~6-10 min on 2 cores). LUDINGCAL_HARDENING=0 skips it for a quick local run.
+if [ "${LUDINGCAL_HARDENING:-1}" = 1 ]; then
   tools/hardening.sh
 fi
