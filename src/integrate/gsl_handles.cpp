@@ -53,6 +53,34 @@ Driver make_driver(const gsl_odeiv2_system* sys, const gsl_odeiv2_step_type* typ
   return d;
 }
 
+gsl_odeiv2_driver* pooled_driver(int slot, const gsl_odeiv2_system* sys,
+                                 const gsl_odeiv2_step_type* type, double h0, double abs_tol,
+                                 double rel_tol) {
+  struct Entry {
+    Driver d;
+    const gsl_odeiv2_step_type* type = nullptr;
+    size_t dim = 0;
+    double abs_tol = 0.0, rel_tol = 0.0;
+  };
+  thread_local Entry pool[2];
+  Entry& e = pool[slot];
+  if (!e.d || e.type != type || e.dim != sys->dimension || e.abs_tol != abs_tol ||
+      e.rel_tol != rel_tol) {
+    e.d.reset();
+    e.d = make_driver(sys, type, h0, abs_tol, rel_tol);
+    e.type = type;
+    e.dim = sys->dimension;
+    e.abs_tol = abs_tol;
+    e.rel_tol = rel_tol;
+    return e.d.get();
+  }
+  e.d->sys = sys;  // the driver only keeps the pointer; step, control and evolve take it per call
+  int st = gsl_odeiv2_driver_reset(e.d.get());
+  if (st == GSL_SUCCESS) st = gsl_odeiv2_driver_reset_hstart(e.d.get(), h0);
+  if (st != GSL_SUCCESS) throw_gsl("odeiv2_driver_reset", st, "pooled driver");
+  return e.d.get();
+}
+
 void silence_gsl_errors() {
   static std::once_flag once;
   std::call_once(once, [] { gsl_set_error_handler_off(); });

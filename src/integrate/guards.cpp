@@ -14,15 +14,23 @@ double GuardEnv::value_xv(const model::Guard& g, double x, double v) const {
 
 double GuardEnv::value(const Armed& a, const double* y) const {
   if (a.tangential) return tangential_switch_value(ctx->tm, ctx->bf, ctx->ts, a.tang.kind, y);
-  return value_xv(a.normal, y[X], y[V]);
+  return value_xv(a, y[X], y[V]);
 }
 
-std::vector<Armed> armed_guards(const GuardEnv& env, model::Branch b, const double* y) {
-  std::vector<Armed> out;
+namespace {
+bool is_level(model::Switch s) {
+  return s != model::Switch::turning && s != model::Switch::force_zero;
+}
+}  // namespace
+
+ArmedList armed_guards(const GuardEnv& env, model::Branch b, const double* y) {
+  ArmedList out;
   const model::Guards gs = model::guards(*env.p, *env.h, b);
   for (int i = 0; i < gs.count; ++i) {
     Armed a;
     a.normal = gs.list[i];
+    // g(δ = 0) = −level exactly, as the exact solver reads it off (analytic/solver.cpp level_of)
+    if (is_level(a.normal.kind)) a.level = -model::switch_value(*env.p, *env.h, a.normal.kind, 0.0, 0.0, 0.0);
     out.push_back(a);
   }
   // Turning points that end no branch but where capture is checked: δ' ↑ 0 on the kp line, and
@@ -70,12 +78,13 @@ int monotone_nodes(const double* ya, const double* yb, const Quintic& q, Node* n
   return count;
 }
 
-std::optional<Hit> normal_crossing(const GuardEnv& env, const model::Guard& g, const Node* n,
-                                   int count, const Quintic& q) {
+std::optional<Hit> normal_crossing(const GuardEnv& env, const Armed& a, const Node* n, int count,
+                                   const Quintic& q) {
+  const model::Guard& g = a.normal;
   for (int j = 0; j + 1 < count; ++j) {
-    const double g0 = env.value_xv(g, n[j].x, n[j].v), g1 = env.value_xv(g, n[j + 1].x, n[j + 1].v);
+    const double g0 = env.value_xv(a, n[j].x, n[j].v), g1 = env.value_xv(a, n[j + 1].x, n[j + 1].v);
     if (!(g.direction * g0 < 0.0 && g.direction * g1 >= 0.0)) continue;
-    auto f = [&](double s) { return env.value_xv(g, q.x(s), q.v(s)); };
+    auto f = [&](double s) { return env.value_xv(a, q.x(s), q.v(s)); };
     Hit h;
     h.s = bisect_crossing(f, n[j].s, n[j + 1].s, g.direction);
     // A node inside the step (the turning point) is only known on the interpolant: widen the
@@ -88,7 +97,7 @@ std::optional<Hit> normal_crossing(const GuardEnv& env, const model::Guard& g, c
 }
 }  // namespace
 
-std::optional<Hit> first_crossing(const GuardEnv& env, const std::vector<Armed>& armed,
+std::optional<Hit> first_crossing(const GuardEnv& env, const ArmedList& armed,
                                   const double* ya, const double* yb, const Quintic& q) {
   Node nodes[3];
   const int count = monotone_nodes(ya, yb, q, nodes);
@@ -97,7 +106,7 @@ std::optional<Hit> first_crossing(const GuardEnv& env, const std::vector<Armed>&
     if (armed[i].kind_disabled) continue;
     std::optional<Hit> h;
     if (!armed[i].tangential) {
-      h = normal_crossing(env, armed[i].normal, nodes, count, q);
+      h = normal_crossing(env, armed[i], nodes, count, q);
     } else {
       const double ga = env.value(armed[i], ya), gb = env.value(armed[i], yb);
       const int d = armed[i].direction();

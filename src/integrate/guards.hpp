@@ -3,7 +3,8 @@
 // same the exact solver uses) and those of the tangential mode — and the earliest one that
 // crosses in an accepted step.
 #include <optional>
-#include <vector>
+#include <cmath>
+#include <cstddef>
 
 #include "hermite.hpp"
 #include "model/switching.hpp"
@@ -19,7 +20,26 @@ struct Armed {
   // `none`): no event, but the capture checks run there.
   bool silent = false;
   bool kind_disabled = false;  // left out of a re-check (the crossing just located)
+  // Level guards (g = δ − level, model/switching.hpp) keep their level, constant on a branch
+  // (committed history): g is then δ − level without the switching table's look-up per call.
+  double level = NAN;
   int direction() const { return tangential ? tang.direction : normal.direction; }
+};
+
+// The armed guards of one branch, without heap allocation (re-armed at every event): at most
+// 6 of the switching table, a silent turning point and 2 tangential guards.
+class ArmedList {
+ public:
+  void push_back(const Armed& a) { list_[count_++] = a; }
+  std::size_t size() const { return static_cast<std::size_t>(count_); }
+  Armed& operator[](std::size_t i) { return list_[i]; }
+  const Armed& operator[](std::size_t i) const { return list_[i]; }
+  const Armed* begin() const { return list_; }
+  const Armed* end() const { return list_ + count_; }
+
+ private:
+  Armed list_[10];
+  int count_ = 0;
 };
 
 struct GuardEnv {
@@ -29,9 +49,12 @@ struct GuardEnv {
   const OdeContext* ctx = nullptr;
   double value(const Armed& a, const double* y) const;
   double value_xv(const model::Guard& g, double x, double v) const;  // normal guards: g(δ, δ')
+  double value_xv(const Armed& a, double x, double v) const {
+    return a.level == a.level ? x * sc->D - a.level : value_xv(a.normal, x, v);
+  }
 };
 
-std::vector<Armed> armed_guards(const GuardEnv& env, model::Branch b, const double* y);
+ArmedList armed_guards(const GuardEnv& env, model::Branch b, const double* y);
 
 struct Hit {
   int index = -1;       // into the armed list
@@ -42,7 +65,7 @@ struct Hit {
 // Earliest crossing in the step from ya to yb. Normal guards are checked on the monotone pieces
 // of δ (split at a turning point inside the step, located on the interpolant q), so a level
 // crossed twice around a turning point is never missed; tangential guards at the step ends.
-std::optional<Hit> first_crossing(const GuardEnv& env, const std::vector<Armed>& armed,
+std::optional<Hit> first_crossing(const GuardEnv& env, const ArmedList& armed,
                                   const double* ya, const double* yb, const Quintic& q);
 
 }  // namespace luding::integrate::detail

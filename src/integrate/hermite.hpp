@@ -34,12 +34,31 @@ inline Quintic hermite(double h, double xa, double va, double aa, double xb, dou
   return q;
 }
 
-// The crossing of f on [lo, hi], where dir·f(lo) < 0 ≤ dir·f(hi): bisection to round-off.
+// The crossing of f on [lo, hi], where dir·f(lo) < 0 ≤ dir·f(hi), to round-off: the Illinois
+// variant of regula falsi (superlinear on the smooth functions of an interpolant: ~10
+// evaluations instead of ~55 bisections), keeping the bracket; plain bisection when the end
+// values do not bracket (round-off of the interpolant at a node) or the secant leaves it.
 template <class F>
 double bisect_crossing(const F& f, double lo, double hi, int dir) {
+  double flo = dir * f(lo), fhi = dir * f(hi);
+  const bool bracket = flo < 0.0 && fhi >= 0.0;
+  int side = 0;
   for (int i = 0; i < 200 && hi - lo > 1e-16 * (1.0 + hi); ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (dir * f(mid) >= 0.0 ? hi : lo) = mid;
+    double m = bracket ? (lo * fhi - hi * flo) / (fhi - flo) : 0.5 * (lo + hi);
+    if (!(m > lo && m < hi) || i % 8 == 7) m = 0.5 * (lo + hi);  // guaranteed shrinking
+    const double fm = dir * f(m);
+    if (fm >= 0.0) {
+      hi = m;
+      fhi = fm;
+      if (side > 0) flo *= 0.5;  // the same end twice: halve the other's weight (Illinois)
+      side = 1;
+    } else {
+      lo = m;
+      flo = fm;
+      if (side < 0) fhi *= 0.5;
+      side = -1;
+    }
+    if (fm == 0.0) break;
   }
   return hi;
 }

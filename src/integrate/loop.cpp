@@ -31,8 +31,8 @@ double step_cap(const BranchForce& bf, const TangentialModel& tm, bool oblique) 
 }
 
 void validate(const model::LawParams& p, const model::Scene& s, const GslOptions& o) {
-  auto need = [](bool ok, const std::string& what) {
-    if (!ok) throw std::invalid_argument("collide_gsl: " + what);
+  auto need = [](bool ok, const char* what) {  // no std::string unless it fails
+    if (!ok) throw std::invalid_argument(std::string("collide_gsl: ") + what);
   };
   for (double x : {p.k1, p.kp, p.kc, p.phi_f, p.a12, p.f0, p.delta_c, p.gamma_n, s.pair.r_eff})
     need(std::isfinite(x), "law parameters and R* must be finite");
@@ -60,8 +60,8 @@ EventLoop::EventLoop(const model::LawParams& p, const model::Scene& s, const Gsl
   if (ctx_.oblique) ctx_.tm = make_tangential(s, sc_);
   sys_ = make_system(ctx_);
   const gsl_odeiv2_step_type* type = stepper_type(o.stepper);
-  main_ = make_driver(&sys_, type, h_, o.abs_tol, o.rel_tol);
-  refine_ = make_driver(&sys_, type, h_, o.abs_tol, o.rel_tol);
+  main_ = pooled_driver(0, &sys_, type, h_, o.abs_tol, o.rel_tol);
+  refine_ = pooled_driver(1, &sys_, type, h_, o.abs_tol, o.rel_tol);
   t_limit_ = o.max_time_periods * 2.0 * M_PI;
   gamma_const_ = p.gamma_n;
 }
@@ -70,6 +70,7 @@ model::CollisionResult EventLoop::run() {
   start();
   while (!done_) {
     if (entry_decides()) break;
+    if (passes_through()) continue;
     while (!step()) {
     }
   }
@@ -110,6 +111,7 @@ void EventLoop::configure(bool decide_tangential) {
   if (ctx_.oblique && decide_tangential) ctx_.ts = decide_mode(ctx_.tm, ctx_.bf, ctx_.ts, y_.data());
   armed_ = armed_guards(env(), branch_, y_.data());
   cap_ = step_cap(ctx_.bf, ctx_.tm, ctx_.oblique);
+  f_valid_ = false;
   check(gsl_odeiv2_step_reset(main_->s), "odeiv2_step_reset");
   check(gsl_odeiv2_evolve_reset(main_->e), "odeiv2_evolve_reset");
 }
@@ -125,7 +127,8 @@ bool EventLoop::step() {
   const State ya = y_;
   const double ta = t_;
   double fa[kMaxDim], fb[kMaxDim];
-  ctx_.rhs(ya.data(), fa);
+  if (f_valid_) std::copy(f_start_, f_start_ + ctx_.dim(), fa);
+  else ctx_.rhs(ya.data(), fa);
   h_ = std::min(h_, cap_);
   const double t1 = std::min(t_ + cap_, t_limit_);
   check(gsl_odeiv2_evolve_apply(main_->e, main_->c, main_->s, &sys_, &t_, t1, &h_, y_.data()),
@@ -139,6 +142,8 @@ bool EventLoop::step() {
   const Quintic q = hermite(t_ - ta, ya[X], ya[V], fa[V], y_[X], y_[V], fb[V]);
   std::optional<Hit> hit = first_crossing(env(), armed_, ya.data(), y_.data(), q);
   if (!hit) {
+    std::copy(fb, fb + ctx_.dim(), f_start_);  // the next step starts here, on the same branch
+    f_valid_ = true;
     observe_step(ta, ya, q, 1.0, y_);
     rec_.sample(t_ * sc_.T, y_[X] * sc_.D, y_[V] * sc_.v0, force_si(y_), branch_);
     // γ(|δ'|) of a local Stokes number changes along the motion; a damped motion may also have
@@ -168,7 +173,7 @@ void EventLoop::locate_earliest(Hit& hit, double ta, const State& ya, const Quin
     const Quintic qs = hermite(t - ta, ya[X], ya[V], fa[V], y[X], y[V], fb[V]);
     std::optional<Hit> earlier;
     for (const bool tangential : {false, true}) {
-      std::vector<Armed> some = armed_;
+      ArmedList some = armed_;
       for (std::size_t i = 0; i < some.size(); ++i)
         some[i].kind_disabled = static_cast<int>(i) == hit.index || some[i].tangential != tangential;
       const std::optional<Hit> c = first_crossing(env(), some, ya.data(), y.data(), qs);
@@ -199,8 +204,8 @@ EventLoop::State EventLoop::integrate_to(double ta, const State& ya, double t) {
   State y = ya;
   if (!(t > ta)) return y;
   double tt = ta;
-  check(gsl_odeiv2_driver_reset_hstart(refine_.get(), t - ta), "odeiv2_driver_reset_hstart");
-  check(gsl_odeiv2_driver_apply(refine_.get(), &tt, t, y.data()), "odeiv2_driver_apply (event)");
+  check(gsl_odeiv2_driver_reset_hstart(refine_, t - ta), "odeiv2_driver_reset_hstart");
+  check(gsl_odeiv2_driver_apply(refine_, &tt, t, y.data()), "odeiv2_driver_apply (event)");
   // evolve_apply lands on t1 when its last step is clamped; a step that just fits may round
   // to an ulp beyond it.
   if (std::fabs(tt - t) > 8.0 * 2.2e-16 * std::fabs(t))
@@ -220,6 +225,7 @@ void EventLoop::locate(const Hit& hit, double ta, const State& ya, double h, dou
     const double g = e.value(a, y.data());
     if (g == 0.0) return;
     (dir * g >= 0.0 ? hi : lo) = t;
+    if (!a.tangential && taylor_root(a, lo, hi, tol, t, y)) return;
     // Newton on τ with dg/dτ = ∇g · ẏ by a central difference along the flow.
     double f[kMaxDim];
     ctx_.rhs(y.data(), f);
@@ -247,6 +253,46 @@ void EventLoop::locate(const Hit& hit, double ta, const State& ya, double h, dou
   throw std::runtime_error("collide_gsl: event location did not converge");
 }
 
+// The crossing near an integrated state y(t), on its Taylor polynomial y + δ ẏ + ½ δ² ÿ (ÿ = J ẏ,
+// the analytic Jacobian): accepted without another re-integration when the root is so close that
+// the truncation (Ω δ)³/6, Ω twice the branch's fastest rate (≥ 1), is below ~1e-16 relative,
+// i.e. round-off — the Hermite estimate of a step is usually 1e-8 of it. The switching
+// functions of the normal guards are smooth (linear in δ, δ'), so Newton on the polynomial
+// converges in two iterations; tangential guards (S jumps with sign A) never come here.
+bool EventLoop::taylor_root(const Armed& a, double lo, double hi, double tol, double& t, State& y) {
+  const int n = ctx_.dim();
+  double f[kMaxDim], J[kMaxDim * kMaxDim], acc[kMaxDim];
+  ctx_.rhs(y.data(), f);
+  ctx_.jacobian(y.data(), J);
+  for (int i = 0; i < n; ++i) {
+    acc[i] = 0.0;
+    for (int j = 0; j < n; ++j) acc[i] += J[i * n + j] * f[j];
+  }
+  const double omega = 2.0 * std::max(1.0, std::isfinite(cap_) ? kCapFraction * M_PI / cap_ : 0.0);
+  const double reach = 1e-5 / omega;  // (Ω δ)³ ≤ 1e-15
+  const GuardEnv e = env();
+  auto at = [&](double d, double dd) {  // the polynomial at δ = d, moved by dd along its tangent
+    State p = y;
+    for (int i = 0; i < n; ++i) p[i] += d * f[i] + 0.5 * d * d * acc[i] + dd * (f[i] + d * acc[i]);
+    return p;
+  };
+  double d = 0.0;
+  for (int it = 0; it < 4; ++it) {
+    const double g = e.value(a, at(d, 0.0).data()), eta = 1e-6 * reach;
+    const double dg = (e.value(a, at(d, eta).data()) - e.value(a, at(d, -eta).data())) / (2.0 * eta);
+    const double dn = d - g / dg;
+    if (!std::isfinite(dn) || std::fabs(dn) > reach) return false;
+    const bool converged = std::fabs(dn - d) <= tol;
+    d = dn;
+    if (!converged) continue;
+    if (!(t + d > lo && t + d <= hi)) return false;
+    y = at(d, 0.0);
+    t += d;
+    return true;
+  }
+  return false;
+}
+
 void EventLoop::observe_step(double ta, const State& ya, const Quintic& q, double s_end,
                              const State& yb) {
   rec_.observe(yb[X] * sc_.D, force_si(yb));
@@ -265,6 +311,50 @@ void EventLoop::observe_step(double ta, const State& ya, const Quintic& q, doubl
   const double s = bisect_crossing(rate, 0.0, s_end, -1);
   const State y = integrate_to(ta, ya, ta + s * q.h);
   rec_.observe(y[X] * sc_.D, force_si(y));
+}
+
+// A damped capture decided while the overlap still grows (entering the kp line at δ* upwards, or
+// a line from rest below its equilibrium) has its compression peak still ahead: the exact solver
+// takes it from the closed form of the tail. Here the branch is integrated on to that turning
+// point (the trap guarantees no guard is crossed before it) and the maxima observed on the way;
+// the state of the decision is kept, so the event and the energies are those of the entry.
+void EventLoop::observe_to_turn() {
+  const double a0 = -ctx_.bf.force(y_[X], y_[V]);
+  if (!(y_[V] > 0.0 || (y_[V] == 0.0 && a0 > 0.0))) return;  // heading down: the peak is behind
+  const BranchForce& bf = ctx_.bf;
+  const double g = bf.g_at(y_[V]), disc = g * g - 4.0 * bf.k;
+  if (bf.k > 0.0 && disc >= 0.0) {  // over- or critically damped: turns ahead iff (creep_rest)
+    const double eq = -bf.c / bf.k, s2 = 0.5 * (-g - std::sqrt(disc));
+    if (!(y_[V] * (y_[V] - s2 * (y_[X] - eq)) > 0.0)) {
+      rec_.observe(std::max(y_[X], eq) * sc_.D, 0.0);  // creeps up to δeq (F = 0 there)
+      return;
+    }
+  }
+  State y = y_;
+  double t = t_, h = std::min(h_, cap_);
+  check(gsl_odeiv2_evolve_reset(main_->e), "odeiv2_evolve_reset");
+  while (t < t_limit_) {  // under-damped: turns within π/ω_d
+    const State ya = y;
+    const double ta = t;
+    double fa[kMaxDim], fb[kMaxDim];
+    ctx_.rhs(ya.data(), fa);
+    check(gsl_odeiv2_evolve_apply(main_->e, main_->c, main_->s, &sys_, &t, std::min(t + cap_, t_limit_),
+                                  &h, y.data()),
+          "odeiv2_evolve_apply (peak of a capture)");
+    ctx_.rhs(y.data(), fb);
+    const Quintic q = hermite(t - ta, ya[X], ya[V], fa[V], y[X], y[V], fb[V]);
+    observe_step(ta, ya, q, 1.0, y);
+    if (y[V] > 0.0) continue;
+    // δ is stationary at the turn: re-integrated to the interpolant's estimate of it, δ is exact
+    // to second order in that estimate's error.
+    const double s = bisect_crossing([&](double u) { return q.v(u); }, 0.0, 1.0, -1);
+    State top = integrate_to(ta, ya, ta + s * q.h);
+    top[V] = 0.0;
+    rec_.observe(top[X] * sc_.D, force_si(top));
+    return;
+  }
+  throw std::runtime_error("collide_gsl: time limit hit looking for the peak after a capture on branch " +
+                           std::string(model::branch_name(branch_)));
 }
 
 }  // namespace luding::integrate::detail

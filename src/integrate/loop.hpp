@@ -26,10 +26,14 @@ class EventLoop {
   void start();
   void configure(bool decide_tangential);
   bool entry_decides();                  // capture decided at a branch entry
+  bool passes_through();                 // a level guard on its level at the entry fires at once
+  void observe_to_turn();                // damped capture heading up: the peak still to come
+  void check_chattering();               // refuses a re-contact sequence beyond the switch limit
   bool step();                           // one accepted step; true when the branch ended
   void locate_earliest(Hit& hit, double ta, const State& ya, const Quintic& q, double& t, State& y);
   void locate(const Hit& hit, double ta, const State& ya, double h, double& t, State& y);
   State integrate_to(double ta, const State& ya, double t);
+  bool taylor_root(const Armed& a, double lo, double hi, double tol, double& t, State& y);
   void apply(const Armed& a, double t, State y);
   void apply_normal(const model::Guard& g, double t, State y);
   void apply_tangential(const TGuard& g, double t, State y);
@@ -56,17 +60,22 @@ class EventLoop {
   LocalDamping local_;
   OdeContext ctx_;
   gsl_odeiv2_system sys_;
-  Driver main_, refine_;
+  gsl_odeiv2_driver* main_ = nullptr;    // thread's pooled drivers (gsl_handles.hpp)
+  gsl_odeiv2_driver* refine_ = nullptr;
   Recorder rec_;
   double t_ = 0.0, h_ = 1e-2, cap_ = 1.0, t_limit_ = 0.0;
   State y_{};
+  double f_start_[kMaxDim] = {};  // ẏ at y_ when f_valid_ (the end of the last plain step)
+  bool f_valid_ = false;
   model::Branch branch_ = model::Branch::separated;
   model::History hist_;
   double gamma_const_ = 0.0;  // γ where it is constant (viscous off, or frozen at first touch)
   bool touched_ = false;
   bool done_ = false;
   long steps_ = 0, events_ = 0;
-  std::vector<Armed> armed_;
+  long recontacts_ = 0, events_at_contact_ = 0;  // chattering in the f0 well (check_chattering)
+  double contact_energy_ = NAN;                  // ½ v² at the last re-contact (scaled)
+  ArmedList armed_;
 };
 
 }  // namespace luding::integrate::detail

@@ -1,6 +1,7 @@
 // What happens at an event of the GSL loop: history commit and branch switch (the switching
 // table of model/switching.hpp), tangential mode switches, and the capture decisions.
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "loop.hpp"
@@ -12,6 +13,34 @@ namespace {
 // A chattering contact that keeps switching without end is a real error, not a result.
 constexpr long kMaxEvents = 1000000;
 }  // namespace
+
+// An f0 well re-captures the pair after every separation; each re-contact (through δ = 0 from
+// the non-contact range, where ½ δ'² is the energy above the contact level) loses the work of
+// one contact. When that loss is so small that, at the rate of the last re-contact, exhausting
+// the energy left above the contact level takes more switches than kMaxEvents, the run is
+// refused now instead of after the limit's ~10 s of integration (an undamped elastic core losing
+// only W(δ*) per bounce needs ~1e9). The losses shrink with the energy (the peaks drop), so the
+// count is rather under- than over-estimated; the exact solver refuses such runs at its own
+// max_events. Decided after a few re-contacts, once the loss per re-contact is established.
+void EventLoop::check_chattering() {
+  constexpr long kSettled = 16;
+  const double e = 0.5 * y_[V] * y_[V];
+  const double loss = contact_energy_ - e;
+  contact_energy_ = e;
+  if (recontacts_++ == 0) events_at_contact_ = events_;
+  if (recontacts_ <= kSettled) return;
+  const double per_contact = double(events_ - events_at_contact_) / double(recontacts_ - 1);
+  const double remaining = loss > 0.0 ? e / loss : INFINITY;  // re-contacts still to come
+  if (!(double(events_) + remaining * per_contact > double(kMaxEvents))) return;
+  char what[320];
+  std::snprintf(what, sizeof what,
+                "collide_gsl: chattering capture in the f0 well needs more than the limit of %ld "
+                "switches per collision: after %ld re-contacts each loses %.3g of the energy left "
+                "above the contact level (%.3g switches per re-contact, ~%.3g to come)",
+                kMaxEvents, recontacts_, loss > 0.0 ? loss / e : 0.0, per_contact,
+                remaining * per_contact);
+  throw std::runtime_error(what);
+}
 
 void EventLoop::record_event(double t, model::EventKind k) {
   rec_.event(t * sc_.T, k, branch_, y_[X] * sc_.D, force_si(y_));
@@ -93,6 +122,7 @@ void EventLoop::apply_normal(const model::Guard& g, double t, State y) {
   y_ = y;
   const model::EventKind kind = event_kind(from, g);
   if (kind == model::EventKind::contact_start && !touched_) freeze_damping();
+  if (kind == model::EventKind::contact_start && from == model::Branch::non_contact) check_chattering();
   configure(true);
   if (kind == model::EventKind::peak) rec_.peak(hist_);
   record_event(t_, kind);
@@ -132,6 +162,30 @@ bool EventLoop::entry_decides() {
   return true;
 }
 
+// A level guard that starts on its level (within rounding) while the motion moves through it in
+// its direction ends the branch at once: a branch of zero width in the direction of motion, e.g.
+// the dent or the adhesive branch of a line elastic to round-off (δ0 = δmin = 0) entered at δ = 0
+// on the way out. The first-crossing test of a step (pre-side at the start) never sees it. Same
+// decision and tolerance as the exact solver (analytic/solver.cpp level_time): the motion's
+// direction is that of δ', or of δ'' when δ' = 0; the first guard of the table wins a tie.
+bool EventLoop::passes_through() {
+  const double acc = -ctx_.bf.force(y_[X], y_[V]);
+  const int dir = y_[V] != 0.0 ? (y_[V] > 0.0 ? 1 : -1) : (acc > 0.0 ? 1 : (acc < 0.0 ? -1 : 0));
+  if (dir == 0) return false;
+  const double delta = y_[X] * sc_.D;
+  for (const Armed& a : armed_) {
+    if (a.tangential || a.silent || a.normal.direction != dir) continue;
+    const model::Switch k = a.normal.kind;
+    if (k == model::Switch::turning || k == model::Switch::force_zero) continue;
+    const double g = env().value(a, y_.data()), level = delta - g;
+    const double tol = 64.0 * 2.2204460492503131e-16 * (std::fabs(level) + std::fabs(delta));
+    if (!(dir * g >= 0.0 && dir * g <= tol)) continue;
+    apply(a, t_, y_);
+    return true;
+  }
+  return false;
+}
+
 bool EventLoop::try_trap(double t) {
   const model::Trap tr = model::trap_on_line(p_, hist_, branch_, y_[X] * sc_.D, y_[V] * sc_.v0,
                                              s_.pair.m_eff, gamma_si(y_[V]), trap_tolerance(o_.rel_tol));
@@ -141,6 +195,7 @@ bool EventLoop::try_trap(double t) {
   c.low = tr.low;
   c.high = tr.high;
   c.rest = tr.rest;
+  if (!c.orbit) observe_to_turn();
   finish_stuck(t, c);
   return true;
 }

@@ -3,6 +3,7 @@
 #include <gsl/gsl_errno.h>
 
 #include <cmath>
+#include <exception>
 #include <stdexcept>
 #include <string>
 
@@ -10,16 +11,8 @@
 
 namespace luding::integrate::detail {
 
-int OdeContext::dim() const { return oblique ? kObliqueDim : kHeadOnDim; }
-
-void OdeContext::rhs(const double* y, double* f) const {
+void OdeContext::tangential_rhs(const double* y, double* f) const {
   const double x = y[X], v = y[V];
-  const double force = bf.force(x, v), fh = bf.hysteretic(x);
-  f[X] = v;
-  f[V] = -force;
-  f[WP] = fh * v;
-  f[WV] = (force - fh - bf.conservative(x)) * v;
-  if (!oblique) return;
   const double u = y[U];
   const double ft = tangential_force(tm, ts, bf, x, v, u, y[XI]);
   f[U] = tm.r * ft;
@@ -61,38 +54,48 @@ void OdeContext::jacobian(const double* y, double* J) const {
   const int n = dim();
   for (int i = 0; i < n * n; ++i) J[i] = 0.0;
   const double x = y[X], v = y[V];
-  const double force = bf.force(x, v), fh = bf.hysteretic(x), cons = bf.conservative(x);
-  const double dh = hysteretic_slope(bf, x), dcons = bf.contact ? 0.0 : bf.k;
+  const double fh = bf.hysteretic(x), dh = hysteretic_slope(bf, x);
   const double dd = bf.damping_slope(v);
   J[X * n + V] = 1.0;
   J[V * n + X] = -bf.k;
   J[V * n + V] = -dd;
   J[WP * n + X] = dh * v;
   J[WP * n + V] = fh;
-  J[WV * n + X] = (bf.k - dh - dcons) * v;
-  J[WV * n + V] = (force - fh - cons) + v * dd;
+  J[WV * n + X] = bf.hclip ? -dh * v : 0.0;  // as rhs(): the damping force (minus f_hys clipped)
+  J[WV * n + V] = (bf.damping(v) - (bf.hclip ? fh : 0.0)) + v * dd;
   if (oblique) tangential_jacobian(*this, y, J, n);
 }
 
 namespace {
-bool all_finite(const double* a, int n) {
-  for (int i = 0; i < n; ++i)
-    if (!std::isfinite(a[i])) return false;
-  return true;
+// One test per array instead of one per element (the callback runs ~13 times per step):
+// a·0 is ±0 for finite a and NaN for ±inf or NaN.
+template <int N>
+bool all_finite(const double* a) {
+  double s = 0.0;
+  for (int i = 0; i < N; ++i) s += a[i] * 0.0;
+  return s == 0.0;
+}
+
+[[gnu::cold, gnu::noinline]] int non_finite_derivative(OdeContext* c) {
+  c->error = std::make_exception_ptr(std::runtime_error(
+      "non-finite derivative on branch " + std::string(model::branch_name(c->bf.branch))));
+  return GSL_EBADFUNC;
+}
+
+template <int N>
+int rhs_of(const double* y, double* dydt, OdeContext* c) {
+  // A trial state that overflowed (an implicit stepper's Newton iterate, a too long step on
+  // the unstable adhesive branch): GSL_FAILURE makes the evolve retry with a shorter step.
+  if (!all_finite<N>(y)) return GSL_FAILURE;
+  c->rhs(y, dydt);
+  return all_finite<N>(dydt) ? GSL_SUCCESS : non_finite_derivative(c);
 }
 
 int rhs_callback(double, const double y[], double dydt[], void* params) {
   auto* c = static_cast<OdeContext*>(params);
-  try {
-    ++c->rhs_calls;
-    // A trial state that overflowed (an implicit stepper's Newton iterate, a too long step on
-    // the unstable adhesive branch): GSL_FAILURE makes the evolve retry with a shorter step.
-    if (!all_finite(y, c->dim())) return GSL_FAILURE;
-    c->rhs(y, dydt);
-    if (!all_finite(dydt, c->dim()))
-      throw std::runtime_error("non-finite derivative on branch " +
-                               std::string(model::branch_name(c->bf.branch)));
-    return GSL_SUCCESS;
+  ++c->rhs_calls;
+  try {  // pure arithmetic today; anything thrown later must still not cross GSL
+    return c->oblique ? rhs_of<kObliqueDim>(y, dydt, c) : rhs_of<kHeadOnDim>(y, dydt, c);
   } catch (...) {
     c->error = std::current_exception();
     return GSL_EBADFUNC;

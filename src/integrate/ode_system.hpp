@@ -7,6 +7,7 @@
 #include <exception>
 
 #include "scaled.hpp"
+#include "state.hpp"
 #include "tangential.hpp"
 
 namespace luding::integrate::detail {
@@ -21,9 +22,24 @@ struct OdeContext {
 
   // dy/dτ on the current branch: x' = v, v' = −F, W_p' = f_hys v, W_v' = (F − f_hys − f_cons) v,
   // and, oblique, u' = (m*/m_t) F_t, ξ' = u (stick), W_f' = −F_t u.
-  void rhs(const double* y, double* dydt) const;
+  void rhs(const double* y, double* dydt) const {
+    const double x = y[X], v = y[V];
+    const double d = bf.damping(v), fh = bf.hysteretic(x);
+    dydt[X] = v;
+    dydt[V] = -(bf.k * x + bf.c + d);
+    dydt[WP] = fh * v;
+    // F − f_hys − f_cons is the damping force exactly (f_hys = F − γ δ' − f0 in contact, f_cons =
+    // the whole static force outside), except on the limitForce dent where F is clipped to 0
+    // but f_hys is not. Written out, not as a difference: undamped it is exactly 0, where the
+    // difference of three O(F) terms would leave rounding noise no step meets at abs_tol.
+    dydt[WV] = (d - (bf.hclip ? fh : 0.0)) * v;
+    if (oblique) tangential_rhs(y, dydt);
+  }
   void jacobian(const double* y, double* dfdy) const;  // row-major, dim × dim
-  int dim() const;
+  int dim() const { return oblique ? kObliqueDim : kHeadOnDim; }
+
+ private:
+  void tangential_rhs(const double* y, double* dydt) const;
 };
 
 gsl_odeiv2_system make_system(OdeContext& ctx);

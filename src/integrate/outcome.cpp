@@ -31,6 +31,7 @@ Recorder::Recorder(const model::LawParams& p, const model::Scene& s, bool trajec
                    const char* method)
     : p_(p), s_(s), trajectory_(trajectory) {
   r_.solver.method = method;
+  r_.events.reserve(8);  // a typical collision has 3–6 events: no regrowth
 }
 
 void Recorder::event(double t, model::EventKind k, model::Branch b, double overlap, double force) {

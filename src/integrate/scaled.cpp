@@ -30,12 +30,6 @@ double BranchForce::damping_slope(double v) const {
   return (damping(v + h) - damping(v - h)) / (2.0 * h);
 }
 
-double BranchForce::hysteretic(double x) const {
-  if (!contact) return 0.0;
-  const double f = hk * x + hc;
-  return (hclip && f < 0.0) ? 0.0 : f;
-}
-
 double BranchForce::conservative(double x) const {
   if (contact) return f0;
   return k * x + c;  // eq. (8) on non_contact, 0 when separated
@@ -59,8 +53,8 @@ BranchForce make_branch_force(const model::LawParams& p, const Scaling& sc, cons
   bf.contact = model::in_contact(b);
   bf.f0 = bf.contact ? p.f0 / sc.force_unit() : 0.0;
   bf.kc = p.kc / sc.k1;
-  bf.hk = bf.k;
-  bf.hc = bf.c - bf.f0;
+  bf.hk = bf.contact ? bf.k : 0.0;  // f_hys = F − γ δ' − f0 in contact, 0 outside
+  bf.hc = bf.contact ? bf.c - bf.f0 : 0.0;
   if (b == model::Branch::free && p.conv.limit_force && model::cohesionless(p)) {
     // limitForce dent: F_n is clipped to 0 but the law's f_hys is still the k2 line (≥ 0).
     const model::Line l = model::unloading_line(p, h.delta_max);

@@ -33,7 +33,7 @@ struct BranchForce {
   double g = 0.0;                        // constant damping (γ T/m*)
   const LocalDamping* local = nullptr;   // set: damping depends on |v| (eq. 11 local)
   bool contact = false;                  // δ > 0 here: f0, Coulomb force and tangential act
-  double hk = 0.0, hc = 0.0;
+  double hk = 0.0, hc = 0.0;             // f_hys = hk x + hc (both 0 off contact)
   bool hclip = false;
   double f0 = 0.0, kc = 0.0;             // scaled f0 and kc/k1 (for F_C, eq. 12)
 
@@ -41,7 +41,10 @@ struct BranchForce {
   double damping(double v) const { return g_at(v) * v; }
   double damping_slope(double v) const;  // d(g(v) v)/dv
   double force(double x, double v) const { return k * x + c + damping(v); }
-  double hysteretic(double x) const;
+  double hysteretic(double x) const {  // hk = hc = 0 off contact (make_branch_force)
+    const double f = hk * x + hc;
+    return (hclip && f < 0.0) ? 0.0 : f;
+  }
   double conservative(double x) const;   // f0 in contact, eq. (8) outside (both conservative)
   double force_rate(double x, double v) const;  // dF/dτ along the motion
   // A = F_n + kc δ − f0 (the Coulomb normal force of eq. 12 is μ|A|) and dA/dτ, summed so that
