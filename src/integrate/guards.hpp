@@ -50,7 +50,9 @@ struct GuardEnv {
   double value(const Armed& a, const double* y) const;
   double value_xv(const model::Guard& g, double x, double v) const;  // normal guards: g(δ, δ')
   double value_xv(const Armed& a, double x, double v) const {
-    return a.level == a.level ? x * sc->D - a.level : value_xv(a.normal, x, v);
+    if (a.level == a.level) return x * sc->D - a.level;
+    if (a.normal.kind == model::Switch::turning) return v * sc->v0;  // g = δ'
+    return value_xv(a.normal, x, v);
   }
 };
 

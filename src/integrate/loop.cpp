@@ -321,6 +321,11 @@ void EventLoop::observe_step(double ta, const State& ya, const Quintic& q, doubl
 void EventLoop::observe_to_turn() {
   const double a0 = -ctx_.bf.force(y_[X], y_[V]);
   if (!(y_[V] > 0.0 || (y_[V] == 0.0 && a0 > 0.0))) return;  // heading down: the peak is behind
+  // A trapped motion stays below its line's top δmax, already reached (or lowered by a reset
+  // from a reached one); only the elastic core of the kp line has no top (model/trap.hpp).
+  const bool core = p_.conv.above_plastic_limit == model::AbovePlasticLimit::kp_line &&
+                    (branch_ == model::Branch::plastic_limit || hist_.delta_max >= model::delta_star(p_));
+  if (!core && hist_.delta_max <= rec_.result().max_overlap) return;
   const BranchForce& bf = ctx_.bf;
   const double g = bf.g_at(y_[V]), disc = g * g - 4.0 * bf.k;
   if (bf.k > 0.0 && disc >= 0.0) {  // over- or critically damped: turns ahead iff (creep_rest)
