@@ -67,13 +67,13 @@ void OdeContext::jacobian(const double* y, double* J) const {
 }
 
 namespace {
-// One test per array instead of one per element (the callback runs ~13 times per step):
-// a·0 is ±0 for finite a and NaN for ±inf or NaN.
+// One branch per array instead of one per element (the callback runs ~13 times per step); the
+// element tests are independent (no dependency chain), and N is known: unrolled.
 template <int N>
 bool all_finite(const double* a) {
-  double s = 0.0;
-  for (int i = 0; i < N; ++i) s += a[i] * 0.0;
-  return s == 0.0;
+  bool ok = true;
+  for (int i = 0; i < N; ++i) ok &= std::isfinite(a[i]);
+  return ok;
 }
 
 [[gnu::cold, gnu::noinline]] int non_finite_derivative(OdeContext* c) {
