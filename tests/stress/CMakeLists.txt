@@ -7,6 +7,8 @@ if(TARGET luding_engine AND TARGET luding_analytic AND TARGET luding_integrate)
   target_link_libraries(test_stress PRIVATE luding_engine luding_test_main luding_warnings)
   catch_discover_tests(test_stress TEST_PREFIX "stress/")
 endif()
-# Open findings (degenerate kp/k1 = 1 + 1e-9 lines, capture before the compression peak,
-# undamped f0 chattering, loop-work grid) are tagged [.finding]: hidden from the default run
-# until the engines are fixed; run them with `test_stress "[.finding]"` (docs/benchmarks.md).
+# Open findings are tagged [.finding]: hidden from the default run until the engine is fixed;
+# run them with `test_stress "[.finding]"` (docs/benchmarks.md). Open: the quasi-static walker's
+# branch labels (engine/curve.cpp: loop-work grid, shallow load). The GSL findings (degenerate
+# kp/k1 = 1 + 1e-9 lines, capture before the compression peak, undamped f0 chattering, reduced
+# grid) are fixed and run by default.

@@ -1,7 +1,8 @@
-// Points of the stress grid where rk8pd (the default GSL method) disagrees with the exact
-// solver, each reduced to one scene with what was observed. They fail until integrate/ is fixed
-// and must pass afterwards. The exact solver is the reference here: it matches the closed forms
-// of model.md §4 (and, damped, the elastic limit e of eq. 10) at every one of these points.
+// Points of the stress grid where rk8pd (the default GSL method) disagreed with the exact
+// solver, each reduced to one scene with what was observed: regressions of the integrate/ fixes
+// (docs/integrator.md "Failures found by the stress suite"). The exact solver is the reference
+// here: it matches the closed forms of model.md §4 (and, damped, the elastic limit e of eq. 10)
+// at every one of these points.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -36,30 +37,32 @@ void require_agree(const Point& x) {
 
 // A line that is elastic to round-off: kp/k1 = 1 + 1e-9 and v0 ≪ v* give k2 − k1 below one ulp
 // of k1, so δ0 = δmin = 0 (kc = 0: the dent has zero width). The exact solver rebounds with the
-// damped elastic e (eq. 10): e = 0.5 here. rk8pd switches to `free` at δ = 0, misses the contact
-// opening (the guard starts at g = 0), integrates on at δ < 0 until t = 0.158 s, then reports
-// stuck with an orbit and NaN force / energies.
-TEST_CASE("degenerate dent (kc = 0, k2 = k1 to round-off), damped", "[.finding][collide]") {
+// damped elastic e (eq. 10): e = 0.5 here. rk8pd switched to `free` at δ = 0, missed the contact
+// opening (the guard starts at g = 0), integrated on at δ < 0 until t = 0.158 s, then reported
+// stuck with an orbit and NaN force / energies. Fixed: a level guard on its level at a branch
+// entry fires at once when the motion goes its way (integrate/loop_events.cpp passes_through).
+TEST_CASE("degenerate dent (kc = 0, k2 = k1 to round-off), damped", "[collide]") {
   require_agree(point(1.0 + 1e-9, 0.0, 0.05, 1.0, 0.5));
 }
 
-// Same degenerate line, undamped: the exact solver gives e = 1 (closed form); rk8pd throws
+// Same degenerate line, undamped: the exact solver gives e = 1 (closed form); rk8pd threw
 // "collide_gsl: time limit of 1e7 periods hit on branch free".
-TEST_CASE("degenerate dent (kc = 0, k2 = k1 to round-off), undamped", "[.finding][collide]") {
+TEST_CASE("degenerate dent (kc = 0, k2 = k1 to round-off), undamped", "[collide]") {
   require_agree(point(1.0 + 1e-9, 0.0, 1e-6, 1e-9, 1.0));
 }
 
-// With adhesion, δmin = 0 too: rk8pd enters the adhesive branch at δ ≈ 0, misses the contact
-// opening and runs away on the −kc δ spring: "GSL odeiv2_evolve_apply: failure (stepper rk8pd,
+// With adhesion, δmin = 0 too: rk8pd entered the adhesive branch at δ = 0, missed the contact
+// opening and ran away on the −kc δ spring: "GSL odeiv2_evolve_apply: failure (stepper rk8pd,
 // t = 0.046 s on branch adhesive)". The exact solver: e = 1 (closed form e² = 1 − O(1e-15)).
-TEST_CASE("degenerate line with adhesion (delta_min = 0 to round-off)", "[.finding][collide]") {
+TEST_CASE("degenerate line with adhesion (delta_min = 0 to round-off)", "[collide]") {
   require_agree(point(1.0 + 1e-9, 0.5, 0.05, 1.0, 1.0));
 }
 
 // Capture decided when the motion enters the kp line at δ* (damped elastic core that cannot
 // reach δmin* again), before the compression peak. The exact solver reports the peak of the
-// captured motion, max_overlap = 1.8785e-3 m; rk8pd reports δ* = 1.6667e-3 m, where it stopped —
-// but δ' > 0 there, so the overlap still grows (max_force is low by the same token).
-TEST_CASE("capture decided before the compression peak: max_overlap", "[.finding][collide]") {
+// captured motion, max_overlap = 1.8785e-3 m; rk8pd reported δ* = 1.6667e-3 m, where it stopped —
+// but δ' > 0 there, so the overlap still grows (max_force was low by the same token). Fixed: the
+// branch is integrated on to its turning point for the maxima (integrate/loop.cpp observe_to_turn).
+TEST_CASE("capture decided before the compression peak: max_overlap", "[collide]") {
   require_agree(point(5.0, 1e3, 1.0, 30.0, 0.5, false));
 }

@@ -138,6 +138,11 @@ double loop_work_closed(const model::LawParams& p, double dmax) {
 }
 }  // namespace
 
+// FINDING, open (engine/curve.cpp, not integrate/): still hidden after the GSL engine fixes. The
+// loop work itself agrees (err ≤ 1e-13); what fails are the branch labels at kp/k1 = 1 + 1e-9,
+// kc/k1 = 1e3 (found = false: no `adhesive`/`free` vertex at δmin; a vertex at δ > 0 labelled
+// `separated`) — the walker's branch-probe defect of the next test, which the lead is fixing in
+// engine/curve.cpp. Un-hide both together once the walker is fixed.
 TEST_CASE("loop work of the quasi-static curve against W(dmax) over a parameter grid", "[.finding][quasi_static][grid]") {
   double worst = 0.0;
   int points = 0;

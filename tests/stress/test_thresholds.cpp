@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "model/law.hpp"
 #include "runner.hpp"
@@ -160,10 +161,12 @@ TEST_CASE("chattering: weakly damped captures in the f0 well", "[collide][chatte
       }
 }
 
-// FINDING (integrate/): an undamped pair captured by f0 with hundreds of re-contacts. The exact
-// solver decides the orbit after 1248 events; rk8pd aborts with "GSL odeiv2_evolve_apply:
-// failure (stepper rk8pd, t = 0.005579 s on branch unloading)". Fails until fixed.
-TEST_CASE("chattering: undamped f0 capture with many re-contacts", "[.finding][collide][chatter]") {
+// Regression (was a finding in integrate/): an undamped pair captured by f0 with hundreds of
+// re-contacts. The exact solver decides the orbit after 1248 events; rk8pd aborted with "GSL
+// odeiv2_evolve_apply: failure (stepper rk8pd, t = 0.005579 s on branch unloading)": the viscous
+// work rate was integrated as the difference F − f_hys − f_cons of O(F) terms, whose rounding
+// noise (undamped: the rate is 0) no step could bring under abs_tol. Now the damping force itself.
+TEST_CASE("chattering: undamped f0 capture with many re-contacts", "[collide][chatter]") {
   Point x = base(1.1, 0.0, false);
   x.f0 = true;
   x.v0 = 1e-9;
@@ -179,12 +182,12 @@ TEST_CASE("chattering: undamped f0 capture with many re-contacts", "[.finding][c
   CHECK(std::fabs(gs.r.orbit_high - ex.r.orbit_high) <= 1e-8 * ex.r.max_overlap);
 }
 
-// FINDING (integrate/): ~1e9 re-contacts (kp/k1 = 1.1: δ* = 2.2e-8 m ≪ |f0|/k1 = 2e-6 m, the
-// elastic core loses only W(δ*) per bounce). The exact solver refuses after max_events = 1e6 in
-// ~0.5 s CPU with a clear message; rk8pd runs for minutes (> 120 s CPU measured) before its own
-// limits. A bounded refusal (or a capture decision: the pair can never climb out of the well) is
-// what is required.
-TEST_CASE("chattering: a capture no engine can resolve is refused quickly", "[.finding][collide][chatter]") {
+// Regression (was a finding in integrate/): ~1e9 re-contacts (kp/k1 = 1.1: δ* = 2.2e-8 m ≪
+// |f0|/k1 = 2e-6 m, the elastic core loses only W(δ*) per bounce). The exact solver refuses after
+// max_events = 1e6 in ~0.5 s CPU with a clear message; rk8pd ran for minutes (> 120 s CPU) before
+// its own limits. It now refuses after 17 re-contacts, naming its switch limit, because the loss
+// per re-contact extrapolates beyond it (integrate/loop_events.cpp check_chattering).
+TEST_CASE("chattering: a capture no engine can resolve is refused quickly", "[collide][chatter]") {
   Point x = base(1.1, 0.0);
   x.phi_f = 1e-6;
   x.f0 = true;
@@ -194,5 +197,7 @@ TEST_CASE("chattering: a capture no engine can resolve is refused quickly", "[.f
     const Run r = run_limited(p, scene(x), m);
     INFO(m << ": " << (r.ok ? "ok" : r.error) << ", " << r.cpu_seconds << " s CPU");
     CHECK_FALSE(r.killed);
+    CHECK_FALSE(r.ok);  // no engine resolves it: a refusal that names the limit
+    CHECK((r.error.find("limit") != std::string::npos || r.error.find("max_events") != std::string::npos));
   }
 }
