@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <thread>
 
 #include "analytic/collide.hpp"
 #include "cases.hpp"
@@ -59,4 +60,39 @@ TEST_CASE("rk1imp finishes the standard regimes", "[steppers]") {
   // Implicit Euler (order 1) needs ~1e6 steps at 1e-10: run it at 1e-5 to keep the test short
   // (error ~ √tol).
   check_stepper("rk1imp", 1e-5, 5e-3);
+}
+
+namespace {
+bool same_run(const model::CollisionResult& a, const model::CollisionResult& b) {
+  if (a.events.size() != b.events.size()) return false;
+  for (std::size_t i = 0; i < a.events.size(); ++i)
+    if (a.events[i].t != b.events[i].t || a.events[i].overlap != b.events[i].overlap) return false;
+  return a.restitution == b.restitution && a.max_overlap == b.max_overlap && a.stuck == b.stuck &&
+         a.energy.plastic == b.energy.plastic && a.solver.steps == b.solver.steps &&
+         a.solver.rhs_evaluations == b.solver.rhs_evaluations;
+}
+}  // namespace
+
+// The GSL drivers are kept per thread across collisions (integrate/gsl_handles.hpp): a collision
+// must not depend on what ran before it on the thread — another stepper, tolerance, the 7-dim
+// oblique state — and must equal a run on a fresh thread (freshly allocated drivers), bit for bit.
+TEST_CASE("pooled drivers: a collision does not depend on the thread's previous runs", "[steppers]") {
+  integrate::GslOptions o;  // rk8pd, 1e-10
+  integrate::GslOptions other;
+  other.stepper = "msbdf";
+  other.rel_tol = 1e-6;
+  model::Scene oblique = scene(0.1);
+  oblique.angle_deg = 30.0;
+  oblique.tangential = {0.5, 100.0, 0.0, 2.0 / 7.0, 10.0, 0.0};  // μ, k_t, γ_t, m_t, R/I
+  for (const Case& c : standard_cases()) {
+    INFO(c.name);
+    model::CollisionResult fresh;
+    std::thread([&] { fresh = integrate::collide_gsl(c.p, c.s, o); }).join();
+    const model::CollisionResult first = integrate::collide_gsl(c.p, c.s, o);
+    (void)integrate::collide_gsl(c.p, c.s, other);
+    (void)integrate::collide_gsl(table(), oblique, o);
+    const model::CollisionResult again = integrate::collide_gsl(c.p, c.s, o);
+    CHECK(same_run(first, fresh));
+    CHECK(same_run(again, fresh));
+  }
 }
