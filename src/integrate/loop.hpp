@@ -13,6 +13,10 @@
 
 namespace luding::integrate::detail {
 
+// A step spans at most this fraction of the branch's half period π/ω, so δ' vanishes at most
+// once inside a step (zeros of δ' are π/ω_d ≥ π/ω apart) and no branch can hide inside it.
+inline constexpr double kCapFraction = 0.25;
+
 class EventLoop {
  public:
   EventLoop(const model::LawParams& p, const model::Scene& s, const GslOptions& o);
