@@ -136,7 +136,7 @@ bool EventLoop::entry_decides() {
     return true;
   if (try_settle(t_)) return true;
   if (y_[V] == 0.0 && (branch_ == model::Branch::adhesive || branch_ == model::Branch::free)) {
-    const AdhesionTrap a = trap_through_adhesion(p_, hist_, y_[X] * sc_.D, gamma_si(0.0),
+    const model::Trap a = model::trap_through_adhesion(p_, hist_, y_[X] * sc_.D, gamma_si(0.0),
                                                    trap_tolerance(o_.rel_tol));
     if (a.trapped) {  // a turn below the line with reset none (the only turning point there)
       Capture c;

@@ -174,23 +174,6 @@ double converged_rest(const model::LawParams& p, const model::History& h, model:
   return amp <= rel_tol * std::fabs(eq) ? eq : NAN;
 }
 
-AdhesionTrap trap_through_adhesion(const model::LawParams& p, const model::History& h, double delta,
-                                   double gamma, double rel_tol) {
-  AdhesionTrap t;
-  const bool clipping = p.conv.limit_force && model::cohesionless(p);
-  if (p.conv.adhesive_reset != model::AdhesiveReset::none || clipping) return t;
-  const model::Line l = model::unloading_line(p, h.delta_max);
-  const double dmin = model::delta_min(p, l), eq = l.delta0 - p.f0 / l.k2;
-  const double mu2 = p.kc * (dmin * dmin - delta * delta) - 2.0 * p.f0 * (dmin - delta);  // m* u²
-  t.high = eq + std::sqrt((dmin - eq) * (dmin - eq) + mu2 / l.k2);
-  const bool core = p.conv.above_plastic_limit == model::AbovePlasticLimit::kp_line &&
-                    h.delta_max >= model::delta_star(p);
-  const double top = core ? INFINITY : h.delta_max;
-  t.trapped = t.high <= top + rel_tol * (l.delta0 + t.high);
-  if (gamma > 0.0) t.rest = eq;
-  return t;
-}
-
 namespace {
 struct WorkspaceDeleter {
   void operator()(gsl_integration_workspace* w) const { gsl_integration_workspace_free(w); }

@@ -77,18 +77,8 @@ double creep_rest(const model::LawParams& p, const model::History& h, model::Bra
 double converged_rest(const model::LawParams& p, const model::History& h, model::Branch b, double m,
                       double gamma, double delta, double rate, double rel_tol);
 
-// Reset `none` (model.md A2): below the line the history is kept, so after a turn at δt on the
-// adhesive branch (or in the dent) the motion climbs back through δmin onto the same line, to
-// δeq + √((δmin − δeq)² + u²/k2) with ½ m* u² = ∫ (kc δ − f0) dδ from δt to δmin. If that stays
-// below the line's top the pair is captured: undamped, an orbit [δt, high] through both branches;
-// damped, rest at δeq = δ0 − f0/k2 (as the exact solver decides; model::trap_on_line only knows
-// orbits inside one line).
-struct AdhesionTrap {
-  bool trapped = false;
-  double high = NAN, rest = NAN;
-};
-AdhesionTrap trap_through_adhesion(const model::LawParams& p, const model::History& h, double delta,
-                                   double gamma, double rel_tol);
+// Reset `none` captures through the adhesive branch: model::trap_through_adhesion (trap.hpp),
+// shared with the exact solver.
 
 // Distance the force-free dent (kc = 0, f0 = 0) lets a pair coast at `speed` before the damping
 // stops it: m* ∫0^speed dv / γ(v) (γ constant: m* speed/γ; ∞ when undamped).

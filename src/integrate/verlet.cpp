@@ -7,6 +7,7 @@
 #include <string>
 
 #include "collide.hpp"
+#include "model/trap.hpp"
 #include "model/damping.hpp"
 #include "model/law.hpp"
 #include "outcome.hpp"
@@ -191,7 +192,7 @@ bool Verlet::trapped(Branch from, bool turned, double v_half, double gamma, deta
   }
   const bool below = b_ == Branch::adhesive || b_ == Branch::free;
   if (!(below && turned && v_half > 0.0)) return false;
-  const detail::AdhesionTrap a = detail::trap_through_adhesion(p_, h_, x1_, gamma, trap_tol_);
+  const model::Trap a = model::trap_through_adhesion(p_, h_, x1_, gamma, trap_tol_);
   c.through_adhesion = a.trapped;
   c.orbit = a.trapped && !std::isfinite(a.rest);
   c.low = x1_;

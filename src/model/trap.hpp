@@ -46,4 +46,27 @@ inline Trap trap_on_line(const LawParams& p, const History& h, Branch b, double 
   return t;
 }
 
+// Reset `none` (model.md A2): the adhesive branch (or the dent, kc = 0) keeps the line, so the
+// potential is fixed. From rest at δ below δmin the motion reaches δmin with m* u² = 2 ∫ (kc δ −
+// f0) dδ and climbs the line to δeq + √((δmin − δeq)² + u²/k2), δeq = δ0 − f0/k2; unless that
+// reaches the line's top (reload), the pair is captured: undamped, a periodic orbit through both
+// branches [δ, high]; damped, rest at δeq after infinitely many passes (`rest`).
+inline Trap trap_through_adhesion(const LawParams& p, const History& h, double delta, double gamma,
+                                  double rel_tol) {
+  Trap t;
+  if (p.conv.adhesive_reset != AdhesiveReset::none || (p.conv.limit_force && cohesionless(p))) return t;
+  const Line l = unloading_line(p, h.delta_max);
+  const double dmin = delta_min(p, l), eq = l.delta0 - p.f0 / l.k2;
+  const double mu2 = p.kc * (dmin * dmin - delta * delta) - 2.0 * p.f0 * (dmin - delta);  // m* u²
+  const double high = eq + std::sqrt((dmin - eq) * (dmin - eq) + mu2 / l.k2);
+  const bool core = p.conv.above_plastic_limit == AbovePlasticLimit::kp_line && h.delta_max >= delta_star(p);
+  const double top = core ? INFINITY : h.delta_max;
+  if (!(high <= top + rel_tol * (l.delta0 + high))) return t;
+  t.trapped = true;
+  t.low = delta;
+  t.high = high;
+  if (gamma > 0.0) t.rest = eq;
+  return t;
+}
+
 }  // namespace luding::model
