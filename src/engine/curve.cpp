@@ -56,6 +56,13 @@ struct Walker {
     return best;
   }
 
+  // Branch of a point itself (no motion through it): the law's inside the contact, else outside.
+  Branch branch_at(const model::HysteresisResult& r, double delta) const {
+    if (delta > 0.0) return r.branch;
+    const Branch out = model::branch_outside(p);
+    return (out == Branch::non_contact && delta > -p.delta_c) ? Branch::non_contact : Branch::separated;
+  }
+
   // Branch entered when moving from δ in direction s: probe beyond δ, but never past the next
   // structural level (δmin, δ0, 0, −δc may be far below the 1e-12 δ* tolerance).
   Branch moving_branch(double delta, int s) const {
@@ -63,9 +70,7 @@ struct Walker {
     double step = tol(delta);
     if (std::isfinite(next)) step = std::min(step, 0.5 * std::fabs(next - delta));
     const double x = delta + s * step;
-    if (x > 0.0) return model::hysteretic_force(p, h, x).branch;
-    const Branch out = model::branch_outside(p);
-    return (out == Branch::non_contact && x > -p.delta_c) ? Branch::non_contact : Branch::separated;
+    return branch_at(model::hysteretic_force(p, h, x), x);
   }
 
   // Nearest level beyond δ in direction s where the branch moved on ends (switching table).
@@ -97,7 +102,8 @@ struct Walker {
     const model::HysteresisResult r = model::hysteretic_force(p, h, delta);
     const double before = delta == 0.0 ? force_at_zero(-s_in) : total_force(r.force, delta);
     h = r.next;
-    const Branch leaving = s_next != 0 ? moving_branch(delta, s_next) : arriving;
+    const Branch leaving = s_next != 0 ? moving_branch(delta, s_next)
+                           : (s_in != 0 ? arriving : branch_at(r, delta));  // a one-point path
     Vertex v{delta, before, r.force, h.delta_max, leaving, kind};
     // A jump (f0 at an unranged contact, a fixed_k2 reset moving the point): two vertices.
     const double after = delta == 0.0 ? force_at_zero(s_next)
