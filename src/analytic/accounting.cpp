@@ -20,6 +20,16 @@ double Solver::hysteretic_offset(const model::LinearForce& lf) const {
   return (lf.c - p_.f0) / (sc_.k1 * sc_.D);
 }
 
+// lf_ = model::branch_force of (b_, h_, γ), recomputed only when one of them changed: an event
+// records the force on the new branch, and the next piece starts on that same branch.
+const model::LinearForce& Solver::force_now() {
+  if (lf_key_.b != b_ || !(lf_key_.delta_max == h_.delta_max) || !(lf_key_.gamma == gamma_)) {
+    lf_ = model::branch_force(p_, h_, b_, gamma_);
+    lf_key_ = {b_, h_.delta_max, gamma_};
+  }
+  return lf_;
+}
+
 double Solver::force_si(Branch b, double x, double v) const {
   const model::LinearForce lf = model::branch_force(p_, h_, b, gamma_);
   return lf.k * x * sc_.D + lf.c + lf.gamma * v * sc_.v0;

@@ -17,7 +17,7 @@ bool Solver::trapped_on_line() {
   const model::Trap t = model::trap_on_line(p_, h_, b_, x_ * sc_.D, v_ * sc_.v0, sc_.m, gamma_,
                                             o_.trap_rel_tol);
   if (!t.trapped) return false;
-  lf_ = model::branch_force(p_, h_, b_, gamma_);
+  force_now();
   if (gamma_ > 0.0) {  // damped: rest at δeq = δ0 − f0/k2
     const Motion mo(scaled(lf_), x_, v_);
     tail(mo, t.rest / sc_.D);
@@ -54,7 +54,7 @@ bool Solver::trapped_through_adhesion() {
                     h_.delta_max >= model::delta_star(p_);
   const double top = core ? INFINITY : h_.delta_max / sc_.D;
   if (!(high <= top + o_.trap_rel_tol * (d0 + high))) return false;
-  lf_ = model::branch_force(p_, h_, b_, gamma_);
+  force_now();
   max_x_ = std::fmax(max_x_, high);  // reached on the first climb (damped: bounded by it)
   if (gamma_ > 0.0) {
     // ∫ f_hys dδ from x_ to eq: adhesive part, then the line (f_hys = k2 (δ − δ0)).

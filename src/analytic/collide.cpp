@@ -9,10 +9,12 @@
 namespace luding::analytic {
 
 namespace {
-// Why collide() cannot solve the scene ("" when it can).
-std::string unsupported(const model::LawParams& p, const model::Scene& s) {
+// Why collide() cannot solve the scene (nullptr when it can). Plain comparisons and static
+// texts: this runs on every collision (engine dispatch and collide() itself), so no string is
+// built unless the scene is rejected.
+const char* unsupported(const model::LawParams& p, const model::Scene& s) {
   auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
-  if (!s.head_on()) return "oblique impact (angle_deg = " + std::to_string(s.angle_deg) + ")";
+  if (!s.head_on()) return "oblique impact";
   if (p.viscous.on && p.conv.stokes != model::StokesMode::impact) {
     return "viscous on with the local Stokes number (γ varies with |δ'|: no closed form)";
   }
@@ -25,18 +27,19 @@ std::string unsupported(const model::LawParams& p, const model::Scene& s) {
   if (!(p.gamma_n >= 0.0) || !std::isfinite(p.gamma_n)) return "needs gamma_n >= 0";
   if (!positive(s.pair.m_eff)) return "needs m_eff > 0";
   if (!positive(s.approach_speed)) return "needs approach_speed > 0";
-  return "";
+  return nullptr;
 }
 }  // namespace
 
-bool supports(const model::LawParams& p, const model::Scene& s) {
-  return unsupported(p, s).empty();
-}
+bool supports(const model::LawParams& p, const model::Scene& s) { return unsupported(p, s) == nullptr; }
 
 model::CollisionResult collide(const model::LawParams& p, const model::Scene& s,
                                const ExactOptions& o, ExactReport& report) {
-  const std::string why = unsupported(p, s);
-  if (!why.empty()) throw std::invalid_argument("luding::analytic::collide: " + why);
+  if (const char* why = unsupported(p, s)) {
+    std::string text = why;
+    if (!s.head_on()) text += " (angle_deg = " + std::to_string(s.angle_deg) + ")";
+    throw std::invalid_argument("luding::analytic::collide: " + text);
+  }
   detail::Solver solver(p, s, o);
   return solver.run(report);
 }

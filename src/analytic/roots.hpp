@@ -12,9 +12,16 @@ struct Jet {
   double value = 0.0, slope = 0.0, curvature = 0.0;
 };
 
+// Largest step, relative to the initial bracket, that increasing_root may apply without
+// evaluating its result: a state extrapolated over it to second order errs by ~1e-24.
+constexpr double kTinyStep = 1e-8;
+
 // Root of an increasing f on [a, b] with f(a) = fa < 0 ≤ fb = f(b); fn(t) → Jet of f at t.
 // `start`: a first guess (regula falsi when it is not inside the bracket). Returns the last
-// point evaluated (within 2 ulp of the root), so that the caller may keep its evaluation.
+// point evaluated (within 2 ulp of the root), so that the caller may keep its evaluation — or,
+// when the last Halley step from it is tiny (≤ kTinyStep of the bracket) and the Newton error
+// bound |f''/(2f')| step² after it is below 1 ulp of the result, that corrected point without
+// evaluating it (the caller extrapolates its state by at most kTinyStep of the bracket).
 // `evals` counts the evaluations of fn.
 template <class Fn>
 double increasing_root(Fn&& fn, double a, double fa, double b, double fb, long& evals,
@@ -24,6 +31,7 @@ double increasing_root(Fn&& fn, double a, double fa, double b, double fb, long& 
   if (!(t > a && t < b)) t = a - fa * (b - a) / (fb - fa);  // regula falsi start
   if (!(t > a && t < b)) t = 0.5 * (a + b);
   double step_old = b - a;
+  const double tiny = kTinyStep * (b - a);
   for (int i = 0; i < 400; ++i) {
     const Jet f = fn(t);
     ++evals;
@@ -37,6 +45,10 @@ double increasing_root(Fn&& fn, double a, double fa, double b, double fb, long& 
     }
     if (std::fabs(step) <= 2.0 * DBL_EPSILON * std::fabs(t) + DBL_MIN) return t;
     double next = t - step;
+    if (std::fabs(step) <= tiny && next > a && next < b &&
+        std::fabs(step * step * f.curvature) <= DBL_EPSILON * std::fabs(next) * f.slope) {
+      return next;  // converged: evaluating next would only confirm it
+    }
     // The step only while it stays inside the bracket and keeps shrinking fast enough.
     if (!(next > a && next < b) || std::fabs(step) > 0.5 * step_old) next = 0.5 * (a + b);
     step_old = std::fabs(next - t);

@@ -62,8 +62,7 @@ void Solver::touch() {
 }
 
 bool Solver::step() {
-  lf_ = model::branch_force(p_, h_, b_, gamma_);
-  const Motion mo(scaled(lf_), x_, v_);
+  const Motion mo(scaled(force_now()), x_, v_);
   const Zero turn = mo.next_turning();  // the monotone piece is [0, turn.t]
   const Phase end = std::isfinite(turn.t) ? mo.at(turn.t) : Phase{};
   const model::Guards gs = model::guards(p_, h_, b_);
@@ -145,12 +144,22 @@ double Solver::crossing(const Motion& mo, double level, int dir, double s0, doub
     const double c = std::fmax(-1.0, std::fmin(1.0, (level - eq) / amp));
     guess = t1 - std::acos(c) / mo.shape().r();
   }
+  double a = 0.0;  // x'' at hit_
   auto fn = [&](double t) {
     const Phase ph = mo.at(t);
+    a = mo.accel(ph);
     hit_ = {t, ph};
-    return Jet{dir * (ph.x - level), dir * ph.v, dir * mo.accel(ph)};
+    return Jet{dir * (ph.x - level), dir * ph.v, dir * a};
   };
-  return increasing_root(fn, 0.0, s0, t1, s1, evals_, guess);
+  const double t = increasing_root(fn, 0.0, s0, t1, s1, evals_, guess);
+  // A root returned unevaluated lies within kTinyStep t1 of hit_: carry the state over by
+  // Taylor to second order (x''' = −2η x'' − w2 x' from the ODE), exact to ~1e-24.
+  const double dt = t - hit_.t;
+  if (dt != 0.0 && std::fabs(dt) <= kTinyStep * t1) {
+    const double j = -2.0 * o.eta * a - o.w2 * hit_.at.v;
+    hit_ = {t, {hit_.at.x + dt * (hit_.at.v + 0.5 * dt * a), hit_.at.v + dt * (a + 0.5 * dt * j)}};
+  }
+  return t;
 }
 
 bool Solver::fire(const model::Guard& g, Phase at) {
@@ -180,8 +189,8 @@ void Solver::record(EventKind kind) {
                              std::to_string(o_.max_events) + " events (t = " +
                              std::to_string(t_ * sc_.T) + " s) without exit or capture");
   }
-  res_.events.push_back(
-      {t_ * sc_.T, kind, b_, x_ * sc_.D, force_si(b_, x_, v_)});
+  const model::LinearForce& lf = force_now();
+  res_.events.push_back({t_ * sc_.T, kind, b_, x_ * sc_.D, lf.k * x_ * sc_.D + lf.c + lf.gamma * v_ * sc_.v0});
 }
 
 model::CollisionResult Solver::run(ExactReport& report) {

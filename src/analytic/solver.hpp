@@ -49,6 +49,7 @@ class Solver {
   Oscillator scaled(const model::LinearForce& lf) const;
   double hysteretic_offset(const model::LinearForce& lf) const;
   double force_si(model::Branch b, double x, double v) const;
+  const model::LinearForce& force_now();
   double conservative_potential(double x) const;
   model::CollisionResult finish(ExactReport& report);
 
@@ -60,7 +61,11 @@ class Solver {
   bool touched_ = false;
   model::Branch b_ = model::Branch::separated;
   model::History h_;
-  model::LinearForce lf_;  // force law of the current branch b_
+  model::LinearForce lf_;  // force law of the current branch b_ (force_now())
+  struct ForceKey {
+    model::Branch b = model::Branch::separated;
+    double delta_max = NAN, gamma = NAN;  // NaN: lf_ not computed yet
+  } lf_key_;
   double x_ = 0.0, v_ = 0.0, t_ = 0.0;  // scaled state and time
   // Scaled accumulators.
   double contact_ = 0.0, plastic_ = 0.0, viscous_ = 0.0, left_ = 0.0;

@@ -22,13 +22,18 @@ std::string resolve_method(const model::LawParams& p, const model::Scene& s, con
 model::CollisionResult collide(const model::LawParams& p, const model::Scene& s, const SolverConfig& c) {
   const std::string m = resolve_method(p, s, c);
   if (m == "exact") {
-    if (!analytic::supports(p, s))
+    analytic::ExactOptions o;
+    o.record_trajectory = c.record_trajectory;
+    // analytic::collide checks analytic::supports itself (a second check here would cost ~5 % of
+    // a collision); only its rejection is translated into the engine's advice.
+    try {
+      return analytic::collide(p, s, o);
+    } catch (const std::invalid_argument&) {
+      if (analytic::supports(p, s)) throw;
       throw std::invalid_argument(
           "solver.method exact: this scene has no closed form (oblique impact or viscous with a local Stokes "
           "number); use a GSL method such as rk8pd, or conventions.stokes = impact");
-    analytic::ExactOptions o;
-    o.record_trajectory = c.record_trajectory;
-    return analytic::collide(p, s, o);
+    }
   }
   if (m == "verlet") {
     integrate::VerletOptions o;

@@ -11,25 +11,37 @@
 
 namespace luding::engine {
 
+// Indices are handed out in contiguous chunks from one shared counter (one atomic operation per
+// chunk, not per index: an exact collision is ~1 µs, so a contended cache line per index costs a
+// measurable share of it); chunks of n / (32 threads), at most 256, keep the load balanced.
+// after_each runs under the lock only when it is set (a progress callback).
 void parallel_for(std::size_t n, unsigned threads, const std::function<void(std::size_t)>& task,
                   const std::function<void()>& after_each) {
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   threads = unsigned(std::min<std::size_t>(threads, std::max<std::size_t>(n, 1)));
-  std::atomic<std::size_t> next{0};
+  const std::size_t chunk = std::clamp<std::size_t>(n / (32 * std::size_t(threads)), 1, 256);
+  alignas(64) std::atomic<std::size_t> next{0};  // own cache line: written once per chunk
+  alignas(64) std::atomic<bool> stop{false};      // read before every index
   std::mutex lock;
   std::exception_ptr error;
+  const bool report = static_cast<bool>(after_each);
   auto worker = [&] {
-    for (std::size_t i; (i = next++) < n;) {
-      try {
-        task(i);
-      } catch (...) {
-        std::lock_guard<std::mutex> g(lock);
-        if (!error) error = std::current_exception();
-        next = n;  // stop handing out work
-      }
-      if (after_each) {
-        std::lock_guard<std::mutex> g(lock);
-        after_each();
+    while (!stop.load(std::memory_order_relaxed)) {
+      const std::size_t begin = next.fetch_add(chunk, std::memory_order_relaxed);
+      if (begin >= n) return;
+      const std::size_t end = std::min(n, begin + chunk);
+      for (std::size_t i = begin; i < end && !stop.load(std::memory_order_relaxed); ++i) {
+        try {
+          task(i);
+        } catch (...) {
+          std::lock_guard<std::mutex> g(lock);
+          if (!error) error = std::current_exception();
+          stop = true;  // stop handing out work
+        }
+        if (report) {
+          std::lock_guard<std::mutex> g(lock);
+          after_each();
+        }
       }
     }
   };
@@ -67,11 +79,10 @@ SweepResult sweep(const model::LawParams& p, const model::Scene& base, const std
   r.velocities = velocities;
   r.points.resize(velocities.size());
   const auto t0 = std::chrono::steady_clock::now();
-  std::atomic<long> count{0};
+  std::atomic<long> count{long(velocities.size())};  // the grid, plus every bisection step below
   std::size_t done = 0;
   parallel_for(velocities.size(), o.threads, [&](std::size_t i) {
     r.points[i] = run(p, base, velocities[i], c, o.keep_events);
-    ++count;
   }, o.progress ? std::function<void()>([&] { o.progress(++done, velocities.size()); }) : std::function<void()>());
   // Transitions of the stuck flag between neighbours in increasing velocity.
   std::vector<std::size_t> order(velocities.size());

@@ -2,7 +2,10 @@
 // v_s1 = v* k1 (k1 + kc)/(kc (kp − k1)) and re-bounce v_r2 (model.md §4, kp_line, undamped).
 #include <catch2/catch.hpp>
 
+#include <atomic>
 #include <cmath>
+#include <stdexcept>
+#include <vector>
 
 #include "engine/collide.hpp"
 #include "engine/sweep.hpp"
@@ -69,4 +72,38 @@ TEST_CASE("sweep: a window open at the top ends at the last velocity", "[sweep]"
 TEST_CASE("parallel_for rethrows the first exception", "[sweep]") {
   CHECK_THROWS_AS(engine::parallel_for(10, 2, [](std::size_t i) { if (i == 3) throw std::runtime_error("x"); }),
                   std::runtime_error);
+}
+
+TEST_CASE("parallel_for runs every index exactly once, in chunks, with after_each per index", "[sweep]") {
+  // Chunks of n / (32 threads) (at most 256): sizes around and below one chunk per thread too.
+  for (std::size_t n : {std::size_t(0), std::size_t(1), std::size_t(7), std::size_t(64), std::size_t(20011)}) {
+    for (unsigned threads : {1u, 2u, 3u}) {
+      std::vector<std::atomic<int>> hits(n);
+      long calls = 0;  // after_each runs under parallel_for's lock
+      engine::parallel_for(n, threads, [&](std::size_t i) { ++hits[i]; }, [&] { ++calls; });
+      long once = 0;
+      for (const auto& h : hits) once += h.load() == 1;
+      CHECK(once == long(n));
+      CHECK(calls == long(n));
+    }
+  }
+}
+
+TEST_CASE("parallel_for stops handing out work after an exception", "[sweep]") {
+  std::atomic<long> ran{0};
+  CHECK_THROWS_AS(engine::parallel_for(100000, 2, [&](std::size_t i) {
+                    ++ran;
+                    if (i == 10) throw std::runtime_error("x");
+                  }),
+                  std::runtime_error);
+  // At most the chunks already taken finish (≤ 256 indices per thread beyond the failing one).
+  CHECK(ran.load() < 100000);
+}
+
+TEST_CASE("sweep counts the grid and the bisection collisions", "[sweep]") {
+  const Setup x = sticky();
+  const std::vector<double> v{0.01, 0.1, 1.0};
+  engine::SweepOptions o;
+  o.window_rel_tol = 1e300;  // no bisection step: exactly the grid
+  CHECK(engine::sweep(x.p, x.s, v, engine::SolverConfig{}, o).collisions == 3);
 }

@@ -15,3 +15,6 @@ if(BUILD_TESTING)
            COMMAND bench_work_precision --quick --out ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(bench/work_precision_quick PROPERTIES TIMEOUT 60 LABELS bench)
 endif()
+
+add_executable(bench_profile EXCLUDE_FROM_ALL profile.cpp)  # per-case cost / callgrind driver
+target_link_libraries(bench_profile PRIVATE luding_bench_common luding_warnings)
