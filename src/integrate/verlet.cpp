@@ -201,13 +201,17 @@ bool Verlet::trapped(Branch from, bool turned, double v_half, double gamma, deta
 }
 
 // Rest: an overdamped creep, a damped motion that has died out, the damped dent (GSL loop alike).
+// Undamped (γ = 0) neither exists — creep_rest needs γ² ≥ 4 m* k with k > 0, converged_rest
+// needs γ > 0 — so both are skipped: they were ~30 % of an undamped step (callgrind).
 double Verlet::rest_point(Branch from, double gamma) const {
-  double rest = detail::creep_rest(p_, h_, b_, m_, gamma, x1_, v1_);
-  if (std::isfinite(rest)) return rest;
-  rest = detail::converged_rest(p_, h_, b_, m_, gamma, x1_, v1_, trap_tol_);
-  if (std::isfinite(rest) && b_ != Branch::loading)
-    rest = model::trap_on_line(p_, h_, b_, x1_, v1_, m_, gamma, trap_tol_).rest;
-  if (std::isfinite(rest)) return rest;
+  if (gamma > 0.0) {
+    double rest = detail::creep_rest(p_, h_, b_, m_, gamma, x1_, v1_);
+    if (std::isfinite(rest)) return rest;
+    rest = detail::converged_rest(p_, h_, b_, m_, gamma, x1_, v1_, trap_tol_);
+    if (std::isfinite(rest) && b_ != Branch::loading)
+      rest = model::trap_on_line(p_, h_, b_, x1_, v1_, m_, gamma, trap_tol_).rest;
+    if (std::isfinite(rest)) return rest;
+  }
   const bool clipping = p_.conv.limit_force && model::cohesionless(p_);
   if (b_ == Branch::free && from != b_ && p_.f0 == 0.0 && !clipping) {
     const double dist = detail::dent_stopping_distance(p_, s_.pair, std::fabs(v1_), gamma);
