@@ -16,6 +16,23 @@ struct Jet {
 // evaluating its result: a state extrapolated over it to second order errs by ~1e-24.
 constexpr double kTinyStep = 1e-8;
 
+// The Halley step at a point where f has the jet f (Newton where Halley's correction is not a
+// refinement; INFINITY where f' ≤ 0).
+inline double halley_step(const Jet& f) {
+  if (!(f.slope > 0.0)) return INFINITY;
+  double step = f.value / f.slope;                                  // Newton
+  const double halley = 1.0 - 0.5 * step * f.curvature / f.slope;
+  if (halley > 0.5 && halley < 2.0) step /= halley;                 // Halley, when it refines
+  return step;
+}
+
+// True when t − step is the root to rounding: the step is at most `tiny` and the Newton error
+// bound after it, |f''/(2f')| step², is below 1/2 ulp of t − step (Halley's is smaller still).
+inline bool converged_step(const Jet& f, double step, double next, double tiny) {
+  return std::fabs(step) <= tiny &&
+         std::fabs(step * step * f.curvature) <= DBL_EPSILON * std::fabs(next) * f.slope;
+}
+
 // Root of an increasing f on [a, b] with f(a) = fa < 0 ≤ fb = f(b); fn(t) → Jet of f at t.
 // `start`: a first guess (regula falsi when it is not inside the bracket). Returns the last
 // point evaluated (within 2 ulp of the root), so that the caller may keep its evaluation — or,
@@ -37,17 +54,11 @@ double increasing_root(Fn&& fn, double a, double fa, double b, double fb, long& 
     ++evals;
     if (f.value == 0.0) return t;
     (f.value < 0.0 ? a : b) = t;
-    double step = INFINITY;
-    if (f.slope > 0.0) {
-      step = f.value / f.slope;                                  // Newton
-      const double halley = 1.0 - 0.5 * step * f.curvature / f.slope;
-      if (halley > 0.5 && halley < 2.0) step /= halley;          // Halley, when it is a refinement
-    }
+    const double step = halley_step(f);
     if (std::fabs(step) <= 2.0 * DBL_EPSILON * std::fabs(t) + DBL_MIN) return t;
     double next = t - step;
-    if (std::fabs(step) <= tiny && next > a && next < b &&
-        std::fabs(step * step * f.curvature) <= DBL_EPSILON * std::fabs(next) * f.slope) {
-      return next;  // converged: evaluating next would only confirm it
+    if (next > a && next < b && converged_step(f, step, next, tiny)) {
+      return next;  // evaluating next would only confirm it
     }
     // The step only while it stays inside the bracket and keeps shrinking fast enough.
     if (!(next > a && next < b) || std::fabs(step) > 0.5 * step_old) next = 0.5 * (a + b);

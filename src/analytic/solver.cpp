@@ -62,6 +62,7 @@ void Solver::touch() {
 }
 
 bool Solver::step() {
+  hit_.t = NAN;  // hit_ belongs to this piece's motion only
   const Motion mo(scaled(force_now()), x_, v_);
   const Zero turn = mo.next_turning();  // the monotone piece is [0, turn.t]
   const Phase end = std::isfinite(turn.t) ? mo.at(turn.t) : Phase{};
@@ -124,27 +125,63 @@ double Solver::level_time(const Motion& mo, double level, int dir, double tau,
       !(dir * (lim - level) > 64.0 * DBL_EPSILON * (std::fabs(level) + std::fabs(lim)))) {
     return INFINITY;
   }
-  double t1 = 1.0;
+  // Bracket by doubling t from just beyond the closed-form estimate (exact for a free drift, so
+  // then the first end is already past the root by 1e-12 and the root takes one more evaluation).
+  const double g = first_guess(mo, level, dir, INFINITY, 0.0);
+  double t1 = g > 0.0 && std::isfinite(g) ? g * (1.0 + 1e-12) : 1.0;
   for (int i = 0; i < 2100; ++i, t1 *= 2.0) {
-    const double s1 = dir * (mo.at(t1).x - level);
+    const Phase e1 = mo.at(t1);
+    const double s1 = dir * (e1.x - level);
     ++evals_;
-    if (s1 >= 0.0) return crossing(mo, level, dir, s0, t1, s1);
+    if (s1 < 0.0) continue;
+    // t1 is past the root: when the estimate was exact (free drift), by ~1e-12 t1, and the
+    // Halley step back from t1 is the root; otherwise it starts the iteration.
+    const double a1 = mo.accel(e1);
+    const Jet f{s1, dir * e1.v, dir * a1};
+    const double step = halley_step(f), t = t1 - step;
+    if (t > 0.0 && converged_step(f, step, t, kTinyStep * t1)) {
+      hit_ = {t1, e1};
+      carry_hit(mo, t, a1);
+      return t;
+    }
+    return crossing(mo, level, dir, s0, t1, s1, t);
   }
   throw std::runtime_error("luding::analytic::collide: no bracket for a level crossing");
 }
 
-double Solver::crossing(const Motion& mo, double level, int dir, double s0, double t1,
-                        double s1) const {
-  // First guess on an oscillating piece ending at its turning point t1 (as here): the undamped
-  // half cosine x = eq + (x(t1) − eq) cos(ωd (t − t1)), exact when η = 0.
-  double guess = NAN;
+// First guess of the crossing of x = level. On an oscillating piece ending at its turning point
+// t1: the undamped half cosine x = eq + (x(t1) − eq) cos(ωd (t − t1)), exact when η = 0 (s1 =
+// dir (x(t1) − level)). Otherwise: the root of the Taylor parabola x0 + v0 t + x''(0) t²/2,
+// exact for a free drift (w2 = η = 0); NaN when the parabola never reaches the level.
+double Solver::first_guess(const Motion& mo, double level, int dir, double t1, double s1) const {
   const Oscillator& o = mo.oscillator();
   if (mo.shape().trig()) {
     const double eq = o.beta / o.w2, amp = dir * s1 + level - eq;  // x(t1) − eq
     const double c = std::fmax(-1.0, std::fmin(1.0, (level - eq) / amp));
-    guess = t1 - std::acos(c) / mo.shape().r();
+    return t1 - std::acos(c) / mo.shape().r();
   }
-  double a = 0.0;  // x'' at hit_
+  // Undamped, w2 = −r² ≤ 0: x = x0 + v0 sinh(rt)/r + x''(0) (cosh(rt) − 1)/r² is, in
+  // z = (e^{rt} − 1)/r, the quadratic a z² + b z + c = 0 below (exact; r = 0: the parabola in
+  // z = t). Damped: its r = 0 form, the Taylor parabola. The crossing is the smallest z > 0.
+  const double r = o.eta == 0.0 ? mo.shape().r() : 0.0;
+  const double c = mo.x0() - level, a = 0.5 * (mo.a0() + mo.v0() * r), b = mo.v0() + r * c;
+  double z = NAN;
+  if (a == 0.0) {
+    z = b != 0.0 ? -c / b : NAN;
+  } else {
+    const double disc = b * b - 4.0 * a * c;
+    if (!(disc >= 0.0)) return NAN;
+    const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));  // no cancellation
+    const double z1 = q / a, z2 = q != 0.0 ? c / q : NAN;
+    z = std::fmin(z1, z2) > 0.0 ? std::fmin(z1, z2) : std::fmax(z1, z2);
+  }
+  return r > 0.0 ? std::log1p(r * z) / r : z;
+}
+
+double Solver::crossing(const Motion& mo, double level, int dir, double s0, double t1, double s1,
+                        double start) const {
+  const double guess = std::isnan(start) ? first_guess(mo, level, dir, t1, s1) : start;
+  double a = NAN;  // x'' at hit_ (NaN: nothing evaluated here, hit_ is not this crossing's)
   auto fn = [&](double t) {
     const Phase ph = mo.at(t);
     a = mo.accel(ph);
@@ -152,14 +189,19 @@ double Solver::crossing(const Motion& mo, double level, int dir, double s0, doub
     return Jet{dir * (ph.x - level), dir * ph.v, dir * a};
   };
   const double t = increasing_root(fn, 0.0, s0, t1, s1, evals_, guess);
-  // A root returned unevaluated lies within kTinyStep t1 of hit_: carry the state over by
-  // Taylor to second order (x''' = −2η x'' − w2 x' from the ODE), exact to ~1e-24.
-  const double dt = t - hit_.t;
-  if (dt != 0.0 && std::fabs(dt) <= kTinyStep * t1) {
-    const double j = -2.0 * o.eta * a - o.w2 * hit_.at.v;
-    hit_ = {t, {hit_.at.x + dt * (hit_.at.v + 0.5 * dt * a), hit_.at.v + dt * (a + 0.5 * dt * j)}};
-  }
+  if (!std::isnan(a) && std::fabs(t - hit_.t) <= kTinyStep * t1) carry_hit(mo, t, a);
   return t;
+}
+
+// A root returned unevaluated lies within kTinyStep of its piece from hit_ (x'' = accel there):
+// carry the state over by Taylor to second order (x''' = −2η x'' − w2 x' from the ODE), exact
+// to ~1e-24 of the motion's size.
+void Solver::carry_hit(const Motion& mo, double t, double accel) const {
+  const double dt = t - hit_.t;
+  if (dt == 0.0) return;
+  const Oscillator& o = mo.oscillator();
+  const double j = -2.0 * o.eta * accel - o.w2 * hit_.at.v;
+  hit_ = {t, {hit_.at.x + dt * (hit_.at.v + 0.5 * dt * accel), hit_.at.v + dt * (accel + 0.5 * dt * j)}};
 }
 
 bool Solver::fire(const model::Guard& g, Phase at) {

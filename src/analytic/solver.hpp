@@ -30,7 +30,10 @@ class Solver {
   bool step();
   Hit earliest(const model::Guards& gs, const Motion& mo, const Zero& turn, const Phase& end) const;
   double level_time(const Motion& mo, double level, int dir, double tau, const Phase& end) const;
-  double crossing(const Motion& mo, double level, int dir, double s0, double t1, double s1) const;
+  double crossing(const Motion& mo, double level, int dir, double s0, double t1, double s1,
+                  double start = NAN) const;
+  void carry_hit(const Motion& mo, double t, double accel) const;
+  double first_guess(const Motion& mo, double level, int dir, double t1, double s1) const;
   double level_of(const model::Guard& g) const;
   bool fire(const model::Guard& g, Phase at);
   void touch();
