@@ -82,6 +82,7 @@ bool Solver::step() {
 Solver::Hit Solver::earliest(const model::Guards& gs, const Motion& mo, const Zero& turn,
                              const Phase& end) const {
   Hit best;
+  Evaluated best_hit;  // hit_ of the winning guard (a later guard's crossing overwrites hit_)
   for (int i = 0; i < gs.count; ++i) {
     const model::Guard& g = gs.list[i];
     double t = INFINITY;
@@ -95,8 +96,12 @@ Solver::Hit Solver::earliest(const model::Guards& gs, const Motion& mo, const Ze
     } else {
       t = level_time(mo, level_of(g), g.direction, turn.t, end);
     }
-    if (t < best.t) best = {t, i};  // ties: the earlier guard of the table wins
+    if (t < best.t) {  // ties: the earlier guard of the table wins
+      best = {t, i};
+      best_hit = hit_;
+    }
   }
+  hit_ = best_hit;
   return best;
 }
 
@@ -114,9 +119,12 @@ double Solver::level_time(const Motion& mo, double level, int dir, double tau,
   const double tol = 64.0 * DBL_EPSILON * (std::fabs(level) + std::fabs(mo.x0()));
   if (s0 > tol) return INFINITY;  // already beyond: no crossing ahead
   if (s0 >= 0.0) return 0.0;
+  const bool undamped = mo.oscillator().eta == 0.0;
   if (std::isfinite(tau)) {
     const double s1 = dir * (end.x - level);
-    return s1 < 0.0 ? INFINITY : crossing(mo, level, dir, s0, tau, s1);
+    if (s1 < 0.0) return INFINITY;
+    const double t = undamped ? undamped_crossing(mo, level, dir, tau) : NAN;
+    return std::isnan(t) ? crossing(mo, level, dir, s0, tau, s1) : t;
   }
   // The final piece settles at mo.limit(): no crossing when that stops short of the level, or
   // reaches it only asymptotically (e.g. an overdamped line creeping to δ0 = δmin, kc = 0).
@@ -124,6 +132,10 @@ double Solver::level_time(const Motion& mo, double level, int dir, double tau,
   if (std::isfinite(lim) &&
       !(dir * (lim - level) > 64.0 * DBL_EPSILON * (std::fabs(level) + std::fabs(lim)))) {
     return INFINITY;
+  }
+  if (undamped) {
+    const double t = undamped_crossing(mo, level, dir, INFINITY);
+    if (!std::isnan(t)) return t;
   }
   // Bracket by doubling t from just beyond the closed-form estimate (exact for a free drift, so
   // then the first end is already past the root by 1e-12 and the root takes one more evaluation).
@@ -147,6 +159,39 @@ double Solver::level_time(const Motion& mo, double level, int dir, double tau,
     return crossing(mo, level, dir, s0, t1, s1, t);
   }
   throw std::runtime_error("luding::analytic::collide: no bracket for a level crossing");
+}
+
+// Undamped (η = 0) the crossing has a closed form, from energy and the half-angle substitution
+// (model.md §4, the branch motion x'' = f − w2 (x − x0) with f = x''(0)): over Δ = level − x0
+//   v² = v0² + 2 f Δ − w2 Δ²,   y = r Δ/(v0 + v)  (r = √|w2|, v of the sign dir),
+// and y = tan(ψ/2) (w2 > 0), tanh(ψ/2) (w2 < 0) with ψ = r t, or t = 2Δ/(v0 + v) (w2 = 0).
+// The speed there is taken from ψ, v0 cos ψ + (f/r) sin ψ (resp. cosh, sinh; v0 + f t), which
+// keeps its absolute accuracy ε |v0| near a turning point, where v from v² would not. Every
+// difference is taken from x0, so a crossing soon after the start is as accurate as the start.
+// Returns NaN where the formula does not apply (then the root finder decides); sets hit_.
+double Solver::undamped_crossing(const Motion& mo, double level, int dir, double tau) const {
+  const double w2 = mo.oscillator().w2, r = mo.shape().r(), v0 = mo.v0(), f = mo.a0();
+  const double d = level - mo.x0();
+  const double v2 = v0 * v0 + d * (2.0 * f - w2 * d);
+  const double den = v0 + dir * std::sqrt(std::fmax(v2, 0.0));
+  if (!(dir * den >= 0.0)) return NAN;
+  double t = NAN, v = NAN;
+  if (w2 == 0.0) {
+    t = 2.0 * d / den;
+    v = v0 + f * t;
+  } else {
+    const double y = r * d / den, y2 = y * y;  // y ≥ 0; +∞ when v0 = v = 0 (w2 > 0: ψ = π)
+    if (w2 > 0.0) {
+      t = 2.0 * std::atan(y) / r;
+      v = std::isinf(y) ? -v0 : (v0 * (1.0 - y2) + 2.0 * y * f / r) / (1.0 + y2);
+    } else if (y < 1.0) {
+      t = std::log1p(2.0 * y / (1.0 - y)) / r;  // 2 atanh(y)/r
+      v = (v0 * (1.0 + y2) + 2.0 * y * f / r) / (1.0 - y2);
+    }
+  }
+  if (!(t > 0.0 && t <= tau)) return NAN;
+  hit_ = {t, {level, v}};
+  return t;
 }
 
 // First guess of the crossing of x = level. On an oscillating piece ending at its turning point

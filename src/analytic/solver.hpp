@@ -33,6 +33,7 @@ class Solver {
   double crossing(const Motion& mo, double level, int dir, double s0, double t1, double s1,
                   double start = NAN) const;
   void carry_hit(const Motion& mo, double t, double accel) const;
+  double undamped_crossing(const Motion& mo, double level, int dir, double tau) const;
   double first_guess(const Motion& mo, double level, int dir, double t1, double s1) const;
   double level_of(const model::Guard& g) const;
   bool fire(const model::Guard& g, Phase at);
