@@ -114,7 +114,7 @@ void Solver::tail(const Motion& mo, double x_end) {
   }
   max_f_ = std::fmax(max_f_, -mo.a0());
   const Zero turn = mo.next_turning();
-  if (std::isfinite(turn.t)) max_x_ = std::fmax(max_x_, mo.at(turn.t).x);
+  if (std::isfinite(turn.t)) max_x_ = std::fmax(max_x_, mo.at(turn).x);
   Zero z = mo.next_zero(mo.j0(), mo.s0());  // dF/dt = 0: the force extrema still ahead
   for (int k = 0; k < 2 && std::isfinite(z.t); ++k, z.t += z.period) {
     max_f_ = std::fmax(max_f_, -mo.accel(mo.at(z.t)));

@@ -25,15 +25,25 @@ Shape::Shape(double eta, double w2) : eta_(eta), w2_(w2) {
   lp_ = (trig_ || eta + r_ == 0.0) ? 0.0 : -w2 / (eta + r_);  // λ+ without cancellation
 }
 
-Basis Shape::at(double t) const {
+Basis Shape::at(const Zero& z) const {
+  return trig_ && !std::isnan(z.cos_rt) ? trig(z.t, z.cos_rt, z.sin_rt) : at(z.t);
+}
+
+Basis Shape::trig(double t, double cos_rt, double sin_rt) const {
   Basis b;
-  double c;  // e^{−ηt} cos(rt) or e^{−ηt} cosh(rt)
-  if (trig_) {
-    const double e = eta_ == 0.0 ? 1.0 : std::exp(-eta_ * t);
-    const double s = std::sin(r_ * t) * inv_r_;
-    c = e * std::cos(r_ * t);
-    b.y1 = e * s;
-  } else if (eta_ == 0.0) {
+  const double e = eta_ == 0.0 ? 1.0 : std::exp(-eta_ * t);
+  const double c = e * cos_rt;  // e^{−ηt} cos(rt)
+  b.y1 = e * sin_rt * inv_r_;
+  b.dy1 = c - eta_ * b.y1;
+  b.i1 = i1(t, c, b);
+  return b;
+}
+
+Basis Shape::at(double t) const {
+  if (trig_) return trig(t, std::cos(r_ * t), std::sin(r_ * t));
+  Basis b;
+  double c;  // e^{−ηt} cosh(rt)
+  if (eta_ == 0.0) {
     // Undamped, k ≤ 0: cosh and sinh/r from one expm1 (exact for small rt).
     const double em = std::expm1(r_ * t), inv = 0.5 / (1.0 + em);
     c = 1.0 + em * em * inv;
@@ -83,10 +93,21 @@ Zero Shape::next_zero(double y0, double dy0) const {
   if (trig_) {
     if (A == 0.0 && B == 0.0) return z;
     z.period = M_PI * inv_r_;
-    // A cos + (B/r) sin = R sin(rt + φ): the first positive zero without π − φ cancellation.
-    z.t = A == 0.0 ? z.period : std::atan2(std::fabs(A) * r_, -sign(A) * B) * inv_r_;
-    if (!(z.t > 0.0)) z.t = std::fabs(A / B);  // A denormal against B: the zero is at ~0+
     z.direction = -(A != 0.0 ? sign(A) : sign(B));
+    if (A == 0.0) {
+      z.t = z.period, z.cos_rt = -1.0, z.sin_rt = 0.0;
+      return z;
+    }
+    // A cos + (B/r) sin = R sin(rt + φ): the first positive zero without π − φ cancellation,
+    // rt = atan2(Y, X), so cos(rt) = X/ρ and sin(rt) = Y/ρ (ρ = √(X² + Y²)).
+    const double X = -sign(A) * B, Y = std::fabs(A) * r_;
+    z.t = std::atan2(Y, X) * inv_r_;
+    if (!(z.t > 0.0)) {
+      z.t = std::fabs(A / B);  // A denormal against B: the zero is at ~0+
+      return z;
+    }
+    const double rho = std::sqrt(X * X + Y * Y);
+    if (rho > 0.0 && std::isfinite(rho)) z.cos_rt = X / rho, z.sin_rt = Y / rho;
     return z;
   }
   if (A == 0.0 || B == 0.0) return z;  // only the zero at t = 0, or none (cosh > 0)
@@ -106,6 +127,11 @@ Motion::Motion(const Oscillator& o, double x0, double v0)
 
 Phase Motion::at(double t) const {
   const Basis b = shape_.at(t);
+  return {x0_ + v0_ * b.y1 + f_ * b.i1, v0_ * b.dy1 + f_ * b.y1};
+}
+
+Phase Motion::at(const Zero& z) const {
+  const Basis b = shape_.at(z);
   return {x0_ + v0_ * b.y1 + f_ * b.i1, v0_ * b.dy1 + f_ * b.y1};
 }
 

@@ -23,6 +23,9 @@ struct Zero {
   double t = INFINITY;       // first zero with t > 0 (INFINITY: there is none)
   int direction = 0;         // sign of y just after the zero: +1 = y crosses upward
   double period = INFINITY;  // underdamped: later zeros every π/ωd, alternating direction
+  // Underdamped: cos(ωd t), sin(ωd t) of the zero, exact from y(0), y'(0) (no sincos needed to
+  // evaluate a motion there); NaN otherwise.
+  double cos_rt = NAN, sin_rt = NAN;
 };
 
 // y1, y1' and I1 at time t (the basis of every solution).
@@ -36,6 +39,7 @@ class Shape {
  public:
   Shape(double eta, double w2);
   Basis at(double t) const;
+  Basis at(const Zero& z) const;  // at z.t, from z.cos_rt, z.sin_rt when known
   Zero next_zero(double y0, double dy0) const;  // of the homogeneous y with y(0), y'(0)
   double eta() const { return eta_; }
   double w2() const { return w2_; }
@@ -43,6 +47,7 @@ class Shape {
   bool trig() const { return trig_; }
 
  private:
+  Basis trig(double t, double cos_rt, double sin_rt) const;
   double i1(double t, double c, const Basis& b) const;
   double i1_taylor(double t) const;
   double eta_, w2_, r_, inv_r_, lp_;
@@ -58,6 +63,7 @@ class Motion {
  public:
   Motion(const Oscillator& o, double x0, double v0);
   Phase at(double t) const;
+  Phase at(const Zero& z) const;  // at a zero of next_zero / next_turning (z.t finite)
   // Derivatives at t = 0: x'', x''', x'''' (every derivative of x is a homogeneous solution).
   double a0() const { return a0_; }
   double j0() const { return -2.0 * o_.eta * a0_ - o_.w2 * v0_; }

@@ -65,7 +65,7 @@ bool Solver::step() {
   hit_.t = NAN;  // hit_ belongs to this piece's motion only
   const Motion mo(scaled(force_now()), x_, v_);
   const Zero turn = mo.next_turning();  // the monotone piece is [0, turn.t]
-  const Phase end = std::isfinite(turn.t) ? mo.at(turn.t) : Phase{};
+  const Phase end = std::isfinite(turn.t) ? mo.at(turn) : Phase{};
   const model::Guards gs = model::guards(p_, h_, b_);
   const Hit hit = earliest(gs, mo, turn, end);
   if (hit.guard < 0 && !std::isfinite(turn.t)) return settle(mo);
