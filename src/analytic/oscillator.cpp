@@ -1,6 +1,7 @@
 #include "oscillator.hpp"
 
 #include <algorithm>
+#include <array>
 
 namespace luding::analytic {
 
@@ -15,6 +16,14 @@ constexpr double kNode[5] = {0.1488743389816312, 0.4333953941292472, 0.679409568
                              0.8650633666889845, 0.9739065285171717};
 constexpr double kWeight[5] = {0.2955242247147529, 0.2692667193099963, 0.2190863625159820,
                                0.1494513491505806, 0.0666713443086881};
+// 1/n for the Taylor series of I1 (rounded once, at compile time).
+constexpr int kTerms = 60;
+constexpr std::array<double, kTerms> inverses() {
+  std::array<double, kTerms> a{};
+  for (int n = 1; n < kTerms; ++n) a[n] = 1.0 / n;
+  return a;
+}
+constexpr std::array<double, kTerms> kInverse = inverses();
 }  // namespace
 
 Shape::Shape(double eta, double w2) : eta_(eta), w2_(w2) {
@@ -72,12 +81,14 @@ double Shape::i1(double t, double c, const Basis& b) const {
   return (phi(lp_, t) - phi(-(eta_ + r_), t)) / (2.0 * r_);  // divided difference, rt ≥ 1/4
 }
 
-// I1 = Σ d_n t^n/n! with d_2 = 1, d_n = −2η d_{n−1} − w2 d_{n−2} (the ODE at t = 0).
+// I1 = Σ d_n t^n/n! with d_2 = 1, d_n = −2η d_{n−1} − w2 d_{n−2} (the ODE at t = 0). The
+// divisions by n are multiplications by 1/n from a table (two divisions per term were a quarter
+// of a damped collision's time).
 double Shape::i1_taylor(double t) const {
   double prev2 = 0.0, prev = 0.5 * t * t, sum = prev;
   const double at = 2.0 * eta_ * t, wt = w2_ * t * t;
-  for (int n = 3; n < 60; ++n) {
-    const double c = (-at * prev - wt * prev2 / (n - 1)) / n;
+  for (int n = 3; n < kTerms; ++n) {
+    const double c = (-at * prev - wt * prev2 * kInverse[n - 1]) * kInverse[n];
     sum += c;
     if (std::fabs(c) <= 1e-17 * std::fabs(sum) && std::fabs(prev) <= 1e-17 * std::fabs(sum)) break;
     prev2 = prev;
