@@ -87,7 +87,9 @@ SweepResult sweep(const model::LawParams& p, const model::Scene& base, const std
   // Transitions of the stuck flag between neighbours in increasing velocity.
   std::vector<std::size_t> order(velocities.size());
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return velocities[a] < velocities[b]; });
+  // Serial work limits the 2-core speed-up: a sweep given in increasing order is not sorted again.
+  if (!std::is_sorted(velocities.begin(), velocities.end()))
+    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return velocities[a] < velocities[b]; });
   std::vector<std::size_t> edges;  // index k into order: transition between order[k] and order[k+1]
   for (std::size_t k = 0; k + 1 < order.size(); ++k)
     if (r.points[order[k]].stuck != r.points[order[k + 1]].stuck) edges.push_back(k);

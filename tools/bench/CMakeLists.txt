@@ -16,5 +16,5 @@ if(BUILD_TESTING)
   set_tests_properties(bench/work_precision_quick PROPERTIES TIMEOUT 60 LABELS bench)
 endif()
 
-add_executable(bench_profile EXCLUDE_FROM_ALL profile.cpp)  # per-case cost / callgrind driver
+add_executable(bench_profile profile.cpp)  # per-case cost, sweep CPU, callgrind driver (instructions.sh)
 target_link_libraries(bench_profile PRIVATE luding_bench_common luding_warnings)
