@@ -23,8 +23,8 @@ struct Zero {
   double t = INFINITY;       // first zero with t > 0 (INFINITY: there is none)
   int direction = 0;         // sign of y just after the zero: +1 = y crosses upward
   double period = INFINITY;  // underdamped: later zeros every π/ωd, alternating direction
-  // Underdamped: cos(ωd t), sin(ωd t) of the zero, exact from y(0), y'(0) (no sincos needed to
-  // evaluate a motion there); NaN otherwise.
+  // Underdamped: cos(ωd t), sin(ωd t) of this first zero t, exact from y(0), y'(0) (no sincos
+  // needed to evaluate a motion there; stale once t is moved on by period); NaN otherwise.
   double cos_rt = NAN, sin_rt = NAN;
 };
 

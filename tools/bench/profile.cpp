@@ -21,6 +21,7 @@
 #include "cases.hpp"
 #include "engine/sweep.hpp"
 #include "measure.hpp"
+#include "reference.hpp"
 #include "timing.hpp"
 
 namespace lb = luding::bench;
@@ -46,10 +47,12 @@ int run_cases(const std::string& method, long calls, const std::string& only) {
     if (calls > 0) {
       luding::model::CollisionResult r;
       for (long i = 0; i < calls; ++i) r = engine::collide(c.law, c.scene, cfg);
+      const auto closed = lb::closed_form(c);  // the long-double closed forms of reference.cpp
+      const double err = closed ? lb::compare(r, *closed).combined : NAN;
       std::printf("%-18s %s %ld calls: e %.17g t_c %.17g max_overlap %.17g max_force %.17g rest %.17g "
-                  "viscous %.17g events %zu evals %ld\n", c.name.c_str(), method.c_str(), calls, r.restitution,
-                  r.contact_time, r.max_overlap, r.max_force, r.rest_overlap, r.energy.viscous, r.events.size(),
-                  r.solver.rhs_evaluations);
+                  "viscous %.17g closed_err %.3g events %zu evals %ld\n", c.name.c_str(), method.c_str(), calls,
+                  r.restitution, r.contact_time, r.max_overlap, r.max_force, r.rest_overlap, r.energy.viscous, err,
+                  r.events.size(), r.solver.rhs_evaluations);
       continue;
     }
     const lb::Timing tm = lb::time_calls([&] { return engine::collide(c.law, c.scene, cfg).max_overlap; }, t);
