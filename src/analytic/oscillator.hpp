@@ -69,6 +69,9 @@ class Motion {
   double j0() const { return -2.0 * o_.eta * a0_ - o_.w2 * v0_; }
   double s0() const { return -2.0 * o_.eta * j0() - o_.w2 * a0_; }
   double accel(const Phase& s) const { return f_ - o_.w2 * (s.x - x0_) - 2.0 * o_.eta * s.v; }
+  // x''' and x'''' at a state with x'' = a (resp. x''' = j): the ODE differentiated.
+  double jerk(const Phase& s, double a) const { return -2.0 * o_.eta * a - o_.w2 * s.v; }
+  double snap(double a, double j) const { return -2.0 * o_.eta * j - o_.w2 * a; }
   Zero next_turning() const { return shape_.next_zero(v0_, a0_); }
   Zero next_zero(double y0, double dy0) const { return shape_.next_zero(y0, dy0); }
   // Sign of x' on the first monotone piece (0 when the point rests).

@@ -10,11 +10,13 @@ namespace luding::analytic {
 
 struct Jet {
   double value = 0.0, slope = 0.0, curvature = 0.0;
+  double third = NAN;  // f''' when known: bounds the error of a Halley step (converged_step)
 };
 
 // Largest step, relative to the initial bracket, that increasing_root may apply without
-// evaluating its result: a state extrapolated over it to second order errs by ~1e-24.
-constexpr double kTinyStep = 1e-8;
+// evaluating its result: a state extrapolated over it by Taylor to third order errs by
+// ~(π kTinyStep)⁴ ≈ 1e-19 of the motion's size (a piece is at most half a period long).
+constexpr double kTinyStep = 1e-5;
 
 // The Halley step at a point where f has the jet f (Newton where Halley's correction is not a
 // refinement; INFINITY where f' ≤ 0).
@@ -26,19 +28,25 @@ inline double halley_step(const Jet& f) {
   return step;
 }
 
-// True when t − step is the root to rounding: the step is at most `tiny` and the Newton error
-// bound after it, |f''/(2f')| step², is below 1/2 ulp of t − step (Halley's is smaller still).
+// True when t − step is the root to rounding: the step is at most `tiny` and the error left
+// after it is below 1/2 ulp of t − step — Halley's |f''²/(4f'²) − f'''/(6f')| |step|³ where
+// f''' is known and the step was Halley's, else Newton's |f''/(2f')| step².
 inline bool converged_step(const Jet& f, double step, double next, double tiny) {
-  return std::fabs(step) <= tiny &&
-         std::fabs(step * step * f.curvature) <= DBL_EPSILON * std::fabs(next) * f.slope;
+  if (!(std::fabs(step) <= tiny) || !(f.slope > 0.0)) return false;
+  const double c = f.curvature / f.slope, halley = 1.0 - 0.5 * (f.value / f.slope) * c;
+  const double ulp = 0.5 * DBL_EPSILON * std::fabs(next);
+  if (!std::isnan(f.third) && halley > 0.5 && halley < 2.0) {
+    return std::fabs(0.25 * c * c - f.third / (6.0 * f.slope)) * std::fabs(step * step * step) <= ulp;
+  }
+  return 0.5 * std::fabs(c) * step * step <= ulp;
 }
 
 // Root of an increasing f on [a, b] with f(a) = fa < 0 ≤ fb = f(b); fn(t) → Jet of f at t.
 // `start`: a first guess (regula falsi when it is not inside the bracket). Returns the last
 // point evaluated (within 2 ulp of the root), so that the caller may keep its evaluation — or,
-// when the last Halley step from it is tiny (≤ kTinyStep of the bracket) and the Newton error
-// bound |f''/(2f')| step² after it is below 1 ulp of the result, that corrected point without
-// evaluating it (the caller extrapolates its state by at most kTinyStep of the bracket).
+// when the last Halley step from it is tiny (≤ kTinyStep of the bracket) and the error bound
+// after it is below 1/2 ulp (converged_step), that corrected point without evaluating it (the
+// caller extrapolates its state by at most kTinyStep of the bracket).
 // `evals` counts the evaluations of fn.
 template <class Fn>
 double increasing_root(Fn&& fn, double a, double fa, double b, double fb, long& evals,

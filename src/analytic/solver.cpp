@@ -149,7 +149,7 @@ double Solver::level_time(const Motion& mo, double level, int dir, double tau,
     // t1 is past the root: when the estimate was exact (free drift), by ~1e-12 t1, and the
     // Halley step back from t1 is the root; otherwise it starts the iteration.
     const double a1 = mo.accel(e1);
-    const Jet f{s1, dir * e1.v, dir * a1};
+    const Jet f{s1, dir * e1.v, dir * a1, dir * mo.jerk(e1, a1)};
     const double step = halley_step(f), t = t1 - step;
     if (t > 0.0 && converged_step(f, step, t, kTinyStep * t1)) {
       hit_ = {t1, e1};
@@ -231,7 +231,7 @@ double Solver::crossing(const Motion& mo, double level, int dir, double s0, doub
     const Phase ph = mo.at(t);
     a = mo.accel(ph);
     hit_ = {t, ph};
-    return Jet{dir * (ph.x - level), dir * ph.v, dir * a};
+    return Jet{dir * (ph.x - level), dir * ph.v, dir * a, dir * mo.jerk(ph, a)};
   };
   const double t = increasing_root(fn, 0.0, s0, t1, s1, evals_, guess);
   if (!std::isnan(a) && std::fabs(t - hit_.t) <= kTinyStep * t1) carry_hit(mo, t, a);
@@ -239,14 +239,15 @@ double Solver::crossing(const Motion& mo, double level, int dir, double s0, doub
 }
 
 // A root returned unevaluated lies within kTinyStep of its piece from hit_ (x'' = accel there):
-// carry the state over by Taylor to second order (x''' = −2η x'' − w2 x' from the ODE), exact
-// to ~1e-24 of the motion's size.
+// carry the state over by Taylor to third order (x''' and x'''' from the ODE), exact to
+// ~1e-19 of the motion's size.
 void Solver::carry_hit(const Motion& mo, double t, double accel) const {
-  const double dt = t - hit_.t;
-  if (dt == 0.0) return;
-  const Oscillator& o = mo.oscillator();
-  const double j = -2.0 * o.eta * accel - o.w2 * hit_.at.v;
-  hit_ = {t, {hit_.at.x + dt * (hit_.at.v + 0.5 * dt * accel), hit_.at.v + dt * (accel + 0.5 * dt * j)}};
+  const double h = t - hit_.t;
+  if (h == 0.0) return;
+  const Phase& p = hit_.at;
+  const double j = mo.jerk(p, accel), s = mo.snap(accel, j);
+  hit_ = {t, {p.x + h * (p.v + h * (0.5 * accel + h * j / 6.0)),
+              p.v + h * (accel + h * (0.5 * j + h * s / 6.0))}};
 }
 
 bool Solver::fire(const model::Guard& g, Phase at) {
