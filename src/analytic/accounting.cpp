@@ -12,12 +12,12 @@ namespace luding::analytic::detail {
 using model::Branch;
 
 Oscillator Solver::scaled(const model::LinearForce& lf) const {
-  return {lf.k / sc_.k1, lf.gamma / (2.0 * std::sqrt(sc_.m * sc_.k1)), -lf.c / (sc_.k1 * sc_.D)};
+  return {lf.k / sc_.k1, lf.gamma / sc_.gamma_unit, -lf.c / sc_.F};
 }
 
 // f_hys = k δ + (c − f0) on the branches in contact (F_n = f_hys + f0 + γ δ', eq. 7); scaled.
 double Solver::hysteretic_offset(const model::LinearForce& lf) const {
-  return (lf.c - p_.f0) / (sc_.k1 * sc_.D);
+  return (lf.c - p_.f0) / sc_.F;
 }
 
 // lf_ = model::branch_force of (b_, h_, γ), recomputed only when one of them changed: an event
@@ -37,7 +37,7 @@ double Solver::force_si(Branch b, double x, double v) const {
 
 // ∫ (F_n − f_hys − γ δ') dδ from the start level: f0 δ in contact + f0 δc/2 over the ramp (eq. 8).
 double Solver::conservative_potential(double x) const {
-  const double f = p_.f0 / (sc_.k1 * sc_.D);
+  const double f = p_.f0 / sc_.F;
   const bool ramp = model::branch_outside(p_) == Branch::non_contact;
   return f * x + (ramp ? 0.5 * f * p_.delta_c / sc_.D : 0.0);
 }

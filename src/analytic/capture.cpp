@@ -29,7 +29,7 @@ bool Solver::trapped_on_line() {
     res_.orbit_high = t.high;
     const double high = t.high / sc_.D;
     max_x_ = std::fmax(max_x_, high);
-    max_f_ = std::fmax(max_f_, (lf_.k * t.high + lf_.c) / (sc_.k1 * sc_.D));
+    max_f_ = std::fmax(max_f_, (lf_.k * t.high + lf_.c) / sc_.F);
     finish_capture(x_, v_, stored_energy(x_));
   }
   return true;
@@ -47,7 +47,7 @@ bool Solver::trapped_through_adhesion() {
   if (b_ != Branch::adhesive && b_ != Branch::free) return false;
   if (p_.conv.limit_force && model::cohesionless(p_)) return false;
   const model::Line l = model::unloading_line(p_, h_.delta_max);
-  const double kc = p_.kc / sc_.k1, f = p_.f0 / (sc_.k1 * sc_.D), k2 = l.k2 / sc_.k1;
+  const double kc = p_.kc / sc_.k1, f = p_.f0 / sc_.F, k2 = l.k2 / sc_.k1;
   const double dmin = model::delta_min(p_, l) / sc_.D, d0 = l.delta0 / sc_.D;
   const double eq = d0 - f / k2, high = climb(l, x_);
   const bool core = p_.conv.above_plastic_limit == model::AbovePlasticLimit::kp_line &&
@@ -78,7 +78,7 @@ bool Solver::trapped_through_adhesion() {
 // u² at δmin is twice the work of −F = kc δ − f0 from x up to δmin (m* = 1), then the line's
 // orbit about δeq = δ0 − f0/k2 has amplitude √((δmin − δeq)² + u²/k2).
 double Solver::climb(const model::Line& l, double x) const {
-  const double kc = p_.kc / sc_.k1, f = p_.f0 / (sc_.k1 * sc_.D), k2 = l.k2 / sc_.k1;
+  const double kc = p_.kc / sc_.k1, f = p_.f0 / sc_.F, k2 = l.k2 / sc_.k1;
   const double dmin = model::delta_min(p_, l) / sc_.D, eq = l.delta0 / sc_.D - f / k2;
   const double u2 = kc * (dmin * dmin - x * x) - 2.0 * f * (dmin - x);
   return eq + std::sqrt((dmin - eq) * (dmin - eq) + u2 / k2);

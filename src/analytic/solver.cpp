@@ -36,6 +36,8 @@ Solver::Solver(const model::LawParams& p, const model::Scene& s, const ExactOpti
   sc_.v0 = s.normal_speed();
   sc_.T = std::sqrt(sc_.m / sc_.k1);
   sc_.D = sc_.v0 * sc_.T;
+  sc_.F = sc_.k1 * sc_.D;
+  sc_.gamma_unit = 2.0 * std::sqrt(sc_.m * sc_.k1);
   gamma_ = p.gamma_n;
 }
 

@@ -13,6 +13,8 @@ namespace luding::analytic::detail {
 // k1 D² = m* v0². Every tolerance below is relative to these.
 struct Scales {
   double T = 0.0, D = 0.0, v0 = 0.0, m = 0.0, k1 = 0.0;
+  double F = 0.0;          // force unit k1 D
+  double gamma_unit = 0.0; // 2 √(m* k1): η = γ / gamma_unit (once per collision, not per piece)
 };
 
 class Solver {
