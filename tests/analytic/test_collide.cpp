@@ -1,6 +1,7 @@
 // The exact solver (analytic/collide.hpp) against the closed forms of model.md §4, regime by
 // regime; event times against the closed-form motion of each branch; scale invariance.
 #include <catch2/catch.hpp>
+#include <cfloat>
 #include <cmath>
 #include <stdexcept>
 
@@ -204,4 +205,28 @@ TEST_CASE("max_events is a real limit", "[collide]") {
   ExactOptions o;
   o.max_events = 2;
   CHECK_THROWS_AS(collide(table(), scene(0.1), o), std::runtime_error);
+}
+
+TEST_CASE("near the sticking onset: slow crossings keep their accuracy", "[collide]") {
+  // v0 → v_s1: the adhesive branch is left with u_out → 0 (e² → 0), the undamped closed-form
+  // crossings of solver.cpp take the speed from the angle, not from v² = v0² − .... Contact time
+  // against the closed-form branches of "event times" in long double; its condition number is
+  // that of atanh(ωc δmin/u), u²/u_out², so the tolerance is 10 ε of that.
+  const model::LawParams p = table();
+  const long double vs1 = closed::v_s1(p, 1.0);
+  for (int k = 2; k <= 6; ++k) {
+    const double v0 = double(vs1 * (1 - std::pow(10.0L, -k)));
+    const model::CollisionResult r = run(p, v0);
+    REQUIRE_FALSE(r.stuck);
+    const long double k1 = p.k1, kc = p.kc, vstar = closed::v_star(p, 1.0);
+    const long double k2 = k1 + (p.kp - k1) * v0 / vstar, dmax = v0 / 10.0L;  // ω1 = 10
+    const long double d0 = (1 - k1 / k2) * dmax, dmin = k2 * d0 / (k2 + kc);
+    const long double u2 = k2 * ((dmax - d0) * (dmax - d0) - (dmin - d0) * (dmin - d0));
+    const long double tc = M_PI / 20 + std::acos((dmin - d0) / (dmax - d0)) / std::sqrt(k2) +
+                           std::atanh(std::sqrt(kc) * dmin / std::sqrt(u2)) / std::sqrt(kc);
+    const double cond = double(u2 / (u2 - kc * dmin * dmin));
+    INFO("v0 = v_s1 (1 - 1e-" << k << "), condition " << cond);
+    CHECK_THAT(r.contact_time, WithinRel(double(tc), 10 * DBL_EPSILON * cond));
+    CHECK_THAT(r.restitution * r.restitution, WithinAbs(closed::e2_below(p, 1.0, v0), 4 * DBL_EPSILON));
+  }
 }

@@ -33,3 +33,28 @@ TEST_CASE("root at the bracket end is returned exactly", "[roots]") {
   CHECK(increasing_root(f, 0.0, -1.0, 1.0, 0.0, evals) == 1.0);
   CHECK(evals == 0);
 }
+
+TEST_CASE("a converged Halley step is returned unevaluated, still to machine precision", "[roots]") {
+  // f = e^t − 2 on [0, 1], root ln 2. With f''' known the cubic error bound of the last Halley
+  // step decides convergence: fewer evaluations, same accuracy as without it.
+  long with = 0, without = 0;
+  auto f3 = [](double t) { const double e = std::exp(t); return Jet{e - 2.0, e, e, e}; };
+  auto f2 = [](double t) { const double e = std::exp(t); return Jet{e - 2.0, e, e}; };
+  const double r3 = increasing_root(f3, 0.0, -1.0, 1.0, M_E - 2.0, with, 0.67);
+  const double r2 = increasing_root(f2, 0.0, -1.0, 1.0, M_E - 2.0, without, 0.67);
+  CHECK(std::fabs(r3 - std::log(2.0)) <= 2 * DBL_EPSILON * std::log(2.0));
+  CHECK(std::fabs(r2 - std::log(2.0)) <= 2 * DBL_EPSILON * std::log(2.0));
+  CHECK(with < without);
+}
+
+TEST_CASE("converged_step refuses large steps and unconverged error bounds", "[roots]") {
+  // f' = f'' = f''' = 1 here: Halley's bound |1/4 − 1/6| |step|³, Newton's step²/2; 1/2 ulp
+  // of 1 is 1.1e-16.
+  const Jet f{1e-3, 1.0, 1.0, 1.0};
+  CHECK_FALSE(converged_step(f, 1e-3, 1.0, 1e-5));       // step above `tiny`
+  CHECK_FALSE(converged_step(f, 1e-4, 1.0, 1e-3));       // 8e-14 left
+  CHECK(converged_step(f, 1e-6, 1.0, 1e-3));             // 8e-20 left
+  const Jet newton{1e-3, 1.0, 1.0};                      // f''' unknown: Newton's bound
+  CHECK_FALSE(converged_step(newton, 1e-7, 1.0, 1e-3));  // 5e-15 left
+  CHECK(converged_step(newton, 1e-9, 1.0, 1e-3));        // 5e-19 left
+}
