@@ -31,7 +31,9 @@ class Solver {
   void start();
   bool step();
   Hit earliest(const model::Guards& gs, const Motion& mo, const Zero& turn, const Phase& end) const;
+  // crossing.cpp: level crossings on a monotone piece.
   double level_time(const Motion& mo, double level, int dir, double tau, const Phase& end) const;
+  double final_crossing(const Motion& mo, double level, int dir, double s0) const;
   double crossing(const Motion& mo, double level, int dir, double s0, double t1, double s1,
                   double start = NAN) const;
   void carry_hit(const Motion& mo, double t, double accel) const;
