@@ -17,7 +17,7 @@ bool Solver::trapped_on_line() {
   const model::Trap t = model::trap_on_line(p_, h_, b_, x_ * sc_.D, v_ * sc_.v0, sc_.m, gamma_,
                                             o_.trap_rel_tol);
   if (!t.trapped) return false;
-  lf_ = model::branch_force(p_, h_, b_, gamma_);
+  force_now();
   if (gamma_ > 0.0) {  // damped: rest at δeq = δ0 − f0/k2
     const Motion mo(scaled(lf_), x_, v_);
     tail(mo, t.rest / sc_.D);
@@ -29,7 +29,7 @@ bool Solver::trapped_on_line() {
     res_.orbit_high = t.high;
     const double high = t.high / sc_.D;
     max_x_ = std::fmax(max_x_, high);
-    max_f_ = std::fmax(max_f_, (lf_.k * t.high + lf_.c) / (sc_.k1 * sc_.D));
+    max_f_ = std::fmax(max_f_, (lf_.k * t.high + lf_.c) / sc_.F);
     finish_capture(x_, v_, stored_energy(x_));
   }
   return true;
@@ -47,14 +47,14 @@ bool Solver::trapped_through_adhesion() {
   if (b_ != Branch::adhesive && b_ != Branch::free) return false;
   if (p_.conv.limit_force && model::cohesionless(p_)) return false;
   const model::Line l = model::unloading_line(p_, h_.delta_max);
-  const double kc = p_.kc / sc_.k1, f = p_.f0 / (sc_.k1 * sc_.D), k2 = l.k2 / sc_.k1;
+  const double kc = p_.kc / sc_.k1, f = p_.f0 / sc_.F, k2 = l.k2 / sc_.k1;
   const double dmin = model::delta_min(p_, l) / sc_.D, d0 = l.delta0 / sc_.D;
   const double eq = d0 - f / k2, high = climb(l, x_);
   const bool core = p_.conv.above_plastic_limit == model::AbovePlasticLimit::kp_line &&
                     h_.delta_max >= model::delta_star(p_);
   const double top = core ? INFINITY : h_.delta_max / sc_.D;
   if (!(high <= top + o_.trap_rel_tol * (d0 + high))) return false;
-  lf_ = model::branch_force(p_, h_, b_, gamma_);
+  force_now();
   max_x_ = std::fmax(max_x_, high);  // reached on the first climb (damped: bounded by it)
   if (gamma_ > 0.0) {
     // ∫ f_hys dδ from x_ to eq: adhesive part, then the line (f_hys = k2 (δ − δ0)).
@@ -78,7 +78,7 @@ bool Solver::trapped_through_adhesion() {
 // u² at δmin is twice the work of −F = kc δ − f0 from x up to δmin (m* = 1), then the line's
 // orbit about δeq = δ0 − f0/k2 has amplitude √((δmin − δeq)² + u²/k2).
 double Solver::climb(const model::Line& l, double x) const {
-  const double kc = p_.kc / sc_.k1, f = p_.f0 / (sc_.k1 * sc_.D), k2 = l.k2 / sc_.k1;
+  const double kc = p_.kc / sc_.k1, f = p_.f0 / sc_.F, k2 = l.k2 / sc_.k1;
   const double dmin = model::delta_min(p_, l) / sc_.D, eq = l.delta0 / sc_.D - f / k2;
   const double u2 = kc * (dmin * dmin - x * x) - 2.0 * f * (dmin - x);
   return eq + std::sqrt((dmin - eq) * (dmin - eq) + u2 / k2);
@@ -114,7 +114,7 @@ void Solver::tail(const Motion& mo, double x_end) {
   }
   max_f_ = std::fmax(max_f_, -mo.a0());
   const Zero turn = mo.next_turning();
-  if (std::isfinite(turn.t)) max_x_ = std::fmax(max_x_, mo.at(turn.t).x);
+  if (std::isfinite(turn.t)) max_x_ = std::fmax(max_x_, mo.at(turn).x);
   Zero z = mo.next_zero(mo.j0(), mo.s0());  // dF/dt = 0: the force extrema still ahead
   for (int k = 0; k < 2 && std::isfinite(z.t); ++k, z.t += z.period) {
     max_f_ = std::fmax(max_f_, -mo.accel(mo.at(z.t)));

@@ -1,11 +1,9 @@
 // The event loop: one monotone piece of one branch per step (docs/exact-solver.md "Events").
-#include <cfloat>
 #include <stdexcept>
 #include <string>
 
 #include "model/damping.hpp"
 #include "model/law.hpp"
-#include "roots.hpp"
 #include "solver.hpp"
 
 namespace luding::analytic::detail {
@@ -36,6 +34,8 @@ Solver::Solver(const model::LawParams& p, const model::Scene& s, const ExactOpti
   sc_.v0 = s.normal_speed();
   sc_.T = std::sqrt(sc_.m / sc_.k1);
   sc_.D = sc_.v0 * sc_.T;
+  sc_.F = sc_.k1 * sc_.D;
+  sc_.gamma_unit = 2.0 * std::sqrt(sc_.m * sc_.k1);
   gamma_ = p.gamma_n;
 }
 
@@ -62,10 +62,10 @@ void Solver::touch() {
 }
 
 bool Solver::step() {
-  lf_ = model::branch_force(p_, h_, b_, gamma_);
-  const Motion mo(scaled(lf_), x_, v_);
+  hit_.t = NAN;  // hit_ belongs to this piece's motion only
+  const Motion mo(scaled(force_now()), x_, v_);
   const Zero turn = mo.next_turning();  // the monotone piece is [0, turn.t]
-  const Phase end = std::isfinite(turn.t) ? mo.at(turn.t) : Phase{};
+  const Phase end = std::isfinite(turn.t) ? mo.at(turn) : Phase{};
   const model::Guards gs = model::guards(p_, h_, b_);
   const Hit hit = earliest(gs, mo, turn, end);
   if (hit.guard < 0 && !std::isfinite(turn.t)) return settle(mo);
@@ -82,6 +82,7 @@ bool Solver::step() {
 Solver::Hit Solver::earliest(const model::Guards& gs, const Motion& mo, const Zero& turn,
                              const Phase& end) const {
   Hit best;
+  Evaluated best_hit;  // hit_ of the winning guard (a later guard's crossing overwrites hit_)
   for (int i = 0; i < gs.count; ++i) {
     const model::Guard& g = gs.list[i];
     double t = INFINITY;
@@ -95,62 +96,18 @@ Solver::Hit Solver::earliest(const model::Guards& gs, const Motion& mo, const Ze
     } else {
       t = level_time(mo, level_of(g), g.direction, turn.t, end);
     }
-    if (t < best.t) best = {t, i};  // ties: the earlier guard of the table wins
+    if (t < best.t) {  // ties: the earlier guard of the table wins
+      best = {t, i};
+      best_hit = hit_;
+    }
   }
+  hit_ = best_hit;
   return best;
 }
 
 // Every level guard is g = δ − L (model/switching.hpp); L read off the table itself.
 double Solver::level_of(const model::Guard& g) const {
   return 0.0 - model::switch_value(p_, h_, g.kind, 0.0, 0.0, gamma_) / sc_.D;  // +0 at δ = 0
-}
-
-// Crossing of x = level in direction dir on the monotone piece [0, tau]. A guard that starts
-// (within rounding) on its level only fires when the piece moves through it in its direction.
-double Solver::level_time(const Motion& mo, double level, int dir, double tau,
-                          const Phase& end) const {
-  if (mo.direction() != dir) return INFINITY;
-  const double s0 = dir * (mo.x0() - level);
-  const double tol = 64.0 * DBL_EPSILON * (std::fabs(level) + std::fabs(mo.x0()));
-  if (s0 > tol) return INFINITY;  // already beyond: no crossing ahead
-  if (s0 >= 0.0) return 0.0;
-  if (std::isfinite(tau)) {
-    const double s1 = dir * (end.x - level);
-    return s1 < 0.0 ? INFINITY : crossing(mo, level, dir, s0, tau, s1);
-  }
-  // The final piece settles at mo.limit(): no crossing when that stops short of the level, or
-  // reaches it only asymptotically (e.g. an overdamped line creeping to δ0 = δmin, kc = 0).
-  const double lim = mo.limit();
-  if (std::isfinite(lim) &&
-      !(dir * (lim - level) > 64.0 * DBL_EPSILON * (std::fabs(level) + std::fabs(lim)))) {
-    return INFINITY;
-  }
-  double t1 = 1.0;
-  for (int i = 0; i < 2100; ++i, t1 *= 2.0) {
-    const double s1 = dir * (mo.at(t1).x - level);
-    ++evals_;
-    if (s1 >= 0.0) return crossing(mo, level, dir, s0, t1, s1);
-  }
-  throw std::runtime_error("luding::analytic::collide: no bracket for a level crossing");
-}
-
-double Solver::crossing(const Motion& mo, double level, int dir, double s0, double t1,
-                        double s1) const {
-  // First guess on an oscillating piece ending at its turning point t1 (as here): the undamped
-  // half cosine x = eq + (x(t1) − eq) cos(ωd (t − t1)), exact when η = 0.
-  double guess = NAN;
-  const Oscillator& o = mo.oscillator();
-  if (mo.shape().trig()) {
-    const double eq = o.beta / o.w2, amp = dir * s1 + level - eq;  // x(t1) − eq
-    const double c = std::fmax(-1.0, std::fmin(1.0, (level - eq) / amp));
-    guess = t1 - std::acos(c) / mo.shape().r();
-  }
-  auto fn = [&](double t) {
-    const Phase ph = mo.at(t);
-    hit_ = {t, ph};
-    return Jet{dir * (ph.x - level), dir * ph.v, dir * mo.accel(ph)};
-  };
-  return increasing_root(fn, 0.0, s0, t1, s1, evals_, guess);
 }
 
 bool Solver::fire(const model::Guard& g, Phase at) {
@@ -180,8 +137,8 @@ void Solver::record(EventKind kind) {
                              std::to_string(o_.max_events) + " events (t = " +
                              std::to_string(t_ * sc_.T) + " s) without exit or capture");
   }
-  res_.events.push_back(
-      {t_ * sc_.T, kind, b_, x_ * sc_.D, force_si(b_, x_, v_)});
+  const model::LinearForce& lf = force_now();
+  res_.events.push_back({t_ * sc_.T, kind, b_, x_ * sc_.D, lf.k * x_ * sc_.D + lf.c + lf.gamma * v_ * sc_.v0});
 }
 
 model::CollisionResult Solver::run(ExactReport& report) {

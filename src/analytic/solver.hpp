@@ -13,6 +13,8 @@ namespace luding::analytic::detail {
 // k1 D² = m* v0². Every tolerance below is relative to these.
 struct Scales {
   double T = 0.0, D = 0.0, v0 = 0.0, m = 0.0, k1 = 0.0;
+  double F = 0.0;          // force unit k1 D
+  double gamma_unit = 0.0; // 2 √(m* k1): η = γ / gamma_unit (once per collision, not per piece)
 };
 
 class Solver {
@@ -29,8 +31,14 @@ class Solver {
   void start();
   bool step();
   Hit earliest(const model::Guards& gs, const Motion& mo, const Zero& turn, const Phase& end) const;
+  // crossing.cpp: level crossings on a monotone piece.
   double level_time(const Motion& mo, double level, int dir, double tau, const Phase& end) const;
-  double crossing(const Motion& mo, double level, int dir, double s0, double t1, double s1) const;
+  double final_crossing(const Motion& mo, double level, int dir, double s0) const;
+  double crossing(const Motion& mo, double level, int dir, double s0, double t1, double s1,
+                  double start = NAN) const;
+  void carry_hit(const Motion& mo, double t, double accel) const;
+  double undamped_crossing(const Motion& mo, double level, int dir, double tau) const;
+  double first_guess(const Motion& mo, double level, int dir, double t1, double s1) const;
   double level_of(const model::Guard& g) const;
   bool fire(const model::Guard& g, Phase at);
   void touch();
@@ -49,6 +57,7 @@ class Solver {
   Oscillator scaled(const model::LinearForce& lf) const;
   double hysteretic_offset(const model::LinearForce& lf) const;
   double force_si(model::Branch b, double x, double v) const;
+  const model::LinearForce& force_now();
   double conservative_potential(double x) const;
   model::CollisionResult finish(ExactReport& report);
 
@@ -60,7 +69,11 @@ class Solver {
   bool touched_ = false;
   model::Branch b_ = model::Branch::separated;
   model::History h_;
-  model::LinearForce lf_;  // force law of the current branch b_
+  model::LinearForce lf_;  // force law of the current branch b_ (force_now())
+  struct ForceKey {
+    model::Branch b = model::Branch::separated;
+    double delta_max = NAN, gamma = NAN;  // NaN: lf_ not computed yet
+  } lf_key_;
   double x_ = 0.0, v_ = 0.0, t_ = 0.0;  // scaled state and time
   // Scaled accumulators.
   double contact_ = 0.0, plastic_ = 0.0, viscous_ = 0.0, left_ = 0.0;
