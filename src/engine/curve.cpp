@@ -41,17 +41,14 @@ struct Walker {
 
   // Nearest switching level of ANY branch beyond δ in direction s (history uncommitted): no
   // branch changes strictly between δ and it, so a probe short of it sees the branch entered.
+  // The level switches of the table's guards (whichever branch arms them): δmax (or δ* on the kp
+  // line), δmin, δ*, 0, −δc.
   double nearest_structure(double delta, int s) const {
     double best = s > 0 ? INFINITY : -INFINITY;
-    for (Branch b : {Branch::loading, Branch::unloading, Branch::adhesive, Branch::plastic_limit,
-                     Branch::non_contact, Branch::free}) {
-      const model::Guards gs = model::guards(p, h, b);
-      for (int i = 0; i < gs.count; ++i) {
-        const model::Switch k = gs.list[i].kind;
-        if (k == model::Switch::turning || k == model::Switch::force_zero) continue;
-        const double level = level_of(k);
-        if (ahead(level, delta, s)) best = s > 0 ? std::min(best, level) : std::max(best, level);
-      }
+    for (model::Switch k : {model::Switch::reload, model::Switch::adhesion, model::Switch::plastic_limit,
+                            model::Switch::contact, model::Switch::range}) {
+      const double level = level_of(k);
+      if (ahead(level, delta, s)) best = s > 0 ? std::min(best, level) : std::max(best, level);
     }
     return best;
   }
