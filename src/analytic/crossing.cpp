@@ -72,7 +72,8 @@ double Solver::final_crossing(const Motion& mo, double level, int dir, double s0
 // The speed there is taken from ψ, v0 cos ψ + (f/r) sin ψ (resp. cosh, sinh; v0 + f t), which
 // keeps its absolute accuracy ε |v0| near a turning point, where v from v² would not. Every
 // difference is taken from x0, so a crossing soon after the start is as accurate as the start.
-// Returns NaN where the formula does not apply (then the root finder decides); sets hit_.
+// w2 < 0 far from a turn is the opposite case (tanh_crossing). Returns NaN where the formula
+// does not apply (then the root finder decides); sets hit_.
 double Solver::undamped_crossing(const Motion& mo, double level, int dir, double tau) const {
   const double w2 = mo.oscillator().w2, r = mo.shape().r(), v0 = mo.v0(), f = mo.a0();
   const double d = level - mo.x0();
@@ -88,14 +89,33 @@ double Solver::undamped_crossing(const Motion& mo, double level, int dir, double
     if (w2 > 0.0) {
       t = 2.0 * std::atan(y) / r;
       v = std::isinf(y) ? -v0 : (v0 * (1.0 - y2) + 2.0 * y * f / r) / (1.0 + y2);
-    } else if (y < 1.0) {
-      t = std::log1p(2.0 * y / (1.0 - y)) / r;  // 2 atanh(y)/r
-      v = (v0 * (1.0 + y2) + 2.0 * y * f / r) / (1.0 - y2);
+    } else {
+      const Phase h = tanh_crossing(mo, d, y, dir * std::sqrt(std::fmax(v2, 0.0)));
+      t = h.x, v = h.v;
     }
   }
   if (!(t > 0.0 && t <= tau)) return NAN;
   hit_ = {t, {level, v}};
   return t;
+}
+
+// w2 = −r² < 0 (undamped_crossing; y = tanh(ψ/2) ≥ 0, ve = the speed from energy): returns
+// {t, v}, t NaN where no formula applies. The angle form amplifies rounding (of y too) by
+// 1/(1 − y²) ≈ e^ψ/4, the energy form by (v0² + |2fΔ| + r²Δ²)/v²; the speed is taken from the better one
+// (an excursion ψ ≫ 1 from far out of a non-contact range cost 1e-8 of its energy from the
+// angle). Where that is the energy, so is the time: the growing mode p = x' + r (x − x0) + f/r
+// obeys p' = r p, so e^ψ = p/p0 at the level, with no 1 − y to cancel.
+Phase Solver::tanh_crossing(const Motion& mo, double d, double y, double ve) const {
+  const double r = mo.shape().r(), v0 = mo.v0(), f = mo.a0(), y2 = y * y;
+  const double by_energy = (v0 * v0 + std::fabs(2.0 * f * d) + r * r * d * d) / (ve * ve);
+  const double by_angle = ((std::fabs(v0) * (1.0 + y2) + 2.0 * y * std::fabs(f) / r) /
+                           std::fabs(ve) + 2.0 * y2) / (1.0 - y2);  // 2 y²: rounding of y
+  if (y < 1.0 && !(by_energy < by_angle)) {
+    return {std::log1p(2.0 * y / (1.0 - y)) / r,  // 2 atanh(y)/r
+            (v0 * (1.0 + y2) + 2.0 * y * f / r) / (1.0 - y2)};
+  }
+  const double p0 = v0 + f / r, e = (ve + r * d + f / r) / p0;  // e^ψ
+  return {e > 1.0 && std::isfinite(e) ? std::log(e) / r : NAN, ve};
 }
 
 // First guess of the crossing of x = level (the start of the root finder where the closed form

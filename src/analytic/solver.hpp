@@ -38,6 +38,7 @@ class Solver {
                   double start = NAN) const;
   void carry_hit(const Motion& mo, double t, double accel) const;
   double undamped_crossing(const Motion& mo, double level, int dir, double tau) const;
+  Phase tanh_crossing(const Motion& mo, double d, double y, double ve) const;
   double first_guess(const Motion& mo, double level, int dir, double t1, double s1) const;
   double level_of(const model::Guard& g) const;
   bool fire(const model::Guard& g, Phase at);
