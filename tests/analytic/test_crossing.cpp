@@ -71,7 +71,9 @@ TEST_CASE("slow entry through the non-contact range: contact speed, time and pea
     for (const model::Sample& s : res.trajectory)
       if (s.branch == model::Branch::loading && at == nullptr) at = &s;
     REQUIRE(at != nullptr);
-    CHECK_THAT(at->rate, WithinRel(vc, 4 * DBL_EPSILON));  // the tanh form: 5e-9 at ψ = 18
+    // Any engine that evaluates the motion at the crossing time errs by ~ε ψ in cosh ψ (the
+    // root finder before the closed form: 11 ε at ψ = 11); the tanh form erred by 5e-9 at ψ = 18.
+    CHECK_THAT(at->rate, WithinRel(vc, 2 * DBL_EPSILON * (1 + psi)));
     const double dmax = (std::fabs(p.f0) + std::sqrt(p.f0 * p.f0 + p.k1 * m * vc * vc)) / p.k1;
     REQUIRE(dmax < model::delta_star(p));  // the loading line, no plastic limit
     CHECK_THAT(res.max_overlap, WithinRel(dmax, 8 * DBL_EPSILON));
