@@ -78,7 +78,7 @@ double Solver::undamped_crossing(const Motion& mo, double level, int dir, double
   const double w2 = mo.oscillator().w2, r = mo.shape().r(), v0 = mo.v0(), f = mo.a0();
   const double d = level - mo.x0();
   const double v2 = v0 * v0 + d * (2.0 * f - w2 * d);
-  const double den = v0 + dir * std::sqrt(std::fmax(v2, 0.0));
+  const double ve = dir * std::sqrt(std::fmax(v2, 0.0)), den = v0 + ve;  // ve: v from energy
   if (!(dir * den >= 0.0)) return NAN;
   double t = NAN, v = NAN;
   if (w2 == 0.0) {
@@ -90,7 +90,7 @@ double Solver::undamped_crossing(const Motion& mo, double level, int dir, double
       t = 2.0 * std::atan(y) / r;
       v = std::isinf(y) ? -v0 : (v0 * (1.0 - y2) + 2.0 * y * f / r) / (1.0 + y2);
     } else {
-      const Phase h = tanh_crossing(mo, d, y, dir * std::sqrt(std::fmax(v2, 0.0)));
+      const Phase h = tanh_crossing(mo, d, y, ve);
       t = h.x, v = h.v;
     }
   }
@@ -101,20 +101,23 @@ double Solver::undamped_crossing(const Motion& mo, double level, int dir, double
 
 // w2 = −r² < 0 (undamped_crossing; y = tanh(ψ/2) ≥ 0, ve = the speed from energy): returns
 // {t, v}, t NaN where no formula applies. The angle form amplifies rounding (of y too) by
-// 1/(1 − y²) ≈ e^ψ/4, the energy form by (v0² + |2fΔ| + r²Δ²)/v²; the speed is taken from the better one
-// (an excursion ψ ≫ 1 from far out of a non-contact range cost 1e-8 of its energy from the
-// angle). Where that is the energy, so is the time: the growing mode p = x' + r (x − x0) + f/r
-// obeys p' = r p, so e^ψ = p/p0 at the level, with no 1 − y to cancel.
+// 1/(1 − y²) ≈ e^ψ/4, the energy form by (v0² + |2fΔ| + r²Δ²)/v²: the speed is taken from the
+// better one (from the angle, an excursion ψ ≈ 18 into a non-contact range lost 1e-8 of its
+// energy), compared without division, and only once y > 1/2 (below, the angle form is within
+// 4/3 of its own conditioning). Where the energy wins, so does the time: the growing mode
+// p = x' + r (x − x0) + f/r obeys p' = r p, so e^ψ = p/p0 at the level, no 1 − y to cancel.
 Phase Solver::tanh_crossing(const Motion& mo, double d, double y, double ve) const {
-  const double r = mo.shape().r(), v0 = mo.v0(), f = mo.a0(), y2 = y * y;
-  const double by_energy = (v0 * v0 + std::fabs(2.0 * f * d) + r * r * d * d) / (ve * ve);
-  const double by_angle = ((std::fabs(v0) * (1.0 + y2) + 2.0 * y * std::fabs(f) / r) /
-                           std::fabs(ve) + 2.0 * y2) / (1.0 - y2);  // 2 y²: rounding of y
-  if (y < 1.0 && !(by_energy < by_angle)) {
+  const double r = mo.shape().r(), v0 = mo.v0(), f = mo.a0(), fr = f / r, y2 = y * y;
+  const double c = 1.0 - y2, av = std::fabs(ve);
+  const auto angle_better = [&] {  // both amplifications times ve² (1 − y²)
+    const double energy = (v0 * v0 + std::fabs(2.0 * f * d) + r * r * d * d) * c;
+    return energy >= av * (std::fabs(v0) * (1.0 + y2) + 2.0 * y * std::fabs(fr) + 2.0 * y2 * av);
+  };
+  if (y <= 0.5 || (c > 0.0 && angle_better())) {
     return {std::log1p(2.0 * y / (1.0 - y)) / r,  // 2 atanh(y)/r
-            (v0 * (1.0 + y2) + 2.0 * y * f / r) / (1.0 - y2)};
+            (v0 * (1.0 + y2) + 2.0 * y * f / r) / c};
   }
-  const double p0 = v0 + f / r, e = (ve + r * d + f / r) / p0;  // e^ψ
+  const double e = (ve + r * d + fr) / (v0 + fr);  // e^ψ
   return {e > 1.0 && std::isfinite(e) ? std::log(e) / r : NAN, ve};
 }
 
