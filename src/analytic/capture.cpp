@@ -36,52 +36,38 @@ bool Solver::trapped_on_line() {
 }
 
 // Reset `none` (model.md A2): the adhesive branch (or the dent, kc = 0) keeps the line, so the
-// potential is fixed. After a turn there the motion comes back to δmin with the speed it left
-// with and climbs the line to eq + amp; unless that reaches the line's top (reload), the pair is
-// captured: undamped, a periodic orbit through both branches; damped, it can only lose energy
-// and settles at the line's equilibrium δ0 − f0/k2 (> δmin for f0 ≤ 0) after infinitely many
-// passes, whose work is path independent here (fixed f_hys(δ)): the tail's viscous loss is the
-// drop of the mechanical energy. Not covered by model::trap_on_line (orbits inside a line).
+// potential is fixed and capture is decided by model::trap_through_adhesion (the GSL loop and
+// Verlet use the same): from rest at δ the motion climbs the line to `high`; unless that reaches
+// the line's top (reload), undamped it is a periodic orbit through both branches [δ, high];
+// damped it can only lose energy and settles at the line's equilibrium δeq = δ0 − f0/k2 (> δmin
+// for f0 ≤ 0) after infinitely many passes, whose work is path independent here (fixed
+// f_hys(δ)): the tail's viscous loss is the drop of the mechanical energy.
 bool Solver::trapped_through_adhesion() {
-  if (p_.conv.adhesive_reset != model::AdhesiveReset::none) return false;
   if (b_ != Branch::adhesive && b_ != Branch::free) return false;
-  if (p_.conv.limit_force && model::cohesionless(p_)) return false;
-  const model::Line l = model::unloading_line(p_, h_.delta_max);
-  const double kc = p_.kc / sc_.k1, f = p_.f0 / sc_.F, k2 = l.k2 / sc_.k1;
-  const double dmin = model::delta_min(p_, l) / sc_.D, d0 = l.delta0 / sc_.D;
-  const double eq = d0 - f / k2, high = climb(l, x_);
-  const bool core = p_.conv.above_plastic_limit == model::AbovePlasticLimit::kp_line &&
-                    h_.delta_max >= model::delta_star(p_);
-  const double top = core ? INFINITY : h_.delta_max / sc_.D;
-  if (!(high <= top + o_.trap_rel_tol * (d0 + high))) return false;
+  const model::Trap t = model::trap_through_adhesion(p_, h_, x_ * sc_.D, gamma_, o_.trap_rel_tol);
+  if (!t.trapped) return false;
   force_now();
+  const model::Line l = model::unloading_line(p_, h_.delta_max);
+  const double f = p_.f0 / sc_.F, k2 = l.k2 / sc_.k1, d0 = l.delta0 / sc_.D;
+  const double high = t.high / sc_.D;
   max_x_ = std::fmax(max_x_, high);  // reached on the first climb (damped: bounded by it)
   if (gamma_ > 0.0) {
     // ∫ f_hys dδ from x_ to eq: adhesive part, then the line (f_hys = k2 (δ − δ0)).
+    const double kc = p_.kc / sc_.k1, dmin = model::delta_min(p_, l) / sc_.D, eq = t.rest / sc_.D;
     const double work = -0.5 * kc * (dmin * dmin - x_ * x_) +
                         0.5 * k2 * ((eq - d0) * (eq - d0) - (dmin - d0) * (dmin - d0));
     plastic_ += work;
     viscous_ += -work - f * (eq - x_);  // ½ v² = 0 at both ends
-    res_.rest_overlap = eq * sc_.D;
+    res_.rest_overlap = t.rest;
     finish_capture(eq, 0.0, 0.5 * k2 * (eq - d0) * (eq - d0));
     return true;
   }
   res_.orbit = true;
-  res_.orbit_low = x_ * sc_.D;
-  res_.orbit_high = high * sc_.D;
+  res_.orbit_low = t.low;
+  res_.orbit_high = t.high;
   max_f_ = std::fmax(max_f_, k2 * (high - d0) + f);
   finish_capture(x_, 0.0, stored_energy(x_));
   return true;
-}
-
-// Upper turning point on line l of the undamped motion from rest at x below δmin (scaled):
-// u² at δmin is twice the work of −F = kc δ − f0 from x up to δmin (m* = 1), then the line's
-// orbit about δeq = δ0 − f0/k2 has amplitude √((δmin − δeq)² + u²/k2).
-double Solver::climb(const model::Line& l, double x) const {
-  const double kc = p_.kc / sc_.k1, f = p_.f0 / sc_.F, k2 = l.k2 / sc_.k1;
-  const double dmin = model::delta_min(p_, l) / sc_.D, eq = l.delta0 / sc_.D - f / k2;
-  const double u2 = kc * (dmin * dmin - x * x) - 2.0 * f * (dmin - x);
-  return eq + std::sqrt((dmin - eq) * (dmin - eq) + u2 / k2);
 }
 
 // No armed guard is crossed on the final piece: the motion settles at its limit (the

@@ -44,10 +44,10 @@ class Solver {
   bool fire(const model::Guard& g, Phase at);
   void touch();
   void record(model::EventKind kind);
-  // capture.cpp: capture decided by model::trap_on_line, or by the closed form settling.
+  // capture.cpp: capture decided by model::trap_on_line / trap_through_adhesion, or by the
+  // closed form settling.
   bool trapped_on_line();
   bool trapped_through_adhesion();
-  double climb(const model::Line& l, double x) const;
   bool settle(const Motion& mo);
   void tail(const Motion& mo, double x_end);
   void finish_capture(double x_end, double v_end, double stored);
