@@ -1,8 +1,9 @@
 #pragma once
 // The exact piecewise-analytic collision solver (docs/exact-solver.md): on every branch of the
-// law the head-on motion m* δ'' + γ δ' + k δ = b has a closed form; branch ends are located by
-// bracketed root finding on it, with the switching table of model/switching.hpp deciding which
-// crossings count and what history follows; capture is decided by model::trap_on_line.
+// law the head-on motion m* δ'' + γ δ' + k δ = b has a closed form; branch ends are located in
+// closed form (undamped) or by bracketed root finding on it, with the switching table of
+// model/switching.hpp deciding which crossings count and what history follows; capture is
+// decided by model/trap.hpp (trap_on_line, trap_through_adhesion).
 #include "model/collision.hpp"
 #include "model/params.hpp"
 
@@ -11,7 +12,7 @@ namespace luding::analytic {
 struct ExactOptions {
   bool record_trajectory = false;  // fill CollisionResult::trajectory (samples per branch piece)
   int samples_per_piece = 32;
-  double trap_rel_tol = 1e-12;     // passed to model::trap_on_line
+  double trap_rel_tol = 1e-12;     // passed to model::trap_on_line and trap_through_adhesion
   long max_events = 1000000;       // a real limit: exceeding it throws std::runtime_error naming it
 };
 

@@ -89,7 +89,7 @@ TEST_CASE("long chattering captures after a slow entry keep the energy balance",
     const model::CollisionResult r = collide(p, scene(1e-9, 1.0));
     REQUIRE(r.stuck);
     CHECK(r.events.size() > 10000);
-    CHECK(std::fabs(imbalance(r)) <= 1e-12 * dynamic(p, r));  // the tanh form: 1.2e-9
+    CHECK(std::fabs(imbalance(r)) <= 1e-12 * dynamic(p, r));  // the tanh form: 3.0e-9
   }
   SECTION("stress grid point: kp/k1 1e6, kc/k1 1e3, phi_f 1e-6, v0 1e-9, e 0.06, pair") {
     // tests/stress/stress.hpp: glass beads R = 1 and 2 mm, ρ = 2000 kg/m³, k1 = 1000 N/m,
