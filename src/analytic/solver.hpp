@@ -38,15 +38,16 @@ class Solver {
                   double start = NAN) const;
   void carry_hit(const Motion& mo, double t, double accel) const;
   double undamped_crossing(const Motion& mo, double level, int dir, double tau) const;
+  Phase tanh_crossing(const Motion& mo, double d, double y, double ve) const;
   double first_guess(const Motion& mo, double level, int dir, double t1, double s1) const;
   double level_of(const model::Guard& g) const;
   bool fire(const model::Guard& g, Phase at);
   void touch();
   void record(model::EventKind kind);
-  // capture.cpp: capture decided by model::trap_on_line, or by the closed form settling.
+  // capture.cpp: capture decided by model::trap_on_line / trap_through_adhesion, or by the
+  // closed form settling.
   bool trapped_on_line();
   bool trapped_through_adhesion();
-  double climb(const model::Line& l, double x) const;
   bool settle(const Motion& mo);
   void tail(const Motion& mo, double x_end);
   void finish_capture(double x_end, double v_end, double stored);
