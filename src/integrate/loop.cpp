@@ -107,6 +107,9 @@ void EventLoop::configure(bool decide_tangential) {
   if (ctx_.oblique && decide_tangential) ctx_.ts = decide_mode(ctx_.tm, ctx_.bf, ctx_.ts, y_.data());
   armed_ = armed_guards(env(), branch_, y_.data());
   cap_ = step_cap(ctx_.bf, ctx_.tm, ctx_.oblique);
+  x_entry_ = y_[X];
+  wp_entry_ = y_[WP];
+  e_entry_ = ctx_.bf.energy(y_[X], y_[V]);
   f_valid_ = false;
   check(gsl_odeiv2_step_reset(main_->s), "odeiv2_step_reset");
   check(gsl_odeiv2_evolve_reset(main_->e), "odeiv2_evolve_reset");

@@ -55,6 +55,8 @@ class EventLoop {
   double force_si(const State& y) const { return ctx_.bf.force(y[X], y[V]) * sc_.force_unit(); }
   void record_event(double t, model::EventKind k);
   Work work() const;
+  double plastic_at(const State& y) const;  // W_p at y in closed form (docs/integrator.md §6)
+  void project_energy(bool turning, State& y) const;
   GuardEnv env() const { return {&p_, &sc_, &hist_, &ctx_}; }
 
   const model::LawParams& p_;
@@ -80,6 +82,8 @@ class EventLoop {
   long recontacts_ = 0, events_at_contact_ = 0;  // chattering in the f0 well (check_chattering)
   double contact_energy_ = NAN;                  // ½ v² at the last re-contact (scaled)
   ArmedList armed_;
+  // At the branch entry: x, W_p, and the branch's mechanical energy (conserved when undamped).
+  double x_entry_ = 0.0, wp_entry_ = 0.0, e_entry_ = 0.0;
 };
 
 }  // namespace luding::integrate::detail

@@ -49,7 +49,34 @@ void EventLoop::record_event(double t, model::EventKind k) {
 
 Work EventLoop::work() const {
   const double e = sc_.energy_unit();
-  return {y_[WP] * e, y_[WV] * e, ctx_.oblique ? y_[WF] * e : 0.0};
+  return {plastic_at(y_) * e, y_[WV] * e, ctx_.oblique ? y_[WF] * e : 0.0};
+}
+
+// W_p = ∫ f_hys δ' dt is, on one branch, ∫ f_hys dδ from the entry: a closed form of δ alone
+// (f_hys depends on δ only there), summed over the branches as the exact solver sums its pieces.
+// The integrated component would carry the integration error of every branch; over ~3e4
+// re-contacts of an f0 well that error (~1e-12 each) added up to 5e-8 of the dynamic energy.
+double EventLoop::plastic_at(const State& y) const {
+  return wp_entry_ + ctx_.bf.hysteretic_work(x_entry_, y[X]);
+}
+
+// An undamped branch conserves ½ δ'² + ½ k δ² + c δ (scaled): the event state is put back on the
+// energy of the branch entry (at a turning point by moving δ, δ' = 0; at a level by |δ'|, δ on
+// the level), so the integration error of a branch does not carry over to the next. Corrections
+// beyond the integration accuracy (a grazing state, where the energy fixes neither) are left.
+void EventLoop::project_energy(bool turning, State& y) const {
+  const BranchForce& bf = ctx_.bf;
+  constexpr double kMaxCorrection = 1e-8;
+  if (turning) {
+    const double slope = bf.k * y[X] + bf.c;  // dU/dx = F at δ' = 0
+    const double dx = (e_entry_ - bf.energy(y[X], 0.0)) / slope;
+    if (std::isfinite(dx) && std::fabs(dx) <= kMaxCorrection * (1.0 + std::fabs(y[X]))) y[X] += dx;
+    return;
+  }
+  const double v2 = 2.0 * (e_entry_ - bf.energy(y[X], 0.0));
+  if (!(v2 > 0.0) || y[V] == 0.0) return;
+  const double v = std::copysign(std::sqrt(v2), y[V]);
+  if (std::fabs(v - y[V]) <= kMaxCorrection * std::fabs(y[V])) y[V] = v;
 }
 
 void EventLoop::apply(const Armed& a, double t, State y) {
@@ -59,9 +86,11 @@ void EventLoop::apply(const Armed& a, double t, State y) {
   if (a.tangential) {
     apply_tangential(a.tang, t, y);
   } else if (a.silent) {
+    y[V] = 0.0;
+    if (ctx_.bf.undamped()) project_energy(true, y);
+    y[WP] = plastic_at(y);
     t_ = t;
     y_ = y;
-    y_[V] = 0.0;
     configure(false);
   } else {
     apply_normal(a.normal, t, y);
@@ -69,6 +98,7 @@ void EventLoop::apply(const Armed& a, double t, State y) {
 }
 
 void EventLoop::apply_tangential(const TGuard& g, double t, State y) {
+  y[WP] = plastic_at(y);
   t_ = t;
   y_ = y;
   switch (g.kind) {
@@ -116,6 +146,8 @@ void EventLoop::apply_normal(const model::Guard& g, double t, State y) {
     const double d = y[X] * sc_.D;
     y[X] = (d - env().value_xv(g, y[X], y[V])) / sc_.D;
   }
+  if (ctx_.bf.undamped()) project_energy(g.kind == model::Switch::turning, y);
+  y[WP] = plastic_at(y);
   hist_ = model::commit(p_, hist_, from, g, y[X] * sc_.D);
   branch_ = g.next;
   t_ = t;

@@ -46,6 +46,19 @@ struct BranchForce {
     return (hclip && f < 0.0) ? 0.0 : f;
   }
   double conservative(double x) const;   // f0 in contact, eq. (8) outside (both conservative)
+  // ∫ f_hys dx from xa to xb in closed form (f_hys is linear in x on a branch, clipped at 0 on
+  // the limitForce dent), the trapezoid written as the exact solver's accounting writes it.
+  double hysteretic_work(double xa, double xb) const {
+    if (hclip && hk > 0.0) {  // f_hys = 0 below its zero −hc/hk: only the part above counts
+      const double z = -hc / hk;
+      xa = xa > z ? xa : z;
+      xb = xb > z ? xb : z;
+    }
+    return (xb - xa) * (0.5 * hk * (xa + xb) + hc);
+  }
+  bool undamped() const { return !local && g == 0.0; }
+  // Mechanical energy of the branch's motion x'' = −(k x + c): conserved when undamped.
+  double energy(double x, double v) const { return 0.5 * v * v + x * (0.5 * k * x + c); }
   double force_rate(double x, double v) const;  // dF/dτ along the motion
   // A = F_n + kc δ − f0 (the Coulomb normal force of eq. 12 is μ|A|) and dA/dτ, summed so that
   // A = γ δ' holds exactly on the adhesive branch and in the dent (k + kc = 0, c − f0 = 0).
