@@ -58,6 +58,8 @@ EventLoop::EventLoop(const model::LawParams& p, const model::Scene& s, const Gsl
   const gsl_odeiv2_step_type* type = stepper_type(o.stepper);
   main_ = pooled_driver(0, &sys_, type, h_, o.abs_tol, o.rel_tol);
   refine_ = pooled_driver(1, &sys_, type, h_, o.abs_tol, o.rel_tol);
+  one_step_ = type == gsl_odeiv2_step_rk2 || type == gsl_odeiv2_step_rk4 || type == gsl_odeiv2_step_rkf45 ||
+              type == gsl_odeiv2_step_rkck || type == gsl_odeiv2_step_rk8pd;
   t_limit_ = o.max_time_periods * 2.0 * M_PI;
   gamma_const_ = p.gamma_n;
 }
@@ -107,8 +109,11 @@ void EventLoop::configure(bool decide_tangential) {
   if (ctx_.oblique && decide_tangential) ctx_.ts = decide_mode(ctx_.tm, ctx_.bf, ctx_.ts, y_.data());
   armed_ = armed_guards(env(), branch_, y_.data());
   cap_ = step_cap(ctx_.bf, ctx_.tm, ctx_.oblique);
+  const double h_last = h_branch_[static_cast<int>(branch_)];
+  if (h_last > 0.0) h_ = h_last;  // a branch visited before: start at the step it ended with
   x_entry_ = y_[X];
   wp_entry_ = y_[WP];
+  wv_entry_ = y_[WV];
   e_entry_ = ctx_.bf.energy(y_[X], y_[V]);
   f_valid_ = false;
   check(gsl_odeiv2_step_reset(main_->s), "odeiv2_step_reset");
@@ -133,6 +138,7 @@ bool EventLoop::step() {
   check(gsl_odeiv2_evolve_apply(main_->e, main_->c, main_->s, &sys_, &t_, t1, &h_, y_.data()),
         "odeiv2_evolve_apply");
   ++steps_;
+  if (f_valid_) h_branch_[static_cast<int>(branch_)] = h_;  // not the first step's (from elsewhere)
   if (t_ >= t_limit_)
     throw std::runtime_error("collide_gsl: time limit of " + std::to_string(o_.max_time_periods) +
                              " periods 2π√(m*/k1) hit on branch " + model::branch_name(branch_) +

@@ -56,6 +56,7 @@ class EventLoop {
   void record_event(double t, model::EventKind k);
   Work work() const;
   double plastic_at(const State& y) const;  // W_p at y in closed form (docs/integrator.md §6)
+  double viscous_at(const State& y) const;  // W_v (closed form on the limitForce dent)
   void project_energy(bool turning, State& y) const;
   GuardEnv env() const { return {&p_, &sc_, &hist_, &ctx_}; }
 
@@ -68,6 +69,7 @@ class EventLoop {
   gsl_odeiv2_system sys_;
   gsl_odeiv2_driver* main_ = nullptr;    // thread's pooled drivers (gsl_handles.hpp)
   gsl_odeiv2_driver* refine_ = nullptr;
+  bool one_step_ = false;  // explicit Runge–Kutta: re-integrate to an event in one step
   Recorder rec_;
   double t_ = 0.0, h_ = 1e-2, cap_ = 1.0, t_limit_ = 0.0;
   State y_{};
@@ -83,7 +85,11 @@ class EventLoop {
   double contact_energy_ = NAN;                  // ½ v² at the last re-contact (scaled)
   ArmedList armed_;
   // At the branch entry: x, W_p, and the branch's mechanical energy (conserved when undamped).
-  double x_entry_ = 0.0, wp_entry_ = 0.0, e_entry_ = 0.0;
+  double x_entry_ = 0.0, wp_entry_ = 0.0, wv_entry_ = 0.0, e_entry_ = 0.0;
+  // The step size GSL proposed last on each branch: a branch visited again (the ~10⁵ re-contacts
+  // of a chattering capture) starts there instead of growing ×5 per step from the step of the
+  // branch before (e.g. from the kp line, 1e3 times stiffer than the non-contact range).
+  double h_branch_[8] = {};
 };
 
 }  // namespace luding::integrate::detail

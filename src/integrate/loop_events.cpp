@@ -49,7 +49,7 @@ void EventLoop::record_event(double t, model::EventKind k) {
 
 Work EventLoop::work() const {
   const double e = sc_.energy_unit();
-  return {plastic_at(y_) * e, y_[WV] * e, ctx_.oblique ? y_[WF] * e : 0.0};
+  return {plastic_at(y_) * e, viscous_at(y_) * e, ctx_.oblique ? y_[WF] * e : 0.0};
 }
 
 // W_p = ∫ f_hys δ' dt is, on one branch, ∫ f_hys dδ from the entry: a closed form of δ alone
@@ -58,6 +58,13 @@ Work EventLoop::work() const {
 // re-contacts of an f0 well that error (~1e-12 each) added up to 5e-8 of the dynamic energy.
 double EventLoop::plastic_at(const State& y) const {
   return wp_entry_ + ctx_.bf.hysteretic_work(x_entry_, y[X]);
+}
+
+// On the limitForce dent W_v' = −f_hys v (the clip, undamped): W_v too is a closed form there.
+// Integrated, it would carry the error of the step across the kink of f_hys at δ0 (no event
+// there), 1e-9 of the impact energy — which W_p, integrated as well, used to cancel in the sum.
+double EventLoop::viscous_at(const State& y) const {
+  return ctx_.bf.hclip ? wv_entry_ - ctx_.bf.hysteretic_work(x_entry_, y[X]) : y[WV];
 }
 
 // An undamped branch conserves ½ δ'² + ½ k δ² + c δ (scaled): the event state is put back on the
@@ -89,6 +96,7 @@ void EventLoop::apply(const Armed& a, double t, State y) {
     y[V] = 0.0;
     if (ctx_.bf.undamped()) project_energy(true, y);
     y[WP] = plastic_at(y);
+    y[WV] = viscous_at(y);
     t_ = t;
     y_ = y;
     configure(false);
@@ -99,6 +107,7 @@ void EventLoop::apply(const Armed& a, double t, State y) {
 
 void EventLoop::apply_tangential(const TGuard& g, double t, State y) {
   y[WP] = plastic_at(y);
+  y[WV] = viscous_at(y);
   t_ = t;
   y_ = y;
   switch (g.kind) {
@@ -148,6 +157,7 @@ void EventLoop::apply_normal(const model::Guard& g, double t, State y) {
   }
   if (ctx_.bf.undamped()) project_energy(g.kind == model::Switch::turning, y);
   y[WP] = plastic_at(y);
+  y[WV] = viscous_at(y);
   hist_ = model::commit(p_, hist_, from, g, y[X] * sc_.D);
   branch_ = g.next;
   t_ = t;

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
+
+#include <gsl/gsl_errno.h>
 
 #include "loop.hpp"
 
@@ -58,6 +61,17 @@ void EventLoop::locate_earliest(Hit& hit, double ta, const State& ya, const Quin
 EventLoop::State EventLoop::integrate_to(double ta, const State& ya, double t) {
   State y = ya;
   if (!(t > ta)) return y;
+  if (one_step_) {
+    // Explicit Runge–Kutta: one step of the stepper from the start of an accepted step to a time
+    // inside it. Shorter than the accepted step, it is within the tolerance that step met (its
+    // error is O(h^{p+1})), and lands exactly: what the driver did, without its control and a
+    // remainder step of an ulp when ta + (t − ta) rounds below t (2.4 driver steps per event).
+    double err[kMaxDim];
+    const int st = gsl_odeiv2_step_apply(refine_->s, ta, t - ta, y.data(), err, nullptr, nullptr, &sys_);
+    if (ctx_.error) std::rethrow_exception(std::exchange(ctx_.error, nullptr));
+    if (st == GSL_SUCCESS) return y;
+    y = ya;  // a non-finite trial state: the driver's control shortens the step
+  }
   double tt = ta;
   check(gsl_odeiv2_driver_reset_hstart(refine_, t - ta), "odeiv2_driver_reset_hstart");
   check(gsl_odeiv2_driver_apply(refine_, &tt, t, y.data()), "odeiv2_driver_apply (event)");
