@@ -112,7 +112,6 @@ void EventLoop::configure(bool decide_tangential) {
   const double h_last = h_branch_[static_cast<int>(branch_)];
   if (h_last > 0.0) h_ = h_last;  // a branch visited before: start at the step it ended with
   x_entry_ = y_[X];
-  wp_entry_ = y_[WP];
   wv_entry_ = y_[WV];
   e_entry_ = ctx_.bf.energy(y_[X], y_[V]);
   f_valid_ = false;

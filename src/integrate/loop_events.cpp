@@ -54,8 +54,8 @@ Work EventLoop::work() const {
 
 // W_p = ∫ f_hys δ' dt is, on one branch, ∫ f_hys dδ from the entry: a closed form of δ alone
 // (f_hys depends on δ only there), summed over the branches as the exact solver sums its pieces.
-// The integrated component would carry the integration error of every branch; over ~3e4
-// re-contacts of an f0 well that error (~1e-12 each) added up to 5e-8 of the dynamic energy.
+// As an integrated component it carried the integration error of every branch: over ~3e4
+// re-contacts of an f0 well (~1e-12 each) 4.5e-8 of the dynamic energy; and it cost a component.
 double EventLoop::plastic_at(const State& y) const {
   return wp_entry_ + ctx_.bf.hysteretic_work(x_entry_, y[X]);
 }
@@ -95,7 +95,7 @@ void EventLoop::apply(const Armed& a, double t, State y) {
   } else if (a.silent) {
     y[V] = 0.0;
     if (ctx_.bf.undamped()) project_energy(true, y);
-    y[WP] = plastic_at(y);
+    wp_entry_ = plastic_at(y);
     y[WV] = viscous_at(y);
     t_ = t;
     y_ = y;
@@ -106,7 +106,7 @@ void EventLoop::apply(const Armed& a, double t, State y) {
 }
 
 void EventLoop::apply_tangential(const TGuard& g, double t, State y) {
-  y[WP] = plastic_at(y);
+  wp_entry_ = plastic_at(y);
   y[WV] = viscous_at(y);
   t_ = t;
   y_ = y;
@@ -156,7 +156,7 @@ void EventLoop::apply_normal(const model::Guard& g, double t, State y) {
     y[X] = (d - env().value_xv(g, y[X], y[V])) / sc_.D;
   }
   if (ctx_.bf.undamped()) project_energy(g.kind == model::Switch::turning, y);
-  y[WP] = plastic_at(y);
+  wp_entry_ = plastic_at(y);  // W_p at the event, the next branch's entry value
   y[WV] = viscous_at(y);
   hist_ = model::commit(p_, hist_, from, g, y[X] * sc_.D);
   branch_ = g.next;

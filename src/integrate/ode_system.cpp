@@ -59,8 +59,6 @@ void OdeContext::jacobian(const double* y, double* J) const {
   J[X * n + V] = 1.0;
   J[V * n + X] = -bf.k;
   J[V * n + V] = -dd;
-  J[WP * n + X] = dh * v;
-  J[WP * n + V] = fh;
   J[WV * n + X] = bf.hclip ? -dh * v : 0.0;  // as rhs(): the damping force (minus f_hys clipped)
   J[WV * n + V] = (bf.damping(v) - (bf.hclip ? fh : 0.0)) + v * dd;
   if (oblique) tangential_jacobian(*this, y, J, n);

@@ -20,19 +20,18 @@ struct OdeContext {
   long rhs_calls = 0;
   std::exception_ptr error;  // set by a callback that failed
 
-  // dy/dτ on the current branch: x' = v, v' = −F, W_p' = f_hys v, W_v' = (F − f_hys − f_cons) v,
-  // and, oblique, u' = (m*/m_t) F_t, ξ' = u (stick), W_f' = −F_t u.
+  // dy/dτ on the current branch: x' = v, v' = −F, W_v' = (F − f_hys − f_cons) v, and, oblique,
+  // u' = (m*/m_t) F_t, ξ' = u (stick), W_f' = −F_t u.  (W_p = ∫ f_hys dδ is a closed form.)
   void rhs(const double* y, double* dydt) const {
     const double x = y[X], v = y[V];
-    const double d = bf.damping(v), fh = bf.hysteretic(x);
+    const double d = bf.damping(v);
     dydt[X] = v;
     dydt[V] = -(bf.k * x + bf.c + d);
-    dydt[WP] = fh * v;
     // F − f_hys − f_cons is the damping force exactly (f_hys = F − γ δ' − f0 in contact, f_cons =
     // the whole static force outside), except on the limitForce dent where F is clipped to 0
     // but f_hys is not. Written out, not as a difference: undamped it is exactly 0, where the
     // difference of three O(F) terms would leave rounding noise no step meets at abs_tol.
-    dydt[WV] = (d - (bf.hclip ? fh : 0.0)) * v;
+    dydt[WV] = (bf.hclip ? d - bf.hysteretic(x) : d) * v;
     if (oblique) tangential_rhs(y, dydt);
   }
   void jacobian(const double* y, double* dfdy) const;  // row-major, dim × dim

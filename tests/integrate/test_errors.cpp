@@ -51,7 +51,7 @@ TEST_CASE("a failing right-hand side returns GSL_EBADFUNC and keeps the exceptio
   ctx.bf.k = 1.0;
   ctx.bf.c = NAN;  // a broken branch force: the derivative is not finite
   gsl_odeiv2_system sys = d::make_system(ctx);
-  double y[d::kHeadOnDim] = {0.1, 1.0, 0.0, 0.0}, f[d::kHeadOnDim];
+  double y[d::kHeadOnDim] = {0.1, 1.0, 0.0}, f[d::kHeadOnDim];
   CHECK(sys.function(0.0, y, f, sys.params) == GSL_EBADFUNC);
   REQUIRE(ctx.error);
   CHECK_THROWS_WITH(std::rethrow_exception(ctx.error), Contains("non-finite derivative on branch loading"));
