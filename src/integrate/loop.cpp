@@ -110,7 +110,9 @@ void EventLoop::configure(bool decide_tangential) {
   armed_ = armed_guards(env(), branch_, y_.data());
   cap_ = step_cap(ctx_.bf, ctx_.tm, ctx_.oblique);
   const double h_last = h_branch_[static_cast<int>(branch_)];
-  if (h_last > 0.0) h_ = h_last;  // a branch visited before: start at the step it ended with
+  // A branch visited before starts at the step it ended with; not an uncapped free drift, where
+  // any step is exact and the one remembered could reach the time limit in one go.
+  if (h_last > 0.0 && std::isfinite(cap_)) h_ = h_last;
   x_entry_ = y_[X];
   wv_entry_ = y_[WV];
   e_entry_ = ctx_.bf.energy(y_[X], y_[V]);
@@ -137,7 +139,7 @@ bool EventLoop::step() {
   check(gsl_odeiv2_evolve_apply(main_->e, main_->c, main_->s, &sys_, &t_, t1, &h_, y_.data()),
         "odeiv2_evolve_apply");
   ++steps_;
-  if (f_valid_) h_branch_[static_cast<int>(branch_)] = h_;  // not the first step's (from elsewhere)
+  if (std::isfinite(cap_)) h_branch_[static_cast<int>(branch_)] = h_;  // the control's proposal here
   if (t_ >= t_limit_)
     throw std::runtime_error("collide_gsl: time limit of " + std::to_string(o_.max_time_periods) +
                              " periods 2π√(m*/k1) hit on branch " + model::branch_name(branch_) +

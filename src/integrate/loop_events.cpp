@@ -179,7 +179,7 @@ bool EventLoop::entry_decides() {
   if (try_settle(t_)) return true;
   if (y_[V] == 0.0 && (branch_ == model::Branch::adhesive || branch_ == model::Branch::free)) {
     const model::Trap a = model::trap_through_adhesion(p_, hist_, y_[X] * sc_.D, gamma_si(0.0),
-                                                   trap_tolerance(o_.rel_tol));
+                                                   kTrapRelTol);
     if (a.trapped) {  // a turn below the line with reset none (the only turning point there)
       Capture c;
       c.through_adhesion = true;
@@ -230,7 +230,7 @@ bool EventLoop::passes_through() {
 
 bool EventLoop::try_trap(double t) {
   const model::Trap tr = model::trap_on_line(p_, hist_, branch_, y_[X] * sc_.D, y_[V] * sc_.v0,
-                                             s_.pair.m_eff, gamma_si(y_[V]), trap_tolerance(o_.rel_tol));
+                                             s_.pair.m_eff, gamma_si(y_[V]), kTrapRelTol);
   if (!tr.trapped) return false;
   Capture c;
   c.orbit = !std::isfinite(tr.rest);
@@ -266,7 +266,7 @@ void EventLoop::settle_at(double t, double rest) {
 // under-damped creep, e.g. γ(|δ'|) → 2 √(m* k1) with the equilibrium on the dent's edge).
 bool EventLoop::try_converged(double t) {
   const double eq = converged_rest(p_, hist_, branch_, s_.pair.m_eff, gamma_si(y_[V]), y_[X] * sc_.D,
-                                   y_[V] * sc_.v0, trap_tolerance(o_.rel_tol));
+                                   y_[V] * sc_.v0, rest_tolerance(o_.rel_tol));
   if (!std::isfinite(eq)) return false;
   if (branch_ != model::Branch::loading) return try_trap(t);
   settle_at(t, eq);

@@ -55,12 +55,17 @@ class Recorder {
   model::CollisionResult r_;
 };
 
-// Relative width admitted by trap_on_line for grazing orbits. Orbits that graze by construction
-// (δ' = 0 is snapped at turning points) need round-off only; orbits that approach a grazing
-// limit cycle geometrically (strong f0) are only known to the integration accuracy, so the GSL
-// loop admits kTrapRelTol or 10 rel_tol, whichever is larger.
+// Relative width admitted by trap_on_line / trap_through_adhesion for grazing orbits, the exact
+// solver's (analytic trap_rel_tol). Orbits that graze by construction (δ' = 0 is snapped at
+// turning points) need round-off only; undamped motions that approach a grazing limit cycle
+// geometrically (strong f0) are known to round-off too, because every event state of an undamped
+// branch is put back on the branch's energy (EventLoop::project_energy). Without that projection
+// they were only known to the integration accuracy and needed 10 rel_tol (docs/integrator.md §4).
 constexpr double kTrapRelTol = 1e-12;
-inline double trap_tolerance(double rel_tol) {
+
+// Amplitude below which a damped motion has died out (converged_rest): that is a statement about
+// the integrated state, known to the integration accuracy: kTrapRelTol or 10 rel_tol.
+inline double rest_tolerance(double rel_tol) {
   return rel_tol * 10.0 > kTrapRelTol ? rel_tol * 10.0 : kTrapRelTol;
 }
 
