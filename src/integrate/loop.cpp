@@ -115,7 +115,7 @@ void EventLoop::configure(bool decide_tangential) {
   if (h_last > 0.0 && std::isfinite(cap_)) h_ = h_last;
   x_entry_ = y_[X];
   wv_entry_ = y_[WV];
-  e_entry_ = ctx_.bf.energy(y_[X], y_[V]);
+  v_entry_ = y_[V];
   f_valid_ = false;
   check(gsl_odeiv2_step_reset(main_->s), "odeiv2_step_reset");
   check(gsl_odeiv2_evolve_reset(main_->e), "odeiv2_evolve_reset");

@@ -84,9 +84,9 @@ class EventLoop {
   long recontacts_ = 0, events_at_contact_ = 0;  // chattering in the f0 well (check_chattering)
   double contact_energy_ = NAN;                  // ½ v² at the last re-contact (scaled)
   ArmedList armed_;
-  // At the branch entry: x, W_p (not a state component: plastic_at), W_v, and the branch's
-  // mechanical energy (conserved when undamped).
-  double x_entry_ = 0.0, wp_entry_ = 0.0, wv_entry_ = 0.0, e_entry_ = 0.0;
+  // At the branch entry: x, v (with x: the energy an undamped branch conserves), W_p (not a
+  // state component: plastic_at) and W_v.
+  double x_entry_ = 0.0, v_entry_ = 0.0, wp_entry_ = 0.0, wv_entry_ = 0.0;
   // The step size GSL proposed last on each branch: a branch visited again (the ~10⁵ re-contacts
   // of a chattering capture) starts there instead of growing ×5 per step from the step of the
   // branch before (e.g. from the kp line, 1e3 times stiffer than the non-contact range).

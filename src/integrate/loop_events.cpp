@@ -67,20 +67,20 @@ double EventLoop::viscous_at(const State& y) const {
   return ctx_.bf.hclip ? wv_entry_ - ctx_.bf.hysteretic_work(x_entry_, y[X]) : y[WV];
 }
 
-// An undamped branch conserves ½ δ'² + ½ k δ² + c δ (scaled): the event state is put back on the
-// energy of the branch entry (at a turning point by moving δ, δ' = 0; at a level by |δ'|, δ on
+// An undamped branch conserves ½ δ'² + ∫ (k δ + c) dδ (scaled): the event state is put back on
+// the energy of the branch entry (at a turning point by moving δ, δ' = 0; at a level by |δ'|, δ on
 // the level), so the integration error of a branch does not carry over to the next. Corrections
 // beyond the integration accuracy (a grazing state, where the energy fixes neither) are left.
 void EventLoop::project_energy(bool turning, State& y) const {
   const BranchForce& bf = ctx_.bf;
   constexpr double kMaxCorrection = 1e-8;
-  if (turning) {
-    const double slope = bf.k * y[X] + bf.c;  // dU/dx = F at δ' = 0
-    const double dx = (e_entry_ - bf.energy(y[X], 0.0)) / slope;
+  const double kinetic = 0.5 * v_entry_ * v_entry_;
+  if (turning) {  // Newton on ½ v_entry² = U(δ) − U(δ_entry), dU/dδ = F at δ' = 0
+    const double dx = (kinetic - bf.potential_rise(x_entry_, y[X])) / (bf.k * y[X] + bf.c);
     if (std::isfinite(dx) && std::fabs(dx) <= kMaxCorrection * (1.0 + std::fabs(y[X]))) y[X] += dx;
     return;
   }
-  const double v2 = 2.0 * (e_entry_ - bf.energy(y[X], 0.0));
+  const double v2 = 2.0 * (kinetic - bf.potential_rise(x_entry_, y[X]));
   if (!(v2 > 0.0) || y[V] == 0.0) return;
   const double v = std::copysign(std::sqrt(v2), y[V]);
   if (std::fabs(v - y[V]) <= kMaxCorrection * std::fabs(y[V])) y[V] = v;

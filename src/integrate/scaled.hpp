@@ -57,8 +57,10 @@ struct BranchForce {
     return (xb - xa) * (0.5 * hk * (xa + xb) + hc);
   }
   bool undamped() const { return !local && g == 0.0; }
-  // Mechanical energy of the branch's motion x'' = −(k x + c): conserved when undamped.
-  double energy(double x, double v) const { return 0.5 * v * v + x * (0.5 * k * x + c); }
+  // Work against the conservative part k x + c of the branch force from xa to xb: an undamped
+  // motion conserves ½ v² + this. As a trapezoid of the force, not a difference of potentials
+  // (½ k x² + c x cancels to ε k x² on a stiff line far from x = 0: kp/k1 = 1e6 lost 1e-10 in e²).
+  double potential_rise(double xa, double xb) const { return (xb - xa) * (0.5 * k * (xa + xb) + c); }
   double force_rate(double x, double v) const;  // dF/dτ along the motion
   // A = F_n + kc δ − f0 (the Coulomb normal force of eq. 12 is μ|A|) and dA/dτ, summed so that
   // A = γ δ' holds exactly on the adhesive branch and in the dent (k + kc = 0, c − f0 = 0).

@@ -1,6 +1,7 @@
-// Energy accounting: the work integrals are extra ODE components, the rebound comes from the
-// exit velocity, so impact = rebound + plastic + viscous + friction (+ energy_left when stuck)
-// is a real check. Scale invariance: the scaled variables make the run identical in any units.
+// Energy accounting: the viscous (and friction) work is integrated as ODE components, the plastic
+// work is ∫ f_hys dδ in closed form per branch, the rebound comes from the exit velocity, so
+// impact = rebound + plastic + viscous + friction (+ energy_left when stuck) is a real check.
+// Scale invariance: the scaled variables make the run identical in any units.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include "analytic/collide.hpp"
 #include "cases.hpp"
 #include "integrate/collide.hpp"
+#include "model/law.hpp"
 
 using namespace luding;
 using namespace itest;
@@ -67,5 +69,34 @@ TEST_CASE("scale invariance: the same dimensionless impact in other units", "[en
     // a step-size decision that round-off tips the other way (limit_force: 27 vs 30 steps).
     CHECK(std::abs(long(b.solver.steps) - long(a.solver.steps)) <= 3 + 0.1 * double(a.solver.steps));
     CHECK(b.events.size() == a.events.size());
+  }
+}
+
+// limitForce (docs/integrator.md §6): past the point where F_n = f_hys + γ δ' reaches 0 on the way
+// out, F_n is clipped to 0 while the law's f_hys = k2 (δ − δ0) is still positive down to δ0.
+// This engine counts that f_hys in `plastic` (its spring gives back ½ k2 (δ_clip − δ0)², eq. 5)
+// and the clip, which swallows it, in `viscous`; the exact solver takes f_hys = 0 on the clipped
+// stretch. So the two accounts differ by exactly that elastic energy at the clip, read off the
+// exact solver's events, and agree on everything else.
+TEST_CASE("limitForce: plastic and viscous against the exact solver, split at the clip", "[energy][exact]") {
+  model::LawParams p = table(0);
+  p.gamma_n = 3;
+  p.conv.limit_force = true;
+  for (double v0 : {0.05, 0.1, 0.2}) {  // below v* = 0.3125: the clip is on the k2 line
+    INFO("v0 = " << v0);
+    const model::CollisionResult r = integrate::collide_gsl(p, scene(v0));
+    const model::CollisionResult x = analytic::collide(p, scene(v0));
+    double clip = NAN;  // δ where F_n reaches 0: the branch change onto the (clipped) dent
+    for (const model::Event& e : x.events)
+      if (e.kind == model::EventKind::branch_change && e.branch == model::Branch::free) clip = e.overlap;
+    REQUIRE(std::isfinite(clip));
+    const model::Line l = model::unloading_line(p, x.max_overlap);
+    REQUIRE(clip > l.delta0);  // damped: F_n = 0 is reached before f_hys = 0
+    const double spring = 0.5 * l.k2 * (clip - l.delta0) * (clip - l.delta0);
+    const double e = x.energy.impact;
+    CHECK(spring > 1e-3 * e);  // not a vanishing difference
+    CHECK(std::fabs(r.energy.plastic - (x.energy.plastic - spring)) <= 1e-9 * e);
+    CHECK(std::fabs(r.energy.viscous - (x.energy.viscous + spring)) <= 1e-9 * e);
+    CHECK(std::fabs(r.energy.rebound - x.energy.rebound) <= 1e-9 * e);
   }
 }
