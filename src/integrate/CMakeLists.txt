@@ -1,6 +1,7 @@
 # integrate/: the GSL odeiv2 event loop and the fixed-step Verlet baseline (docs/integrator.md).
 # The only module that uses GSL.
-set(INTEGRATE_SOURCES collide_gsl.cpp gsl_handles.cpp guards.cpp loop.cpp loop_events.cpp loop_locate.cpp
+set(INTEGRATE_SOURCES collide_gsl.cpp gsl_handles.cpp guards.cpp loop.cpp loop_energy.cpp loop_events.cpp
+    loop_locate.cpp
     ode_system.cpp outcome.cpp scaled.cpp tangential.cpp)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/verlet.cpp)
   list(APPEND INTEGRATE_SOURCES verlet.cpp)
