@@ -55,6 +55,9 @@ class EventLoop {
   double force_si(const State& y) const { return ctx_.bf.force(y[X], y[V]) * sc_.force_unit(); }
   void record_event(double t, model::EventKind k);
   Work work() const;
+  double plastic_at(const State& y) const;  // W_p at y in closed form (docs/integrator.md §6)
+  double viscous_at(const State& y) const;  // W_v (closed form on the limitForce dent)
+  void project_energy(bool turning, State& y) const;
   GuardEnv env() const { return {&p_, &sc_, &hist_, &ctx_}; }
 
   const model::LawParams& p_;
@@ -66,6 +69,7 @@ class EventLoop {
   gsl_odeiv2_system sys_;
   gsl_odeiv2_driver* main_ = nullptr;    // thread's pooled drivers (gsl_handles.hpp)
   gsl_odeiv2_driver* refine_ = nullptr;
+  bool one_step_ = false;  // explicit Runge–Kutta: re-integrate to an event in one step
   Recorder rec_;
   double t_ = 0.0, h_ = 1e-2, cap_ = 1.0, t_limit_ = 0.0;
   State y_{};
@@ -80,6 +84,13 @@ class EventLoop {
   long recontacts_ = 0, events_at_contact_ = 0;  // chattering in the f0 well (check_chattering)
   double contact_energy_ = NAN;                  // ½ v² at the last re-contact (scaled)
   ArmedList armed_;
+  // At the branch entry: x, v (with x: the energy an undamped branch conserves), W_p (not a
+  // state component: plastic_at) and W_v.
+  double x_entry_ = 0.0, v_entry_ = 0.0, wp_entry_ = 0.0, wv_entry_ = 0.0;
+  // The step size GSL proposed last on each branch: a branch visited again (the ~10⁵ re-contacts
+  // of a chattering capture) starts there instead of growing ×5 per step from the step of the
+  // branch before (e.g. from the kp line, 1e3 times stiffer than the non-contact range).
+  double h_branch_[8] = {};
 };
 
 }  // namespace luding::integrate::detail

@@ -47,11 +47,6 @@ void EventLoop::record_event(double t, model::EventKind k) {
   rec_.sample(t * sc_.T, y_[X] * sc_.D, y_[V] * sc_.v0, force_si(y_), branch_);
 }
 
-Work EventLoop::work() const {
-  const double e = sc_.energy_unit();
-  return {y_[WP] * e, y_[WV] * e, ctx_.oblique ? y_[WF] * e : 0.0};
-}
-
 void EventLoop::apply(const Armed& a, double t, State y) {
   if (++events_ > kMaxEvents)
     throw std::runtime_error("collide_gsl: more than " + std::to_string(kMaxEvents) +
@@ -59,9 +54,12 @@ void EventLoop::apply(const Armed& a, double t, State y) {
   if (a.tangential) {
     apply_tangential(a.tang, t, y);
   } else if (a.silent) {
+    y[V] = 0.0;
+    if (ctx_.bf.undamped()) project_energy(true, y);
+    wp_entry_ = plastic_at(y);
+    y[WV] = viscous_at(y);
     t_ = t;
     y_ = y;
-    y_[V] = 0.0;
     configure(false);
   } else {
     apply_normal(a.normal, t, y);
@@ -69,6 +67,8 @@ void EventLoop::apply(const Armed& a, double t, State y) {
 }
 
 void EventLoop::apply_tangential(const TGuard& g, double t, State y) {
+  wp_entry_ = plastic_at(y);
+  y[WV] = viscous_at(y);
   t_ = t;
   y_ = y;
   switch (g.kind) {
@@ -116,6 +116,9 @@ void EventLoop::apply_normal(const model::Guard& g, double t, State y) {
     const double d = y[X] * sc_.D;
     y[X] = (d - env().value_xv(g, y[X], y[V])) / sc_.D;
   }
+  if (ctx_.bf.undamped()) project_energy(g.kind == model::Switch::turning, y);
+  wp_entry_ = plastic_at(y);  // W_p at the event, the next branch's entry value
+  y[WV] = viscous_at(y);
   hist_ = model::commit(p_, hist_, from, g, y[X] * sc_.D);
   branch_ = g.next;
   t_ = t;
@@ -137,7 +140,7 @@ bool EventLoop::entry_decides() {
   if (try_settle(t_)) return true;
   if (y_[V] == 0.0 && (branch_ == model::Branch::adhesive || branch_ == model::Branch::free)) {
     const model::Trap a = model::trap_through_adhesion(p_, hist_, y_[X] * sc_.D, gamma_si(0.0),
-                                                   trap_tolerance(o_.rel_tol));
+                                                   kTrapRelTol);
     if (a.trapped) {  // a turn below the line with reset none (the only turning point there)
       Capture c;
       c.through_adhesion = true;
@@ -188,7 +191,7 @@ bool EventLoop::passes_through() {
 
 bool EventLoop::try_trap(double t) {
   const model::Trap tr = model::trap_on_line(p_, hist_, branch_, y_[X] * sc_.D, y_[V] * sc_.v0,
-                                             s_.pair.m_eff, gamma_si(y_[V]), trap_tolerance(o_.rel_tol));
+                                             s_.pair.m_eff, gamma_si(y_[V]), kTrapRelTol);
   if (!tr.trapped) return false;
   Capture c;
   c.orbit = !std::isfinite(tr.rest);
@@ -224,7 +227,7 @@ void EventLoop::settle_at(double t, double rest) {
 // under-damped creep, e.g. γ(|δ'|) → 2 √(m* k1) with the equilibrium on the dent's edge).
 bool EventLoop::try_converged(double t) {
   const double eq = converged_rest(p_, hist_, branch_, s_.pair.m_eff, gamma_si(y_[V]), y_[X] * sc_.D,
-                                   y_[V] * sc_.v0, trap_tolerance(o_.rel_tol));
+                                   y_[V] * sc_.v0, rest_tolerance(o_.rel_tol));
   if (!std::isfinite(eq)) return false;
   if (branch_ != model::Branch::loading) return try_trap(t);
   settle_at(t, eq);
