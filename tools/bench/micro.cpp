@@ -13,6 +13,7 @@
 #include "engine/curve.hpp"
 #include "engine/sweep.hpp"
 #include "measure.hpp"
+#include "timing.hpp"
 #include "model/law.hpp"
 #include "model/switching.hpp"
 
@@ -21,12 +22,6 @@ namespace model = luding::model;
 namespace engine = luding::engine;
 
 namespace {
-
-double process_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 double min_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
 double max_of(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
@@ -118,12 +113,12 @@ void BM_Sweep(benchmark::State& st, engine::SolverConfig cfg, int n) {
   engine::SweepOptions o;
   o.threads = static_cast<unsigned>(st.range(0));
   long collisions = 0;
-  const double cpu0 = process_cpu_seconds();
+  const double cpu0 = lb::process_cpu_seconds();
   for (auto _ : st) collisions += engine::sweep(c.law, c.scene, v, cfg, o).collisions;
   st.counters["collisions_per_s"] = benchmark::Counter(double(collisions), benchmark::Counter::kIsRate);
   // The 2-core figure of docs/benchmarks.md: equal on 1 and 2 threads when the sweep adds no
   // contention (also on a machine without an idle core, where the wall rate cannot scale).
-  st.counters["cpu_us_per_collision"] = 1e6 * (process_cpu_seconds() - cpu0) / double(std::max(collisions, 1L));
+  st.counters["cpu_us_per_collision"] = 1e6 * (lb::process_cpu_seconds() - cpu0) / double(std::max(collisions, 1L));
 }
 BENCHMARK_CAPTURE(BM_Sweep, exact, lb::exact_config(), 20000)
     ->Arg(1)->Arg(2)->UseRealTime()->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond)

@@ -29,12 +29,6 @@ namespace engine = luding::engine;
 
 namespace {
 
-double process_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
 engine::SolverConfig config_of(const std::string& method) {
   return method == "verlet" ? lb::verlet_config(50) : lb::exact_config();
 }
@@ -70,9 +64,9 @@ int run_sweep(unsigned threads, int n, int rounds) {
   o.threads = threads;
   double best_cpu = INFINITY, best_wall = INFINITY;
   for (int r = 0; r < rounds; ++r) {
-    const double c0 = process_cpu_seconds(), w0 = lb::now_seconds();
+    const double c0 = lb::process_cpu_seconds(), w0 = lb::now_seconds();
     const long count = engine::sweep(c.law, c.scene, v, lb::exact_config(), o).collisions;
-    const double cpu = (process_cpu_seconds() - c0) / count, wall = (lb::now_seconds() - w0) / count;
+    const double cpu = (lb::process_cpu_seconds() - c0) / count, wall = (lb::now_seconds() - w0) / count;
     best_cpu = std::fmin(best_cpu, cpu);
     best_wall = std::fmin(best_wall, wall);
   }
