@@ -6,26 +6,18 @@
 
 #include "analytic/closed_forms.hpp"
 #include "analytic/collide.hpp"
+#include "fixtures.hpp"
 #include "model/damping.hpp"
 #include "model/law.hpp"
 
 using namespace luding;
 using namespace luding::analytic;
+using luding::analytic::test::scene;
+using luding::analytic::test::table;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 namespace {
-model::LawParams table(double kc = 100) {
-  model::LawParams p;
-  p.k1 = 100; p.kp = 500; p.kc = kc; p.phi_f = 0.05; p.a12 = 0.5;
-  return p;
-}
-model::Scene scene(double v0, double m = 1.0) {
-  model::Scene s;
-  s.pair = {m, 0.25};
-  s.approach_speed = v0;
-  return s;
-}
 double imbalance(const model::CollisionResult& r, const ExactReport& rep) {
   const model::Energy& e = r.energy;
   return (e.impact - e.rebound - e.plastic - e.viscous - e.friction - rep.energy_left) / e.impact;

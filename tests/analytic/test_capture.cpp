@@ -6,25 +6,16 @@
 
 #include "analytic/closed_forms.hpp"
 #include "analytic/collide.hpp"
+#include "fixtures.hpp"
 
 using namespace luding;
 using namespace luding::analytic;
+using luding::analytic::test::scene;
+using luding::analytic::test::table;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 namespace {
-// model.md §5 parameters, m* = 1: ω1 = 10, δ* = 0.03125, v* = 0.3125.
-model::LawParams table(double kc = 100) {
-  model::LawParams p;
-  p.k1 = 100; p.kp = 500; p.kc = kc; p.phi_f = 0.05; p.a12 = 0.5;
-  return p;
-}
-model::Scene scene(double v0) {
-  model::Scene s;
-  s.pair = {1.0, 0.25};
-  s.approach_speed = v0;
-  return s;
-}
 const model::Event* find(const model::CollisionResult& r, model::EventKind k) {
   for (const model::Event& e : r.events)
     if (e.kind == k) return &e;

@@ -7,26 +7,17 @@
 
 #include "analytic/closed_forms.hpp"
 #include "analytic/collide.hpp"
+#include "fixtures.hpp"
 #include "model/damping.hpp"
 
 using namespace luding;
 using namespace luding::analytic;
+using luding::analytic::test::scene;
+using luding::analytic::test::table;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 namespace {
-// model.md §5 parameters, m* = 1: ω1 = 10, v* = 0.3125, v_s1 = 0.15625, v_r2 = 0.3608.
-model::LawParams table(double kc = 100) {
-  model::LawParams p;
-  p.k1 = 100; p.kp = 500; p.kc = kc; p.phi_f = 0.05; p.a12 = 0.5;
-  return p;
-}
-model::Scene scene(double v0, double m = 1.0) {
-  model::Scene s;
-  s.pair = {m, 0.25};
-  s.approach_speed = v0;
-  return s;
-}
 model::CollisionResult run(const model::LawParams& p, double v0, double m = 1.0) {
   return collide(p, scene(v0, m));
 }
