@@ -60,7 +60,20 @@ void Solver::account(const Motion& mo, double t_end, const Phase& end) {
   if (model::in_contact(b_)) {
     contact_ += t_end;
     plastic_ += (end.x - x0) * (o.w2 * 0.5 * (x0 + end.x) + hysteretic_offset(lf_));
+    if (b_ == Branch::free && p_.conv.limit_force && model::cohesionless(p_)) clipped_work(x0, end.x);
   }
+}
+
+// limitForce: on the clipped dent F_n = 0, but the law's f_hys = k2 (δ − δ0) > 0 down to δ0
+// (eq. 5). `plastic` is ∫ f_hys dδ of the law (as in the GSL and Verlet engines), so the spring
+// part is counted there and the clip that swallows it as dissipation in `viscous`.
+void Solver::clipped_work(double x0, double x1) {
+  const model::Line l = model::unloading_line(p_, h_.delta_max);
+  const double k2 = l.k2 / sc_.k1, d0 = l.delta0 / sc_.D;
+  const double a = std::fmax(x0 - d0, 0.0), b = std::fmax(x1 - d0, 0.0);
+  const double work = 0.5 * k2 * (b * b - a * a);
+  plastic_ += work;
+  viscous_ -= work;
 }
 
 void Solver::sample(const Motion& mo, double t_end) {

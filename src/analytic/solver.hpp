@@ -54,6 +54,7 @@ class Solver {
   double stored_energy(double x_end) const;
   // accounting.cpp: what every piece adds to the result (exact per piece).
   void account(const Motion& mo, double t_end, const Phase& end);
+  void clipped_work(double x0, double x1);
   void sample(const Motion& mo, double t_end);
   Oscillator scaled(const model::LinearForce& lf) const;
   double hysteretic_offset(const model::LinearForce& lf) const;

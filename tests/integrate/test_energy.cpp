@@ -78,7 +78,9 @@ TEST_CASE("scale invariance: the same dimensionless impact in other units", "[en
 // and the clip, which swallows it, in `viscous`; the exact solver takes f_hys = 0 on the clipped
 // stretch. So the two accounts differ by exactly that elastic energy at the clip, read off the
 // exact solver's events, and agree on everything else.
-TEST_CASE("limitForce: plastic and viscous against the exact solver, split at the clip", "[energy][exact]") {
+TEST_CASE("limitForce: plastic and viscous against the exact solver and the law's loop", "[energy][exact]") {
+  // plastic = ∫ f_hys dδ of the law (eq. 5), which the clip of F_n does not change: loading to
+  // δmax, then the k2 line down to δ0 (the clipped stretch included) = ½ k1 δmax² − ½ k2 (δmax − δ0)².
   model::LawParams p = table(0);
   p.gamma_n = 3;
   p.conv.limit_force = true;
@@ -90,13 +92,16 @@ TEST_CASE("limitForce: plastic and viscous against the exact solver, split at th
     for (const model::Event& e : x.events)
       if (e.kind == model::EventKind::branch_change && e.branch == model::Branch::free) clip = e.overlap;
     REQUIRE(std::isfinite(clip));
-    const model::Line l = model::unloading_line(p, x.max_overlap);
+    const double dmax = x.max_overlap;
+    const model::Line l = model::unloading_line(p, dmax);
     REQUIRE(clip > l.delta0);  // damped: F_n = 0 is reached before f_hys = 0
-    const double spring = 0.5 * l.k2 * (clip - l.delta0) * (clip - l.delta0);
     const double e = x.energy.impact;
-    CHECK(spring > 1e-3 * e);  // not a vanishing difference
-    CHECK(std::fabs(r.energy.plastic - (x.energy.plastic - spring)) <= 1e-9 * e);
-    CHECK(std::fabs(r.energy.viscous - (x.energy.viscous + spring)) <= 1e-9 * e);
+    const double spring = 0.5 * l.k2 * (clip - l.delta0) * (clip - l.delta0);
+    CHECK(spring > 1e-3 * e);  // the clipped stretch matters to the split
+    const double loop = 0.5 * p.k1 * dmax * dmax - 0.5 * l.k2 * (dmax - l.delta0) * (dmax - l.delta0);
+    CHECK(std::fabs(x.energy.plastic - loop) <= 1e-12 * e);
+    CHECK(std::fabs(r.energy.plastic - x.energy.plastic) <= 1e-9 * e);
+    CHECK(std::fabs(r.energy.viscous - x.energy.viscous) <= 1e-9 * e);
     CHECK(std::fabs(r.energy.rebound - x.energy.rebound) <= 1e-9 * e);
   }
 }
