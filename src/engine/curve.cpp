@@ -31,7 +31,19 @@ struct Walker {
 
   // Every level switch is g = δ − L (switching.hpp), so L = −g(0): exact, where δ − g(δ) would
   // lose the digits of a small L (δmin ~ 1e-13 m) to the round-off of a large δ.
-  double level_of(model::Switch k) const { return -model::switch_value(p, h, k, 0.0, 0.0, 0.0); }
+  // Cached per history (the walker asks for them ~15 times per vertex).
+  double level_of(model::Switch k) const {
+    if (!(cache_dmax == h.delta_max)) {
+      for (model::Switch q : kLevelSwitches) cache[int(q)] = -model::switch_value(p, h, q, 0.0, 0.0, 0.0);
+      cache_dmax = h.delta_max;
+    }
+    return cache[int(k)];
+  }
+  static constexpr model::Switch kLevelSwitches[] = {model::Switch::reload, model::Switch::adhesion,
+                                                     model::Switch::plastic_limit, model::Switch::contact,
+                                                     model::Switch::range};
+  mutable double cache[7] = {};
+  mutable double cache_dmax = NAN;
 
   // A level within a few ulp of δ is the level δ sits on (round-off of δ − g(δ)), not one ahead.
   static bool ahead(double level, double delta, int s) {
@@ -45,8 +57,7 @@ struct Walker {
   // line), δmin, δ*, 0, −δc.
   double nearest_structure(double delta, int s) const {
     double best = s > 0 ? INFINITY : -INFINITY;
-    for (model::Switch k : {model::Switch::reload, model::Switch::adhesion, model::Switch::plastic_limit,
-                            model::Switch::contact, model::Switch::range}) {
+    for (model::Switch k : kLevelSwitches) {
       const double level = level_of(k);
       if (ahead(level, delta, s)) best = s > 0 ? std::min(best, level) : std::max(best, level);
     }
