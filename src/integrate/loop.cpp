@@ -95,6 +95,7 @@ void EventLoop::start() {
   freeze_damping();
   configure(true);
   record_event(0.0, model::EventKind::contact_start);
+  record_mode_change(ctx_.ts.mode, true);  // the mode the contact starts in
 }
 
 void EventLoop::freeze_damping() {

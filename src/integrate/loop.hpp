@@ -54,6 +54,7 @@ class EventLoop {
   double gamma_si(double v) const { return ctx_.bf.g_at(v) * sc_.gamma_unit(); }
   double force_si(const State& y) const { return ctx_.bf.force(y[X], y[V]) * sc_.force_unit(); }
   void record_event(double t, model::EventKind k);
+  void record_mode_change(TMode before, bool always = false);
   Work work() const;
   double plastic_at(const State& y) const;  // W_p at y in closed form (docs/integrator.md §6)
   double viscous_at(const State& y) const;  // W_v (closed form on the limitForce dent)

@@ -67,6 +67,7 @@ void EventLoop::apply(const Armed& a, double t, State y) {
 }
 
 void EventLoop::apply_tangential(const TGuard& g, double t, State y) {
+  const TMode before = ctx_.ts.mode;
   wp_entry_ = plastic_at(y);
   y[WV] = viscous_at(y);
   t_ = t;
@@ -93,6 +94,14 @@ void EventLoop::apply_tangential(const TGuard& g, double t, State y) {
     }
   }
   configure(false);
+  record_mode_change(before);
+}
+
+// A stick ↔ slip change of the tangential mode is an event of its own (oblique impacts); so is
+// the mode a contact starts in.
+void EventLoop::record_mode_change(TMode before, bool always) {
+  if (!ctx_.oblique || (ctx_.ts.mode == before && !always) || !model::in_contact(branch_)) return;
+  record_event(t_, ctx_.ts.mode == TMode::slip ? model::EventKind::slip : model::EventKind::stick);
 }
 
 // Grazing contact with the cone (S ≈ 0 where the stick force reaches it): the first-order test
@@ -123,12 +132,14 @@ void EventLoop::apply_normal(const model::Guard& g, double t, State y) {
   branch_ = g.next;
   t_ = t;
   y_ = y;
+  const TMode mode_before = ctx_.ts.mode;
   const model::EventKind kind = event_kind(from, g);
   if (kind == model::EventKind::contact_start && !touched_) freeze_damping();
   if (kind == model::EventKind::contact_start && from == model::Branch::non_contact) check_chattering();
   configure(true);
   if (kind == model::EventKind::peak) rec_.peak(hist_);
   record_event(t_, kind);
+  record_mode_change(mode_before, kind == model::EventKind::contact_start);
   if (branch_ == model::Branch::separated) finish_exit(t_);
 }
 

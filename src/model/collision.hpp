@@ -38,7 +38,9 @@ enum class EventKind {
   separation,     // δ ↓ 0
   enter_range,    // δ ↑ −δc
   leave_range,    // δ ↓ −δc
-  stuck           // capture decided (orbit or rest)
+  stuck,          // capture decided (orbit or rest)
+  stick,          // oblique: the tangential contact starts sticking (eq. 12, inside the cone)
+  slip            // oblique: the tangential contact starts sliding (on the Coulomb cone)
 };
 
 inline const char* event_name(EventKind k) {
@@ -51,6 +53,8 @@ inline const char* event_name(EventKind k) {
     case EventKind::enter_range: return "enter_range";
     case EventKind::leave_range: return "leave_range";
     case EventKind::stuck: return "stuck";
+    case EventKind::stick: return "stick";
+    case EventKind::slip: return "slip";
   }
   return "branch_change";
 }
