@@ -155,10 +155,10 @@ TEST_CASE("stick/slip on a vanishing or grazing cone: regressions from random sc
 }
 
 namespace {
-std::vector<const model::Event*> mode_events(const model::CollisionResult& r) {
-  std::vector<const model::Event*> out;
+std::vector<model::Event> mode_events(const model::CollisionResult& r) {  // copies: r may be a temporary
+  std::vector<model::Event> out;
   for (const model::Event& e : r.events)
-    if (e.kind == model::EventKind::stick || e.kind == model::EventKind::slip) out.push_back(&e);
+    if (e.kind == model::EventKind::stick || e.kind == model::EventKind::slip) out.push_back(e);
   return out;
 }
 }  // namespace
@@ -167,28 +167,28 @@ TEST_CASE("stick and slip events: the mode a contact starts in and every change"
   SECTION("mu = inf: sticks from contact_start to separation") {
     const auto ev = mode_events(integrate::collide_gsl(table(0), oblique(0.1, 30, 100, INFINITY)));
     REQUIRE(ev.size() == 1);
-    CHECK(ev[0]->kind == model::EventKind::stick);
-    CHECK(ev[0]->t == 0.0);
+    CHECK(ev[0].kind == model::EventKind::stick);
+    CHECK(ev[0].t == 0.0);
   }
   SECTION("small mu: slides throughout (the sliding limit above)") {
     const auto ev = mode_events(integrate::collide_gsl(table(0), oblique(0.1, 30, 100, 0.01)));
     REQUIRE(ev.size() == 1);
-    CHECK(ev[0]->kind == model::EventKind::slip);
-    CHECK(ev[0]->t == 0.0);
+    CHECK(ev[0].kind == model::EventKind::slip);
+    CHECK(ev[0].t == 0.0);
   }
   SECTION("large finite mu, kc = 0: sticks, then slips where F_C = mu |F_n| vanishes at the dent") {
     const model::CollisionResult r = integrate::collide_gsl(table(0), oblique(0.1, 30, 100.0 * 2 / 7, 1e8));
     const auto ev = mode_events(r);
     REQUIRE(ev.size() >= 2);
-    CHECK(ev[0]->kind == model::EventKind::stick);
-    CHECK(ev[1]->kind == model::EventKind::slip);
-    CHECK_THAT(ev[1]->t, WithinRel(event_time(r, model::Branch::free), 1e-9));
+    CHECK(ev[0].kind == model::EventKind::stick);
+    CHECK(ev[1].kind == model::EventKind::slip);
+    CHECK_THAT(ev[1].t, WithinRel(event_time(r, model::Branch::free), 1e-9));
   }
   SECTION("modes alternate, and a head-on impact has none") {
     model::LawParams p = table(50);
     p.gamma_n = 2;
     const auto ev = mode_events(integrate::collide_gsl(p, oblique(0.5, 40, 100, 0.3, 2)));
-    for (std::size_t i = 1; i < ev.size(); ++i) CHECK(ev[i]->kind != ev[i - 1]->kind);
+    for (std::size_t i = 1; i < ev.size(); ++i) CHECK(ev[i].kind != ev[i - 1].kind);
     CHECK(mode_events(integrate::collide_gsl(p, scene(0.5))).empty());
   }
 }
