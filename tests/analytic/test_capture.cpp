@@ -6,12 +6,12 @@
 
 #include "analytic/closed_forms.hpp"
 #include "analytic/collide.hpp"
-#include "fixtures.hpp"
+#include "section5.hpp"
 
 using namespace luding;
 using namespace luding::analytic;
-using luding::analytic::test::scene;
-using luding::analytic::test::table;
+using luding::testing::scene;
+using luding::testing::table;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 

@@ -9,24 +9,16 @@
 
 #include "model/collision.hpp"
 #include "model/params.hpp"
+#include "section5.hpp"
 
 namespace itest {
 
 using namespace luding;
 
-// model.md §5 parameters with m* = 1: ω1 = 10, δ* = 0.03125, v* = δ* ω1 = 0.3125,
-// kc = 100 → sticking onset v_s1 = v* k1 (k1 + kc)/(kc (kp − k1)) = 0.15625.
-inline model::LawParams table(double kc = 100.0) {
-  model::LawParams p;
-  p.k1 = 100; p.kp = 500; p.kc = kc; p.phi_f = 0.05; p.a12 = 0.5;
-  return p;
-}
-inline model::Scene scene(double v0, double m = 1.0) {
-  model::Scene s;
-  s.pair = {m, 0.25};
-  s.approach_speed = v0;
-  return s;
-}
+// model.md §5 parameters with m* = 1 (tests/section5.hpp); kc = 100 → sticking onset
+// v_s1 = v* k1 (k1 + kc)/(kc (kp − k1)) = 0.15625.
+using luding::testing::scene;
+using luding::testing::table;
 
 struct Case {
   std::string name;
