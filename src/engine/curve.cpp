@@ -1,6 +1,7 @@
 #include "curve.hpp"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 
 #include "model/law.hpp"
@@ -45,10 +46,11 @@ struct Walker {
   mutable double cache[7] = {};
   mutable double cache_dmax = NAN;
 
-  // A level within a few ulp of δ is the level δ sits on (round-off of δ − g(δ)), not one ahead.
+  // A level within a few ulp of δ is the level δ sits on (the round-off of a reset or of the
+  // arithmetic that put δ there), not one ahead.
   static bool ahead(double level, double delta, int s) {
     const double d = (level - delta) * s;
-    return d > 16.0 * 2.220446049250313e-16 * std::max(std::fabs(level), std::fabs(delta));
+    return d > 16.0 * DBL_EPSILON * std::max(std::fabs(level), std::fabs(delta));
   }
 
   // Nearest switching level of ANY branch beyond δ in direction s (history uncommitted): no
