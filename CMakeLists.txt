@@ -18,6 +18,7 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+add_subdirectory(python)  # `import ludingcal` (pybind11; LUDINGCAL_PYTHON=AUTO|ON|OFF, docs/python.md)
 
 option(LUDINGCAL_BENCHMARKS "Build the benchmarks in tools/" ON)
 if(LUDINGCAL_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/CMakeLists.txt)

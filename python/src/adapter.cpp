@@ -1,0 +1,105 @@
+#include "adapter.hpp"
+
+#include <stdexcept>
+
+#include "cli/cmd_collide.hpp"
+#include "cli/cmd_curve.hpp"
+#include "cli/cmd_fit.hpp"
+#include "cli/cmd_sweep.hpp"
+#include "cli/cmd_synth.hpp"
+#include "cli/common.hpp"
+#include "cli/fit_report.hpp"
+#include "engine/collide.hpp"
+#include "io/case.hpp"
+#include "io/parameters.hpp"
+#include "io/target.hpp"
+
+namespace luding::python {
+
+using nlohmann::json;
+
+namespace {
+cli::SolverOverrides overrides(const SolverKeywords& k) { return {k.method, k.rel_tol, k.abs_tol}; }
+
+// As the CLI reads a case: the command's needs, then the solver overrides (also echoed).
+io::Case read_case(const json& c, const io::Needs& needs, const SolverKeywords& k) {
+  io::Case out = io::parse_case(c, needs);
+  cli::apply(overrides(k), out);
+  return out;
+}
+}  // namespace
+
+json curve(const json& c, int points, engine::Curve* out) {
+  if (points < 0 || points > 100000)  // the CLI's --points range
+    throw std::invalid_argument("points: must be in [0, 100000], got " + std::to_string(points));
+  return cli::curve_result(io::parse_case(c, io::Needs{.path = true}), points, out);
+}
+
+json collide(const json& c, const SolverKeywords& k, bool trajectory, model::CollisionResult* out) {
+  io::Case cs = read_case(c, io::Needs{.mass = true, .impact = true}, k);
+  cs.solver.record_trajectory = trajectory;
+  return cli::collide_result(cs, out);
+}
+
+json sweep(const json& c, const SolverKeywords& k, unsigned threads, bool events, const Poll& poll,
+           engine::SweepResult* out) {
+  const io::Case cs = read_case(c, io::Needs{.mass = true, .sweep = true}, k);
+  engine::SweepOptions so;
+  so.threads = threads;
+  so.keep_events = events;
+  if (poll) so.progress = [&](std::size_t, std::size_t) { poll(); };
+  return cli::sweep_result(cs, so, out);
+}
+
+json fit(const json& target, const FitKeywords& k, const Poll& poll) {
+  io::Target t = io::parse_target(target);
+  cli::apply(overrides(k.solver), t.c);
+  if (k.algorithm) t.optimizer.algorithm = *k.algorithm;
+  if (k.max_evaluations) {  // the CLI's --max-evaluations range
+    if (*k.max_evaluations < 10 || *k.max_evaluations > 100000000)
+      throw std::invalid_argument("max_evaluations: must be in [10, 100000000], got " +
+                                  std::to_string(*k.max_evaluations));
+    t.optimizer.max_evaluations = *k.max_evaluations;
+  }
+  if (k.seed) t.optimizer.seed = *k.seed;
+  fit::FitOptions fo = cli::fit_options(t.optimizer);
+  if (poll) fo.optimizer.progress = [&](const fit::Progress&) { poll(); };
+  const fit::FitResult r = fit::fit(cli::build_problem(t), fo);
+  return cli::fit_json(t, r, fo.optimizer.max_evaluations, fo.optimizer.seed);
+}
+
+json synth(const json& spec, const std::optional<bool>& noise, const std::optional<unsigned long long>& seed) {
+  return cli::synthesize(spec, noise, seed);
+}
+
+// The rows `ludingcal params` prints, as records.
+json params() {
+  json rows = json::array();
+  for (const auto& p : io::contact_parameters())
+    rows.push_back({{"name", p.name}, {"symbol", p.symbol}, {"unit", p.unit},
+                    {"restriction", p.bound.describe()}, {"doc", p.doc}});
+  return rows;
+}
+
+std::vector<double> restitution(const json& c, const std::vector<double>& velocities, const SolverKeywords& k,
+                                unsigned threads) {
+  const io::Case cs = read_case(c, io::Needs{.mass = true}, k);
+  const std::vector<double> v = io::parse_velocity_list(json(velocities), "velocities");  // the sweep's checks
+  std::vector<double> e(v.size());
+  engine::parallel_for(v.size(), threads, [&](std::size_t i) {
+    model::Scene s = cs.scene;
+    s.approach_speed = v[i];
+    e[i] = engine::collide(cs.law, s, cs.solver).restitution;
+  });
+  return e;
+}
+
+bool export_available() { return false; }
+
+std::string export_text(const json&, const std::string&) {
+  throw std::logic_error("export: this build has no DEM-code export yet (ludingcal export is not in the library)");
+}
+
+std::string version() { return LUDINGCAL_VERSION; }
+
+}  // namespace luding::python

@@ -1,0 +1,83 @@
+"""Long runs release the GIL (another Python thread runs meanwhile) and a signal handler's
+exception (Ctrl-C: KeyboardInterrupt) stops them within a fraction of a second."""
+import os
+import signal
+import threading
+import time
+
+import pytest
+
+from conftest import SOURCE, load
+
+STICKING = SOURCE / "cases" / "sweep-sticking.json"
+NOISY = SOURCE / "cases" / "fit-noisy.json"
+
+
+def long_sweep(count):
+    """The sweep case over `count` velocities with the GSL stepper at a tight tolerance (slow)."""
+    case = load(STICKING)
+    case["sweep"] = {"velocities": {"from": 0.05, "to": 2.0, "count": count}}
+    return case, {"method": "rk8pd", "rel_tol": 1e-12}
+
+
+def test_another_thread_runs_while_a_sweep_computes(lc):
+    case, solver = long_sweep(4000)
+    span = {}
+
+    def run():
+        span["start"] = time.monotonic()
+        lc.sweep(case, threads=1, **solver)
+        span["end"] = time.monotonic()
+
+    worker = threading.Thread(target=run)
+    ticks = []
+    worker.start()
+    while worker.is_alive():
+        time.sleep(0.005)  # needs the GIL to wake up
+        ticks.append(time.monotonic())
+    worker.join()
+    inside = [t for t in ticks if span["start"] < t < span["end"]]
+    duration = span["end"] - span["start"]
+    assert duration > 0.2, "the sweep is too short to show anything; raise its count"
+    # Holding the GIL would leave this thread at most a few wake-ups (at the 5 ms switch interval
+    # only between engine calls, of which there are none); released, it wakes every ~5 ms.
+    assert len(inside) > 0.3 * duration / 0.005
+
+
+class Stop(Exception):
+    pass
+
+
+@pytest.fixture
+def sigint_raises_stop():
+    """SIGINT raises Stop (not KeyboardInterrupt, which would also end pytest if it came late)."""
+    def handler(signum, frame):
+        raise Stop()
+    previous = signal.signal(signal.SIGINT, handler)
+    yield lambda delay: threading.Timer(delay, os.kill, (os.getpid(), signal.SIGINT)).start()
+    signal.signal(signal.SIGINT, previous)
+
+
+def test_ctrl_c_stops_a_long_sweep(lc, sigint_raises_stop):
+    case, solver = long_sweep(200000)  # minutes of work
+    sigint_raises_stop(0.3)
+    start = time.monotonic()
+    with pytest.raises(Stop):
+        lc.sweep(case, **solver)
+    assert time.monotonic() - start < 3.0
+
+
+def test_ctrl_c_stops_a_long_fit(lc, sigint_raises_stop):
+    target = load(NOISY)
+    sigint_raises_stop(0.3)
+    start = time.monotonic()
+    with pytest.raises(Stop):
+        lc.fit(target, max_evaluations=100000000, method="rk8pd", rel_tol=1e-12)
+    assert time.monotonic() - start < 3.0
+
+
+def test_keyboard_interrupt_is_what_ctrl_c_raises(lc):
+    case, solver = long_sweep(200000)
+    threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT)).start()
+    with pytest.raises(KeyboardInterrupt):
+        lc.sweep(case, **solver)
