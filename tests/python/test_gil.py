@@ -21,7 +21,7 @@ def long_sweep(count):
 
 
 def test_another_thread_runs_while_a_sweep_computes(lc):
-    case, solver = long_sweep(4000)
+    case, solver = long_sweep(8000)
     span = {}
 
     def run():
@@ -36,12 +36,14 @@ def test_another_thread_runs_while_a_sweep_computes(lc):
         time.sleep(0.005)  # needs the GIL to wake up
         ticks.append(time.monotonic())
     worker.join()
-    inside = [t for t in ticks if span["start"] < t < span["end"]]
     duration = span["end"] - span["start"]
-    assert duration > 0.2, "the sweep is too short to show anything; raise its count"
-    # Holding the GIL would leave this thread at most a few wake-ups (at the 5 ms switch interval
-    # only between engine calls, of which there are none); released, it wakes every ~5 ms.
-    assert len(inside) > 0.3 * duration / 0.005
+    assert duration > 0.4, "the sweep is too short to show anything; raise its count"
+    # Holding the GIL, the C++ computation would leave this thread no wake-up at all until it
+    # returns (Python hands the GIL over only while running bytecode, i.e. during the short
+    # conversions at the start and the end); released, it wakes every ~5 ms (fewer on a loaded
+    # machine, so the bound is loose). Counted: wake-ups in the middle half of the sweep.
+    middle = [t for t in ticks if span["start"] + duration / 4 < t < span["end"] - duration / 4]
+    assert len(middle) >= 5, (len(middle), duration)
 
 
 class Stop(Exception):
