@@ -57,4 +57,10 @@ if(BUILD_TESTING)
   set_tests_properties(python_pytest PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;LUDINGCAL_BIN=$<TARGET_FILE:ludingcal>;LUDINGCAL_SOURCE=${PROJECT_SOURCE_DIR}"
     TIMEOUT 600)
+  # The example script, as a user runs it (matplotlib; writes its plot into the build tree).
+  add_test(NAME python_example
+           COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/fit_from_csv.py
+                   --plot ${CMAKE_CURRENT_BINARY_DIR}/fit_e_of_v.png)
+  set_tests_properties(python_example PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python"
+                       PASS_REGULAR_EXPRESSION "fit converged" TIMEOUT 300)
 endif()

@@ -1,17 +1,19 @@
 #!/usr/bin/env python3
 """Calibrate the Luding contact law to a measured restitution curve e(v), from Python.
 
-Reads a CSV of measured e(v) (columns velocity, e, sigma; '#' lines are comments), fits kp, kc
-and phi_f with k1 fixed (docs/fit.md: restitution alone does not fix the stiffness scale), plots
-the data against the fitted model and prints the fitted contact for one DEM code.
+Reads a CSV of measured e(v) (columns velocity, e, sigma; '#' lines are comments), fits kp and kc
+with k1 and phi_f fixed, plots the data against the fitted model and prints the fitted contact
+for one DEM code. Restitution below v* alone fixes only a combination of kp and phi_f (the fit
+says so in a warning when both are free): phi_f is taken as known here, as k1 is.
 
     PYTHONPATH=build/python python3 python/examples/fit_from_csv.py \
         [python/examples/restitution.csv] [--plot fit_e_of_v.png] [--code yade]
 
 The bundled CSV is synthetic (cases/fit-noisy.json, truth kp/k1 = 5, kc/k1 = 0.5, phi_f = 0.1),
-so the fit should land within its uncertainties of those numbers.
+so the fit should land within its uncertainties of kp = 5000 N/m and kc = 500 N/m.
 """
 import argparse
+import csv
 import pathlib
 import sys
 import warnings
@@ -22,22 +24,25 @@ import ludingcal
 
 HERE = pathlib.Path(__file__).resolve().parent
 
-# The particles of the measurement: two 1 mm spheres of density 2000 kg/m^3, k1 known from the
-# elastic modulus or from a force-displacement test (here the synthetic data's true value).
+# The particles of the measurement: two 1 mm spheres of density 2000 kg/m^3; k1 (from the elastic
+# modulus or a force-displacement test) and phi_f taken as known (the synthetic data's truth).
 PAIR = [{"radius": 1e-3, "density": 2000}, {"radius": 1e-3, "density": 2000}]
-K1 = 1000.0  # N/m
+K1 = 1000.0   # N/m, elasticStiffness
+PHI_F = 0.1   # coefficientPlasticityDepth
 
 
 def read_measurements(path):
-    data = np.genfromtxt(path, delimiter=",", names=True, comments="#")
-    return data["velocity"], data["e"], data["sigma"]
+    with open(path) as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    return tuple(np.array([float(r[k]) for r in rows]) for k in ("velocity", "e", "sigma"))
 
 
 def target_document(v, e, sigma):
     """The TARGET document `ludingcal fit` reads (docs/cli.md), built from the arrays."""
     return {
-        "case": {"bodies": PAIR, "contact": {"elasticStiffness": K1, "contact_distance_factor": 1.0}},
-        "free": {"kp": [1.01 * K1, 100 * K1], "kc": [0.0, 10 * K1], "phi_f": [1e-3, 0.5]},
+        "case": {"bodies": PAIR, "contact": {"elasticStiffness": K1, "coefficientPlasticityDepth": PHI_F,
+                                             "contact_distance_factor": 1.0}},
+        "free": {"kp": [1.01 * K1, 100 * K1], "kc": [0.0, 10 * K1]},
         "targets": {"restitution": [{"velocity": float(a), "value": float(b), "sigma": float(s)}
                                     for a, b, s in zip(v, e, sigma)]},
         "optimizer": {"seed": 1},

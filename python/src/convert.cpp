@@ -99,29 +99,47 @@ json to_json(py::handle value, const std::string& path) {
   return convert(value, &root, 0);
 }
 
-py::object to_python(const json& v) {
+namespace {
+// The C API directly (new references, checked): a result has ~100 values and collide() is
+// called in Python loops, so the wrappers' extra reference counting shows.
+PyObject* checked(PyObject* o) {
+  if (!o) throw py::error_already_set();
+  return o;
+}
+
+PyObject* build(const json& v) {
   switch (v.type()) {
-    case json::value_t::null: return py::none();
-    case json::value_t::boolean: return py::bool_(v.get<bool>());
-    case json::value_t::number_integer: return py::int_(v.get<long long>());
-    case json::value_t::number_unsigned: return py::int_(v.get<unsigned long long>());
+    case json::value_t::null: Py_RETURN_NONE;
+    case json::value_t::boolean: return PyBool_FromLong(v.get<bool>());
+    case json::value_t::number_integer: return checked(PyLong_FromLongLong(v.get<long long>()));
+    case json::value_t::number_unsigned: return checked(PyLong_FromUnsignedLongLong(v.get<unsigned long long>()));
     case json::value_t::number_float: {
       const double x = v.get<double>();
-      return std::isfinite(x) ? py::object(py::float_(x)) : py::object(py::none());  // dump() writes null
+      if (!std::isfinite(x)) Py_RETURN_NONE;  // dump() writes null
+      return checked(PyFloat_FromDouble(x));
     }
-    case json::value_t::string: return py::str(v.get_ref<const std::string&>());
+    case json::value_t::string: {
+      const auto& s = v.get_ref<const std::string&>();
+      return checked(PyUnicode_FromStringAndSize(s.data(), Py_ssize_t(s.size())));
+    }
     case json::value_t::array: {
-      py::list out(v.size());
-      for (std::size_t i = 0; i < v.size(); ++i) out[i] = to_python(v[i]);
-      return out;
+      py::object out = py::reinterpret_steal<py::object>(checked(PyList_New(Py_ssize_t(v.size()))));
+      for (std::size_t i = 0; i < v.size(); ++i) PyList_SET_ITEM(out.ptr(), Py_ssize_t(i), build(v[i]));
+      return out.release().ptr();
     }
     case json::value_t::object: {
-      py::dict out;
-      for (auto it = v.begin(); it != v.end(); ++it) out[py::str(it.key())] = to_python(it.value());
-      return out;
+      py::object out = py::reinterpret_steal<py::object>(checked(PyDict_New()));
+      for (auto it = v.begin(); it != v.end(); ++it) {
+        const py::object value = py::reinterpret_steal<py::object>(build(it.value()));
+        if (PyDict_SetItemString(out.ptr(), it.key().c_str(), value.ptr()) != 0) throw py::error_already_set();
+      }
+      return out.release().ptr();
     }
-    default: return py::none();  // binary / discarded: never produced by io/
+    default: Py_RETURN_NONE;  // binary / discarded: never produced by io/
   }
 }
+}  // namespace
+
+py::object to_python(const json& v) { return py::reinterpret_steal<py::object>(build(v)); }
 
 }  // namespace luding::python

@@ -127,5 +127,7 @@ PYBIND11_MODULE(_core, m) {
         "Normal restitution at each velocity (NumPy float64 in and out), without JSON results.");
   m.def("export", &lp::bind::export_text, "result_or_case"_a, "code"_a,
         "Ready-to-paste DEM input text for a fit result or a case (ludingcal export).");
+  m.def("_echo", [](py::handle doc) { return lp::to_python(lp::to_json(doc)); },
+        "The document through the JSON conversion and back (tests, benchmarks).");
   m.def("params", [] { return lp::to_python(lp::params()); }, "The contact parameter table (ludingcal params).");
 }

@@ -6,7 +6,7 @@
   2. A Python loop of collide(case) calls (target: 1e4 calls <= 1 s, i.e. <= 50 us of overhead
      per call beyond the collision itself).
 
-    PYTHONPATH=build/python python3 python/bench.py [--bin build/ludingcal] [--count 100000] [--calls 10000]
+    PYTHONPATH=build/python python3 python/benchmarks/bench_module.py [--bin build/ludingcal] [--count 100000] [--calls 10000]
 
 Prints the machine load (uptime) beside the numbers; best of --repeat runs.
 """
@@ -22,7 +22,7 @@ import numpy as np
 
 import ludingcal
 
-ROOT = pathlib.Path(__file__).resolve().parents[1]
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
 def load(name):
@@ -30,12 +30,12 @@ def load(name):
         return json.load(f)
 
 
-def best(repeat, fn):
+def best(repeat, fn, clock=time.perf_counter):
     times = []
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0 = clock()
         fn()
-        times.append(time.perf_counter() - t0)
+        times.append(clock() - t0)
     return min(times)
 
 
@@ -66,13 +66,25 @@ def bench_restitution(exe, count, repeat):
 
 def bench_collide(calls, repeat):
     case = load("collide-adhesive.json")
-    per_call = best(repeat, lambda: [ludingcal.collide(case) for _ in range(calls)]) / calls
+    loop = lambda: [ludingcal.collide(case) for _ in range(calls)]  # noqa: E731
     # The collision alone: the same case through restitution() on one thread, per velocity.
     v = np.full(calls, case["impact"]["velocity"], dtype=float)
-    engine = best(repeat, lambda: ludingcal.restitution(case, v, threads=1)) / calls
-    print(f"collide loop: {calls} calls  {per_call * calls:.3f} s  = {per_call * 1e6:.1f} us/call "
-          f"(collision alone {engine * 1e6:.1f} us, overhead {(per_call - engine) * 1e6:.1f} us; "
-          f"target: {calls} calls <= {calls / 1e4:.1f} s, overhead <= 50 us)")
+    alone = lambda: ludingcal.restitution(case, v, threads=1)  # noqa: E731
+    # Wall time, and CPU time of this (single-threaded) process: on a loaded machine the second
+    # is the better estimate of the wall time on an idle one.
+    for label, clock in (("wall", time.perf_counter), ("cpu", time.process_time)):
+        per_call = best(repeat, loop, clock) / calls
+        engine = best(repeat, alone, clock) / calls
+        print(f"collide loop ({label}): {calls} calls  {per_call * calls:.3f} s  = {per_call * 1e6:.1f} us/call "
+              f"(collision alone {engine * 1e6:.1f} us, overhead {(per_call - engine) * 1e6:.1f} us; "
+              f"target: {calls} calls <= {calls / 1e4:.1f} s, overhead <= 50 us)")
+    # A yardstick of the machine's Python speed: json.loads(json.dumps(result)) of the same result
+    # (~2 kB), ~20 us on an idle x86-64 core; the call costs this many of them.
+    result = ludingcal.collide(case)
+    roundtrip = best(repeat, lambda: [json.loads(json.dumps(result)) for _ in range(1000)], time.process_time) / 1000
+    per_call = best(repeat, loop, time.process_time) / calls
+    print(f"yardstick: json.loads(json.dumps(result)) {roundtrip * 1e6:.1f} us (cpu); "
+          f"a collide() call = {per_call / roundtrip:.2f} of them")
 
 
 def main():
