@@ -1,9 +1,12 @@
 #include "cmd_curve.hpp"
 
 #include <map>
+#include <stdexcept>
+#include <string>
 
 #include "branch_style.hpp"
 #include "io/plot.hpp"
+#include "io/result_stream.hpp"
 #include "io/results.hpp"
 
 namespace luding::cli {
@@ -17,13 +20,37 @@ CLI::App* setup_curve(CLI::App& app, CurveOptions& o) {
   return cmd;
 }
 
-nlohmann::json curve_result(const io::Case& c, int points, engine::Curve* curve_out) {
-  const engine::Curve curve = engine::quasi_static_curve(c.law, c.path, points);
+namespace {
+// Dense points are held in memory (48 bytes each): --points × vertex intervals is capped.
+constexpr std::size_t kMaxCurvePoints = 2000000;
+
+engine::Curve checked_curve(const io::Case& c, int points) {
+  engine::Curve curve = engine::quasi_static_curve(c.law, c.path, 0);
+  if (points <= 0) return curve;
+  const std::size_t intervals = curve.vertices.size() - 1;
+  if (std::size_t(points) * intervals + 1 > kMaxCurvePoints)
+    throw std::invalid_argument("--points: " + std::to_string(points) + " points on each of the " +
+                                std::to_string(intervals) + " vertex intervals exceed the limit of " +
+                                std::to_string(kMaxCurvePoints) + " points; give fewer points or a shorter path");
+  return engine::quasi_static_curve(c.law, c.path, points);
+}
+
+nlohmann::json curve_head(const io::Case& c) {
   nlohmann::json j = result_header("curve", c);
-  j.update(io::curve_json(curve));
   j["derived"] = io::derived_json(c.law, c.pair);
-  if (curve_out) *curve_out = curve;
   return j;
+}
+}  // namespace
+
+// The JSON result, read back from the streamed text (used by `check`).
+nlohmann::json curve_result(const io::Case& c, int points, engine::Curve* curve_out) {
+  const engine::Curve curve = checked_curve(c, points);
+  std::string text;
+  io::Output memory = io::Output::in_memory(text);
+  io::stream_curve(curve, curve_head(c), false, memory);
+  memory.commit();
+  if (curve_out) *curve_out = curve;
+  return nlohmann::json::parse(text);
 }
 
 namespace {
@@ -51,10 +78,11 @@ void plot_curve(const engine::Curve& curve, const std::string& file) {
 int run_curve(const CurveOptions& o) {
   return guarded([&] {
     const io::Case c = io::load_case(o.case_file, io::Needs{.path = true});
-    engine::Curve curve;
-    const nlohmann::json j = curve_result(c, o.points, &curve);
+    io::Output out = open_output(o.out);
+    const engine::Curve curve = checked_curve(c, o.points);
     if (!o.out.plot.empty()) plot_curve(curve, o.out.plot);
-    emit(o.out, o.out.csv ? io::curve_csv(curve) : dump(j));
+    io::stream_curve(curve, curve_head(c), o.out.csv, out);
+    out.commit();
   });
 }
 

@@ -1,9 +1,9 @@
 #include "cmd_sweep.hpp"
 
 #include <algorithm>
-#include <sstream>
 
 #include "io/plot.hpp"
+#include "io/result_stream.hpp"
 #include "io/results.hpp"
 
 namespace luding::cli {
@@ -12,55 +12,45 @@ CLI::App* setup_sweep(CLI::App& app, SweepOptions& o) {
   CLI::App* cmd = app.add_subcommand("sweep", "Collisions over the case's `sweep.velocities`, with sticking windows");
   cmd->add_option("case", o.case_file, "CASE.json")->required()->check(CLI::ExistingFile);
   cmd->add_flag("--events", o.events, "Keep the event list of every point");
-  cmd->add_option("--threads", o.threads, "Worker threads (default: all cores)");
+  cmd->add_option("--threads", o.threads, "Worker threads (default: all cores)")
+      ->check(CLI::Range(0u, engine::kMaxThreads, "at most " + std::to_string(engine::kMaxThreads) + " threads"));
   add_output_options(*cmd, o.out);
   add_solver_options(*cmd, o.solver);
   return cmd;
 }
 
-nlohmann::json sweep_result(const io::Case& c, const engine::SweepOptions& so, engine::SweepResult* out) {
-  engine::SweepResult r = engine::sweep(c.law, c.scene, c.sweep_velocities, c.solver, so);
+namespace {
+// Everything of the result that precedes the points (io/result_stream.hpp streams the rest).
+nlohmann::json sweep_head(const io::Case& c) {
   nlohmann::json j = result_header("sweep", c);
-  j["points"] = nlohmann::json::array();
-  for (std::size_t i = 0; i < r.points.size(); ++i) {
-    nlohmann::json p = io::collision_json(r.points[i], so.keep_events);
-    p["velocity"] = r.velocities[i];
-    j["points"].push_back(p);
-  }
-  j["sticking_windows"] = nlohmann::json::array();
-  for (const auto& w : r.sticking_windows) j["sticking_windows"].push_back({w.first, w.second});
-  j["timing"] = {{"seconds", r.seconds}, {"collisions", r.collisions}};
   j["derived"] = io::derived_json(c.law, c.pair);
-  if (out) *out = std::move(r);
   return j;
+}
+}  // namespace
+
+nlohmann::json sweep_result(const io::Case& c, const engine::SweepOptions& so) {
+  std::string text;
+  io::Output memory = io::Output::in_memory(text);
+  io::stream_sweep({c.law, c.scene, c.sweep_velocities, c.solver, so}, sweep_head(c), false, memory);
+  memory.commit();
+  return nlohmann::json::parse(text);
 }
 
 namespace {
-std::string csv(const engine::SweepResult& r) {
-  std::ostringstream s;
-  s.precision(17);
-  s << "velocity,restitution,stuck,contact_time,max_overlap,max_force,residual_overlap,exit_velocity\n";
-  for (std::size_t i = 0; i < r.points.size(); ++i) {
-    const auto& p = r.points[i];
-    s << r.velocities[i] << ',' << p.restitution << ',' << (p.stuck ? 1 : 0) << ',' << p.contact_time << ','
-      << p.max_overlap << ',' << p.max_force << ',' << p.residual_overlap << ',' << p.exit_velocity << '\n';
-  }
-  return s.str();
-}
-
-void plot_sweep(const engine::SweepResult& r, const std::string& file) {
-  io::Plot e{"normal restitution vs impact velocity", "impact velocity v_0 [m/s]", "restitution e_n", true, false, {}, {}};
+void plot_sweep(const std::vector<double>& v, const std::vector<double>& e,
+                const std::vector<std::pair<double, double>>& windows, const std::string& file) {
+  io::Plot p{"normal restitution vs impact velocity", "impact velocity v_0 [m/s]", "restitution e_n", true, false, {}, {}};
   io::Series line{"e_n", "linespoints pt 7 ps 0.5 lw 2 lc rgb '#1f77b4'", {}};
-  std::vector<std::size_t> order(r.velocities.size());
+  std::vector<std::size_t> order(v.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return r.velocities[a] < r.velocities[b]; });
-  for (auto i : order) line.rows.push_back({r.velocities[i], r.points[i].restitution});
-  e.series.push_back(line);
-  for (const auto& w : r.sticking_windows)
-    e.extra.push_back("set object rect from " + std::to_string(w.first) + ", graph 0 to " + std::to_string(w.second) +
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return v[a] < v[b]; });
+  for (auto i : order) line.rows.push_back({v[i], e[i]});
+  p.series.push_back(line);
+  for (const auto& w : windows)
+    p.extra.push_back("set object rect from " + std::to_string(w.first) + ", graph 0 to " + std::to_string(w.second) +
                       ", graph 1 fc rgb '#d62728' fs transparent solid 0.15 noborder behind");
-  e.extra.push_back("set yrange [0:1.05]");
-  io::render({e}, file);
+  p.extra.push_back("set yrange [0:1.05]");
+  io::render({p}, file);
 }
 }  // namespace
 
@@ -74,10 +64,13 @@ int run_sweep(const SweepOptions& o) {
     so.progress = [&](std::size_t done, std::size_t total) {
       progress(o.out, "sweep: collisions", done, total);
     };
-    engine::SweepResult r;
-    const nlohmann::json j = sweep_result(c, so, &r);
-    if (!o.out.plot.empty()) plot_sweep(r, o.out.plot);
-    emit(o.out, o.out.csv ? csv(r) : dump(j));
+    // Streamed into the output as computed; a file appears (rename) only after the plot.
+    io::Output out = open_output(o.out);
+    std::vector<double> e;
+    const engine::SweepSummary s = io::stream_sweep({c.law, c.scene, c.sweep_velocities, c.solver, so}, sweep_head(c),
+                                                    o.out.csv, out, o.out.plot.empty() ? nullptr : &e);
+    if (!o.out.plot.empty()) plot_sweep(c.sweep_velocities, e, s.sticking_windows, o.out.plot);
+    out.commit();
   });
 }
 

@@ -12,13 +12,14 @@ namespace luding::cli {
 struct SweepOptions {
   std::string case_file;
   bool events = false;
-  unsigned threads = 0;
+  unsigned threads = 0;  // 0: all cores, at most engine::kMaxThreads
   OutputOptions out;
   SolverOverrides solver;
 };
 
 CLI::App* setup_sweep(CLI::App& app, SweepOptions& o);
 int run_sweep(const SweepOptions& o);
-nlohmann::json sweep_result(const io::Case& c, const engine::SweepOptions& so, engine::SweepResult* out = nullptr);
+// The JSON result, read back from the streamed text (used by `check`).
+nlohmann::json sweep_result(const io::Case& c, const engine::SweepOptions& so);
 
 }  // namespace luding::cli

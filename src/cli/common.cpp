@@ -8,9 +8,19 @@
 
 namespace luding::cli {
 
+namespace {
+// Refused before anything is computed (exit 2), not after.
+std::string plot_name_error(const std::string& s) {
+  const auto ends = [&](const char* x) { return s.size() > 4 && s.compare(s.size() - 4, 4, x) == 0; };
+  return ends(".svg") || ends(".png") ? "" : "must end in .svg or .png, got \"" + s + "\"";
+}
+}  // namespace
+
 void add_output_options(CLI::App& app, OutputOptions& o, bool with_csv) {
-  app.add_option("-o,--output", o.output, "Write the result to FILE (atomically) instead of stdout");
-  app.add_option("--plot", o.plot, "Also draw a plot into FILE.svg or FILE.png (needs gnuplot)");
+  app.add_option("-o,--output", o.output, "Write the result to FILE (atomically) instead of stdout")
+      ->check(CLI::Validator([](std::string& s) { return s.empty() ? std::string("empty file name") : ""; }, "FILE"));
+  app.add_option("--plot", o.plot, "Also draw a plot into FILE.svg or FILE.png (needs gnuplot)")
+      ->check(CLI::Validator([](std::string& s) { return plot_name_error(s); }, "FILE.svg|png"));
   if (with_csv) app.add_flag("--csv", o.csv, "Write CSV instead of JSON");
   app.add_flag("-q,--quiet", o.quiet, "No progress output on stderr");
 }
@@ -35,17 +45,21 @@ nlohmann::json result_header(const std::string& command, const io::Case& c) {
 
 std::string dump(const nlohmann::json& j) { return j.dump(2) + "\n"; }
 
+io::Output open_output(const OutputOptions& o) {
+  return o.output.empty() ? io::Output::standard_output() : io::Output(o.output);
+}
+
 void emit(const OutputOptions& o, const std::string& text) {
-  if (o.output.empty()) {
-    std::cout << text << std::flush;
-  } else {
-    io::write_atomic(o.output, text);
-  }
+  io::Output out = open_output(o);
+  out.write(text);
+  out.commit();
 }
 
 int guarded(const std::function<void()>& body) {
   try {
     body();
+    // Whatever a command printed through std::cout must have reached its destination.
+    if (!std::cout.flush()) throw std::runtime_error("cannot write stdout");
     return 0;
   } catch (const io::InputError& e) {
     std::cerr << "ludingcal: error: " << e.what() << "\n";

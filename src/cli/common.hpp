@@ -7,6 +7,7 @@
 #include <string>
 
 #include "io/case.hpp"
+#include "io/output.hpp"
 
 namespace luding::cli {
 
@@ -28,6 +29,8 @@ void apply(const SolverOverrides& o, io::Case& c);
 // Header of every JSON result: tool, version, command, fully resolved configuration.
 nlohmann::json result_header(const std::string& command, const io::Case& c);
 
+// -o FILE (atomic, io/output.hpp) or stdout; commit() it after the result is complete.
+io::Output open_output(const OutputOptions& o);
 // Writes text to -o (atomically) or stdout.
 void emit(const OutputOptions& o, const std::string& text);
 std::string dump(const nlohmann::json& j);

@@ -4,8 +4,10 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "io/cleanup.hpp"
 
 int main(int argc, char** argv) {
+  luding::io::install_output_guards();  // signals, SIGPIPE, closed standard descriptors
   CLI::App app{"ludingcal " LUDINGCAL_VERSION
                " - reference tool for the Luding (2008) adhesive, elasto-plastic, hysteretic normal contact "
                "model: exact force-overlap curves, collisions, sweeps and calibration.",

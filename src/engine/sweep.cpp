@@ -7,9 +7,20 @@
 #include <exception>
 #include <mutex>
 #include <numeric>
+#include <stdexcept>
+#include <string>
+#include <system_error>
 #include <thread>
 
 namespace luding::engine {
+
+unsigned worker_count(unsigned threads, std::size_t n) {
+  if (threads > kMaxThreads)
+    throw std::invalid_argument("threads: " + std::to_string(threads) + " is above the limit of " +
+                                std::to_string(kMaxThreads));
+  if (threads == 0) threads = std::clamp(std::thread::hardware_concurrency(), 1u, kMaxThreads);
+  return unsigned(std::min<std::size_t>(threads, std::max<std::size_t>(n, 1)));
+}
 
 // Indices are handed out in contiguous chunks from one shared counter (one atomic operation per
 // chunk, not per index: an exact collision is ~1 µs, so a contended cache line per index costs a
@@ -17,8 +28,7 @@ namespace luding::engine {
 // after_each runs under the lock only when it is set (a progress callback).
 void parallel_for(std::size_t n, unsigned threads, const std::function<void(std::size_t)>& task,
                   const std::function<void()>& after_each) {
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  threads = unsigned(std::min<std::size_t>(threads, std::max<std::size_t>(n, 1)));
+  threads = worker_count(threads, n);
   const std::size_t chunk = std::clamp<std::size_t>(n / (32 * std::size_t(threads)), 1, 256);
   alignas(64) std::atomic<std::size_t> next{0};  // own cache line: written once per chunk
   alignas(64) std::atomic<bool> stop{false};      // read before every index
@@ -46,7 +56,15 @@ void parallel_for(std::size_t n, unsigned threads, const std::function<void(std:
     }
   };
   std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  pool.reserve(threads - 1);
+  try {
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  } catch (const std::system_error& e) {  // EAGAIN: out of threads or address space
+    stop = true;
+    for (auto& t : pool) t.join();
+    throw std::runtime_error("cannot start worker thread " + std::to_string(pool.size() + 2) + " of " +
+                             std::to_string(threads) + " (" + e.what() + "); use fewer --threads");
+  }
   worker();
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);
@@ -73,18 +91,16 @@ double locate_transition(const model::LawParams& p, const model::Scene& s, const
 }
 }  // namespace
 
-SweepResult sweep(const model::LawParams& p, const model::Scene& base, const std::vector<double>& velocities,
-                  const SolverConfig& c, const SweepOptions& o) {
-  SweepResult r;
-  r.velocities = velocities;
-  r.points.resize(velocities.size());
-  const auto t0 = std::chrono::steady_clock::now();
-  std::atomic<long> count{long(velocities.size())};  // the grid, plus every bisection step below
-  std::size_t done = 0;
-  parallel_for(velocities.size(), o.threads, [&](std::size_t i) {
-    r.points[i] = run(p, base, velocities[i], c, o.keep_events);
-  }, o.progress ? std::function<void()>([&] { o.progress(++done, velocities.size()); }) : std::function<void()>());
-  // Transitions of the stuck flag between neighbours in increasing velocity.
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Windows: runs of stuck points in increasing velocity, bounded by the transitions of the stuck
+// flag between neighbours (located by bisection) or by the ends of the range.
+std::vector<std::pair<double, double>> sticking_windows(const model::LawParams& p, const model::Scene& base,
+                                                        const std::vector<double>& velocities,
+                                                        const std::vector<char>& stuck, const SolverConfig& c,
+                                                        const SweepOptions& o, std::atomic<long>& count) {
   std::vector<std::size_t> order(velocities.size());
   std::iota(order.begin(), order.end(), 0);
   // Serial work limits the 2-core speed-up: a sweep given in increasing order is not sorted again.
@@ -92,23 +108,58 @@ SweepResult sweep(const model::LawParams& p, const model::Scene& base, const std
     std::sort(order.begin(), order.end(), [&](auto a, auto b) { return velocities[a] < velocities[b]; });
   std::vector<std::size_t> edges;  // index k into order: transition between order[k] and order[k+1]
   for (std::size_t k = 0; k + 1 < order.size(); ++k)
-    if (r.points[order[k]].stuck != r.points[order[k + 1]].stuck) edges.push_back(k);
+    if (stuck[order[k]] != stuck[order[k + 1]]) edges.push_back(k);
   std::vector<double> at(edges.size());
   parallel_for(edges.size(), o.threads, [&](std::size_t e) {
     const std::size_t a = order[edges[e]], b = order[edges[e] + 1];
-    at[e] = locate_transition(p, base, c, velocities[a], velocities[b], r.points[a].stuck, o.window_rel_tol, count);
+    at[e] = locate_transition(p, base, c, velocities[a], velocities[b], stuck[a] != 0, o.window_rel_tol, count);
   });
-  // Windows: runs of stuck points, bounded by transitions or by the ends of the range.
-  bool open = !order.empty() && r.points[order.front()].stuck;
+  std::vector<std::pair<double, double>> windows;
+  bool open = !order.empty() && stuck[order.front()];
   double start = open ? velocities[order.front()] : 0.0;
   for (std::size_t e = 0; e < edges.size(); ++e) {
-    if (open) r.sticking_windows.emplace_back(start, at[e]);
+    if (open) windows.emplace_back(start, at[e]);
     else start = at[e];
     open = !open;
   }
-  if (open) r.sticking_windows.emplace_back(start, velocities[order.back()]);
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.collisions = count;
+  if (open) windows.emplace_back(start, velocities[order.back()]);
+  return windows;
+}
+}  // namespace
+
+SweepSummary sweep_blocks(const model::LawParams& p, const model::Scene& base, const std::vector<double>& velocities,
+                          const SolverConfig& c, const SweepOptions& o, const BlockSink& on_block) {
+  const std::size_t n = velocities.size();
+  const unsigned threads = worker_count(o.threads, n);
+  const std::size_t block = kBlockPerThread * threads;
+  std::vector<model::CollisionResult> buffer(std::min(block, n));  // reused: touched once, by block 0
+  std::vector<char> stuck(n);
+  std::atomic<long> count{long(n)};  // the grid, plus every bisection step
+  SweepSummary s;
+  for (std::size_t first = 0; first < n; first += block) {
+    const std::size_t m = std::min(block, n - first);
+    const auto t0 = Clock::now();
+    parallel_for(m, threads, [&](std::size_t i) { buffer[i] = run(p, base, velocities[first + i], c, o.keep_events); });
+    s.seconds += since(t0);
+    for (std::size_t i = 0; i < m; ++i) stuck[first + i] = buffer[i].stuck;
+    on_block(first, std::span<const model::CollisionResult>(buffer.data(), m));
+    if (o.progress) o.progress(first + m, n);
+  }
+  const auto t1 = Clock::now();
+  s.sticking_windows = sticking_windows(p, base, velocities, stuck, c, o, count);
+  s.seconds += since(t1);
+  s.collisions = count;
+  return s;
+}
+
+SweepResult sweep(const model::LawParams& p, const model::Scene& base, const std::vector<double>& velocities,
+                  const SolverConfig& c, const SweepOptions& o) {
+  SweepResult r;
+  r.velocities = velocities;
+  r.points.reserve(velocities.size());
+  static_cast<SweepSummary&>(r) = sweep_blocks(p, base, velocities, c, o, [&](std::size_t, auto block) {
+    r.points.insert(r.points.end(), block.begin(), block.end());
+  });
   return r;
 }
 

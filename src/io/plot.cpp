@@ -1,8 +1,11 @@
 #include "plot.hpp"
 
+#include "error.hpp"
 #include "output.hpp"
 
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -33,7 +36,16 @@ std::string quoted(const std::string& s) {
   return out;
 }
 
-void write_panel(std::ofstream& gp, const Plot& p, const fs::path& dir, std::size_t index) {
+// Every file of the private directory is registered, so a signal can remove them and the directory.
+std::ofstream create(const fs::path& file, std::vector<CleanupEntry>& entries) {
+  entries.emplace_back(file.string(), false);
+  std::ofstream out(file);
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+  return out;
+}
+
+void write_panel(std::ofstream& gp, const Plot& p, const fs::path& dir, std::size_t index,
+                 std::vector<CleanupEntry>& entries) {
   gp << "set title " << quoted(p.title) << "\nset xlabel " << quoted(p.xlabel) << "\nset ylabel "
      << quoted(p.ylabel) << "\n" << (p.logx ? "set logscale x\n" : "unset logscale x\n")
      << (p.logy ? "set logscale y\n" : "unset logscale y\n");
@@ -41,7 +53,7 @@ void write_panel(std::ofstream& gp, const Plot& p, const fs::path& dir, std::siz
   gp << "plot ";
   for (std::size_t s = 0; s < p.series.size(); ++s) {
     const fs::path data = dir / ("p" + std::to_string(index) + "_" + std::to_string(s) + ".dat");
-    std::ofstream d(data);
+    std::ofstream d = create(data, entries);
     d.precision(17);
     for (const auto& row : p.series[s].rows) {
       for (double x : row) d << x << ' ';
@@ -54,34 +66,49 @@ void write_panel(std::ofstream& gp, const Plot& p, const fs::path& dir, std::siz
 }
 }  // namespace
 
+// Data and script go to a private directory (mkdtemp, mode 0700), never to a predictable name in
+// /tmp; gnuplot renders into a temporary made with O_EXCL (mkstemp) next to the target, which is
+// renamed onto it on success. Everything temporary is removed on every path, signals included.
 void render(const std::vector<Plot>& panels, const std::string& file) {
   const std::string term = terminal(file, panels.size());
+  if (check_target(file, "--plot")) throw InputError("--plot", "\"" + file + "\" is a device; give a file name");
   if (!gnuplot_available()) throw std::runtime_error("--plot needs gnuplot (apt-get install gnuplot-nox)");
-  const fs::path dir = fs::temp_directory_path() / ("ludingcal-plot-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  TempDir dir = make_temp_dir((fs::temp_directory_path() / "ludingcal-plot-XXXXXX").string());
+  std::vector<CleanupEntry> entries;
   const fs::path target(file);
-  const fs::path tmp(temp_sibling(file));
-  {
-    std::ofstream gp(dir / "plot.gp");
-    gp << term << "\nset output " << quoted(tmp.string()) << "\nset grid\nset key outside right top\n";
-    if (panels.size() > 1) gp << "set multiplot layout " << panels.size() << ",1\n";
-    for (std::size_t i = 0; i < panels.size(); ++i) write_panel(gp, panels[i], dir, i);
-    if (panels.size() > 1) gp << "unset multiplot\n";
-    gp << "unset output\n";
+  TempFile tmp = make_temp_file((target.parent_path() / ("." + target.filename().string() + ".XXXXXX")).string());
+  ::close(tmp.fd);  // gnuplot opens it by name (it exists: nobody else can create it meanwhile)
+  auto clean = [&] {
+    std::error_code ec;
+    if (!tmp.path.empty()) fs::remove(tmp.path, ec);
+    fs::remove_all(dir.path, ec);
+  };
+  try {
+    {
+      std::ofstream gp = create(fs::path(dir.path) / "plot.gp", entries);
+      gp << term << "\nset output " << quoted(tmp.path) << "\nset grid\nset key outside right top\n";
+      if (panels.size() > 1) gp << "set multiplot layout " << panels.size() << ",1\n";
+      for (std::size_t i = 0; i < panels.size(); ++i) write_panel(gp, panels[i], dir.path, i, entries);
+      if (panels.size() > 1) gp << "unset multiplot\n";
+      gp << "unset output\n";
+      if (!gp.flush()) throw std::runtime_error("cannot write the gnuplot script in " + dir.path);
+    }
+    entries.emplace_back((fs::path(dir.path) / "err.txt").string(), false);
+    const std::string err = (fs::path(dir.path) / "err.txt").string();
+    const int rc = std::system(("gnuplot " + quoted(dir.path + "/plot.gp") + " 2>" + quoted(err)).c_str());
+    std::error_code ec;
+    if (rc != 0 || fs::file_size(tmp.path, ec) == 0) {
+      std::ifstream in(err);
+      throw std::runtime_error("gnuplot failed: " + std::string(std::istreambuf_iterator<char>(in), {}));
+    }
+    if (::rename(tmp.path.c_str(), file.c_str()) != 0)
+      throw std::runtime_error("cannot create " + file + ": " + std::strerror(errno));
+  } catch (...) {
+    clean();
+    throw;
   }
-  const std::string cmd = "gnuplot " + quoted((dir / "plot.gp").string()) + " 2>" + quoted((dir / "err.txt").string());
-  const int rc = std::system(cmd.c_str());
-  std::error_code ec;
-  if (rc != 0 || !fs::exists(tmp)) {
-    std::ifstream err(dir / "err.txt");
-    std::string msg((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
-    fs::remove(tmp, ec);
-    fs::remove_all(dir, ec);
-    throw std::runtime_error("gnuplot failed: " + msg);
-  }
-  fs::rename(tmp, target, ec);
-  fs::remove_all(dir, ec);
-  if (ec) throw std::runtime_error("cannot create " + file + ": " + ec.message());
+  tmp.path.clear();
+  clean();
 }
 
 }  // namespace luding::io

@@ -17,3 +17,7 @@ set_tests_properties(cli/curve_csv PROPERTIES PASS_REGULAR_EXPRESSION "overlap,f
 add_test(NAME cli/params COMMAND ${LUDINGCAL} params)
 set_tests_properties(cli/params PROPERTIES PASS_REGULAR_EXPRESSION "coefficientMaxElasticStiffness")
 add_test(NAME cli/curve_plot COMMAND sh -c "${LUDINGCAL} curve ${PROJECT_SOURCE_DIR}/cases/curve-section5.json --plot curve_plot_test.svg -o curve_plot_test.json && grep -q '<svg' curve_plot_test.svg")
+# Output failures and limits (docs/cli.md "Limits and failures").
+add_test(NAME cli/output_failures COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_failures.sh ${LUDINGCAL} ${PROJECT_SOURCE_DIR}/cases)
+add_test(NAME cli/output_devices COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_devices.sh ${LUDINGCAL} ${PROJECT_SOURCE_DIR}/cases/curve-section5.json)
+set_tests_properties(cli/output_devices PROPERTIES SKIP_RETURN_CODE 77)

@@ -1,0 +1,53 @@
+#pragma once
+// Pretty-printed JSON appended to a string as it is produced, in the layout of nlohmann's
+// dump(2) (two spaces per level, "key": value, empty containers as {} and []), so a result can
+// be written without building its DOM. Keys are written in the order given: callers give them
+// sorted, as nlohmann's std::map-backed objects are, to keep the documents identical.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace luding::io {
+
+class JsonStream {
+ public:
+  // Appends to out; the first value is written at nesting level `depth` (its members one deeper).
+  explicit JsonStream(std::string& out, int depth = 0) : out_(out), depth_(depth) {}
+
+  JsonStream& begin_object() { return open('{'); }
+  JsonStream& end_object() { return close('}'); }
+  JsonStream& begin_array() { return open('['); }
+  JsonStream& end_array() { return close(']'); }
+  JsonStream& key(std::string_view k);
+
+  JsonStream& number(double x);  // null when not finite
+  JsonStream& integer(long x);
+  JsonStream& boolean(bool b);
+  JsonStream& null();
+  JsonStream& string(std::string_view s);
+  JsonStream& value(const nlohmann::json& v);  // a small block (configuration echo): dumped, re-indented
+
+  // Shorthands for one member.
+  JsonStream& member(std::string_view k, double x) { return key(k).number(x); }
+  JsonStream& member(std::string_view k, long x) { return key(k).integer(x); }
+  JsonStream& member(std::string_view k, bool b) { return key(k).boolean(b); }
+  JsonStream& member(std::string_view k, const char* s) { return key(k).string(s); }
+
+ private:
+  JsonStream& open(char bracket);
+  JsonStream& close(char bracket);
+  void element();  // separator and indentation before an array element or an object key
+  void indent(int level);
+
+  std::string& out_;
+  int depth_;
+  std::vector<bool> empty_;  // per open container: nothing written into it yet
+  bool after_key_ = false;
+};
+
+// Appends the JSON string literal of s (quotes, backslash and control characters escaped as
+// nlohmann does; other bytes as they are).
+void append_json_string(std::string& out, std::string_view s);
+
+}  // namespace luding::io

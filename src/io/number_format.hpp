@@ -1,0 +1,22 @@
+#pragma once
+// Shortest round-trip decimal text of a double (std::to_chars), in the two layouts ludingcal
+// writes: JSON as nlohmann_json prints it (so a streamed result is byte-for-byte the DOM's dump),
+// and CSV as plain shortest text.
+#include <cstddef>
+
+namespace luding::io {
+
+// Large enough for any double in either layout ("-1.2345678901234567e-308" is 24 characters).
+inline constexpr std::size_t kNumberChars = 32;
+
+// nlohmann's layout: fixed point for 1e-5 <= |x| < 1e15 with at least one decimal ("1000.0",
+// "0.001"), otherwise d.ddde±XX ("6.25e-05", "1e+300"); non-finite numbers as null. Returns the end.
+char* json_number(char* out, double x);
+
+// std::to_chars' shortest form ("1000", "6.25e-05"); nan and inf as "nan", "inf", "-inf".
+char* csv_number(char* out, double x);
+
+// Decimal integer.
+char* integer_text(char* out, long x);
+
+}  // namespace luding::io

@@ -1,0 +1,59 @@
+#include "result_stream.hpp"
+
+#include <algorithm>
+
+#include "number_format.hpp"
+
+namespace luding::io {
+
+namespace {
+void write_energy(JsonStream& js, const model::Energy& e) {
+  js.key("energy").begin_object().member("friction", e.friction).member("impact", e.impact).member("left", e.left);
+  js.member("plastic", e.plastic).member("rebound", e.rebound).member("viscous", e.viscous).end_object();
+}
+
+void write_events(JsonStream& js, const std::vector<model::Event>& events) {
+  js.key("events").begin_array();
+  for (const auto& e : events) {
+    js.begin_object().member("branch", model::branch_name(e.branch)).member("force", e.force);
+    js.member("kind", model::event_name(e.kind)).member("overlap", e.overlap).member("t", e.t).end_object();
+  }
+  js.end_array();
+}
+
+}  // namespace
+
+void write_collision(JsonStream& js, const model::CollisionResult& r, bool with_events, const double* velocity) {
+  js.begin_object();
+  if (r.stuck) {
+    js.key("capture").begin_object();
+    if (r.orbit) js.member("kind", "orbit").member("overlap_high", r.orbit_high).member("overlap_low", r.orbit_low);
+    else js.member("kind", "rest").member("rest_overlap", r.rest_overlap);
+    js.end_object();
+  }
+  js.member("contact_time", r.contact_time);
+  write_energy(js, r.energy);
+  if (with_events) write_events(js, r.events);
+  js.member("exit_velocity", r.exit_velocity).member("max_force", r.max_force).member("max_overlap", r.max_overlap);
+  js.member("residual_overlap", r.residual_overlap).member("restitution", r.restitution);
+  js.member("restitution_tangential", r.restitution_tangential);
+  js.key("solver").begin_object().member("events", r.solver.events).member("method", r.solver.method);
+  js.member("rhs_evaluations", r.solver.rhs_evaluations).member("steps", r.solver.steps).end_object();
+  if (std::isfinite(r.spin_out_i)) js.key("spin_out").begin_array().number(r.spin_out_i).number(r.spin_out_j).end_array();
+  js.member("stuck", r.stuck);
+  if (velocity) js.member("velocity", *velocity);
+  js.end_object();
+}
+
+void append_sweep_csv(std::string& out, double velocity, const model::CollisionResult& r) {
+  char buf[8 * (kNumberChars + 1)];
+  char* p = buf;
+  for (double x : {velocity, r.restitution}) p = csv_number(p, x), *p++ = ',';
+  *p++ = r.stuck ? '1' : '0';
+  for (double x : {r.contact_time, r.max_overlap, r.max_force, r.residual_overlap, r.exit_velocity})
+    *p++ = ',', p = csv_number(p, x);
+  *p++ = '\n';
+  out.append(buf, p);
+}
+
+}  // namespace luding::io

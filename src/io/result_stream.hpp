@@ -1,0 +1,44 @@
+#pragma once
+// Sweep and curve results written to an Output as they are produced (interface.md "Results"):
+// no DOM of the whole result, numbers in shortest round-trip form. The JSON is the document the
+// nlohmann mapping of io/results.hpp would give (same keys, same order, same layout); the CSV
+// has the columns of docs/cli.md.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "engine/curve.hpp"
+#include "engine/sweep.hpp"
+#include "json_stream.hpp"
+#include "model/collision.hpp"
+#include "output.hpp"
+
+namespace luding::io {
+
+// One collision as collision_json (+ "velocity" when given), keys sorted.
+void write_collision(JsonStream& js, const model::CollisionResult& r, bool with_events, const double* velocity);
+
+struct SweepRequest {
+  const model::LawParams& law;
+  const model::Scene& scene;
+  const std::vector<double>& velocities;
+  const engine::SolverConfig& solver;
+  engine::SweepOptions options;
+};
+
+// Runs the sweep block by block and streams it: JSON (`head` holds the members that come before
+// "points": configuration, derived, ludingcal, notes) or CSV. `restitution`, when given, receives
+// e(v) per point (a plot needs it). Memory: one block of results and one byte per point.
+engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& head, bool csv, Output& out,
+                                  std::vector<double>* restitution = nullptr);
+
+// A curve: JSON (head + "points" when dense + "vertices") or CSV (dense points, else vertices).
+void stream_curve(const engine::Curve& c, const nlohmann::json& head, bool csv, Output& out);
+
+// The CSV line of one sweep point: velocity,restitution,stuck,contact_time,max_overlap,max_force,
+// residual_overlap,exit_velocity.
+void append_sweep_csv(std::string& out, double velocity, const model::CollisionResult& r);
+inline constexpr const char* kSweepCsvHeader =
+    "velocity,restitution,stuck,contact_time,max_overlap,max_force,residual_overlap,exit_velocity\n";
+
+}  // namespace luding::io

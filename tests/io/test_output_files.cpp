@@ -1,0 +1,134 @@
+// io::Output (io/output.hpp): atomic replacement through an O_EXCL temporary, device nodes in
+// place, refused targets, write errors, and temporaries removed by SIGTERM (io/cleanup.hpp).
+#include <catch2/catch.hpp>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "engine/sweep.hpp"
+#include "io/cleanup.hpp"
+#include "io/error.hpp"
+#include "io/output.hpp"
+
+using namespace luding;
+namespace fs = std::filesystem;
+
+namespace {
+struct ScratchDir {  // a fresh directory per test, removed afterwards
+  fs::path path;
+  ScratchDir() {
+    std::string p = (fs::temp_directory_path() / "ludingcal-test-output-XXXXXX").string();
+    REQUIRE(::mkdtemp(p.data()));
+    path = p;
+  }
+  ~ScratchDir() { fs::remove_all(path); }
+  std::size_t entries() const { return std::size_t(std::distance(fs::directory_iterator(path), {})); }
+};
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+void write(const fs::path& p, const std::string& s) { std::ofstream(p) << s; }
+}  // namespace
+
+TEST_CASE("commit replaces the target; without commit the target and the directory are untouched", "[output]") {
+  ScratchDir d;
+  const fs::path target = d.path / "out.json";
+  write(target, "old");
+  {
+    io::Output out(target.string());
+    out.write("new");
+    CHECK(d.entries() == 2);  // the target and one hidden temporary
+  }
+  CHECK(read(target) == "old");
+  CHECK(d.entries() == 1);
+  io::Output out(target.string());
+  out.write(std::string(3u << 20, 'x'));  // beyond the buffer: written straight through
+  out.commit();
+  CHECK(fs::file_size(target) == (3u << 20));
+  CHECK(d.entries() == 1);
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  CHECK((fs::status(target).permissions() & fs::perms::all) == fs::perms(0666 & ~mask));
+}
+
+TEST_CASE("a symbolic link as target is replaced, never written through", "[output]") {
+  ScratchDir d;
+  write(d.path / "victim", "precious");
+  fs::create_symlink(d.path / "victim", d.path / "out.json");
+  io::write_atomic((d.path / "out.json").string(), "result");
+  CHECK(read(d.path / "victim") == "precious");
+  CHECK(fs::is_regular_file(fs::symlink_status(d.path / "out.json")));
+  CHECK(read(d.path / "out.json") == "result");
+}
+
+TEST_CASE("non-regular targets are refused with the option named; an empty name too", "[output]") {
+  ScratchDir d;
+  fs::create_directory(d.path / "dir");
+  REQUIRE(::mkfifo((d.path / "fifo").c_str(), 0600) == 0);
+  CHECK_THROWS_WITH(io::Output((d.path / "dir").string()), Catch::Contains("-o: ") && Catch::Contains("a directory"));
+  CHECK_THROWS_WITH(io::Output((d.path / "fifo").string(), "--plot"), Catch::Contains("--plot: ") && Catch::Contains("a FIFO"));
+  CHECK_THROWS_AS(io::Output(""), io::InputError);
+  CHECK(d.entries() == 2);
+}
+
+TEST_CASE("a character device is written in place and stays a device", "[output]") {
+  io::write_atomic("/dev/null", "discarded");
+  CHECK(fs::is_character_file("/dev/null"));
+  if (fs::exists("/dev/full")) {
+    io::Output full("/dev/full");
+    full.write("lost");
+    CHECK_THROWS_WITH(full.commit(), Catch::Contains("cannot write /dev/full"));
+  }
+}
+
+TEST_CASE("SIGTERM while a result is being written removes the temporary", "[output][signal]") {
+  ScratchDir d;
+  const pid_t child = ::fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    io::install_output_guards();
+    io::Output out((d.path / "out.csv").string());
+    out.write("partial");
+    out.flush();
+    ::raise(SIGTERM);
+    ::_exit(0);  // not reached: the handler re-raises with the default action
+  }
+  int status = 0;
+  REQUIRE(::waitpid(child, &status, 0) == child);
+  CHECK(WIFSIGNALED(status));
+  CHECK(WTERMSIG(status) == SIGTERM);
+  CHECK(d.entries() == 0);
+}
+
+TEST_CASE("threads above the cap are refused; a thread that cannot start is an error, not terminate", "[output][threads]") {
+  CHECK_THROWS_WITH(engine::worker_count(engine::kMaxThreads + 1, 1000), Catch::Contains("limit of 256"));
+  CHECK(engine::worker_count(0, 1000) >= 1);
+  const pid_t child = ::fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    // 64 MB of address space beyond what is mapped now: far fewer than 64 thread stacks of 8 MB.
+    std::ifstream statm("/proc/self/statm");
+    long pages = 0;
+    statm >> pages;
+    const rlim_t limit = rlim_t(pages) * rlim_t(::sysconf(_SC_PAGESIZE)) + (64u << 20);
+    const rlimit r{limit, limit};
+    ::setrlimit(RLIMIT_AS, &r);
+    try {
+      engine::parallel_for(1000, 64, [](std::size_t) {});
+      ::_exit(3);  // all 64 started: the limit did not bite (not a failure of the code under test)
+    } catch (const std::runtime_error& e) {
+      ::_exit(std::string(e.what()).find("use fewer --threads") != std::string::npos ? 0 : 1);
+    }
+  }
+  int status = 0;
+  REQUIRE(::waitpid(child, &status, 0) == child);
+  REQUIRE(WIFEXITED(status));  // std::terminate would be SIGABRT
+  CHECK((WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 3));
+}

@@ -1,0 +1,115 @@
+// Streamed results (io/result_stream.hpp) against the nlohmann mapping they replace
+// (io/results.hpp): same document, same layout; numbers in shortest round-trip form.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <random>
+#include <string>
+
+#include "engine/collide.hpp"
+#include "io/json_stream.hpp"
+#include "io/number_format.hpp"
+#include "io/result_stream.hpp"
+#include "io/results.hpp"
+
+using namespace luding;
+using nlohmann::json;
+
+namespace {
+std::string json_text(double x) {
+  char b[io::kNumberChars];
+  return {b, io::json_number(b, x)};
+}
+std::string csv_text(double x) {
+  char b[io::kNumberChars];
+  return {b, io::csv_number(b, x)};
+}
+
+// A result whose numbers nlohmann prints in their shortest form (so the texts must be equal byte
+// for byte) and which has every optional block: capture, events, spin.
+model::CollisionResult every_block(bool orbit) {
+  model::CollisionResult r;
+  r.restitution = 0.0, r.stuck = true, r.contact_time = NAN, r.max_overlap = 6.25e-05, r.max_force = 1000.0;
+  r.residual_overlap = -0.0, r.exit_velocity = 1e-300, r.restitution_tangential = 0.5;
+  r.spin_out_i = -12.5, r.spin_out_j = 3.0, r.orbit = orbit, r.orbit_low = 1e-5, r.orbit_high = 2e-4;
+  r.rest_overlap = 1e15;
+  r.events = {{0.0, model::EventKind::contact_start, model::Branch::loading, 0.0, 0.0},
+              {1.5e-6, model::EventKind::peak, model::Branch::unloading, 1e-4, 0.1}};
+  r.energy = {1e-6, 2.5e-7, 1e-7, 0.0, 0.0, 6.5e-7};
+  r.solver = {"exact", 0, 0, 2};
+  return r;
+}
+}  // namespace
+
+TEST_CASE("json_number lays out as nlohmann does at its fixed/exponent boundaries", "[output]") {
+  // nlohmann: fixed point for 1e-5 <= |x| < 1e15 with ".0" on integers, else d.ddde±XX.
+  for (double x : {0.0, -0.0, 1.0, -2.5, 1000.0, 1e14, 123456789012345.0, 1e15, 1e16, 1e-4, 1e-5, 1.5e-5,
+                   9.99e-6, 0.001, 6.25e-05, 100.5, 5e-324, 1.7976931348623157e308, -1e-300, 0.1, 1.0 / 3.0})
+    CHECK(json_text(x) == json(x).dump());
+  CHECK(json_text(NAN) == "null");
+  CHECK(json_text(INFINITY) == "null");
+}
+
+TEST_CASE("json_number and csv_number round-trip every double and are never longer than nlohmann's", "[output]") {
+  std::mt19937_64 bits(20261217);  // seed: the date of this test
+  long shorter = 0;
+  for (int i = 0; i < 200000; ++i) {
+    std::uint64_t u = bits();
+    double x;
+    std::memcpy(&x, &u, sizeof x);
+    if (!std::isfinite(x)) continue;
+    const std::string ours = json_text(x), theirs = json(x).dump();
+    REQUIRE(std::strtod(ours.c_str(), nullptr) == x);
+    REQUIRE(std::strtod(csv_text(x).c_str(), nullptr) == x);
+    REQUIRE(ours.size() <= theirs.size());  // Grisu2 is not always shortest; to_chars is
+    shorter += ours.size() < theirs.size();
+  }
+  CHECK(shorter < 200000 / 20);  // the layouts agree; only Grisu2's rare longer digit strings differ
+}
+
+TEST_CASE("a streamed collision is collision_json's dump(2), byte for byte", "[output]") {
+  for (bool orbit : {false, true}) {
+    for (bool events : {false, true}) {
+      const model::CollisionResult r = every_block(orbit);
+      json dom = io::collision_json(r, events);
+      dom["velocity"] = 0.25;
+      std::string text;
+      io::JsonStream js(text);
+      const double v = 0.25;
+      io::write_collision(js, r, events, &v);
+      CHECK(text == dom.dump(2));
+    }
+  }
+}
+
+TEST_CASE("streamed collisions of every engine parse to collision_json", "[output]") {
+  model::LawParams p;
+  p.k1 = 1e3, p.kp = 5e3, p.kc = 2e3, p.phi_f = 0.05, p.a12 = 1e-3;  // cases/sweep-sticking.json
+  model::Scene s;
+  s.pair.m_eff = 4.2e-6, s.pair.r_eff = 5e-4;
+  for (const char* method : {"exact", "rk8pd", "verlet"}) {
+    for (double v : {1e-3, 0.1, 3.0}) {
+      s.approach_speed = v;
+      engine::SolverConfig c;
+      c.method = method;
+      const model::CollisionResult r = engine::collide(p, s, c);
+      json dom = io::collision_json(r, true);
+      dom["velocity"] = v;
+      std::string text;
+      io::JsonStream js(text, 2);
+      io::write_collision(js, r, true, &v);
+      CHECK(json::parse(text) == dom);
+    }
+  }
+}
+
+TEST_CASE("JsonStream nests, re-indents dumped blocks and writes empty containers as nlohmann", "[output]") {
+  const json block = {{"a", {1, 2, {{"b", "x\ny\"\x01"}}}}, {"empty", json::object()}, {"none", json::array()}};
+  std::string text;
+  io::JsonStream js(text);
+  js.begin_object().key("block").value(block).key("list").begin_array().begin_array().end_array();
+  js.begin_object().end_object().integer(-7).boolean(false).null().end_array().end_object();
+  const json dom = {{"block", block}, {"list", {json::array(), json::object(), -7, false, nullptr}}};
+  CHECK(text == dom.dump(2));
+}
