@@ -2,41 +2,48 @@
 
 #include "number_format.hpp"
 
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+
 namespace luding::io {
 
-void JsonStream::indent(int level) {
-  static const std::string spaces(256, ' ');
-  for (std::size_t n = 2 * std::size_t(level); n > 0;) {
-    const std::size_t m = std::min(n, spaces.size());
-    out_.append(spaces, 0, m);
-    n -= m;
-  }
-}
+namespace {
+// ",\n" and the indentation of up to 40 levels, appended in one piece.
+constexpr std::string_view kBreak =
+    ",\n                                                                                ";
+}  // namespace
+
+void JsonStream::indent(int level) { out_.append(2 * std::size_t(level), ' '); }
 
 void JsonStream::element() {
   if (after_key_) {
     after_key_ = false;
     return;
   }
-  if (empty_.empty()) return;  // the top value
-  out_ += empty_.back() ? "\n" : ",\n";
-  empty_.back() = false;
-  indent(depth_ + int(empty_.size()));
+  if (open_ == 0) return;  // the top value
+  const std::size_t spaces = 2 * std::size_t(depth_ + open_);
+  const std::size_t skip = empty_[open_ - 1] ? 1 : 0;  // no comma before the first element
+  empty_[open_ - 1] = false;
+  if (spaces + 2 > kBreak.size()) {
+    out_ += kBreak.substr(skip, 2 - skip);
+    return indent(depth_ + open_);
+  }
+  out_.append(kBreak.data() + skip, spaces + 2 - skip);
 }
 
 JsonStream& JsonStream::open(char bracket) {
   element();
   out_ += bracket;
-  empty_.push_back(true);
+  if (open_ == kMaxOpen) throw std::logic_error("JsonStream: more than 32 levels open");
+  empty_[open_++] = true;
   return *this;
 }
 
 JsonStream& JsonStream::close(char bracket) {
-  const bool empty = empty_.back();
-  empty_.pop_back();
-  if (!empty) {
+  if (!empty_[--open_]) {
     out_ += '\n';
-    indent(depth_ + int(empty_.size()));
+    indent(depth_ + open_);
   }
   out_ += bracket;
   return *this;
@@ -44,8 +51,16 @@ JsonStream& JsonStream::close(char bracket) {
 
 JsonStream& JsonStream::key(std::string_view k) {
   element();
-  append_json_string(out_, k);
-  out_ += ": ";
+  char buf[64];
+  if (k.size() + 4 <= sizeof buf) {  // "key": in one append (keys are identifiers: nothing to escape)
+    buf[0] = '"';
+    std::memcpy(buf + 1, k.data(), k.size());
+    std::memcpy(buf + 1 + k.size(), "\": ", 3);
+    out_.append(buf, k.size() + 4);
+  } else {
+    append_json_string(out_, k);
+    out_ += ": ";
+  }
   after_key_ = true;
   return *this;
 }
@@ -89,7 +104,7 @@ JsonStream& JsonStream::value(const nlohmann::json& v) {
   std::size_t from = 0;
   for (std::size_t nl; (nl = text.find('\n', from)) != std::string::npos; from = nl + 1) {
     out_.append(text, from, nl + 1 - from);
-    indent(depth_ + int(empty_.size()));
+    indent(depth_ + open_);
   }
   out_.append(text, from, std::string::npos);
   return *this;
@@ -97,7 +112,13 @@ JsonStream& JsonStream::value(const nlohmann::json& v) {
 
 void append_json_string(std::string& out, std::string_view s) {
   static const char* hex = "0123456789abcdef";
+  const auto plain = [](char c) { return c != '"' && c != '\\' && static_cast<unsigned char>(c) >= 0x20; };
   out += '"';
+  if (std::all_of(s.begin(), s.end(), plain)) {  // keys and names: one append
+    out.append(s);
+    out += '"';
+    return;
+  }
   for (const char c : s) {
     switch (c) {
       case '"': out += "\\\""; break;

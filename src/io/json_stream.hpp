@@ -6,7 +6,6 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
-#include <vector>
 
 namespace luding::io {
 
@@ -19,7 +18,7 @@ class JsonStream {
   JsonStream& end_object() { return close('}'); }
   JsonStream& begin_array() { return open('['); }
   JsonStream& end_array() { return close(']'); }
-  JsonStream& key(std::string_view k);
+  JsonStream& key(std::string_view k);  // an identifier: escaped only when longer than 60 bytes
 
   JsonStream& number(double x);  // null when not finite
   JsonStream& integer(long x);
@@ -40,9 +39,12 @@ class JsonStream {
   void element();  // separator and indentation before an array element or an object key
   void indent(int level);
 
+  static constexpr int kMaxOpen = 32;  // results nest 4 deep; echoed blocks go through value()
+
   std::string& out_;
   int depth_;
-  std::vector<bool> empty_;  // per open container: nothing written into it yet
+  int open_ = 0;              // containers open in this stream
+  bool empty_[kMaxOpen] = {};  // per open container: nothing written into it yet
   bool after_key_ = false;
 };
 

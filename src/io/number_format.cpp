@@ -65,17 +65,21 @@ char* json_number(char* out, double x) {
     std::memcpy(out, "0.0", 3);
     return out + 3;
   }
-  // Shortest scientific form d.ddde±X: its digits and exponent feed the layout.
+  // Shortest scientific form d[.ddd]e±X: its digits (the point removed) and exponent feed the layout.
   char sci[kNumberChars];
   char* const end = std::to_chars(sci, sci + sizeof sci, x, std::chars_format::scientific).ptr;
-  char digits[20];
-  int k = 0;
-  const char* p = sci;
-  for (; p != end && *p != 'e'; ++p)
-    if (*p != '.') digits[k++] = *p;
-  int e = 0;
-  std::from_chars(p + 1 + (p[1] == '+'), end, e);
-  return layout(out, digits, k, e + 1);
+  const char* digits = sci;
+  char* e = sci + 1;
+  if (*e == '.') {  // "d.ddd": move the first digit onto the point, the digits then start at sci + 1
+    sci[1] = sci[0];
+    digits = sci + 1;
+    while (*++e != 'e') {
+    }
+  }
+  int exp = 0;
+  for (const char* p = e + 2; p != end; ++p) exp = 10 * exp + (*p - '0');
+  if (e[1] == '-') exp = -exp;
+  return layout(out, digits, int(e - digits), exp + 1);
 }
 
 char* csv_number(char* out, double x) { return std::to_chars(out, out + kNumberChars, x).ptr; }

@@ -2,9 +2,10 @@
 # Output speed and memory of `sweep` (issue 9 item 5 targets), end to end: process start to
 # file written. Prints one table; record it with the machine load (uptime) in docs/benchmarks.md.
 #   tools/bench/output.sh [LUDINGCAL] [REPEATS]      (default build/ludingcal, best of 3)
-# The case is cases/sweep-sticking.json (exact solver) with its velocity count raised.
+# The case is cases/sweep-sticking.json (exact solver) with its velocity count raised; outputs go
+# to a scratch directory (not /dev/null, so the file system write is counted).
 set -euo pipefail
-bin=${1:-build/ludingcal}
+bin=$(realpath "${1:-build/ludingcal}")
 reps=${2:-3}
 here=$(cd "$(dirname "$0")/../.." && pwd)
 work=$(mktemp -d)
@@ -12,38 +13,37 @@ trap 'rm -rf "$work"' EXIT
 for n in 40000 400000 1000000; do
   sed "s/\"count\": 41/\"count\": $n/" "$here/cases/sweep-sticking.json" > "$work/s$n.json"
 done
-best() {  # best wall time [s] of REPEATS runs of the command
-  local b=1e9 t0 t1 t
-  for _ in $(seq "$reps"); do
-    t0=$(date +%s.%N); "$@" >/dev/null; t1=$(date +%s.%N)
-    t=$(echo "$t1 - $t0" | bc -l); b=$(echo "if ($t < $b) $t else $b" | bc -l)
-  done
-  printf '%.4f' "$b"
-}
-timing() { grep -A2 '"timing"' "$1" | grep -oP '"seconds": \K[0-9.e+-]+'; }
-ratio() { printf '%.2f' "$(echo "$1 / $2" | bc -l)"; }
-echo "load: $(uptime | sed 's/.*load average: //')   cores: $(nproc)   binary: $bin"
-printf '%-52s %12s %12s %8s\n' measurement value reference target
-# 1. 4e4 collisions, all cores: end to end against the run's own timing.seconds.
-"$bin" sweep "$work/s40000.json" -q -o "$work/t.json"
-t=$(timing "$work/t.json")
-w_csv=$(best "$bin" sweep "$work/s40000.json" -q --csv -o "$work/a.csv")
-w_json=$(best "$bin" sweep "$work/s40000.json" -q -o "$work/a.json")
-printf '%-52s %11ss %11ss %8s\n' "sweep 4e4 CSV end to end / timing.seconds" "$w_csv" "$t" "$(ratio "$w_csv" "$t")x<=3"
-printf '%-52s %11ss %11ss %8s\n' "sweep 4e4 JSON end to end / timing.seconds" "$w_json" "$t" "$(ratio "$w_json" "$t")x<=3"
-# 2. One core: collisions per second end to end, CSV (4e5 points + the bisection steps).
-one=(--threads 1)
-command -v taskset >/dev/null && pin=(taskset -c 0) || pin=()
-w1=$(best "${pin[@]}" "$bin" sweep "$work/s400000.json" -q --csv "${one[@]}" -o "$work/b.csv")
-printf '%-52s %12.0f %12s %8s\n' "collisions/s, one core, CSV, 4e5 points" "$(echo "400000 / $w1" | bc -l)" "-" ">=4e5"
-# 3. Peak memory of a 1e6-point sweep to CSV.
-kb=$( { /usr/bin/time -f '%M' "$bin" sweep "$work/s1000000.json" -q --csv -o "$work/c.csv"; } 2>&1 | tail -1)
-printf '%-52s %10.1fMB %12s %8s\n' "peak RSS, 1e6-point sweep to CSV" "$(echo "$kb / 1024" | bc -l)" "-" "<200MB"
-# 4. Two threads against one on 4e5 collisions: end to end (CSV) and compute (timing.seconds).
-w2=$(best "$bin" sweep "$work/s400000.json" -q --csv --threads 2 -o "$work/b.csv")
-printf '%-52s %11ss %11ss %8s\n' "2 threads vs 1, 4e5, CSV end to end" "$w2" "$w1" "$(ratio "$w1" "$w2")x>=1.8"
-"$bin" sweep "$work/s400000.json" -q --threads 1 -o "$work/t1.json"
-"$bin" sweep "$work/s400000.json" -q --threads 2 -o "$work/t2.json"
-t1=$(timing "$work/t1.json"); t2=$(timing "$work/t2.json")
-printf '%-52s %11ss %11ss %8s\n' "2 threads vs 1, 4e5, timing.seconds" "$t2" "$t1" "$(ratio "$t1" "$t2")x>=1.8"
-echo "load: $(uptime | sed 's/.*load average: //')"
+python3 - "$bin" "$work" "$reps" <<'PY'
+import json, os, shutil, subprocess, sys, time
+bin, work, reps = sys.argv[1], sys.argv[2], int(sys.argv[3])
+def case(n): return os.path.join(work, f"s{n}.json")
+def out(name): return os.path.join(work, name)
+def run(args, pin=False):
+    cmd = (["taskset", "-c", "0"] if pin and shutil.which("taskset") else []) + [bin] + args
+    t0 = time.perf_counter()
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    return time.perf_counter() - t0
+def best(args, pin=False): return min(run(args, pin) for _ in range(reps))
+def timing(args):
+    run(args + ["-o", out("t.json")])
+    return json.load(open(out("t.json")))["timing"]["seconds"]
+def row(what, value, ref, verdict): print(f"{what:<46} {value:>12} {ref:>12}   {verdict}")
+print(f"load: {os.getloadavg()}   cores: {os.cpu_count()}   binary: {bin}   best of {reps}")
+row("measurement", "value", "reference", "target")
+t = timing(["sweep", case(40000), "-q"])
+for fmt, extra in (("CSV", ["--csv"]), ("JSON", [])):
+    w = best(["sweep", case(40000), "-q", "-o", out("a")] + extra)
+    row(f"sweep 4e4 {fmt}: end to end / timing.seconds", f"{w:.4f} s", f"{t:.4f} s", f"{w / t:.2f}x (<= 3)")
+w1 = best(["sweep", case(400000), "-q", "--csv", "--threads", "1", "-o", out("b")], pin=True)
+row("one core, CSV, 4e5 points: collisions/s", f"{400000 / w1:.3g}", f"{w1:.3f} s", ">= 4e5")
+peak = subprocess.run(["/usr/bin/time", "-f", "%M", bin, "sweep", case(1000000), "-q", "--csv", "-o", out("c")],
+                      check=True, stderr=subprocess.PIPE, text=True).stderr.split()[-1]  # KB
+row("1e6-point sweep to CSV: peak RSS", f"{int(peak) / 1024:.1f} MB", "", "< 200 MB")
+w2 = best(["sweep", case(400000), "-q", "--csv", "--threads", "2", "-o", out("b")])
+w1u = best(["sweep", case(400000), "-q", "--csv", "--threads", "1", "-o", out("b")])
+row("4e5, CSV end to end: 1 thread / 2 threads", f"{w1u / w2:.2f}x", f"{w2:.3f} s", ">= 1.8")
+t1 = timing(["sweep", case(400000), "-q", "--threads", "1"])
+t2 = timing(["sweep", case(400000), "-q", "--threads", "2"])
+row("4e5, timing.seconds: 1 thread / 2 threads", f"{t1 / t2:.2f}x", f"{t2:.3f} s", ">= 1.8")
+print(f"load: {os.getloadavg()}")
+PY
