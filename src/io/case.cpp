@@ -8,6 +8,7 @@
 #include "contact.hpp"
 #include "error.hpp"
 #include "json_read.hpp"
+#include "limits.hpp"
 #include "parameters.hpp"
 
 namespace luding::io {
@@ -77,7 +78,7 @@ void parse_impact(const json& j, const std::string& path, model::Scene& scene) {
   reject_unknown_keys(j, path, {"velocity", "angle_deg"});
   const auto v = optional_number(j, "velocity", path);
   if (!v) throw InputError(join_path(path, "velocity"), "missing (the normal approach speed, > 0)");
-  scene.approach_speed = check_bound(join_path(path, "velocity"), {0, 1e6, true, false}, *v);
+  scene.approach_speed = limits::velocity(join_path(path, "velocity"), *v);
   scene.angle_deg = check_bound(join_path(path, "angle_deg"), {0, 90, false, true},
                                 optional_number(j, "angle_deg", path).value_or(0.0));
 }
@@ -110,8 +111,10 @@ void check_derived(const Case& c, const Needs& needs, const std::string& path) {
 
 std::vector<double> parse_velocity_list(const json& j, const std::string& path) {
   if (j.is_array()) {
-    std::vector<double> v = parse_path(j, path);
-    for (std::size_t i = 0; i < v.size(); ++i) check_bound(join_path(path, i), {0, 1e6, true, false}, v[i]);
+    if (j.empty()) throw InputError(path, "must be a non-empty array of velocities, got " + show(j));
+    if (j.size() > kMaxPoints) throw InputError(path, "too many velocities (" + std::to_string(j.size()) + " > 1000000)");
+    std::vector<double> v;
+    for (std::size_t i = 0; i < j.size(); ++i) v.push_back(limits::velocity(join_path(path, i), as_number(j[i], join_path(path, i))));
     return v;
   }
   expect_object(j, path);
@@ -119,9 +122,10 @@ std::vector<double> parse_velocity_list(const json& j, const std::string& path) 
   auto need = [&](const char* k) {
     auto x = optional_number(j, k, path);
     if (!x) throw InputError(join_path(path, k), "missing");
-    return check_bound(join_path(path, k), {0, 1e6, true, false}, *x);
+    return *x;
   };
-  const double a = need("from"), b = need("to");
+  const double a = limits::velocity(join_path(path, "from"), need("from"));
+  const double b = limits::velocity(join_path(path, "to"), need("to"));
   const double n = check_bound(join_path(path, "count"), {2, double(kMaxPoints), false, false}, need("count"));
   if (n != std::floor(n)) throw InputError(join_path(path, "count"), "must be an integer, got " + show(j.at("count")));
   const bool log = optional_choice(j, "spacing", path, {"log", "linear"}).value_or("log") == "log";
@@ -136,6 +140,7 @@ std::vector<double> parse_velocity_list(const json& j, const std::string& path) 
 
 Case parse_case(const json& j, const Needs& needs, const std::string& path) {
   expect_object(j, path.empty() ? "(top level)" : path);
+  check_depth(j, path.empty() ? "(top level)" : path);  // a value built in memory, not read by parse_json
   reject_unknown_keys(j, path, {"description", "bodies", "contact", "conventions", "impact", "path", "sweep", "solver"});
   Case c;
   const std::string bp = join_path(path, "bodies");
@@ -168,6 +173,7 @@ Case parse_case(const json& j, const Needs& needs, const std::string& path) {
   }
   c.solver = parse_solver(j.contains("solver") ? j.at("solver") : json(), join_path(path, "solver"));
   check_derived(c, needs, path);
+  limits::check_case(c, path);
   if (c.law.f0 != 0.0 && c.law.delta_c > 0.0)
     c.notes.push_back("non-contact force f0 (1 + δ/δc) is a reconstruction of the manual's lost formula (docs/model.md eq. 8)");
   if (c.law.conv.adhesive_reset == model::AdhesiveReset::fixed_k2)
@@ -178,17 +184,7 @@ Case parse_case(const json& j, const Needs& needs, const std::string& path) {
   return c;
 }
 
-json read_json_file(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError("", "cannot read " + file);
-  std::stringstream buf;
-  buf << in.rdbuf();
-  try {
-    return json::parse(buf.str());
-  } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e999
-    throw InputError("", file + ": invalid JSON: " + e.what());
-  }
-}
+json read_json_file(const std::string& file) { return read_json_bounded(file); }  // io/limits.hpp
 
 Case load_case(const std::string& file, const Needs& needs) {
   try {

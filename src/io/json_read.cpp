@@ -8,17 +8,13 @@
 namespace luding::io {
 
 std::string join_path(const std::string& parent, const std::string& key) {
-  return parent.empty() ? key : parent + "." + key;
+  const std::string k = printable(key, 80);  // a key may hold \u0000, newlines or 1 MB of text
+  return parent.empty() ? k : parent + "." + k;
 }
 std::string join_path(const std::string& parent, std::size_t index) {
   return parent + "[" + std::to_string(index) + "]";
 }
 
-std::string show(const json& value) {
-  std::string s = value.dump();
-  if (s.size() > 60) s = s.substr(0, 57) + "...";
-  return s;
-}
 
 namespace {
 std::size_t edit_distance(const std::string& a, const std::string& b) {
@@ -29,7 +25,8 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
     row[0] = i;
     for (std::size_t j = 1; j <= b.size(); ++j) {
       const std::size_t up = row[j];
-      const bool same = std::tolower(a[i - 1]) == std::tolower(b[j - 1]);
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                        std::tolower(static_cast<unsigned char>(b[j - 1]));
       row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (same ? 0 : 1)});
       diag = up;
     }
@@ -40,6 +37,7 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 
 std::string closest(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;
+  if (word.size() > 64) return best;  // no hint for a huge key: the distance is O(size x candidates)
   std::size_t best_d = std::max<std::size_t>(3, word.size() / 2) + 1;
   for (const auto& c : candidates) {
     const std::size_t d = edit_distance(word, c);
@@ -60,6 +58,13 @@ void reject_unknown_keys(const json& object, const std::string& path,
 
 void expect_object(const json& value, const std::string& path) {
   if (!value.is_object()) throw InputError(path, "must be an object, got " + show(value));
+}
+
+const json& require_string(const json& parent, const std::string& key, const std::string& path) {
+  const std::string p = join_path(path, key);
+  if (!parent.is_object() || !parent.contains(key)) throw InputError(p, "missing (required here)");
+  if (!parent.at(key).is_string()) throw InputError(p, "must be a string, got " + show(parent.at(key)));
+  return parent.at(key);
 }
 
 const json& require_object(const json& parent, const std::string& key, const std::string& path) {

@@ -7,17 +7,28 @@
 #include <string>
 #include <vector>
 
+#include "text.hpp"
+
 namespace luding::io {
 
 using nlohmann::json;
 
 std::string join_path(const std::string& parent, const std::string& key);
 std::string join_path(const std::string& parent, std::size_t index);
-std::string show(const json& value);  // compact JSON text of a value, for messages
+
+// JSON text → value with the input limits of io/limits.hpp: at most kMaxInputBytes, nesting at
+// most kMaxDepth, at most kMaxValues values, and no key twice in one object (nlohmann would keep
+// the last silently). `source` names the input in messages. Throws InputError.
+json parse_json(const std::string& text, const std::string& source);
+// The file's bytes, at most kMaxInputBytes (so /dev/zero or /dev/urandom end quickly), parsed.
+json read_json_bounded(const std::string& file);
+// A value built in memory (not by parse_json) nested deeper than kMaxDepth: InputError at `path`.
+void check_depth(const json& value, const std::string& path);
 
 // Throws InputError on any key of `object` not in `known`, with the closest known key as a hint.
 void reject_unknown_keys(const json& object, const std::string& path,
                          const std::vector<std::string>& known);
+const json& require_string(const json& parent, const std::string& key, const std::string& path);
 const json& require_object(const json& parent, const std::string& key, const std::string& path);
 void expect_object(const json& value, const std::string& path);
 
