@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include "io/error.hpp"
+#include "io/limits.hpp"
 #include "io/output.hpp"
 
 namespace luding::cli {
@@ -23,6 +24,7 @@ void add_solver_options(CLI::App& app, SolverOverrides& o) {
 
 void apply(const SolverOverrides& o, io::Case& c) {
   io::override_solver(c.solver, o.method, o.rel_tol, o.abs_tol);
+  io::limits::check_solver(c, "");  // --method verlet: the step must be stable (io/limits.hpp)
   c.resolved["solver"] = {{"method", c.solver.method}, {"rel_tol", c.solver.rel_tol}, {"abs_tol", c.solver.abs_tol}};
 }
 

@@ -4,6 +4,7 @@
 #include <cfloat>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "error.hpp"
 #include "json_read.hpp"
@@ -57,15 +58,60 @@ void check_collision(const model::LawParams& law, const model::Pair& pair, doubl
   in_window(path, "time scale", 0.5 * (lm - lk), "sqrt(m*/k1)");
 }
 
+double max_damping_ratio() { return 1.0 / std::sqrt(DBL_EPSILON); }
+
+namespace {
+void check_pull_off(const model::LawParams& law, const model::Pair& pair, double v, const std::string& path) {
+  const double kappa = std::fabs(law.f0) / (v * std::sqrt(pair.m_eff * law.k1));
+  if (kappa > kMaxPullOffRatio)
+    throw InputError(path, "pull-off force over the impact force scale |f0| / (v sqrt(m* k1)) = " + number(kappa) +
+                               " exceeds " + number(kMaxPullOffRatio) + ": the f0 well is ~kappa^2 deeper than the "
+                               "impact energy, more than the energy accounts resolve (docs/cli.md \"Limits\")");
+}
+
+void check_damping(const Case& c, const std::string& path) {
+  const std::string p = join_path(path, "contact");
+  const double zeta = c.law.gamma_n / (2.0 * std::sqrt(c.pair.m_eff * c.law.k1));
+  if (zeta > max_damping_ratio())
+    throw InputError(p, "damping ratio gamma_n / (2 sqrt(m* k1)) = " + number(zeta) + " exceeds 1/sqrt(eps) = " +
+                            number(max_damping_ratio()) + " (docs/cli.md \"Limits\")");
+  const model::Tangential& t = c.scene.tangential;
+  if (c.scene.head_on() || !(t.gamma_t > 0.0)) return;
+  const double zeta_t = t.gamma_t / (2.0 * std::sqrt(t.m_t * t.k_t));
+  if (zeta_t > kMaxTangentialDampingRatio)
+    throw InputError(p, "oblique impact: tangential damping ratio gamma_t / (2 sqrt(m_t k_t)) = " + number(zeta_t) +
+                            " exceeds " + number(kMaxTangentialDampingRatio) + " (docs/cli.md \"Limits\")");
+}
+}  // namespace
+
+void check_solver(const Case& c, const std::string& path) {
+  if (c.solver.method != "verlet" || !(c.pair.m_eff > 0.0)) return;
+  const double w = std::sqrt(c.law.kp / c.pair.m_eff);
+  const double zeta = c.law.gamma_n / (2.0 * std::sqrt(c.pair.m_eff * c.law.kp));
+  const double limit = 2.0 * (std::sqrt(1.0 + zeta * zeta) - zeta) / w;  // largest stable dt
+  const double dt = c.solver.dt > 0.0 ? c.solver.dt : M_PI / (w * c.solver.steps_per_period);
+  if (dt < limit) return;
+  throw InputError(join_path(path, c.solver.dt > 0.0 ? "solver.dt" : "solver.steps_per_period"),
+                   "verlet step dt = " + number(dt) + " s is not below its stability limit 2 (sqrt(1 + zeta^2) - "
+                   "zeta) / sqrt(kp/m*) = " + number(limit) + " s (docs/cli.md \"Limits\")");
+}
+
 void check_case(const Case& c, const std::string& path) {
   check_law(c.law, join_path(path, "contact"));
   if (!(std::isfinite(c.pair.m_eff) && c.pair.m_eff > 0.0)) return;  // curve: no inertia, no collision
-  if (c.scene.approach_speed > 0.0)
-    check_collision(c.law, c.pair, c.scene.approach_speed, join_path(path, "impact.velocity"));
-  if (c.sweep_velocities.empty()) return;
-  const auto [lo, hi] = std::minmax_element(c.sweep_velocities.begin(), c.sweep_velocities.end());
-  check_collision(c.law, c.pair, *lo, join_path(path, "sweep.velocities (slowest)"));
-  check_collision(c.law, c.pair, *hi, join_path(path, "sweep.velocities (fastest)"));
+  check_damping(c, path);
+  check_solver(c, path);
+  std::vector<std::pair<double, std::string>> speeds;
+  if (c.scene.approach_speed > 0.0) speeds.emplace_back(c.scene.approach_speed, join_path(path, "impact.velocity"));
+  if (!c.sweep_velocities.empty()) {
+    const auto [lo, hi] = std::minmax_element(c.sweep_velocities.begin(), c.sweep_velocities.end());
+    speeds.emplace_back(*lo, join_path(path, "sweep.velocities (slowest)"));
+    speeds.emplace_back(*hi, join_path(path, "sweep.velocities (fastest)"));
+  }
+  for (const auto& [v, p] : speeds) {
+    check_collision(c.law, c.pair, v, p);
+    check_pull_off(c.law, c.pair, v, p);
+  }
 }
 
 }  // namespace luding::io::limits

@@ -32,6 +32,19 @@ void check_law(const model::LawParams& law, const std::string& contact_path);
 // scale v √(m*/k1), force scale v √(m* k1), time scale √(m*/k1) all inside the window.
 void check_collision(const model::LawParams& law, const model::Pair& pair, double v, const std::string& path);
 
+// Damping ratio ζ = γn / (2 √(m* k1)) at most 1/√ε ≈ 6.7e7: beyond it the fast transient m*/γn
+// and the slow creep γn/k1 differ by ζ² > 1/ε, more than one double time variable resolves.
+double max_damping_ratio();
+// Oblique impacts: tangential damping ratio γt / (2 √(m_t k_t)) at most 1e3 (measured: the
+// tangential accounts of integrate/tangential drift past 1e-9 of the impact energy near 1e4).
+inline constexpr double kMaxTangentialDampingRatio = 1e3;
+// Pull-off force over the impact force scale, κ = |f0| / (v √(m* k1)), at most 1e4: the well
+// depth then exceeds the impact energy by ~κ², and the accounts cancel terms that large.
+inline constexpr double kMaxPullOffRatio = 1e4;
+// Verlet (solver.method "verlet"): the step must be stable on the stiffest line kp with the
+// dashpot, dt √(kp/m*) < 2 (√(1 + ζp²) − ζp), ζp = γn / (2 √(m* kp)); else the scheme diverges.
+void check_solver(const Case& c, const std::string& path);
+
 // All of the above for a parsed case: its law, and when the mass is known its impact and the
 // slowest and fastest sweep velocity (every scale is monotone in v). `path` is the case's path.
 void check_case(const Case& c, const std::string& path);
