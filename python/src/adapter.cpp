@@ -8,6 +8,7 @@
 #include "cli/cmd_sweep.hpp"
 #include "cli/cmd_synth.hpp"
 #include "cli/common.hpp"
+#include "engine/sweep.hpp"
 #include "cli/fit_report.hpp"
 #include "engine/collide.hpp"
 #include "io/case.hpp"
@@ -41,14 +42,13 @@ json collide(const json& c, const SolverKeywords& k, bool trajectory, model::Col
   return cli::collide_result(cs, out);
 }
 
-json sweep(const json& c, const SolverKeywords& k, unsigned threads, bool events, const Poll& poll,
-           engine::SweepResult* out) {
+json sweep(const json& c, const SolverKeywords& k, unsigned threads, bool events, const Poll& poll) {
   const io::Case cs = read_case(c, io::Needs{.mass = true, .sweep = true}, k);
   engine::SweepOptions so;
   so.threads = threads;
   so.keep_events = events;
-  if (poll) so.progress = [&](std::size_t, std::size_t) { poll(); };
-  return cli::sweep_result(cs, so, out);
+  if (poll) so.progress = [&](std::size_t, std::size_t) { poll(); };  // after each block of points
+  return cli::sweep_result(cs, so);
 }
 
 json fit(const json& target, const FitKeywords& k, const Poll& poll) {

@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "engine/curve.hpp"
-#include "engine/sweep.hpp"
 #include "model/collision.hpp"
 
 namespace luding::python {
@@ -33,8 +32,7 @@ using Poll = std::function<void()>;
 
 nlohmann::json curve(const nlohmann::json& c, int points, engine::Curve* out);
 nlohmann::json collide(const nlohmann::json& c, const SolverKeywords& k, bool trajectory, model::CollisionResult* out);
-nlohmann::json sweep(const nlohmann::json& c, const SolverKeywords& k, unsigned threads, bool events, const Poll& poll,
-                     engine::SweepResult* out);
+nlohmann::json sweep(const nlohmann::json& c, const SolverKeywords& k, unsigned threads, bool events, const Poll& poll);
 nlohmann::json fit(const nlohmann::json& target, const FitKeywords& k, const Poll& poll);
 nlohmann::json synth(const nlohmann::json& spec, const std::optional<bool>& noise,
                      const std::optional<unsigned long long>& seed);

@@ -2,6 +2,8 @@
 
 #include <pybind11/numpy.h>
 
+#include <cmath>
+
 namespace py = pybind11;
 using namespace pybind11::literals;
 
@@ -46,20 +48,23 @@ py::dict curve_arrays(const engine::Curve& c) {
   return d;
 }
 
-py::dict sweep_arrays(const engine::SweepResult& r) {
-  using C = model::CollisionResult;
-  const auto& p = r.points;
+py::dict sweep_arrays(const nlohmann::json& doc) {
+  const nlohmann::json& p = doc.at("points");
+  auto number = [&](const char* key) {  // null (a stuck point's contact_time) → NaN
+    py::array_t<double> a(py::ssize_t(p.size()));
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const auto& x = p[i].at(key);
+      a.mutable_data()[i] = x.is_null() ? NAN : x.get<double>();
+    }
+    return a;
+  };
   py::dict d;
-  d["velocity"] = py::array_t<double>(py::ssize_t(r.velocities.size()), r.velocities.data());
-  d["restitution"] = column(p, [](const C& x) { return x.restitution; });
+  for (const char* key : {"velocity", "restitution"}) d[key] = number(key);
   py::array_t<bool> stuck(py::ssize_t(p.size()));
-  for (std::size_t i = 0; i < p.size(); ++i) stuck.mutable_data()[i] = p[i].stuck;
+  for (std::size_t i = 0; i < p.size(); ++i) stuck.mutable_data()[i] = p[i].at("stuck").get<bool>();
   d["stuck"] = stuck;
-  d["contact_time"] = column(p, [](const C& x) { return x.contact_time; });
-  d["max_overlap"] = column(p, [](const C& x) { return x.max_overlap; });
-  d["max_force"] = column(p, [](const C& x) { return x.max_force; });
-  d["residual_overlap"] = column(p, [](const C& x) { return x.residual_overlap; });
-  d["exit_velocity"] = column(p, [](const C& x) { return x.exit_velocity; });
+  for (const char* key : {"contact_time", "max_overlap", "max_force", "residual_overlap", "exit_velocity"})
+    d[key] = number(key);
   return d;
 }
 

@@ -4,7 +4,7 @@
 #include <pybind11/pybind11.h>
 
 #include "engine/curve.hpp"
-#include "engine/sweep.hpp"
+#include <nlohmann/json.hpp>
 #include "model/collision.hpp"
 
 namespace luding::python {
@@ -12,8 +12,8 @@ namespace luding::python {
 // {"vertices": {overlap, force, f_hys, delta_max, branch, kind}, "points": {overlap, force, f_hys, branch}}
 pybind11::dict curve_arrays(const engine::Curve& c);
 // {velocity, restitution, stuck, contact_time (NaN when stuck), max_overlap, max_force,
-//  residual_overlap, exit_velocity}: the columns of `sweep --csv`, in the points' order.
-pybind11::dict sweep_arrays(const engine::SweepResult& r);
+//  residual_overlap, exit_velocity}: the columns of `sweep --csv`, from the document's points.
+pybind11::dict sweep_arrays(const nlohmann::json& doc);
 // {"trajectory": {t, overlap, rate, force, branch}}: the columns of `collide --csv`.
 pybind11::dict collision_arrays(const model::CollisionResult& r);
 

@@ -57,12 +57,11 @@ py::dict sweep(py::handle c, std::optional<long> threads, bool events, Opt metho
   const Document d = document(c);
   const SolverKeywords k{method, rel_tol, abs_tol};
   const unsigned n = thread_count(threads);
-  engine::SweepResult out;
   Interrupt stop;
   const nlohmann::json doc = stop.run([&] {
-    return d.guard([&] { return python::sweep(d.json, k, n, events, [&] { stop.poll(); }, &out); });
+    return d.guard([&] { return python::sweep(d.json, k, n, events, [&] { stop.poll(); }); });
   });
-  return with_arrays(doc, sweep_arrays(out));
+  return with_arrays(doc, sweep_arrays(doc));
 }
 
 py::dict fit(py::handle target, Opt method, OptD rel_tol, OptD abs_tol, Opt algorithm,

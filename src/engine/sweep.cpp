@@ -43,14 +43,14 @@ void parallel_for(std::size_t n, unsigned threads, const std::function<void(std:
       for (std::size_t i = begin; i < end && !stop.load(std::memory_order_relaxed); ++i) {
         try {
           task(i);
-          if (report) {  // may throw too (an interrupt from the Python module): stops the run alike
-            std::lock_guard<std::mutex> g(lock);
-            after_each();
-          }
         } catch (...) {
           std::lock_guard<std::mutex> g(lock);
           if (!error) error = std::current_exception();
           stop = true;  // stop handing out work
+        }
+        if (report) {
+          std::lock_guard<std::mutex> g(lock);
+          after_each();
         }
       }
     }

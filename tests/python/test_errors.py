@@ -141,12 +141,16 @@ def test_keyword_ranges_are_the_cli_ranges(lc):
         lc.fit(load(SOURCE / "cases" / "fit-noisy.json"), max_evaluations=5)
 
 
-def test_restitution_velocities_are_checked_like_a_sweep(lc):
+def test_restitution_velocities_are_checked_like_a_sweep(cli, lc, tmp_path):
     case = load(ADHESIVE)
     with pytest.raises(lc.InputError, match=r"^velocities\[1\]: must be finite, got nan"):
         lc.restitution(case, [0.5, math.nan])
-    with pytest.raises(lc.InputError, match=r"^velocities\[0\]: must be > 0, got -0.5"):
-        lc.restitution(case, [-0.5])
+    swept = dict(case, sweep={"velocities": [0.5, -0.5]})
+    (tmp_path / "case.json").write_text(json.dumps(swept))
+    expected = cli.error("sweep", tmp_path / "case.json")  # sweep.velocities[1]: ... (in FILE)
+    with pytest.raises(lc.InputError) as e:
+        lc.restitution(case, [0.5, -0.5])
+    assert "sweep." + str(e.value) + f" (in {tmp_path / 'case.json'})" == expected
     with pytest.raises(ValueError, match="velocities: must be one-dimensional"):
         lc.restitution(case, np.ones((2, 2)))
 

@@ -65,7 +65,7 @@ def test_ctrl_c_stops_a_long_sweep(lc, sigint_raises_stop):
     sigint_raises_stop(0.3)
     start = time.monotonic()
     with pytest.raises(Stop):
-        lc.sweep(case, **solver)
+        lc.sweep(case, threads=1, **solver)  # one thread: blocks of 4096 points, the poll points
     assert time.monotonic() - start < 3.0
 
 
@@ -82,4 +82,4 @@ def test_keyboard_interrupt_is_what_ctrl_c_raises(lc):
     case, solver = long_sweep(200000)
     threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT)).start()
     with pytest.raises(KeyboardInterrupt):
-        lc.sweep(case, **solver)
+        lc.sweep(case, threads=1, **solver)
