@@ -11,10 +11,7 @@ CLI::App* setup_params(CLI::App& app) {
 }
 
 int run_params() {
-  std::cout << "| contact key | symbol | unit | restriction | meaning |\n|---|---|---|---|---|\n";
-  for (const auto& p : io::contact_parameters())
-    std::cout << "| " << p.name << " | " << (*p.symbol ? p.symbol : "") << " | " << p.unit << " | "
-              << p.bound.describe() << " | " << p.doc << " |\n";
+  std::cout << io::parameters_markdown();
   return 0;
 }
 

@@ -26,7 +26,7 @@ CLI::App* setup_synth(CLI::App& app, SynthOptions& o) {
 
 namespace {
 
-const io::Bound kPositive{0, 1e308, true, false};
+const io::Bound kPositive = io::Bound::open_closed(0, 1e308);
 
 // sigma (absolute) or relative_sigma (× |exact value|), exactly one.
 struct Sigma {

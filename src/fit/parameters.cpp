@@ -6,42 +6,34 @@
 
 namespace luding::fit {
 
-const char* param_symbol(Param p) {
-  switch (p) {
-    case Param::k1: return "k1";
-    case Param::kp: return "kp";
-    case Param::kc: return "kc";
-    case Param::phi_f: return "phi_f";
-    case Param::f0: return "f0";
-  }
-  return "k1";
+const std::vector<Param>& fittable() {
+  static const std::vector<Param> all = [] {
+    std::vector<Param> v;
+    for (std::size_t i = 0; i < model::kParameterCount; ++i)
+      if (model::kParameters[i].free == model::Free::yes) v.emplace_back(i);
+    return v;
+  }();
+  return all;
 }
 
+const char* param_symbol(Param p) { return p.spec().symbol; }
+
 std::optional<Param> param_from_symbol(std::string_view s) {
-  for (Param p : {Param::k1, Param::kp, Param::kc, Param::phi_f, Param::f0})
-    if (s == param_symbol(p)) return p;
+  for (Param p : fittable())
+    if (s == p.spec().symbol || s == p.spec().name) return p;
   return std::nullopt;
 }
 
+// A parameter that is not a LawParams field (e) has no value of its own in the law: the fit sets
+// it through Problem::derive, so get/set refuse it until its row is made Free::yes with a rule here.
 double get(const model::LawParams& law, Param p) {
-  switch (p) {
-    case Param::k1: return law.k1;
-    case Param::kp: return law.kp;
-    case Param::kc: return law.kc;
-    case Param::phi_f: return law.phi_f;
-    case Param::f0: return law.f0;
-  }
-  return NAN;
+  if (!p.spec().field) throw std::logic_error(std::string("fit: cannot read ") + param_symbol(p) + " from the law");
+  return law.*(p.spec().field);
 }
 
 void set(model::LawParams& law, Param p, double value) {
-  switch (p) {
-    case Param::k1: law.k1 = value; break;
-    case Param::kp: law.kp = value; break;
-    case Param::kc: law.kc = value; break;
-    case Param::phi_f: law.phi_f = value; break;
-    case Param::f0: law.f0 = value; break;
-  }
+  if (!p.spec().field) throw std::logic_error(std::string("fit: cannot set ") + param_symbol(p) + " in the law");
+  law.*(p.spec().field) = value;
 }
 
 const char* scale_name(Scale s) {
@@ -59,6 +51,22 @@ Scale default_scale(double lo, double hi) {
   return Scale::linear;
 }
 
+Scale default_scale(Param p, double lo, double hi) {
+  return p.spec().scale == model::FitScale::linear ? Scale::linear : default_scale(lo, hi);
+}
+
+namespace {
+// "lower bound must be > 0" / "upper bound must be <= 0" from the table's fit domain, or "".
+std::string outside_domain(const FreeParameter& f) {
+  const model::Domain& d = f.param.spec().fit_domain;
+  std::ostringstream m;
+  m.precision(17);
+  if (!(d.lo_open ? f.lo > d.lo : f.lo >= d.lo)) m << "lower bound must be " << (d.lo_open ? "> " : ">= ") << d.lo << ", got " << f.lo;
+  else if (!(d.hi_open ? f.hi < d.hi : f.hi <= d.hi)) m << "upper bound must be " << (d.hi_open ? "< " : "<= ") << d.hi << ", got " << f.hi;
+  return m.str();
+}
+}  // namespace
+
 void validate_bounds(const FreeParameter& f) {
   std::ostringstream msg;
   msg.precision(17);
@@ -67,10 +75,8 @@ void validate_bounds(const FreeParameter& f) {
     msg << "bounds must be finite with lo < hi, got [" << f.lo << ", " << f.hi << "]";
     throw std::invalid_argument(msg.str());
   }
-  const bool positive = f.param == Param::k1 || f.param == Param::kp || f.param == Param::phi_f;
-  if (positive && !(f.lo > 0.0)) msg << "lower bound must be > 0, got " << f.lo;
-  else if (f.param == Param::kc && f.lo < 0.0) msg << "lower bound must be >= 0, got " << f.lo;
-  else if (f.param == Param::f0 && f.hi > 0.0) msg << "upper bound must be <= 0, got " << f.hi;
+  const std::string domain = outside_domain(f);
+  if (!domain.empty()) msg << domain;
   else if (!std::isnan(f.start) && !(f.start >= f.lo && f.start <= f.hi))
     msg << "start " << f.start << " is outside the bounds [" << f.lo << ", " << f.hi << "]";
   else if (f.scale == Scale::log && !(f.lo > 0.0)) msg << "log scale needs lo > 0, got " << f.lo;
@@ -81,7 +87,7 @@ void validate_bounds(const FreeParameter& f) {
 }
 
 Coordinate::Coordinate(const FreeParameter& f)
-    : param_(f.param), scale_(f.scale.value_or(default_scale(f.lo, f.hi))), lo_(f.lo), hi_(f.hi) {
+    : param_(f.param), scale_(f.scale.value_or(default_scale(f.param, f.lo, f.hi))), lo_(f.lo), hi_(f.hi) {
   validate_bounds(f);
   if (scale_ == Scale::shifted_log) shift_ = shift_fraction * hi_;
   g_lo_ = g(lo_);

@@ -7,14 +7,40 @@
 #include <string>
 #include <string_view>
 
+#include <vector>
+
+#include "model/parameter_table.hpp"
 #include "model/params.hpp"
 
 namespace luding::fit {
 
-// The law parameters a fit may free (model.md §2, in symbols: kp and kc absolute).
-enum class Param { k1, kp, kc, phi_f, f0 };
+// A parameter a fit may free: a row of the parameter table (model/parameter_table.hpp) marked
+// Free::yes. The named constants are for code that treats one parameter specially; everything
+// generic iterates fittable().
+class Param {
+ public:
+  constexpr explicit Param(std::size_t row) : row_(row) {}
+  constexpr std::size_t row() const { return row_; }
+  constexpr explicit operator std::size_t() const { return row_; }  // as the former enum's value
+  const model::ParameterRow& spec() const { return model::kParameters[row_]; }
+  friend constexpr bool operator==(Param, Param) = default;
+  static const Param k1, kp, kc, phi_f, f0, e, gamma_n;
 
-const char* param_symbol(Param p);  // "k1", "kp", "kc", "phi_f", "f0"
+ private:
+  std::size_t row_;
+};
+inline constexpr Param Param::k1{model::row_index("k1")};
+inline constexpr Param Param::kp{model::row_index("kp")};
+inline constexpr Param Param::kc{model::row_index("kc")};
+inline constexpr Param Param::phi_f{model::row_index("phi_f")};
+inline constexpr Param Param::f0{model::row_index("f0")};
+inline constexpr Param Param::e{model::row_index("e")};
+inline constexpr Param Param::gamma_n{model::row_index("gamma_n")};
+
+// The parameters marked Free::yes, in table order (the order of `free` in results).
+const std::vector<Param>& fittable();
+const char* param_symbol(Param p);  // the table's symbol: "k1", "kp", "kc", "phi_f", "f0"
+// A fittable parameter by its symbol or its manual name (coefficientPlasticityDepth → phi_f).
 std::optional<Param> param_from_symbol(std::string_view s);
 double get(const model::LawParams& law, Param p);
 void set(model::LawParams& law, Param p, double value);
@@ -31,9 +57,11 @@ struct FreeParameter {
 
 // log when 0 < lo and hi/lo ≥ 10, shifted_log when lo = 0 and hi > 0, linear otherwise.
 Scale default_scale(double lo, double hi);
+// The table's FitScale of p: linear, or default_scale(lo, hi).
+Scale default_scale(Param p, double lo, double hi);
 
-// Throws std::invalid_argument ("free.kc: ...") when the bounds leave the parameter's domain
-// (k1, kp, φf > 0; kc ≥ 0; f0 ≤ 0) or lo ≥ hi.
+// Throws std::invalid_argument ("free.kc: ...") when the bounds leave the parameter's fit domain
+// (the table's fit_domain: k1, kp, φf > 0; kc ≥ 0; f0 ≤ 0) or lo ≥ hi.
 void validate_bounds(const FreeParameter& f);
 
 // u = (g(x) − g(lo)) / (g(hi) − g(lo)) with g = identity, log, or log(x + s), s = shift_fraction·hi.

@@ -27,16 +27,16 @@ Body parse_body(const json& b, const std::string& path, bool need_mass) {
   } else {
     const auto r = optional_number(b, "radius", path);
     if (!r) throw InputError(join_path(path, "radius"), "missing (every sphere needs a radius)");
-    body.radius = check_bound(join_path(path, "radius"), {1e-12, 1e6, false, false}, *r);
+    body.radius = check_bound(join_path(path, "radius"), Bound::closed(1e-12, 1e6), *r);
     if (auto d = optional_number(b, "density", path))
-      body.density = check_bound(join_path(path, "density"), {1e-6, 1e8, false, false}, *d);
+      body.density = check_bound(join_path(path, "density"), Bound::closed(1e-6, 1e8), *d);
     else if (need_mass)
       throw InputError(join_path(path, "density"), "missing (this command needs the masses)");
   }
   if (auto y = optional_number(b, "youngsModulus", path))
     body.youngs = check_bound(join_path(path, "youngsModulus"), {kMinYoungsSI, 1e15, false, false}, *y);
   if (auto nu = optional_number(b, "poissonsRatio", path))
-    body.poisson = check_bound(join_path(path, "poissonsRatio"), {-1.0, 0.5, true, true}, *nu);
+    body.poisson = check_bound(join_path(path, "poissonsRatio"), Bound::open(-1.0, 0.5), *nu);
   if (std::isnan(body.youngs) != std::isnan(body.poisson))
     throw InputError(join_path(path, std::isnan(body.youngs) ? "youngsModulus" : "poissonsRatio"),
                      "missing (youngsModulus and poissonsRatio go together)");

@@ -39,9 +39,9 @@ engine::SolverConfig parse_solver(const json& j, const std::string& path) {
     method = j.at("method").get<std::string>();
   }
   override_solver(s, method, optional_number(j, "rel_tol", path), optional_number(j, "abs_tol", path));
-  if (auto dt = optional_number(j, "dt", path)) s.dt = check_bound(join_path(path, "dt"), {0, 1e308, true, false}, *dt);
+  if (auto dt = optional_number(j, "dt", path)) s.dt = check_bound(join_path(path, "dt"), Bound::open_closed(0, 1e308), *dt);
   if (auto n = optional_number(j, "steps_per_period", path))
-    s.steps_per_period = check_bound(join_path(path, "steps_per_period"), {1, 1e9, false, false}, *n);
+    s.steps_per_period = check_bound(join_path(path, "steps_per_period"), Bound::closed(1, 1e9), *n);
   return s;
 }
 
@@ -56,8 +56,8 @@ void override_solver(engine::SolverConfig& s, const std::optional<std::string>& 
     }
     s.method = *method;
   }
-  if (rel_tol) s.rel_tol = check_bound("solver.rel_tol", {1e-16, 1, false, true}, *rel_tol);
-  if (abs_tol) s.abs_tol = check_bound("solver.abs_tol", {0, 1, true, true}, *abs_tol);
+  if (rel_tol) s.rel_tol = check_bound("solver.rel_tol", Bound::closed_open(1e-16, 1), *rel_tol);
+  if (abs_tol) s.abs_tol = check_bound("solver.abs_tol", Bound::open(0, 1), *abs_tol);
 }
 
 namespace {
@@ -68,7 +68,7 @@ std::vector<double> parse_path(const json& j, const std::string& path) {
   if (j.size() > kMaxPoints) throw InputError(path, "too many points (" + std::to_string(j.size()) + " > 1000000)");
   std::vector<double> out;
   for (std::size_t i = 0; i < j.size(); ++i)
-    out.push_back(check_bound(join_path(path, i), {-1e3, 1e3, false, false}, as_number(j[i], join_path(path, i))));
+    out.push_back(check_bound(join_path(path, i), Bound::closed(-1e3, 1e3), as_number(j[i], join_path(path, i))));
   return out;
 }
 
@@ -77,8 +77,8 @@ void parse_impact(const json& j, const std::string& path, model::Scene& scene) {
   reject_unknown_keys(j, path, {"velocity", "angle_deg"});
   const auto v = optional_number(j, "velocity", path);
   if (!v) throw InputError(join_path(path, "velocity"), "missing (the normal approach speed, > 0)");
-  scene.approach_speed = check_bound(join_path(path, "velocity"), {0, 1e6, true, false}, *v);
-  scene.angle_deg = check_bound(join_path(path, "angle_deg"), {0, 90, false, true},
+  scene.approach_speed = check_bound(join_path(path, "velocity"), Bound::open_closed(0, 1e6), *v);
+  scene.angle_deg = check_bound(join_path(path, "angle_deg"), Bound::closed_open(0, 90),
                                 optional_number(j, "angle_deg", path).value_or(0.0));
 }
 
@@ -93,25 +93,26 @@ void tangential_inertia(const std::vector<Body>& b, model::Scene& s) {
 // Every derived quantity must be a finite, positive double (the table's limits ensure it; this
 // is the last line of defence, found necessary by fuzzing).
 void check_derived(const Case& c, const Needs& needs, const std::string& path) {
-  auto need = [&](const char* what, double x, const char* key) {
+  auto need = [&](const char* what, double x, const std::string& key) {
     if (!(std::isfinite(x) && x > 0.0 && std::isnormal(x)))
       throw InputError(join_path(path, key), std::string("derived ") + what + " = " + std::to_string(x) +
                                                  " is out of the representable range; check the magnitudes");
   };
   need("R*", c.pair.r_eff, "bodies");
-  need("plastic limit overlap delta*", model::delta_star(c.law), "contact.coefficientPlasticityDepth");
+  need("plastic limit overlap delta*", model::delta_star(c.law), std::string("contact.") + model::row("phi_f").name);
   if (needs.mass) {
     need("m*", c.pair.m_eff, "bodies");
     need("tangential mass m_t", c.scene.tangential.m_t, "bodies");
   }
-  if (!std::isfinite(c.law.gamma_n)) throw InputError(join_path(path, "contact.coefficientRestitution"), "derived gamma_n is not finite");
+  if (!std::isfinite(c.law.gamma_n))
+    throw InputError(join_path(path, std::string("contact.") + model::row("e").name), "derived gamma_n is not finite");
 }
 }  // namespace
 
 std::vector<double> parse_velocity_list(const json& j, const std::string& path) {
   if (j.is_array()) {
     std::vector<double> v = parse_path(j, path);
-    for (std::size_t i = 0; i < v.size(); ++i) check_bound(join_path(path, i), {0, 1e6, true, false}, v[i]);
+    for (std::size_t i = 0; i < v.size(); ++i) check_bound(join_path(path, i), Bound::open_closed(0, 1e6), v[i]);
     return v;
   }
   expect_object(j, path);
@@ -119,10 +120,10 @@ std::vector<double> parse_velocity_list(const json& j, const std::string& path) 
   auto need = [&](const char* k) {
     auto x = optional_number(j, k, path);
     if (!x) throw InputError(join_path(path, k), "missing");
-    return check_bound(join_path(path, k), {0, 1e6, true, false}, *x);
+    return check_bound(join_path(path, k), Bound::open_closed(0, 1e6), *x);
   };
   const double a = need("from"), b = need("to");
-  const double n = check_bound(join_path(path, "count"), {2, double(kMaxPoints), false, false}, need("count"));
+  const double n = check_bound(join_path(path, "count"), Bound::closed(2, double(kMaxPoints)), need("count"));
   if (n != std::floor(n)) throw InputError(join_path(path, "count"), "must be an integer, got " + show(j.at("count")));
   const bool log = optional_choice(j, "spacing", path, {"log", "linear"}).value_or("log") == "log";
   std::vector<double> v;

@@ -1,6 +1,8 @@
 #include "parameters.hpp"
 
+#include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "error.hpp"
 
@@ -44,44 +46,44 @@ double check_bound(const std::string& path, const Bound& b, double x) {
   throw InputError(path, s.str());
 }
 
-namespace {
-constexpr double kInf = 1e308;
-Bound above(double lo, bool open = true) { return {lo, kInf, open, false}; }
-}  // namespace
+Bound bound_of(const model::Domain& d) { return {d.lo, d.hi, d.lo_open, d.hi_open}; }
 
-// Upper limits far beyond any physical contact keep every derived quantity (δ*, forces, energies)
-// finite in double precision; they were found by fuzzing (tests/fuzz/regressions/case).
-// Restrictions: the manual page (kp/k1 > 1, φf > 0, kc ≥ 0, f0 ≤ 0, Y ≥ 5e6 Pa in SI, viscous
-// parameters > 0) and LIGGGHTS' 0.05 < e ≤ 1 (docs/model.md §2).
-const std::vector<ParamSpec>& contact_parameters() {
-  static const std::vector<ParamSpec> table = {
-      {"elasticStiffness", "k1", "N/m", {0, 1e15, true, false}, "loading stiffness k1"},
-      {"coefficientMaxElasticStiffness", "kp", "-", {1, 1e12, true, false},
-       "kp/k1: largest un/reloading stiffness over k1 (symbol kp: absolute, N/m, > k1)"},
-      {"coefficientAdhesionStiffness", "kc", "-", {0, 1e12, false, false},
-       "kc/k1: adhesion stiffness over k1 (symbol kc: absolute, N/m); default 0"},
-      {"coefficientPlasticityDepth", "phi_f", "-", {0, 10, true, false}, "plasticity depth φf"},
-      {"pullOffForce", "f0", "N", {-1e12, 0, false, false}, "constant attractive force f0 (<= 0); default 0"},
-      {"coefficientRestitution", "", "-", {0.05, 1.0, true, false},
-       "sets the normal damping γ_n by eq. (10); default 1 (no damping)"},
-      {"gamma_n", "", "N s/m", {0, 1e15, false, false}, "normal damping γ_n given directly (instead of e)"},
-      {"coefficientFriction", "", "-", above(0, false), "Coulomb friction μ (oblique impacts); default 0"},
-      {"coefficientRollingFriction", "", "-", above(0, false), "rolling friction μ_r; default 0"},
-      {"characteristicVelocity", "", "m/s", {0, 1e6, true, false},
-       "V: gives k1 from Y*, R*, m* by eq. (1) when elasticStiffness is absent"},
-      {"FluidViscosity", "", "Pa s", {0, 1e6, true, false}, "μf of eq. (11), viscous on"},
-      {"CriticalStokes", "", "-", {0, 1e12, true, false}, "St_c of eq. (11), viscous on"},
-      {"MaximumRestitution", "", "-", {0.0, 1.0, true, false}, "e_max of eq. (11), viscous on"},
-      {"contact_distance_factor", "", "-", {1, 10, false, false},
-       "cdf: non-contact range δc = (cdf − 1)(R_i + R_j); default 1.01, 1 switches it off"},
-  };
-  return table;
+std::span<const model::ParameterRow> contact_parameters() { return model::kParameters; }
+
+const model::ParameterRow& parameter(const std::string& key) {
+  const std::size_t i = model::row_index(key);
+  if (i == model::kParameterCount) throw std::out_of_range("no contact parameter " + key);
+  return model::kParameters[i];
 }
 
-const ParamSpec& parameter(const std::string& key) {
+namespace {
+const char* free_text(model::Free f) {
+  switch (f) {
+    case model::Free::yes: return "yes";
+    case model::Free::later: return "not yet";
+    case model::Free::no: return "";
+  }
+  return "";
+}
+
+std::string fallback_text(double x) {
+  if (std::isnan(x)) return "required";
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+}  // namespace
+
+std::string parameters_markdown() {
+  std::ostringstream s;
+  s << "| contact key | symbol | unit | restriction | default | fit `free` | meaning |\n"
+       "|---|---|---|---|---|---|---|\n";
   for (const auto& p : contact_parameters())
-    if (key == p.name || key == p.symbol) return p;
-  throw std::out_of_range("no contact parameter " + key);
+    s << "| " << p.name << (p.symbol_in_contact ? std::string(" or ") + p.symbol + " (absolute)" : "") << " | "
+      << p.symbol << " | "
+      << p.unit << " | " << bound_of(p.domain).describe() << " | " << fallback_text(p.fallback) << " | "
+      << free_text(p.free) << " | " << p.doc << " |\n";
+  return s.str();
 }
 
 }  // namespace luding::io

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "error.hpp"
 #include "json_read.hpp"
@@ -13,7 +14,7 @@ namespace {
 
 constexpr double kInf = 1e308;
 constexpr std::size_t kMaxTargets = 100000;
-const Bound kPositive{0, kInf, true, false};
+const Bound kPositive = Bound::open_closed(0, kInf);
 
 double centre(const FreeBound& f) {
   if (!std::isnan(f.start)) return f.start;
@@ -26,9 +27,11 @@ void check_domain(const FreeBound& f, const std::string& path) {
     throw InputError(path, what + ", got " + show(json(x)));
   };
   if (!(f.lo < f.hi)) throw InputError(path, "bounds must satisfy lo < hi, got [" + show(json(f.lo)) + ", " + show(json(f.hi)) + "]");
-  if ((f.symbol == "k1" || f.symbol == "kp" || f.symbol == "phi_f") && !(f.lo > 0.0)) fail("lower bound must be > 0", f.lo);
-  if (f.symbol == "kc" && f.lo < 0.0) fail("lower bound must be >= 0", f.lo);
-  if (f.symbol == "f0" && f.hi > 0.0) fail("upper bound must be <= 0 (f0 is attractive)", f.hi);
+  const model::Domain& d = parameter(f.symbol).fit_domain;
+  auto limit = [](double x) { std::ostringstream s; s.precision(15); s << x; return s.str(); };
+  if (!(d.lo_open ? f.lo > d.lo : f.lo >= d.lo)) fail(std::string("lower bound must be ") + (d.lo_open ? "> " : ">= ") + limit(d.lo), f.lo);
+  if (!(d.hi_open ? f.hi < d.hi : f.hi <= d.hi))
+    fail(std::string("upper bound must be ") + (d.hi_open ? "< " : "<= ") + limit(d.hi) + (d.hi == 0.0 ? " (attractive forces are negative)" : ""), f.hi);
   if (!std::isnan(f.start) && !(f.start >= f.lo && f.start <= f.hi))
     throw InputError(join_path(path, "start"), "must lie inside the bounds [" + show(json(f.lo)) + ", " +
                                                    show(json(f.hi)) + "], got " + show(json(f.start)));
@@ -57,9 +60,32 @@ FreeBound parse_free_entry(const std::string& symbol, const json& v, const std::
   return f;
 }
 
+// `free` takes symbols; a manual name gets the symbol to use (a ratio name must not be read as
+// the absolute symbol's bounds).
+void point_to_symbols(const json& j) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::size_t i = model::row_index(it.key());
+    if (i == model::kParameterCount || it.key() == model::kParameters[i].symbol) continue;
+    const model::ParameterRow& p = model::kParameters[i];
+    const bool fittable = p.free == model::Free::yes;
+    throw InputError(join_path("free", it.key()),
+                     !fittable ? std::string("cannot be fitted")
+                     : p.given == model::Given::ratio_to_k1
+                         ? std::string("free takes symbols: use \"") + p.symbol + "\" with absolute bounds in N/m (not the ratio to k1)"
+                         : std::string("free takes symbols: use \"") + p.symbol + "\"");
+  }
+}
+
+std::string symbol_list() {
+  std::string s;
+  for (const auto& x : fit_symbols()) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
 std::vector<FreeBound> parse_free(const json& j) {
   expect_object(j, "free");
-  if (j.empty()) throw InputError("free", "must list at least one parameter (k1, kp, kc, phi_f, f0)");
+  if (j.empty()) throw InputError("free", "must list at least one parameter (" + symbol_list() + ")");
+  point_to_symbols(j);
   reject_unknown_keys(j, "free", fit_symbols());
   std::vector<FreeBound> out;
   for (const auto& s : fit_symbols())  // output order, whatever the file's order
@@ -119,7 +145,7 @@ long parse_integer(const json& o, const char* key, const std::string& path, doub
   const auto x = optional_number(o, key, path);
   if (!x) return fallback;
   if (*x != std::floor(*x)) throw InputError(join_path(path, key), "must be an integer, got " + show(o.at(key)));
-  return static_cast<long>(check_bound(join_path(path, key), {lo, hi, false, false}, *x));
+  return static_cast<long>(check_bound(join_path(path, key), Bound::closed(lo, hi), *x));
 }
 
 OptimizerSettings parse_optimizer(const json& j) {
@@ -136,7 +162,7 @@ OptimizerSettings parse_optimizer(const json& j) {
   s.seed = static_cast<unsigned>(parse_integer(j, "seed", "optimizer", 0, 4294967295.0, s.seed));
   if (j.contains("starts")) s.starts = static_cast<int>(parse_integer(j, "starts", "optimizer", 1, 50, 3));
   if (auto g = optional_number(j, "global_fraction", "optimizer"))
-    s.global_fraction = check_bound("optimizer.global_fraction", {0, 1, false, true}, *g);
+    s.global_fraction = check_bound("optimizer.global_fraction", Bound::closed_open(0, 1), *g);
   return s;
 }
 
@@ -148,7 +174,7 @@ json complete_contact(json contact, const std::vector<FreeBound>& free, std::vec
     const auto keys = contact_keys_of(f.symbol);
     if (std::any_of(keys.begin(), keys.end(), [&](const std::string& k) { return contact.contains(k); })) continue;
     placeholders.push_back(f.symbol);
-    if (f.symbol == "kp") contact["coefficientMaxElasticStiffness"] = 2.0;  // any valid kp > k1
+    if (f.symbol == "kp") contact[model::row("kp").name] = 2.0;  // any valid kp > k1
     else contact[f.symbol] = centre(f);
   }
   return contact;
@@ -175,15 +201,19 @@ void parse_metadata(const json& j, Target& t) {
 }  // namespace
 
 std::vector<std::string> contact_keys_of(const std::string& symbol) {
-  if (symbol == "k1") return {"elasticStiffness", "k1", "characteristicVelocity"};
-  if (symbol == "kp") return {"coefficientMaxElasticStiffness", "kp"};
-  if (symbol == "kc") return {"coefficientAdhesionStiffness", "kc"};
-  if (symbol == "phi_f") return {"coefficientPlasticityDepth", "phi_f"};
-  return {"pullOffForce", "f0"};
+  const model::ParameterRow& p = parameter(symbol);
+  std::vector<std::string> keys{p.name, p.symbol};
+  if (&p == &model::row("k1")) keys.emplace_back(model::row("V").name);  // k1 by eq. (1)
+  return keys;
 }
 
 const std::vector<std::string>& fit_symbols() {
-  static const std::vector<std::string> s = {"k1", "kp", "kc", "phi_f", "f0"};
+  static const std::vector<std::string> s = [] {
+    std::vector<std::string> v;
+    for (const auto& p : contact_parameters())
+      if (p.free == model::Free::yes) v.emplace_back(p.symbol);
+    return v;
+  }();
   return s;
 }
 
@@ -201,15 +231,11 @@ Target parse_target(const json& j) {
   if (c.contains("contact")) c["contact"] = complete_contact(c.at("contact"), t.free, placeholders);
   const bool collisions = !t.restitution.empty() || !t.contact_time.empty();
   t.c = parse_case(c, Needs{.mass = collisions}, "case");
-  auto set_nan = [&](const std::string& s) {
-    model::LawParams& l = t.c.law;
-    (s == "k1" ? l.k1 : s == "kp" ? l.kp : s == "kc" ? l.kc : s == "phi_f" ? l.phi_f : l.f0) = NAN;
-  };
-  for (const auto& s : placeholders) set_nan(s);
+  for (const auto& s : placeholders) t.c.law.*(parameter(s).field) = NAN;
   const json& contact = c.at("contact");
-  t.kp_ratio = number_at(contact, "coefficientMaxElasticStiffness");
-  t.kc_ratio = number_at(contact, "coefficientAdhesionStiffness");
-  const double e = number_at(contact, "coefficientRestitution");
+  t.kp_ratio = number_at(contact, model::row("kp").name);
+  t.kc_ratio = number_at(contact, model::row("kc").name);
+  const double e = number_at(contact, model::row("e").name);
   t.restitution_coefficient = e < 1.0 ? e : NAN;
   if (std::find(placeholders.begin(), placeholders.end(), "kp") != placeholders.end()) t.kp_ratio = NAN;
   parse_metadata(j, t);

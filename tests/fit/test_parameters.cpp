@@ -22,14 +22,35 @@ TEST_CASE("symbols map to LawParams fields", "[parameters]") {
   luding::model::LawParams law;
   for (Param p : {Param::k1, Param::kp, Param::kc, Param::phi_f, Param::f0}) {
     REQUIRE(param_from_symbol(param_symbol(p)) == p);
-    set(law, p, 1.0 + static_cast<int>(p));
+    set(law, p, 1.0 + static_cast<double>(p.row()));  // rows 0..4 of the table
   }
   CHECK(law.k1 == 1.0);
   CHECK(law.kp == 2.0);
   CHECK(law.kc == 3.0);
   CHECK(law.phi_f == 4.0);
   CHECK(law.f0 == 5.0);
-  CHECK_FALSE(param_from_symbol("gamma_n").has_value());
+  CHECK_FALSE(param_from_symbol("gamma_n").has_value());  // Free::later: not fittable yet
+}
+
+TEST_CASE("the fittable parameters are exactly the table's Free::yes rows, by symbol or manual name", "[parameters]") {
+  std::size_t yes = 0;
+  for (std::size_t i = 0; i < luding::model::kParameterCount; ++i) {
+    const auto& row = luding::model::kParameters[i];
+    const auto by_symbol = param_from_symbol(row.symbol);
+    CHECK(by_symbol.has_value() == (row.free == luding::model::Free::yes));
+    if (!by_symbol) continue;
+    ++yes;
+    CHECK(by_symbol->row() == i);
+    CHECK(param_from_symbol(row.name) == by_symbol);  // coefficientPlasticityDepth -> phi_f
+  }
+  CHECK(fittable().size() == yes);
+  CHECK(param_symbol(*param_from_symbol("coefficientPlasticityDepth")) == std::string("phi_f"));
+}
+
+TEST_CASE("the table's fit scale: e is linear on (0.05, 1] whatever its span", "[parameters]") {
+  CHECK(default_scale(Param::e, 0.1, 1.0) == Scale::linear);  // by the bounds it would be log
+  CHECK(default_scale(Param::k1, 0.1, 1.0) == Scale::log);
+  CHECK(default_scale(Param::kc, 0.0, 1.0) == Scale::shifted_log);
 }
 
 TEST_CASE("default scales: log over decades, shifted log from 0, else linear", "[parameters]") {
