@@ -67,7 +67,7 @@ const char* free_text(model::Free f) {
 }
 
 std::string fallback_text(double x) {
-  if (std::isnan(x)) return "required";
+  if (std::isnan(x)) return "none";
   std::ostringstream s;
   s << x;
   return s.str();
@@ -76,6 +76,15 @@ std::string fallback_text(double x) {
 
 std::string parameters_markdown() {
   std::ostringstream s;
+  s << "# Contact parameters\n\n"
+       "Generated from the parameter table (src/model/parameter_table.hpp) by `ludingcal params > "
+       "docs/parameters.md`;\na test fails when this file and the table differ.\n\n"
+       "`contact` of CASE.json takes the manual-page names (docs/model.md section 2); where the key column "
+       "also\nshows the symbol, the symbol gives the absolute value instead (kp and kc in N/m, not "
+       "ratios to k1).\nOne quantity may not be given twice. A fit's `free` block and the `parameters` and "
+       "`truth` blocks of\nTARGET.json and the fit result use the symbols; `manual` uses the names. "
+       "\"not yet\": the row can be made\nfree by its one flag in the table once the fit can set it. Default \"none\": the quantity must be given\nwhere it "
+       "applies (k1 or characteristicVelocity; the viscous ones with viscous on).\n\n";
   s << "| contact key | symbol | unit | restriction | default | fit `free` | meaning |\n"
        "|---|---|---|---|---|---|---|\n";
   for (const auto& p : contact_parameters())

@@ -17,3 +17,6 @@ set_tests_properties(cli/curve_csv PROPERTIES PASS_REGULAR_EXPRESSION "overlap,f
 add_test(NAME cli/params COMMAND ${LUDINGCAL} params)
 set_tests_properties(cli/params PROPERTIES PASS_REGULAR_EXPRESSION "coefficientMaxElasticStiffness")
 add_test(NAME cli/curve_plot COMMAND sh -c "${LUDINGCAL} curve ${PROJECT_SOURCE_DIR}/cases/curve-section5.json --plot curve_plot_test.svg -o curve_plot_test.json && grep -q '<svg' curve_plot_test.svg")
+# docs/parameters.md is generated from the parameter table; regenerate with
+# `build/ludingcal params > docs/parameters.md`.
+add_test(NAME cli/parameters_doc_matches_table COMMAND sh -c "${LUDINGCAL} params | diff - ${PROJECT_SOURCE_DIR}/docs/parameters.md")
