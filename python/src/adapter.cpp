@@ -1,5 +1,6 @@
 #include "adapter.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "cli/cmd_collide.hpp"
@@ -72,12 +73,16 @@ json synth(const json& spec, const std::optional<bool>& noise, const std::option
   return cli::synthesize(spec, noise, seed);
 }
 
-// The rows `ludingcal params` prints, as records.
+// The rows of the parameter table `ludingcal params` prints, as records.
 json params() {
   json rows = json::array();
-  for (const auto& p : io::contact_parameters())
-    rows.push_back({{"name", p.name}, {"symbol", p.symbol}, {"unit", p.unit},
-                    {"restriction", p.bound.describe()}, {"doc", p.doc}});
+  for (const auto& p : io::contact_parameters()) {
+    const char* free = p.free == model::Free::yes ? "yes" : p.free == model::Free::later ? "later" : "no";
+    rows.push_back({{"name", p.name}, {"symbol", p.symbol}, {"symbol_in_contact", p.symbol_in_contact},
+                    {"unit", p.unit}, {"restriction", io::bound_of(p.domain).describe()},
+                    {"default", std::isnan(p.fallback) ? json(nullptr) : json(p.fallback)},
+                    {"fit_free", free}, {"doc", p.doc}});
+  }
   return rows;
 }
 

@@ -9,11 +9,16 @@ def test_version_is_the_cli_version(cli, lc):
 
 
 def test_params_are_the_cli_table(cli, lc):
-    lines = cli.run("params").stdout.strip().splitlines()[2:]  # past the header and the rule
-    rows = [[cell.strip() for cell in line.strip("|").split(" | ")] for line in lines]
-    got = [[p["name"], p["symbol"], p["unit"], p["restriction"], p["doc"]] for p in lc.params()]
-    assert got == rows
-    assert any(p["name"] == "elasticStiffness" for p in lc.params())
+    # `ludingcal params`: | contact key | symbol | unit | restriction | default | fit `free` | meaning |
+    lines = [l for l in cli.run("params").stdout.splitlines() if l.startswith("| ") and not l.startswith("| contact key")]
+    rows = [[cell.strip() for cell in line.strip().strip("|").split(" | ")] for line in lines]
+    table = lc.params()
+    assert len(table) == len(rows) > 0
+    for p, row in zip(table, rows):
+        key = p["name"] + (f" or {p['symbol']} (absolute)" if p["symbol_in_contact"] else "")
+        assert [key, p["symbol"], p["unit"], p["restriction"], p["doc"]] == [row[0], row[1], row[2], row[3], row[6]]
+        assert p["fit_free"] in ("yes", "no", "later")
+    assert any(p["name"] == "elasticStiffness" and p["default"] is None for p in table)  # required
 
 
 def test_public_functions():
