@@ -1,0 +1,67 @@
+#pragma once
+// DEM-code dialects of the Luding normal law (docs/dialects.md): each code's force routine as its
+// source reads, in the shape of model::hysteretic_force — pure, returns {force, branch, next
+// state}; the caller commits the state. <cmath> and model/ only.
+#include <string>
+#include <vector>
+
+#include "model/branch.hpp"
+
+namespace luding::dem {
+
+enum class Code {
+  mercurydpm,               // LinearPlasticViscoelasticInteraction.cc:116-180
+  liggghts_luding,          // LIGGGHTS-PUBLIC 3.8.0 normal_model_luding.h:110-200
+  liggghts_hysteresis,      // normal_model_hooke_hysteresis.h (>= 3.0.5): consistent reset
+  liggghts_hysteresis_304,  // <= 3.0.4 and 2.x gran/hooke/history/hysteresis: (i), no reset
+  aspherix,                 // closed source: LIGGGHTS formulas + f0 + non-contact ramp
+  yade,                     // pkg/dem/LudingPM.cpp:113-162
+  woo                       // src/dem/Luding.cpp:141-232
+};
+
+// Aspherix's normal reset is not public: both readings (docs/dialects.md "Aspherix").
+enum class Reset { consistent, fixed_k2 };
+
+// The accepted `dem.code` names, in the order of Code.
+const std::vector<std::string>& code_names();
+const char* code_name(Code c);
+bool velocity_verlet(Code c);  // false: leapfrog (Yade, Woo)
+
+// One contact as the code sees it (per pair, after the code's own mixing rules).
+struct Params {
+  Code code = Code::mercurydpm;
+  double k1 = 0.0, kp = 0.0, kc = 0.0;  // [N/m], absolute
+  double phi_f = 0.0;                   // plasticity depth [-]
+  double a12 = 0.0;                     // 2R* as the code forms it (Woo wall: R; Yade wall: 0)
+  double f0 = 0.0;                      // [N], <= 0 (liggghts-luding, aspherix)
+  double delta_c = 0.0;                 // aspherix non-contact range (cdf − 1)(R_i + R_j) [m]
+  double gamma_n = 0.0;                 // normal dashpot [N s/m]
+  bool limit_force = false;             // liggghts-luding / aspherix `limitForce`
+  Reset reset = Reset::consistent;      // aspherix only
+};
+
+// History slots of all dialects (each code uses a subset). `active`: the contact exists.
+struct State {
+  bool active = false;
+  double delta_max = 0.0;   // history[0] / DeltMax / deltaMax
+  double delta_null = 0.0;  // Yade DeltNull
+  double delta_prev = 0.0;  // Yade DeltPrev
+  double k1 = 0.0;          // Yade phys.k1 (the law lowers it to k2)
+  double k2 = 0.0;          // Yade phys.k2 from the previous DeltMax
+};
+
+struct Force {
+  double force = 0.0;  // total normal force, repulsive positive [N]
+  double f_hys = 0.0;  // hysteretic part (no dashpot, no f0)
+  model::Branch branch = model::Branch::separated;
+  State next;
+};
+
+// δ* as the code forms it: kp/(kp − k1) φf a12 (0 for a Yade wall).
+double delta_star(const Params& p);
+
+// One call of the code's normal force routine at overlap δ and normal rate δ' = −v_n (> 0
+// approaching), the velocity that code's dashpot sees.
+Force contact_force(const Params& p, const State& s, double delta, double delta_dot);
+
+}  // namespace luding::dem

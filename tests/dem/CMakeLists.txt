@@ -1,0 +1,5 @@
+# tests/dem: dialect force routines, replays, MercuryDPM's own numbers, real LIGGGHTS / Yade runs.
+file(GLOB DEM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(test_dem ${DEM_TESTS})
+target_link_libraries(test_dem PRIVATE luding_dem luding_test_main luding_warnings)
+catch_discover_tests(test_dem TEST_PREFIX "dem/")
