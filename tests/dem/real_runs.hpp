@@ -1,0 +1,63 @@
+#pragma once
+// Helpers for the tests that run the real LIGGGHTS and Yade binaries (Debian packages
+// `liggghts`, `yade`): a scratch directory, running a command, reading numbers back.
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace real_runs {
+
+inline bool on_path(const std::string& exe) {
+  return std::system(("command -v " + exe + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+// A fresh directory under the build tree's temp dir, removed at scope exit.
+struct Scratch {
+  std::filesystem::path dir;
+  explicit Scratch(const std::string& tag) {
+    char tmpl[] = "/tmp/ludingcal-real-XXXXXX";
+    dir = mkdtemp(tmpl) ? std::filesystem::path(tmpl) / tag : std::filesystem::path();
+    std::filesystem::create_directories(dir);
+  }
+  ~Scratch() {
+    std::error_code ec;
+    std::filesystem::remove_all(dir.parent_path(), ec);
+  }
+  std::string file(const std::string& name) const { return (dir / name).string(); }
+};
+
+inline void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+inline std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream b;
+  b << in.rdbuf();
+  return b.str();
+}
+
+// Runs `cmd` in `dir`; returns its exit status (output goes to dir/run.log).
+inline int run(const Scratch& s, const std::string& cmd) {
+  return std::system(("cd '" + s.dir.string() + "' && " + cmd + " > run.log 2>&1").c_str());
+}
+
+// All numbers of lines starting with `tag` (e.g. "V "), in order.
+inline std::vector<std::vector<double>> tagged(const std::string& text, const std::string& tag) {
+  std::vector<std::vector<double>> rows;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind(tag, 0) != 0) continue;
+    std::istringstream l(line.substr(tag.size()));
+    std::vector<double> row;
+    double x;
+    while (l >> x) row.push_back(x);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace real_runs
