@@ -105,8 +105,9 @@ std::string yade(const ExportInput& in) {
          num(in.kp) + ", kc=" + num(in.kc) + ", PhiF=" + num(in.phi_f) + ",\n    ks=" + num(2.0 / 7.0 * in.k1) +
          ", G0=" + num(in.gamma_n) + ", frictionAngle=math.atan(" + num(in.mu) + ")))\n" +
          (in.wall ? "# Yade sphere-wall contacts have delta* = 0: an elastic kp spring, no plasticity, no adhesion\n" : "") +
-         "O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()]),\n"
-         "  InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [Ip2_LudingMat_LudingMat_LudingPhys()],\n"
+         "O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()" + (in.wall ? ", Bo1_Wall_Aabb()" : "") +
+         "]),\n  InteractionLoop([Ig2_Sphere_Sphere_ScGeom()" + (in.wall ? ", Ig2_Wall_Sphere_ScGeom()" : "") +
+         "], [Ip2_LudingMat_LudingMat_LudingPhys()],\n"
          "                  [Law2_ScGeom_LudingPhys_Basic()]),\n"
          "  NewtonIntegrator(damping=0.0, gravity=(0, 0, 0))]   # the default damping is 0.2\n"
          "O.dt = " + num(time_step(in)) + "\n";

@@ -55,7 +55,7 @@ State yade_update(const Params& p, const State& s, double delta) {
 
 // LudingPM.cpp:113-162 (Law2_ScGeom_LudingPhys_Basic::go). δ < 0 erases the interaction.
 Force yade(const Params& p, const State& s, double delta, double delta_dot) {
-  if (delta < 0.0 || (!s.active && !(delta > 0.0))) return {};
+  if (delta < 0.0) return {};  // created at δ ≥ 0 (Ig2 / Cg2: distance ≤ r1 + r2)
   State fresh;
   fresh.active = true;
   fresh.k1 = p.k1;
@@ -90,7 +90,7 @@ Force yade(const Params& p, const State& s, double delta, double delta_dot) {
 // Woo Luding.cpp:141-190: δmax = max(δ, δmax) (initialised to the overlap at creation),
 // k2 ramp, δ0 = (1 − k1/k2) δmax uncapped (i), clamp to [−ka δ, k1 δ], no reset.
 Force woo(const Params& p, const State& s, double delta, double delta_dot) {
-  if (delta < 0.0 || (!s.active && !(delta > 0.0))) return {};
+  if (delta < 0.0) return {};  // created at δ ≥ 0 (Ig2 / Cg2: distance ≤ r1 + r2)
   Force out;
   out.next.active = true;
   const double prev = s.active ? s.delta_max : std::max(delta, 0.0);

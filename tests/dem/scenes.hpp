@@ -16,21 +16,24 @@ struct Scene {
 
 // k1 [N/m], kp/k1, kc/k1, φf, f0 [N], e, v0 [m/s], dt [s], start gap [m].
 inline Scene make_scene(const std::string& name, luding::dem::Code code, double k1, double kp_k1, double kc_k1,
-                        double phi, double f0, double e, double v0, double dt, double gap, bool limit = false) {
+                        double phi, double f0, double e, double v0, double dt, double gap, bool limit = false,
+                        bool wall = false) {
   using namespace luding::dem;
   Scene s;
   s.name = name;
   const double r = 0.001, rho = 2500.0;
   const double m = 4.0 * M_PI / 3.0 * r * r * r * rho;  // LIGGGHTS / Yade sphere mass
   ReplaySetup& p = s.setup;
-  p.m1 = p.m2 = m;
+  luding::dem::ExportInput& x = s.in;
+  p.m1 = m;
+  p.m2 = wall ? 0.0 : m;
   p.r1 = p.r2 = r;
   p.v0 = v0;
   p.dt = dt;
   p.start_gap = gap;
   p.x1 = -r - 0.5 * gap;
-  const double m_eff = m * m / (m + m), r_eff = r * r / (r + r);
-  ExportInput& x = s.in;
+  const double m_eff = wall ? m : m * m / (m + m), r_eff = wall ? r : r * r / (r + r);
+  x.wall = wall;
   x.target = code_names()[static_cast<std::size_t>(code)];
   x.k1 = k1;
   x.kp = kp_k1 * k1;
@@ -52,7 +55,7 @@ inline Scene make_scene(const std::string& name, luding::dem::Code code, double 
   p.law.kp = kp_k1 * p.law.k1;
   p.law.kc = kc_k1 * p.law.k1;
   p.law.phi_f = phi;
-  p.law.a12 = 2.0 * r_eff;
+  p.law.a12 = !wall ? 2.0 * r_eff : code == Code::yade ? 0.0 : code == Code::woo ? r : 2.0 * r;
   p.law.f0 = f0;
   p.law.limit_force = limit;
   p.law.gamma_n = liggghts_gamma(e, m_eff, p.law.k1);
