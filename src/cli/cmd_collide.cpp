@@ -4,6 +4,7 @@
 
 #include "branch_style.hpp"
 #include "engine/collide.hpp"
+#include "dem_hooks.hpp"
 #include "io/plot.hpp"
 #include "io/results.hpp"
 
@@ -19,6 +20,7 @@ CLI::App* setup_collide(CLI::App& app, CollideOptions& o) {
 }
 
 nlohmann::json collide_result(const io::Case& c, model::CollisionResult* out) {
+  if (c.dem.on) return dem_collide_result(c);  // docs/dialects.md "Replay"
   const model::CollisionResult r = engine::collide(c.law, c.scene, c.solver);
   nlohmann::json j = result_header("collide", c);
   j.update(io::collision_json(r, true));

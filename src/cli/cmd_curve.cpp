@@ -3,6 +3,7 @@
 #include <map>
 
 #include "branch_style.hpp"
+#include "dem_hooks.hpp"
 #include "io/plot.hpp"
 #include "io/results.hpp"
 
@@ -22,6 +23,7 @@ nlohmann::json curve_result(const io::Case& c, int points, engine::Curve* curve_
   nlohmann::json j = result_header("curve", c);
   j.update(io::curve_json(curve));
   j["derived"] = io::derived_json(c.law, c.pair);
+  if (c.dem.on) add_dem_curve(c, j);  // docs/dialects.md "Quasi-static replay"
   if (curve_out) *curve_out = curve;
   return j;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "dem_hooks.hpp"
 #include "io/plot.hpp"
 #include "io/results.hpp"
 
@@ -19,6 +20,7 @@ CLI::App* setup_sweep(CLI::App& app, SweepOptions& o) {
 }
 
 nlohmann::json sweep_result(const io::Case& c, const engine::SweepOptions& so, engine::SweepResult* out) {
+  if (c.dem.on) return dem_sweep_result(c, out);  // docs/dialects.md "Replay"
   engine::SweepResult r = engine::sweep(c.law, c.scene, c.sweep_velocities, c.solver, so);
   nlohmann::json j = result_header("sweep", c);
   j["points"] = nlohmann::json::array();

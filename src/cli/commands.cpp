@@ -12,6 +12,7 @@ void setup_all(CLI::App& app, Commands& c) {
   c.synth_cmd = setup_synth(app, c.synth);
   c.check_cmd = setup_check(app, c.check);
   c.params_cmd = setup_params(app);
+  c.export_cmd = setup_export(app, c.export_);
 }
 
 int run_selected(const Commands& c) {
@@ -22,6 +23,7 @@ int run_selected(const Commands& c) {
   if (c.synth_cmd->parsed()) return run_synth(c.synth);
   if (c.check_cmd->parsed()) return run_check(c.check);
   if (c.params_cmd->parsed()) return run_params();
+  if (c.export_cmd->parsed()) return run_export(c.export_);
   return 2;
 }
 

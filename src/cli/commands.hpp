@@ -5,6 +5,7 @@
 #include "cmd_check.hpp"
 #include "cmd_collide.hpp"
 #include "cmd_curve.hpp"
+#include "cmd_export.hpp"
 #include "cmd_fit.hpp"
 #include "cmd_sweep.hpp"
 #include "cmd_synth.hpp"
@@ -18,6 +19,7 @@ struct Commands {
   SweepOptions sweep;
   FitCommandOptions fit;
   SynthOptions synth;
+  ExportOptions export_;
   CLI::App* curve_cmd = nullptr;
   CLI::App* collide_cmd = nullptr;
   CLI::App* sweep_cmd = nullptr;
@@ -25,6 +27,7 @@ struct Commands {
   CLI::App* synth_cmd = nullptr;
   CLI::App* check_cmd = nullptr;
   CLI::App* params_cmd = nullptr;
+  CLI::App* export_cmd = nullptr;
 };
 
 void setup_all(CLI::App& app, Commands& c);

@@ -6,3 +6,4 @@ target_link_libraries(luding_io PUBLIC luding_model nlohmann_json::nlohmann_json
 if(TARGET luding_engine)
   target_link_libraries(luding_io PUBLIC luding_engine)
 endif()
+target_link_libraries(luding_io PUBLIC luding_dem)

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "contact.hpp"
+#include "dem.hpp"
 #include "error.hpp"
 #include "json_read.hpp"
 #include "parameters.hpp"
@@ -136,7 +137,7 @@ std::vector<double> parse_velocity_list(const json& j, const std::string& path) 
 
 Case parse_case(const json& j, const Needs& needs, const std::string& path) {
   expect_object(j, path.empty() ? "(top level)" : path);
-  reject_unknown_keys(j, path, {"description", "bodies", "contact", "conventions", "impact", "path", "sweep", "solver"});
+  reject_unknown_keys(j, path, {"description", "bodies", "contact", "conventions", "impact", "path", "sweep", "solver", "dem"});
   Case c;
   const std::string bp = join_path(path, "bodies");
   if (!j.contains("bodies")) throw InputError(bp, "missing (required here)");
@@ -167,6 +168,7 @@ Case parse_case(const json& j, const Needs& needs, const std::string& path) {
     c.sweep_velocities = parse_velocity_list(s.at("velocities"), join_path(path, "sweep.velocities"));
   }
   c.solver = parse_solver(j.contains("solver") ? j.at("solver") : json(), join_path(path, "solver"));
+  if (j.contains("dem")) c.dem = parse_dem(j.at("dem"), join_path(path, "dem"));
   check_derived(c, needs, path);
   if (c.law.f0 != 0.0 && c.law.delta_c > 0.0)
     c.notes.push_back("non-contact force f0 (1 + δ/δc) is a reconstruction of the manual's lost formula (docs/model.md eq. 8)");

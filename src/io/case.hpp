@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "dem_section.hpp"
 #include "engine/collide.hpp"
 #include "model/collision.hpp"
 #include "model/params.hpp"
@@ -37,6 +38,7 @@ struct Case {
   std::vector<double> path;
   std::vector<double> sweep_velocities;
   engine::SolverConfig solver;
+  DemSection dem;  // `dem` (docs/cli.md "dem"): replay a DEM code at its time step
   nlohmann::json resolved;  // the fully resolved configuration, echoed in outputs
   std::vector<std::string> notes;  // e.g. reconstructed non-contact force, fixed_k2 in a continuous engine
 };

@@ -1,0 +1,20 @@
+#pragma once
+// The `dem` branches of collide / sweep / curve and `fit --export` (docs/dialects.md), kept out of
+// the command files so that each hook there is one line.
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "engine/sweep.hpp"
+#include "io/case.hpp"
+
+namespace luding::cli {
+
+nlohmann::json dem_collide_result(const io::Case& c);
+// Fills `out` (points from the replays) so that --csv and --plot work as without dem.
+nlohmann::json dem_sweep_result(const io::Case& c, engine::SweepResult* out);
+// Adds "points" and "dem" to a curve result (the continuum curve stays as it is).
+void add_dem_curve(const io::Case& c, nlohmann::json& j);
+// `fit --export CODE`: {"code", "text"} for the fitted case.
+nlohmann::json export_block(const io::Case& fitted, const std::string& code);
+
+}  // namespace luding::cli

@@ -1,0 +1,127 @@
+#include "dem.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "error.hpp"
+#include "json_read.hpp"
+#include "parameters.hpp"
+
+namespace luding::io {
+
+namespace {
+bool has_f0(dem::Code c) { return c == dem::Code::liggghts_luding || c == dem::Code::aspherix; }
+
+dem::Code parse_code(const json& j, const std::string& path) {
+  const std::string p = join_path(path, "code");
+  if (!j.contains("code")) throw InputError(p, "missing (one of the DEM codes, e.g. \"liggghts-luding\")");
+  if (!j.at("code").is_string()) throw InputError(p, "must be a string, got " + show(j.at("code")));
+  const std::string name = j.at("code").get<std::string>();
+  const auto& names = dem::code_names();
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) {
+    const std::string hint = closest(name, names);
+    throw InputError(p, "unknown DEM code \"" + name + "\"" + (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
+  }
+  return static_cast<dem::Code>(it - names.begin());
+}
+
+void parse_step(const json& j, const std::string& path, DemSection& d) {
+  const auto dt = optional_number(j, "dt", path);
+  const auto n = optional_number(j, "steps_per_period", path);
+  if (dt && n) throw InputError(join_path(path, "steps_per_period"), "given twice (also as dem.dt): give one");
+  if (!dt && !n) throw InputError(join_path(path, "dt"), "missing (give dt [s] or steps_per_period)");
+  if (dt) d.dt = check_bound(join_path(path, "dt"), {0, 1e3, true, false}, *dt);
+  if (n) d.steps_per_period = check_bound(join_path(path, "steps_per_period"), {1, 1e8, false, false}, *n);
+}
+
+void parse_phase(const json& j, const std::string& path, DemSection& d) {
+  d.average = optional_choice(j, "phase", path, {"given", "average"}).value_or("given") == "average";
+  if (auto k = optional_number(j, "phases", path)) {
+    if (!d.average) throw InputError(join_path(path, "phases"), "only with \"phase\": \"average\", got " + show(j.at("phases")));
+    check_bound(join_path(path, "phases"), {1, 4096, false, false}, *k);
+    if (*k != std::floor(*k)) throw InputError(join_path(path, "phases"), "must be an integer, got " + show(j.at("phases")));
+    d.phases = int(*k);
+  }
+}
+
+void parse_code_options(const json& j, const std::string& path, DemSection& d) {
+  if (j.contains("adhesive_reset")) {
+    if (d.code != dem::Code::aspherix)
+      throw InputError(join_path(path, "adhesive_reset"), std::string("only for aspherix (") + dem::code_name(d.code) +
+                                                              " has one reset rule, docs/dialects.md)");
+    d.reset = *optional_choice(j, "adhesive_reset", path, {"consistent", "fixed_k2"}) == "consistent"
+                  ? dem::Reset::consistent : dem::Reset::fixed_k2;
+  }
+  if (j.contains("limit_force")) {
+    if (!has_f0(d.code))
+      throw InputError(join_path(path, "limit_force"), std::string("only for liggghts-luding and aspherix (") +
+                                                           dem::code_name(d.code) + " has no limitForce)");
+    d.limit_force = *optional_switch(j, "limit_force", path);
+  }
+}
+}  // namespace
+
+DemSection parse_dem(const json& j, const std::string& path) {
+  expect_object(j, path);
+  reject_unknown_keys(j, path, {"code", "dt", "steps_per_period", "start_gap", "phase", "phases", "path_step",
+                                "adhesive_reset", "limit_force"});
+  DemSection d;
+  d.on = true;
+  d.code = parse_code(j, path);
+  parse_step(j, path, d);
+  if (auto g = optional_number(j, "start_gap", path)) d.start_gap = check_bound(join_path(path, "start_gap"), {0, 1e3, false, false}, *g);
+  parse_phase(j, path, d);
+  if (auto s = optional_number(j, "path_step", path)) d.path_step = check_bound(join_path(path, "path_step"), {0, 1e3, true, false}, *s);
+  parse_code_options(j, path, d);
+  return d;
+}
+
+void check_dem(const Case& c) {
+  if (!c.dem.on) return;
+  const std::string code = dem::code_name(c.dem.code);
+  if (c.law.viscous.on) throw InputError("contact.FluidViscosity", "Legendre (viscous) damping is not replayed by dem; give coefficientRestitution");
+  if (c.law.f0 != 0.0 && !has_f0(c.dem.code))
+    throw InputError("contact.pullOffForce", code + " has no pull-off force f0 (got " + std::to_string(c.law.f0) + "); use liggghts-luding or aspherix");
+  if (c.scene.angle_deg != 0.0) throw InputError("impact.angle_deg", "dem replays are head-on only, got " + std::to_string(c.scene.angle_deg));
+  if (c.dem.code == dem::Code::mercurydpm && c.law.phi_f > 1.0)
+    throw InputError("contact.coefficientPlasticityDepth", "MercuryDPM setPlasticParameters needs phi_f <= 1, got " + std::to_string(c.law.phi_f));
+}
+
+dem::Params dem_params(const Case& c) {
+  dem::Params p;
+  p.code = c.dem.code;
+  p.k1 = c.law.k1;
+  p.kp = c.law.kp;
+  p.kc = c.law.kc;
+  p.phi_f = c.law.phi_f;
+  p.gamma_n = c.law.gamma_n;
+  p.f0 = has_f0(p.code) ? c.law.f0 : 0.0;
+  p.delta_c = p.code == dem::Code::aspherix ? c.law.delta_c : 0.0;
+  p.limit_force = c.dem.limit_force;
+  p.reset = c.dem.reset;
+  const bool wall = c.bodies.size() == 2 && c.bodies[1].wall;
+  p.a12 = c.law.a12;  // 2R*; against a wall 2R (LIGGGHTS reff = radi, MercuryDPM)
+  if (wall && p.code == dem::Code::yade) p.a12 = 0.0;              // LudingPM.cpp:62-69: a = 0 for a non-sphere
+  if (wall && p.code == dem::Code::woo) p.a12 = c.bodies[0].radius;  // Wall.cpp:82: lens (r, r), a12 = r
+  return p;
+}
+
+double dem_dt(const Case& c) {
+  return c.dem.dt > 0.0 ? c.dem.dt : M_PI * std::sqrt(c.pair.m_eff / c.law.kp) / c.dem.steps_per_period;
+}
+
+dem::ReplaySetup replay_setup(const Case& c, double v0) {
+  dem::ReplaySetup s;
+  s.law = dem_params(c);
+  s.m1 = c.bodies[0].mass();
+  s.r1 = c.bodies[0].radius;
+  s.m2 = c.bodies[1].wall ? 0.0 : c.bodies[1].mass();
+  s.r2 = c.bodies[1].wall ? 0.0 : c.bodies[1].radius;
+  s.v0 = v0;
+  s.start_gap = c.dem.start_gap;
+  s.dt = dem_dt(c);
+  return s;
+}
+
+}  // namespace luding::io

@@ -1,0 +1,46 @@
+#include "export.hpp"
+
+#include "error.hpp"
+#include "json_read.hpp"
+
+namespace luding::io {
+
+namespace {
+// The fitted values (manual names) replace whatever form the case gave them in.
+json fitted_case(const json& result, const std::string& file) {
+  const json* input = nullptr;
+  if (result.contains("configuration") && result.at("configuration").contains("input"))
+    input = &result.at("configuration").at("input");
+  if (!input || !result.contains("manual") || !result.at("manual").is_object())
+    throw InputError("configuration.input", "not found in fit result " + file + " (re-run `ludingcal fit`)");
+  json c = *input;
+  json& contact = c["contact"];
+  for (const char* k : {"k1", "kp", "kc", "phi_f", "f0", "elasticStiffness", "coefficientMaxElasticStiffness",
+                        "coefficientAdhesionStiffness", "coefficientPlasticityDepth", "pullOffForce",
+                        "characteristicVelocity"})
+    contact.erase(k);
+  contact.update(result.at("manual"));
+  const json& p = result.contains("parameters") ? result.at("parameters") : json::object();
+  if (p.contains("e")) {
+    contact.erase("gamma_n");
+    contact["coefficientRestitution"] = p.at("e");
+  } else if (p.contains("gamma_n")) {
+    contact.erase("coefficientRestitution");
+    contact["gamma_n"] = p.at("gamma_n");
+  }
+  return c;
+}
+}  // namespace
+
+Case load_export_source(const std::string& file) {
+  const json j = read_json_file(file);
+  const bool fit = j.is_object() && j.contains("ludingcal") && j.at("ludingcal").is_object() &&
+                   j.at("ludingcal").value("command", "") == "fit";
+  try {
+    return parse_case(fit ? fitted_case(j, file) : j, Needs{.mass = true});
+  } catch (const InputError& e) {
+    throw InputError(e.path(), e.message() + " (in " + file + ")");
+  }
+}
+
+}  // namespace luding::io
