@@ -7,3 +7,5 @@ target_link_libraries(test_dem PRIVATE luding_io)
 # The docs/dialects.md table generator (not a test).
 add_executable(dem_table dem_table.cpp)
 target_link_libraries(dem_table PRIVATE luding_dem luding_engine luding_warnings)
+add_executable(dem_bench dem_bench.cpp)
+target_link_libraries(dem_bench PRIVATE luding_dem luding_warnings)

@@ -1,8 +1,11 @@
 // Generator of the docs/dialects.md table "e and sticking threshold vs dt": one contact (two
-// 1 mm spheres, ρ = 2500, k1 = 1e4 N/m, kp/k1 = 5, kc/k1 = 0.5, φf = 0.05, e = 0.8), every dialect
+// 1 mm spheres, ρ = 2500, k1 = 1e3 N/m, kp/k1 = 5, kc/k1 = 2, φf = 0.05, e = 0.9), every dialect
 // at dt = t_c/N (t_c = π √(m*/kp)), N = 10, 20, 50, 200, 16 start phases, against the continuum
-// (exact solver). Run: build/tests/dem/dem_table  (prints a Markdown table).
+// (exact solver). The sticking window [v_lo, v_hi] is found on a log grid of 30 speeds in
+// [1e-3, 10] m/s, edges refined by bisection (given phase only). Run: build/tests/dem/dem_table.
+#include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "engine/collide.hpp"
 #include "model/damping.hpp"
@@ -11,22 +14,33 @@
 using namespace luding;
 
 namespace {
-constexpr double kV0 = 1.0;
+constexpr double kV0 = 2.0;  // above the sticking window, beyond δ*
 
 Scene scene(dem::Code code, double n, double v) {
-  Scene s = make_scene("table", code, 1e4, 5, 0.5, 0.05, 0, 0.8, v, 1.0, 0);
+  Scene s = make_scene("table", code, 1e3, 5, 2.0, 0.05, 0, 0.9, v, 1.0, 0);
   s.setup.dt = M_PI * std::sqrt(dem::effective_mass(s.setup) / s.setup.law.kp) / n;
   return s;
 }
 
-// Largest v in [lo, hi] with every phase stuck, by bisection on `stuck` (all 16 phases).
-double threshold(dem::Code code, double n) {
-  double lo = 1e-4, hi = kV0;
-  for (int i = 0; i < 40; ++i) {
-    const double mid = std::sqrt(lo * hi);
-    (dem::replay_phases(scene(code, n, mid).setup, 16).stuck > 0 ? lo : hi) = mid;
-  }
-  return lo;
+// Sticking window of a stuck(v) predicate: grid scan, then bisection of the first and last edge.
+template <class Stuck>
+std::pair<double, double> window(Stuck stuck) {
+  const int n = 30;
+  auto v = [](int i) { return 1e-3 * std::pow(1e4, i / 29.0); };
+  int first = -1, last = -1;
+  for (int i = 0; i < n; ++i)
+    if (stuck(v(i))) (first < 0 ? first : last) = i, last = i;
+  if (first < 0) return {NAN, NAN};
+  auto edge = [&](double in, double out) {
+    for (int k = 0; k < 30; ++k) {
+      const double mid = std::sqrt(in * out);
+      (stuck(mid) ? in : out) = mid;
+    }
+    return in;
+  };
+  const double lo = first > 0 ? edge(v(first), v(first - 1)) : v(0);
+  const double hi = last < n - 1 ? edge(v(last), v(last + 1)) : v(n - 1);
+  return {lo, hi};
 }
 
 model::LawParams continuum() {
@@ -43,32 +57,26 @@ model::LawParams continuum() {
 
 double continuum_e(double v) {
   model::Scene sc;
-  sc.pair = {make_scene("t", dem::Code::mercurydpm, 1e4, 5, 0.5, 0.05, 0, 0.8, v, 1.0, 0).in.m_eff, 0.0005};
+  sc.pair = {make_scene("t", dem::Code::mercurydpm, 1e3, 5, 2.0, 0.05, 0, 0.9, v, 1.0, 0).in.m_eff, 0.0005};
   sc.approach_speed = v;
   engine::SolverConfig c;
   c.method = "exact";
   return engine::collide(continuum(), sc, c).restitution;
 }
 
-double continuum_threshold() {
-  double lo = 1e-4, hi = kV0;
-  for (int i = 0; i < 40; ++i) {
-    const double mid = std::sqrt(lo * hi);
-    (continuum_e(mid) == 0.0 ? lo : hi) = mid;
-  }
-  return lo;
-}
 }  // namespace
 
 int main() {
-  std::printf("| code | N = t_c/dt | e at v0 = 1 m/s (mean [min, max] of 16 phases) | sticking threshold [m/s] |\n|---|---|---|---|\n");
-  std::printf("| continuum (exact) | - | %.4f | %.4g |\n", continuum_e(kV0), continuum_threshold());
+  std::printf("| code | N = t_c/dt | e at v0 = 2 m/s (mean [min, max] of 16 phases) | sticking window [m/s] |\n|---|---|---|---|\n");
+  const auto wc = window([](double v) { return continuum_e(v) == 0.0; });
+  std::printf("| continuum (exact) | - | %.4f | [%.4g, %.4g] |\n", continuum_e(kV0), wc.first, wc.second);
   for (std::size_t c = 0; c < dem::code_names().size(); ++c) {
     for (double n : {10.0, 20.0, 50.0, 200.0}) {
       const auto code = static_cast<dem::Code>(c);
       const dem::PhaseSummary ps = dem::replay_phases(scene(code, n, kV0).setup, 16);
-      std::printf("| %s | %g | %.4f [%.4f, %.4f] | %.4g |\n", dem::code_name(code), n, ps.mean, ps.min, ps.max,
-                  threshold(code, n));
+      const auto w = window([&](double v) { return dem::replay(scene(code, n, v).setup).stuck; });
+      std::printf("| %s | %g | %.4f [%.4f, %.4f] | [%.4g, %.4g] |\n", dem::code_name(code), n, ps.mean, ps.min, ps.max,
+                  w.first, w.second);
     }
   }
   return 0;
