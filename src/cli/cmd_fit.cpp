@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "fit/targets.hpp"
+#include "dem_hooks.hpp"
 #include "fit_report.hpp"
 #include "io/plot.hpp"
 
@@ -21,6 +22,7 @@ CLI::App* setup_fit(CLI::App& app, FitCommandOptions& o) {
   cmd->add_option("--max-evaluations", o.max_evaluations, "Objective evaluations over all stages")
       ->check(CLI::Range(10L, 100000000L));
   cmd->add_option("--seed", o.seed, "Seed of the stochastic stages (nlopt::srand)");
+  add_export_option(*cmd, o.export_code);
   add_solver_options(*cmd, o.solver);
   add_output_options(*cmd, o.out, false);
   return cmd;
@@ -105,7 +107,8 @@ int run_fit(const FitCommandOptions& o) {
                    r.converged ? "converged" : "NOT converged", r.evaluations, r.objective, r.optimizer.seconds, "");
       for (const auto& w : r.warnings) std::cerr << "fit: warning: " << w << "\n";
     }
-    const nlohmann::json j = fit_json(t, r, fo.optimizer.max_evaluations, fo.optimizer.seed);
+    nlohmann::json j = fit_json(t, r, fo.optimizer.max_evaluations, fo.optimizer.seed);
+    if (o.export_code) j["export"] = fitted_export(t.c, r.law, *o.export_code);
     if (!o.out.plot.empty()) {
       if (io::gnuplot_available()) plot_fit(t, r, o.out.plot);
       else std::cerr << "ludingcal: --plot skipped: gnuplot not found (apt-get install gnuplot-nox)\n";

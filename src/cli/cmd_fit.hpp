@@ -18,6 +18,7 @@ struct FitCommandOptions {
   std::optional<std::string> algorithm;
   std::optional<long> max_evaluations;
   std::optional<unsigned> seed;
+  std::optional<std::string> export_code;  // --export CODE (docs/dialects.md "Exports")
 };
 
 CLI::App* setup_fit(CLI::App& app, FitCommandOptions& o);

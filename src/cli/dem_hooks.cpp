@@ -5,6 +5,7 @@
 
 #include "cmd_export.hpp"
 #include "common.hpp"
+#include "dem/exports.hpp"
 #include "io/dem.hpp"
 
 namespace luding::cli {
@@ -45,8 +46,15 @@ nlohmann::json dem_sweep_result(const io::Case& c, engine::SweepResult* out) {
 
 void add_dem_curve(const io::Case& c, nlohmann::json& j) { j.update(io::dem_curve_json(c)); }
 
-nlohmann::json export_block(const io::Case& fitted, const std::string& code) {
-  return {{"code", code}, {"text", export_case(fitted, code)}};
+void add_export_option(CLI::App& cmd, std::optional<std::string>& code) {
+  cmd.add_option("--export", code, "Add \"export\": {code, text}: the fitted parameters as input for that DEM code")
+      ->check(CLI::IsMember(dem::export_targets()));
+}
+
+nlohmann::json fitted_export(const io::Case& c, const model::LawParams& fitted, const std::string& code) {
+  io::Case f = c;
+  f.law = fitted;
+  return {{"code", code}, {"text", export_case(f, code)}};
 }
 
 }  // namespace luding::cli

@@ -1,7 +1,9 @@
 #pragma once
 // The `dem` branches of collide / sweep / curve and `fit --export` (docs/dialects.md), kept out of
 // the command files so that each hook there is one line.
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "engine/sweep.hpp"
@@ -14,7 +16,8 @@ nlohmann::json dem_collide_result(const io::Case& c);
 nlohmann::json dem_sweep_result(const io::Case& c, engine::SweepResult* out);
 // Adds "points" and "dem" to a curve result (the continuum curve stays as it is).
 void add_dem_curve(const io::Case& c, nlohmann::json& j);
-// `fit --export CODE`: {"code", "text"} for the fitted case.
-nlohmann::json export_block(const io::Case& fitted, const std::string& code);
+// `fit --export CODE`: {"code", "text"} for the case with the fitted law.
+void add_export_option(CLI::App& cmd, std::optional<std::string>& code);
+nlohmann::json fitted_export(const io::Case& c, const model::LawParams& fitted, const std::string& code);
 
 }  // namespace luding::cli

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "damping.hpp"
@@ -9,9 +10,11 @@
 namespace luding::dem {
 
 namespace {
+// Shortest of %.15g / %.17g that reads back to the same double (exact, and readable).
 std::string num(double x) {
   char b[40];
-  std::snprintf(b, sizeof b, "%.17g", x);
+  std::snprintf(b, sizeof b, "%.15g", x);
+  if (std::strtod(b, nullptr) != x) std::snprintf(b, sizeof b, "%.17g", x);
   return b;
 }
 
@@ -119,10 +122,11 @@ std::string woo(const ExportInput& in) {
          advice(in, "#", "DynDt would use the current k2 with 0.9 of the stability limit: dynDtPeriod=0 and S.dt by hand.") +
          "# young gives k2hat = kp = " + num(in.kp) + " N/m for this pair only" +
          (in.wall ? " (Woo wall: a12 = R, half of the other codes)\n" : "\n") +
+         "import woo, woo.models\nfrom woo.core import *; from woo.dem import *\n"
          "m = LudingMat(density=" + num(in.density) + ", young=" + num(woo_young(in.kp, in.radius, l2)) +
          ", k1DivKn=" + num(in.k1 / in.kp) + ", kaDivKn=" + num(in.kc / in.kp) + ", deltaLimRel=" + num(in.phi_f) +
          ",\n    viscN=" + num(in.gamma_n) + ", tanPhi=" + num(in.mu) +
-         ", ktDivKn=0, dynDivStat=1.0, viscT=0., krDivKn=0., statR=0., viscR=0., kwDivKn=0., statW=0., viscW=0.)\n" +
+         ", ktDivKn=" + num(2.0 / 7.0 * in.k1 / in.kp) + ", dynDivStat=1.0, viscT=0., krDivKn=0., statR=0., viscR=0., kwDivKn=0., statW=0., viscW=0.)\n" +
          "S = woo.master.scene = Scene(fields=[DemField(par=[])], dtSafety=0.9,\n"
          "      engines=DemField.minimalEngines(model=woo.models.ContactModelSelector(name='luding'), dynDtPeriod=0))\n"
          "S.dt = " + num(time_step(in)) + "\n";

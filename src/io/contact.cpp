@@ -111,6 +111,10 @@ json parse_contact(const json& c, const std::string& path, const Geometry& g, mo
     throw InputError(join_path(path, "coefficientRestitution"), "damping from eq. (10) needs the body densities");
   law.gamma_n = gamma ? *gamma : (e && *e < 1.0 ? model::gamma_from_restitution(*e, g.pair.m_eff, law.k1) : 0.0);
   tan.mu = quantity(c, path, "coefficientFriction").value_or(0.0);
+  if (const auto mr = quantity(c, path, "coefficientRollingFriction"); mr && *mr != 0.0)  // issue 10 item 8
+    throw InputError(join_path(path, "coefficientRollingFriction"),
+                     "rolling resistance is not implemented (head-on and oblique impacts have no rolling model); "
+                     "only 0 is accepted, got " + show(c.at("coefficientRollingFriction")));
   tan.k_t = two_sevenths ? 2.0 / 7.0 * law.k1 : law.k1;                      // eq. (12)
   const bool tdamp = optional_switch(c, "tangential_damping", path).value_or(true);
   tan.gamma_t = tdamp ? law.gamma_n : 0.0;
