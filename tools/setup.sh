@@ -5,7 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake pkg-config libeigen3-dev libnlopt-cxx-dev libgsl-dev libcli11-dev
-          nlohmann-json3-dev catch2 gnuplot-nox libbenchmark-dev)
+          nlohmann-json3-dev catch2 gnuplot-nox libbenchmark-dev
+          liggghts yade)  # the real DEM clients of tests/dem (docs/dialects.md "Verification")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -35,7 +35,7 @@ nlohmann::json dem_sweep_result(const io::Case& c, engine::SweepResult* out) {
     cr.max_overlap = ps.first.max_overlap;
     cr.max_force = ps.first.max_force;
     cr.residual_overlap = NAN;
-    cr.exit_velocity = ps.first.exit_velocity;
+    cr.exit_velocity = ps.mean * v;
     r.velocities.push_back(v);
     r.points.push_back(cr);
     ++r.collisions;

@@ -21,7 +21,7 @@ json replay_fields(const dem::PhaseSummary& ps, const dem::ReplaySetup& s) {
           {"max_overlap", r.max_overlap},
           {"max_force", r.max_force},
           {"residual_overlap", json()},  // the codes keep δmax, not a dent: not reported
-          {"exit_velocity", r.exit_velocity},
+          {"exit_velocity", e * s.v0},  // consistent with the (phase-averaged) restitution
           {"restitution_tangential", json()},
           {"energy", {{"impact", 0.5 * m * s.v0 * s.v0}, {"rebound", 0.5 * m * r.exit_velocity * r.exit_velocity}}},
           {"solver", {{"method", std::string("dem:") + dem::code_name(s.law.code)}, {"steps", r.steps},
