@@ -1,0 +1,85 @@
+"""Long runs release the GIL (another Python thread runs meanwhile) and a signal handler's
+exception (Ctrl-C: KeyboardInterrupt) stops them within a fraction of a second."""
+import os
+import signal
+import threading
+import time
+
+import pytest
+
+from conftest import SOURCE, load
+
+STICKING = SOURCE / "cases" / "sweep-sticking.json"
+NOISY = SOURCE / "cases" / "fit-noisy.json"
+
+
+def long_sweep(count):
+    """The sweep case over `count` velocities with the GSL stepper at a tight tolerance (slow)."""
+    case = load(STICKING)
+    case["sweep"] = {"velocities": {"from": 0.05, "to": 2.0, "count": count}}
+    return case, {"method": "rk8pd", "rel_tol": 1e-12}
+
+
+def test_another_thread_runs_while_a_sweep_computes(lc):
+    case, solver = long_sweep(8000)
+    span = {}
+
+    def run():
+        span["start"] = time.monotonic()
+        lc.sweep(case, threads=1, **solver)
+        span["end"] = time.monotonic()
+
+    worker = threading.Thread(target=run)
+    ticks = []
+    worker.start()
+    while worker.is_alive():
+        time.sleep(0.005)  # needs the GIL to wake up
+        ticks.append(time.monotonic())
+    worker.join()
+    duration = span["end"] - span["start"]
+    assert duration > 0.4, "the sweep is too short to show anything; raise its count"
+    # Holding the GIL, the C++ computation would leave this thread no wake-up at all until it
+    # returns (Python hands the GIL over only while running bytecode, i.e. during the short
+    # conversions at the start and the end); released, it wakes every ~5 ms (fewer on a loaded
+    # machine, so the bound is loose). Counted: wake-ups in the middle half of the sweep.
+    middle = [t for t in ticks if span["start"] + duration / 4 < t < span["end"] - duration / 4]
+    assert len(middle) >= 5, (len(middle), duration)
+
+
+class Stop(Exception):
+    pass
+
+
+@pytest.fixture
+def sigint_raises_stop():
+    """SIGINT raises Stop (not KeyboardInterrupt, which would also end pytest if it came late)."""
+    def handler(signum, frame):
+        raise Stop()
+    previous = signal.signal(signal.SIGINT, handler)
+    yield lambda delay: threading.Timer(delay, os.kill, (os.getpid(), signal.SIGINT)).start()
+    signal.signal(signal.SIGINT, previous)
+
+
+def test_ctrl_c_stops_a_long_sweep(lc, sigint_raises_stop):
+    case, solver = long_sweep(200000)  # minutes of work
+    sigint_raises_stop(0.3)
+    start = time.monotonic()
+    with pytest.raises(Stop):
+        lc.sweep(case, **solver)
+    assert time.monotonic() - start < 3.0
+
+
+def test_ctrl_c_stops_a_long_fit(lc, sigint_raises_stop):
+    target = load(NOISY)
+    sigint_raises_stop(0.3)
+    start = time.monotonic()
+    with pytest.raises(Stop):
+        lc.fit(target, max_evaluations=100000000, method="rk8pd", rel_tol=1e-12)
+    assert time.monotonic() - start < 3.0
+
+
+def test_keyboard_interrupt_is_what_ctrl_c_raises(lc):
+    case, solver = long_sweep(200000)
+    threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT)).start()
+    with pytest.raises(KeyboardInterrupt):
+        lc.sweep(case, **solver)
