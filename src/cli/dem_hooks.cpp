@@ -1,6 +1,7 @@
 #include "dem_hooks.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "cmd_export.hpp"
@@ -18,30 +19,24 @@ nlohmann::json dem_collide_result(const io::Case& c) {
   return j;
 }
 
-nlohmann::json dem_sweep_result(const io::Case& c, engine::SweepResult* out) {
+std::string dem_sweep_text(const io::Case& c, const OutputOptions& o) {
   io::check_dem(c);
+  if (!o.plot.empty()) throw std::invalid_argument("sweep with dem: --plot is not available");
   nlohmann::json j = result_header("sweep", c);
   j["points"] = nlohmann::json::array();
-  engine::SweepResult r;
+  std::ostringstream csv;
+  csv.precision(17);
+  csv << "velocity,restitution,stuck,contact_time,max_overlap,max_force,exit_velocity,restitution_min,restitution_max\n";
   for (double v : c.sweep_velocities) {
     dem::PhaseSummary ps;
     nlohmann::json p = io::dem_point_json(c, v, &ps);
     p["velocity"] = v;
+    csv << v << ',' << ps.mean << ',' << (ps.first.stuck ? 1 : 0) << ',' << (ps.first.stuck ? NAN : ps.first.contact_time)
+        << ',' << ps.first.max_overlap << ',' << ps.first.max_force << ',' << ps.mean * v << ',' << ps.min << ','
+        << ps.max << '\n';
     j["points"].push_back(p);
-    model::CollisionResult cr;
-    cr.restitution = ps.mean;
-    cr.stuck = ps.first.stuck;
-    cr.contact_time = ps.first.stuck ? NAN : ps.first.contact_time;
-    cr.max_overlap = ps.first.max_overlap;
-    cr.max_force = ps.first.max_force;
-    cr.residual_overlap = NAN;
-    cr.exit_velocity = ps.mean * v;
-    r.velocities.push_back(v);
-    r.points.push_back(cr);
-    ++r.collisions;
   }
-  if (out) *out = std::move(r);
-  return j;
+  return o.csv ? csv.str() : dump(j);
 }
 
 void add_dem_curve(const io::Case& c, nlohmann::json& j) { j.update(io::dem_curve_json(c)); }

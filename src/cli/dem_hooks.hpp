@@ -6,14 +6,14 @@
 #include <optional>
 #include <string>
 
-#include "engine/sweep.hpp"
+#include "common.hpp"
 #include "io/case.hpp"
 
 namespace luding::cli {
 
 nlohmann::json dem_collide_result(const io::Case& c);
-// Fills `out` (points from the replays) so that --csv and --plot work as without dem.
-nlohmann::json dem_sweep_result(const io::Case& c, engine::SweepResult* out);
+// The sweep result (JSON, or CSV with --csv) from replays; --plot is refused.
+std::string dem_sweep_text(const io::Case& c, const OutputOptions& o);
 // Adds "points" and "dem" to a curve result (the continuum curve stays as it is).
 void add_dem_curve(const io::Case& c, nlohmann::json& j);
 // `fit --export CODE`: {"code", "text"} for the case with the fitted law.

@@ -1,0 +1,144 @@
+#include "json_stream.hpp"
+
+#include "number_format.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+
+namespace luding::io {
+
+namespace {
+// ",\n" and the indentation of up to 40 levels, appended in one piece.
+constexpr std::string_view kBreak =
+    ",\n                                                                                ";
+}  // namespace
+
+void JsonStream::indent(int level) { out_.append(2 * std::size_t(level), ' '); }
+
+void JsonStream::element() {
+  if (after_key_) {
+    after_key_ = false;
+    return;
+  }
+  if (open_ == 0) return;  // the top value
+  const std::size_t spaces = 2 * std::size_t(depth_ + open_);
+  const std::size_t skip = empty_[open_ - 1] ? 1 : 0;  // no comma before the first element
+  empty_[open_ - 1] = false;
+  if (spaces + 2 > kBreak.size()) {
+    out_ += kBreak.substr(skip, 2 - skip);
+    return indent(depth_ + open_);
+  }
+  out_.append(kBreak.data() + skip, spaces + 2 - skip);
+}
+
+JsonStream& JsonStream::open(char bracket) {
+  element();
+  out_ += bracket;
+  if (open_ == kMaxOpen) throw std::logic_error("JsonStream: more than 32 levels open");
+  empty_[open_++] = true;
+  return *this;
+}
+
+JsonStream& JsonStream::close(char bracket) {
+  if (!empty_[--open_]) {
+    out_ += '\n';
+    indent(depth_ + open_);
+  }
+  out_ += bracket;
+  return *this;
+}
+
+JsonStream& JsonStream::key(std::string_view k) {
+  element();
+  char buf[64];
+  if (k.size() + 4 <= sizeof buf) {  // "key": in one append (keys are identifiers: nothing to escape)
+    buf[0] = '"';
+    std::memcpy(buf + 1, k.data(), k.size());
+    std::memcpy(buf + 1 + k.size(), "\": ", 3);
+    out_.append(buf, k.size() + 4);
+  } else {
+    append_json_string(out_, k);
+    out_ += ": ";
+  }
+  after_key_ = true;
+  return *this;
+}
+
+JsonStream& JsonStream::number(double x) {
+  element();
+  char buf[kNumberChars];
+  out_.append(buf, json_number(buf, x));
+  return *this;
+}
+
+JsonStream& JsonStream::integer(long x) {
+  element();
+  char buf[kNumberChars];
+  out_.append(buf, integer_text(buf, x));
+  return *this;
+}
+
+JsonStream& JsonStream::boolean(bool b) {
+  element();
+  out_ += b ? "true" : "false";
+  return *this;
+}
+
+JsonStream& JsonStream::null() {
+  element();
+  out_ += "null";
+  return *this;
+}
+
+JsonStream& JsonStream::string(std::string_view s) {
+  element();
+  append_json_string(out_, s);
+  return *this;
+}
+
+// JSON strings cannot hold a raw newline, so every newline of the dump starts a line to indent.
+JsonStream& JsonStream::value(const nlohmann::json& v) {
+  element();
+  const std::string text = v.dump(2);
+  std::size_t from = 0;
+  for (std::size_t nl; (nl = text.find('\n', from)) != std::string::npos; from = nl + 1) {
+    out_.append(text, from, nl + 1 - from);
+    indent(depth_ + open_);
+  }
+  out_.append(text, from, std::string::npos);
+  return *this;
+}
+
+void append_json_string(std::string& out, std::string_view s) {
+  static const char* hex = "0123456789abcdef";
+  const auto plain = [](char c) { return c != '"' && c != '\\' && static_cast<unsigned char>(c) >= 0x20; };
+  out += '"';
+  if (std::all_of(s.begin(), s.end(), plain)) {  // keys and names: one append
+    out.append(s);
+    out += '"';
+    return;
+  }
+  for (const char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\b': out += "\\b"; break;
+      case '\f': out += "\\f"; break;
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          out += "\\u00";
+          out += hex[(c >> 4) & 0xf];
+          out += hex[c & 0xf];
+        } else {
+          out += c;
+        }
+    }
+  }
+  out += '"';
+}
+
+}  // namespace luding::io
