@@ -95,6 +95,7 @@ int run_fit(const FitCommandOptions& o) {
     if (!o.out.plot.empty() && ext != ".svg" && ext != ".png")
       throw std::invalid_argument("--plot: file must end in .svg or .png, got " + o.out.plot);
     io::Target t = io::load_target(o.target_file);
+    refuse_dem_fit(t.c);  // issue 10 item 4 (dt-aware fit) is not implemented: refused, not ignored
     apply(o.solver, t.c);
     if (o.algorithm) t.optimizer.algorithm = *o.algorithm;
     if (o.max_evaluations) t.optimizer.max_evaluations = *o.max_evaluations;

@@ -8,6 +8,7 @@
 #include "common.hpp"
 #include "dem/exports.hpp"
 #include "io/dem.hpp"
+#include "io/error.hpp"
 
 namespace luding::cli {
 
@@ -40,6 +41,12 @@ std::string dem_sweep_text(const io::Case& c, const OutputOptions& o) {
 }
 
 void add_dem_curve(const io::Case& c, nlohmann::json& j) { j.update(io::dem_curve_json(c)); }
+
+void refuse_dem_fit(const io::Case& c) {
+  if (c.dem.on)
+    throw io::InputError("case.dem", "a fit through the DEM replay (dt-aware fit) is not implemented yet; remove case.dem, "
+                                     "fit the continuum law, and replay the result with `collide` + dem (docs/dialects.md)");
+}
 
 void add_export_option(CLI::App& cmd, std::optional<std::string>& code) {
   cmd.add_option("--export", code, "Add \"export\": {code, text}: the fitted parameters as input for that DEM code")
