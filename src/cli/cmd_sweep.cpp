@@ -65,7 +65,7 @@ int run_sweep(const SweepOptions& o) {
     so.progress = [&](std::size_t done, std::size_t total) {
       progress(o.out, "sweep: collisions", done, total);
     };
-    if (c.dem.on) return emit(o.out, dem_sweep_text(c, o.out.csv));  // docs/dialects.md "Replay"
+    if (c.dem.on) return emit(o.out, dem_sweep_text(c, o.out));  // docs/dialects.md "Replay"
     // Streamed into the output as computed; a file appears (rename) only after the plot.
     io::Output out = open_output(o.out);
     std::vector<double> e;
