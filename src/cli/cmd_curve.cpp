@@ -5,6 +5,7 @@
 #include <string>
 
 #include "branch_style.hpp"
+#include "dem_hooks.hpp"
 #include "io/plot.hpp"
 #include "io/result_stream.hpp"
 #include "io/results.hpp"
@@ -38,6 +39,7 @@ engine::Curve checked_curve(const io::Case& c, int points) {
 nlohmann::json curve_head(const io::Case& c) {
   nlohmann::json j = result_header("curve", c);
   j["derived"] = io::derived_json(c.law, c.pair);
+  if (c.dem.on) add_dem_curve(c, j);  // docs/dialects.md "Quasi-static replay"
   return j;
 }
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "dem_hooks.hpp"
 #include "io/plot.hpp"
 #include "io/result_stream.hpp"
 #include "io/results.hpp"
@@ -64,6 +65,7 @@ int run_sweep(const SweepOptions& o) {
     so.progress = [&](std::size_t done, std::size_t total) {
       progress(o.out, "sweep: collisions", done, total);
     };
+    if (c.dem.on) return emit(o.out, dem_sweep_text(c, o.out));  // docs/dialects.md "Replay"
     // Streamed into the output as computed; a file appears (rename) only after the plot.
     io::Output out = open_output(o.out);
     std::vector<double> e;
