@@ -7,6 +7,12 @@ function(ludingcal_position_independent dir)
     get_target_property(type ${t} TYPE)
     if(type STREQUAL "STATIC_LIBRARY" OR type STREQUAL "OBJECT_LIBRARY")
       set_property(TARGET ${t} PROPERTY POSITION_INDEPENDENT_CODE ON)
+      # -fPIC alone lets GCC assume every global function may be interposed, which stops
+      # inlining across functions of one file (+6.8 % instructions per exact collision,
+      # tools/bench/instructions.sh); nothing here is meant to be interposed.
+      if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+        target_compile_options(${t} PRIVATE -fno-semantic-interposition)
+      endif()
     endif()
   endforeach()
   get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)

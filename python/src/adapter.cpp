@@ -5,6 +5,7 @@
 
 #include "cli/cmd_collide.hpp"
 #include "cli/cmd_curve.hpp"
+#include "cli/cmd_export.hpp"
 #include "cli/cmd_fit.hpp"
 #include "cli/cmd_sweep.hpp"
 #include "cli/cmd_synth.hpp"
@@ -13,6 +14,7 @@
 #include "cli/fit_report.hpp"
 #include "engine/collide.hpp"
 #include "io/case.hpp"
+#include "io/export.hpp"
 #include "io/parameters.hpp"
 #include "io/target.hpp"
 
@@ -99,10 +101,11 @@ std::vector<double> restitution(const json& c, const std::vector<double>& veloci
   return e;
 }
 
-bool export_available() { return false; }
+bool export_available() { return true; }
 
-std::string export_text(const json&, const std::string&) {
-  throw std::logic_error("export: this build has no DEM-code export yet (ludingcal export is not in the library)");
+// `ludingcal export` on a document: a CASE or a fit result (docs/dialects.md "Exports").
+std::string export_text(const json& document, const std::string& code) {
+  return cli::export_case(io::export_source(document, "the document"), code);
 }
 
 std::string version() { return LUDINGCAL_VERSION; }

@@ -34,13 +34,17 @@ json fitted_case(const json& result, const std::string& file) {
 
 Case load_export_source(const std::string& file) {
   const json j = read_json_file(file);
-  const bool fit = j.is_object() && j.contains("ludingcal") && j.at("ludingcal").is_object() &&
-                   j.at("ludingcal").value("command", "") == "fit";
   try {
-    return parse_case(fit ? fitted_case(j, file) : j, Needs{.mass = true});
+    return export_source(j, file);
   } catch (const InputError& e) {
     throw InputError(e.path(), e.message() + " (in " + file + ")");
   }
+}
+
+Case export_source(const nlohmann::json& j, const std::string& origin) {
+  const bool fit = j.is_object() && j.contains("ludingcal") && j.at("ludingcal").is_object() &&
+                   j.at("ludingcal").value("command", "") == "fit";
+  return parse_case(fit ? fitted_case(j, origin) : j, Needs{.mass = true});
 }
 
 }  // namespace luding::io

@@ -9,5 +9,7 @@ namespace luding::io {
 
 // A fit result is recognised by "ludingcal": {"command": "fit"}; anything else is a CASE.json.
 Case load_export_source(const std::string& file);
+// The same from a document already in memory (the Python module); `origin` names it in messages.
+Case export_source(const nlohmann::json& document, const std::string& origin);
 
 }  // namespace luding::io
