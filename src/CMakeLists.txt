@@ -1,6 +1,4 @@
 # Modules, one-way: cli → io, fit, engine → integrate, analytic → model (docs/architecture.md).
 foreach(module model analytic integrate engine fit io cli)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
+  add_subdirectory(${module})
 endforeach()

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <utility>
 
+#include "model/energy.hpp"
 #include "model/law.hpp"
 #include "solver.hpp"
 
@@ -12,12 +13,12 @@ namespace luding::analytic::detail {
 using model::Branch;
 
 Oscillator Solver::scaled(const model::LinearForce& lf) const {
-  return {lf.k / sc_.k1, lf.gamma / sc_.gamma_unit, -lf.c / sc_.F};
+  return {lf.k / sc_.k1, lf.gamma / ratio_unit_, -lf.c / force_unit_};
 }
 
 // f_hys = k δ + (c − f0) on the branches in contact (F_n = f_hys + f0 + γ δ', eq. 7); scaled.
 double Solver::hysteretic_offset(const model::LinearForce& lf) const {
-  return (lf.c - p_.f0) / sc_.F;
+  return (lf.c - p_.f0) / force_unit_;
 }
 
 // lf_ = model::branch_force of (b_, h_, γ), recomputed only when one of them changed: an event
@@ -35,11 +36,9 @@ double Solver::force_si(Branch b, double x, double v) const {
   return lf.k * x * sc_.D + lf.c + lf.gamma * v * sc_.v0;
 }
 
-// ∫ (F_n − f_hys − γ δ') dδ from the start level: f0 δ in contact + f0 δc/2 over the ramp (eq. 8).
+// model::conservative_potential (eq. 7, 8) at scaled x, in units of k1 D².
 double Solver::conservative_potential(double x) const {
-  const double f = p_.f0 / sc_.F;
-  const bool ramp = model::branch_outside(p_) == Branch::non_contact;
-  return f * x + (ramp ? 0.5 * f * p_.delta_c / sc_.D : 0.0);
+  return model::conservative_potential(p_, x * sc_.D) / (force_unit_ * sc_.D);
 }
 
 void Solver::account(const Motion& mo, double t_end, const Phase& end) {
@@ -60,7 +59,7 @@ void Solver::account(const Motion& mo, double t_end, const Phase& end) {
   if (model::in_contact(b_)) {
     contact_ += t_end;
     plastic_ += (end.x - x0) * (o.w2 * 0.5 * (x0 + end.x) + hysteretic_offset(lf_));
-    if (b_ == Branch::free && p_.conv.limit_force && model::cohesionless(p_)) clipped_work(x0, end.x);
+    if (b_ == Branch::free && model::clipping(p_)) clipped_work(x0, end.x);
   }
 }
 

@@ -29,7 +29,7 @@ bool Solver::trapped_on_line() {
     res_.orbit_high = t.high;
     const double high = t.high / sc_.D;
     max_x_ = std::fmax(max_x_, high);
-    max_f_ = std::fmax(max_f_, (lf_.k * t.high + lf_.c) / sc_.F);
+    max_f_ = std::fmax(max_f_, (lf_.k * t.high + lf_.c) / force_unit_);
     finish_capture(x_, v_, stored_energy(x_));
   }
   return true;
@@ -48,7 +48,7 @@ bool Solver::trapped_through_adhesion() {
   if (!t.trapped) return false;
   force_now();
   const model::Line l = model::unloading_line(p_, h_.delta_max);
-  const double f = p_.f0 / sc_.F, k2 = l.k2 / sc_.k1, d0 = l.delta0 / sc_.D;
+  const double f = p_.f0 / force_unit_, k2 = l.k2 / sc_.k1, d0 = l.delta0 / sc_.D;
   const double high = t.high / sc_.D;
   max_x_ = std::fmax(max_x_, high);  // reached on the first climb (damped: bounded by it)
   if (gamma_ > 0.0) {

@@ -6,13 +6,14 @@
 // decided by model/trap.hpp (trap_on_line, trap_through_adhesion).
 #include "model/collision.hpp"
 #include "model/params.hpp"
+#include "model/trap.hpp"
 
 namespace luding::analytic {
 
 struct ExactOptions {
   bool record_trajectory = false;  // fill CollisionResult::trajectory (samples per branch piece)
   int samples_per_piece = 32;
-  double trap_rel_tol = 1e-12;     // passed to model::trap_on_line and trap_through_adhesion
+  double trap_rel_tol = model::kTrapRelTol;  // passed to model::trap_on_line, trap_through_adhesion
   long max_events = 1000000;       // a real limit: exceeding it throws std::runtime_error naming it
 };
 

@@ -1,13 +1,19 @@
 // Level crossings on a monotone piece (docs/exact-solver.md "Events", item 3): in closed form
 // when the piece is undamped, else by the bracketed Halley iteration of roots.hpp started from a
 // closed-form estimate; the state at the crossing is kept in hit_ for the event.
-#include <cfloat>
 #include <stdexcept>
 
+#include "model/switching.hpp"
 #include "roots.hpp"
 #include "solver.hpp"
 
 namespace luding::analytic::detail {
+
+namespace {
+// Doublings of t1 that span every double from the smallest subnormal (2^−1074) to overflow
+// (2^1024): past them t1 is infinite, so a crossing not bracketed by then does not exist.
+constexpr int kMaxDoublings = 1074 + 1024 + 2;
+}  // namespace
 
 // Crossing of x = level in direction dir on the monotone piece [0, tau]. A guard that starts
 // (within rounding) on its level only fires when the piece moves through it in its direction.
@@ -15,8 +21,7 @@ double Solver::level_time(const Motion& mo, double level, int dir, double tau,
                           const Phase& end) const {
   if (mo.direction() != dir) return INFINITY;
   const double s0 = dir * (mo.x0() - level);
-  const double tol = 64.0 * DBL_EPSILON * (std::fabs(level) + std::fabs(mo.x0()));
-  if (s0 > tol) return INFINITY;  // already beyond: no crossing ahead
+  if (s0 > model::level_tolerance(level, mo.x0())) return INFINITY;  // already beyond: no crossing ahead
   if (s0 >= 0.0) return 0.0;
   const bool undamped = mo.oscillator().eta == 0.0;
   if (std::isfinite(tau)) {
@@ -33,8 +38,7 @@ double Solver::level_time(const Motion& mo, double level, int dir, double tau,
 // overdamped line creeping to δ0 = δmin, kc = 0).
 double Solver::final_crossing(const Motion& mo, double level, int dir, double s0) const {
   const double lim = mo.limit();
-  if (std::isfinite(lim) &&
-      !(dir * (lim - level) > 64.0 * DBL_EPSILON * (std::fabs(level) + std::fabs(lim)))) {
+  if (std::isfinite(lim) && !(dir * (lim - level) > model::level_tolerance(level, lim))) {
     return INFINITY;
   }
   if (mo.oscillator().eta == 0.0) {
@@ -45,7 +49,7 @@ double Solver::final_crossing(const Motion& mo, double level, int dir, double s0
   // then the first end is already past the root by 1e-12 and the root takes one more evaluation).
   const double g = first_guess(mo, level, dir, INFINITY, 0.0);
   double t1 = g > 0.0 && std::isfinite(g) ? g * (1.0 + 1e-12) : 1.0;
-  for (int i = 0; i < 2100; ++i, t1 *= 2.0) {
+  for (int i = 0; i < kMaxDoublings; ++i, t1 *= 2.0) {
     const Phase e1 = mo.at(t1);
     const double s1 = dir * (e1.x - level);
     ++evals_;

@@ -12,30 +12,11 @@ using model::Branch;
 using model::EventKind;
 using model::Switch;
 
-namespace {
-EventKind event_kind(const model::Guard& g, Branch from) {
-  switch (g.kind) {
-    case Switch::contact: return g.direction > 0 ? EventKind::contact_start : EventKind::separation;
-    case Switch::range: return g.direction > 0 ? EventKind::enter_range : EventKind::leave_range;
-    case Switch::turning:
-      if (g.direction < 0 && (from == Branch::loading || from == Branch::plastic_limit)) {
-        return EventKind::peak;  // a compression peak (δ' ↓ 0 while δmax grows)
-      }
-      return g.next == from ? EventKind::turning_point : EventKind::branch_change;
-    default: return EventKind::branch_change;
-  }
-}
-}  // namespace
-
 Solver::Solver(const model::LawParams& p, const model::Scene& s, const ExactOptions& o)
     : p_(p), s_(s), o_(o) {
-  sc_.m = s.pair.m_eff;
-  sc_.k1 = p.k1;
-  sc_.v0 = s.normal_speed();
-  sc_.T = std::sqrt(sc_.m / sc_.k1);
-  sc_.D = sc_.v0 * sc_.T;
-  sc_.F = sc_.k1 * sc_.D;
-  sc_.gamma_unit = 2.0 * std::sqrt(sc_.m * sc_.k1);
+  sc_ = model::make_scaling(s.pair.m_eff, p.k1, s.normal_speed());
+  force_unit_ = sc_.force_unit();
+  ratio_unit_ = sc_.ratio_unit();
   gamma_ = p.gamma_n;
 }
 
@@ -44,7 +25,7 @@ void Solver::start() {
   v_ = 1.0;
   if (model::branch_outside(p_) == Branch::non_contact) {
     b_ = Branch::non_contact;
-    x_ = -p_.delta_c / sc_.D;
+    x_ = model::start_level(p_) / sc_.D;
     record(EventKind::enter_range);
   } else {
     b_ = Branch::loading;
@@ -105,10 +86,8 @@ Solver::Hit Solver::earliest(const model::Guards& gs, const Motion& mo, const Ze
   return best;
 }
 
-// Every level guard is g = δ − L (model/switching.hpp); L read off the table itself.
-double Solver::level_of(const model::Guard& g) const {
-  return 0.0 - model::switch_value(p_, h_, g.kind, 0.0, 0.0, gamma_) / sc_.D;  // +0 at δ = 0
-}
+// Every level guard is g = δ − L (model/switching.hpp); L from model::level, scaled.
+double Solver::level_of(const model::Guard& g) const { return model::level(p_, h_, g.kind) / sc_.D; }
 
 bool Solver::fire(const model::Guard& g, Phase at) {
   if (g.kind == Switch::turning) at.v = 0.0;
@@ -118,7 +97,7 @@ bool Solver::fire(const model::Guard& g, Phase at) {
   b_ = g.next;
   x_ = at.x;
   v_ = at.v;
-  const EventKind kind = event_kind(g, from);
+  const EventKind kind = model::event_of(g, from);
   if (kind == EventKind::contact_start) touch();
   record(kind);
   if (kind == EventKind::peak) {

@@ -4,18 +4,11 @@
 
 #include "collide.hpp"
 #include "model/history.hpp"
+#include "model/scaling.hpp"
 #include "model/switching.hpp"
 #include "oscillator.hpp"
 
 namespace luding::analytic::detail {
-
-// Scales of one collision (numerics.md): T = √(m*/k1), D = v0 T; forces in k1 D, energies in
-// k1 D² = m* v0². Every tolerance below is relative to these.
-struct Scales {
-  double T = 0.0, D = 0.0, v0 = 0.0, m = 0.0, k1 = 0.0;
-  double F = 0.0;          // force unit k1 D
-  double gamma_unit = 0.0; // 2 √(m* k1): η = γ / gamma_unit (once per collision, not per piece)
-};
 
 class Solver {
  public:
@@ -66,7 +59,8 @@ class Solver {
   const model::LawParams& p_;
   const model::Scene& s_;
   const ExactOptions& o_;
-  Scales sc_;
+  model::Scaling sc_;  // model/scaling.hpp; every tolerance below is relative to it
+  double force_unit_ = 0.0, ratio_unit_ = 0.0;  // sc_.force_unit(), sc_.ratio_unit(): once per run
   double gamma_ = 0.0;  // SI damping, frozen at first touch
   bool touched_ = false;
   model::Branch b_ = model::Branch::separated;

@@ -7,7 +7,6 @@ target_compile_definitions(luding_cli PUBLIC LUDINGCAL_VERSION="${PROJECT_VERSIO
 target_link_libraries(luding_cli PUBLIC luding_io luding_engine CLI11::CLI11 PRIVATE luding_warnings)
 if(TARGET luding_fit)
   target_link_libraries(luding_cli PUBLIC luding_fit)
-  target_compile_definitions(luding_cli PUBLIC LUDINGCAL_HAVE_FIT=1)
 endif()
 if(TARGET luding_integrate)
   target_link_libraries(luding_cli PUBLIC luding_integrate)

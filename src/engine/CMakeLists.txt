@@ -1,19 +1,7 @@
 # engine/: what the commands compute from the model — collision dispatch, curve walker, sweep,
-# pull-off. Links the exact solver and the GSL engine when they exist.
-set(ENGINE_SOURCES methods.cpp pull_off.cpp)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/curve.cpp)
-  list(APPEND ENGINE_SOURCES curve.cpp)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/collide.cpp AND TARGET luding_analytic AND TARGET luding_integrate)
-  list(APPEND ENGINE_SOURCES collide.cpp sweep.cpp)
-endif()
-add_library(luding_engine STATIC ${ENGINE_SOURCES})
+# pull-off — over the exact solver (analytic/) and the numerical engines (integrate/).
+add_library(luding_engine STATIC collide.cpp curve.cpp methods.cpp pull_off.cpp sweep.cpp)
 target_include_directories(luding_engine PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(luding_engine PUBLIC luding_model PRIVATE luding_warnings)
-foreach(dep luding_analytic luding_integrate)
-  if(TARGET ${dep})
-    target_link_libraries(luding_engine PUBLIC ${dep})
-  endif()
-endforeach()
+target_link_libraries(luding_engine PUBLIC luding_model luding_analytic luding_integrate PRIVATE luding_warnings)
 find_package(Threads REQUIRED)
 target_link_libraries(luding_engine PUBLIC Threads::Threads)

@@ -8,15 +8,10 @@
 
 namespace luding::engine {
 
-namespace {
-// Default GSL stepper and tolerances of `auto` where the exact solver cannot go (oblique impacts,
-// local Stokes number): chosen from the work-precision benchmark (docs/benchmarks.md).
-constexpr const char* kDefaultStepper = "rk8pd";
-}  // namespace
-
 std::string resolve_method(const model::LawParams& p, const model::Scene& s, const SolverConfig& c) {
   if (c.method != "auto") return c.method;
-  return analytic::supports(p, s) ? "exact" : kDefaultStepper;
+  // Where the exact solver cannot go (oblique impacts, local Stokes number): the default stepper.
+  return analytic::supports(p, s) ? "exact" : integrate::kDefaultStepper;
 }
 
 model::CollisionResult collide(const model::LawParams& p, const model::Scene& s, const SolverConfig& c) {
@@ -42,7 +37,7 @@ model::CollisionResult collide(const model::LawParams& p, const model::Scene& s,
     o.record_trajectory = c.record_trajectory;
     return integrate::collide_verlet(p, s, o);
   }
-  const auto names = integrate::gsl_steppers();
+  const std::vector<std::string>& names = known_methods();
   if (std::find(names.begin(), names.end(), m) == names.end())
     throw std::invalid_argument("solver.method: unknown method \"" + m + "\"");
   integrate::GslOptions o;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "integrate/collide.hpp"
 #include "model/collision.hpp"
 #include "model/params.hpp"
 
@@ -12,10 +13,10 @@ namespace luding::engine {
 
 struct SolverConfig {
   std::string method = "auto";  // auto | exact | verlet | a GSL stepper name
-  double rel_tol = 1e-10;       // GSL, on scaled variables
-  double abs_tol = 1e-14;
-  double dt = 0.0;                // verlet: fixed step [s] (0: use steps_per_period)
-  double steps_per_period = 50.0; // verlet: dt = π √(m*/kp) / N
+  double rel_tol = integrate::kDefaultRelTol;  // GSL, on scaled variables
+  double abs_tol = integrate::kDefaultAbsTol;
+  double dt = 0.0;  // verlet: fixed step [s] (0: use steps_per_period)
+  double steps_per_period = integrate::kDefaultStepsPerPeriod;  // verlet: dt = π √(m*/kp) / N
   bool record_trajectory = false;
 };
 

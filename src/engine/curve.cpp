@@ -30,12 +30,10 @@ struct Walker {
 
   double tol(double delta) const { return 1e-12 * std::max(scale, std::fabs(delta)); }
 
-  // Every level switch is g = δ − L (switching.hpp), so L = −g(0): exact, where δ − g(δ) would
-  // lose the digits of a small L (δmin ~ 1e-13 m) to the round-off of a large δ.
-  // Cached per history (the walker asks for them ~15 times per vertex).
+  // model::level of every level switch, cached per history (asked ~15 times per vertex).
   double level_of(model::Switch k) const {
     if (!(cache_dmax == h.delta_max)) {
-      for (model::Switch q : kLevelSwitches) cache[int(q)] = -model::switch_value(p, h, q, 0.0, 0.0, 0.0);
+      for (model::Switch q : kLevelSwitches) cache[int(q)] = model::level(p, h, q);
       cache_dmax = h.delta_max;
     }
     return cache[int(k)];
@@ -68,9 +66,7 @@ struct Walker {
 
   // Branch of a point itself (no motion through it): the law's inside the contact, else outside.
   Branch branch_at(const model::HysteresisResult& r, double delta) const {
-    if (delta > 0.0) return r.branch;
-    const Branch out = model::branch_outside(p);
-    return (out == Branch::non_contact && delta > -p.delta_c) ? Branch::non_contact : Branch::separated;
+    return delta > 0.0 ? r.branch : model::branch_outside(p, delta);
   }
 
   // Branch entered when moving from δ in direction s: probe beyond δ, but never past the next
@@ -90,7 +86,7 @@ struct Walker {
     double best = s > 0 ? INFINITY : -INFINITY;
     for (int i = 0; i < gs.count; ++i) {
       const model::Guard& g = gs.list[i];
-      if (g.direction != s || g.kind == model::Switch::turning || g.kind == model::Switch::force_zero) continue;
+      if (g.direction != s || !model::is_level(g.kind)) continue;
       const double level = level_of(g.kind);
       if (!ahead(level, delta, s)) continue;
       best = s > 0 ? std::min(best, level) : std::max(best, level);

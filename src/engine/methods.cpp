@@ -3,10 +3,13 @@
 namespace luding::engine {
 
 const std::vector<std::string>& known_methods() {
-  // GSL odeiv2 steppers (integrate/), the exact piecewise solver (analytic/), the DEM baseline.
-  static const std::vector<std::string> m = {"auto",  "exact",   "verlet", "rk2",    "rk4",
-                                             "rkf45", "rkck",    "rk8pd",  "msadams", "msbdf",
-                                             "rk4imp", "rk2imp", "rk1imp", "bsimp"};
+  // The exact piecewise solver (analytic/), the DEM baseline, then every GSL odeiv2 stepper
+  // (integrate::gsl_steppers, the one list of their names).
+  static const std::vector<std::string> m = [] {
+    std::vector<std::string> all = {"auto", "exact", "verlet"};
+    for (const std::string& s : integrate::gsl_steppers()) all.push_back(s);
+    return all;
+  }();
   return m;
 }
 

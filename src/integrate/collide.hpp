@@ -11,10 +11,18 @@
 
 namespace luding::integrate {
 
+// The defaults of the numerical engines, here only (engine::SolverConfig takes them too). The
+// stepper and tolerances are those of the work-precision benchmark (docs/benchmarks.md); N = 50
+// steps per contact time is MercuryDPM's dt = (π/50) √(m*/kp) (model.md §6).
+inline constexpr const char* kDefaultStepper = "rk8pd";
+inline constexpr double kDefaultRelTol = 1e-10;
+inline constexpr double kDefaultAbsTol = 1e-14;
+inline constexpr double kDefaultStepsPerPeriod = 50.0;
+
 struct GslOptions {
-  std::string stepper = "rk8pd";  // any name of gsl_steppers()
-  double rel_tol = 1e-10;         // on the scaled variables (δ/D, δ'/v0, energies/(m* v0²))
-  double abs_tol = 1e-14;
+  std::string stepper = kDefaultStepper;  // any name of gsl_steppers()
+  double rel_tol = kDefaultRelTol;        // on the scaled variables (δ/D, δ'/v0, energies/(m* v0²))
+  double abs_tol = kDefaultAbsTol;
   bool record_trajectory = false;
   double max_time_periods = 1e7;  // real time limit in units of 2π√(m*/k1): hitting it throws
 };
@@ -38,7 +46,7 @@ model::CollisionResult collide_gsl(const model::LawParams& p, const model::Scene
 
 struct VerletOptions {
   double dt = 0.0;                 // fixed step [s]; if 0, use steps_per_period
-  double steps_per_period = 50.0;  // dt = t_c/N, t_c = π √(m*/kp) (model.md §6, MercuryDPM)
+  double steps_per_period = kDefaultStepsPerPeriod;  // dt = t_c/N, t_c = π √(m*/kp)
   bool record_trajectory = false;
   long max_steps = 100000000;      // real limit: throws
 };

@@ -17,28 +17,20 @@ double GuardEnv::value(const Armed& a, const double* y) const {
   return value_xv(a, y[X], y[V]);
 }
 
-namespace {
-bool is_level(model::Switch s) {
-  return s != model::Switch::turning && s != model::Switch::force_zero;
-}
-}  // namespace
-
 ArmedList armed_guards(const GuardEnv& env, model::Branch b, const double* y) {
   ArmedList out;
   const model::Guards gs = model::guards(*env.p, *env.h, b);
   for (int i = 0; i < gs.count; ++i) {
     Armed a;
     a.normal = gs.list[i];
-    // g(δ = 0) = −level exactly, as the exact solver reads it off (analytic/solver.cpp level_of)
-    if (is_level(a.normal.kind)) a.level = -model::switch_value(*env.p, *env.h, a.normal.kind, 0.0, 0.0, 0.0);
+    if (model::is_level(a.normal.kind)) a.level = model::level(*env.p, *env.h, a.normal.kind);
     out.push_back(a);
   }
   // Turning points that end no branch but where capture is checked: δ' ↑ 0 on the kp line, and
   // below the line with reset `none` (no turning guard there).
   const bool none = env.p->conv.adhesive_reset == model::AdhesiveReset::none;
-  const bool clipping = env.p->conv.limit_force && model::cohesionless(*env.p);
   const bool below = b == model::Branch::adhesive || b == model::Branch::free;
-  if (b == model::Branch::plastic_limit || (none && !clipping && below)) {
+  if (b == model::Branch::plastic_limit || (none && !model::clipping(*env.p) && below)) {
     Armed a;
     a.normal = {model::Switch::turning, +1, b};
     a.silent = true;

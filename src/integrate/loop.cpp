@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "model/check.hpp"
 #include "model/damping.hpp"
 
 namespace luding::integrate::detail {
@@ -30,13 +31,9 @@ void validate(const model::LawParams& p, const model::Scene& s, const GslOptions
   auto need = [](bool ok, const char* what) {  // no std::string unless it fails
     if (!ok) throw std::invalid_argument(std::string("collide_gsl: ") + what);
   };
-  for (double x : {p.k1, p.kp, p.kc, p.phi_f, p.a12, p.f0, p.delta_c, p.gamma_n, s.pair.r_eff})
-    need(std::isfinite(x), "law parameters and R* must be finite");
-  need(p.k1 > 0.0 && p.kp > p.k1 && p.kc >= 0.0, "needs k1 > 0, kp > k1, kc >= 0");
-  need(p.phi_f > 0.0 && p.a12 > 0.0 && p.f0 <= 0.0 && p.delta_c >= 0.0 && p.gamma_n >= 0.0,
-       "needs phi_f > 0, a12 > 0, f0 <= 0, delta_c >= 0, gamma_n >= 0");
-  need(s.pair.m_eff > 0.0 && std::isfinite(s.pair.m_eff), "needs a finite m_eff > 0");
-  need(s.approach_speed > 0.0 && std::isfinite(s.approach_speed), "needs an approach speed > 0");
+  if (const char* why = model::law_violation(p)) need(false, why);
+  if (const char* why = model::scene_violation(s)) need(false, why);
+  need(std::isfinite(s.pair.r_eff), "R* must be finite");
   need(o.rel_tol > 0.0 && o.abs_tol >= 0.0 && o.max_time_periods > 0.0,
        "needs rel_tol > 0, abs_tol >= 0, max_time_periods > 0");
   if (s.head_on()) return;
@@ -50,7 +47,7 @@ void validate(const model::LawParams& p, const model::Scene& s, const GslOptions
 EventLoop::EventLoop(const model::LawParams& p, const model::Scene& s, const GslOptions& o)
     : p_(p), s_(s), o_(o), rec_(p, s, o.record_trajectory, stepper_name(o.stepper)) {
   validate(p, s, o);
-  sc_ = make_scaling(p, s);
+  sc_ = model::make_scaling(s.pair.m_eff, p.k1, s.approach_speed);
   local_ = {&p_, s.pair, sc_};
   ctx_.oblique = !s.head_on();
   if (ctx_.oblique) ctx_.tm = make_tangential(s, sc_);
@@ -80,12 +77,12 @@ model::CollisionResult EventLoop::run() {
 }
 
 void EventLoop::start() {
-  const bool range = p_.f0 != 0.0 && p_.delta_c > 0.0;  // t = 0 where the interaction begins
+  const bool range = model::has_non_contact(p_);  // t = 0 where the interaction begins
   y_.fill(0.0);
   y_[V] = 1.0;
   if (ctx_.oblique) y_[U] = s_.tangential_speed() / sc_.v0;
   if (range) {
-    y_[X] = -p_.delta_c / sc_.D;
+    y_[X] = model::start_level(p_) / sc_.D;
     branch_ = model::Branch::non_contact;
     configure(true);
     record_event(0.0, model::EventKind::enter_range);

@@ -133,7 +133,7 @@ void EventLoop::apply_normal(const model::Guard& g, double t, State y) {
   t_ = t;
   y_ = y;
   const TMode mode_before = ctx_.ts.mode;
-  const model::EventKind kind = event_kind(from, g);
+  const model::EventKind kind = model::event_of(g, from);
   if (kind == model::EventKind::contact_start && !touched_) freeze_damping();
   if (kind == model::EventKind::contact_start && from == model::Branch::non_contact) check_chattering();
   configure(true);
@@ -163,8 +163,7 @@ bool EventLoop::entry_decides() {
       return true;
     }
   }
-  const bool clipping = p_.conv.limit_force && model::cohesionless(p_);
-  if (branch_ != model::Branch::free || p_.f0 != 0.0 || clipping) return false;
+  if (branch_ != model::Branch::free || p_.f0 != 0.0 || model::clipping(p_)) return false;
   // Force-free dent (kc = 0): only damping acts; it stops the pair inside if the coasting
   // distance does not reach δ = 0 (numerics.md "viscous sticking").
   const double delta = y_[X] * sc_.D;
@@ -189,11 +188,9 @@ bool EventLoop::passes_through() {
   const double delta = y_[X] * sc_.D;
   for (const Armed& a : armed_) {
     if (a.tangential || a.silent || a.normal.direction != dir) continue;
-    const model::Switch k = a.normal.kind;
-    if (k == model::Switch::turning || k == model::Switch::force_zero) continue;
-    const double g = env().value(a, y_.data()), level = delta - g;
-    const double tol = 64.0 * 2.2204460492503131e-16 * (std::fabs(level) + std::fabs(delta));
-    if (!(dir * g >= 0.0 && dir * g <= tol)) continue;
+    if (!model::is_level(a.normal.kind)) continue;
+    const double g = env().value(a, y_.data());
+    if (!(dir * g >= 0.0 && dir * g <= model::level_tolerance(delta - g, delta))) continue;
     apply(a, t_, y_);
     return true;
   }

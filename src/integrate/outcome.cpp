@@ -9,23 +9,10 @@
 
 #include "gsl_handles.hpp"
 #include "model/damping.hpp"
+#include "model/energy.hpp"
 #include "model/law.hpp"
 
 namespace luding::integrate::detail {
-
-model::EventKind event_kind(model::Branch from, const model::Guard& g) {
-  using model::Branch;
-  using model::EventKind;
-  switch (g.kind) {
-    case model::Switch::turning:
-      if (from == Branch::loading || from == Branch::plastic_limit) return EventKind::peak;
-      return from == Branch::unloading ? EventKind::turning_point : EventKind::branch_change;
-    case model::Switch::contact:
-      return g.direction > 0 ? EventKind::contact_start : EventKind::separation;
-    case model::Switch::range: return g.direction > 0 ? EventKind::enter_range : EventKind::leave_range;
-    default: return EventKind::branch_change;
-  }
-}
 
 Recorder::Recorder(const model::LawParams& p, const model::Scene& s, bool trajectory,
                    const char* method)
@@ -72,11 +59,7 @@ void Recorder::finish_exit(double, double exit_speed, double u_out, const Work& 
 }
 
 namespace {
-// Potential of the conservative forces (f0 in contact, eq. 8 outside), 0 at the start level.
-double conservative_potential(const model::LawParams& p, double delta) {
-  const bool range = p.f0 != 0.0 && p.delta_c > 0.0;
-  return p.f0 * delta + (range ? 0.5 * p.f0 * p.delta_c : 0.0);
-}
+using model::conservative_potential;
 
 // f_hys along the capture branch, its potential Φ (f_hys = dΦ/dδ) and the elastic energy a
 // state keeps, ½ f_hys²/k2 (what unloading along its k2 line would give back).

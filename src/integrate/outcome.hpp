@@ -9,9 +9,6 @@
 
 namespace luding::integrate::detail {
 
-// Event reported when guard g fires on branch `from` (model/collision.hpp EventKind).
-model::EventKind event_kind(model::Branch from, const model::Guard& g);
-
 // Work integrals as integrated [J]: ∫ f_hys δ' dt, ∫ (damping force) δ' dt, −∫ F_t u dt.
 struct Work {
   double plastic = 0.0, viscous = 0.0, friction = 0.0;
@@ -55,13 +52,13 @@ class Recorder {
   model::CollisionResult r_;
 };
 
-// Relative width admitted by trap_on_line / trap_through_adhesion for grazing orbits, the exact
-// solver's (analytic trap_rel_tol). Orbits that graze by construction (δ' = 0 is snapped at
+// Relative width admitted by trap_on_line / trap_through_adhesion for grazing orbits:
+// model::kTrapRelTol, the exact solver's. Orbits that graze by construction (δ' = 0 is snapped at
 // turning points) need round-off only; undamped motions that approach a grazing limit cycle
 // geometrically (strong f0) are known to round-off too, because every event state of an undamped
 // branch is put back on the branch's energy (EventLoop::project_energy). Without that projection
 // they were only known to the integration accuracy and needed 10 rel_tol (docs/integrator.md §4).
-constexpr double kTrapRelTol = 1e-12;
+constexpr double kTrapRelTol = model::kTrapRelTol;
 
 // Amplitude below which a damped motion has died out (converged_rest): that is a statement about
 // the integrated state, known to the integration accuracy: kTrapRelTol or 10 rel_tol.

@@ -8,16 +8,6 @@
 
 namespace luding::integrate::detail {
 
-Scaling make_scaling(const model::LawParams& p, const model::Scene& s) {
-  Scaling sc;
-  sc.m = s.pair.m_eff;
-  sc.k1 = p.k1;
-  sc.v0 = s.approach_speed;
-  sc.T = std::sqrt(sc.m / sc.k1);
-  sc.D = sc.v0 * sc.T;
-  return sc;
-}
-
 double LocalDamping::g(double v) const {
   return model::damping_at(*p, pair, std::fabs(v) * sc.v0) / sc.gamma_unit();
 }
@@ -55,7 +45,7 @@ BranchForce make_branch_force(const model::LawParams& p, const Scaling& sc, cons
   bf.kc = p.kc / sc.k1;
   bf.hk = bf.contact ? bf.k : 0.0;  // f_hys = F − γ δ' − f0 in contact, 0 outside
   bf.hc = bf.contact ? bf.c - bf.f0 : 0.0;
-  if (b == model::Branch::free && p.conv.limit_force && model::cohesionless(p)) {
+  if (b == model::Branch::free && model::clipping(p)) {
     // limitForce dent: F_n is clipped to 0 but the law's f_hys is still the k2 line (≥ 0).
     const model::Line l = model::unloading_line(p, h.delta_max);
     bf.hk = l.k2 / sc.k1;

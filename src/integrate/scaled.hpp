@@ -6,16 +6,12 @@
 #include "model/collision.hpp"
 #include "model/history.hpp"
 #include "model/params.hpp"
+#include "model/scaling.hpp"
 
 namespace luding::integrate::detail {
 
-struct Scaling {
-  double T = 1.0, D = 1.0, v0 = 1.0, m = 1.0, k1 = 1.0;
-  double force_unit() const { return k1 * D; }
-  double energy_unit() const { return m * v0 * v0; }
-  double gamma_unit() const { return m / T; }  // γ_scaled = γ T / m*
-};
-Scaling make_scaling(const model::LawParams& p, const model::Scene& s);
+// model/scaling.hpp, the exact solver's too; damping here in gamma_unit() (γ_scaled = γ T/m*).
+using model::Scaling;
 
 // Speed-dependent damping of eq. (11), local Stokes number (viscous on, stokes = local).
 struct LocalDamping {

@@ -7,9 +7,11 @@
 #include <string>
 
 #include "collide.hpp"
-#include "model/trap.hpp"
+#include "model/check.hpp"
 #include "model/damping.hpp"
 #include "model/law.hpp"
+#include "model/switching.hpp"
+#include "model/trap.hpp"
 #include "outcome.hpp"
 
 namespace luding::integrate {
@@ -52,15 +54,15 @@ class Verlet {
 Verlet::Verlet(const model::LawParams& p, const model::Scene& s, const VerletOptions& o)
     : p_(p), s_(s), o_(o), rec_(p, s, o.record_trajectory, "verlet") {
   if (!s.head_on()) throw std::invalid_argument("collide_verlet: head-on impacts only (angle_deg = 0)");
-  if (!(p.k1 > 0.0 && p.kp > p.k1 && s.pair.m_eff > 0.0 && s.approach_speed > 0.0))
-    throw std::invalid_argument("collide_verlet: needs k1 > 0, kp > k1, m_eff > 0, v0 > 0");
+  if (const char* why = model::law_violation(p)) throw std::invalid_argument(std::string("collide_verlet: ") + why);
+  if (const char* why = model::scene_violation(s)) throw std::invalid_argument(std::string("collide_verlet: ") + why);
   m_ = s.pair.m_eff;
   // model.md §6: MercuryDPM dt = (π/50) √(m*/kp), i.e. t_c/N with t_c = π √(m*/kp).
   dt_ = o.dt > 0.0 ? o.dt : M_PI * std::sqrt(m_ / p.kp) / o.steps_per_period;
   if (!(dt_ > 0.0 && std::isfinite(dt_)) || o.max_steps <= 0)
     throw std::invalid_argument("collide_verlet: needs dt > 0 (or steps_per_period > 0), max_steps > 0");
-  range_ = p.f0 != 0.0 && p.delta_c > 0.0;
-  level_ = range_ ? -p.delta_c : 0.0;
+  range_ = model::has_non_contact(p);
+  level_ = model::start_level(p);
   // A captured orbit is only known to the discrete energy error of the scheme, O((ω dt)²).
   const double w_dt = std::sqrt(p.kp / m_) * dt_;
   trap_tol_ = std::fmax(detail::kTrapRelTol, w_dt * w_dt);
@@ -74,8 +76,7 @@ double Verlet::damping(double v) {
 }
 
 Branch Verlet::branch_at(const model::HysteresisResult& r, double x) const {
-  if (x > 0.0) return r.branch;
-  return (range_ && x > -p_.delta_c) ? Branch::non_contact : Branch::separated;
+  return x > 0.0 ? r.branch : model::branch_outside(p_, x);
 }
 
 model::CollisionResult Verlet::run(IntegrateReport& report) {
@@ -213,8 +214,7 @@ double Verlet::rest_point(Branch from, double gamma) const {
       rest = model::trap_on_line(p_, h_, b_, x1_, v1_, m_, gamma, trap_tol_).rest;
     if (std::isfinite(rest)) return rest;
   }
-  const bool clipping = p_.conv.limit_force && model::cohesionless(p_);
-  if (b_ == Branch::free && from != b_ && p_.f0 == 0.0 && !clipping) {
+  if (b_ == Branch::free && from != b_ && p_.f0 == 0.0 && !model::clipping(p_)) {
     const double dist = detail::dent_stopping_distance(p_, s_.pair, std::fabs(v1_), gamma);
     if (dist <= x1_) return x1_ - dist;
   }

@@ -9,6 +9,7 @@
 #include "error.hpp"
 #include "json_read.hpp"
 #include "parameters.hpp"
+#include "model/switching.hpp"
 
 namespace luding::io {
 
@@ -168,7 +169,7 @@ Case parse_case(const json& j, const Needs& needs, const std::string& path) {
   }
   c.solver = parse_solver(j.contains("solver") ? j.at("solver") : json(), join_path(path, "solver"));
   check_derived(c, needs, path);
-  if (c.law.f0 != 0.0 && c.law.delta_c > 0.0)
+  if (model::has_non_contact(c.law))
     c.notes.push_back("non-contact force f0 (1 + δ/δc) is a reconstruction of the manual's lost formula (docs/model.md eq. 8)");
   if (c.law.conv.adhesive_reset == model::AdhesiveReset::fixed_k2)
     c.notes.push_back("adhesive_reset fixed_k2 is applied once per step by verlet and once per vertex by curve; "

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "switching.hpp"
+
 namespace luding::model {
 
 Line unloading_line(const LawParams& p, double delta_max) {
@@ -86,7 +88,7 @@ double total_normal_force(const LawParams& p, double f_hys, double delta, double
                           double gamma_n) {
   if (!(delta > 0.0)) return non_contact_force(p, delta);
   const double f = f_hys + gamma_n * delta_dot + p.f0;  // eq. (7), −γ v_n = γ δ'
-  if (p.conv.limit_force && cohesionless(p) && f < 0.0) return 0.0;
+  if (clipping(p) && f < 0.0) return 0.0;
   return f;
 }
 

@@ -8,8 +8,6 @@ namespace {
 bool kp_line_reached(const LawParams& p, const History& h) {
   return p.conv.above_plastic_limit == AbovePlasticLimit::kp_line && h.delta_max >= delta_star(p);
 }
-bool has_non_contact(const LawParams& p) { return p.delta_c > 0.0 && p.f0 != 0.0; }
-bool clipping(const LawParams& p) { return p.conv.limit_force && cohesionless(p); }
 void add(Guards& gs, Switch s, int dir, Branch next) { gs.list[gs.count++] = {s, dir, next}; }
 // Leaving the line downwards: adhesive branch (kc > 0) or the force-free dent (kc = 0).
 Branch below_line(const LawParams& p) { return p.kc > 0.0 ? Branch::adhesive : Branch::free; }
@@ -103,6 +101,23 @@ double switch_value(const LawParams& p, const History& h, Switch s, double delta
     }
   }
   return delta;
+}
+
+double level(const LawParams& p, const History& h, Switch s) {
+  return 0.0 - switch_value(p, h, s, 0.0, 0.0, 0.0);  // 0 − g(0): +0 at δ = 0 (contact)
+}
+
+EventKind event_of(const Guard& g, Branch from) {
+  switch (g.kind) {
+    case Switch::contact: return g.direction > 0 ? EventKind::contact_start : EventKind::separation;
+    case Switch::range: return g.direction > 0 ? EventKind::enter_range : EventKind::leave_range;
+    case Switch::turning:
+      if (g.direction < 0 && (from == Branch::loading || from == Branch::plastic_limit)) {
+        return EventKind::peak;  // a compression peak (δ' ↓ 0 while δmax grows)
+      }
+      return g.next == from ? EventKind::turning_point : EventKind::branch_change;
+    default: return EventKind::branch_change;
+  }
 }
 
 History history_on_branch(const LawParams& p, const History& committed, Branch b, double delta) {

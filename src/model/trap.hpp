@@ -11,8 +11,13 @@
 #include "history.hpp"
 #include "law.hpp"
 #include "params.hpp"
+#include "switching.hpp"
 
 namespace luding::model {
+
+// Relative width admitted for grazing orbits by every engine (the exact solver's trap_rel_tol,
+// the GSL loop's; Verlet widens it to its discrete energy error): round-off of the orbit bounds.
+inline constexpr double kTrapRelTol = 1e-12;
 
 struct Trap {
   bool trapped = false;
@@ -34,7 +39,7 @@ inline Trap trap_on_line(const LawParams& p, const History& h, Branch b, double 
   const double top = elastic_core ? INFINITY : h.delta_max;  // the kp line never ends above
   const double bottom = p.kc > 0.0 ? delta_min(p, l) : l.delta0;
   const double tol = rel_tol * (l.delta0 + amp);
-  if (p.conv.limit_force && cohesionless(p)) return t;  // clipping below δ0: the line is left
+  if (clipping(p)) return t;  // clipping below δ0: the line is left
   if (eq - amp < bottom - tol || eq + amp > top + tol) return t;
   t.trapped = true;
   if (gamma > 0.0) {
@@ -54,7 +59,7 @@ inline Trap trap_on_line(const LawParams& p, const History& h, Branch b, double 
 inline Trap trap_through_adhesion(const LawParams& p, const History& h, double delta, double gamma,
                                   double rel_tol) {
   Trap t;
-  if (p.conv.adhesive_reset != AdhesiveReset::none || (p.conv.limit_force && cohesionless(p))) return t;
+  if (p.conv.adhesive_reset != AdhesiveReset::none || clipping(p)) return t;
   const Line l = unloading_line(p, h.delta_max);
   const double dmin = delta_min(p, l), eq = l.delta0 - p.f0 / l.k2;
   const double mu2 = p.kc * (dmin * dmin - delta * delta) - 2.0 * p.f0 * (dmin - delta);  // m* u²
