@@ -74,7 +74,7 @@ bool same_run(const model::CollisionResult& a, const model::CollisionResult& b) 
 }  // namespace
 
 // The GSL drivers are kept per thread across collisions (integrate/gsl_handles.hpp): a collision
-// must not depend on what ran before it on the thread — another stepper, tolerance, the 7-dim
+// must not depend on what ran before it on the thread — another stepper, tolerance, the 6-dim
 // oblique state — and must equal a run on a fresh thread (freshly allocated drivers), bit for bit.
 TEST_CASE("pooled drivers: a collision does not depend on the thread's previous runs", "[steppers]") {
   integrate::GslOptions o;  // rk8pd, 1e-10
