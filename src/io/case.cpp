@@ -11,6 +11,7 @@
 #include "json_read.hpp"
 #include "limits.hpp"
 #include "parameters.hpp"
+#include "model/switching.hpp"
 
 namespace luding::io {
 
@@ -177,7 +178,7 @@ Case parse_case(const json& j, const Needs& needs, const std::string& path) {
   if (j.contains("dem")) c.dem = parse_dem(j.at("dem"), join_path(path, "dem"));
   check_derived(c, needs, path);
   limits::check_case(c, path);
-  if (c.law.f0 != 0.0 && c.law.delta_c > 0.0)
+  if (model::has_non_contact(c.law))
     c.notes.push_back("non-contact force f0 (1 + δ/δc) is a reconstruction of the manual's lost formula (docs/model.md eq. 8)");
   if (c.law.conv.adhesive_reset == model::AdhesiveReset::fixed_k2)
     c.notes.push_back("adhesive_reset fixed_k2 is applied once per step by verlet and once per vertex by curve; "
