@@ -1,11 +1,9 @@
 #pragma once
 // `ludingcal collide CASE.json`: one two-body collision at `impact`.
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "common.hpp"
-#include "io/case.hpp"
-#include "model/collision.hpp"
+#include "io/command_results.hpp"
 
 namespace luding::cli {
 
@@ -17,6 +15,6 @@ struct CollideOptions {
 
 CLI::App* setup_collide(CLI::App& app, CollideOptions& o);
 int run_collide(const CollideOptions& o);
-nlohmann::json collide_result(const io::Case& c, model::CollisionResult* out = nullptr);
+using io::collide_result;  // the JSON result lives in io/ (kept reachable under its former name)
 
 }  // namespace luding::cli

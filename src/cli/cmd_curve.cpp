@@ -1,8 +1,6 @@
 #include "cmd_curve.hpp"
 
-#include <map>
-
-#include "branch_style.hpp"
+#include "io/command_plots.hpp"
 #include "io/plot.hpp"
 #include "io/results.hpp"
 
@@ -17,43 +15,13 @@ CLI::App* setup_curve(CLI::App& app, CurveOptions& o) {
   return cmd;
 }
 
-nlohmann::json curve_result(const io::Case& c, int points, engine::Curve* curve_out) {
-  const engine::Curve curve = engine::quasi_static_curve(c.law, c.path, points);
-  nlohmann::json j = result_header("curve", c);
-  j.update(io::curve_json(curve));
-  j["derived"] = io::derived_json(c.law, c.pair);
-  if (curve_out) *curve_out = curve;
-  return j;
-}
-
-namespace {
-void plot_curve(const engine::Curve& curve, const std::string& file) {
-  io::Plot p{"Luding normal force along the path", "overlap {/Symbol d} [m]", "normal force F_n [N]", false, false, {}, {}};
-  std::map<model::Branch, std::size_t> index;
-  for (std::size_t i = 0; i + 1 < curve.vertices.size(); ++i) {
-    const auto& a = curve.vertices[i];
-    const auto& b = curve.vertices[i + 1];
-    if (!index.count(a.branch)) {
-      index[a.branch] = p.series.size();
-      p.series.push_back({model::branch_name(a.branch), branch_style(a.branch), {}});
-    }
-    auto& rows = p.series[index[a.branch]].rows;
-    rows.insert(rows.end(), {{a.overlap, a.force}, {b.overlap, b.force}, {}});
-  }
-  io::Series vertices{"vertices", "points pt 7 ps 0.6 lc rgb 'black'", {}};
-  for (const auto& v : curve.vertices) vertices.rows.push_back({v.overlap, v.force});
-  p.series.push_back(vertices);
-  p.extra.push_back("set xzeroaxis lt -1");
-  io::render({p}, file);
-}
-}  // namespace
-
 int run_curve(const CurveOptions& o) {
   return guarded([&] {
+    check_output_options(o.out);
     const io::Case c = io::load_case(o.case_file, io::Needs{.path = true});
     engine::Curve curve;
-    const nlohmann::json j = curve_result(c, o.points, &curve);
-    if (!o.out.plot.empty()) plot_curve(curve, o.out.plot);
+    const nlohmann::json j = io::curve_result(c, o.points, &curve);
+    if (!o.out.plot.empty()) io::plot_curve(curve, c.description, o.out.plot);
     emit(o.out, o.out.csv ? io::curve_csv(curve) : dump(j));
   });
 }

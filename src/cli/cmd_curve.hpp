@@ -1,11 +1,9 @@
 #pragma once
 // `ludingcal curve CASE.json`: the quasi-static force–overlap curve along `path`.
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "common.hpp"
-#include "engine/curve.hpp"
-#include "io/case.hpp"
+#include "io/command_results.hpp"
 
 namespace luding::cli {
 
@@ -17,7 +15,6 @@ struct CurveOptions {
 
 CLI::App* setup_curve(CLI::App& app, CurveOptions& o);
 int run_curve(const CurveOptions& o);
-// The JSON result (also used by `check`).
-nlohmann::json curve_result(const io::Case& c, int points, engine::Curve* curve_out = nullptr);
+using io::curve_result;  // the JSON result lives in io/ (kept reachable under its former name)
 
 }  // namespace luding::cli

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "common.hpp"
-#include "fit/fit.hpp"
-#include "io/target.hpp"
+#include "io/fit_problem.hpp"
+#include "io/fit_result.hpp"
 
 namespace luding::cli {
 
@@ -22,10 +22,9 @@ struct FitCommandOptions {
 
 CLI::App* setup_fit(CLI::App& app, FitCommandOptions& o);
 int run_fit(const FitCommandOptions& o);
-
-// The fit problem of a TARGET.json: the case's law as base, engine residuals for the data,
-// fixed ratios and eq. (10) damping following a fitted k1 (also used by `synth`).
-fit::Problem build_problem(const io::Target& t);
-fit::FitOptions fit_options(const io::OptimizerSettings& s);
+// The problem, options and result JSON live in io/ (kept reachable under their former names).
+using io::build_problem;
+using io::fit_json;
+using io::fit_options;
 
 }  // namespace luding::cli

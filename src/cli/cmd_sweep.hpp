@@ -1,11 +1,9 @@
 #pragma once
 // `ludingcal sweep CASE.json`: restitution etc. over `sweep.velocities`, plus sticking windows.
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "common.hpp"
-#include "engine/sweep.hpp"
-#include "io/case.hpp"
+#include "io/command_results.hpp"
 
 namespace luding::cli {
 
@@ -19,6 +17,6 @@ struct SweepOptions {
 
 CLI::App* setup_sweep(CLI::App& app, SweepOptions& o);
 int run_sweep(const SweepOptions& o);
-nlohmann::json sweep_result(const io::Case& c, const engine::SweepOptions& so, engine::SweepResult* out = nullptr);
+using io::sweep_result;  // the JSON result lives in io/ (kept reachable under its former name)
 
 }  // namespace luding::cli

@@ -1,18 +1,9 @@
 #include "cmd_synth.hpp"
 
-#include <cmath>
-
-#include "engine/collide.hpp"
-#include "engine/pull_off.hpp"
-#include "fit/synth.hpp"
 #include "io/error.hpp"
 #include "io/json_read.hpp"
-#include "io/parameters.hpp"
-#include "io/target.hpp"
 
 namespace luding::cli {
-
-using nlohmann::json;
 
 CLI::App* setup_synth(CLI::App& app, SynthOptions& o) {
   CLI::App* cmd = app.add_subcommand("synth", "Synthetic TARGET.json for `fit` from known parameters "
@@ -20,146 +11,20 @@ CLI::App* setup_synth(CLI::App& app, SynthOptions& o) {
   cmd->add_option("spec", o.spec_file, "SPEC.json")->required()->check(CLI::ExistingFile);
   cmd->add_option("--noise", o.noise, "on|off: override synth.noise")->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--seed", o.seed, "Override synth.seed");
-  add_output_options(*cmd, o.out, false);
+  add_output_options(*cmd, o.out, false, false);  // a TARGET.json: no CSV, nothing to plot
   return cmd;
-}
-
-namespace {
-
-const io::Bound kPositive = io::Bound::open_closed(0, 1e308);
-
-// sigma (absolute) or relative_sigma (× |exact value|), exactly one.
-struct Sigma {
-  double absolute = NAN, relative = NAN;
-  double at(double exact, const std::string& path) const {
-    const double s = std::isnan(absolute) ? relative * std::fabs(exact) : absolute;
-    if (!(s > 0.0)) throw io::InputError(path, "relative_sigma gives sigma 0 here (the exact value is 0): give sigma");
-    return s;
-  }
-};
-
-Sigma parse_sigma(const json& o, const std::string& path, bool allow_relative) {
-  Sigma s;
-  const bool a = o.contains("sigma"), r = allow_relative && o.contains("relative_sigma");
-  if (a == r) throw io::InputError(path, allow_relative ? "give exactly one of sigma and relative_sigma" : "sigma missing");
-  if (a) s.absolute = io::check_bound(io::join_path(path, "sigma"), kPositive, io::as_number(o.at("sigma"), io::join_path(path, "sigma")));
-  else s.relative = io::check_bound(io::join_path(path, "relative_sigma"), kPositive,
-                                    io::as_number(o.at("relative_sigma"), io::join_path(path, "relative_sigma")));
-  return s;
-}
-
-std::vector<double> positive_list(const json& o, const char* key, const std::string& path) {
-  if (!o.contains(key)) return {};
-  return io::parse_velocity_list(o.at(key), io::join_path(path, key));  // > 0, list or range
-}
-
-struct Generator {
-  const io::Case& c;
-  bool noise;
-  fit::NormalStream normals;
-  json targets = json::object();
-
-  model::CollisionResult collide(double v) {
-    model::Scene s;
-    s.pair = c.pair;
-    s.approach_speed = v;
-    return engine::collide(c.law, s, c.solver);
-  }
-  void restitution(const json& o, const std::string& path) {
-    io::reject_unknown_keys(o, path, {"velocities", "sigma"});
-    const Sigma sg = parse_sigma(o, path, false);
-    for (double v : positive_list(o, "velocities", path)) {
-      const model::CollisionResult r = collide(v);
-      const double value = fit::synthetic_value(r.restitution, sg.absolute, noise, r.stuck, normals);
-      targets["restitution"].push_back({{"velocity", v}, {"value", value}, {"sigma", sg.absolute}});
-    }
-  }
-  void pull_off(const json& o, const std::string& path) {
-    io::reject_unknown_keys(o, path, {"preload_forces", "preload_overlaps", "sigma", "relative_sigma"});
-    const Sigma sg = parse_sigma(o, path, true);
-    for (const char* key : {"preload_forces", "preload_overlaps"}) {
-      const bool force = std::string(key) == "preload_forces";
-      const auto loads = positive_list(o, key, path);
-      for (std::size_t i = 0; i < loads.size(); ++i) {
-        engine::Preload load;
-        (force ? load.force : load.overlap) = loads[i];
-        const double exact = engine::pull_off(c.law, load);
-        const double s = sg.at(exact, io::join_path(io::join_path(path, key), i));
-        targets["pull_off"].push_back({{force ? "preload_force" : "preload_overlap", loads[i]},
-                                       {"value", fit::synthetic_value(exact, s, noise, false, normals)}, {"sigma", s}});
-      }
-    }
-  }
-  void contact_time(const json& o, const std::string& path) {
-    io::reject_unknown_keys(o, path, {"velocities", "sigma", "relative_sigma"});
-    const Sigma sg = parse_sigma(o, path, true);
-    const auto vs = positive_list(o, "velocities", path);
-    for (std::size_t i = 0; i < vs.size(); ++i) {
-      const std::string p = io::join_path(io::join_path(path, "velocities"), i);
-      const model::CollisionResult r = collide(vs[i]);
-      if (r.stuck) throw io::InputError(p, "the pair sticks at " + io::show(json(vs[i])) + " m/s: no contact time exists");
-      const double s = sg.at(r.contact_time, p);
-      targets["contact_time"].push_back({{"velocity", vs[i]},
-                                         {"value", fit::synthetic_value(r.contact_time, s, noise, false, normals)}, {"sigma", s}});
-    }
-  }
-};
-
-}  // namespace
-
-json synthesize(const json& spec, const std::optional<bool>& noise, const std::optional<unsigned long long>& seed) {
-  io::expect_object(spec, "(top level)");
-  io::reject_unknown_keys(spec, "", {"description", "case", "free", "optimizer", "synth"});
-  const json& s = io::require_object(spec, "synth", "");
-  io::reject_unknown_keys(s, "synth", {"seed", "noise", "restitution", "pull_off", "contact_time"});
-  const bool collisions = s.contains("restitution") || s.contains("contact_time");
-  const io::Case c = io::parse_case(io::require_object(spec, "case", ""), io::Needs{.mass = collisions}, "case");
-  const double seed_value = io::optional_number(s, "seed", "synth").value_or(1.0);
-  if (seed_value < 0 || seed_value != std::floor(seed_value) || seed_value > 1.8e19)
-    throw io::InputError("synth.seed", "must be a non-negative integer, got " + io::show(s.at("seed")));
-  const unsigned long long sd = seed.value_or(static_cast<unsigned long long>(seed_value));
-  const bool on = noise.value_or(io::optional_switch(s, "noise", "synth").value_or(true));
-  Generator g{c, on, fit::NormalStream(sd)};
-  if (s.contains("restitution")) g.restitution(io::require_object(s, "restitution", "synth"), "synth.restitution");
-  if (s.contains("pull_off")) g.pull_off(io::require_object(s, "pull_off", "synth"), "synth.pull_off");
-  if (s.contains("contact_time")) g.contact_time(io::require_object(s, "contact_time", "synth"), "synth.contact_time");
-  if (g.targets.empty()) throw io::InputError("synth", "no data requested (restitution, pull_off or contact_time)");
-  json target{{"description", spec.value("description", std::string("synthetic fit target"))},
-              {"case", spec.at("case")},
-              {"targets", g.targets},
-              {"truth", {{"k1", c.law.k1}, {"kp", c.law.kp}, {"kc", c.law.kc}, {"phi_f", c.law.phi_f}, {"f0", c.law.f0}}},
-              {"synthetic", {{"generator", "ludingcal synth " LUDINGCAL_VERSION}, {"seed", sd}, {"noise", on ? "on" : "off"},
-                             {"method", c.solver.method}}}};
-  if (spec.contains("free")) {
-    // The fit must not start from the truth: the free parameters leave case.contact.
-    target["free"] = spec.at("free");
-    json removed = json::array();
-    json& contact = target["case"]["contact"];
-    for (auto it = spec.at("free").begin(); spec.at("free").is_object() && it != spec.at("free").end(); ++it)
-      for (const auto& k : io::contact_keys_of(it.key()))
-        if (contact.is_object() && contact.erase(k)) removed.push_back("case.contact." + k);
-    target["synthetic"]["removed_from_case"] = removed;
-  }
-  if (spec.contains("optimizer")) target["optimizer"] = spec.at("optimizer");
-  if (spec.contains("free")) io::parse_target(target);  // the result must be a valid TARGET.json
-  return target;
 }
 
 int run_synth(const SynthOptions& o) {
   return guarded([&] {
-    json spec;
-    try {
-      spec = io::read_json_file(o.spec_file);
-    } catch (const io::InputError& e) {
-      throw io::InputError(e.path(), std::string(e.what()));
-    }
+    const nlohmann::json spec = io::read_json_file(o.spec_file);
     std::optional<bool> noise;
     if (o.noise) noise = *o.noise == "on";
-    json target;
+    nlohmann::json target;
     try {
-      target = synthesize(spec, noise, o.seed);
+      target = io::synthesize(spec, noise, o.seed);
     } catch (const io::InputError& e) {
-      throw io::InputError(e.path(), std::string(e.what()) + " (in " + o.spec_file + ")");
+      throw io::InputError(e.path(), e.message() + " (in " + o.spec_file + ")");
     }
     emit(o.out, dump(target));
   });

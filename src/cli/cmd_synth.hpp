@@ -1,13 +1,11 @@
 #pragma once
-// `ludingcal synth SPEC.json`: synthetic TARGET.json from known parameters (docs/fit.md
-// "Worked examples"): the case's contact gives the truth; velocities, preloads, noise sigma and
-// seed give the data. Deterministic: the same SPEC gives the same file.
+// `ludingcal synth SPEC.json`: synthetic TARGET.json from known parameters (io/synth.hpp).
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
 #include "common.hpp"
+#include "io/synth.hpp"
 
 namespace luding::cli {
 
@@ -20,9 +18,6 @@ struct SynthOptions {
 
 CLI::App* setup_synth(CLI::App& app, SynthOptions& o);
 int run_synth(const SynthOptions& o);
-
-// SPEC (parsed JSON) → TARGET.json; throws io::InputError naming the SPEC path.
-nlohmann::json synthesize(const nlohmann::json& spec, const std::optional<bool>& noise = std::nullopt,
-                          const std::optional<unsigned long long>& seed = std::nullopt);
+using io::synthesize;  // lives in io/ (kept reachable under its former name)
 
 }  // namespace luding::cli

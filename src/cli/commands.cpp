@@ -1,6 +1,9 @@
 #include "commands.hpp"
 
+#include <algorithm>
+
 #include "cmd_params.hpp"
+#include "io/json_read.hpp"
 
 namespace luding::cli {
 
@@ -12,6 +15,21 @@ void setup_all(CLI::App& app, Commands& c) {
   c.synth_cmd = setup_synth(app, c.synth);
   c.check_cmd = setup_check(app, c.check);
   c.params_cmd = setup_params(app);
+}
+
+std::string unknown_command(const CLI::App& app, int argc, const char* const* argv) {
+  if (argc < 2 || argv[1][0] == '-') return "";
+  std::vector<std::string> names;
+  std::string list;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    names.push_back(sub->get_name());
+    list += (list.empty() ? "" : ", ") + sub->get_name();
+  }
+  const std::string word = argv[1];
+  if (std::find(names.begin(), names.end(), word) != names.end()) return "";
+  const std::string hint = io::closest(word, names);
+  return "unknown command \"" + word + "\"" + (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)") +
+         "; the commands are " + list;
 }
 
 int run_selected(const Commands& c) {

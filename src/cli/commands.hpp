@@ -28,6 +28,9 @@ struct Commands {
 };
 
 void setup_all(CLI::App& app, Commands& c);
+// argv[1] that is neither an option nor a command: the message names the commands and the closest
+// one ("did you mean"); empty when argv[1] is fine (CLI11 then parses as usual).
+std::string unknown_command(const CLI::App& app, int argc, const char* const* argv);
 int run_selected(const Commands& c);
 
 }  // namespace luding::cli

@@ -5,14 +5,19 @@
 
 #include "io/error.hpp"
 #include "io/output.hpp"
+#include "io/plot.hpp"
 
 namespace luding::cli {
 
-void add_output_options(CLI::App& app, OutputOptions& o, bool with_csv) {
+void add_output_options(CLI::App& app, OutputOptions& o, bool with_csv, bool with_plot) {
   app.add_option("-o,--output", o.output, "Write the result to FILE (atomically) instead of stdout");
-  app.add_option("--plot", o.plot, "Also draw a plot into FILE.svg or FILE.png (needs gnuplot)");
+  if (with_plot) app.add_option("--plot", o.plot, "Also draw a plot into FILE.svg or FILE.png (needs gnuplot)");
   if (with_csv) app.add_flag("--csv", o.csv, "Write CSV instead of JSON");
   app.add_flag("-q,--quiet", o.quiet, "No progress output on stderr");
+}
+
+void check_output_options(const OutputOptions& o) {
+  if (!o.plot.empty()) io::check_plot_file(o.plot);
 }
 
 void add_solver_options(CLI::App& app, SolverOverrides& o) {
@@ -23,14 +28,11 @@ void add_solver_options(CLI::App& app, SolverOverrides& o) {
 
 void apply(const SolverOverrides& o, io::Case& c) {
   io::override_solver(c.solver, o.method, o.rel_tol, o.abs_tol);
-  c.resolved["solver"] = {{"method", c.solver.method}, {"rel_tol", c.solver.rel_tol}, {"abs_tol", c.solver.abs_tol}};
 }
 
-nlohmann::json result_header(const std::string& command, const io::Case& c) {
-  nlohmann::json j{{"ludingcal", {{"version", LUDINGCAL_VERSION}, {"command", command}}},
-                   {"configuration", c.resolved}};
-  if (!c.notes.empty()) j["notes"] = c.notes;
-  return j;
+bool stderr_is_terminal() {
+  static const bool tty = ::isatty(2);
+  return tty;
 }
 
 std::string dump(const nlohmann::json& j) { return j.dump(2) + "\n"; }
@@ -61,8 +63,7 @@ int guarded(const std::function<void()>& body) {
 
 void progress(const OutputOptions& o, const std::string& what, std::size_t done, std::size_t total) {
   if (o.quiet) return;
-  static const bool tty = ::isatty(2);
-  if (tty) {
+  if (stderr_is_terminal()) {
     std::cerr << "\r" << what << " " << done << "/" << total << (done == total ? "\n" : "") << std::flush;
   } else if (done == total || (10 * done / total) != (10 * (done - 1) / total)) {
     std::cerr << what << " " << done << "/" << total << "\n";  // logs: one line per 10 %

@@ -16,7 +16,9 @@ struct OutputOptions {
   bool csv = false;    // --csv: CSV instead of JSON
   bool quiet = false;  // no progress on stderr
 };
-void add_output_options(CLI::App& app, OutputOptions& o, bool with_csv = true);
+void add_output_options(CLI::App& app, OutputOptions& o, bool with_csv = true, bool with_plot = true);
+// Usage errors of the output options, before anything is computed (exit 2): the plot format.
+void check_output_options(const OutputOptions& o);
 
 struct SolverOverrides {
   std::optional<std::string> method;
@@ -25,9 +27,6 @@ struct SolverOverrides {
 void add_solver_options(CLI::App& app, SolverOverrides& o);
 void apply(const SolverOverrides& o, io::Case& c);
 
-// Header of every JSON result: tool, version, command, fully resolved configuration.
-nlohmann::json result_header(const std::string& command, const io::Case& c);
-
 // Writes text to -o (atomically) or stdout.
 void emit(const OutputOptions& o, const std::string& text);
 std::string dump(const nlohmann::json& j);
@@ -35,7 +34,9 @@ std::string dump(const nlohmann::json& j);
 // Runs a command body: InputError / std::invalid_argument → 2, other exceptions → 1.
 int guarded(const std::function<void()>& body);
 
-// Progress line on stderr (overwritten in place), unless quiet.
+// Progress line on stderr, unless quiet: overwritten in place with \r on a terminal, else one
+// line per 10 % (logs).
 void progress(const OutputOptions& o, const std::string& what, std::size_t done, std::size_t total);
+bool stderr_is_terminal();
 
 }  // namespace luding::cli

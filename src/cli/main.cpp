@@ -2,6 +2,7 @@
 // Each subcommand lives in its own cmd_*.cpp; this file only registers and dispatches.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <string>
 
 #include "cli/commands.hpp"
 
@@ -14,6 +15,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   luding::cli::Commands commands;
   luding::cli::setup_all(app, commands);
+  if (const std::string bad = luding::cli::unknown_command(app, argc, argv); !bad.empty()) {
+    std::cerr << "ludingcal: error: " << bad << "\nRun with --help for more information.\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

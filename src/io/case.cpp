@@ -135,10 +135,27 @@ std::vector<double> parse_velocity_list(const json& j, const std::string& path) 
   return v;
 }
 
+namespace {
+// A TARGET.json (or a fit SPEC) handed to a case command: say so instead of "unknown key".
+void reject_fit_file(const json& j, const std::string& path) {
+  if (!path.empty() || j.contains("bodies")) return;
+  for (const char* k : {"targets", "free", "synth"})
+    if (j.contains(k))
+      throw InputError(k, std::string("this is a fit file (TARGET.json or SPEC.json, it has `") + k +
+                              "`), not a CASE.json: give it to `ludingcal fit` or `ludingcal synth`");
+}
+}  // namespace
+
 Case parse_case(const json& j, const Needs& needs, const std::string& path) {
   expect_object(j, path.empty() ? "(top level)" : path);
+  reject_fit_file(j, path);
   reject_unknown_keys(j, path, {"description", "bodies", "contact", "conventions", "impact", "path", "sweep", "solver"});
   Case c;
+  if (j.contains("description")) {
+    if (!j.at("description").is_string())
+      throw InputError(join_path(path, "description"), "must be a string, got " + show(j.at("description")));
+    c.description = j.at("description").get<std::string>();
+  }
   const std::string bp = join_path(path, "bodies");
   if (!j.contains("bodies")) throw InputError(bp, "missing (required here)");
   const Geometry g = parse_bodies(j.at("bodies"), bp, needs.mass, c.bodies);
@@ -175,7 +192,6 @@ Case parse_case(const json& j, const Needs& needs, const std::string& path) {
     c.notes.push_back("adhesive_reset fixed_k2 is applied once per step by verlet and once per vertex by curve; "
                       "the exact and GSL engines use its dt -> 0 limit, the consistent reset (docs/model.md A2)");
   c.resolved["input"] = j;
-  c.resolved["pair"] = {{"m_eff", c.pair.m_eff}, {"r_eff", c.pair.r_eff}};
   return c;
 }
 

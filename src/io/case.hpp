@@ -30,6 +30,7 @@ struct Needs {
 };
 
 struct Case {
+  std::string description;  // the file's free text ("" if none): plot titles
   std::vector<Body> bodies;
   model::LawParams law;
   model::Pair pair;
@@ -37,7 +38,7 @@ struct Case {
   std::vector<double> path;
   std::vector<double> sweep_velocities;
   engine::SolverConfig solver;
-  nlohmann::json resolved;  // the fully resolved configuration, echoed in outputs
+  nlohmann::json resolved;  // what the parser resolved beyond the law (input, switches); see io/echo.hpp
   std::vector<std::string> notes;  // e.g. reconstructed non-contact force, fixed_k2 in a continuous engine
 };
 

@@ -2,6 +2,8 @@
 
 #include "output.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,7 +16,22 @@ namespace fs = std::filesystem;
 
 bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
+Prefix si_prefix(double largest) {
+  static constexpr Prefix kPrefixes[] = {{"p", 1e-12}, {"n", 1e-9}, {"µ", 1e-6}, {"m", 1e-3},
+                                         {"", 1.0},    {"k", 1e3},  {"M", 1e6},  {"G", 1e9}};
+  if (!(largest > 0.0) || !std::isfinite(largest)) return kPrefixes[4];
+  Prefix best = kPrefixes[0];
+  for (const Prefix& p : kPrefixes)
+    if (largest >= p.factor) best = p;  // the largest prefix with a value of at least 1
+  return best;
+}
+
 namespace {
+bool supported(const std::string& file) {
+  const std::string ext = fs::path(file).extension().string();
+  return ext == ".svg" || ext == ".png";
+}
+
 std::string terminal(const std::string& file, std::size_t panels) {
   const std::string ext = fs::path(file).extension().string();
   const std::string size = std::to_string(900) + "," + std::to_string(560 * panels);
@@ -33,9 +50,27 @@ std::string quoted(const std::string& s) {
   return out;
 }
 
+// Largest |value| of one column over every series (0 when there is none).
+double largest(const Plot& p, std::size_t column) {
+  double m = 0.0;
+  for (const auto& s : p.series)
+    for (const auto& row : s.rows)
+      if (row.size() > column && std::isfinite(row[column])) m = std::max(m, std::fabs(row[column]));
+  return m;
+}
+
+// The axis label with its prefixed unit, and the factor that divides its columns.
+std::pair<std::string, double> axis(const std::string& label, const std::string& unit, double max) {
+  if (unit.empty()) return {label, 1.0};
+  const Prefix pre = si_prefix(max);
+  return {label + " [" + pre.symbol + unit + "]", pre.factor};
+}
+
 void write_panel(std::ofstream& gp, const Plot& p, const fs::path& dir, std::size_t index) {
-  gp << "set title " << quoted(p.title) << "\nset xlabel " << quoted(p.xlabel) << "\nset ylabel "
-     << quoted(p.ylabel) << "\n" << (p.logx ? "set logscale x\n" : "unset logscale x\n")
+  const auto [xlabel, fx] = axis(p.xlabel, p.xunit, largest(p, 0));
+  const auto [ylabel, fy] = axis(p.ylabel, p.yunit, std::max(largest(p, 1), largest(p, 2)));
+  gp << "set title " << quoted(p.title) << "\nset xlabel " << quoted(xlabel) << "\nset ylabel "
+     << quoted(ylabel) << "\n" << (p.logx ? "set logscale x\n" : "unset logscale x\n")
      << (p.logy ? "set logscale y\n" : "unset logscale y\n");
   for (const auto& e : p.extra) gp << e << "\n";
   gp << "plot ";
@@ -44,7 +79,7 @@ void write_panel(std::ofstream& gp, const Plot& p, const fs::path& dir, std::siz
     std::ofstream d(data);
     d.precision(17);
     for (const auto& row : p.series[s].rows) {
-      for (double x : row) d << x << ' ';
+      for (std::size_t c = 0; c < row.size(); ++c) d << row[c] / (c == 0 ? fx : fy) << ' ';  // x y [yerr]
       d << '\n';
     }
     gp << (s ? ", " : "") << quoted(data.string()) << " with " << p.series[s].style << " title "
@@ -54,7 +89,11 @@ void write_panel(std::ofstream& gp, const Plot& p, const fs::path& dir, std::siz
 }
 }  // namespace
 
-void render(const std::vector<Plot>& panels, const std::string& file) {
+void check_plot_file(const std::string& file) {
+  if (!supported(file)) throw std::invalid_argument("--plot: file must end in .svg or .png, got " + file);
+}
+
+void render(const std::vector<Plot>& panels, const std::string& file, const std::string& title) {
   const std::string term = terminal(file, panels.size());
   if (!gnuplot_available()) throw std::runtime_error("--plot needs gnuplot (apt-get install gnuplot-nox)");
   const fs::path dir = fs::temp_directory_path() / ("ludingcal-plot-" + std::to_string(::getpid()));
@@ -64,9 +103,10 @@ void render(const std::vector<Plot>& panels, const std::string& file) {
   {
     std::ofstream gp(dir / "plot.gp");
     gp << term << "\nset output " << quoted(tmp.string()) << "\nset grid\nset key outside right top\n";
-    if (panels.size() > 1) gp << "set multiplot layout " << panels.size() << ",1\n";
+    const bool multiplot = panels.size() > 1 || !title.empty();
+    if (multiplot) gp << "set multiplot layout " << panels.size() << ",1" << (title.empty() ? "" : " title " + quoted(title) + " noenhanced") << "\n";
     for (std::size_t i = 0; i < panels.size(); ++i) write_panel(gp, panels[i], dir, i);
-    if (panels.size() > 1) gp << "unset multiplot\n";
+    if (multiplot) gp << "unset multiplot\n";
     gp << "unset output\n";
   }
   const std::string cmd = "gnuplot " + quoted((dir / "plot.gp").string()) + " 2>" + quoted((dir / "err.txt").string());

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "columns.hpp"
+
 namespace luding::io {
 
 using nlohmann::json;
@@ -31,7 +33,7 @@ json curve_json(const engine::Curve& c) {
 std::string curve_csv(const engine::Curve& c) {
   std::ostringstream s;
   s.precision(17);
-  s << "overlap,force,f_hys,branch,kind\n";
+  s << csv_header(kCurveColumns);
   const auto& rows = c.points.empty() ? c.vertices : c.points;
   for (const auto& v : rows)
     s << v.overlap << ',' << v.force << ',' << v.f_hys << ',' << model::branch_name(v.branch) << ','
@@ -76,9 +78,32 @@ json collision_json(const model::CollisionResult& r, bool with_events) {
 std::string trajectory_csv(const model::CollisionResult& r) {
   std::ostringstream s;
   s.precision(17);
-  s << "t,overlap,rate,force,branch\n";
+  s << csv_header(kTrajectoryColumns);
   for (const auto& x : r.trajectory)
     s << x.t << ',' << x.overlap << ',' << x.rate << ',' << x.force << ',' << model::branch_name(x.branch) << '\n';
+  return s.str();
+}
+
+namespace {
+// A number, or nothing for NaN (an undefined value: the contact time of a pair that sticks).
+struct Cell {
+  double x;
+};
+std::ostream& operator<<(std::ostream& s, Cell c) {
+  if (!std::isnan(c.x)) s << c.x;
+  return s;
+}
+}  // namespace
+
+std::string sweep_csv(const engine::SweepResult& r) {
+  std::ostringstream s;
+  s.precision(17);
+  s << csv_header(kSweepColumns);
+  for (std::size_t i = 0; i < r.points.size(); ++i) {
+    const auto& p = r.points[i];
+    s << r.velocities[i] << ',' << p.restitution << ',' << (p.stuck ? 1 : 0) << ',' << Cell{p.contact_time} << ','
+      << p.max_overlap << ',' << p.max_force << ',' << p.residual_overlap << ',' << p.exit_velocity << '\n';
+  }
   return s.str();
 }
 

@@ -1,9 +1,10 @@
 #pragma once
-// Results → JSON / CSV (interface.md "Results"). NaN is written as null.
+// Results → JSON / CSV (docs/cli.md). NaN is written as null in JSON, as an empty cell in CSV.
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "engine/curve.hpp"
+#include "engine/sweep.hpp"
 #include "model/collision.hpp"
 #include "model/params.hpp"
 
@@ -16,5 +17,6 @@ std::string curve_csv(const engine::Curve& c);
 nlohmann::json derived_json(const model::LawParams& p, const model::Pair& pair);
 nlohmann::json collision_json(const model::CollisionResult& r, bool with_events);
 std::string trajectory_csv(const model::CollisionResult& r);
+std::string sweep_csv(const engine::SweepResult& r);  // contact_time empty when stuck
 
 }  // namespace luding::io

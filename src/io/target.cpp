@@ -221,6 +221,10 @@ Target parse_target(const json& j) {
   expect_object(j, "(top level)");
   reject_unknown_keys(j, "", {"description", "case", "free", "targets", "optimizer", "truth", "synthetic"});
   Target t;
+  if (j.contains("description")) {
+    if (!j.at("description").is_string()) throw InputError("description", "must be a string, got " + show(j.at("description")));
+    t.description = j.at("description").get<std::string>();
+  }
   if (!j.contains("free")) throw InputError("free", "missing (the parameters to fit, with bounds)");
   t.free = parse_free(j.at("free"));
   if (!j.contains("targets")) throw InputError("targets", "missing (the measured data)");

@@ -1,7 +1,7 @@
 #pragma once
 // TARGET.json (interface.md "TARGET.json") → validated inputs of a fit: the embedded case (parsed
 // by parse_case), the free parameters with bounds, the measured targets, the optimizer settings.
-// Plain data: the fit problem is assembled from it in cli/cmd_fit (io does not depend on fit/).
+// Plain data; io/fit_problem.hpp builds the fit problem from it.
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -34,6 +34,7 @@ struct OptimizerSettings {
 };
 
 struct Target {
+  std::string description;             // free text ("" if none): plot titles
   Case c;                              // case.*; free parameters hold a placeholder or NaN
   std::vector<FreeBound> free;
   std::vector<RestitutionDatum> restitution;

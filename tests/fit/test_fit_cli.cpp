@@ -9,7 +9,7 @@
 
 #include "cli/cmd_fit.hpp"
 #include "cli/cmd_synth.hpp"
-#include "cli/fit_report.hpp"
+
 #include "io/case.hpp"
 #include "io/error.hpp"
 #include "io/target.hpp"

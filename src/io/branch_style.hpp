@@ -4,7 +4,7 @@
 
 #include "model/branch.hpp"
 
-namespace luding::cli {
+namespace luding::io {
 
 inline std::string branch_style(model::Branch b) {
   switch (b) {
@@ -19,4 +19,4 @@ inline std::string branch_style(model::Branch b) {
   return "lines";
 }
 
-}  // namespace luding::cli
+}  // namespace luding::io

@@ -1,0 +1,70 @@
+#include "command_plots.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include "branch_style.hpp"
+#include "plot.hpp"
+
+namespace luding::io {
+
+void plot_curve(const engine::Curve& curve, const std::string& title, const std::string& file) {
+  Plot p{"Luding normal force along the path", "overlap {/Symbol d}", "normal force F_n", false, false, {}, {}, "m", "N"};
+  std::map<model::Branch, std::size_t> index;
+  for (std::size_t i = 0; i + 1 < curve.vertices.size(); ++i) {
+    const auto& a = curve.vertices[i];
+    const auto& b = curve.vertices[i + 1];
+    if (!index.count(a.branch)) {
+      index[a.branch] = p.series.size();
+      p.series.push_back({model::branch_name(a.branch), branch_style(a.branch), {}});
+    }
+    auto& rows = p.series[index[a.branch]].rows;
+    rows.insert(rows.end(), {{a.overlap, a.force}, {b.overlap, b.force}, {}});
+  }
+  Series vertices{"vertices", "points pt 7 ps 0.6 lc rgb 'black'", {}};
+  for (const auto& v : curve.vertices) vertices.rows.push_back({v.overlap, v.force});
+  p.series.push_back(vertices);
+  p.extra.push_back("set xzeroaxis lt -1");
+  render({p}, file, title);
+}
+
+// Two panels: the force–overlap loop of the collision, and δ(t), coloured by branch.
+void plot_collision(const model::CollisionResult& r, const std::string& title, const std::string& file) {
+  Plot loop{"force-overlap loop of the collision", "overlap {/Symbol d}", "normal force F_n", false, false, {}, {}, "m", "N"};
+  Plot time{"overlap history", "time t", "overlap {/Symbol d}", false, false, {}, {}, "s", "m"};
+  std::map<model::Branch, std::size_t> index;
+  for (std::size_t i = 0; i + 1 < r.trajectory.size(); ++i) {
+    const auto& a = r.trajectory[i];
+    const auto& b = r.trajectory[i + 1];
+    if (!index.count(a.branch)) {
+      index[a.branch] = loop.series.size();
+      loop.series.push_back({model::branch_name(a.branch), branch_style(a.branch), {}});
+      time.series.push_back({model::branch_name(a.branch), branch_style(a.branch), {}});
+    }
+    const std::size_t k = index[a.branch];
+    loop.series[k].rows.insert(loop.series[k].rows.end(), {{a.overlap, a.force}, {b.overlap, b.force}, {}});
+    time.series[k].rows.insert(time.series[k].rows.end(), {{a.t, a.overlap}, {b.t, b.overlap}, {}});
+  }
+  Series ev{"events", "points pt 7 ps 0.7 lc rgb 'black'", {}};
+  for (const auto& e : r.events) ev.rows.push_back({e.t, e.overlap});
+  time.series.push_back(ev);
+  loop.extra.push_back("set xzeroaxis lt -1");
+  render({loop, time}, file, title);
+}
+
+void plot_sweep(const engine::SweepResult& r, const std::string& title, const std::string& file) {
+  Plot e{"normal restitution vs impact velocity", "impact velocity v_0 [m/s]", "restitution e_n", true, false, {}, {}};
+  Series line{"e_n", "linespoints pt 7 ps 0.5 lw 2 lc rgb '#1f77b4'", {}};
+  std::vector<std::size_t> order(r.velocities.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return r.velocities[a] < r.velocities[b]; });
+  for (auto i : order) line.rows.push_back({r.velocities[i], r.points[i].restitution});
+  e.series.push_back(line);
+  for (const auto& w : r.sticking_windows)
+    e.extra.push_back("set object rect from " + std::to_string(w.first) + ", graph 0 to " + std::to_string(w.second) +
+                      ", graph 1 fc rgb '#d62728' fs transparent solid 0.15 noborder behind");
+  e.extra.push_back("set yrange [0:1.05]");
+  render({e}, file, title);
+}
+
+}  // namespace luding::io

@@ -1,0 +1,35 @@
+#include "echo.hpp"
+
+#include <cmath>
+
+#include "results.hpp"
+
+namespace luding::io {
+
+using nlohmann::json;
+
+double verlet_dt(const Case& c) {
+  if (c.solver.method != "verlet") return NAN;
+  if (c.solver.dt > 0.0) return c.solver.dt;
+  return M_PI * std::sqrt(c.pair.m_eff / c.law.kp) / c.solver.steps_per_period;  // as integrate/verlet.cpp
+}
+
+json to_json(const Case& c) {
+  json j = c.resolved;
+  const model::LawParams& p = c.law;
+  json& contact = j["contact"];
+  contact.update(json{{"k1", p.k1}, {"kp", p.kp}, {"kc", p.kc}, {"phi_f", p.phi_f}, {"f0", p.f0},
+                      {"gamma_n", p.gamma_n}, {"delta_c", p.delta_c}, {"delta_star", model::delta_star(p)}});
+  j["pair"] = {{"m_eff", c.pair.m_eff}, {"r_eff", c.pair.r_eff}};
+  j["solver"] = {{"method", c.solver.method}, {"rel_tol", c.solver.rel_tol}, {"abs_tol", c.solver.abs_tol}};
+  if (c.solver.method == "verlet") j["solver"]["dt"] = number_or_null(verlet_dt(c));
+  return j;
+}
+
+json result_header(const std::string& command, const Case& c) {
+  json j{{"ludingcal", {{"version", LUDINGCAL_VERSION}, {"command", command}}}, {"configuration", to_json(c)}};
+  if (!c.notes.empty()) j["notes"] = c.notes;
+  return j;
+}
+
+}  // namespace luding::io

@@ -1,0 +1,53 @@
+#include "fit_problem.hpp"
+
+#include "fit/targets.hpp"
+
+namespace luding::io {
+
+fit::Problem build_problem(const Target& t) {
+  fit::Problem p;
+  p.base = t.c.law;
+  for (const auto& f : t.free) {
+    fit::FreeParameter q;
+    q.param = *fit::param_from_symbol(f.symbol);
+    q.lo = f.lo;
+    q.hi = f.hi;
+    q.start = f.start;
+    if (f.scale) q.scale = *f.scale == "log" ? fit::Scale::log : *f.scale == "linear" ? fit::Scale::linear
+                                                                                       : fit::Scale::shifted_log;
+    p.free.push_back(q);
+  }
+  const model::Pair& pair = t.c.pair;
+  for (std::size_t i = 0; i < t.restitution.size(); ++i) {
+    const auto& d = t.restitution[i];
+    p.residuals.push_back(std::make_shared<fit::RestitutionTarget>(int(i), d.velocity, d.value, d.sigma, pair, t.c.solver));
+  }
+  for (std::size_t i = 0; i < t.pull_off.size(); ++i) {
+    const auto& d = t.pull_off[i];
+    engine::Preload load;
+    load.force = d.preload_force;
+    load.overlap = d.preload_overlap;
+    p.residuals.push_back(std::make_shared<fit::PullOffTarget>(int(i), load, d.value, d.sigma));
+  }
+  for (std::size_t i = 0; i < t.contact_time.size(); ++i) {
+    const auto& d = t.contact_time[i];
+    p.residuals.push_back(std::make_shared<fit::ContactTimeTarget>(int(i), d.velocity, d.value, d.sigma, pair, t.c.solver));
+  }
+  std::vector<fit::Param> fitted;
+  for (const auto& f : p.free) fitted.push_back(f.param);
+  p.derive = fit::derive_fixed({t.kp_ratio, t.kc_ratio, t.restitution_coefficient}, pair, fitted);
+  p.m_eff = pair.m_eff;
+  return p;
+}
+
+fit::FitOptions fit_options(const OptimizerSettings& s) {
+  fit::FitOptions o;
+  o.optimizer.algorithm = s.algorithm;
+  o.optimizer.max_evaluations = s.max_evaluations;
+  o.optimizer.seed = s.seed;
+  if (s.starts) o.optimizer.starts = *s.starts;
+  if (s.global_fraction) o.optimizer.global_fraction = *s.global_fraction;
+  return o;
+}
+
+}  // namespace luding::io

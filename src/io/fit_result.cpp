@@ -1,0 +1,165 @@
+#include "fit_result.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "echo.hpp"
+#include "fit/manual.hpp"
+#include "results.hpp"
+
+namespace luding::io {
+
+using nlohmann::json;
+
+namespace {
+
+std::string fmt(double x) {
+  std::ostringstream s;
+  s.precision(4);
+  s << x;
+  return s.str();
+}
+
+// `parameters` in symbols (absolute kp, kc) and `manual` in the manual's names, with the
+// propagated standard deviations (fit/manual.hpp): every fittable row of the table.
+json parameters_json(const model::LawParams& p) {
+  json j = json::object();
+  for (fit::Param q : fit::fittable()) j[fit::param_symbol(q)] = fit::get(p, q);
+  return j;
+}
+
+json manual_json(const std::vector<fit::ManualValue>& m) {
+  json j = json::object();
+  for (const auto& v : m) j[v.param.spec().name] = v.value;
+  return j;
+}
+
+json manual_std_json(const std::vector<fit::ManualValue>& m) {
+  json j = json::object();
+  for (const auto& v : m) j[v.param.spec().name] = number_or_null(v.std);
+  return j;
+}
+
+json matrix_json(const std::vector<std::vector<double>>& m) {
+  json a = json::array();
+  for (const auto& row : m) {
+    json r = json::array();
+    for (double x : row) r.push_back(number_or_null(x));
+    a.push_back(r);
+  }
+  return a;
+}
+
+json uncertainty_json(const fit::FitResult& r) {
+  const auto& u = r.uncertainty;
+  json std_j = json::object(), rel = json::object(), order = json::array();
+  for (std::size_t i = 0; i < r.params.size(); ++i) {
+    const std::string s = fit::param_symbol(r.params[i]);
+    std_j[s] = number_or_null(u.std[i]);
+    rel[s] = r.values[i] != 0.0 ? number_or_null(u.std[i] / std::fabs(r.values[i])) : json(nullptr);
+    order.push_back(s);
+  }
+  json degeneracies = json::array();
+  for (const auto& d : u.degeneracies) {
+    json dir = json::object();
+    for (std::size_t i = 0; i < r.params.size(); ++i) dir[fit::param_symbol(r.params[i])] = d.direction[i];
+    degeneracies.push_back({{"direction_exponents", dir}, {"relative_singular_value", d.singular_value},
+                            {"determined", fit::determined_combinations(d, r.params, r.values)}});
+  }
+  return {{"std", std_j}, {"relative_std", rel}, {"order", order}, {"correlation", matrix_json(u.correlation)},
+          {"covariance", matrix_json(u.covariance)}, {"manual_std", manual_std_json(fit::manual_form(r))},
+          {"chi2", u.chi2}, {"dof", u.dof}, {"reduced_chi2", number_or_null(u.reduced_chi2)},
+          {"scaled_by_reduced_chi2", u.scaled}, {"relative_singular_values", u.singular_values},
+          {"degeneracies", degeneracies}, {"jacobian_evaluations", u.evaluations}, {"jacobian_step", u.step},
+          {"note", "linearised at the optimum: finite-difference Jacobian in the fitted coordinates, "
+                   "covariance (J^T W J)^-1 scaled by the reduced chi^2 when dof > 0; null = not identifiable"}};
+}
+
+json residuals_json(const fit::FitResult& r) {
+  json a = json::array();
+  for (const auto& res : r.residuals) {
+    json e{{"target", res.datum.target}, {"index", res.datum.index}, {"measured", res.datum.measured},
+           {"model", number_or_null(res.model)}, {"sigma", res.datum.sigma},
+           {"normalized", number_or_null(res.weighted)}};
+    e[res.datum.abscissa_name] = res.datum.abscissa;
+    if (!res.method.empty()) e["method"] = res.method;
+    a.push_back(e);
+  }
+  return a;
+}
+
+json optimizer_json(const fit::FitResult& r, long max_evaluations, unsigned seed) {
+  const auto& s = r.optimizer;
+  json stages = json::array(), minima = json::array();
+  for (const auto& st : s.stages)
+    stages.push_back({{"role", st.role}, {"algorithm", st.algorithm}, {"origin", st.origin},
+                      {"evaluations", st.evaluations}, {"status", st.status}, {"objective", st.objective}});
+  for (const auto& m : s.minima) minima.push_back({{"origin", m.origin}, {"objective", m.objective}});
+  return {{"algorithm", s.algorithm}, {"status", s.status}, {"converged", s.converged},
+          {"evaluations", s.evaluations}, {"max_evaluations", max_evaluations}, {"seed", seed},
+          {"seconds", s.seconds}, {"stages", stages}, {"local_minima", minima}};
+}
+
+json derived_fit_json(const Target& t, const fit::FitResult& r) {
+  json d = derived_json(r.law, t.c.pair);
+  const double m = t.c.pair.m_eff;
+  d["v_star"] = std::isfinite(m) ? number_or_null(model::delta_star(r.law) * std::sqrt(r.law.k1 / m)) : json(nullptr);
+  d["contact_time_kp"] = number_or_null(r.contact_time_kp);
+  d["dem_time_step"] = number_or_null(r.dem_time_step);
+  d["dem_time_step_note"] = "dt = t_c/50 with t_c = pi sqrt(m*/kp), the stiffest line (model.md section 6)";
+  return d;
+}
+
+json truth_json(const Target& t, const fit::FitResult& r) {
+  json err = json::object();
+  double worst = 0.0;
+  for (std::size_t i = 0; i < r.params.size(); ++i) {
+    const std::string s = fit::param_symbol(r.params[i]);
+    if (!t.truth.contains(s)) continue;
+    const double truth = t.truth.at(s).get<double>();
+    const double e = truth != 0.0 ? std::fabs(r.values[i] - truth) / std::fabs(truth) : std::fabs(r.values[i]);
+    err[s] = e;
+    worst = std::max(worst, e);
+  }
+  return {{"values", t.truth}, {"relative_error", err}, {"max_relative_error", worst}};
+}
+
+}  // namespace
+
+Case fitted_case(const Target& t, const fit::FitResult& r) {
+  Case c = t.c;
+  c.law = r.law;
+  return c;
+}
+
+std::string fit_table(const fit::FitResult& r) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "fit: parameter   value          std            manual name\n";
+  for (std::size_t i = 0; i < r.params.size(); ++i) {
+    const double sd = i < r.uncertainty.std.size() ? r.uncertainty.std[i] : NAN;
+    s << "fit: " << std::left << std::setw(11) << fit::param_symbol(r.params[i]) << std::setw(15) << r.values[i]
+      << std::setw(15) << (std::isnan(sd) ? std::string("n/a") : "± " + fmt(sd))
+      << r.params[i].spec().name << (r.params[i].spec().given == model::Given::ratio_to_k1 ? " (as ratio to k1)" : "")
+      << "\n";
+  }
+  return s.str();
+}
+
+json fit_json(const Target& t, const fit::FitResult& r, long max_evaluations, unsigned seed) {
+  json j = result_header("fit", fitted_case(t, r));
+  json free = json::array();
+  for (auto q : r.params) free.push_back(fit::param_symbol(q));
+  j.update(json{{"parameters", parameters_json(r.law)}, {"manual", manual_json(fit::manual_form(r))}, {"free", free},
+                {"converged", r.converged}, {"objective", r.objective}, {"evaluations", r.evaluations},
+                {"residuals", residuals_json(r)}, {"uncertainty", uncertainty_json(r)}, {"warnings", r.warnings},
+                {"derived", derived_fit_json(t, r)}, {"optimizer", optimizer_json(r, max_evaluations, seed)},
+                {"methods", r.methods}, {"method", r.methods.empty() ? json(nullptr) : json(r.methods.front())}});
+  if (!t.truth.is_null()) j["truth"] = truth_json(t, r);
+  if (!t.synthetic.is_null()) j["synthetic"] = t.synthetic;
+  return j;
+}
+
+}  // namespace luding::io
