@@ -13,10 +13,27 @@ add_test(NAME cli/missing_file_exits_2 COMMAND sh -c "${LUDINGCAL} curve /nonexi
 add_test(NAME cli/malformed_corpus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh ${LUDINGCAL}
          ${PROJECT_SOURCE_DIR}/tests/io/malformed curve)
 add_test(NAME cli/curve_csv COMMAND ${LUDINGCAL} curve ${PROJECT_SOURCE_DIR}/cases/curve-section5.json --csv)
-set_tests_properties(cli/curve_csv PROPERTIES PASS_REGULAR_EXPRESSION "overlap,force,f_hys,branch,kind")
+set_tests_properties(cli/curve_csv PROPERTIES PASS_REGULAR_EXPRESSION "overlap \\[m\\],force \\[N\\],f_hys \\[N\\],branch,kind")
 add_test(NAME cli/params COMMAND ${LUDINGCAL} params)
 set_tests_properties(cli/params PROPERTIES PASS_REGULAR_EXPRESSION "coefficientMaxElasticStiffness")
 add_test(NAME cli/curve_plot COMMAND sh -c "${LUDINGCAL} curve ${PROJECT_SOURCE_DIR}/cases/curve-section5.json --plot curve_plot_test.svg -o curve_plot_test.json && grep -q '<svg' curve_plot_test.svg")
 # docs/parameters.md is generated from the parameter table; regenerate with
 # `build/ludingcal params > docs/parameters.md`.
 add_test(NAME cli/parameters_doc_matches_table COMMAND sh -c "${LUDINGCAL} params | diff - ${PROJECT_SOURCE_DIR}/docs/parameters.md")
+# Frictions of issue 11 item 9: each must exit 2 with a message that says what to do.
+set(CASES ${PROJECT_SOURCE_DIR}/cases)
+add_test(NAME cli/typo_command_names_the_commands COMMAND sh -c
+         "${LUDINGCAL} colide ${CASES}/collide-adhesive.json 2>&1 >/dev/null | grep -q 'unknown command \"colide\" (did you mean \"collide\"?); the commands are curve, collide'; s=$?; ${LUDINGCAL} colide x 2>/dev/null; test $? -eq 2 && test $s -eq 0")
+add_test(NAME cli/target_file_to_collide_says_so COMMAND sh -c
+         "${LUDINGCAL} collide ${CASES}/fit-noisy.json 2>&1 | grep -q 'this is a fit file'; s=$?; ${LUDINGCAL} collide ${CASES}/fit-noisy.json 2>/dev/null; test $? -eq 2 && test $s -eq 0")
+# An unsupported plot format is refused before anything is computed: exit 2, no result file.
+add_test(NAME cli/plot_format_checked_first COMMAND sh -c
+         "rm -f plot_first.json; ${LUDINGCAL} sweep ${CASES}/sweep-sticking.json --plot x.pdf -o plot_first.json 2>&1 | grep -q 'must end in .svg or .png'; s=$?; ${LUDINGCAL} sweep ${CASES}/sweep-sticking.json -q --plot x.pdf -o plot_first.json 2>/dev/null; test $? -eq 2 && test $s -eq 0 && test ! -e plot_first.json")
+# A stuck point (stuck = 1) has an empty contact_time cell, not "nan"; the header carries units.
+add_test(NAME cli/sweep_csv_stuck_contact_time_empty COMMAND sh -c
+         "${LUDINGCAL} sweep ${CASES}/sweep-sticking.json -q --csv > sweep_stuck.csv && grep -q '^velocity \\[m/s\\],restitution,stuck,contact_time \\[s\\]' sweep_stuck.csv && grep -Eq '^[^,]+,0,1,,' sweep_stuck.csv && ! grep -q nan sweep_stuck.csv")
+# A verlet result reports the step it took (dt = pi sqrt(m*/kp)/50 by default).
+add_test(NAME cli/verlet_reports_dt COMMAND sh -c
+         "${LUDINGCAL} collide ${CASES}/collide-adhesive.json --method verlet | grep -q '\"dt\": [0-9]'")
+# synth has no plot option any more (it writes a TARGET.json).
+add_test(NAME cli/synth_has_no_plot COMMAND sh -c "${LUDINGCAL} synth --help | grep -q -- --plot; test $? -ne 0")

@@ -96,6 +96,9 @@ TEST_CASE("the noisy example: truth within the reported 2 sigma, result fields o
   const io::Target t = io::load_target(case_file("fit-noisy.json"));
   const fit::FitResult r = fit::fit(cli::build_problem(t), cli::fit_options(t.optimizer));
   const json j = cli::fit_json(t, r, 4000, 1);
+  // The configuration echoes the fitted case, not the placeholders the fit started from.
+  for (const auto& [symbol, value] : j.at("parameters").items())
+    CHECK(j.at("configuration").at("contact").at(symbol) == value);
   for (const char* k : {"parameters", "manual", "converged", "objective", "evaluations", "residuals", "uncertainty",
                         "warnings", "derived", "optimizer", "method", "truth"})
     CHECK(j.contains(k));
