@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
-    return 2;  // usage errors exit 2 (interface.md)
+    return 2;  // usage errors exit 2 (docs/cli.md)
   }
   return luding::cli::run_selected(commands);
 }

@@ -1,5 +1,5 @@
 #pragma once
-// CASE.json (interface.md) → validated model / engine types. Every parameter is checked once,
+// CASE.json (docs/cli.md) → validated model / engine types. Every parameter is checked once,
 // here, with the manual's restrictions; errors name the JSON path and the value.
 #include <nlohmann/json.hpp>
 #include <optional>

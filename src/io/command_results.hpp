@@ -1,5 +1,5 @@
 #pragma once
-// The JSON result of each case command (interface.md "Results"): header, the engine's result,
+// The JSON result of each case command (docs/cli.md): header, the engine's result,
 // `derived`. The commands and `check` call these, so both echo and report the same.
 #include <nlohmann/json.hpp>
 

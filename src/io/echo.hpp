@@ -1,5 +1,5 @@
 #pragma once
-// The configuration echo of every result (interface.md "Results"): one function, so `collide`,
+// The configuration echo of every result (docs/cli.md): one function, so `collide`,
 // `check`, `sweep`, `curve` and `fit` echo a case the same way. The law-derived values are read
 // from the case's law, so a case with fitted parameters echoes the fitted values.
 #include <nlohmann/json.hpp>

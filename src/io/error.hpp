@@ -1,5 +1,5 @@
 #pragma once
-// Invalid input: names the JSON path and the offending value (interface.md, exit code 2).
+// Invalid input: names the JSON path and the offending value (docs/cli.md, exit code 2).
 #include <stdexcept>
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The `fit` result (interface.md "fit"): the header echoes the FITTED case, then parameters,
+// The `fit` result (docs/fit.md "Result"): the header echoes the FITTED case, then parameters,
 // manual form, residuals, uncertainty, warnings, derived quantities, optimizer summary.
 #include <nlohmann/json.hpp>
 #include <string>

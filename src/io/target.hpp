@@ -1,5 +1,5 @@
 #pragma once
-// TARGET.json (interface.md "TARGET.json") → validated inputs of a fit: the embedded case (parsed
+// TARGET.json (docs/fit.md "TARGET.json") → validated inputs of a fit: the embedded case (parsed
 // by parse_case), the free parameters with bounds, the measured targets, the optimizer settings.
 // Plain data; io/fit_problem.hpp builds the fit problem from it.
 #include <nlohmann/json.hpp>

@@ -1,4 +1,4 @@
-# Command-line behaviour: the outside contract of interface.md.
+# Command-line behaviour: the outside contract of docs/cli.md.
 set(LUDINGCAL $<TARGET_FILE:ludingcal>)
 add_test(NAME cli/reference_check COMMAND ${LUDINGCAL} check ${PROJECT_SOURCE_DIR}/reference)
 add_test(NAME cli/version COMMAND ${LUDINGCAL} --version)

@@ -18,7 +18,7 @@ if(TARGET luding_cli AND "LUDINGCAL_FIT_TARGETS=1" IN_LIST fit_defs)
   catch_discover_tests(test_fit_cli TEST_PREFIX "fit/cli/")
 endif()
 
-# `ludingcal fit` / `synth` on the command line (interface.md exit codes, output, plot).
+# `ludingcal fit` / `synth` on the command line (docs/cli.md exit codes, output, plot).
 if(TARGET ludingcal AND "LUDINGCAL_FIT_TARGETS=1" IN_LIST fit_defs)
   set(LUDINGCAL $<TARGET_FILE:ludingcal>)
   set(CASES ${PROJECT_SOURCE_DIR}/cases)

@@ -92,7 +92,7 @@ TEST_CASE("checked-in TARGET files are exactly what `ludingcal synth` makes of t
   }
 }
 
-TEST_CASE("the noisy example: truth within the reported 2 sigma, result fields of interface.md", "[fit_cli]") {
+TEST_CASE("the noisy example: truth within the reported 2 sigma, result fields of docs/fit.md", "[fit_cli]") {
   const io::Target t = io::load_target(case_file("fit-noisy.json"));
   const fit::FitResult r = fit::fit(cli::build_problem(t), cli::fit_options(t.optimizer));
   const json j = cli::fit_json(t, r, 4000, 1);
