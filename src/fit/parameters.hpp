@@ -40,7 +40,7 @@ inline constexpr Param Param::gamma_n{model::row_index("gamma_n")};
 // The parameters marked Free::yes, in table order (the order of `free` in results).
 const std::vector<Param>& fittable();
 const char* param_symbol(Param p);  // the table's symbol: "k1", "kp", "kc", "phi_f", "f0"
-// A fittable parameter by its symbol or its manual name (coefficientPlasticityDepth → phi_f).
+// A fittable parameter by its symbol or its manual name (the name of the phi_f row → phi_f).
 std::optional<Param> param_from_symbol(std::string_view s);
 double get(const model::LawParams& law, Param p);
 void set(model::LawParams& law, Param p, double value);

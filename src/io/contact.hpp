@@ -1,6 +1,6 @@
 #pragma once
-// contact{} of CASE.json → LawParams (docs/model.md §2): k1 from elasticStiffness or eq. (1),
-// ratios or absolute symbols, damping from coefficientRestitution (eq. 10), viscous settings.
+// contact{} of CASE.json → LawParams (docs/model.md §2): k1 given or from eq. (1), ratios or
+// absolute symbols, damping γ_n given or from e (eq. 10), viscous settings (rows of the table).
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>

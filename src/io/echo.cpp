@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "model/parameter_table.hpp"
 #include "results.hpp"
 
 namespace luding::io {
@@ -18,8 +19,9 @@ json to_json(const Case& c) {
   json j = c.resolved;
   const model::LawParams& p = c.law;
   json& contact = j["contact"];
-  contact.update(json{{"k1", p.k1}, {"kp", p.kp}, {"kc", p.kc}, {"phi_f", p.phi_f}, {"f0", p.f0},
-                      {"gamma_n", p.gamma_n}, {"delta_c", p.delta_c}, {"delta_star", model::delta_star(p)}});
+  for (const auto& row : model::kParameters)  // every law field of the table, by symbol
+    if (row.field) contact[row.symbol] = p.*(row.field);
+  contact.update(json{{"delta_c", p.delta_c}, {"delta_star", model::delta_star(p)}});
   j["pair"] = {{"m_eff", c.pair.m_eff}, {"r_eff", c.pair.r_eff}};
   j["solver"] = {{"method", c.solver.method}, {"rel_tol", c.solver.rel_tol}, {"abs_tol", c.solver.abs_tol}};
   if (c.solver.method == "verlet") j["solver"]["dt"] = number_or_null(verlet_dt(c));

@@ -84,7 +84,7 @@ std::string parameters_markdown() {
        "ratios to k1).\nOne quantity may not be given twice. A fit's `free` block and the `parameters` and "
        "`truth` blocks of\nTARGET.json and the fit result use the symbols; `manual` uses the names. "
        "\"not yet\": the row can be made\nfree by its one flag in the table once the fit can set it. Default \"none\": the quantity must be given\nwhere it "
-       "applies (k1 or characteristicVelocity; the viscous ones with viscous on).\n\n";
+       "applies (k1 or its eq. (1) alternative; the viscous ones with viscous on).\n\n";
   s << "| contact key | symbol | unit | restriction | default | fit `free` | meaning |\n"
        "|---|---|---|---|---|---|---|\n";
   for (const auto& p : contact_parameters())

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "columns.hpp"
+#include "model/parameter_table.hpp"
 
 namespace luding::io {
 
@@ -42,9 +43,11 @@ std::string curve_csv(const engine::Curve& c) {
 }
 
 json derived_json(const model::LawParams& p, const model::Pair& pair) {
-  return {{"k1", p.k1}, {"kp", p.kp}, {"kc", p.kc}, {"phi_f", p.phi_f}, {"f0", p.f0},
-          {"gamma_n", p.gamma_n}, {"delta_star", model::delta_star(p)}, {"delta_c", p.delta_c},
+  json j{{"delta_star", model::delta_star(p)}, {"delta_c", p.delta_c},
           {"m_eff", number_or_null(pair.m_eff)}, {"r_eff", pair.r_eff}};
+  for (const auto& row : model::kParameters)  // every law field of the table, by symbol
+    if (row.field) j[row.symbol] = p.*(row.field);
+  return j;
 }
 
 json collision_json(const model::CollisionResult& r, bool with_events) {

@@ -54,7 +54,7 @@ Target load_target(const std::string& file);
 
 // The symbols a fit can free, in output order.
 const std::vector<std::string>& fit_symbols();
-// The case.contact keys that give a symbol (manual name, symbol; characteristicVelocity for k1).
+// The case.contact keys that give a symbol (its manual name and symbol; for k1 also V, eq. 1).
 std::vector<std::string> contact_keys_of(const std::string& symbol);
 
 }  // namespace luding::io
