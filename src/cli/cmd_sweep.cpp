@@ -1,6 +1,9 @@
 #include "cmd_sweep.hpp"
 
-#include "io/command_plots.hpp"
+#include <algorithm>
+
+#include "io/plot.hpp"
+#include "io/result_stream.hpp"
 #include "io/results.hpp"
 
 namespace luding::cli {
@@ -9,25 +12,65 @@ CLI::App* setup_sweep(CLI::App& app, SweepOptions& o) {
   CLI::App* cmd = app.add_subcommand("sweep", "Collisions over the case's `sweep.velocities`, with sticking windows");
   cmd->add_option("case", o.case_file, "CASE.json")->required()->check(CLI::ExistingFile);
   cmd->add_flag("--events", o.events, "Keep the event list of every point");
-  cmd->add_option("--threads", o.threads, "Worker threads (default: all cores)");
+  cmd->add_option("--threads", o.threads, "Worker threads (default: all cores)")
+      ->check(CLI::Range(0u, engine::kMaxThreads, "at most " + std::to_string(engine::kMaxThreads) + " threads"));
   add_output_options(*cmd, o.out);
   add_solver_options(*cmd, o.solver);
   return cmd;
 }
 
+namespace {
+// Everything of the result that precedes the points (io/result_stream.hpp streams the rest).
+nlohmann::json sweep_head(const io::Case& c) {
+  nlohmann::json j = result_header("sweep", c);
+  j["derived"] = io::derived_json(c.law, c.pair);
+  return j;
+}
+}  // namespace
+
+nlohmann::json sweep_result(const io::Case& c, const engine::SweepOptions& so) {
+  std::string text;
+  io::Output memory = io::Output::in_memory(text);
+  io::stream_sweep({c.law, c.scene, c.sweep_velocities, c.solver, so}, sweep_head(c), false, memory);
+  memory.commit();
+  return nlohmann::json::parse(text);
+}
+
+namespace {
+void plot_sweep(const std::vector<double>& v, const std::vector<double>& e,
+                const std::vector<std::pair<double, double>>& windows, const std::string& title, const std::string& file) {
+  io::Plot p{"normal restitution vs impact velocity", "impact velocity v_0 [m/s]", "restitution e_n", true, false, {}, {}};
+  io::Series line{"e_n", "linespoints pt 7 ps 0.5 lw 2 lc rgb '#1f77b4'", {}};
+  std::vector<std::size_t> order(v.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return v[a] < v[b]; });
+  for (auto i : order) line.rows.push_back({v[i], e[i]});
+  p.series.push_back(line);
+  for (const auto& w : windows)
+    p.extra.push_back("set object rect from " + std::to_string(w.first) + ", graph 0 to " + std::to_string(w.second) +
+                      ", graph 1 fc rgb '#d62728' fs transparent solid 0.15 noborder behind");
+  p.extra.push_back("set yrange [0:1.05]");
+  io::render({p}, file, title);
+}
+}  // namespace
+
 int run_sweep(const SweepOptions& o) {
   return guarded([&] {
-    check_output_options(o.out);
     io::Case c = io::load_case(o.case_file, io::Needs{.mass = true, .sweep = true});
     apply(o.solver, c);
     engine::SweepOptions so;
     so.threads = o.threads;
     so.keep_events = o.events;
-    so.progress = [&](std::size_t done, std::size_t total) { progress(o.out, "sweep: collisions", done, total); };
-    engine::SweepResult r;
-    const nlohmann::json j = io::sweep_result(c, so, &r);
-    if (!o.out.plot.empty()) io::plot_sweep(r, c.description, o.out.plot);
-    emit(o.out, o.out.csv ? io::sweep_csv(r) : dump(j));
+    so.progress = [&](std::size_t done, std::size_t total) {
+      progress(o.out, "sweep: collisions", done, total);
+    };
+    // Streamed into the output as computed; a file appears (rename) only after the plot.
+    io::Output out = open_output(o.out);
+    std::vector<double> e;
+    const engine::SweepSummary s = io::stream_sweep({c.law, c.scene, c.sweep_velocities, c.solver, so}, sweep_head(c),
+                                                    o.out.csv, out, o.out.plot.empty() ? nullptr : &e);
+    if (!o.out.plot.empty()) plot_sweep(c.sweep_velocities, e, s.sticking_windows, c.description, o.out.plot);
+    out.commit();
   });
 }
 

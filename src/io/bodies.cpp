@@ -34,7 +34,7 @@ Body parse_body(const json& b, const std::string& path, bool need_mass) {
       throw InputError(join_path(path, "density"), "missing (this command needs the masses)");
   }
   if (auto y = optional_number(b, "youngsModulus", path))
-    body.youngs = check_bound(join_path(path, "youngsModulus"), {kMinYoungsSI, 1e15, false, false}, *y);
+    body.youngs = check_bound(join_path(path, "youngsModulus"), Bound::closed(kMinYoungsSI, 1e15), *y);
   if (auto nu = optional_number(b, "poissonsRatio", path))
     body.poisson = check_bound(join_path(path, "poissonsRatio"), Bound::open(-1.0, 0.5), *nu);
   if (std::isnan(body.youngs) != std::isnan(body.poisson))

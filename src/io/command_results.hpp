@@ -1,5 +1,5 @@
 #pragma once
-// The JSON result of each case command (docs/cli.md): header, the engine's result,
+// The JSON result of `collide` (curve and sweep are streamed: io/result_stream.hpp) (docs/cli.md): header, the engine's result,
 // `derived`. The commands and `check` call these, so both echo and report the same.
 #include <nlohmann/json.hpp>
 
@@ -10,8 +10,6 @@
 
 namespace luding::io {
 
-nlohmann::json curve_result(const Case& c, int points, engine::Curve* curve_out = nullptr);
 nlohmann::json collide_result(const Case& c, model::CollisionResult* out = nullptr);
-nlohmann::json sweep_result(const Case& c, const engine::SweepOptions& so, engine::SweepResult* out = nullptr);
 
 }  // namespace luding::io
