@@ -1,5 +1,6 @@
 #include "adapter.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "cli/cmd_collide.hpp"
@@ -8,6 +9,7 @@
 #include "cli/cmd_sweep.hpp"
 #include "cli/cmd_synth.hpp"
 #include "cli/common.hpp"
+#include "engine/sweep.hpp"
 #include "engine/collide.hpp"
 #include "io/case.hpp"
 #include "io/parameters.hpp"
@@ -40,14 +42,13 @@ json collide(const json& c, const SolverKeywords& k, bool trajectory, model::Col
   return cli::collide_result(cs, out);
 }
 
-json sweep(const json& c, const SolverKeywords& k, unsigned threads, bool events, const Poll& poll,
-           engine::SweepResult* out) {
+json sweep(const json& c, const SolverKeywords& k, unsigned threads, bool events, const Poll& poll) {
   const io::Case cs = read_case(c, io::Needs{.mass = true, .sweep = true}, k);
   engine::SweepOptions so;
   so.threads = threads;
   so.keep_events = events;
-  if (poll) so.progress = [&](std::size_t, std::size_t) { poll(); };
-  return cli::sweep_result(cs, so, out);
+  if (poll) so.progress = [&](std::size_t, std::size_t) { poll(); };  // after each block of points
+  return cli::sweep_result(cs, so);
 }
 
 json fit(const json& target, const FitKeywords& k, const Poll& poll) {
@@ -71,12 +72,16 @@ json synth(const json& spec, const std::optional<bool>& noise, const std::option
   return cli::synthesize(spec, noise, seed);
 }
 
-// The rows `ludingcal params` prints, as records.
+// The rows of the parameter table `ludingcal params` prints, as records.
 json params() {
   json rows = json::array();
-  for (const auto& p : io::contact_parameters())
-    rows.push_back({{"name", p.name}, {"symbol", p.symbol}, {"unit", p.unit},
-                    {"restriction", io::bound_of(p.domain).describe()}, {"doc", p.doc}});
+  for (const auto& p : io::contact_parameters()) {
+    const char* free = p.free == model::Free::yes ? "yes" : p.free == model::Free::later ? "later" : "no";
+    rows.push_back({{"name", p.name}, {"symbol", p.symbol}, {"symbol_in_contact", p.symbol_in_contact},
+                    {"unit", p.unit}, {"restriction", io::bound_of(p.domain).describe()},
+                    {"default", std::isnan(p.fallback) ? json(nullptr) : json(p.fallback)},
+                    {"fit_free", free}, {"doc", p.doc}});
+  }
   return rows;
 }
 
