@@ -11,7 +11,6 @@
 #include "cli/cmd_synth.hpp"
 #include "cli/common.hpp"
 #include "engine/sweep.hpp"
-#include "cli/fit_report.hpp"
 #include "engine/collide.hpp"
 #include "io/case.hpp"
 #include "io/export.hpp"

@@ -4,8 +4,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "branch_style.hpp"
 #include "dem_hooks.hpp"
+#include "io/branch_style.hpp"
 #include "io/plot.hpp"
 #include "io/result_stream.hpp"
 #include "io/results.hpp"
@@ -56,15 +56,15 @@ nlohmann::json curve_result(const io::Case& c, int points, engine::Curve* curve_
 }
 
 namespace {
-void plot_curve(const engine::Curve& curve, const std::string& file) {
-  io::Plot p{"Luding normal force along the path", "overlap {/Symbol d} [m]", "normal force F_n [N]", false, false, {}, {}};
+void plot_curve(const engine::Curve& curve, const std::string& title, const std::string& file) {
+  io::Plot p{"Luding normal force along the path", "overlap {/Symbol d}", "normal force F_n", false, false, {}, {}, "m", "N"};
   std::map<model::Branch, std::size_t> index;
   for (std::size_t i = 0; i + 1 < curve.vertices.size(); ++i) {
     const auto& a = curve.vertices[i];
     const auto& b = curve.vertices[i + 1];
     if (!index.count(a.branch)) {
       index[a.branch] = p.series.size();
-      p.series.push_back({model::branch_name(a.branch), branch_style(a.branch), {}});
+      p.series.push_back({model::branch_name(a.branch), io::branch_style(a.branch), {}});
     }
     auto& rows = p.series[index[a.branch]].rows;
     rows.insert(rows.end(), {{a.overlap, a.force}, {b.overlap, b.force}, {}});
@@ -73,7 +73,7 @@ void plot_curve(const engine::Curve& curve, const std::string& file) {
   for (const auto& v : curve.vertices) vertices.rows.push_back({v.overlap, v.force});
   p.series.push_back(vertices);
   p.extra.push_back("set xzeroaxis lt -1");
-  io::render({p}, file);
+  io::render({p}, file, title);
 }
 }  // namespace
 
@@ -82,7 +82,7 @@ int run_curve(const CurveOptions& o) {
     const io::Case c = io::load_case(o.case_file, io::Needs{.path = true});
     io::Output out = open_output(o.out);
     const engine::Curve curve = checked_curve(c, o.points);
-    if (!o.out.plot.empty()) plot_curve(curve, o.out.plot);
+    if (!o.out.plot.empty()) plot_curve(curve, c.description, o.out.plot);
     io::stream_curve(curve, curve_head(c), o.out.csv, out);
     out.commit();
   });

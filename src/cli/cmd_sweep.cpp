@@ -39,7 +39,7 @@ nlohmann::json sweep_result(const io::Case& c, const engine::SweepOptions& so) {
 
 namespace {
 void plot_sweep(const std::vector<double>& v, const std::vector<double>& e,
-                const std::vector<std::pair<double, double>>& windows, const std::string& file) {
+                const std::vector<std::pair<double, double>>& windows, const std::string& title, const std::string& file) {
   io::Plot p{"normal restitution vs impact velocity", "impact velocity v_0 [m/s]", "restitution e_n", true, false, {}, {}};
   io::Series line{"e_n", "linespoints pt 7 ps 0.5 lw 2 lc rgb '#1f77b4'", {}};
   std::vector<std::size_t> order(v.size());
@@ -51,7 +51,7 @@ void plot_sweep(const std::vector<double>& v, const std::vector<double>& e,
     p.extra.push_back("set object rect from " + std::to_string(w.first) + ", graph 0 to " + std::to_string(w.second) +
                       ", graph 1 fc rgb '#d62728' fs transparent solid 0.15 noborder behind");
   p.extra.push_back("set yrange [0:1.05]");
-  io::render({p}, file);
+  io::render({p}, file, title);
 }
 }  // namespace
 
@@ -71,7 +71,7 @@ int run_sweep(const SweepOptions& o) {
     std::vector<double> e;
     const engine::SweepSummary s = io::stream_sweep({c.law, c.scene, c.sweep_velocities, c.solver, so}, sweep_head(c),
                                                     o.out.csv, out, o.out.plot.empty() ? nullptr : &e);
-    if (!o.out.plot.empty()) plot_sweep(c.sweep_velocities, e, s.sticking_windows, o.out.plot);
+    if (!o.out.plot.empty()) plot_sweep(c.sweep_velocities, e, s.sticking_windows, c.description, o.out.plot);
     out.commit();
   });
 }

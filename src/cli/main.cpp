@@ -2,6 +2,7 @@
 // Each subcommand lives in its own cmd_*.cpp; this file only registers and dispatches.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <string>
 
 #include "cli/commands.hpp"
 #include "io/cleanup.hpp"
@@ -16,6 +17,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   luding::cli::Commands commands;
   luding::cli::setup_all(app, commands);
+  if (const std::string bad = luding::cli::unknown_command(app, argc, argv); !bad.empty()) {
+    std::cerr << "ludingcal: error: " << bad << "\nRun with --help for more information.\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -26,7 +31,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
-    return 2;  // usage errors exit 2 (interface.md)
+    return 2;  // usage errors exit 2 (docs/cli.md)
   }
   return luding::cli::run_selected(commands);
 }

@@ -1,5 +1,5 @@
 #pragma once
-// CASE.json (interface.md) → validated model / engine types. Every parameter is checked once,
+// CASE.json (docs/cli.md) → validated model / engine types. Every parameter is checked once,
 // here, with the manual's restrictions; errors name the JSON path and the value.
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -31,6 +31,7 @@ struct Needs {
 };
 
 struct Case {
+  std::string description;  // the file's free text ("" if none): plot titles
   std::vector<Body> bodies;
   model::LawParams law;
   model::Pair pair;
@@ -39,7 +40,7 @@ struct Case {
   std::vector<double> sweep_velocities;
   engine::SolverConfig solver;
   DemSection dem;  // `dem` (docs/cli.md "dem"): replay a DEM code at its time step
-  nlohmann::json resolved;  // the fully resolved configuration, echoed in outputs
+  nlohmann::json resolved;  // what the parser resolved beyond the law (input, switches); see io/echo.hpp
   std::vector<std::string> notes;  // e.g. reconstructed non-contact force, fixed_k2 in a continuous engine
 };
 

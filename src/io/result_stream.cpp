@@ -1,5 +1,7 @@
 #include "result_stream.hpp"
 
+#include <cmath>
+
 #include <algorithm>
 
 #include "number_format.hpp"
@@ -50,8 +52,10 @@ void append_sweep_csv(std::string& out, double velocity, const model::CollisionR
   char* p = buf;
   for (double x : {velocity, r.restitution}) p = csv_number(p, x), *p++ = ',';
   *p++ = r.stuck ? '1' : '0';
-  for (double x : {r.contact_time, r.max_overlap, r.max_force, r.residual_overlap, r.exit_velocity})
-    *p++ = ',', p = csv_number(p, x);
+  for (double x : {r.contact_time, r.max_overlap, r.max_force, r.residual_overlap, r.exit_velocity}) {
+    *p++ = ',';
+    if (!std::isnan(x)) p = csv_number(p, x);  // undefined (contact_time when stuck): an empty cell
+  }
   *p++ = '\n';
   out.append(buf, p);
 }

@@ -9,6 +9,7 @@
 
 #include "engine/curve.hpp"
 #include "engine/sweep.hpp"
+#include "columns.hpp"
 #include "json_stream.hpp"
 #include "model/collision.hpp"
 #include "output.hpp"
@@ -38,7 +39,6 @@ void stream_curve(const engine::Curve& c, const nlohmann::json& head, bool csv, 
 // The CSV line of one sweep point: velocity,restitution,stuck,contact_time,max_overlap,max_force,
 // residual_overlap,exit_velocity.
 void append_sweep_csv(std::string& out, double velocity, const model::CollisionResult& r);
-inline constexpr const char* kSweepCsvHeader =
-    "velocity,restitution,stuck,contact_time,max_overlap,max_force,residual_overlap,exit_velocity\n";
+inline const std::string kSweepCsvHeader = csv_header(kSweepColumns);  // with units (io/columns.hpp)
 
 }  // namespace luding::io

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "columns.hpp"
+#include "model/parameter_table.hpp"
+
 namespace luding::io {
 
 using nlohmann::json;
@@ -31,7 +34,7 @@ json curve_json(const engine::Curve& c) {
 std::string curve_csv(const engine::Curve& c) {
   std::ostringstream s;
   s.precision(17);
-  s << "overlap,force,f_hys,branch,kind\n";
+  s << csv_header(kCurveColumns);
   const auto& rows = c.points.empty() ? c.vertices : c.points;
   for (const auto& v : rows)
     s << v.overlap << ',' << v.force << ',' << v.f_hys << ',' << model::branch_name(v.branch) << ','
@@ -40,9 +43,11 @@ std::string curve_csv(const engine::Curve& c) {
 }
 
 json derived_json(const model::LawParams& p, const model::Pair& pair) {
-  return {{"k1", p.k1}, {"kp", p.kp}, {"kc", p.kc}, {"phi_f", p.phi_f}, {"f0", p.f0},
-          {"gamma_n", p.gamma_n}, {"delta_star", model::delta_star(p)}, {"delta_c", p.delta_c},
+  json j{{"delta_star", model::delta_star(p)}, {"delta_c", p.delta_c},
           {"m_eff", number_or_null(pair.m_eff)}, {"r_eff", pair.r_eff}};
+  for (const auto& row : model::kParameters)  // every law field of the table, by symbol
+    if (row.field) j[row.symbol] = p.*(row.field);
+  return j;
 }
 
 json collision_json(const model::CollisionResult& r, bool with_events) {
@@ -76,9 +81,32 @@ json collision_json(const model::CollisionResult& r, bool with_events) {
 std::string trajectory_csv(const model::CollisionResult& r) {
   std::ostringstream s;
   s.precision(17);
-  s << "t,overlap,rate,force,branch\n";
+  s << csv_header(kTrajectoryColumns);
   for (const auto& x : r.trajectory)
     s << x.t << ',' << x.overlap << ',' << x.rate << ',' << x.force << ',' << model::branch_name(x.branch) << '\n';
+  return s.str();
+}
+
+namespace {
+// A number, or nothing for NaN (an undefined value: the contact time of a pair that sticks).
+struct Cell {
+  double x;
+};
+std::ostream& operator<<(std::ostream& s, Cell c) {
+  if (!std::isnan(c.x)) s << c.x;
+  return s;
+}
+}  // namespace
+
+std::string sweep_csv(const engine::SweepResult& r) {
+  std::ostringstream s;
+  s.precision(17);
+  s << csv_header(kSweepColumns);
+  for (std::size_t i = 0; i < r.points.size(); ++i) {
+    const auto& p = r.points[i];
+    s << r.velocities[i] << ',' << p.restitution << ',' << (p.stuck ? 1 : 0) << ',' << Cell{p.contact_time} << ','
+      << p.max_overlap << ',' << p.max_force << ',' << p.residual_overlap << ',' << p.exit_velocity << '\n';
+  }
   return s.str();
 }
 

@@ -97,7 +97,7 @@ engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& h
 void stream_curve(const engine::Curve& c, const nlohmann::json& head, bool csv, Output& out) {
   std::string text;
   if (csv) {
-    text = "overlap,force,f_hys,branch,kind\n";
+    text = csv_header(kCurveColumns);
     const bool dense = !c.points.empty();
     char buf[kNumberChars];
     for (const auto& v : dense ? c.points : c.vertices) {

@@ -9,7 +9,7 @@
 
 #include "cli/cmd_fit.hpp"
 #include "cli/cmd_synth.hpp"
-#include "cli/fit_report.hpp"
+
 #include "io/case.hpp"
 #include "io/error.hpp"
 #include "io/target.hpp"
@@ -92,10 +92,13 @@ TEST_CASE("checked-in TARGET files are exactly what `ludingcal synth` makes of t
   }
 }
 
-TEST_CASE("the noisy example: truth within the reported 2 sigma, result fields of interface.md", "[fit_cli]") {
+TEST_CASE("the noisy example: truth within the reported 2 sigma, result fields of docs/fit.md", "[fit_cli]") {
   const io::Target t = io::load_target(case_file("fit-noisy.json"));
   const fit::FitResult r = fit::fit(cli::build_problem(t), cli::fit_options(t.optimizer));
   const json j = cli::fit_json(t, r, 4000, 1);
+  // The configuration echoes the fitted case, not the placeholders the fit started from.
+  for (const auto& [symbol, value] : j.at("parameters").items())
+    CHECK(j.at("configuration").at("contact").at(symbol) == value);
   for (const char* k : {"parameters", "manual", "converged", "objective", "evaluations", "residuals", "uncertainty",
                         "warnings", "derived", "optimizer", "method", "truth"})
     CHECK(j.contains(k));
