@@ -26,6 +26,17 @@ CLI::App* setup_fit(CLI::App& app, FitCommandOptions& o) {
   return cmd;
 }
 
+namespace {
+// The bodies and the free.k1 Hertz settings (docs/fit.md "Bounds").
+void set_material(const io::Target& t, fit::Problem& p) {
+  p.material.r_eff = t.c.pair.r_eff;
+  p.material.y_eff = t.y_eff;
+  p.material.hertz_velocity = t.characteristic_velocity;
+  for (const auto& f : t.free)
+    if (f.symbol == "k1") p.material.k1_hertz_factor = f.hertz_factor, p.material.k1_hertz_prior = f.hertz_prior;
+}
+}  // namespace
+
 fit::Problem build_problem(const io::Target& t) {
   fit::Problem p;
   p.base = t.c.law;
@@ -59,6 +70,7 @@ fit::Problem build_problem(const io::Target& t) {
   for (const auto& f : p.free) fitted.push_back(f.param);
   p.derive = fit::derive_fixed({t.kp_ratio, t.kc_ratio, t.restitution_coefficient}, pair, fitted);
   p.m_eff = pair.m_eff;
+  set_material(t, p);
   return p;
 }
 

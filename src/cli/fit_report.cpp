@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/collide.hpp"
+#include "fit/damping.hpp"
 #include "engine/pull_off.hpp"
 #include "io/plot.hpp"
 #include "io/results.hpp"
@@ -15,15 +16,21 @@ using io::number_or_null;
 
 namespace {
 
-json parameters_json(const model::LawParams& p) {
-  return {{"k1", p.k1}, {"kp", p.kp}, {"kc", p.kc}, {"phi_f", p.phi_f}, {"f0", p.f0}};
+// e: eq. (10) inverted at the fitted k1 (fit/damping.hpp); null without the masses.
+json restitution_of(const model::LawParams& p, double m_eff) {
+  return std::isfinite(m_eff) ? number_or_null(fit::restitution_from_gamma(p.gamma_n, m_eff, p.k1)) : json(nullptr);
+}
+
+json parameters_json(const model::LawParams& p, double m_eff) {
+  return {{"k1", p.k1}, {"kp", p.kp}, {"kc", p.kc}, {"phi_f", p.phi_f}, {"f0", p.f0},
+          {"gamma_n", p.gamma_n}, {"e", restitution_of(p, m_eff)}};
 }
 
 // The manual's names (model.md §2): ratios to k1 for kp and kc.
-json manual_json(const model::LawParams& p) {
+json manual_json(const model::LawParams& p, double m_eff) {
   return {{"elasticStiffness", p.k1}, {"coefficientMaxElasticStiffness", p.kp / p.k1},
           {"coefficientAdhesionStiffness", p.kc / p.k1}, {"coefficientPlasticityDepth", p.phi_f},
-          {"pullOffForce", p.f0}};
+          {"pullOffForce", p.f0}, {"coefficientRestitution", restitution_of(p, m_eff)}};
 }
 
 // Linear propagation of the covariance to the manual's ratios r = x/k1:
@@ -52,7 +59,8 @@ json manual_std_json(const fit::FitResult& r) {
           {"coefficientMaxElasticStiffness", number_or_null(ratio_sd(fit::Param::kp, p.kp))},
           {"coefficientAdhesionStiffness", p.kc > 0 ? number_or_null(ratio_sd(fit::Param::kc, p.kc)) : json(nullptr)},
           {"coefficientPlasticityDepth", number_or_null(sd(fit::Param::phi_f))},
-          {"pullOffForce", number_or_null(sd(fit::Param::f0))}};
+          {"pullOffForce", number_or_null(sd(fit::Param::f0))},
+          {"coefficientRestitution", index(fit::Param::e) < 0 ? json(nullptr) : number_or_null(sd(fit::Param::e))}};
 }
 
 json matrix_json(const std::vector<std::vector<double>>& m) {
@@ -139,6 +147,14 @@ json truth_json(const io::Target& t, const fit::FitResult& r) {
   return {{"values", t.truth}, {"relative_error", err}, {"max_relative_error", worst}};
 }
 
+// The bounds as fitted (derived ones filled in: docs/fit.md "Bounds").
+json bounds_json(const fit::FitResult& r) {
+  json b = json::object();
+  for (std::size_t i = 0; i < r.params.size(); ++i)
+    b[fit::param_symbol(r.params[i])] = {r.bounds[i].first, r.bounds[i].second};
+  return b;
+}
+
 }  // namespace
 
 json fit_json(const io::Target& t, const fit::FitResult& r, long max_evaluations, unsigned seed) {
@@ -146,7 +162,9 @@ json fit_json(const io::Target& t, const fit::FitResult& r, long max_evaluations
   if (!t.c.notes.empty()) j["notes"] = t.c.notes;
   json free = json::array();
   for (auto q : r.params) free.push_back(fit::param_symbol(q));
-  j.update(json{{"parameters", parameters_json(r.law)}, {"manual", manual_json(r.law)}, {"free", free},
+  const double m = t.c.pair.m_eff;
+  j.update(json{{"parameters", parameters_json(r.law, m)}, {"manual", manual_json(r.law, m)}, {"free", free},
+                {"bounds", bounds_json(r)}, {"k1_hertz", number_or_null(r.k1_hertz)},
                 {"converged", r.converged}, {"objective", r.objective}, {"evaluations", r.evaluations},
                 {"residuals", residuals_json(r)}, {"uncertainty", uncertainty_json(r)}, {"warnings", r.warnings},
                 {"derived", derived_fit_json(t, r)}, {"optimizer", optimizer_json(r, max_evaluations, seed)},

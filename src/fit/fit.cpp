@@ -1,5 +1,7 @@
 #include "fit.hpp"
 
+#include "fit/material.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -25,7 +27,8 @@ void check_kp_feasible(const Evaluator& e) {
 
 }  // namespace
 
-FitResult fit(const Problem& p, const FitOptions& o) {
+FitResult fit(const Problem& given, const FitOptions& o) {
+  const Problem p = resolve_bounds(given);
   Evaluator e(p);
   check_kp_feasible(e);
   FitResult r;
@@ -34,7 +37,11 @@ FitResult fit(const Problem& p, const FitOptions& o) {
   if (r.optimizer.u_best.empty())
     throw std::runtime_error("fit: no feasible parameter set (kp > k1) was evaluated");
   const std::vector<double>& u = r.optimizer.u_best;
-  for (const auto& c : e.coordinates()) r.params.push_back(c.param());
+  for (const auto& c : e.coordinates()) {
+    r.params.push_back(c.param());
+    r.bounds.push_back({c.lo(), c.hi()});
+  }
+  r.k1_hertz = hertz_k1(p);
   r.values = e.physical(u);
   r.law = e.law(u);
   r.converged = r.optimizer.converged;
@@ -56,6 +63,8 @@ FitResult fit(const Problem& p, const FitOptions& o) {
     r.contact_time_kp = M_PI * std::sqrt(p.m_eff / r.law.kp);
     r.dem_time_step = r.contact_time_kp / 50.0;
   }
+  const auto sane = sanity_warnings(p, r.law, r.dem_time_step);
+  r.warnings.insert(r.warnings.end(), sane.begin(), sane.end());
   return r;
 }
 

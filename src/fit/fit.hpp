@@ -26,6 +26,8 @@ struct ResidualReport {
 struct FitResult {
   std::vector<Param> params;
   std::vector<double> values;  // fitted, physical units, in `params` order
+  std::vector<std::pair<double, double>> bounds;  // as fitted (derived ones filled in)
+  double k1_hertz = NAN;       // eq. (1) for the bodies (NaN: no material given)
   model::LawParams law;        // complete fitted parameter set
   bool converged = false;
   double objective = NAN;      // Σ ((model − measured)/σ)²

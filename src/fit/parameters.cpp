@@ -13,12 +13,14 @@ const char* param_symbol(Param p) {
     case Param::kc: return "kc";
     case Param::phi_f: return "phi_f";
     case Param::f0: return "f0";
+    case Param::e: return "e";
+    case Param::gamma_n: return "gamma_n";
   }
   return "k1";
 }
 
 std::optional<Param> param_from_symbol(std::string_view s) {
-  for (Param p : {Param::k1, Param::kp, Param::kc, Param::phi_f, Param::f0})
+  for (Param p : {Param::k1, Param::kp, Param::kc, Param::phi_f, Param::f0, Param::e, Param::gamma_n})
     if (s == param_symbol(p)) return p;
   return std::nullopt;
 }
@@ -30,6 +32,8 @@ double get(const model::LawParams& law, Param p) {
     case Param::kc: return law.kc;
     case Param::phi_f: return law.phi_f;
     case Param::f0: return law.f0;
+    case Param::e: return NAN;  // needs m* (fit/damping.hpp)
+    case Param::gamma_n: return law.gamma_n;
   }
   return NAN;
 }
@@ -41,6 +45,8 @@ void set(model::LawParams& law, Param p, double value) {
     case Param::kc: law.kc = value; break;
     case Param::phi_f: law.phi_f = value; break;
     case Param::f0: law.f0 = value; break;
+    case Param::e: break;  // applied through γ_n by the Evaluator (eq. 10)
+    case Param::gamma_n: law.gamma_n = value; break;
   }
 }
 
@@ -69,7 +75,9 @@ void validate_bounds(const FreeParameter& f) {
   }
   const bool positive = f.param == Param::k1 || f.param == Param::kp || f.param == Param::phi_f;
   if (positive && !(f.lo > 0.0)) msg << "lower bound must be > 0, got " << f.lo;
-  else if (f.param == Param::kc && f.lo < 0.0) msg << "lower bound must be >= 0, got " << f.lo;
+  else if ((f.param == Param::kc || f.param == Param::gamma_n) && f.lo < 0.0) msg << "lower bound must be >= 0, got " << f.lo;
+  else if (f.param == Param::e && !(f.lo > 0.0 && f.hi <= 1.0))
+    msg << "bounds must lie in (0, 1] (a coefficient of restitution), got [" << f.lo << ", " << f.hi << "]";
   else if (f.param == Param::f0 && f.hi > 0.0) msg << "upper bound must be <= 0, got " << f.hi;
   else if (!std::isnan(f.start) && !(f.start >= f.lo && f.start <= f.hi))
     msg << "start " << f.start << " is outside the bounds [" << f.lo << ", " << f.hi << "]";

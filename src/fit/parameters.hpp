@@ -11,10 +11,12 @@
 
 namespace luding::fit {
 
-// The law parameters a fit may free (model.md §2, in symbols: kp and kc absolute).
-enum class Param { k1, kp, kc, phi_f, f0 };
+// The law parameters a fit may free (model.md §2, in symbols: kp and kc absolute). e is the
+// coefficientRestitution of eq. (10): it is not a LawParams field but sets γ_n from m* and the
+// current k1 (fit/damping.hpp), so get() gives NaN and set() ignores it.
+enum class Param { k1, kp, kc, phi_f, f0, e, gamma_n };
 
-const char* param_symbol(Param p);  // "k1", "kp", "kc", "phi_f", "f0"
+const char* param_symbol(Param p);  // "k1", "kp", "kc", "phi_f", "f0", "e", "gamma_n"
 std::optional<Param> param_from_symbol(std::string_view s);
 double get(const model::LawParams& law, Param p);
 void set(model::LawParams& law, Param p, double value);
@@ -33,7 +35,7 @@ struct FreeParameter {
 Scale default_scale(double lo, double hi);
 
 // Throws std::invalid_argument ("free.kc: ...") when the bounds leave the parameter's domain
-// (k1, kp, φf > 0; kc ≥ 0; f0 ≤ 0) or lo ≥ hi.
+// (k1, kp, φf > 0; kc, γ_n ≥ 0; f0 ≤ 0; 0 < e ≤ 1) or lo ≥ hi.
 void validate_bounds(const FreeParameter& f);
 
 // u = (g(x) − g(lo)) / (g(hi) − g(lo)) with g = identity, log, or log(x + s), s = shift_fraction·hi.

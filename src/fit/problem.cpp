@@ -1,6 +1,9 @@
 #include "problem.hpp"
 
+#include <algorithm>
 #include <sstream>
+
+#include "fit/damping.hpp"
 
 namespace luding::fit {
 
@@ -12,6 +15,14 @@ void validate(const Problem& p) {
       if (p.free[i].param == p.free[j].param)
         throw std::invalid_argument(std::string("free.") + param_symbol(p.free[i].param) +
                                     ": listed twice");
+  for (const auto& f : p.free)
+    if (f.param == Param::e && !(p.m_eff > 0.0))
+      throw std::invalid_argument("free.e: eq. (10) needs the effective mass (give the body densities)");
+  const auto is_free = [&](Param q) {
+    return std::any_of(p.free.begin(), p.free.end(), [&](const FreeParameter& f) { return f.param == q; });
+  };
+  if (is_free(Param::e) && is_free(Param::gamma_n))
+    throw std::invalid_argument("free.gamma_n: free either e or gamma_n (both set the damping, eq. 10)");
   if (p.residuals.empty()) throw std::invalid_argument("targets: no data to fit");
   for (const auto& r : p.residuals) {
     const Datum& d = r->datum();
@@ -57,26 +68,33 @@ std::vector<double> Evaluator::physical(const std::vector<double>& u) const {
   return x;
 }
 
-model::LawParams Evaluator::law(const std::vector<double>& u) const {
-  model::LawParams law = problem_.base;
+// The free values set, kp repaired (returns the violation), fixed forms derived, and a free e
+// turned into γ_n with the (repaired, fitted) k1 by eq. (10) (fit/damping.hpp).
+double Evaluator::assemble(const std::vector<double>& u, model::LawParams& law) const {
+  law = problem_.base;
   for (std::size_t i = 0; i < coords_.size(); ++i) set(law, coords_[i].param(), coords_[i].to_physical(u[i]));
-  repair_kp(law);
+  const double violation = repair_kp(law);
   if (problem_.derive) problem_.derive(law);
+  for (std::size_t i = 0; i < coords_.size(); ++i)
+    if (coords_[i].param() == Param::e) set_restitution(law, coords_[i].to_physical(u[i]), problem_.m_eff);
+  return violation;
+}
+
+model::LawParams Evaluator::law(const std::vector<double>& u) const {
+  model::LawParams law;
+  assemble(u, law);
   return law;
 }
 
 double Evaluator::evaluate_law_violation(const std::vector<double>& u) const {
-  model::LawParams law = problem_.base;
-  for (std::size_t i = 0; i < coords_.size(); ++i) set(law, coords_[i].param(), coords_[i].to_physical(u[i]));
-  return repair_kp(law);
+  model::LawParams law;
+  return assemble(u, law);
 }
 
 Point Evaluator::evaluate(const std::vector<double>& u) const {
-  model::LawParams law = problem_.base;
-  for (std::size_t i = 0; i < coords_.size(); ++i) set(law, coords_[i].param(), coords_[i].to_physical(u[i]));
+  model::LawParams law;
   Point pt;
-  pt.violation = repair_kp(law);
-  if (problem_.derive) problem_.derive(law);
+  pt.violation = assemble(u, law);
   pt.chi2 = 0.0;
   for (const auto& r : problem_.residuals) {
     const Datum& d = r->datum();

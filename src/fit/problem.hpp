@@ -37,12 +37,23 @@ class Residual {
     return {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   }
   const Datum& datum() const { return datum_; }
+  // Largest overlap the datum's scene reaches (NaN: no collision): for the sanity checks.
+  virtual double peak_overlap(const model::LawParams&) const { return NAN; }
 
  private:
   Datum datum_;
 };
 
 using ResidualPtr = std::shared_ptr<const Residual>;
+
+// What the bodies say about k1 (eq. 1) and what overlaps are plausible; NaN when unknown.
+struct Material {
+  double r_eff = NAN;            // R* [m]
+  double y_eff = NAN;            // Y* [Pa]
+  double hertz_velocity = NAN;   // V of eq. (1) (NaN: the highest collision velocity of the data)
+  double k1_hertz_factor = NAN;  // free.k1.hertz_factor: bounds [k_H/f, k_H f]
+  double k1_hertz_prior = NAN;   // free.k1.hertz_prior: ln k1 ~ N(ln k_H, ln f)
+};
 
 struct Problem {
   model::LawParams base;               // every parameter that is not fitted
@@ -52,6 +63,7 @@ struct Problem {
   // eq. 10); called after the free values are set. Optional.
   std::function<void(model::LawParams&)> derive;
   double m_eff = NAN;  // m* of the collisions, if any: for v* in advice and the DEM time step
+  Material material;   // bodies and Hertz settings: default bounds, prior, sanity (fit/material.hpp)
 };
 
 // A residual threw: names the datum and the parameters (the original message follows).
@@ -99,6 +111,7 @@ class Evaluator {
   std::vector<double> best_u_;
   double best_f_ = std::numeric_limits<double>::infinity();
   std::function<void(long, double)> observer_;
+  double assemble(const std::vector<double>& u, model::LawParams& law) const;  // kp ≤ k1 violation
 };
 
 }  // namespace luding::fit

@@ -68,7 +68,7 @@ std::function<void(model::LawParams&)> derive_fixed(const FixedForms& forms, con
   const bool k1_free = is_free(Param::k1);
   const double kp_ratio = is_free(Param::kp) ? NAN : forms.kp_ratio;
   const double kc_ratio = is_free(Param::kc) ? NAN : forms.kc_ratio;
-  const double e = forms.restitution;
+  const double e = is_free(Param::e) || is_free(Param::gamma_n) ? NAN : forms.restitution;
   const double m = pair.m_eff;
   if (!k1_free) return {};
   return [=](model::LawParams& p) {

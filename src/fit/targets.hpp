@@ -18,6 +18,7 @@ namespace luding::fit {
 class CollisionTarget : public Residual {
  public:
   std::string method(const model::LawParams& p) const override;
+  double peak_overlap(const model::LawParams& p) const override { return run(p).max_overlap; }
 
  protected:
   CollisionTarget(Datum d, const model::Pair& pair, engine::SolverConfig solver);

@@ -5,6 +5,7 @@
 
 #include "error.hpp"
 #include "json_read.hpp"
+#include "model/stiffness.hpp"
 #include "parameters.hpp"
 
 namespace luding::io {
@@ -17,6 +18,7 @@ const Bound kPositive{0, kInf, true, false};
 
 double centre(const FreeBound& f) {
   if (!std::isnan(f.start)) return f.start;
+  if (std::isnan(f.lo)) return f.symbol == "f0" ? 0.0 : f.symbol == "phi_f" ? 0.05 : 1.0;  // any valid value
   return f.lo > 0.0 ? std::sqrt(f.lo * f.hi) : 0.5 * (f.lo + f.hi);
 }
 
@@ -29,6 +31,10 @@ void check_domain(const FreeBound& f, const std::string& path) {
   if ((f.symbol == "k1" || f.symbol == "kp" || f.symbol == "phi_f") && !(f.lo > 0.0)) fail("lower bound must be > 0", f.lo);
   if (f.symbol == "kc" && f.lo < 0.0) fail("lower bound must be >= 0", f.lo);
   if (f.symbol == "f0" && f.hi > 0.0) fail("upper bound must be <= 0 (f0 is attractive)", f.hi);
+  if (f.symbol == "gamma_n" && f.lo < 0.0) fail("lower bound must be >= 0", f.lo);
+  if (f.symbol == "e" && !(f.lo > 0.0 && f.hi <= 1.0))
+    throw InputError(path, "bounds must lie in (0, 1] (a coefficient of restitution), got [" + show(json(f.lo)) + ", " +
+                               show(json(f.hi)) + "]");
   if (!std::isnan(f.start) && !(f.start >= f.lo && f.start <= f.hi))
     throw InputError(join_path(path, "start"), "must lie inside the bounds [" + show(json(f.lo)) + ", " +
                                                    show(json(f.hi)) + "], got " + show(json(f.start)));
@@ -40,26 +46,40 @@ std::pair<double, double> parse_bounds(const json& b, const std::string& path) {
   return {as_number(b[0], join_path(path, 0)), as_number(b[1], join_path(path, 1))};
 }
 
+// k1 may be bounded or given a prior by the Hertz-equivalent stiffness of eq. (1).
+void parse_hertz(const json& v, const std::string& path, FreeBound& f) {
+  for (const char* k : {"hertz_factor", "hertz_prior"}) {
+    const auto x = optional_number(v, k, path);
+    if (!x) continue;
+    if (f.symbol != "k1") throw InputError(join_path(path, k), "only k1 has a Hertz-equivalent value (eq. 1)");
+    (std::string(k) == "hertz_factor" ? f.hertz_factor : f.hertz_prior) =
+        check_bound(join_path(path, k), {1, 1e6, true, false}, *x);
+  }
+  if (!std::isnan(f.hertz_factor) && v.contains("bounds"))
+    throw InputError(join_path(path, "hertz_factor"), "give either bounds or hertz_factor, not both");
+}
+
+// [lo, hi], "auto" or an object; without bounds the fit derives them (docs/fit.md "Bounds").
 FreeBound parse_free_entry(const std::string& symbol, const json& v, const std::string& path) {
   FreeBound f;
   f.symbol = symbol;
   if (v.is_array()) {
     std::tie(f.lo, f.hi) = parse_bounds(v, path);
-  } else {
-    expect_object(v, path);
-    reject_unknown_keys(v, path, {"bounds", "start", "scale"});
-    if (!v.contains("bounds")) throw InputError(join_path(path, "bounds"), "missing ([lo, hi])");
-    std::tie(f.lo, f.hi) = parse_bounds(v.at("bounds"), join_path(path, "bounds"));
+  } else if (!(v.is_string() && v.get<std::string>() == "auto")) {
+    if (!v.is_object()) throw InputError(path, "must be [lo, hi], \"auto\" or an object with bounds, got " + show(v));
+    reject_unknown_keys(v, path, {"bounds", "start", "scale", "hertz_factor", "hertz_prior"});
+    if (v.contains("bounds")) std::tie(f.lo, f.hi) = parse_bounds(v.at("bounds"), join_path(path, "bounds"));
     f.start = optional_number(v, "start", path).value_or(NAN);
     f.scale = optional_choice(v, "scale", path, {"log", "linear", "shifted_log"});
+    parse_hertz(v, path, f);
   }
-  check_domain(f, path);
+  if (!std::isnan(f.lo)) check_domain(f, path);
   return f;
 }
 
 std::vector<FreeBound> parse_free(const json& j) {
   expect_object(j, "free");
-  if (j.empty()) throw InputError("free", "must list at least one parameter (k1, kp, kc, phi_f, f0)");
+  if (j.empty()) throw InputError("free", "must list at least one parameter (k1, kp, kc, phi_f, f0, e, gamma_n)");
   reject_unknown_keys(j, "free", fit_symbols());
   std::vector<FreeBound> out;
   for (const auto& s : fit_symbols())  // output order, whatever the file's order
@@ -108,6 +128,9 @@ void parse_targets(const json& t, Target& out) {
         if (f == o) throw InputError(p, "give exactly one of preload_force and preload_overlap");
         (f ? d.preload_force : d.preload_overlap) = positive(f ? "preload_force" : "preload_overlap");
         d.value = need("value");
+        if (d.value > 0.0)
+          throw InputError(join_path(p, "value"), "must be <= 0: attractive forces are negative (a pull-off of " +
+                                                      show(json(d.value)) + " N is written " + show(json(-d.value)) + ")");
         d.sigma = positive("sigma");
         return d;
       });
@@ -145,6 +168,7 @@ OptimizerSettings parse_optimizer(const json& j) {
 json complete_contact(json contact, const std::vector<FreeBound>& free, std::vector<std::string>& placeholders) {
   if (!contact.is_object()) return contact;  // parse_case reports it
   for (const auto& f : free) {
+    if (f.symbol == "e" || f.symbol == "gamma_n") continue;  // damping is optional in a case
     const auto keys = contact_keys_of(f.symbol);
     if (std::any_of(keys.begin(), keys.end(), [&](const std::string& k) { return contact.contains(k); })) continue;
     placeholders.push_back(f.symbol);
@@ -172,6 +196,21 @@ void parse_metadata(const json& j, Target& t) {
   }
 }
 
+// Y* of the bodies (model.md §1; a wall without a modulus is rigid) and the case's
+// characteristicVelocity, for the Hertz-equivalent k1 of eq. (1); a free e starts at the case's
+// coefficientRestitution.
+void material(const json& contact, Target& t) {
+  const auto& b = t.c.bodies;
+  const bool yi = !std::isnan(b[0].youngs), yj = !std::isnan(b[1].youngs);
+  if (yi && (yj || b[1].wall))
+    t.y_eff = model::effective_modulus(model::compliance(b[0].youngs, b[0].poisson),
+                                       yj ? model::compliance(b[1].youngs, b[1].poisson) : 0.0);
+  t.characteristic_velocity = number_at(contact, "characteristicVelocity");
+  const double e = number_at(contact, "coefficientRestitution");
+  for (auto& f : t.free)
+    if (f.symbol == "e" && std::isnan(f.start) && e > 0.0 && (std::isnan(f.lo) || (e >= f.lo && e <= f.hi))) f.start = e;
+}
+
 }  // namespace
 
 std::vector<std::string> contact_keys_of(const std::string& symbol) {
@@ -179,11 +218,13 @@ std::vector<std::string> contact_keys_of(const std::string& symbol) {
   if (symbol == "kp") return {"coefficientMaxElasticStiffness", "kp"};
   if (symbol == "kc") return {"coefficientAdhesionStiffness", "kc"};
   if (symbol == "phi_f") return {"coefficientPlasticityDepth", "phi_f"};
+  if (symbol == "e") return {"coefficientRestitution"};
+  if (symbol == "gamma_n") return {"gamma_n"};
   return {"pullOffForce", "f0"};
 }
 
 const std::vector<std::string>& fit_symbols() {
-  static const std::vector<std::string> s = {"k1", "kp", "kc", "phi_f", "f0"};
+  static const std::vector<std::string> s = {"k1", "kp", "kc", "phi_f", "f0", "e", "gamma_n"};
   return s;
 }
 
@@ -212,6 +253,7 @@ Target parse_target(const json& j) {
   const double e = number_at(contact, "coefficientRestitution");
   t.restitution_coefficient = e < 1.0 ? e : NAN;
   if (std::find(placeholders.begin(), placeholders.end(), "kp") != placeholders.end()) t.kp_ratio = NAN;
+  material(contact, t);
   parse_metadata(j, t);
   t.c.resolved["fit"] = {{"placeholders", placeholders}};
   return t;

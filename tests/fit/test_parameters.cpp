@@ -29,7 +29,10 @@ TEST_CASE("symbols map to LawParams fields", "[parameters]") {
   CHECK(law.kc == 3.0);
   CHECK(law.phi_f == 4.0);
   CHECK(law.f0 == 5.0);
-  CHECK_FALSE(param_from_symbol("gamma_n").has_value());
+  set(law, Param::gamma_n, 6.0);
+  CHECK(law.gamma_n == 6.0);
+  CHECK(param_from_symbol("e") == Param::e);  // applied through gamma_n (eq. 10), not a field
+  CHECK_FALSE(param_from_symbol("gamma").has_value());
 }
 
 TEST_CASE("default scales: log over decades, shifted log from 0, else linear", "[parameters]") {
