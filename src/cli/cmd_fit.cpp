@@ -78,6 +78,7 @@ fit::FitOptions fit_options(const io::OptimizerSettings& s) {
   fit::FitOptions o;
   o.optimizer.algorithm = s.algorithm;
   o.optimizer.max_evaluations = s.max_evaluations;
+  o.optimizer.max_seconds = s.max_seconds;
   o.optimizer.seed = s.seed;
   if (s.starts) o.optimizer.starts = *s.starts;
   if (s.global_fraction) o.optimizer.global_fraction = *s.global_fraction;
@@ -110,14 +111,17 @@ int run_fit(const FitCommandOptions& o) {
     if (o.max_evaluations) t.optimizer.max_evaluations = *o.max_evaluations;
     if (o.seed) t.optimizer.seed = *o.seed;
     fit::FitOptions fo = fit_options(t.optimizer);
-    fo.optimizer.progress = progress_printer(o.out, fo.optimizer.max_evaluations);
-    const fit::FitResult r = fit::fit(build_problem(t), fo);
+    fit::Problem problem = build_problem(t);
+    const long budget = fo.optimizer.max_evaluations > 0 ? fo.optimizer.max_evaluations
+                                                          : fit::default_budget(problem.free.size(), t.restitution.size() + t.contact_time.size(), t.pull_off.size());
+    fo.optimizer.progress = progress_printer(o.out, budget);
+    const fit::FitResult r = fit::fit(problem, fo);
     if (!o.out.quiet) {
       std::fprintf(stderr, "\rfit: %s after %ld evaluations, objective %.6g, %.3f s%30s\n",
                    r.converged ? "converged" : "NOT converged", r.evaluations, r.objective, r.optimizer.seconds, "");
       for (const auto& w : r.warnings) std::cerr << "fit: warning: " << w << "\n";
     }
-    const nlohmann::json j = fit_json(t, r, fo.optimizer.max_evaluations, fo.optimizer.seed);
+    const nlohmann::json j = fit_json(t, r, r.optimizer.max_evaluations, fo.optimizer.seed);
     if (!o.out.plot.empty()) {
       if (io::gnuplot_available()) plot_fit(t, r, o.out.plot);
       else std::cerr << "ludingcal: --plot skipped: gnuplot not found (apt-get install gnuplot-nox)\n";

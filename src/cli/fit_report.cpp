@@ -98,6 +98,19 @@ json uncertainty_json(const fit::FitResult& r) {
                    "covariance (J^T W J)^-1 scaled by the reduced chi^2 when dof > 0; null = not identifiable"}};
 }
 
+// docs/fit.md "Intervals": 1σ and 2σ, linearised or profile likelihood, and why.
+json intervals_json(const fit::FitResult& r) {
+  json out = json::object();
+  for (std::size_t i = 0; i < r.params.size() && i < r.profiles.intervals.size(); ++i) {
+    const fit::Interval& v = r.profiles.intervals[i];
+    out[fit::param_symbol(r.params[i])] = {
+        {"interval_kind", v.kind}, {"reason", v.reason}, {"lower", number_or_null(v.lo)}, {"upper", number_or_null(v.hi)},
+        {"lower_2sigma", number_or_null(v.lo_2sigma)}, {"upper_2sigma", number_or_null(v.hi_2sigma)},
+        {"lower_at_bound", v.lo_at_bound}, {"upper_at_bound", v.hi_at_bound}};
+  }
+  return out;
+}
+
 json residuals_json(const fit::FitResult& r) {
   json a = json::array();
   for (const auto& res : r.residuals) {
@@ -166,7 +179,8 @@ json fit_json(const io::Target& t, const fit::FitResult& r, long max_evaluations
   j.update(json{{"parameters", parameters_json(r.law, m)}, {"manual", manual_json(r.law, m)}, {"free", free},
                 {"bounds", bounds_json(r)}, {"k1_hertz", number_or_null(r.k1_hertz)},
                 {"converged", r.converged}, {"objective", r.objective}, {"evaluations", r.evaluations},
-                {"residuals", residuals_json(r)}, {"uncertainty", uncertainty_json(r)}, {"warnings", r.warnings},
+                {"residuals", residuals_json(r)}, {"uncertainty", uncertainty_json(r)}, {"intervals", intervals_json(r)},
+                {"profile_evaluations", r.profiles.evaluations}, {"warnings", r.warnings},
                 {"derived", derived_fit_json(t, r)}, {"optimizer", optimizer_json(r, max_evaluations, seed)},
                 {"methods", r.methods}, {"method", r.methods.empty() ? json(nullptr) : json(r.methods.front())}});
   if (!t.truth.is_null()) j["truth"] = truth_json(t, r);

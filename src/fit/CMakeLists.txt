@@ -1,7 +1,7 @@
 # fit/: calibration by weighted least squares (docs/fit.md); the only module using NLopt and Eigen.
 # The core (parameters … fit) depends on model/ only; targets.cpp adds the engine's forward model
 # once engine/ provides collisions.
-set(fit_sources parameters.cpp problem.cpp material.cpp nlopt_stage.cpp optimizer.cpp uncertainty.cpp diagnostics.cpp fit.cpp synth.cpp)
+set(fit_sources parameters.cpp problem.cpp material.cpp advice.cpp profile.cpp nlopt_stage.cpp optimizer.cpp uncertainty.cpp diagnostics.cpp fit.cpp synth.cpp)
 set(LUDINGCAL_FIT_TARGETS OFF)
 if(TARGET luding_engine AND EXISTS ${PROJECT_SOURCE_DIR}/src/engine/collide.cpp AND TARGET luding_analytic
    AND TARGET luding_integrate)

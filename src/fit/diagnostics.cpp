@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "fit/advice.hpp"
 #include "model/params.hpp"
 
 namespace luding::fit {
@@ -129,7 +130,8 @@ std::vector<std::string> reachability_warnings(const Problem& p) {
     if (d.measured < lo - 3 * d.sigma || d.measured > hi + 3 * d.sigma)
       w.push_back("unreachable: targets." + d.target + "[" + std::to_string(d.index) + "] value " +
                   num(d.measured, 6) + " lies more than 3 sigma outside what the law can give [" +
-                  num(lo, 6) + ", " + num(hi, 6) + "]");
+                  num(lo, 6) + ", " + num(hi, 6) + "]; check its sign and units (pull-off forces are negative, "
+                  "0 <= e <= 1, contact times > 0) or drop it");
   }
   return w;
 }
@@ -142,7 +144,8 @@ void correlation_warnings(const std::vector<Param>& params, const Uncertainty& u
       if (std::fabs(unc.correlation[i][j]) > 0.99)
         w.push_back(std::string("strongly correlated: ") + param_symbol(params[i]) + " and " +
                     param_symbol(params[j]) + " (correlation " + num(unc.correlation[i][j], 5) +
-                    "): only a combination of them is well determined");
+                    "): only a combination of them is well determined; fix one of them, or add data of another "
+                    "kind (contact_time targets, pull_off at another preload)");
 }
 
 void bound_warnings(const Evaluator& e, const std::vector<double>& u, std::vector<std::string>& w) {
@@ -153,7 +156,8 @@ void bound_warnings(const Evaluator& e, const std::vector<double>& u, std::vecto
     if (u[i] < 1e-6 || u[i] > 1.0 - 1e-6)
       w.push_back("on bound: " + sym + " = " + num(x[i], 8) + " is at its " + (u[i] < 0.5 ? "lower" : "upper") +
                   " bound (free." + sym + " = [" + num(c.lo(), 6) + ", " + num(c.hi(), 6) +
-                  "]); its uncertainty assumes the bound is not active");
+                  "]); its interval is a profile (one-sided at the bound); " +
+                  bound_advice(c.param(), u[i] < 0.5, c.lo(), c.hi()));
   }
 }
 
@@ -172,8 +176,7 @@ void poor_fit_warning(const Evaluator& e, const std::vector<double>& u, const Un
              ", model " + num(pt.model[order[k]], 6) + ", " + num(pt.weighted[order[k]], 3) + " sigma)";
   }
   w.push_back("poor fit: reduced chi^2 = " + num(unc.reduced_chi2) + " with " + std::to_string(unc.dof) +
-              " degrees of freedom (contradictory data, too small sigmas, or a model that cannot follow them); worst: " +
-              worst);
+              " degrees of freedom; worst: " + worst + "; " + poor_fit_diagnosis(e, pt, unc.reduced_chi2));
 }
 
 // Local searches from the other starts: an equally good fit elsewhere means the data do not pin
@@ -196,7 +199,8 @@ void start_warnings(const Evaluator& e, const std::vector<double>& u, const Opti
       at += (i ? ", " : "") + std::string(param_symbol(e.coordinates()[i].param())) + " = " + num(xm[i], 6);
     if (m.objective - s.objective < 1.0) {
       w.push_back("starts disagree: the local search from " + m.origin + " ends at an equally good fit (objective " +
-                  num(m.objective, 6) + ") at different parameters (" + at + "): the data do not pin them down");
+                  num(m.objective, 6) + ") at different parameters (" + at + "): the data do not pin them down; fix one parameter or add "
+                  "contact_time targets or pull_off at another preload");
     } else {
       ++n_worse;
       worse += (worse.empty() ? "" : "; ") + m.origin + ": objective " + num(m.objective, 6) + " at " + at;
@@ -205,7 +209,7 @@ void start_warnings(const Evaluator& e, const std::vector<double>& u, const Opti
   if (n_worse > 0)
     w.push_back("local minima: " + std::to_string(n_worse) + " of " + std::to_string(s.minima.size()) +
                 " local searches ended in worse minima than the best (objective " + num(s.objective, 6) + "): " +
-                worse + "; the result relies on the global stage and the multi-start");
+                worse + "; the best is kept; if in doubt raise optimizer.starts or optimizer.max_evaluations");
 }
 
 }  // namespace
@@ -222,7 +226,8 @@ std::vector<std::string> fit_warnings(const Evaluator& e, const std::vector<doub
     w.push_back("not converged: the optimizer stopped with status " + s.status +
                 (s.evaluations >= max_evaluations
                      ? " after the whole budget (optimizer.max_evaluations = " + std::to_string(max_evaluations) + ")"
-                     : std::string()));
+                     : std::string()) +
+                "; raise optimizer.max_evaluations or optimizer.max_seconds");
   start_warnings(e, u, s, unc, w);
   return w;
 }

@@ -56,7 +56,8 @@ FitResult fit(const Problem& given, const FitOptions& o) {
       r.methods.push_back(m);
   }
   r.uncertainty = analyse(e, u, o.uncertainty);
-  const auto more = fit_warnings(e, u, r.optimizer, r.uncertainty, o.optimizer.max_evaluations);
+  r.profiles = intervals(e, u, r.uncertainty, o.profile);
+  const auto more = fit_warnings(e, u, r.optimizer, r.uncertainty, r.optimizer.max_evaluations);
   r.warnings.insert(r.warnings.end(), more.begin(), more.end());
   r.delta_star = model::delta_star(r.law);
   if (std::isfinite(p.m_eff)) {

@@ -7,6 +7,7 @@
 #include "fit/diagnostics.hpp"
 #include "fit/optimizer.hpp"
 #include "fit/problem.hpp"
+#include "fit/profile.hpp"
 #include "fit/uncertainty.hpp"
 
 namespace luding::fit {
@@ -14,6 +15,7 @@ namespace luding::fit {
 struct FitOptions {
   OptimizerOptions optimizer;
   UncertaintyOptions uncertainty;
+  ProfileOptions profile;
 };
 
 struct ResidualReport {
@@ -34,6 +36,7 @@ struct FitResult {
   long evaluations = 0;        // objective calls by the optimizer
   std::vector<ResidualReport> residuals;
   Uncertainty uncertainty;
+  Profiles profiles;           // one interval per free parameter, with its kind
   std::vector<std::string> warnings;
   OptimizerSummary optimizer;
   std::vector<std::string> methods;  // distinct engines of the forward model

@@ -74,7 +74,14 @@ namespace {
 std::pair<double, double> default_box(const Problem& p, Param q, double k_lo, double k_hi) {
   switch (q) {
     case Param::kp: return {1.01 * k_lo, 100.0 * k_hi};   // kp/k1 up to 100 (manual: kp > k1)
-    case Param::kc: return {0.0, 10.0 * k_hi};            // kc/k1 up to 10, kc = 0 reachable
+    case Param::kc: {  // kc/k1 up to 10, kc = 0 reachable; with pull-off data at most 100 times the
+                       // kc that gives the largest |pull-off| at overlap F/k1 (eq. 5)
+      double ratio = 0.0;
+      for (const auto& r : p.residuals)
+        if (r->datum().target == "pull_off" && r->datum().abscissa_name == "preload_force")
+          ratio = std::max(ratio, std::fabs(r->datum().measured) / r->datum().abscissa);
+      return {0.0, ratio > 0.0 ? std::min(10.0 * k_hi, 100.0 * ratio * k_hi) : 10.0 * k_hi};
+    }
     case Param::phi_f: return {1e-4, 1.0};                // model.md §2: 0 < φf ≤ 1
     case Param::e: return {0.01, 1.0};                    // eq. (10): e = 1 is γ_n = 0
     case Param::gamma_n:                                  // up to critical damping at the stiffest k1

@@ -85,6 +85,7 @@ StageReport run_stage(Evaluator& e, const Stage& stage, std::vector<double> u, l
   opt.set_lower_bounds(std::vector<double>(n, 0.0));
   opt.set_upper_bounds(std::vector<double>(n, 1.0));
   opt.set_maxeval(static_cast<int>(std::max<long>(budget, 1)));
+  if (t.seconds_left > 0.0) opt.set_maxtime(t.seconds_left);
   if (stage.algorithm == nlopt::G_MLSL_LDS) {
     nlopt::opt sub(nlopt::LN_BOBYQA, n);  // MLSL's own local searches
     sub.set_xtol_abs(1e-6);

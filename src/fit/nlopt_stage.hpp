@@ -34,6 +34,7 @@ struct Trampoline {
   std::exception_ptr error;
   std::vector<std::pair<double, std::vector<double>>>* record = nullptr;  // global stage points
   std::function<void()> progress;
+  double seconds_left = 0.0;  // > 0: the stage's wall-time bound (OptimizerOptions::max_seconds)
 };
 
 // Runs one stage from u with at most `budget` evaluations; local stages stop at step `xtol`.

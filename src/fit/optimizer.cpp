@@ -10,6 +10,13 @@ namespace luding::fit {
 
 std::string auto_algorithm() { return "crs2+neldermead+bobyqa"; }
 
+long default_budget(std::size_t n, std::size_t collision_data, std::size_t other_data) {
+  const double per_eval = 3e-6 * double(collision_data) + 1e-6 * double(other_data);  // [s]
+  const long by_size = std::max<long>(4000, 250 * static_cast<long>(n * n));
+  const long by_time = per_eval > 0.0 ? static_cast<long>(1.0 / per_eval) : by_size;
+  return std::max<long>(1000, std::min(by_size, by_time));
+}
+
 namespace {
 
 using detail::Stage;
@@ -68,29 +75,59 @@ class Driver {
       if (o_.progress) o_.progress({stage_name_, e_.evaluations(), e_.best_objective()});
     };
     start_evals_ = e_.evaluations();
+    budget_ = o.max_evaluations > 0 ? o.max_evaluations : default_budget(e.size(), count(true), count(false));
     s_.algorithm = o.algorithm == "auto" ? auto_algorithm() : o.algorithm;
   }
 
   OptimizerSummary run() {
-    const auto t0 = std::chrono::steady_clock::now();
+    t0_ = std::chrono::steady_clock::now();
     std::vector<std::pair<double, std::vector<double>>> global_points;
     if (!pipe_.global.empty()) global_stage(global_points);
     if (!pipe_.local.empty()) {
       const long reserve = o_.repolish ? std::lround(o_.repolish_share * remaining()) : 0;
       local_starts(starts(global_points), reserve);
       restarts(reserve);
+      agreement_restarts(reserve);
       if (o_.repolish && e_.has_best()) repolish();
     }
     if (e_.has_best() && remaining() > 0) snap_to_bounds();
     finish();
-    s_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    s_.seconds = elapsed();
+    s_.timed_out = o_.max_seconds > 0.0 && s_.seconds >= o_.max_seconds;
     return s_;
   }
 
  private:
-  long remaining() const { return o_.max_evaluations - (e_.evaluations() - start_evals_); }
+  long remaining() const {
+    if (o_.max_seconds > 0.0 && elapsed() >= o_.max_seconds) return 0;
+    return budget_ - (e_.evaluations() - start_evals_);
+  }
+  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
+  std::size_t count(bool collision) const {
+    std::size_t k = 0;
+    for (const auto& r : e_.problem().residuals) k += (r->datum().abscissa_name == "velocity") == collision;
+    return k;
+  }
+
+  // Two local searches from different starts ended at the best objective (Δχ² ≤ 0.01 + 1e-6 χ²).
+  bool agreed() const {
+    const double tol = 0.01 + 1e-6 * std::fabs(e_.best_objective());
+    return std::count_if(s_.minima.begin(), s_.minima.end(),
+                         [&](const LocalMinimum& m) { return m.objective <= e_.best_objective() + tol; }) >= 2;
+  }
+
+  // Until two independent minima agree, more local searches from Halton points (after the χ²
+  // restarts), as the budget allows: a lone best minimum may be a lucky or an unlucky one.
+  void agreement_restarts(long reserve) {
+    const long each = std::max<long>(100, 60 * static_cast<long>(e_.size() + 1));
+    for (int k = 0; k < o_.agree_restarts && !agreed() && remaining() - reserve >= each / 2; ++k) {
+      const unsigned long index = 1001 + 37ul * o_.seed + static_cast<unsigned long>(k);
+      chain({"agree_" + std::to_string(k + 1), halton(e_.size(), index)}, std::min(each * 2, remaining() - reserve));
+    }
+  }
 
   StageReport stage(const Stage& st, const std::vector<double>& u, long budget, double xtol, const std::string& origin) {
+    t_.seconds_left = o_.max_seconds > 0.0 ? std::max(1e-3, o_.max_seconds - elapsed()) : 0.0;
     stage_name_ = std::string(st.global ? "global " : "local ") + st.nlopt_name + (origin.empty() ? "" : " from " + origin);
     StageReport r = detail::run_stage(e_, st, u, budget, xtol, o_, t_);
     r.origin = origin;
@@ -122,10 +159,10 @@ class Driver {
 
   // The local stages in sequence from u, within `budget` evaluations.
   void chain(const Start& from, long budget) {
-    const long stop_at = (o_.max_evaluations - remaining()) + budget;
+    const long stop_at = (budget_ - remaining()) + budget;
     std::vector<double> u = from.u;
     for (std::size_t a = 0; a < pipe_.local.size(); ++a) {
-      const long left = stop_at - (o_.max_evaluations - remaining());
+      const long left = stop_at - (budget_ - remaining());
       if (left <= 0) break;
       const double xtol = a + 1 == pipe_.local.size() ? o_.xtol : o_.polish_xtol;
       u = stage(pipe_.local[a], u, left, xtol, from.origin).u;
@@ -182,6 +219,8 @@ class Driver {
   // relative), so the best point is a confirmed local minimum; the status is that stage's.
   void finish() {
     s_.evaluations = e_.evaluations() - start_evals_;
+    s_.max_evaluations = budget_;
+    s_.agreed = agreed();
     if (e_.has_best()) {
       s_.u_best = e_.best_u();
       s_.objective = e_.best_objective();
@@ -205,6 +244,8 @@ class Driver {
   OptimizerSummary s_;
   std::string stage_name_;
   long start_evals_ = 0;
+  long budget_ = 0;
+  std::chrono::steady_clock::time_point t0_;
 };
 
 }  // namespace

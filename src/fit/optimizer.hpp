@@ -21,7 +21,9 @@ struct OptimizerOptions {
   // crs2, mlsl_lds, isres, esch) followed by local ones (sbplx, bobyqa, neldermead, cobyla,
   // praxis) run in sequence from every start, e.g. "direct_l+sbplx", "crs2+bobyqa", "sbplx".
   std::string algorithm = "auto";
-  long max_evaluations = 4000;       // objective calls over all stages
+  long max_evaluations = 0;          // objective calls over all stages (0: default_budget())
+  double max_seconds = 0.0;          // wall-time bound (0: none; a bound trades reproducibility)
+  int agree_restarts = 8;            // more local searches until two independent minima agree
   unsigned seed = 1;                 // nlopt::srand before every stochastic stage
   double global_fraction = 0.3;      // share of the budget for the global stage
   int population_per_dim = 40;       // global population 40 (n + 1) (0: NLopt's default, 10 (n + 1))
@@ -34,6 +36,11 @@ struct OptimizerOptions {
   double repolish_share = 0.15;      // of the budget left after the global stage, kept for it
   std::function<void(const Progress&)> progress;  // optional
 };
+
+// Default budget: 250 n² (4000 for n = 4, 9000 for n = 6), at least 4000, capped so that a run
+// costs ≤ 1 s at a nominal 3 µs per collision datum and 1 µs per other datum (deterministic: a
+// cost model, not a clock).
+long default_budget(std::size_t free_parameters, std::size_t collision_data, std::size_t other_data);
 
 // The pipeline "auto" stands for (chosen by the robustness study in docs/fit.md).
 std::string auto_algorithm();
@@ -61,6 +68,9 @@ struct OptimizerSummary {
   std::vector<double> u_best;        // best feasible point seen (empty if none)
   double objective = 0.0;
   long evaluations = 0;
+  long max_evaluations = 0;          // the budget used (default_budget() resolved)
+  bool agreed = false;               // two independent local searches ended at the best objective
+  bool timed_out = false;            // max_seconds reached
   bool converged = false;            // the best start's last stage met its tolerance
   std::string status;                // that stage's status
   double seconds = 0.0;

@@ -149,7 +149,9 @@ OptimizerSettings parse_optimizer(const json& j) {
   OptimizerSettings s;
   if (j.is_null()) return s;
   expect_object(j, "optimizer");
-  reject_unknown_keys(j, "optimizer", {"algorithm", "max_evaluations", "seed", "starts", "global_fraction"});
+  reject_unknown_keys(j, "optimizer", {"algorithm", "max_evaluations", "max_seconds", "seed", "starts", "global_fraction"});
+  if (auto t = optional_number(j, "max_seconds", "optimizer"))
+    s.max_seconds = check_bound("optimizer.max_seconds", {0, 86400, false, false}, *t);
   if (j.contains("algorithm")) {
     if (!j.at("algorithm").is_string() || j.at("algorithm").get<std::string>().empty())
       throw InputError("optimizer.algorithm", "must be a non-empty string (\"auto\", \"crs2+bobyqa\", ...), got " + show(j.at("algorithm")));

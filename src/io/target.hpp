@@ -29,7 +29,8 @@ struct PullOffDatum {
 
 struct OptimizerSettings {
   std::string algorithm = "auto";
-  long max_evaluations = 4000;
+  long max_evaluations = 0;  // 0: the fit's default budget (scaled with free parameters and data)
+  double max_seconds = 0.0;  // 0: no wall-time bound
   unsigned seed = 1;
   std::optional<int> starts;
   std::optional<double> global_fraction;

@@ -38,11 +38,12 @@ TEST_CASE("closed-form forward model has the sticking window of model.md section
 TEST_CASE("noise-free data of the worked examples are recovered to 1e-6", "[fit]") {
   for (const auto& ex : {synthetic::sticking_window(), synthetic::beyond_delta_star(), synthetic::moderate()}) {
     SECTION(ex.name) {
-      FitOptions o;  // auto, 4000 evaluations, seed 1
+      FitOptions o;  // auto, default budget (4000 for 4 parameters: 250 n^2, at least 4000), seed 1
       const FitResult r = fit(synthetic::problem(ex, false), o);
       INFO(ex.name << " evaluations " << r.evaluations);
       CHECK(r.converged);
-      CHECK(r.evaluations <= o.optimizer.max_evaluations);
+      CHECK(r.optimizer.max_evaluations == 4000);
+      CHECK(r.evaluations <= r.optimizer.max_evaluations);
       CHECK(r.objective < 1e-12);  // exact data: χ² → 0
       for (std::size_t i = 0; i < r.params.size(); ++i)
         CHECK_THAT(r.values[i], WithinRel(get(ex.truth, r.params[i]), 1e-6));

@@ -1,0 +1,35 @@
+#pragma once
+// Honest intervals (docs/fit.md "Intervals"): the linearised ±σ where it can be trusted, a
+// profile likelihood where it cannot (a bound active or within 2σ, a strongly non-linear χ², a
+// near-degenerate direction). Each interval says which kind it is.
+#include <string>
+#include <vector>
+
+#include "fit/problem.hpp"
+#include "fit/uncertainty.hpp"
+
+namespace luding::fit {
+
+struct Interval {
+  std::string kind;     // "linearised", "profile", "undetermined"
+  std::string reason;   // why a profile: "bound", "non-linear", "degenerate" ("" for linearised)
+  double lo = NAN, hi = NAN;                // 1σ: Δχ² = s (s = reduced χ² when the covariance is scaled)
+  double lo_2sigma = NAN, hi_2sigma = NAN;  // Δχ² = 4 s
+  bool lo_at_bound = false, hi_at_bound = false;  // the profile stays below Δχ² up to the bound
+};
+
+struct ProfileOptions {
+  long max_evaluations = 8000;  // over all profiles
+  double nonlinear_ratio = 2.0; // Δχ² at the linear 1σ point off by more than this factor
+};
+
+struct Profiles {
+  std::vector<Interval> intervals;  // in the Evaluator's parameter order, physical units
+  long evaluations = 0;
+};
+
+// Throws EvaluationError when a residual throws.
+Profiles intervals(const Evaluator& e, const std::vector<double>& u, const Uncertainty& unc,
+                   const ProfileOptions& o = {});
+
+}  // namespace luding::fit
