@@ -4,6 +4,7 @@
 
 #include "engine/collide.hpp"
 #include "engine/pull_off.hpp"
+#include "fit/damping.hpp"
 #include "fit/synth.hpp"
 #include "io/error.hpp"
 #include "io/json_read.hpp"
@@ -130,6 +131,9 @@ json synthesize(const json& spec, const std::optional<bool>& noise, const std::o
               {"truth", {{"k1", c.law.k1}, {"kp", c.law.kp}, {"kc", c.law.kc}, {"phi_f", c.law.phi_f}, {"f0", c.law.f0}}},
               {"synthetic", {{"generator", "ludingcal synth " LUDINGCAL_VERSION}, {"seed", sd}, {"noise", on ? "on" : "off"},
                              {"method", c.solver.method}}}};
+  if (c.law.gamma_n > 0.0 && std::isfinite(c.pair.m_eff))  // damped truth: both forms (eq. 10)
+    target["truth"].update(json{{"gamma_n", c.law.gamma_n},
+                                {"e", fit::restitution_from_gamma(c.law.gamma_n, c.pair.m_eff, c.law.k1)}});
   if (spec.contains("free")) {
     // The fit must not start from the truth: the free parameters leave case.contact.
     target["free"] = spec.at("free");
