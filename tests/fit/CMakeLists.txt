@@ -1,6 +1,6 @@
 # Fit core on closed-form forward models; the engine-backed targets once engine/ collides.
 set(fit_tests test_parameters.cpp test_fit_closed_form.cpp test_identifiability.cpp test_optimizer.cpp
-              test_study.cpp test_synth.cpp)
+              test_study.cpp test_synth.cpp test_material.cpp)
 get_target_property(fit_defs luding_fit INTERFACE_COMPILE_DEFINITIONS)
 if(fit_defs AND "LUDINGCAL_FIT_TARGETS=1" IN_LIST fit_defs)
   list(APPEND fit_tests test_targets.cpp)
@@ -42,4 +42,14 @@ if(TARGET ludingcal AND "LUDINGCAL_FIT_TARGETS=1" IN_LIST fit_defs)
   # Contradictory data: a warning, exit 0.
   add_test(NAME fit/cli/contradictory COMMAND sh -c
            "${LUDINGCAL} fit ${CMAKE_CURRENT_SOURCE_DIR}/data/contradictory.json -q | grep -q 'poor fit'")
+endif()
+
+# The glass-bead walk-through of docs/fit.md: k1 bounded by Hertz (eq. 1), a sane parameter set
+# (no overlap / time-step / Hertz warning) and a poor-fit warning naming the pull-off data.
+if(TARGET ludingcal AND "LUDINGCAL_FIT_TARGETS=1" IN_LIST fit_defs)
+  add_test(NAME fit/cli/glass_beads COMMAND sh -c
+           "${LUDINGCAL} fit ${PROJECT_SOURCE_DIR}/cases/fit-glass-beads.json -q -o fit_cli_glass.json && \
+            grep -q 'cannot follow the shape of the pull_off data' fit_cli_glass.json && \
+            ! grep -Eq 'implausible overlap|tiny time step|far from Hertz' fit_cli_glass.json && \
+            grep -q '\"interval_kind\": \"profile\"' fit_cli_glass.json")
 endif()

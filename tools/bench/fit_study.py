@@ -42,7 +42,7 @@ def main():
     inside = {s: 0 for s in SYMBOLS}
     kinds = {}
     all_inside = recovered = done = skipped = 0
-    walls = []
+    walls, failed = [], []
     with tempfile.TemporaryDirectory() as d:
         seed = first - 1
         while done < n:
@@ -53,8 +53,12 @@ def main():
                 skipped += 1  # the truth sticks at a contact-time velocity: no contact time exists
                 continue
             t0 = time.time()
-            subprocess.run([exe, "fit", tg, "-q", "-o", out], check=True, capture_output=True)
+            run = subprocess.run([exe, "fit", tg, "-q", "-o", out], capture_output=True, text=True)
             walls.append(time.time() - t0)
+            if run.returncode != 0:  # counted as neither recovered nor covered
+                failed.append(f"seed {seed}: exit {run.returncode}: {run.stderr.strip()[:300]}")
+                done += 1
+                continue
             res = json.load(open(out))
             truth = res["truth"]["values"]
             ok_all, rec = True, True
@@ -70,6 +74,8 @@ def main():
             recovered += rec
             done += 1
     walls.sort()
+    for f in failed:
+        print("FAILED", f)
     print(f"replicates {done}, seeds {first}..{seed}, {skipped} truths skipped (they stick at a contact-time "
           f"velocity)  (load: {os.getloadavg()[0]:.2f})")
     print(f"recovered (all six within 10 %): {recovered}/{done}")
