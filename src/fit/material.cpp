@@ -72,27 +72,25 @@ namespace {
 
 // Defaults of the other parameters once the k1 box [k_lo, k_hi] is known (docs/fit.md "Bounds").
 std::pair<double, double> default_box(const Problem& p, Param q, double k_lo, double k_hi) {
-  switch (q) {
-    case Param::kp: return {1.01 * k_lo, 100.0 * k_hi};   // kp/k1 up to 100 (manual: kp > k1)
-    case Param::kc: {  // kc/k1 up to 10, kc = 0 reachable; with pull-off data at most 100 times the
-                       // kc that gives the largest |pull-off| at overlap F/k1 (eq. 5)
-      double ratio = 0.0;
-      for (const auto& r : p.residuals)
-        if (r->datum().target == "pull_off" && r->datum().abscissa_name == "preload_force")
-          ratio = std::max(ratio, std::fabs(r->datum().measured) / r->datum().abscissa);
-      return {0.0, ratio > 0.0 ? std::min(10.0 * k_hi, 100.0 * ratio * k_hi) : 10.0 * k_hi};
-    }
-    case Param::phi_f: return {1e-4, 1.0};                // model.md §2: 0 < φf ≤ 1
-    case Param::e: return {0.01, 1.0};                    // eq. (10): e = 1 is γ_n = 0
-    case Param::gamma_n:                                  // up to critical damping at the stiffest k1
-      if (!(p.m_eff > 0.0)) no_scale(q, "the effective mass is unknown");
-      return {0.0, 2.0 * std::sqrt(p.m_eff * k_hi)};
-    case Param::f0: {
-      const double f = largest_pull_off(p);
-      if (!(f > 0.0)) no_scale(q, "there are no pull_off targets to scale them");
-      return {-10.0 * f, 0.0};
-    }
-    case Param::k1: break;
+  if (q == Param::kp) return {1.01 * k_lo, 100.0 * k_hi};  // kp > k1, kp/k1 up to 100
+  if (q == Param::kc) {  // kc/k1 up to 10, kc = 0 reachable; with pull-off data at most 100 times
+                         // the kc that gives the largest |pull-off| at overlap F/k1 (eq. 5)
+    double ratio = 0.0;
+    for (const auto& r : p.residuals)
+      if (r->datum().target == "pull_off" && r->datum().abscissa_name == "preload_force")
+        ratio = std::max(ratio, std::fabs(r->datum().measured) / r->datum().abscissa);
+    return {0.0, ratio > 0.0 ? std::min(10.0 * k_hi, 100.0 * ratio * k_hi) : 10.0 * k_hi};
+  }
+  if (q == Param::phi_f) return {1e-4, 1.0};  // model.md §2: 0 < φf ≤ 1
+  if (q == Param::e) return {std::nextafter(0.05, 1.0), 1.0};  // table domain (0.05, 1]; e = 1: γ_n = 0
+  if (q == Param::gamma_n) {                  // up to critical damping at the stiffest k1
+    if (!(p.m_eff > 0.0)) no_scale(q, "the effective mass is unknown");
+    return {0.0, 2.0 * std::sqrt(p.m_eff * k_hi)};
+  }
+  if (q == Param::f0) {
+    const double f = largest_pull_off(p);
+    if (!(f > 0.0)) no_scale(q, "there are no pull_off targets to scale them");
+    return {-10.0 * f, 0.0};
   }
   return {k_lo, k_hi};
 }

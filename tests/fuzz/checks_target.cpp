@@ -54,8 +54,9 @@ void check_data(const io::Target& t) {
     require(std::isfinite(d.value) && pos(d.sigma), "pull_off datum value " + num(d.value) + ", sigma " + num(d.sigma));
   }
   const io::OptimizerSettings& o = t.optimizer;
+  // 0: the default budget of fit::default_budget (scaled with free parameters and data).
   require(!o.algorithm.empty(), "empty optimizer.algorithm");
-  require(o.max_evaluations >= 10 && o.max_evaluations <= 100000000, "optimizer.max_evaluations = " +
+  require((o.max_evaluations == 0 || o.max_evaluations >= 10) && o.max_evaluations <= 100000000, "optimizer.max_evaluations = " +
                                                                           std::to_string(o.max_evaluations));
   if (o.starts) require(*o.starts >= 1 && *o.starts <= 50, "optimizer.starts = " + std::to_string(*o.starts));
   if (o.global_fraction)
