@@ -61,10 +61,13 @@ int run_fit(const FitCommandOptions& o) {
     if (o.max_evaluations) t.optimizer.max_evaluations = *o.max_evaluations;
     if (o.seed) t.optimizer.seed = *o.seed;
     fit::FitOptions fo = io::fit_options(t.optimizer);
-    fo.optimizer.progress = progress_printer(o.out, fo.optimizer.max_evaluations);
-    const fit::FitResult r = fit::fit(io::build_problem(t), fo);
+    fit::Problem problem = io::build_problem(t);
+    const long budget = fo.optimizer.max_evaluations > 0 ? fo.optimizer.max_evaluations
+                                                          : fit::default_budget(problem.free.size(), t.restitution.size() + t.contact_time.size(), t.pull_off.size());
+    fo.optimizer.progress = progress_printer(o.out, budget);
+    const fit::FitResult r = fit::fit(problem, fo);
     if (!o.out.quiet) report(r);
-    nlohmann::json j = io::fit_json(t, r, fo.optimizer.max_evaluations, fo.optimizer.seed);
+    nlohmann::json j = io::fit_json(t, r, r.optimizer.max_evaluations, fo.optimizer.seed);
     if (o.export_code) j["export"] = fitted_export(t.c, r.law, *o.export_code);
     if (!o.out.plot.empty()) {
       if (io::gnuplot_available()) io::plot_fit(t, r, o.out.plot);

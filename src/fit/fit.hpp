@@ -7,6 +7,7 @@
 #include "fit/diagnostics.hpp"
 #include "fit/optimizer.hpp"
 #include "fit/problem.hpp"
+#include "fit/profile.hpp"
 #include "fit/uncertainty.hpp"
 
 namespace luding::fit {
@@ -14,6 +15,7 @@ namespace luding::fit {
 struct FitOptions {
   OptimizerOptions optimizer;
   UncertaintyOptions uncertainty;
+  ProfileOptions profile;
 };
 
 struct ResidualReport {
@@ -26,12 +28,15 @@ struct ResidualReport {
 struct FitResult {
   std::vector<Param> params;
   std::vector<double> values;  // fitted, physical units, in `params` order
+  std::vector<std::pair<double, double>> bounds;  // as fitted (derived ones filled in)
+  double k1_hertz = NAN;       // eq. (1) for the bodies (NaN: no material given)
   model::LawParams law;        // complete fitted parameter set
   bool converged = false;
   double objective = NAN;      // Σ ((model − measured)/σ)²
   long evaluations = 0;        // objective calls by the optimizer
   std::vector<ResidualReport> residuals;
   Uncertainty uncertainty;
+  Profiles profiles;           // one interval per free parameter, with its kind
   std::vector<std::string> warnings;
   OptimizerSummary optimizer;
   std::vector<std::string> methods;  // distinct engines of the forward model

@@ -24,14 +24,17 @@ std::optional<Param> param_from_symbol(std::string_view s) {
   return std::nullopt;
 }
 
-// A parameter that is not a LawParams field (e) has no value of its own in the law: the fit sets
-// it through Problem::derive, so get/set refuse it until its row is made Free::yes with a rule here.
+// A parameter that is not a LawParams field has no value of its own in the law. The one such
+// fittable row, e, sets γ_n by eq. (10) with m* and the fitted k1: Evaluator::assemble applies it
+// (fit/damping.hpp), so here get gives NaN and set leaves the law alone.
 double get(const model::LawParams& law, Param p) {
+  if (p == Param::e) return NAN;
   if (!p.spec().field) throw std::logic_error(std::string("fit: cannot read ") + param_symbol(p) + " from the law");
   return law.*(p.spec().field);
 }
 
 void set(model::LawParams& law, Param p, double value) {
+  if (p == Param::e) return;
   if (!p.spec().field) throw std::logic_error(std::string("fit: cannot set ") + param_symbol(p) + " in the law");
   law.*(p.spec().field) = value;
 }

@@ -4,6 +4,17 @@
 
 namespace luding::io {
 
+namespace {
+// The bodies and the free.k1 Hertz settings (docs/fit.md "Bounds").
+void set_material(const Target& t, fit::Problem& p) {
+  p.material.r_eff = t.c.pair.r_eff;
+  p.material.y_eff = t.y_eff;
+  p.material.hertz_velocity = t.characteristic_velocity;
+  for (const auto& f : t.free)
+    if (f.symbol == "k1") p.material.k1_hertz_factor = f.hertz_factor, p.material.k1_hertz_prior = f.hertz_prior;
+}
+}  // namespace
+
 fit::Problem build_problem(const Target& t) {
   fit::Problem p;
   p.base = t.c.law;
@@ -37,6 +48,7 @@ fit::Problem build_problem(const Target& t) {
   for (const auto& f : p.free) fitted.push_back(f.param);
   p.derive = fit::derive_fixed({t.kp_ratio, t.kc_ratio, t.restitution_coefficient}, pair, fitted);
   p.m_eff = pair.m_eff;
+  set_material(t, p);
   return p;
 }
 
@@ -44,6 +56,7 @@ fit::FitOptions fit_options(const OptimizerSettings& s) {
   fit::FitOptions o;
   o.optimizer.algorithm = s.algorithm;
   o.optimizer.max_evaluations = s.max_evaluations;
+  o.optimizer.max_seconds = s.max_seconds;
   o.optimizer.seed = s.seed;
   if (s.starts) o.optimizer.starts = *s.starts;
   if (s.global_fraction) o.optimizer.global_fraction = *s.global_fraction;

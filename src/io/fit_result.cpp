@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "echo.hpp"
+#include "fit/damping.hpp"
 #include "fit/manual.hpp"
 #include "results.hpp"
 
@@ -24,16 +25,43 @@ std::string fmt(double x) {
 
 // `parameters` in symbols (absolute kp, kc) and `manual` in the manual's names, with the
 // propagated standard deviations (fit/manual.hpp): every fittable row of the table.
-json parameters_json(const model::LawParams& p) {
+// e: eq. (10) inverted at the fitted k1 (fit/damping.hpp); null without the masses.
+json restitution_of(const model::LawParams& p, double m_eff) {
+  return std::isfinite(m_eff) ? number_or_null(fit::restitution_from_gamma(p.gamma_n, m_eff, p.k1)) : json(nullptr);
+}
+
+json parameters_json(const model::LawParams& p, double m_eff) {
   json j = json::object();
-  for (fit::Param q : fit::fittable()) j[fit::param_symbol(q)] = fit::get(p, q);
+  for (fit::Param q : fit::fittable())
+    j[fit::param_symbol(q)] = q == fit::Param::e ? restitution_of(p, m_eff) : json(fit::get(p, q));
   return j;
 }
 
-json manual_json(const std::vector<fit::ManualValue>& m) {
+json manual_json(const std::vector<fit::ManualValue>& m, const model::LawParams& p, double m_eff) {
   json j = json::object();
-  for (const auto& v : m) j[v.param.spec().name] = v.value;
+  for (const auto& v : m) j[v.param.spec().name] = v.param == fit::Param::e ? restitution_of(p, m_eff) : json(v.value);
   return j;
+}
+
+// docs/fit.md "Intervals": 1σ and 2σ, linearised or profile likelihood, and why.
+json intervals_json(const fit::FitResult& r) {
+  json out = json::object();
+  for (std::size_t i = 0; i < r.params.size() && i < r.profiles.intervals.size(); ++i) {
+    const fit::Interval& v = r.profiles.intervals[i];
+    out[fit::param_symbol(r.params[i])] = {
+        {"interval_kind", v.kind}, {"reason", v.reason}, {"lower", number_or_null(v.lo)}, {"upper", number_or_null(v.hi)},
+        {"lower_2sigma", number_or_null(v.lo_2sigma)}, {"upper_2sigma", number_or_null(v.hi_2sigma)},
+        {"lower_at_bound", v.lo_at_bound}, {"upper_at_bound", v.hi_at_bound}};
+  }
+  return out;
+}
+
+// The bounds as fitted (derived ones filled in: docs/fit.md "Bounds").
+json bounds_json(const fit::FitResult& r) {
+  json b = json::object();
+  for (std::size_t i = 0; i < r.params.size() && i < r.bounds.size(); ++i)
+    b[fit::param_symbol(r.params[i])] = {r.bounds[i].first, r.bounds[i].second};
+  return b;
 }
 
 json manual_std_json(const std::vector<fit::ManualValue>& m) {
@@ -152,9 +180,12 @@ json fit_json(const Target& t, const fit::FitResult& r, long max_evaluations, un
   json j = result_header("fit", fitted_case(t, r));
   json free = json::array();
   for (auto q : r.params) free.push_back(fit::param_symbol(q));
-  j.update(json{{"parameters", parameters_json(r.law)}, {"manual", manual_json(fit::manual_form(r))}, {"free", free},
+  const double m = t.c.pair.m_eff;
+  j.update(json{{"parameters", parameters_json(r.law, m)}, {"manual", manual_json(fit::manual_form(r), r.law, m)},
+                {"free", free}, {"bounds", bounds_json(r)}, {"k1_hertz", number_or_null(r.k1_hertz)},
                 {"converged", r.converged}, {"objective", r.objective}, {"evaluations", r.evaluations},
-                {"residuals", residuals_json(r)}, {"uncertainty", uncertainty_json(r)}, {"warnings", r.warnings},
+                {"residuals", residuals_json(r)}, {"uncertainty", uncertainty_json(r)}, {"intervals", intervals_json(r)},
+                {"profile_evaluations", r.profiles.evaluations}, {"warnings", r.warnings},
                 {"derived", derived_fit_json(t, r)}, {"optimizer", optimizer_json(r, max_evaluations, seed)},
                 {"methods", r.methods}, {"method", r.methods.empty() ? json(nullptr) : json(r.methods.front())}});
   if (!t.truth.is_null()) j["truth"] = truth_json(t, r);

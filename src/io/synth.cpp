@@ -18,9 +18,13 @@ using nlohmann::json;
 namespace {
 
 // The true value of every fittable parameter, by symbol (the table's Free::yes rows).
-json truth_of(const model::LawParams& law) {
+// e follows γ_n by eq. (10) (fit/damping.hpp); without the masses it is left out.
+json truth_of(const model::LawParams& law, double m_eff) {
   json t = json::object();
-  for (fit::Param q : fit::fittable()) t[fit::param_symbol(q)] = fit::get(law, q);
+  for (fit::Param q : fit::fittable()) {
+    if (q != fit::Param::e) t[fit::param_symbol(q)] = fit::get(law, q);
+    else if (std::isfinite(m_eff)) t["e"] = fit::restitution_from_gamma(law.gamma_n, m_eff, law.k1);
+  }
   return t;
 }
 
@@ -125,7 +129,7 @@ json synthesize(const json& spec, const std::optional<bool>& noise, const std::o
   json target{{"description", spec.value("description", std::string("synthetic fit target"))},
               {"case", spec.at("case")},
               {"targets", g.targets},
-              {"truth", truth_of(c.law)},
+              {"truth", truth_of(c.law, c.pair.m_eff)},
               {"synthetic", {{"generator", "ludingcal synth " LUDINGCAL_VERSION}, {"seed", sd}, {"noise", on ? "on" : "off"},
                              {"method", c.solver.method}}}};
   if (spec.contains("free")) {

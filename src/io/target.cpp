@@ -6,6 +6,7 @@
 
 #include "error.hpp"
 #include "json_read.hpp"
+#include "model/stiffness.hpp"
 #include "parameters.hpp"
 
 namespace luding::io {
@@ -18,6 +19,7 @@ const Bound kPositive = Bound::open_closed(0, kInf);
 
 double centre(const FreeBound& f) {
   if (!std::isnan(f.start)) return f.start;
+  if (std::isnan(f.lo)) return f.symbol == "f0" ? 0.0 : f.symbol == "phi_f" ? 0.05 : 1.0;  // any valid value
   return f.lo > 0.0 ? std::sqrt(f.lo * f.hi) : 0.5 * (f.lo + f.hi);
 }
 
@@ -43,20 +45,34 @@ std::pair<double, double> parse_bounds(const json& b, const std::string& path) {
   return {as_number(b[0], join_path(path, 0)), as_number(b[1], join_path(path, 1))};
 }
 
+// k1 may be bounded or given a prior by the Hertz-equivalent stiffness of eq. (1).
+void parse_hertz(const json& v, const std::string& path, FreeBound& f) {
+  for (const char* k : {"hertz_factor", "hertz_prior"}) {
+    const auto x = optional_number(v, k, path);
+    if (!x) continue;
+    if (f.symbol != "k1") throw InputError(join_path(path, k), "only k1 has a Hertz-equivalent value (eq. 1)");
+    (std::string(k) == "hertz_factor" ? f.hertz_factor : f.hertz_prior) =
+        check_bound(join_path(path, k), {1, 1e6, true, false}, *x);
+  }
+  if (!std::isnan(f.hertz_factor) && v.contains("bounds"))
+    throw InputError(join_path(path, "hertz_factor"), "give either bounds or hertz_factor, not both");
+}
+
+// [lo, hi], "auto" or an object; without bounds the fit derives them (docs/fit.md "Bounds").
 FreeBound parse_free_entry(const std::string& symbol, const json& v, const std::string& path) {
   FreeBound f;
   f.symbol = symbol;
   if (v.is_array()) {
     std::tie(f.lo, f.hi) = parse_bounds(v, path);
-  } else {
-    expect_object(v, path);
-    reject_unknown_keys(v, path, {"bounds", "start", "scale"});
-    if (!v.contains("bounds")) throw InputError(join_path(path, "bounds"), "missing ([lo, hi])");
-    std::tie(f.lo, f.hi) = parse_bounds(v.at("bounds"), join_path(path, "bounds"));
+  } else if (!(v.is_string() && v.get<std::string>() == "auto")) {
+    if (!v.is_object()) throw InputError(path, "must be [lo, hi], \"auto\" or an object with bounds, got " + show(v));
+    reject_unknown_keys(v, path, {"bounds", "start", "scale", "hertz_factor", "hertz_prior"});
+    if (v.contains("bounds")) std::tie(f.lo, f.hi) = parse_bounds(v.at("bounds"), join_path(path, "bounds"));
     f.start = optional_number(v, "start", path).value_or(NAN);
     f.scale = optional_choice(v, "scale", path, {"log", "linear", "shifted_log"});
+    parse_hertz(v, path, f);
   }
-  check_domain(f, path);
+  if (!std::isnan(f.lo)) check_domain(f, path);
   return f;
 }
 
@@ -134,6 +150,9 @@ void parse_targets(const json& t, Target& out) {
         if (f == o) throw InputError(p, "give exactly one of preload_force and preload_overlap");
         (f ? d.preload_force : d.preload_overlap) = positive(f ? "preload_force" : "preload_overlap");
         d.value = need("value");
+        if (d.value > 0.0)
+          throw InputError(join_path(p, "value"), "must be <= 0: attractive forces are negative (a pull-off of " +
+                                                      show(json(d.value)) + " N is written " + show(json(-d.value)) + ")");
         d.sigma = positive("sigma");
         return d;
       });
@@ -152,7 +171,9 @@ OptimizerSettings parse_optimizer(const json& j) {
   OptimizerSettings s;
   if (j.is_null()) return s;
   expect_object(j, "optimizer");
-  reject_unknown_keys(j, "optimizer", {"algorithm", "max_evaluations", "seed", "starts", "global_fraction"});
+  reject_unknown_keys(j, "optimizer", {"algorithm", "max_evaluations", "max_seconds", "seed", "starts", "global_fraction"});
+  if (auto t = optional_number(j, "max_seconds", "optimizer"))
+    s.max_seconds = check_bound("optimizer.max_seconds", {0, 86400, false, false}, *t);
   if (j.contains("algorithm")) {
     if (!j.at("algorithm").is_string() || j.at("algorithm").get<std::string>().empty())
       throw InputError("optimizer.algorithm", "must be a non-empty string (\"auto\", \"crs2+bobyqa\", ...), got " + show(j.at("algorithm")));
@@ -171,6 +192,7 @@ OptimizerSettings parse_optimizer(const json& j) {
 json complete_contact(json contact, const std::vector<FreeBound>& free, std::vector<std::string>& placeholders) {
   if (!contact.is_object()) return contact;  // parse_case reports it
   for (const auto& f : free) {
+    if (f.symbol == "e" || f.symbol == "gamma_n") continue;  // damping is optional in a case
     const auto keys = contact_keys_of(f.symbol);
     if (std::any_of(keys.begin(), keys.end(), [&](const std::string& k) { return contact.contains(k); })) continue;
     placeholders.push_back(f.symbol);
@@ -196,6 +218,21 @@ void parse_metadata(const json& j, Target& t) {
     expect_object(j.at("synthetic"), "synthetic");
     t.synthetic = j.at("synthetic");
   }
+}
+
+// Y* of the bodies (model.md §1; a wall without a modulus is rigid) and the case's
+// characteristicVelocity, for the Hertz-equivalent k1 of eq. (1); a free e starts at the case's
+// coefficientRestitution.
+void material(const json& contact, Target& t) {
+  const auto& b = t.c.bodies;
+  const bool yi = !std::isnan(b[0].youngs), yj = !std::isnan(b[1].youngs);
+  if (yi && (yj || b[1].wall))
+    t.y_eff = model::effective_modulus(model::compliance(b[0].youngs, b[0].poisson),
+                                       yj ? model::compliance(b[1].youngs, b[1].poisson) : 0.0);
+  t.characteristic_velocity = number_at(contact, "characteristicVelocity");
+  const double e = number_at(contact, "coefficientRestitution");
+  for (auto& f : t.free)
+    if (f.symbol == "e" && std::isnan(f.start) && e > 0.0 && (std::isnan(f.lo) || (e >= f.lo && e <= f.hi))) f.start = e;
 }
 
 }  // namespace
@@ -242,6 +279,7 @@ Target parse_target(const json& j) {
   const double e = number_at(contact, model::row("e").name);
   t.restitution_coefficient = e < 1.0 ? e : NAN;
   if (std::find(placeholders.begin(), placeholders.end(), "kp") != placeholders.end()) t.kp_ratio = NAN;
+  material(contact, t);
   parse_metadata(j, t);
   t.c.resolved["fit"] = {{"placeholders", placeholders}};
   return t;

@@ -29,7 +29,7 @@ TEST_CASE("symbols map to LawParams fields", "[parameters]") {
   CHECK(law.kc == 3.0);
   CHECK(law.phi_f == 4.0);
   CHECK(law.f0 == 5.0);
-  CHECK_FALSE(param_from_symbol("gamma_n").has_value());  // Free::later: not fittable yet
+  CHECK(param_from_symbol("gamma_n") == Param::gamma_n);  // fittable since the fit sets gamma_n and e  // Free::later: not fittable yet
 }
 
 TEST_CASE("the fittable parameters are exactly the table's Free::yes rows, by symbol or manual name", "[parameters]") {
