@@ -51,7 +51,11 @@ namespace {
 // Keep the fields the reference pins (its "fields" list) out of a full result.
 json pick(const json& result, const json& fields) {
   json out = json::object();
-  for (const auto& f : fields) out[f.get<std::string>()] = result.at(f.get<std::string>());
+  for (const auto& f : fields) {
+    if (!result.contains(f.get<std::string>()))
+      throw io::InputError("fields", "no result field " + io::show(f) + " to compare");
+    out[f.get<std::string>()] = result.at(f.get<std::string>());
+  }
   return out;
 }
 
@@ -61,10 +65,21 @@ std::vector<io::Mismatch> check_file(const fs::path& file, bool regenerate) {
   io::reject_unknown_keys(ref, file.filename().string(),
                           {"description", "command", "case_file", "options", "fields", "tolerance",
                            "generated_by", "source", "expected"});
-  const std::string command = ref.at("command").get<std::string>();
+  const std::string where = file.filename().string();
+  const std::string command = io::require_string(ref, "command", where).get<std::string>();
+  const std::string case_file = io::require_string(ref, "case_file", where).get<std::string>();
+  if (!ref.contains("fields") || !ref.at("fields").is_array() ||
+      !std::all_of(ref.at("fields").begin(), ref.at("fields").end(), [](const json& f) { return f.is_string(); }))
+    throw io::InputError(where + ".fields", "must be an array of result field names");
+  if (!regenerate) {
+    io::require_object(ref, "expected", where);
+    const json& tol = io::require_object(ref, "tolerance", where);
+    for (const char* k : {"rel", "abs"})
+      if (tol.contains(k)) io::as_number(tol.at(k), where + ".tolerance." + k);
+  }
   if (!replays().count(command)) throw io::InputError(file.string() + ".command", "cannot replay \"" + command + "\"");
   const ReplayEntry& entry = replays().at(command);
-  io::Case c = io::load_case((file.parent_path() / ref.at("case_file").get<std::string>()).string(), entry.needs);
+  io::Case c = io::load_case((file.parent_path() / case_file).string(), entry.needs);
   const json result = entry.run(c, ref.value("options", json::object()));
   const json actual = pick(result, ref.at("fields"));
   if (regenerate) {

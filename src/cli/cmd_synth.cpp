@@ -124,7 +124,8 @@ json synthesize(const json& spec, const std::optional<bool>& noise, const std::o
   if (s.contains("pull_off")) g.pull_off(io::require_object(s, "pull_off", "synth"), "synth.pull_off");
   if (s.contains("contact_time")) g.contact_time(io::require_object(s, "contact_time", "synth"), "synth.contact_time");
   if (g.targets.empty()) throw io::InputError("synth", "no data requested (restitution, pull_off or contact_time)");
-  json target{{"description", spec.value("description", std::string("synthetic fit target"))},
+  const json description = spec.contains("description") ? io::require_string(spec, "description", "") : json("synthetic fit target");
+  json target{{"description", description},
               {"case", spec.at("case")},
               {"targets", g.targets},
               {"truth", {{"k1", c.law.k1}, {"kp", c.law.kp}, {"kc", c.law.kc}, {"phi_f", c.law.phi_f}, {"f0", c.law.f0}}},

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include "io/error.hpp"
+#include "io/json_read.hpp"
 #include "io/limits.hpp"
 #include "io/output.hpp"
 
@@ -35,7 +36,10 @@ nlohmann::json result_header(const std::string& command, const io::Case& c) {
   return j;
 }
 
-std::string dump(const nlohmann::json& j) { return j.dump(2) + "\n"; }
+std::string dump(const nlohmann::json& j) {
+  io::check_finite(j);  // no NaN / inf reaches a result as null (io/json_read.hpp)
+  return j.dump(2) + "\n";
+}
 
 void emit(const OutputOptions& o, const std::string& text) {
   if (o.output.empty()) {
@@ -50,13 +54,13 @@ int guarded(const std::function<void()>& body) {
     body();
     return 0;
   } catch (const io::InputError& e) {
-    std::cerr << "ludingcal: error: " << e.what() << "\n";
+    std::cerr << "ludingcal: error: " << io::printable_message(e.what()) << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {
-    std::cerr << "ludingcal: error: " << e.what() << "\n";
+    std::cerr << "ludingcal: error: " << io::printable_message(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "ludingcal: failed: " << e.what() << "\n";
+    std::cerr << "ludingcal: failed: " << io::printable_message(e.what()) << "\n";
     return 1;
   }
 }

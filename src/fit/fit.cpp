@@ -32,7 +32,8 @@ FitResult fit(const Problem& p, const FitOptions& o) {
   r.warnings = reachability_warnings(e.problem());
   r.optimizer = minimize(e, o.optimizer);
   if (r.optimizer.u_best.empty())
-    throw std::runtime_error("fit: no feasible parameter set (kp > k1) was evaluated");
+    throw std::runtime_error("fit: no evaluated parameter set had a finite objective (kp > k1 held nowhere, "
+                             "or chi^2 overflowed: a sigma too small for the residuals)");
   const std::vector<double>& u = r.optimizer.u_best;
   for (const auto& c : e.coordinates()) r.params.push_back(c.param());
   r.values = e.physical(u);

@@ -180,7 +180,8 @@ Case parse_case(const json& j, const Needs& needs, const std::string& path) {
     c.notes.push_back("adhesive_reset fixed_k2 is applied once per step by verlet and once per vertex by curve; "
                       "the exact and GSL engines use its dt -> 0 limit, the consistent reset (docs/model.md A2)");
   c.resolved["input"] = j;
-  c.resolved["pair"] = {{"m_eff", c.pair.m_eff}, {"r_eff", c.pair.r_eff}};
+  c.resolved["pair"] = {{"m_eff", std::isfinite(c.pair.m_eff) ? json(c.pair.m_eff) : json(nullptr)},  // null: no mass given
+                        {"r_eff", c.pair.r_eff}};
   return c;
 }
 

@@ -1,7 +1,9 @@
 // parse_json / read_json_bounded / check_depth (json_read.hpp): the input limits of limits.hpp,
 // enforced while parsing. nlohmann's parser itself is iterative; what recursed without bound was
 // dump() and the destructor-free echo of a 1e5-deep value, so depth is refused here, at the edge.
+#include <cmath>
 #include <fstream>
+#include <stdexcept>
 #include <set>
 #include <vector>
 
@@ -105,6 +107,21 @@ void check_depth(const json& value, const std::string& path) {
       throw InputError(path, "nesting deeper than " + std::to_string(limits::kMaxDepth) +
                                  " levels (docs/cli.md \"Limits\")");
     for (const auto& child : *v) todo.emplace_back(&child, depth + 1);
+  }
+}
+
+void check_finite(const json& result) {
+  std::vector<std::pair<const json*, std::string>> todo{{&result, ""}};
+  while (!todo.empty()) {
+    auto [v, path] = todo.back();
+    todo.pop_back();
+    if (v->is_number_float() && !std::isfinite(v->get<double>()))
+      throw std::logic_error("internal error: the result holds a non-finite number at " +
+                             (path.empty() ? std::string("(top level)") : path) + "; nothing was written");
+    if (v->is_object())
+      for (auto it = v->begin(); it != v->end(); ++it) todo.emplace_back(&it.value(), join_path(path, it.key()));
+    else if (v->is_array())
+      for (std::size_t i = 0; i < v->size(); ++i) todo.emplace_back(&(*v)[i], join_path(path, i));
   }
 }
 

@@ -28,6 +28,10 @@ void check_depth(const json& value, const std::string& path);
 // Throws InputError on any key of `object` not in `known`, with the closest known key as a hint.
 void reject_unknown_keys(const json& object, const std::string& path,
                          const std::vector<std::string>& known);
+// The last check before a result is written: a NaN or infinity (nlohmann writes it as null) is an
+// internal error naming its path (std::logic_error, exit 1), never a silent null in the output.
+void check_finite(const json& result);
+
 const json& require_string(const json& parent, const std::string& key, const std::string& path);
 const json& require_object(const json& parent, const std::string& key, const std::string& path);
 void expect_object(const json& value, const std::string& path);

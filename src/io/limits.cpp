@@ -8,6 +8,7 @@
 
 #include "error.hpp"
 #include "json_read.hpp"
+#include "target.hpp"
 
 namespace luding::io::limits {
 
@@ -94,6 +95,30 @@ void check_solver(const Case& c, const std::string& path) {
   throw InputError(join_path(path, c.solver.dt > 0.0 ? "solver.dt" : "solver.steps_per_period"),
                    "verlet step dt = " + number(dt) + " s is not below its stability limit 2 (sqrt(1 + zeta^2) - "
                    "zeta) / sqrt(kp/m*) = " + number(limit) + " s (docs/cli.md \"Limits\")");
+}
+
+namespace {
+void check_sigma(double value, double sigma, const std::string& path) {
+  const double floor = std::fmax(DBL_MIN, DBL_EPSILON * std::fabs(value));
+  if (sigma >= floor) return;
+  throw InputError(join_path(path, "sigma"), "must be at least eps |value| = " + number(floor) + " (below the value's "
+                   "double resolution; its chi^2 term would overflow), got " + number(sigma));
+}
+}  // namespace
+
+void check_target(const Target& t) {
+  for (std::size_t i = 0; i < t.restitution.size(); ++i) {
+    const std::string p = join_path("targets.restitution", i);
+    velocity(join_path(p, "velocity"), t.restitution[i].velocity);
+    check_sigma(t.restitution[i].value, t.restitution[i].sigma, p);
+  }
+  for (std::size_t i = 0; i < t.contact_time.size(); ++i) {
+    const std::string p = join_path("targets.contact_time", i);
+    velocity(join_path(p, "velocity"), t.contact_time[i].velocity);
+    check_sigma(t.contact_time[i].value, t.contact_time[i].sigma, p);
+  }
+  for (std::size_t i = 0; i < t.pull_off.size(); ++i)
+    check_sigma(t.pull_off[i].value, t.pull_off[i].sigma, join_path("targets.pull_off", i));
 }
 
 void check_case(const Case& c, const std::string& path) {

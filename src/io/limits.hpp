@@ -9,6 +9,10 @@
 #include "model/collision.hpp"
 #include "model/params.hpp"
 
+namespace luding::io {
+struct Target;
+}
+
 namespace luding::io::limits {
 
 // JSON input (json_read.hpp parse_json): a 1e6-point path is ~25 MB, a TARGET with 1e5 data ~6 MB.
@@ -44,6 +48,11 @@ inline constexpr double kMaxPullOffRatio = 1e4;
 // Verlet (solver.method "verlet"): the step must be stable on the stiffest line kp with the
 // dashpot, dt √(kp/m*) < 2 (√(1 + ζp²) − ζp), ζp = γn / (2 √(m* kp)); else the scheme diverges.
 void check_solver(const Case& c, const std::string& path);
+
+// Fit data (TARGET.json targets): velocities in the one velocity range; every sigma a normal
+// double of at least ε |value| — a smaller sigma is below the value's own resolution, and its
+// residual² ((model − value)/σ)² overflows χ² (σ = 1e-160 did, reported as "no feasible set").
+void check_target(const Target& t);
 
 // All of the above for a parsed case: its law, and when the mass is known its impact and the
 // slowest and fastest sweep velocity (every scale is monotone in v). `path` is the case's path.

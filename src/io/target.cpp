@@ -5,6 +5,7 @@
 
 #include "error.hpp"
 #include "json_read.hpp"
+#include "limits.hpp"
 #include "parameters.hpp"
 
 namespace luding::io {
@@ -113,6 +114,7 @@ void parse_targets(const json& t, Target& out) {
       });
   if (out.restitution.empty() && out.pull_off.empty() && out.contact_time.empty())
     throw InputError("targets", "no data: give restitution, pull_off or contact_time entries");
+  limits::check_target(out);
 }
 
 long parse_integer(const json& o, const char* key, const std::string& path, double lo, double hi, long fallback) {

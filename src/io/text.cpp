@@ -35,6 +35,18 @@ std::string escaped_control(unsigned char c) {
 }
 }  // namespace
 
+std::string printable_message(const std::string& s) {
+  std::string out;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= s.size(); ++i) {
+    if (i < s.size() && s[i] != '\n' && s[i] != '\t') continue;
+    out += printable(s.substr(start, i - start), 16384);
+    if (i < s.size()) out += s[i];
+    start = i + 1;
+  }
+  return out;
+}
+
 std::string printable(const std::string& s, std::size_t max_bytes) {
   std::string out;
   for (std::size_t i = 0; i < s.size();) {

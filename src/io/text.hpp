@@ -11,6 +11,8 @@ namespace luding::io {
 // `s` with control characters escaped (\n, \t, \u0000, ...), bytes that are not UTF-8 shown as
 // \xNN, and cut to at most `max_bytes` on a character boundary ("..." marks a cut).
 std::string printable(const std::string& s, std::size_t max_bytes = 4096);
+// The same for a whole message printed on stderr: newlines and tabs kept, longer budget.
+std::string printable_message(const std::string& s);
 
 // Compact JSON text of a value for a message, at most `max_bytes`: written piece by piece and
 // stopped at the budget, so a huge or deeply nested value costs O(max_bytes), never a full dump.
