@@ -26,7 +26,9 @@ std::string number(double x) {
 // log10_s: the scale's decimal logarithm, summed from its factors so that it cannot under/overflow.
 void in_window(const std::string& path, const char* what, double log10_s, const std::string& formula) {
   if (log10_s >= std::log10(tiny()) && log10_s <= std::log10(huge())) return;
-  throw InputError(path, std::string(what) + " " + formula + " = 1e" + number(log10_s) + " is outside [" +
+  const double e = std::floor(log10_s);
+  const std::string value = number(std::round(10 * std::pow(10.0, log10_s - e)) / 10) + "e" + number(e);
+  throw InputError(path, std::string(what) + " " + formula + " = " + value + " is outside [" +
                              number(tiny()) + ", " + number(huge()) +
                              "], the range double precision resolves (docs/cli.md \"Limits\")");
 }

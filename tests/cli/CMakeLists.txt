@@ -17,3 +17,9 @@ set_tests_properties(cli/curve_csv PROPERTIES PASS_REGULAR_EXPRESSION "overlap,f
 add_test(NAME cli/params COMMAND ${LUDINGCAL} params)
 set_tests_properties(cli/params PROPERTIES PASS_REGULAR_EXPRESSION "coefficientMaxElasticStiffness")
 add_test(NAME cli/curve_plot COMMAND sh -c "${LUDINGCAL} curve ${PROJECT_SOURCE_DIR}/cases/curve-section5.json --plot curve_plot_test.svg -o curve_plot_test.json && grep -q '<svg' curve_plot_test.svg")
+# issue 12: extreme but valid inputs are computed with finite numbers (no null in the result);
+# the refused extremes are in tests/io/malformed (expected.tsv, third column the command).
+add_test(NAME cli/sweep_list_1e6 COMMAND sh -c "${LUDINGCAL} sweep ${CMAKE_CURRENT_SOURCE_DIR}/extremes/sweep-list-fast.json -q | grep -Ec '\"(impact|rebound|plastic|viscous|friction|left|restitution|max_overlap)\": null' | grep -qx 0")
+add_test(NAME cli/velocity_1e-142 COMMAND sh -c "${LUDINGCAL} collide ${CMAKE_CURRENT_SOURCE_DIR}/extremes/velocity-1e-142.json | grep -q '\"restitution\": 1.0'")
+add_test(NAME cli/synth_description_not_string COMMAND sh -c "sed -E 's/\"description\": \"[^\"]*\"/\"description\": [1]/' ${PROJECT_SOURCE_DIR}/cases/fit-noisy.synth.json > synth_desc.json; ${LUDINGCAL} synth synth_desc.json 2>&1 | grep -q 'description: must be a string'; s=$?; ${LUDINGCAL} synth synth_desc.json >/dev/null 2>&1; test $? -eq 2 -a $s -eq 0")
+add_test(NAME cli/check_reference_without_command COMMAND sh -c "rm -rf ref_nocmd && mkdir ref_nocmd && printf '{\"case_file\": \"x.json\"}' > ref_nocmd/a.json; ${LUDINGCAL} check ref_nocmd 2>&1 | grep -q 'a.json.command: missing'; s=$?; ${LUDINGCAL} check ref_nocmd >/dev/null 2>&1; test $? -eq 2 -a $s -eq 0")
