@@ -87,10 +87,14 @@ TEST_CASE("malformed corpus: every file names its key", "[case][malformed]") {
   while (std::getline(manifest, line)) {
     if (line.empty() || line[0] == '#') continue;
     const auto tab = line.find('\t');
-    const std::string file = line.substr(0, tab), want = line.substr(tab + 1);
+    const auto tab2 = line.find('\t', tab + 1);  // optional third column: the command
+    const std::string file = line.substr(0, tab), want = line.substr(tab + 1, tab2 - tab - 1);
+    const std::string command = tab2 == std::string::npos ? "curve" : line.substr(tab2 + 1);
+    const io::Needs needs = command == "collide" ? io::Needs{.mass = true, .impact = true}
+                            : command == "sweep" ? io::Needs{.mass = true, .sweep = true}
+                                                 : io::Needs{.path = true};
     INFO(file);
-    CHECK_THROWS_WITH(io::load_case(std::string(LUDINGCAL_MALFORMED_DIR) + "/" + file, io::Needs{.path = true}),
-                      Contains(want));
+    CHECK_THROWS_WITH(io::load_case(std::string(LUDINGCAL_MALFORMED_DIR) + "/" + file, needs), Contains(want));
     ++n;
   }
   CHECK(n >= 30);
