@@ -13,6 +13,7 @@
 #include "engine/curve.hpp"
 #include "io/case.hpp"
 #include "io/error.hpp"
+#include "io/json_read.hpp"
 #include "model/branch.hpp"
 #include "model/params.hpp"
 
@@ -72,8 +73,8 @@ const io::Needs kNeeds[] = {
 void check_case_input(const std::uint8_t* data, std::size_t size) {
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(data, data + size);
-  } catch (const nlohmann::json::exception&) {
+    j = io::parse_json(std::string(reinterpret_cast<const char*>(data), size), "fuzz input");
+  } catch (const io::InputError&) {  // invalid JSON, or over a limit of io/limits.hpp (depth, duplicates)
     // Not JSON (io::read_json_file refuses it with InputError): read the bytes as edits of a
     // valid case instead, which reaches the numeric limits much faster (case_mutator.hpp).
     j = mutated_case(data, size);

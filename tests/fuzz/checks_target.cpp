@@ -11,6 +11,7 @@
 #include "checks.hpp"
 #include "invariants.hpp"
 #include "io/error.hpp"
+#include "io/json_read.hpp"
 #include "io/target.hpp"
 
 namespace luding::fuzz {
@@ -66,8 +67,8 @@ void check_data(const io::Target& t) {
 void check_target_input(const std::uint8_t* data, std::size_t size) {
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(data, data + size);
-  } catch (const nlohmann::json::exception&) {
+    j = io::parse_json(std::string(reinterpret_cast<const char*>(data), size), "fuzz input");
+  } catch (const io::InputError&) {  // invalid JSON, or over a limit of io/limits.hpp (depth, duplicates)
     j = mutated_target(data, size);  // not JSON: structured edits of a valid target instead
   }
   io::Target t;
