@@ -66,6 +66,10 @@ double max_damping_ratio() { return 1.0 / std::sqrt(DBL_EPSILON); }
 namespace {
 void check_pull_off(const model::LawParams& law, const model::Pair& pair, double v, const std::string& path) {
   const double kappa = std::fabs(law.f0) / (v * std::sqrt(pair.m_eff * law.k1));
+  if (law.f0 != 0.0 && kappa < DBL_EPSILON)
+    throw InputError(path, "pull-off force over the impact force scale |f0| / (v sqrt(m* k1)) = " + number(kappa) +
+                               " is below eps: f0 is below the resolution of the contact force and changes "
+                               "nothing the result can show; give pullOffForce = 0 (docs/cli.md \"Limits\")");
   if (kappa > kMaxPullOffRatio)
     throw InputError(path, "pull-off force over the impact force scale |f0| / (v sqrt(m* k1)) = " + number(kappa) +
                                " exceeds " + number(kMaxPullOffRatio) + ": the f0 well is ~kappa^2 deeper than the "
@@ -93,6 +97,11 @@ void check_solver(const Case& c, const std::string& path) {
   const double zeta = c.law.gamma_n / (2.0 * std::sqrt(c.pair.m_eff * c.law.kp));
   const double limit = 2.0 * (std::sqrt(1.0 + zeta * zeta) - zeta) / w;  // largest stable dt
   const double dt = c.solver.dt > 0.0 ? c.solver.dt : M_PI / (w * c.solver.steps_per_period);
+  const double t_c = M_PI / w;  // contact time on the kp line
+  if (dt < DBL_EPSILON * t_c)
+    throw InputError(join_path(path, c.solver.dt > 0.0 ? "solver.dt" : "solver.steps_per_period"),
+                     "verlet step dt = " + number(dt) + " s is below eps pi sqrt(m*/kp) = " + number(DBL_EPSILON * t_c) +
+                         " s: t + dt would not advance the time of a contact (docs/cli.md \"Limits\")");
   if (dt < limit) return;
   throw InputError(join_path(path, c.solver.dt > 0.0 ? "solver.dt" : "solver.steps_per_period"),
                    "verlet step dt = " + number(dt) + " s is not below its stability limit 2 (sqrt(1 + zeta^2) - "

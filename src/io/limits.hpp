@@ -43,10 +43,12 @@ double max_damping_ratio();
 // tangential accounts of integrate/tangential drift past 1e-9 of the impact energy near 1e4).
 inline constexpr double kMaxTangentialDampingRatio = 1e3;
 // Pull-off force over the impact force scale, κ = |f0| / (v √(m* k1)), at most 1e4: the well
-// depth then exceeds the impact energy by ~κ², and the accounts cancel terms that large.
+// depth then exceeds the impact energy by ~κ², and the accounts cancel terms that large. A
+// nonzero f0 with κ < ε is below the resolution of the contact force: refused (give f0 = 0).
 inline constexpr double kMaxPullOffRatio = 1e4;
 // Verlet (solver.method "verlet"): the step must be stable on the stiffest line kp with the
 // dashpot, dt √(kp/m*) < 2 (√(1 + ζp²) − ζp), ζp = γn / (2 √(m* kp)); else the scheme diverges.
+// And dt ≥ ε π √(m*/kp): a smaller step does not advance t over a contact.
 void check_solver(const Case& c, const std::string& path);
 
 // Fit data (TARGET.json targets): velocities in the one velocity range; every sigma a normal
