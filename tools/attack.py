@@ -98,7 +98,7 @@ def bad_numbers(v, path="", stuck=False):
         yield path
 
 
-counts = {"cases": 0, "signal": 0, "wrong_exit": 0, "stray_file": 0, "null_or_nan": 0, "slow_over_10s": 0}
+counts = {"cases": 0, "signal": 0, "wrong_exit": 0, "stray_file": 0, "null_or_nan": 0, "slow_over_10s": 0, "ledger_off_1e-9": 0}
 for name, cmd, text, ok in cases:
     counts["cases"] += 1
     with tempfile.TemporaryDirectory() as d:
@@ -119,8 +119,16 @@ for name, cmd, text, ok in cases:
         if rc != 0 and left: counts["stray_file"] += 1; problems.append(f"left {left}")
         if rc == 0 and "r.json" in left:
             bad = list(bad_numbers(json.load(open(os.path.join(out_dir, "r.json")))))
+            res = json.load(open(os.path.join(out_dir, "r.json")))
             if bad: counts["null_or_nan"] += 1; problems.append(f"null/NaN at {bad[:3]}")
+            e = res.get("energy") if isinstance(res, dict) else None
+            if e:  # impact = rebound + plastic + viscous + friction + left, 1e-9 of the largest account
+                terms = [float("nan") if e[k] is None else e[k] for k in ("rebound", "plastic", "viscous", "friction", "left")]
+                big = max([e["impact"] or 0.0] + [abs(x) for x in terms])
+                off = abs((e["impact"] or 0.0) - sum(terms)) / big if big > 0 else float("nan")
+                if not off <= 1e-9 and res["solver"]["method"] != "verlet":
+                    counts["ledger_off_1e-9"] += 1; problems.append(f"ledger off {off:.1e}")
         msg = p.stderr.decode(errors="replace").strip()[:160] if rc != "timeout" else ""
         print(f"{'FAIL' if problems else 'ok  '} {name:40s} rc={rc} {'; '.join(problems)} {msg}")
 print(json.dumps(counts))
-sys.exit(1 if any(counts[k] for k in counts if k != "cases") else 0)
+sys.exit(1 if any(counts[k] for k in counts if k != "cases") else 0)  # verlet: O(w dt), docs/benchmarks.md
