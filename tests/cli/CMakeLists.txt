@@ -23,3 +23,10 @@ add_test(NAME cli/sweep_list_1e6 COMMAND sh -c "${LUDINGCAL} sweep ${CMAKE_CURRE
 add_test(NAME cli/velocity_1e-142 COMMAND sh -c "${LUDINGCAL} collide ${CMAKE_CURRENT_SOURCE_DIR}/extremes/velocity-1e-142.json | grep -q '\"restitution\": 1.0'")
 add_test(NAME cli/synth_description_not_string COMMAND sh -c "sed -E 's/\"description\": \"[^\"]*\"/\"description\": [1]/' ${PROJECT_SOURCE_DIR}/cases/fit-noisy.synth.json > synth_desc.json; ${LUDINGCAL} synth synth_desc.json 2>&1 | grep -q 'description: must be a string'; s=$?; ${LUDINGCAL} synth synth_desc.json >/dev/null 2>&1; test $? -eq 2 -a $s -eq 0")
 add_test(NAME cli/check_reference_without_command COMMAND sh -c "rm -rf ref_nocmd && mkdir ref_nocmd && printf '{\"case_file\": \"x.json\"}' > ref_nocmd/a.json; ${LUDINGCAL} check ref_nocmd 2>&1 | grep -q 'a.json.command: missing'; s=$?; ${LUDINGCAL} check ref_nocmd >/dev/null 2>&1; test $? -eq 2 -a $s -eq 0")
+# Output failures and limits (docs/cli.md "Limits and failures").
+add_test(NAME cli/output_failures COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_failures.sh ${LUDINGCAL} ${PROJECT_SOURCE_DIR}/cases)
+add_test(NAME cli/output_devices COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_devices.sh ${LUDINGCAL} ${PROJECT_SOURCE_DIR}/cases/curve-section5.json)
+set_tests_properties(cli/output_devices PROPERTIES SKIP_RETURN_CODE 77)
+# docs/parameters.md is generated from the parameter table; regenerate with
+# `build/ludingcal params > docs/parameters.md`.
+add_test(NAME cli/parameters_doc_matches_table COMMAND sh -c "${LUDINGCAL} params | diff - ${PROJECT_SOURCE_DIR}/docs/parameters.md")
