@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include "io/error.hpp"
+#include "io/json_read.hpp"
 #include "io/limits.hpp"
 #include "io/output.hpp"
 #include "io/plot.hpp"
@@ -48,7 +49,10 @@ bool stderr_is_terminal() {
   return tty;
 }
 
-std::string dump(const nlohmann::json& j) { return j.dump(2) + "\n"; }
+std::string dump(const nlohmann::json& j) {
+  io::check_finite(j);  // no NaN / inf reaches a result as null (io/json_read.hpp)
+  return j.dump(2) + "\n";
+}
 
 io::Output open_output(const OutputOptions& o) {
   return o.output.empty() ? io::Output::standard_output() : io::Output(o.output);
@@ -67,13 +71,13 @@ int guarded(const std::function<void()>& body) {
     if (!std::cout.flush()) throw std::runtime_error("cannot write stdout");
     return 0;
   } catch (const io::InputError& e) {
-    std::cerr << "ludingcal: error: " << e.what() << "\n";
+    std::cerr << "ludingcal: error: " << io::printable_message(e.what()) << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {
-    std::cerr << "ludingcal: error: " << e.what() << "\n";
+    std::cerr << "ludingcal: error: " << io::printable_message(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "ludingcal: failed: " << e.what() << "\n";
+    std::cerr << "ludingcal: failed: " << io::printable_message(e.what()) << "\n";
     return 1;
   }
 }

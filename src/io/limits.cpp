@@ -8,6 +8,7 @@
 
 #include "error.hpp"
 #include "json_read.hpp"
+#include "target.hpp"
 
 namespace luding::io::limits {
 
@@ -25,7 +26,9 @@ std::string number(double x) {
 // log10_s: the scale's decimal logarithm, summed from its factors so that it cannot under/overflow.
 void in_window(const std::string& path, const char* what, double log10_s, const std::string& formula) {
   if (log10_s >= std::log10(tiny()) && log10_s <= std::log10(huge())) return;
-  throw InputError(path, std::string(what) + " " + formula + " = 1e" + number(log10_s) + " is outside [" +
+  const double e = std::floor(log10_s);
+  const std::string value = number(std::round(10 * std::pow(10.0, log10_s - e)) / 10) + "e" + number(e);
+  throw InputError(path, std::string(what) + " " + formula + " = " + value + " is outside [" +
                              number(tiny()) + ", " + number(huge()) +
                              "], the range double precision resolves (docs/cli.md \"Limits\")");
 }
@@ -63,6 +66,10 @@ double max_damping_ratio() { return 1.0 / std::sqrt(DBL_EPSILON); }
 namespace {
 void check_pull_off(const model::LawParams& law, const model::Pair& pair, double v, const std::string& path) {
   const double kappa = std::fabs(law.f0) / (v * std::sqrt(pair.m_eff * law.k1));
+  if (law.f0 != 0.0 && kappa < DBL_EPSILON)
+    throw InputError(path, "pull-off force over the impact force scale |f0| / (v sqrt(m* k1)) = " + number(kappa) +
+                               " is below eps: f0 is below the resolution of the contact force and changes "
+                               "nothing the result can show; give pullOffForce = 0 (docs/cli.md \"Limits\")");
   if (kappa > kMaxPullOffRatio)
     throw InputError(path, "pull-off force over the impact force scale |f0| / (v sqrt(m* k1)) = " + number(kappa) +
                                " exceeds " + number(kMaxPullOffRatio) + ": the f0 well is ~kappa^2 deeper than the "
@@ -90,10 +97,39 @@ void check_solver(const Case& c, const std::string& path) {
   const double zeta = c.law.gamma_n / (2.0 * std::sqrt(c.pair.m_eff * c.law.kp));
   const double limit = 2.0 * (std::sqrt(1.0 + zeta * zeta) - zeta) / w;  // largest stable dt
   const double dt = c.solver.dt > 0.0 ? c.solver.dt : M_PI / (w * c.solver.steps_per_period);
+  const double t_c = M_PI / w;  // contact time on the kp line
+  if (dt < DBL_EPSILON * t_c)
+    throw InputError(join_path(path, c.solver.dt > 0.0 ? "solver.dt" : "solver.steps_per_period"),
+                     "verlet step dt = " + number(dt) + " s is below eps pi sqrt(m*/kp) = " + number(DBL_EPSILON * t_c) +
+                         " s: t + dt would not advance the time of a contact (docs/cli.md \"Limits\")");
   if (dt < limit) return;
   throw InputError(join_path(path, c.solver.dt > 0.0 ? "solver.dt" : "solver.steps_per_period"),
                    "verlet step dt = " + number(dt) + " s is not below its stability limit 2 (sqrt(1 + zeta^2) - "
                    "zeta) / sqrt(kp/m*) = " + number(limit) + " s (docs/cli.md \"Limits\")");
+}
+
+namespace {
+void check_sigma(double value, double sigma, const std::string& path) {
+  const double floor = std::fmax(DBL_MIN, DBL_EPSILON * std::fabs(value));
+  if (sigma >= floor) return;
+  throw InputError(join_path(path, "sigma"), "must be at least eps |value| = " + number(floor) + " (below the value's "
+                   "double resolution; its chi^2 term would overflow), got " + number(sigma));
+}
+}  // namespace
+
+void check_target(const Target& t) {
+  for (std::size_t i = 0; i < t.restitution.size(); ++i) {
+    const std::string p = join_path("targets.restitution", i);
+    velocity(join_path(p, "velocity"), t.restitution[i].velocity);
+    check_sigma(t.restitution[i].value, t.restitution[i].sigma, p);
+  }
+  for (std::size_t i = 0; i < t.contact_time.size(); ++i) {
+    const std::string p = join_path("targets.contact_time", i);
+    velocity(join_path(p, "velocity"), t.contact_time[i].velocity);
+    check_sigma(t.contact_time[i].value, t.contact_time[i].sigma, p);
+  }
+  for (std::size_t i = 0; i < t.pull_off.size(); ++i)
+    check_sigma(t.pull_off[i].value, t.pull_off[i].sigma, join_path("targets.pull_off", i));
 }
 
 void check_case(const Case& c, const std::string& path) {
