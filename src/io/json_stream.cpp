@@ -65,6 +65,35 @@ JsonStream& JsonStream::key(std::string_view k) {
   return *this;
 }
 
+char* JsonStream::member_prefix(char* buf, std::string_view k) {
+  const std::size_t spaces = 2 * std::size_t(depth_ + open_);
+  if (after_key_ || open_ == 0 || k.size() > 60 || spaces + 2 > kBreak.size()) return nullptr;
+  const std::size_t skip = empty_[open_ - 1] ? 1 : 0;
+  empty_[open_ - 1] = false;
+  std::memcpy(buf, kBreak.data() + skip, spaces + 2 - skip);
+  char* p = buf + spaces + 2 - skip;
+  *p++ = '"';
+  std::memcpy(p, k.data(), k.size());
+  std::memcpy(p + k.size(), "\": ", 3);
+  return p + k.size() + 3;
+}
+
+JsonStream& JsonStream::member(std::string_view k, double x) {
+  char buf[kBreak.size() + 64 + kNumberChars];
+  char* p = member_prefix(buf, k);
+  if (!p) return key(k).number(x);
+  out_.append(buf, json_number(p, x));
+  return *this;
+}
+
+JsonStream& JsonStream::member(std::string_view k, long x) {
+  char buf[kBreak.size() + 64 + kNumberChars];
+  char* p = member_prefix(buf, k);
+  if (!p) return key(k).integer(x);
+  out_.append(buf, integer_text(p, x));
+  return *this;
+}
+
 JsonStream& JsonStream::number(double x) {
   element();
   char buf[kNumberChars];

@@ -27,9 +27,10 @@ class JsonStream {
   JsonStream& string(std::string_view s);
   JsonStream& value(const nlohmann::json& v);  // a small block (configuration echo): dumped, re-indented
 
-  // Shorthands for one member.
-  JsonStream& member(std::string_view k, double x) { return key(k).number(x); }
-  JsonStream& member(std::string_view k, long x) { return key(k).integer(x); }
+  // One member, "key": value: with the separator, in one append (the streamed results are
+  // mostly these).
+  JsonStream& member(std::string_view k, double x);
+  JsonStream& member(std::string_view k, long x);
   JsonStream& member(std::string_view k, bool b) { return key(k).boolean(b); }
   JsonStream& member(std::string_view k, const char* s) { return key(k).string(s); }
 
@@ -38,6 +39,8 @@ class JsonStream {
   JsonStream& close(char bracket);
   void element();  // separator and indentation before an array element or an object key
   void indent(int level);
+  // Writes separator, indentation and "k": into buf; nullptr when k or the depth is too large.
+  char* member_prefix(char* buf, std::string_view k);
 
   static constexpr int kMaxOpen = 32;  // results nest 4 deep; echoed blocks go through value()
 
