@@ -22,6 +22,25 @@ unsigned worker_count(unsigned threads, std::size_t n) {
   return unsigned(std::min<std::size_t>(threads, std::max<std::size_t>(n, 1)));
 }
 
+namespace {
+// threads − 1 helpers running worker; when one cannot be created (EAGAIN: out of threads or
+// address space) the others are stopped and joined, and the failure is an error, never terminate.
+template <class Worker>
+std::vector<std::thread> start_pool(unsigned helpers, Worker& worker, std::atomic<bool>& stop) {
+  std::vector<std::thread> pool;
+  pool.reserve(helpers);
+  try {
+    for (unsigned t = 0; t < helpers; ++t) pool.emplace_back(worker);
+  } catch (const std::system_error& e) {
+    stop = true;
+    for (auto& t : pool) t.join();
+    throw std::runtime_error("cannot start worker thread " + std::to_string(pool.size() + 2) + " of " +
+                             std::to_string(helpers + 1) + " (" + e.what() + "); use fewer --threads");
+  }
+  return pool;
+}
+}  // namespace
+
 // Indices are handed out in contiguous chunks from one shared counter (one atomic operation per
 // chunk, not per index: an exact collision is ~1 µs, so a contended cache line per index costs a
 // measurable share of it); chunks of n / (32 threads), at most 256, keep the load balanced.
@@ -55,16 +74,7 @@ void parallel_for(std::size_t n, unsigned threads, const std::function<void(std:
       }
     }
   };
-  std::vector<std::thread> pool;
-  pool.reserve(threads - 1);
-  try {
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
-  } catch (const std::system_error& e) {  // EAGAIN: out of threads or address space
-    stop = true;
-    for (auto& t : pool) t.join();
-    throw std::runtime_error("cannot start worker thread " + std::to_string(pool.size() + 2) + " of " +
-                             std::to_string(threads) + " (" + e.what() + "); use fewer --threads");
-  }
+  std::vector<std::thread> pool = start_pool(threads - 1, worker, stop);
   worker();
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);

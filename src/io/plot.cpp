@@ -64,6 +64,16 @@ void write_panel(std::ofstream& gp, const Plot& p, const fs::path& dir, std::siz
   }
   gp << "\nunset label\nunset arrow\n";
 }
+void write_script(const std::vector<Plot>& panels, const std::string& term, const std::string& output,
+                  const fs::path& dir, std::vector<CleanupEntry>& entries) {
+  std::ofstream gp = create(dir / "plot.gp", entries);
+  gp << term << "\nset output " << quoted(output) << "\nset grid\nset key outside right top\n";
+  if (panels.size() > 1) gp << "set multiplot layout " << panels.size() << ",1\n";
+  for (std::size_t i = 0; i < panels.size(); ++i) write_panel(gp, panels[i], dir, i, entries);
+  if (panels.size() > 1) gp << "unset multiplot\n";
+  gp << "unset output\n";
+  if (!gp.flush()) throw std::runtime_error("cannot write the gnuplot script in " + dir.string());
+}
 }  // namespace
 
 // Data and script go to a private directory (mkdtemp, mode 0700), never to a predictable name in
@@ -84,15 +94,7 @@ void render(const std::vector<Plot>& panels, const std::string& file) {
     fs::remove_all(dir.path, ec);
   };
   try {
-    {
-      std::ofstream gp = create(fs::path(dir.path) / "plot.gp", entries);
-      gp << term << "\nset output " << quoted(tmp.path) << "\nset grid\nset key outside right top\n";
-      if (panels.size() > 1) gp << "set multiplot layout " << panels.size() << ",1\n";
-      for (std::size_t i = 0; i < panels.size(); ++i) write_panel(gp, panels[i], dir.path, i, entries);
-      if (panels.size() > 1) gp << "unset multiplot\n";
-      gp << "unset output\n";
-      if (!gp.flush()) throw std::runtime_error("cannot write the gnuplot script in " + dir.path);
-    }
+    write_script(panels, term, tmp.path, dir.path, entries);
     entries.emplace_back((fs::path(dir.path) / "err.txt").string(), false);
     const std::string err = (fs::path(dir.path) / "err.txt").string();
     const int rc = std::system(("gnuplot " + quoted(dir.path + "/plot.gp") + " 2>" + quoted(err)).c_str());

@@ -131,4 +131,5 @@ TEST_CASE("threads above the cap are refused; a thread that cannot start is an e
   REQUIRE(::waitpid(child, &status, 0) == child);
   REQUIRE(WIFEXITED(status));  // std::terminate would be SIGABRT
   CHECK((WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 3));
+  if (WEXITSTATUS(status) == 3) WARN("RLIMIT_AS did not stop a thread here: the failure path was not exercised");
 }
