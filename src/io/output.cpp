@@ -125,7 +125,12 @@ void Output::flush() {
 
 void Output::commit() {
   flush();
-  if (!owns_fd_) return;  // stdout: closed by the process
+  if (memory_) return;
+  if (!owns_fd_) {  // stdout stays open; closing a duplicate reports a delayed error (NFS) all the same
+    const int dup = ::dup(fd_);
+    if (dup < 0 || ::close(dup) != 0) throw system_error("cannot write", name_);
+    return;
+  }
   if (!temp_.empty() && ::fchmod(fd_, file_mode()) != 0) throw system_error("cannot set the mode of", temp_);
   owns_fd_ = false;
   if (::close(fd_) != 0) throw system_error("cannot write", name_);  // delayed errors (NFS, quota)
