@@ -21,3 +21,6 @@ add_test(NAME cli/curve_plot COMMAND sh -c "${LUDINGCAL} curve ${PROJECT_SOURCE_
 add_test(NAME cli/output_failures COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_failures.sh ${LUDINGCAL} ${PROJECT_SOURCE_DIR}/cases)
 add_test(NAME cli/output_devices COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_devices.sh ${LUDINGCAL} ${PROJECT_SOURCE_DIR}/cases/curve-section5.json)
 set_tests_properties(cli/output_devices PROPERTIES SKIP_RETURN_CODE 77)
+# docs/parameters.md is generated from the parameter table; regenerate with
+# `build/ludingcal params > docs/parameters.md`.
+add_test(NAME cli/parameters_doc_matches_table COMMAND sh -c "${LUDINGCAL} params | diff - ${PROJECT_SOURCE_DIR}/docs/parameters.md")
