@@ -28,11 +28,19 @@ nlohmann::json sweep_head(const io::Case& c) {
 }
 }  // namespace
 
-nlohmann::json sweep_result(const io::Case& c, const engine::SweepOptions& so) {
+nlohmann::json sweep_result(const io::Case& c, const engine::SweepOptions& so, engine::SweepResult* out) {
   std::string text;
   io::Output memory = io::Output::in_memory(text);
-  io::stream_sweep({c.law, c.scene, c.sweep_velocities, c.solver, so}, sweep_head(c), false, memory);
+  engine::BlockSink keep;
+  if (out) {
+    out->velocities = c.sweep_velocities;
+    out->points.clear();
+    keep = [&](std::size_t, auto block) { out->points.insert(out->points.end(), block.begin(), block.end()); };
+  }
+  const engine::SweepSummary s =
+      io::stream_sweep({c.law, c.scene, c.sweep_velocities, c.solver, so}, sweep_head(c), false, memory, keep);
   memory.commit();
+  if (out) static_cast<engine::SweepSummary&>(*out) = s;
   return nlohmann::json::parse(text);
 }
 
@@ -66,9 +74,12 @@ int run_sweep(const SweepOptions& o) {
     };
     // Streamed into the output as computed; a file appears (rename) only after the plot.
     io::Output out = open_output(o.out);
-    std::vector<double> e;
-    const engine::SweepSummary s = io::stream_sweep({c.law, c.scene, c.sweep_velocities, c.solver, so}, sweep_head(c),
-                                                    o.out.csv, out, o.out.plot.empty() ? nullptr : &e);
+    std::vector<double> e;  // e(v) for the plot
+    engine::BlockSink keep;
+    if (!o.out.plot.empty())
+      keep = [&](std::size_t, auto block) { for (const auto& r : block) e.push_back(r.restitution); };
+    const engine::SweepSummary s =
+        io::stream_sweep({c.law, c.scene, c.sweep_velocities, c.solver, so}, sweep_head(c), o.out.csv, out, keep);
     if (!o.out.plot.empty()) plot_sweep(c.sweep_velocities, e, s.sticking_windows, o.out.plot);
     out.commit();
   });

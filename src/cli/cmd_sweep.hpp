@@ -19,7 +19,8 @@ struct SweepOptions {
 
 CLI::App* setup_sweep(CLI::App& app, SweepOptions& o);
 int run_sweep(const SweepOptions& o);
-// The JSON result, read back from the streamed text (used by `check`).
-nlohmann::json sweep_result(const io::Case& c, const engine::SweepOptions& so);
+// The JSON result, read back from the streamed text (used by `check` and the Python module);
+// `out`, when given, also receives every point.
+nlohmann::json sweep_result(const io::Case& c, const engine::SweepOptions& so, engine::SweepResult* out = nullptr);
 
 }  // namespace luding::cli

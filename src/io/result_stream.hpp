@@ -27,10 +27,11 @@ struct SweepRequest {
 };
 
 // Runs the sweep block by block and streams it: JSON (`head` holds the members that come before
-// "points": configuration, derived, ludingcal, notes) or CSV. `restitution`, when given, receives
-// e(v) per point (a plot needs it). Memory: one block of results and one byte per point.
+// "points": configuration, derived, ludingcal, notes) or CSV. `also`, when set, sees every block
+// after it is written (a plot keeps e(v), the Python module the points). Memory: one block of
+// results and one byte per point, plus what `also` keeps.
 engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& head, bool csv, Output& out,
-                                  std::vector<double>* restitution = nullptr);
+                                  const engine::BlockSink& also = {});
 
 // A curve: JSON (head + "points" when dense + "vertices") or CSV (dense points, else vertices).
 void stream_curve(const engine::Curve& c, const nlohmann::json& head, bool csv, Output& out);

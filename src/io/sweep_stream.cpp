@@ -56,7 +56,7 @@ void write_vertices(std::string& text, const char* name, const std::vector<engin
 }  // namespace
 
 engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& head, bool csv, Output& out,
-                                  std::vector<double>* restitution) {
+                                  const engine::BlockSink& also) {
   std::string text;
   if (csv) text = kSweepCsvHeader;
   else write_head(text, head), text += ",\n  \"points\": [";
@@ -81,8 +81,7 @@ engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& h
       }
     });
     for (const auto& t : slices) out.write(t);
-    if (restitution)
-      for (const auto& r : block) restitution->push_back(r.restitution);
+    if (also) also(first, block);
   };
   const engine::SweepSummary s = engine::sweep_blocks(q.law, q.scene, q.velocities, q.solver, q.options, on_block);
   if (!csv) {
