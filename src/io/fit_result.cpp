@@ -125,7 +125,7 @@ json optimizer_json(const fit::FitResult& r, long max_evaluations, unsigned seed
     stages.push_back({{"role", st.role}, {"algorithm", st.algorithm}, {"origin", st.origin},
                       {"evaluations", st.evaluations}, {"status", st.status}, {"objective", st.objective}});
   for (const auto& m : s.minima) minima.push_back({{"origin", m.origin}, {"objective", m.objective}});
-  return {{"algorithm", s.algorithm}, {"status", s.status}, {"converged", s.converged},
+  return {{"algorithm", s.algorithm}, {"status", s.status}, {"converged", s.converged}, {"agreed", s.agreed},
           {"evaluations", s.evaluations}, {"max_evaluations", max_evaluations}, {"seed", seed},
           {"seconds", s.seconds}, {"stages", stages}, {"local_minima", minima}};
 }

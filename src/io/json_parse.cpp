@@ -5,6 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <set>
+#include <tuple>
 #include <vector>
 
 #include "error.hpp"
@@ -97,16 +98,21 @@ json read_json_bounded(const std::string& file) {
 }
 
 void check_depth(const json& value, const std::string& path) {
-  // Iterative walk (an explicit stack), so the check itself cannot overflow the call stack.
-  std::vector<std::pair<const json*, int>> todo{{&value, 1}};
+  // Iterative walk (an explicit stack), so the check itself cannot overflow the call stack. The
+  // path named is the first container too deep, as parse_json names it for a file.
+  const std::string root = path == "(top level)" ? std::string() : path;
+  std::vector<std::tuple<const json*, int, std::string>> todo{{&value, 1, root}};
   while (!todo.empty()) {
-    const auto [v, depth] = todo.back();
+    auto [v, depth, at] = std::move(todo.back());
     todo.pop_back();
     if (!v->is_structured()) continue;
     if (depth > limits::kMaxDepth)
-      throw InputError(path, "nesting deeper than " + std::to_string(limits::kMaxDepth) +
-                                 " levels (docs/cli.md \"Limits\")");
-    for (const auto& child : *v) todo.emplace_back(&child, depth + 1);
+      throw InputError(at.empty() ? path : at, "nesting deeper than " + std::to_string(limits::kMaxDepth) +
+                                                   " levels (docs/cli.md \"Limits\")");
+    if (v->is_object())
+      for (auto it = v->begin(); it != v->end(); ++it) todo.emplace_back(&it.value(), depth + 1, join_path(at, it.key()));
+    else
+      for (std::size_t i = 0; i < v->size(); ++i) todo.emplace_back(&(*v)[i], depth + 1, join_path(at, i));
   }
 }
 
