@@ -98,7 +98,7 @@ double Shape::i1_taylor(double t) const {
 }
 
 // y = e^{−ηt} [A C(t) + B S(t)], A = y(0), B = y'(0) + η y(0), C = cos | cosh, S = sin/r | sinh/r.
-Zero Shape::next_zero(double y0, double dy0) const {
+Zero Shape::next_zero(double y0, double dy0, double slow) const {
   Zero z;
   const double A = y0, B = dy0 + eta_ * y0;
   if (trig_) {
@@ -123,7 +123,7 @@ Zero Shape::next_zero(double y0, double dy0) const {
   }
   if (A == 0.0 || B == 0.0) return z;  // only the zero at t = 0, or none (cosh > 0)
   const double tau0 = -A / B;          // tanh(rt)/r = −A/B
-  const double w = (B + A * r_) / B;   // 1 − tanh(rt)
+  const double w = (std::isnan(slow) ? B + A * r_ : slow) / B;  // 1 − tanh(rt)
   if (!(tau0 > 0.0) || !(w > 0.0)) return z;
   const double zz = r_ * tau0;
   z.t = zz < 0.5 ? (zz == 0.0 ? tau0 : tau0 * std::atanh(zz) / zz)

@@ -40,7 +40,11 @@ class Shape {
   Shape(double eta, double w2);
   Basis at(double t) const;
   Basis at(const Zero& z) const;  // at z.t, from z.cos_rt, z.sin_rt when known
-  Zero next_zero(double y0, double dy0) const;  // of the homogeneous y with y(0), y'(0)
+  // Of the homogeneous y with y(0), y'(0). Exponential shape: `slow` is y'(0) + (η + r) y(0),
+  // 2r times the amplitude of the slow mode e^{λ+ t}, when the caller has it without
+  // cancellation (NaN: formed here from y0, dy0).
+  Zero next_zero(double y0, double dy0, double slow = NAN) const;
+  double lambda_plus() const { return lp_; }  // λ+ = r − η (exponential shape)
   double eta() const { return eta_; }
   double w2() const { return w2_; }
   double r() const { return r_; }
@@ -72,7 +76,12 @@ class Motion {
   // x''' and x'''' at a state with x'' = a (resp. x''' = j): the ODE differentiated.
   double jerk(const Phase& s, double a) const { return -2.0 * o_.eta * a - o_.w2 * s.v; }
   double snap(double a, double j) const { return -2.0 * o_.eta * j - o_.w2 * a; }
-  Zero next_turning() const { return shape_.next_zero(v0_, a0_); }
+  // x' = v0 y1' + f y1; its slow amplitude a0 + (η + r) v0 is f + λ+ v0 (λ+ = r − η), formed
+  // without the cancellation of −2η v0 against (η + r) v0: in the damped dent (w2 = 0, λ+ = 0)
+  // it is f itself, which a tiny f0 (below the rounding of η v0) would otherwise lose.
+  Zero next_turning() const {
+    return shape_.next_zero(v0_, a0_, f_ + shape_.lambda_plus() * v0_);
+  }
   Zero next_zero(double y0, double dy0) const { return shape_.next_zero(y0, dy0); }
   // Sign of x' on the first monotone piece (0 when the point rests).
   int direction() const;

@@ -5,6 +5,7 @@
 #include "engine/collide.hpp"
 #include "engine/pull_off.hpp"
 #include "error.hpp"
+#include "fit/damping.hpp"
 #include "fit/parameters.hpp"
 #include "fit/synth.hpp"
 #include "json_read.hpp"

@@ -111,6 +111,20 @@ TEST_CASE("turning points in closed form", "[oscillator]") {
   CHECK(std::isinf(Motion({0.0, 0.0, 0.0}, 0.3, -1.0).next_turning().t));
 }
 
+// Damped dent (w2 = 0) with a pull-off f below the rounding of η v0 (fit study, seeds 44 and
+// 106: f0 = −2^−59 N, η v0 ≈ −0.3): x' = f/(2η) + (v0 − f/(2η)) e^{−2ηt} turns at
+// t = log1p(−2η v0/f)/(2η). The slow amplitude a0 + 2η v0 = f was formed as (f − η v0) + η v0,
+// which rounds to 0: no turn, and collide threw "unbounded motion on branch free".
+TEST_CASE("turning point of the damped dent with a tiny pull-off", "[oscillator]") {
+  for (double f : {6.6e-18, 1e-12, 0.3}) {
+    const double eta = 0.31, v0 = -0.4;
+    INFO("f = " << f);
+    const Zero z = Motion({0.0, eta, f}, 0.05, v0).next_turning();
+    CHECK_THAT(z.t, WithinRel(std::log1p(-2.0 * eta * v0 / f) / (2.0 * eta), 1e-14));
+    CHECK(z.direction == +1);
+  }
+}
+
 TEST_CASE("a turning point at t = 0 is not the next one", "[oscillator]") {
   // From rest on an undamped line the next turn is half a period later, not at 0.
   const Zero z = Motion({4.0, 0.0, 2.0}, 1.0, 0.0).next_turning();

@@ -66,3 +66,37 @@ TEST_CASE("degenerate line with adhesion (delta_min = 0 to round-off)", "[collid
 TEST_CASE("capture decided before the compression peak: max_overlap", "[collide]") {
   require_agree(point(5.0, 1e3, 1.0, 30.0, 0.5, false));
 }
+
+// Fit study (tools/bench/fit_study.py, seeds 44 and 106): the optimizer evaluated the truth's
+// kc = 0 line with f0 = −2^−59 N (below the CLI's eps limit on |f0| / (v √(m* k1)), which fit
+// trial points do not pass through) at the 3 m/s restitution target, damped (e = 0.359, eq. 10).
+// After the line reaches δ0 the pair moves out through the dent, where x' = v∞ + (v0 − v∞)
+// e^{−2ηt} (v∞ = f/(2η) > 0) turns back in. Shape::next_zero formed the slow amplitude
+// a0 + 2η v0 = f as (f − η v0) + η v0, which rounded to 0 (f ≪ ulp(η v0)): no turn, and the
+// exact solver threw "unbounded motion on branch free crosses no guard". rk8pd is the
+// independent route (engine default tolerances); both must agree to 1e-8.
+TEST_CASE("damped dent with a tiny pull-off turns back (fit study seeds 44, 106)", "[collide]") {
+  model::LawParams p;
+  p.k1 = 1835.0083552202966;
+  p.kp = 6914.4653073047675;
+  p.phi_f = 0.087554695196802951;
+  p.f0 = -0x1p-59;
+  p.a12 = 1e-3;
+  model::Scene s;
+  s.pair = {0.5 * sphere_mass(1e-3), 0.5e-3};  // two glass beads R = 1 mm: m*, R*
+  p.gamma_n = 0.054376595381520149;  // e = 0.35888 by eq. (10), as the fit evaluated it
+  s.approach_speed = 3.0;
+  const Run ex = run_limited(p, s, "exact"), gs = run_limited(p, s, "rk8pd");
+  INFO("exact: " << (ex.ok ? "ok" : ex.error) << "; rk8pd: " << (gs.ok ? "ok" : gs.error));
+  REQUIRE(ex.ok);
+  REQUIRE(gs.ok);
+  const Diff d = compare(p, gs.r, ex.r);
+  INFO("stuck " << ex.r.stuck << " / " << gs.r.stuck << "; rest " << ex.r.rest_overlap << " / "
+                 << gs.r.rest_overlap << " m");
+  CHECK(d.same_outcome);
+  CHECK(d.e2 <= 1e-8);
+  CHECK(d.max_overlap <= 1e-8);
+  CHECK(d.contact_time <= 1e-8);
+  CHECK(d.energy <= 1e-8);
+  CHECK(rel(gs.r.rest_overlap, ex.r.rest_overlap) <= 1e-8);  // captured: rests at δ0 − f0/k2
+}
