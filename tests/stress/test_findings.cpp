@@ -75,7 +75,7 @@ TEST_CASE("capture decided before the compression peak: max_overlap", "[collide]
 // a0 + 2η v0 = f as (f − η v0) + η v0, which rounded to 0 (f ≪ ulp(η v0)): no turn, and the
 // exact solver threw "unbounded motion on branch free crosses no guard". rk8pd is the
 // independent route (engine default tolerances); both must agree to 1e-8.
-TEST_CASE("damped dent with a tiny pull-off turns back (fit study seeds 44, 106)", "[collide]") {
+TEST_CASE("damped dent with a tiny pull-off turns back (fit study seeds 44 and 106)", "[collide]") {
   model::LawParams p;
   p.k1 = 1835.0083552202966;
   p.kp = 6914.4653073047675;
