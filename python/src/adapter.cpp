@@ -10,6 +10,7 @@
 #include "cli/cmd_sweep.hpp"
 #include "cli/cmd_synth.hpp"
 #include "cli/common.hpp"
+#include "cli/dem_hooks.hpp"
 #include "engine/sweep.hpp"
 #include "engine/collide.hpp"
 #include "io/case.hpp"
@@ -41,6 +42,7 @@ json curve(const json& c, int points, engine::Curve* out) {
 json collide(const json& c, const SolverKeywords& k, bool trajectory, model::CollisionResult* out) {
   io::Case cs = read_case(c, io::Needs{.mass = true, .impact = true}, k);
   cs.solver.record_trajectory = trajectory;
+  if (cs.dem.on) return cli::dem_collide_result(cs);  // the replay, as `ludingcal collide` (docs/dialects.md)
   return cli::collide_result(cs, out);
 }
 
@@ -50,6 +52,7 @@ json sweep(const json& c, const SolverKeywords& k, unsigned threads, bool events
   so.threads = threads;
   so.keep_events = events;
   if (poll) so.progress = [&](std::size_t, std::size_t) { poll(); };  // after each block of points
+  if (cs.dem.on) return json::parse(cli::dem_sweep_text(cs, cli::OutputOptions{}));  // as `ludingcal sweep`
   return cli::sweep_result(cs, so);
 }
 
@@ -67,7 +70,7 @@ json fit(const json& target, const FitKeywords& k, const Poll& poll) {
   fit::FitOptions fo = cli::fit_options(t.optimizer);
   if (poll) fo.optimizer.progress = [&](const fit::Progress&) { poll(); };
   const fit::FitResult r = fit::fit(cli::build_problem(t), fo);
-  return cli::fit_json(t, r, fo.optimizer.max_evaluations, fo.optimizer.seed);
+  return cli::fit_json(t, r, r.optimizer.max_evaluations, fo.optimizer.seed);  // the budget used, as the CLI
 }
 
 json synth(const json& spec, const std::optional<bool>& noise, const std::optional<unsigned long long>& seed) {

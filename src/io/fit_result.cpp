@@ -39,7 +39,10 @@ json parameters_json(const model::LawParams& p, double m_eff) {
 
 json manual_json(const std::vector<fit::ManualValue>& m, const model::LawParams& p, double m_eff) {
   json j = json::object();
-  for (const auto& v : m) j[v.param.spec().name] = v.param == fit::Param::e ? restitution_of(p, m_eff) : json(v.value);
+  // One damping form in the manual's names: coefficientRestitution (γ_n has no manual-page name).
+  for (const auto& v : m)
+    if (v.param != fit::Param::gamma_n)
+      j[v.param.spec().name] = v.param == fit::Param::e ? restitution_of(p, m_eff) : json(v.value);
   return j;
 }
 
@@ -66,7 +69,8 @@ json bounds_json(const fit::FitResult& r) {
 
 json manual_std_json(const std::vector<fit::ManualValue>& m) {
   json j = json::object();
-  for (const auto& v : m) j[v.param.spec().name] = number_or_null(v.std);
+  for (const auto& v : m)
+    if (v.param != fit::Param::gamma_n) j[v.param.spec().name] = number_or_null(v.std);
   return j;
 }
 

@@ -19,13 +19,13 @@ using nlohmann::json;
 namespace {
 
 // The true value of every fittable parameter, by symbol (the table's Free::yes rows).
-// e follows γ_n by eq. (10) (fit/damping.hpp); without the masses it is left out.
+// The fittable law parameters; damping (γ_n and its e, eq. 10) only for a damped truth with masses.
 json truth_of(const model::LawParams& law, double m_eff) {
   json t = json::object();
-  for (fit::Param q : fit::fittable()) {
-    if (q != fit::Param::e) t[fit::param_symbol(q)] = fit::get(law, q);
-    else if (std::isfinite(m_eff)) t["e"] = fit::restitution_from_gamma(law.gamma_n, m_eff, law.k1);
-  }
+  for (fit::Param q : fit::fittable())
+    if (q != fit::Param::e && q != fit::Param::gamma_n) t[fit::param_symbol(q)] = fit::get(law, q);
+  if (law.gamma_n > 0.0 && std::isfinite(m_eff))
+    t.update(json{{"gamma_n", law.gamma_n}, {"e", fit::restitution_from_gamma(law.gamma_n, m_eff, law.k1)}});
   return t;
 }
 

@@ -97,8 +97,9 @@ TEST_CASE("the noisy example: truth within the reported 2 sigma, result fields o
   const fit::FitResult r = fit::fit(cli::build_problem(t), cli::fit_options(t.optimizer));
   const json j = cli::fit_json(t, r, 4000, 1);
   // The configuration echoes the fitted case, not the placeholders the fit started from.
+  // (e is not a law field: the echo carries gamma_n, from which eq. (10) gives e.)
   for (const auto& [symbol, value] : j.at("parameters").items())
-    CHECK(j.at("configuration").at("contact").at(symbol) == value);
+    if (symbol != "e") CHECK(j.at("configuration").at("contact").at(symbol) == value);
   for (const char* k : {"parameters", "manual", "converged", "objective", "evaluations", "residuals", "uncertainty",
                         "warnings", "derived", "optimizer", "method", "truth"})
     CHECK(j.contains(k));

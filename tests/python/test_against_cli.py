@@ -87,7 +87,8 @@ def test_dense_curve_points_are_the_cli_points(cli, lc):
 
 
 def csv_rows(text):
-    return list(csv.DictReader(io.StringIO(text)))
+    # CSV headers carry units ("velocity [m/s]"): the column name is the part before them.
+    return [{k.split(" [")[0]: v for k, v in row.items()} for row in csv.DictReader(io.StringIO(text))]
 
 
 def test_sweep_columns_are_the_cli_csv(cli, lc):
@@ -96,7 +97,7 @@ def test_sweep_columns_are_the_cli_csv(cli, lc):
     arrays = got["arrays"]
     assert len(rows) == len(got["points"]) == arrays["velocity"].size
     for field in ("velocity", "restitution", "max_overlap", "max_force", "residual_overlap", "exit_velocity"):
-        assert arrays[field].tolist() == [float(r[field]) for r in rows], field
+        assert arrays[field].tolist() == [float(r[field]) if r[field] != "" else math.nan for r in rows], field
     assert arrays["stuck"].tolist() == [r["stuck"] == "1" for r in rows]
     # contact_time: NaN in the column where the document has null (stuck points)
     for t, p in zip(arrays["contact_time"], got["points"]):

@@ -54,7 +54,7 @@ def check(cli, function, command, path):
     if doc is not None:  # the same document as a dict: the same message, without " (in FILE)"
         with pytest.raises(ValueError) as by_dict:
             function(doc)
-        assert str(by_dict.value) == expected.replace(f" (in {path})", "")
+        assert str(by_dict.value) == expected.replace(f" (in {path})", "").replace(f" in {path}", "")
 
 
 @pytest.mark.parametrize("path", corpus(CURVE_CORPUS), ids=lambda p: p.name)

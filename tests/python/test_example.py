@@ -31,7 +31,10 @@ def test_example_fit_recovers_the_truth(lc):
     assert (ex.K1, ex.PHI_F) == (truth["k1"], truth["phi_f"])  # the fixed parameters are the truth
     target = ex.target_document(*ex.read_measurements(EXAMPLE.parent / "restitution.csv"))
     with warnings.catch_warnings():
-        warnings.simplefilter("error", lc.FitWarning)  # a well-posed fit: no warning
+        warnings.simplefilter("error", lc.FitWarning)  # a well-posed fit: no warning but one:
+        # the example's truth (k1 = 1000 N/m on 1 mm beads) is soft enough for the physical-sanity
+        # warning on overlap / R* (docs/fit.md "Sanity"); it says so, it does not hide the fit.
+        warnings.filterwarnings("ignore", message="implausible overlap", category=lc.FitWarning)
         result = lc.fit(target)
     assert result["converged"]
     for name in ("kp", "kc"):
