@@ -5,12 +5,14 @@
 #include <algorithm>
 
 #include "number_format.hpp"
+#include "results.hpp"
 
 namespace luding::io {
 
 namespace {
-void write_energy(JsonStream& js, const model::Energy& e) {
+void write_energy(JsonStream& js, const model::Energy& e, const std::string& method) {
   js.key("energy").begin_object().member("friction", e.friction).member("impact", e.impact).member("left", e.left);
+  if (method == "verlet") js.member("note", kVerletEnergyNote);
   js.member("plastic", e.plastic).member("rebound", e.rebound).member("viscous", e.viscous).end_object();
 }
 
@@ -34,7 +36,7 @@ void write_collision(JsonStream& js, const model::CollisionResult& r, bool with_
     js.end_object();
   }
   js.member("contact_time", r.contact_time);
-  write_energy(js, r.energy);
+  write_energy(js, r.energy, r.solver.method);
   if (with_events) write_events(js, r.events);
   js.member("exit_velocity", r.exit_velocity).member("max_force", r.max_force).member("max_overlap", r.max_overlap);
   js.member("residual_overlap", r.residual_overlap).member("restitution", r.restitution);

@@ -20,8 +20,9 @@ def long_sweep(count):
     return case, {"method": "rk8pd", "rel_tol": 1e-12}
 
 
-def test_another_thread_runs_while_a_sweep_computes(lc):
-    case, solver = long_sweep(8000)
+def sweep_beside_a_ticking_thread(lc, count):
+    """Runs the sweep in a worker while this thread sleeps 5 ms at a time; (span, wake-up times)."""
+    case, solver = long_sweep(count)
     span = {}
 
     def run():
@@ -36,7 +37,17 @@ def test_another_thread_runs_while_a_sweep_computes(lc):
         time.sleep(0.005)  # needs the GIL to wake up
         ticks.append(time.monotonic())
     worker.join()
-    duration = span["end"] - span["start"]
+    return span, ticks
+
+
+def test_another_thread_runs_while_a_sweep_computes(lc):
+    # The sweep must last long enough to show anything: its length grows until it takes > 0.4 s
+    # (an idle machine computes 8000 points in ~0.35 s, a loaded one takes seconds).
+    for count in (8000, 32000, 128000):
+        span, ticks = sweep_beside_a_ticking_thread(lc, count)
+        duration = span["end"] - span["start"]
+        if duration > 0.4:
+            break
     assert duration > 0.4, "the sweep is too short to show anything; raise its count"
     # Holding the GIL, the C++ computation would leave this thread no wake-up at all until it
     # returns (Python hands the GIL over only while running bytecode, i.e. during the short
