@@ -9,4 +9,8 @@ build/ludingcal curve cases/curve-section5.json --plot out/hysteresis.png -o out
 build/ludingcal collide cases/collide-adhesive.json --plot out/collision.png -o out/collide.json
 build/ludingcal sweep cases/sweep-sticking.json --plot out/sweep.png -o out/sweep.json
 build/ludingcal fit cases/fit-noisy.json --plot out/fit.png -o out/fit.json
-echo "wrote out/{curve,collide,sweep,fit}.json and out/{hysteresis,collision,sweep,fit}.png" >&2
+# The fitted parameters as LIGGGHTS input lines, and a LIGGGHTS replay at its time step
+# against the exact continuum answer (docs/dialects.md).
+build/ludingcal export out/fit.json --to liggghts-luding -o out/fit.liggghts
+build/ludingcal collide cases/collide-dem-liggghts.json -o out/collide-dem.json
+echo "wrote out/{curve,collide,sweep,fit,collide-dem}.json, out/fit.liggghts and out/{hysteresis,collision,sweep,fit}.png" >&2
