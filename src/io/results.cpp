@@ -64,7 +64,7 @@ json collision_json(const model::CollisionResult& r, bool with_events) {
                      {"left", r.energy.left}}},
          {"solver", {{"method", r.solver.method}, {"steps", r.solver.steps},
                      {"rhs_evaluations", r.solver.rhs_evaluations}, {"events", r.solver.events}}}};
-  if (r.solver.method == "verlet") j["energy"]["note"] = kVerletEnergyNote;
+  if (std::string_view(r.solver.method) == "verlet") j["energy"]["note"] = kVerletEnergyNote;
   if (std::isfinite(r.spin_out_i)) j["spin_out"] = {number_or_null(r.spin_out_i), number_or_null(r.spin_out_j)};
   if (r.stuck) {
     j["capture"] = r.orbit ? json{{"kind", "orbit"}, {"overlap_low", r.orbit_low}, {"overlap_high", r.orbit_high}}

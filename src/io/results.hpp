@@ -2,6 +2,7 @@
 // Results → JSON / CSV (docs/cli.md). NaN is written as null in JSON, as an empty cell in CSV.
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 #include "engine/curve.hpp"
 #include "engine/sweep.hpp"
