@@ -29,6 +29,25 @@ Force contact_force(const Params& p, const State& s, double delta, double delta_
   return {};
 }
 
+double plastic_overlap(const Params& p, const State& s) {
+  if (!s.active) return 0.0;
+  const double ds = delta_star(p), h = s.delta_max;
+  const double ramp = h >= ds ? p.kp : p.k1 + (p.kp - p.k1) * h / ds;
+  switch (p.code) {
+    case Code::yade: return s.delta_null;  // LudingPM.cpp: f = k2 (δ − DeltNull)
+    case Code::mercurydpm: {  // uncapped ramp (a reset may put δmax above δ*), δ0 = (k2 − k1)/k2 δmax
+      const double k2 = p.k1 + (p.kp - p.k1) * h / ds;
+      return (k2 - p.k1) / k2 * h;
+    }
+    case Code::liggghts_luding:
+    case Code::liggghts_hysteresis:
+    case Code::aspherix:  // kp (δ − δ*) + k1 δ* above δ*, else k2 (δ − h) + k1 h
+      return h >= ds ? ds - p.k1 * ds / p.kp : h - p.k1 * h / ramp;
+    default:  // 3.0.4 and Woo: (1 − k1/k2) δmax
+      return (1.0 - p.k1 / ramp) * h;
+  }
+}
+
 namespace detail {
 
 model::Branch line_branch(double delta, double delta_max, double ds, bool peak) {

@@ -64,4 +64,9 @@ double delta_star(const Params& p);
 // approaching), the velocity that code's dashpot sees.
 Force contact_force(const Params& p, const State& s, double delta, double delta_dot);
 
+// δ0 of the code's un/reloading line for history s: the overlap at which its hysteretic force
+// would be zero (the dent, model.md eq. 3, as each code forms the line; Yade's DeltNull).
+// 0 for a history without contact.
+double plastic_overlap(const Params& p, const State& s);
+
 }  // namespace luding::dem

@@ -30,7 +30,11 @@ struct ReplayResult {
   double contact_time = 0.0;  // steps with an active contact × dt [s]
   double max_overlap = 0.0, max_force = 0.0;
   double exit_velocity = 0.0;  // relative separation speed [m/s]
-  double residual_overlap = 0.0;  // δmax-based dent at exit: not tracked by the codes, 0
+  // δ0 of the code's un/reloading line (plastic_overlap) for the history the code holds after
+  // the last compression step (the last routine call at a larger overlap than the call before):
+  // the dent of the last compression peak, as collide's residual_overlap; a later adhesive
+  // reset of δmax (which moves the line to the separating bodies) is not counted.
+  double residual_overlap = 0.0;
   long steps = 0;
   Kinematics end;
 };

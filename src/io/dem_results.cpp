@@ -20,9 +20,9 @@ json replay_fields(const dem::PhaseSummary& ps, const dem::ReplaySetup& s) {
           {"contact_time", r.stuck ? json() : json(r.contact_time)},
           {"max_overlap", r.max_overlap},
           {"max_force", r.max_force},
-          {"residual_overlap", json()},  // the codes keep δmax, not a dent: not reported
+          {"residual_overlap", r.residual_overlap},  // δ0 of the code's line at separation (replay.hpp)
           {"exit_velocity", e * s.v0},  // consistent with the (phase-averaged) restitution
-          {"restitution_tangential", json()},
+          {"restitution_tangential", json()},  // head-on: undefined, null as in collide's head-on result
           {"energy", {{"impact", 0.5 * m * s.v0 * s.v0}, {"rebound", 0.5 * m * r.exit_velocity * r.exit_velocity}}},
           {"solver", {{"method", std::string("dem:") + dem::code_name(s.law.code)}, {"steps", r.steps},
                       {"rhs_evaluations", r.steps}, {"events", 0}}}};
