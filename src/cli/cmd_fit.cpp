@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "dem_hooks.hpp"
+#include "io/dem_fit.hpp"
 #include "io/fit_plot.hpp"
 #include "io/plot.hpp"
 
@@ -55,7 +56,6 @@ int run_fit(const FitCommandOptions& o) {
   return guarded([&] {
     check_output_options(o.out);
     io::Target t = io::load_target(o.target_file);
-    refuse_dem_fit(t.c);  // issue 10 item 4 (dt-aware fit) is not implemented: refused, not ignored
     apply(o.solver, t.c);
     if (o.algorithm) t.optimizer.algorithm = *o.algorithm;
     if (o.max_evaluations) t.optimizer.max_evaluations = *o.max_evaluations;
@@ -68,6 +68,7 @@ int run_fit(const FitCommandOptions& o) {
     const fit::FitResult r = fit::fit(problem, fo);
     if (!o.out.quiet) report(r);
     nlohmann::json j = io::fit_json(t, r, r.optimizer.max_evaluations, fo.optimizer.seed);
+    for (const auto& w : io::add_dem_fit(t, r, j)) if (!o.out.quiet) std::cerr << "fit: warning: " << w << "\n";
     if (o.export_code) j["export"] = fitted_export(t.c, r.law, *o.export_code);
     if (!o.out.plot.empty()) {
       if (io::gnuplot_available()) io::plot_fit(t, r, o.out.plot);

@@ -42,12 +42,6 @@ std::string dem_sweep_text(const io::Case& c, const OutputOptions& o) {
 
 void add_dem_curve(const io::Case& c, nlohmann::json& j) { j.update(io::dem_curve_json(c)); }
 
-void refuse_dem_fit(const io::Case& c) {
-  if (c.dem.on)
-    throw io::InputError("case.dem", "a fit through the DEM replay (dt-aware fit) is not implemented yet; remove case.dem, "
-                                     "fit the continuum law, and replay the result with `collide` + dem (docs/dialects.md)");
-}
-
 void add_export_option(CLI::App& cmd, std::optional<std::string>& code) {
   cmd.add_option("--export", code, "Add \"export\": {code, text}: the fitted parameters as input for that DEM code")
       ->check(CLI::IsMember(dem::export_targets()));

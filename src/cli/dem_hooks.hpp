@@ -16,8 +16,6 @@ nlohmann::json dem_collide_result(const io::Case& c);
 std::string dem_sweep_text(const io::Case& c, const OutputOptions& o);
 // Adds "points" and "dem" to a curve result (the continuum curve stays as it is).
 void add_dem_curve(const io::Case& c, nlohmann::json& j);
-// A TARGET whose case has `dem`: the dt-aware fit is not implemented, so it is refused (exit 2).
-void refuse_dem_fit(const io::Case& c);
 // `fit --export CODE`: {"code", "text"} for the case with the fitted law.
 void add_export_option(CLI::App& cmd, std::optional<std::string>& code);
 nlohmann::json fitted_export(const io::Case& c, const model::LawParams& fitted, const std::string& code);

@@ -14,8 +14,6 @@ const char* code_name(Code c) { return code_names()[static_cast<std::size_t>(c)]
 
 bool velocity_verlet(Code c) { return c != Code::yade && c != Code::woo; }
 
-double delta_star(const Params& p) { return p.kp / (p.kp - p.k1) * p.phi_f * p.a12; }
-
 Force contact_force(const Params& p, const State& s, double delta, double delta_dot) {
   switch (p.code) {
     case Code::mercurydpm: return detail::mercury(p, s, delta, delta_dot);
@@ -48,16 +46,4 @@ double plastic_overlap(const Params& p, const State& s) {
   }
 }
 
-namespace detail {
-
-model::Branch line_branch(double delta, double delta_max, double ds, bool peak) {
-  if (delta_max >= ds && delta > ds) return model::Branch::plastic_limit;
-  return peak ? model::Branch::loading : model::Branch::unloading;
-}
-
-model::Branch adhesive_branch(const Params& p) {
-  return p.kc > 0.0 ? model::Branch::adhesive : model::Branch::free;
-}
-
-}  // namespace detail
 }  // namespace luding::dem

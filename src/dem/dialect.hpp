@@ -58,7 +58,7 @@ struct Force {
 };
 
 // δ* as the code forms it: kp/(kp − k1) φf a12 (0 for a Yade wall).
-double delta_star(const Params& p);
+inline double delta_star(const Params& p) { return p.kp / (p.kp - p.k1) * p.phi_f * p.a12; }
 
 // One call of the code's normal force routine at overlap δ and normal rate δ' = −v_n (> 0
 // approaching), the velocity that code's dashpot sees.

@@ -1,6 +1,7 @@
 #include "fit_problem.hpp"
 
 #include "fit/targets.hpp"
+#include "io/dem_fit.hpp"
 
 namespace luding::io {
 
@@ -49,6 +50,7 @@ fit::Problem build_problem(const Target& t) {
   p.derive = fit::derive_fixed({t.kp_ratio, t.kc_ratio, t.restitution_coefficient}, pair, fitted);
   p.m_eff = pair.m_eff;
   set_material(t, p);
+  use_dem_forward_model(t, p);  // case.dem: the replay at the user's dt (docs/fit.md "dt-aware fit")
   return p;
 }
 

@@ -4,6 +4,8 @@
 
 #include "engine/collide.hpp"
 #include "engine/pull_off.hpp"
+#include "fit/dem_targets.hpp"
+#include "io/dem.hpp"
 #include "error.hpp"
 #include "fit/damping.hpp"
 #include "fit/parameters.hpp"
@@ -72,7 +74,7 @@ struct Generator {
     reject_unknown_keys(o, path, {"velocities", "sigma"});
     const Sigma sg = parse_sigma(o, path, false);
     for (double v : positive_list(o, "velocities", path)) {
-      const model::CollisionResult r = collide(v);
+      const model::CollisionResult r = c.dem.on ? dem_collide(v) : collide(v);
       const double value = fit::synthetic_value(r.restitution, sg.absolute, noise, r.stuck, normals);
       targets["restitution"].push_back({{"velocity", v}, {"value", value}, {"sigma", sg.absolute}});
     }
@@ -86,14 +88,23 @@ struct Generator {
       for (std::size_t i = 0; i < loads.size(); ++i) {
         engine::Preload load;
         (force ? load.force : load.overlap) = loads[i];
-        const double exact = engine::pull_off(c.law, load);
+        const double exact = c.dem.on ? fit::dem_pull_off(dem_params(c), load) : engine::pull_off(c.law, load);
         const double s = sg.at(exact, join_path(join_path(path, key), i));
         targets["pull_off"].push_back({{force ? "preload_force" : "preload_overlap", loads[i]},
                                        {"value", fit::synthetic_value(exact, s, noise, false, normals)}, {"sigma", s}});
       }
     }
   }
+  // case.dem: the replay's e (phase-averaged as the case says; stuck only when every phase sticks).
+  model::CollisionResult dem_collide(double v) {
+    const dem::PhaseSummary ps = dem::replay_phases(replay_setup(c, v), c.dem.average ? c.dem.phases : 1);
+    model::CollisionResult r;
+    r.restitution = ps.mean;
+    r.stuck = ps.stuck == (c.dem.average ? c.dem.phases : 1);
+    return r;
+  }
   void contact_time(const json& o, const std::string& path) {
+    if (c.dem.on) throw InputError(path, "not synthesised through a DEM replay (case.dem): a dt-aware fit has no contact_time targets");
     reject_unknown_keys(o, path, {"velocities", "sigma", "relative_sigma"});
     const Sigma sg = parse_sigma(o, path, true);
     const auto vs = positive_list(o, "velocities", path);
@@ -122,6 +133,7 @@ json synthesize(const json& spec, const std::optional<bool>& noise, const std::o
     throw InputError("synth.seed", "must be a non-negative integer, got " + show(s.at("seed")));
   const unsigned long long sd = seed.value_or(static_cast<unsigned long long>(seed_value));
   const bool on = noise.value_or(optional_switch(s, "noise", "synth").value_or(true));
+  check_dem(c);
   Generator g{c, on, fit::NormalStream(sd)};
   if (s.contains("restitution")) g.restitution(require_object(s, "restitution", "synth"), "synth.restitution");
   if (s.contains("pull_off")) g.pull_off(require_object(s, "pull_off", "synth"), "synth.pull_off");

@@ -1,3 +1,4 @@
+#pragma once
 // MercuryDPM, Yade and Woo normal force routines (docs/dialects.md "MercuryDPM", "Yade", "Woo").
 #include <algorithm>
 #include <cmath>
@@ -11,7 +12,7 @@ using model::Branch;
 // MercuryDPM LinearPlasticViscoelasticInteraction.cc:124-172: δmax capped at δ* on update,
 // k2 ramp, δ0 = (k2 − k1)/k2 δmax, f = k2 (δ − δ0); below −kc δ Singh's fixed-k2 reset, tested
 // on f before the dashpot. δ ≤ 0: the interaction (and δmax) is erased.
-Force mercury(const Params& p, const State& s, double delta, double delta_dot) {
+inline Force mercury(const Params& p, const State& s, double delta, double delta_dot) {
   if (!(delta > 0.0)) return {};
   const double ds = delta_star(p);
   Force out;
@@ -34,11 +35,10 @@ Force mercury(const Params& p, const State& s, double delta, double delta_dot) {
   return out;
 }
 
-namespace {
 // LudingPM.cpp:123-139: k2 from the previous step's DeltMax (one-step lag), capped at kp; the
 // law lowers its own k1 to k2; a new maximum sets DeltNull = min((1 − k1/k2) DeltMax, DeltPNull).
 // For a wall DeltPMax = 0: 0/0 is NaN on the first call, which makes the force 0 (IEEE, as Yade).
-State yade_update(const Params& p, const State& s, double delta) {
+inline State yade_update(const Params& p, const State& s, double delta) {
   State n = s;
   const double dpmax = delta_star(p), dpnull = p.phi_f * p.a12;
   if (n.delta_max / dpmax >= 1.0) n.k2 = p.kp;
@@ -51,10 +51,9 @@ State yade_update(const Params& p, const State& s, double delta) {
   }
   return n;
 }
-}  // namespace
 
 // LudingPM.cpp:113-162 (Law2_ScGeom_LudingPhys_Basic::go). δ < 0 erases the interaction.
-Force yade(const Params& p, const State& s, double delta, double delta_dot) {
+inline Force yade(const Params& p, const State& s, double delta, double delta_dot) {
   if (delta < 0.0) return {};  // created at δ ≥ 0 (Ig2 / Cg2: distance ≤ r1 + r2)
   State fresh;
   fresh.active = true;
@@ -89,7 +88,7 @@ Force yade(const Params& p, const State& s, double delta, double delta_dot) {
 
 // Woo Luding.cpp:141-190: δmax = max(δ, δmax) (initialised to the overlap at creation),
 // k2 ramp, δ0 = (1 − k1/k2) δmax uncapped (i), clamp to [−ka δ, k1 δ], no reset.
-Force woo(const Params& p, const State& s, double delta, double delta_dot) {
+inline Force woo(const Params& p, const State& s, double delta, double delta_dot) {
   if (delta < 0.0) return {};  // created at δ ≥ 0 (Ig2 / Cg2: distance ≤ r1 + r2)
   Force out;
   out.next.active = true;

@@ -1,3 +1,4 @@
+#pragma once
 // LIGGGHTS-PUBLIC normal models (CFDEMproject/LIGGGHTS-PUBLIC 3.8.0, 84ba3d76) and Aspherix,
 // which documents the same formulas (docs/dialects.md "LIGGGHTS", "Aspherix").
 #include <cmath>
@@ -6,7 +7,6 @@
 
 namespace luding::dem::detail {
 
-namespace {
 using model::Branch;
 
 enum class LigReset { singh, consistent, none };
@@ -19,7 +19,7 @@ struct Hys {
 
 // δmax' that puts the line through (δ, −kc δ). singh: normal_model_luding.h:169,182 (k2 fixed);
 // consistent: normal_model_hooke_hysteresis.h:175-177,190-192 (the quadratic, also above δ*).
-double reset(const Params& p, LigReset r, double k2, double delta, double history) {
+inline double reset(const Params& p, LigReset r, double k2, double delta, double history) {
   const double ds = delta_star(p);
   switch (r) {
     case LigReset::singh: return (k2 + p.kc) / (k2 - p.k1) * delta;
@@ -32,7 +32,7 @@ double reset(const Params& p, LigReset r, double k2, double delta, double histor
 
 // normal_model_luding.h:148-186 (and the ≥ 3.0.5 hysteresis model, which differs only in the
 // reset): history ← max(history, δ) uncapped; above δ* the kp line with no k1 test (iii).
-Hys core(const Params& p, double history, double delta, LigReset r) {
+inline Hys core(const Params& p, double history, double delta, LigReset r) {
   Hys h;
   const bool peak = delta > history;
   h.history = peak ? delta : history;
@@ -53,7 +53,7 @@ Hys core(const Params& p, double history, double delta, LigReset r) {
 
 // ≤ 3.0.4 / 2.x pair_gran_hooke_history_hysteresis.cpp: k2 = kp once δmax ≥ δ*, the line
 // k2 (δ − δmax) + k1 δmax clamped to [−kc δ, k1 δ] — loading stays on k1 above δ* (i) — no reset.
-Hys core_304(const Params& p, double history, double delta) {
+inline Hys core_304(const Params& p, double history, double delta) {
   const double hist = delta > history ? delta : history;
   const double ds = delta_star(p);
   const double k2 = hist >= ds ? p.kp : p.k1 + (p.kp - p.k1) * hist / ds;
@@ -65,7 +65,7 @@ Hys core_304(const Params& p, double history, double delta) {
 
 // Out of contact: LIGGGHTS calls surfacesIntersect only for δ > 0; the history is cleared by
 // surfacesClose (contact_distance_factor > 1, as the exports set) or the next neighbour rebuild.
-Force assemble(const Params& p, const Hys& h, double delta_dot, double f0) {
+inline Force assemble(const Params& p, const Hys& h, double delta_dot, double f0) {
   Force out;
   out.f_hys = h.f;
   out.branch = h.branch;
@@ -74,9 +74,8 @@ Force assemble(const Params& p, const Hys& h, double delta_dot, double f0) {
   out.force = h.f + p.gamma_n * delta_dot + f0;  // :188-189, Fn = fHys − γn vn + f0
   return out;
 }
-}  // namespace
 
-Force liggghts_luding(const Params& p, const State& s, double delta, double delta_dot) {
+inline Force liggghts_luding(const Params& p, const State& s, double delta, double delta_dot) {
   if (!(delta > 0.0)) return {};
   Force out = assemble(p, core(p, s.delta_max, delta, LigReset::singh), delta_dot, p.f0);
   // :191, limitForce (default on): no attraction when kc = 0 and f0 = 0.
@@ -84,12 +83,12 @@ Force liggghts_luding(const Params& p, const State& s, double delta, double delt
   return out;
 }
 
-Force liggghts_hysteresis(const Params& p, const State& s, double delta, double delta_dot) {
+inline Force liggghts_hysteresis(const Params& p, const State& s, double delta, double delta_dot) {
   if (!(delta > 0.0)) return {};  // no f0, limitForce accepted but ignored (:140)
   return assemble(p, core(p, s.delta_max, delta, LigReset::consistent), delta_dot, 0.0);
 }
 
-Force liggghts_304(const Params& p, const State& s, double delta, double delta_dot) {
+inline Force liggghts_304(const Params& p, const State& s, double delta, double delta_dot) {
   if (!(delta > 0.0)) return {};  // history cleared when r ≥ R_i + R_j
   return assemble(p, core_304(p, s.delta_max, delta), delta_dot, 0.0);
 }
@@ -97,7 +96,7 @@ Force liggghts_304(const Params& p, const State& s, double delta, double delta_d
 // Aspherix `normal luding` (manual seed-luding.txt): the LIGGGHTS formulas with f0, limitForce,
 // a reset that is one of the two readings, and the linear non-contact ramp f0 (1 + δ/δc) for
 // −δc < δ ≤ 0, δc = (cdf − 1)(R_i + R_j); the history is cleared there (surfacesClose).
-Force aspherix(const Params& p, const State& s, double delta, double delta_dot) {
+inline Force aspherix(const Params& p, const State& s, double delta, double delta_dot) {
   if (!(delta > 0.0)) {
     Force out;
     if (p.delta_c > 0.0 && delta > -p.delta_c && p.f0 != 0.0) {
