@@ -3,7 +3,7 @@ set(fit_tests test_parameters.cpp test_fit_closed_form.cpp test_identifiability.
               test_study.cpp test_synth.cpp test_material.cpp)
 get_target_property(fit_defs luding_fit INTERFACE_COMPILE_DEFINITIONS)
 if(fit_defs AND "LUDINGCAL_FIT_TARGETS=1" IN_LIST fit_defs)
-  list(APPEND fit_tests test_targets.cpp)
+  list(APPEND fit_tests test_targets.cpp test_dem_targets.cpp)
 endif()
 add_executable(test_fit ${fit_tests})
 target_link_libraries(test_fit PRIVATE luding_fit luding_model luding_test_main luding_warnings)
@@ -52,4 +52,14 @@ if(TARGET ludingcal AND "LUDINGCAL_FIT_TARGETS=1" IN_LIST fit_defs)
             grep -q 'cannot follow the shape of the pull_off data' fit_cli_glass.json && \
             ! grep -Eq 'implausible overlap|tiny time step|far from Hertz' fit_cli_glass.json && \
             grep -q '\"interval_kind\": \"profile\"' fit_cli_glass.json")
+endif()
+
+# The dt-aware fit (docs/fit.md "dt-aware fit"): noise-free data synthesised by the LIGGGHTS
+# replay at dt = 5 us with 16 phases, fitted through the same replay: the truth comes back (1e-6).
+if(TARGET ludingcal AND "LUDINGCAL_FIT_TARGETS=1" IN_LIST fit_defs)
+  add_test(NAME fit/cli/dem_synth_then_fit COMMAND sh -c
+           "${LUDINGCAL} synth ${PROJECT_SOURCE_DIR}/cases/fit-dem-liggghts.synth.json --noise off -o fit_dem_exact.json && \
+            ${LUDINGCAL} fit fit_dem_exact.json -q -o fit_dem_exact_result.json && \
+            grep -q '\"converged\": true' fit_dem_exact_result.json && grep -q '\"dt_bias\"' fit_dem_exact_result.json && \
+            grep -Eq '\"max_relative_error\": (0(\\.0)?,|[0-9.]+e-(0[7-9]|[1-9][0-9]))' fit_dem_exact_result.json")
 endif()
