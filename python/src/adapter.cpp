@@ -11,6 +11,7 @@
 #include "cli/cmd_synth.hpp"
 #include "cli/common.hpp"
 #include "cli/dem_hooks.hpp"
+#include "io/dem_fit.hpp"
 #include "engine/sweep.hpp"
 #include "engine/collide.hpp"
 #include "io/case.hpp"
@@ -70,7 +71,9 @@ json fit(const json& target, const FitKeywords& k, const Poll& poll) {
   fit::FitOptions fo = cli::fit_options(t.optimizer);
   if (poll) fo.optimizer.progress = [&](const fit::Progress&) { poll(); };
   const fit::FitResult r = fit::fit(cli::build_problem(t), fo);
-  return cli::fit_json(t, r, r.optimizer.max_evaluations, fo.optimizer.seed);  // the budget used, as the CLI
+  json j = cli::fit_json(t, r, r.optimizer.max_evaluations, fo.optimizer.seed);  // the budget used, as the CLI
+  io::add_dem_fit(t, r, j);  // case.dem: the dt-aware block and its warnings, as `ludingcal fit`
+  return j;
 }
 
 json synth(const json& spec, const std::optional<bool>& noise, const std::optional<unsigned long long>& seed) {
