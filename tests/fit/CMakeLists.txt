@@ -63,3 +63,12 @@ if(TARGET ludingcal AND "LUDINGCAL_FIT_TARGETS=1" IN_LIST fit_defs)
             grep -q '\"converged\": true' fit_dem_exact_result.json && grep -q '\"dt_bias\"' fit_dem_exact_result.json && \
             grep -Eq '\"max_relative_error\": (0(\\.0)?,|[0-9.]+e-(0[7-9]|[1-9][0-9]))' fit_dem_exact_result.json")
 endif()
+
+# The dt warnings of a dt-aware fit: 6-7 steps per contact (fewer than 10), e spread over phases > sigma.
+if(TARGET ludingcal AND "LUDINGCAL_FIT_TARGETS=1" IN_LIST fit_defs)
+  add_test(NAME fit/cli/dem_coarse_dt_warns COMMAND sh -c
+           "${LUDINGCAL} synth ${CMAKE_CURRENT_SOURCE_DIR}/data/dem_coarse_dt.synth.json -o fit_dem_coarse.json && \
+            ${LUDINGCAL} fit fit_dem_coarse.json -q -o fit_dem_coarse_result.json && \
+            grep -q 'steps per contact at v = 0.1 m/s (fewer than 10)' fit_dem_coarse_result.json && \
+            grep -q 'spreads by' fit_dem_coarse_result.json")
+endif()
