@@ -5,16 +5,11 @@
 #include <map>
 #include <sstream>
 
+#include "fit/text.hpp"
+
 namespace luding::fit {
 
 namespace {
-
-std::string num(double v, int digits = 3) {
-  std::ostringstream s;
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
 
 bool is_free(const Evaluator& e, Param q) {
   const auto& c = e.coordinates();

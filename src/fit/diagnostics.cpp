@@ -6,18 +6,12 @@
 #include <sstream>
 
 #include "fit/advice.hpp"
+#include "fit/text.hpp"
 #include "model/params.hpp"
 
 namespace luding::fit {
 
 namespace {
-
-std::string num(double v, int digits = 4) {
-  std::ostringstream s;
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
 
 // Exponents come out of an SVD: snap them to the nearest 1/12 (−0.4999 → −0.5).
 double snap(double w) {
@@ -65,7 +59,7 @@ std::string advice(const Evaluator& e, const Degeneracy& d, const model::LawPara
     for (const auto& r : p.residuals)
       beyond |= r->datum().abscissa_name == "velocity" && r->datum().abscissa > v_star;
     if (!beyond)
-      tips.push_back("restitution above v* = " + num(v_star) +
+      tips.push_back("restitution above v* = " + num(v_star, 4) +
                      " m/s (beyond delta*, where kp separates from phi_f)");
   }
   if (tips.empty()) return "more data of another kind, or fixing one of them, would resolve it";
@@ -175,7 +169,7 @@ void poor_fit_warning(const Evaluator& e, const std::vector<double>& u, const Un
     worst += (k ? ", " : "") + d.target + "[" + std::to_string(d.index) + "] (measured " + num(d.measured, 6) +
              ", model " + num(pt.model[order[k]], 6) + ", " + num(pt.weighted[order[k]], 3) + " sigma)";
   }
-  w.push_back("poor fit: reduced chi^2 = " + num(unc.reduced_chi2) + " with " + std::to_string(unc.dof) +
+  w.push_back("poor fit: reduced chi^2 = " + num(unc.reduced_chi2, 4) + " with " + std::to_string(unc.dof) +
               " degrees of freedom; worst: " + worst + "; " + poor_fit_diagnosis(e, pt, unc.reduced_chi2));
 }
 

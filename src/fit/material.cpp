@@ -5,18 +5,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "fit/text.hpp"
 #include "model/stiffness.hpp"
 
 namespace luding::fit {
 
 namespace {
-
-std::string num(double v, int digits = 3) {
-  std::ostringstream s;
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
 
 // Largest abscissa of the data of one abscissa kind ("velocity", "preload_force"), 0 if none.
 double largest(const Problem& p, const char* abscissa) {
