@@ -15,6 +15,22 @@ inline bool on_path(const std::string& exe) {
   return std::system(("command -v " + exe + " >/dev/null 2>&1").c_str()) == 0;
 }
 
+// Skips the running test case (with a message) when the binary `exe` is not on PATH.
+#define REAL_RUNS_NEED_BINARY(exe)                                                  \
+  do {                                                                              \
+    if (!real_runs::on_path(exe)) {                                                 \
+      WARN("skipped: " exe " not on PATH (apt-get install " exe ")");               \
+      return;                                                                       \
+    }                                                                               \
+  } while (false)
+
+// A number as the input scripts take it: every digit of the double (%.17g).
+inline std::string num(double x) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", x);
+  return b;
+}
+
 // A fresh directory under the build tree's temp dir, removed at scope exit.
 struct Scratch {
   std::filesystem::path dir;
@@ -42,6 +58,12 @@ inline std::string read(const std::string& path) {
 // Runs `cmd` in `dir`; returns its exit status (output goes to dir/run.log).
 inline int run(const Scratch& s, const std::string& cmd) {
   return std::system(("cd '" + s.dir.string() + "' && " + cmd + " > run.log 2>&1").c_str());
+}
+
+// Writes `script` to dir/`name` and runs `cmd` on it in dir; returns its exit status.
+inline int run_script(const Scratch& s, const std::string& name, const std::string& script, const std::string& cmd) {
+  write(s.file(name), script);
+  return run(s, cmd);
 }
 
 // All numbers of lines starting with `tag` (e.g. "V "), in order.

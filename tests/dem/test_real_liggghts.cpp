@@ -3,7 +3,6 @@
 // code's velocities to 1e-12 at every dumped step and its restitution after separation.
 // Skipped (with a message) when `liggghts` is not on PATH.
 #include <catch2/catch.hpp>
-#include <cstdio>
 
 #include "real_runs.hpp"
 #include "scenes.hpp"
@@ -11,11 +10,7 @@
 using namespace luding::dem;
 
 namespace {
-std::string num(double x) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", x);
-  return b;
-}
+using real_runs::num;
 
 std::string driver(const Scene& s, long steps, long every) {
   const ReplaySetup& p = s.setup;
@@ -57,8 +52,7 @@ void check_scene(const Scene& s) {
   const ReplayResult whole = replay(s.setup);
   const long steps = whole.steps + 5;
   real_runs::Scratch dir("liggghts");
-  real_runs::write(dir.file("in.scene"), driver(s, steps, 10));
-  REQUIRE(real_runs::run(dir, "liggghts -in in.scene -echo none -log none") == 0);
+  REQUIRE(real_runs::run_script(dir, "in.scene", driver(s, steps, 10), "liggghts -in in.scene -echo none -log none") == 0);
   const std::vector<Frame> fr = frames(real_runs::read(dir.file("out.dump")));
   REQUIRE(fr.size() == std::size_t(steps / 10 + 1));
   double worst = 0.0;
@@ -75,10 +69,7 @@ void check_scene(const Scene& s) {
 }  // namespace
 
 TEST_CASE("real liggghts: model luding and hooke/hysteresis two-sphere runs match the replay", "[dem][real]") {
-  if (!real_runs::on_path("liggghts")) {
-    WARN("skipped: liggghts not on PATH (apt-get install liggghts)");
-    return;
-  }
+  REAL_RUNS_NEED_BINARY("liggghts");
   const Scene scenes[] = {
       make_scene("luding damped, adhesive, dt 6.4e-7", Code::liggghts_luding, 1e4, 5, 0.5, 0.05, 0, 0.8, 1.0, 6.4e-7, 0),
       make_scene("luding coarse dt 4e-6, gap", Code::liggghts_luding, 1e4, 5, 0.5, 0.05, 0, 0.8, 1.0, 4e-6, 1e-6),

@@ -3,7 +3,6 @@
 // script (one Yade start for all scenes); the leapfrog replay must match Yade's mid-step
 // velocities to 1e-12 at every printed step. Skipped (with a message) when `yade` is absent.
 #include <catch2/catch.hpp>
-#include <cstdio>
 
 #include "real_runs.hpp"
 #include "scenes.hpp"
@@ -11,11 +10,7 @@
 using namespace luding::dem;
 
 namespace {
-std::string num(double x) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", x);
-  return b;
-}
+using real_runs::num;
 
 // One scene: reset, the export, the bodies, then `chunks` runs of `every` steps, each printed.
 std::string block(const Scene& s, int id, long chunks, long every) {
@@ -36,10 +31,7 @@ std::string block(const Scene& s, int id, long chunks, long every) {
 }  // namespace
 
 TEST_CASE("real yade: LudingMat two-sphere and sphere-wall runs match the leapfrog replay", "[dem][real]") {
-  if (!real_runs::on_path("yade")) {
-    WARN("skipped: yade not on PATH (apt-get install yade)");
-    return;
-  }
+  REAL_RUNS_NEED_BINARY("yade");
   const Scene scenes[] = {
       make_scene("damped, adhesive, dt 6.4e-7", Code::yade, 1e4, 5, 0.5, 0.05, 0, 0.8, 1.0, 6.4e-7, 0),
       make_scene("coarse dt 4e-6, gap 1e-6", Code::yade, 1e4, 5, 0.5, 0.05, 0, 0.8, 1.0, 4e-6, 1e-6),
@@ -54,8 +46,7 @@ TEST_CASE("real yade: LudingMat two-sphere and sphere-wall runs match the leapfr
     script += block(scenes[i], int(i), chunks.back(), every);
   }
   real_runs::Scratch dir("yade");
-  real_runs::write(dir.file("scenes.py"), script + "import sys\nsys.exit(0)\n");
-  REQUIRE(real_runs::run(dir, "yade -n -x scenes.py") == 0);
+  REQUIRE(real_runs::run_script(dir, "scenes.py", script + "import sys\nsys.exit(0)\n", "yade -n -x scenes.py") == 0);
   const auto rows = real_runs::tagged(real_runs::read(dir.file("run.log")), "V ");
   for (std::size_t i = 0; i < std::size(scenes); ++i) {
     INFO(scenes[i].name);
