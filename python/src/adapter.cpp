@@ -3,19 +3,17 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "cli/cmd_collide.hpp"
-#include "cli/cmd_curve.hpp"
-#include "cli/cmd_export.hpp"
-#include "cli/cmd_fit.hpp"
-#include "cli/cmd_sweep.hpp"
-#include "cli/cmd_synth.hpp"
-#include "cli/common.hpp"
-#include "cli/dem_hooks.hpp"
-#include "engine/sweep.hpp"
 #include "engine/collide.hpp"
+#include "engine/sweep.hpp"
 #include "io/case.hpp"
+#include "io/command_results.hpp"
+#include "io/dem.hpp"
 #include "io/export.hpp"
+#include "io/fit_problem.hpp"
+#include "io/fit_result.hpp"
+#include "io/json_read.hpp"
 #include "io/parameters.hpp"
+#include "io/synth.hpp"
 #include "io/target.hpp"
 
 namespace luding::python {
@@ -23,27 +21,26 @@ namespace luding::python {
 using nlohmann::json;
 
 namespace {
-cli::SolverOverrides overrides(const SolverKeywords& k) { return {k.method, k.rel_tol, k.abs_tol}; }
-
 // As the CLI reads a case: the command's needs, then the solver overrides (also echoed).
 io::Case read_case(const json& c, const io::Needs& needs, const SolverKeywords& k) {
   io::Case out = io::parse_case(c, needs);
-  cli::apply(overrides(k), out);
+  io::override_solver(out, k.method, k.rel_tol, k.abs_tol);
   return out;
 }
 }  // namespace
 
 json curve(const json& c, int points, engine::Curve* out) {
-  if (points < 0 || points > 100000)  // the CLI's --points range
-    throw std::invalid_argument("points: must be in [0, 100000], got " + std::to_string(points));
-  return cli::curve_result(io::parse_case(c, io::Needs{.path = true}), points, out);
+  if (points < 0 || points > io::kMaxCurveDensity)  // the CLI's --points range
+    throw std::invalid_argument("points: must be in [0, " + std::to_string(io::kMaxCurveDensity) + "], got " +
+                                std::to_string(points));
+  return io::curve_result(io::parse_case(c, io::Needs{.path = true}), points, out);
 }
 
 json collide(const json& c, const SolverKeywords& k, bool trajectory, model::CollisionResult* out) {
   io::Case cs = read_case(c, io::Needs{.mass = true, .impact = true}, k);
   cs.solver.record_trajectory = trajectory;
-  if (cs.dem.on) return cli::dem_collide_result(cs);  // the replay, as `ludingcal collide` (docs/dialects.md)
-  return cli::collide_result(cs, out);
+  if (cs.dem.on) return io::dem_collide_result(cs);  // the replay, as `ludingcal collide` (docs/dialects.md)
+  return io::collide_result(cs, out);
 }
 
 json sweep(const json& c, const SolverKeywords& k, unsigned threads, bool events, const Poll& poll) {
@@ -52,13 +49,14 @@ json sweep(const json& c, const SolverKeywords& k, unsigned threads, bool events
   so.threads = threads;
   so.keep_events = events;
   if (poll) so.progress = [&](std::size_t, std::size_t) { poll(); };  // after each block of points
-  if (cs.dem.on) return json::parse(cli::dem_sweep_text(cs, cli::OutputOptions{}));  // as `ludingcal sweep`
-  return cli::sweep_result(cs, so);
+  if (cs.dem.on) return json::parse(io::dem_sweep_text(cs, false, false));  // as `ludingcal sweep`
+  return io::sweep_result(cs, so);
 }
 
 json fit(const json& target, const FitKeywords& k, const Poll& poll) {
   io::Target t = io::parse_target(target);
-  cli::apply(overrides(k.solver), t.c);
+  io::refuse_dem_fit(t.c);  // as `ludingcal fit`: the dt-aware fit is not implemented, refused, not ignored
+  io::override_solver(t.c, k.solver.method, k.solver.rel_tol, k.solver.abs_tol);
   if (k.algorithm) t.optimizer.algorithm = *k.algorithm;
   if (k.max_evaluations) {  // the CLI's --max-evaluations range
     if (*k.max_evaluations < 10 || *k.max_evaluations > 100000000)
@@ -67,14 +65,14 @@ json fit(const json& target, const FitKeywords& k, const Poll& poll) {
     t.optimizer.max_evaluations = *k.max_evaluations;
   }
   if (k.seed) t.optimizer.seed = *k.seed;
-  fit::FitOptions fo = cli::fit_options(t.optimizer);
+  fit::FitOptions fo = io::fit_options(t.optimizer);
   if (poll) fo.optimizer.progress = [&](const fit::Progress&) { poll(); };
-  const fit::FitResult r = fit::fit(cli::build_problem(t), fo);
-  return cli::fit_json(t, r, r.optimizer.max_evaluations, fo.optimizer.seed);  // the budget used, as the CLI
+  const fit::FitResult r = fit::fit(io::build_problem(t), fo);
+  return io::fit_json(t, r, r.optimizer.max_evaluations, fo.optimizer.seed);  // the budget used, as the CLI
 }
 
 json synth(const json& spec, const std::optional<bool>& noise, const std::optional<unsigned long long>& seed) {
-  return cli::synthesize(spec, noise, seed);
+  return io::synthesize(spec, noise, seed);
 }
 
 // The rows of the parameter table `ludingcal params` prints, as records.
@@ -107,7 +105,7 @@ bool export_available() { return true; }
 
 // `ludingcal export` on a document: a CASE or a fit result (docs/dialects.md "Exports").
 std::string export_text(const json& document, const std::string& code) {
-  return cli::export_case(io::export_source(document, "the document"), code);
+  return io::export_case(io::export_source(document, "the document"), code);
 }
 
 std::string version() { return LUDINGCAL_VERSION; }

@@ -1,7 +1,7 @@
 #pragma once
-// The one place where the module calls the library: parse a document (io/), run the engine or
-// the fit, build the result document with the CLI's own builders. Nothing here computes physics;
-// when the result builders move (cli/ → io/), only adapter.cpp changes.
+// The one place where the module calls the library: parse a document, run the engine or the fit,
+// build the result document — all with io/'s functions, the ones the CLI commands call (never
+// cli/). Nothing here computes physics.
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>

@@ -4,10 +4,8 @@
 #include <filesystem>
 #include <iostream>
 
-#include "cmd_collide.hpp"
-#include "cmd_curve.hpp"
-#include "cmd_sweep.hpp"
 #include "common.hpp"
+#include "io/command_results.hpp"
 #include "io/compare.hpp"
 #include "io/error.hpp"
 #include "io/json_read.hpp"
@@ -21,12 +19,12 @@ using nlohmann::json;
 std::map<std::string, ReplayEntry>& replays() {
   static std::map<std::string, ReplayEntry> table = {
       {"curve", {io::Needs{.path = true}, [](io::Case& c, const json& opt) {
-                   return curve_result(c, opt.value("points", 0));
+                   return io::curve_result(c, opt.value("points", 0));
                  }}},
-      {"collide", {io::Needs{.mass = true, .impact = true}, [](io::Case& c, const json&) { return collide_result(c); }}},
+      {"collide", {io::Needs{.mass = true, .impact = true}, [](io::Case& c, const json&) { return io::collide_result(c); }}},
       {"sweep", {io::Needs{.mass = true, .sweep = true}, [](io::Case& c, const json&) {
                    // Pin the physics of every point, not solver statistics.
-                   json j = sweep_result(c, engine::SweepOptions{});
+                   json j = io::sweep_result(c, engine::SweepOptions{});
                    for (auto& p : j["points"]) {
                      json keep;
                      for (const char* k : {"velocity", "restitution", "stuck", "contact_time", "max_overlap", "residual_overlap"})

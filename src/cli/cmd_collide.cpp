@@ -1,7 +1,8 @@
 #include "cmd_collide.hpp"
 
-#include "dem_hooks.hpp"
 #include "io/command_plots.hpp"
+#include "io/command_results.hpp"
+#include "io/dem.hpp"
 #include "io/results.hpp"
 
 namespace luding::cli {
@@ -22,7 +23,7 @@ int run_collide(const CollideOptions& o) {
     apply(o.solver, c);
     c.solver.record_trajectory = !o.out.plot.empty() || o.out.csv;
     model::CollisionResult r;
-    const nlohmann::json j = c.dem.on ? dem_collide_result(c)  // docs/dialects.md "Replay"
+    const nlohmann::json j = c.dem.on ? io::dem_collide_result(c)  // docs/dialects.md "Replay"
                                         : io::collide_result(c, &r);
     if (!o.out.plot.empty()) io::plot_collision(r, c.description, o.out.plot);
     emit(o.out, o.out.csv ? io::trajectory_csv(r) : dump(j));

@@ -3,7 +3,6 @@
 #include <CLI/CLI.hpp>
 
 #include "common.hpp"
-#include "io/command_results.hpp"
 
 namespace luding::cli {
 
@@ -15,6 +14,5 @@ struct CollideOptions {
 
 CLI::App* setup_collide(CLI::App& app, CollideOptions& o);
 int run_collide(const CollideOptions& o);
-using io::collide_result;  // the JSON result lives in io/ (kept reachable under its former name)
 
 }  // namespace luding::cli

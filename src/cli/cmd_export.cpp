@@ -1,8 +1,6 @@
 #include "cmd_export.hpp"
 
 #include "dem/exports.hpp"
-#include "io/dem.hpp"
-#include "io/error.hpp"
 #include "io/export.hpp"
 
 namespace luding::cli {
@@ -17,14 +15,10 @@ CLI::App* setup_export(CLI::App& app, ExportOptions& o) {
   return cmd;
 }
 
-std::string export_case(const io::Case& c, const std::string& target) {
-  return dem::export_text(io::export_input(c, target));
-}
-
 int run_export(const ExportOptions& o) {
   return guarded([&] {
     const io::Case c = io::load_export_source(o.file);
-    emit(o.out, export_case(c, o.to));
+    emit(o.out, io::export_case(c, o.to));
   });
 }
 

@@ -17,8 +17,4 @@ struct ExportOptions {
 CLI::App* setup_export(CLI::App& app, ExportOptions& o);
 int run_export(const ExportOptions& o);
 
-// The export text of a case (also used by `fit --export CODE`); throws InputError /
-// std::invalid_argument with the reason when the code cannot express the parameters.
-std::string export_case(const io::Case& c, const std::string& target);
-
 }  // namespace luding::cli

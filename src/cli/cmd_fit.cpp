@@ -5,11 +5,23 @@
 #include <iostream>
 #include <memory>
 
-#include "dem_hooks.hpp"
+#include "dem/exports.hpp"
+#include "io/dem.hpp"
+#include "io/export.hpp"
 #include "io/fit_plot.hpp"
+#include "io/fit_problem.hpp"
+#include "io/fit_result.hpp"
 #include "io/plot.hpp"
 
 namespace luding::cli {
+
+namespace {
+// --export CODE (docs/dialects.md "Exports").
+void add_export_option(CLI::App& cmd, std::optional<std::string>& code) {
+  cmd.add_option("--export", code, "Add \"export\": {code, text}: the fitted parameters as input for that DEM code")
+      ->check(CLI::IsMember(dem::export_targets()));
+}
+}  // namespace
 
 CLI::App* setup_fit(CLI::App& app, FitCommandOptions& o) {
   CLI::App* cmd = app.add_subcommand("fit", "Calibrate k1, kp, kc, phi_f (and f0) to restitution, pull-off and "
@@ -55,7 +67,7 @@ int run_fit(const FitCommandOptions& o) {
   return guarded([&] {
     check_output_options(o.out);
     io::Target t = io::load_target(o.target_file);
-    refuse_dem_fit(t.c);  // issue 10 item 4 (dt-aware fit) is not implemented: refused, not ignored
+    io::refuse_dem_fit(t.c);  // issue 10 item 4 (dt-aware fit) is not implemented: refused, not ignored
     apply(o.solver, t.c);
     if (o.algorithm) t.optimizer.algorithm = *o.algorithm;
     if (o.max_evaluations) t.optimizer.max_evaluations = *o.max_evaluations;
@@ -68,7 +80,7 @@ int run_fit(const FitCommandOptions& o) {
     const fit::FitResult r = fit::fit(problem, fo);
     if (!o.out.quiet) report(r);
     nlohmann::json j = io::fit_json(t, r, r.optimizer.max_evaluations, fo.optimizer.seed);
-    if (o.export_code) j["export"] = fitted_export(t.c, r.law, *o.export_code);
+    if (o.export_code) j["export"] = io::fitted_export(t.c, r.law, *o.export_code);
     if (!o.out.plot.empty()) {
       if (io::gnuplot_available()) io::plot_fit(t, r, o.out.plot);
       else std::cerr << "ludingcal: --plot skipped: gnuplot not found (apt-get install gnuplot-nox)\n";

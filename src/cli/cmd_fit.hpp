@@ -6,8 +6,6 @@
 #include <string>
 
 #include "common.hpp"
-#include "io/fit_problem.hpp"
-#include "io/fit_result.hpp"
 
 namespace luding::cli {
 
@@ -23,9 +21,5 @@ struct FitCommandOptions {
 
 CLI::App* setup_fit(CLI::App& app, FitCommandOptions& o);
 int run_fit(const FitCommandOptions& o);
-// The problem, options and result JSON live in io/ (kept reachable under their former names).
-using io::build_problem;
-using io::fit_json;
-using io::fit_options;
 
 }  // namespace luding::cli

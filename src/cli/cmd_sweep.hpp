@@ -1,11 +1,9 @@
 #pragma once
 // `ludingcal sweep CASE.json`: restitution etc. over `sweep.velocities`, plus sticking windows.
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "common.hpp"
 #include "engine/sweep.hpp"
-#include "io/case.hpp"
 
 namespace luding::cli {
 
@@ -19,8 +17,5 @@ struct SweepOptions {
 
 CLI::App* setup_sweep(CLI::App& app, SweepOptions& o);
 int run_sweep(const SweepOptions& o);
-// The JSON result, read back from the streamed text (used by `check` and the Python module);
-// `out`, when given, also receives every point.
-nlohmann::json sweep_result(const io::Case& c, const engine::SweepOptions& so, engine::SweepResult* out = nullptr);
 
 }  // namespace luding::cli

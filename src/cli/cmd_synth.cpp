@@ -2,6 +2,7 @@
 
 #include "io/error.hpp"
 #include "io/json_read.hpp"
+#include "io/synth.hpp"
 
 namespace luding::cli {
 

@@ -5,7 +5,6 @@
 #include <string>
 
 #include "common.hpp"
-#include "io/synth.hpp"
 
 namespace luding::cli {
 
@@ -18,6 +17,5 @@ struct SynthOptions {
 
 CLI::App* setup_synth(CLI::App& app, SynthOptions& o);
 int run_synth(const SynthOptions& o);
-using io::synthesize;  // lives in io/ (kept reachable under its former name)
 
 }  // namespace luding::cli

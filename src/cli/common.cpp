@@ -5,7 +5,6 @@
 
 #include "io/error.hpp"
 #include "io/json_read.hpp"
-#include "io/limits.hpp"
 #include "io/output.hpp"
 #include "io/plot.hpp"
 
@@ -39,20 +38,14 @@ void add_solver_options(CLI::App& app, SolverOverrides& o) {
   app.add_option("--abs-tol", o.abs_tol, "GSL absolute tolerance (scaled variables)");
 }
 
-void apply(const SolverOverrides& o, io::Case& c) {
-  io::override_solver(c.solver, o.method, o.rel_tol, o.abs_tol);
-  io::limits::check_solver(c, "");  // --method verlet: the step must be stable (io/limits.hpp)
-}
+void apply(const SolverOverrides& o, io::Case& c) { io::override_solver(c, o.method, o.rel_tol, o.abs_tol); }
 
 bool stderr_is_terminal() {
   static const bool tty = ::isatty(2);
   return tty;
 }
 
-std::string dump(const nlohmann::json& j) {
-  io::check_finite(j);  // no NaN / inf reaches a result as null (io/json_read.hpp)
-  return j.dump(2) + "\n";
-}
+std::string dump(const nlohmann::json& j) { return io::result_text(j); }  // no NaN / inf as null
 
 io::Output open_output(const OutputOptions& o) {
   return o.output.empty() ? io::Output::standard_output() : io::Output(o.output);

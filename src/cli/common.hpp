@@ -7,7 +7,6 @@
 #include <string>
 
 #include "io/case.hpp"
-#include "io/echo.hpp"
 #include "io/output.hpp"
 
 namespace luding::cli {
@@ -28,9 +27,6 @@ struct SolverOverrides {
 };
 void add_solver_options(CLI::App& app, SolverOverrides& o);
 void apply(const SolverOverrides& o, io::Case& c);
-
-// Header of every JSON result: io::to_json(case) and the rest (io/echo.hpp).
-using io::result_header;
 
 // -o FILE (atomic, io/output.hpp) or stdout; commit() it after the result is complete.
 io::Output open_output(const OutputOptions& o);

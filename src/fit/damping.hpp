@@ -9,12 +9,9 @@
 
 namespace luding::fit {
 
-// Inverse of eq. (10): ζ = γ_n / (2 √(m* k1)), e = exp(−π ζ / √(1 − ζ²)); ζ ≥ 1 (critical
-// damping or more) gives 0. γ_n = 0 gives 1.
+// Inverse of eq. (10) (model/damping.hpp).
 inline double restitution_from_gamma(double gamma_n, double m_eff, double k1) {
-  const double zeta = gamma_n / (2.0 * std::sqrt(m_eff * k1));
-  if (!(zeta < 1.0)) return 0.0;
-  return std::exp(-M_PI * zeta / std::sqrt(1.0 - zeta * zeta));
+  return model::restitution_from_gamma(gamma_n, m_eff, k1);
 }
 
 // eq. (10) at the law's current k1.

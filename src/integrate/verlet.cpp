@@ -11,6 +11,7 @@
 #include "model/damping.hpp"
 #include "model/law.hpp"
 #include "model/switching.hpp"
+#include "model/time_step.hpp"
 #include "model/trap.hpp"
 #include "outcome.hpp"
 
@@ -57,8 +58,7 @@ Verlet::Verlet(const model::LawParams& p, const model::Scene& s, const VerletOpt
   if (const char* why = model::law_violation(p)) throw std::invalid_argument(std::string("collide_verlet: ") + why);
   if (const char* why = model::scene_violation(s)) throw std::invalid_argument(std::string("collide_verlet: ") + why);
   m_ = s.pair.m_eff;
-  // model.md §6: MercuryDPM dt = (π/50) √(m*/kp), i.e. t_c/N with t_c = π √(m*/kp).
-  dt_ = o.dt > 0.0 ? o.dt : M_PI * std::sqrt(m_ / p.kp) / o.steps_per_period;
+  dt_ = model::fixed_step(o.dt, o.steps_per_period, m_, p.kp);  // MercuryDPM: t_c/50 on kp
   if (!(dt_ > 0.0 && std::isfinite(dt_)) || o.max_steps <= 0)
     throw std::invalid_argument("collide_verlet: needs dt > 0 (or steps_per_period > 0), max_steps > 0");
   range_ = model::has_non_contact(p);

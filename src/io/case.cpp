@@ -63,6 +63,12 @@ void override_solver(engine::SolverConfig& s, const std::optional<std::string>& 
   if (abs_tol) s.abs_tol = check_bound("solver.abs_tol", Bound::open(0, 1), *abs_tol);
 }
 
+void override_solver(Case& c, const std::optional<std::string>& method, const std::optional<double>& rel_tol,
+                     const std::optional<double>& abs_tol) {
+  override_solver(c.solver, method, rel_tol, abs_tol);
+  limits::check_solver(c, "");
+}
+
 namespace {
 constexpr std::size_t kMaxPoints = 1000000;  // path / sweep length guard (huge arrays)
 

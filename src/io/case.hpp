@@ -56,5 +56,9 @@ std::vector<double> parse_velocity_list(const nlohmann::json& j, const std::stri
 // Command-line overrides of the solver (--method, --rel-tol, --abs-tol); validated like the file.
 void override_solver(engine::SolverConfig& s, const std::optional<std::string>& method,
                      const std::optional<double>& rel_tol, const std::optional<double>& abs_tol);
+// The same on a whole case (--method / --rel-tol / --abs-tol, the Python keywords), then the
+// solver's limits (--method verlet: the step must be stable, io/limits.hpp).
+void override_solver(Case& c, const std::optional<std::string>& method, const std::optional<double>& rel_tol,
+                     const std::optional<double>& abs_tol);
 
 }  // namespace luding::io

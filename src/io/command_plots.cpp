@@ -1,5 +1,6 @@
 #include "command_plots.hpp"
 
+#include <algorithm>
 #include <map>
 
 #include "branch_style.hpp"
@@ -29,6 +30,42 @@ void plot_collision(const model::CollisionResult& r, const std::string& title, c
   time.series.push_back(ev);
   loop.extra.push_back("set xzeroaxis lt -1");
   render({loop, time}, file, title);
+}
+
+void plot_curve(const engine::Curve& curve, const std::string& title, const std::string& file) {
+  Plot p{"Luding normal force along the path", "overlap {/Symbol d}", "normal force F_n", false, false, {}, {}, "m", "N"};
+  std::map<model::Branch, std::size_t> index;
+  for (std::size_t i = 0; i + 1 < curve.vertices.size(); ++i) {
+    const auto& a = curve.vertices[i];
+    const auto& b = curve.vertices[i + 1];
+    if (!index.count(a.branch)) {
+      index[a.branch] = p.series.size();
+      p.series.push_back({model::branch_name(a.branch), branch_style(a.branch), {}});
+    }
+    auto& rows = p.series[index[a.branch]].rows;
+    rows.insert(rows.end(), {{a.overlap, a.force}, {b.overlap, b.force}, {}});
+  }
+  Series vertices{"vertices", "points pt 7 ps 0.6 lc rgb 'black'", {}};
+  for (const auto& v : curve.vertices) vertices.rows.push_back({v.overlap, v.force});
+  p.series.push_back(vertices);
+  p.extra.push_back("set xzeroaxis lt -1");
+  render({p}, file, title);
+}
+
+void plot_sweep(const std::vector<double>& v, const std::vector<double>& e,
+                const std::vector<std::pair<double, double>>& windows, const std::string& title, const std::string& file) {
+  Plot p{"normal restitution vs impact velocity", "impact velocity v_0 [m/s]", "restitution e_n", true, false, {}, {}, "", ""};
+  Series line{"e_n", "linespoints pt 7 ps 0.5 lw 2 lc rgb '#1f77b4'", {}};
+  std::vector<std::size_t> order(v.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return v[a] < v[b]; });
+  for (auto i : order) line.rows.push_back({v[i], e[i]});
+  p.series.push_back(line);
+  for (const auto& w : windows)
+    p.extra.push_back("set object rect from " + std::to_string(w.first) + ", graph 0 to " + std::to_string(w.second) +
+                      ", graph 1 fc rgb '#d62728' fs transparent solid 0.15 noborder behind");
+  p.extra.push_back("set yrange [0:1.05]");
+  render({p}, file, title);
 }
 
 }  // namespace luding::io

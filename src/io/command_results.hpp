@@ -1,6 +1,8 @@
 #pragma once
-// The JSON result of `collide` (curve and sweep are streamed: io/result_stream.hpp) (docs/cli.md): header, the engine's result,
-// `derived`. The commands and `check` call these, so both echo and report the same.
+// The results of `collide`, `curve` and `sweep` (docs/cli.md): header, the engine's result,
+// `derived`. Curve and sweep are streamed (io/result_stream.hpp); the *_result functions read the
+// streamed text back into a document. The commands, `check` and the Python module call these, so
+// all echo and report the same.
 #include <nlohmann/json.hpp>
 
 #include "engine/curve.hpp"
@@ -11,5 +13,23 @@
 namespace luding::io {
 
 nlohmann::json collide_result(const Case& c, model::CollisionResult* out = nullptr);
+
+// `curve --points`: dense points per vertex interval are in [0, kMaxCurveDensity]; the dense
+// points are held in memory (48 bytes each), so points × vertex intervals is capped by
+// kMaxCurvePoints.
+inline constexpr int kMaxCurveDensity = 100000;
+inline constexpr std::size_t kMaxCurvePoints = 2000000;
+// The quasi-static curve along the case's path; std::invalid_argument beyond kMaxCurvePoints.
+engine::Curve checked_curve(const Case& c, int points);
+
+// Everything of a curve / sweep result that precedes the points (result_stream.hpp streams the
+// rest); a curve with `dem` also holds the replayed points (docs/dialects.md "Quasi-static replay").
+nlohmann::json curve_head(const Case& c);
+nlohmann::json sweep_head(const Case& c);
+
+// The JSON results, read back from the streamed text (`check`, the Python module); `curve_out`
+// / `out`, when given, also receive the curve / every point of the sweep.
+nlohmann::json curve_result(const Case& c, int points, engine::Curve* curve_out = nullptr);
+nlohmann::json sweep_result(const Case& c, const engine::SweepOptions& so, engine::SweepResult* out = nullptr);
 
 }  // namespace luding::io

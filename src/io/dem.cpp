@@ -6,10 +6,26 @@
 #include "error.hpp"
 #include "json_read.hpp"
 #include "parameters.hpp"
+#include "model/damping.hpp"
+#include "model/time_step.hpp"
 
 namespace luding::io {
 
 namespace {
+// The law's parameters in a dem/ input: dem::Params and dem::ExportInput name them as LawParams
+// does (absolute k1, kp, kc [N/m], φf, f0 [N], γ_n [N s/m]); the rest is per struct.
+template <class In>
+In with_law(const model::LawParams& law) {
+  In in;
+  in.k1 = law.k1;
+  in.kp = law.kp;
+  in.kc = law.kc;
+  in.phi_f = law.phi_f;
+  in.f0 = law.f0;
+  in.gamma_n = law.gamma_n;
+  return in;
+}
+
 bool has_f0(dem::Code c) { return c == dem::Code::liggghts_luding || c == dem::Code::aspherix; }
 
 dem::Code parse_code(const json& j, const std::string& path) {
@@ -88,15 +104,16 @@ void check_dem(const Case& c) {
     throw InputError("contact.coefficientPlasticityDepth", "MercuryDPM setPlasticParameters needs phi_f <= 1, got " + std::to_string(c.law.phi_f));
 }
 
+void refuse_dem_fit(const Case& c) {
+  if (c.dem.on)
+    throw InputError("case.dem", "a fit through the DEM replay (dt-aware fit) is not implemented yet; remove case.dem, "
+                                 "fit the continuum law, and replay the result with `collide` + dem (docs/dialects.md)");
+}
+
 dem::Params dem_params(const Case& c) {
-  dem::Params p;
+  dem::Params p = with_law<dem::Params>(c.law);
   p.code = c.dem.code;
-  p.k1 = c.law.k1;
-  p.kp = c.law.kp;
-  p.kc = c.law.kc;
-  p.phi_f = c.law.phi_f;
-  p.gamma_n = c.law.gamma_n;
-  p.f0 = has_f0(p.code) ? c.law.f0 : 0.0;
+  if (!has_f0(p.code)) p.f0 = 0.0;
   p.delta_c = p.code == dem::Code::aspherix ? c.law.delta_c : 0.0;
   p.limit_force = c.dem.limit_force;
   p.reset = c.dem.reset;
@@ -108,7 +125,7 @@ dem::Params dem_params(const Case& c) {
 }
 
 double dem_dt(const Case& c) {
-  return c.dem.dt > 0.0 ? c.dem.dt : M_PI * std::sqrt(c.pair.m_eff / c.law.kp) / c.dem.steps_per_period;
+  return model::fixed_step(c.dem.dt, c.dem.steps_per_period, c.pair.m_eff, c.law.kp);
 }
 
 dem::ReplaySetup replay_setup(const Case& c, double v0) {
@@ -122,6 +139,25 @@ dem::ReplaySetup replay_setup(const Case& c, double v0) {
   s.start_gap = c.dem.start_gap;
   s.dt = dem_dt(c);
   return s;
+}
+
+dem::ExportInput export_input(const Case& c, const std::string& target) {
+  dem::ExportInput in = with_law<dem::ExportInput>(c.law);
+  in.target = target;
+  // e of eq. (10) for this pair (exact inverse when γ_n was given directly).
+  in.restitution = model::restitution_from_gamma(c.law.gamma_n, c.pair.m_eff, c.law.k1);
+  in.mu = c.scene.tangential.mu;
+  in.density = c.bodies[0].density;
+  in.radius = c.bodies[0].radius;
+  in.wall = c.bodies[1].wall;
+  in.m_eff = c.pair.m_eff;
+  in.r_eff = c.pair.r_eff;
+  if (c.dem.on) {
+    in.dt = dem_dt(c);
+    in.limit_force = c.dem.limit_force;
+    in.reset = c.dem.reset;
+  }
+  return in;
 }
 
 }  // namespace luding::io

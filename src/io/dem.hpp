@@ -25,6 +25,12 @@ dem::ReplaySetup replay_setup(const Case& c, double v0);  // v0: the approach sp
 
 // `collide` with dem: replay fields + "dem" block + "continuum" (exact solver) + "difference".
 nlohmann::json dem_collision_json(const Case& c);
+// The whole `collide` result with dem (header + dem_collision_json); a trajectory (--csv,
+// --plot) is refused: the replay records none.
+nlohmann::json dem_collide_result(const Case& c);
+// The `sweep` result with dem (docs/dialects.md "Replay"): the JSON document, or with `csv` its
+// CSV; `plot` (a --plot was asked for) is refused.
+std::string dem_sweep_text(const Case& c, bool csv, bool plot);
 // One sweep point (replay fields at velocity v).
 nlohmann::json dem_point_json(const Case& c, double v, dem::PhaseSummary* out = nullptr);
 // `curve` with dem: one routine call per path step; "points": [{overlap, force, delta_max}].
@@ -32,5 +38,8 @@ nlohmann::json dem_curve_json(const Case& c);
 
 // Export input for `target` from a case (parameters as resolved there).
 dem::ExportInput export_input(const Case& c, const std::string& target);
+
+// A TARGET whose case has `dem`: the dt-aware fit is not implemented, so it is refused (exit 2).
+void refuse_dem_fit(const Case& c);
 
 }  // namespace luding::io

@@ -1,11 +1,15 @@
 // Replay results → JSON (docs/cli.md "dem"): the collide fields from the replay, the `dem`
 // block, the exact solver's answer as `continuum`, and the difference.
 #include <cmath>
+#include <sstream>
+#include <stdexcept>
 
 #include "dem.hpp"
+#include "echo.hpp"
 #include "engine/collide.hpp"
 #include "error.hpp"
 #include "json_read.hpp"
+#include "model/time_step.hpp"
 #include "results.hpp"
 
 namespace luding::io {
@@ -29,7 +33,7 @@ json replay_fields(const dem::PhaseSummary& ps, const dem::ReplaySetup& s) {
 }
 
 json dem_block(const Case& c, const dem::PhaseSummary& ps, const dem::ReplaySetup& s) {
-  const double tc = M_PI * std::sqrt(c.pair.m_eff / c.law.kp);
+  const double tc = model::contact_period(c.pair.m_eff, c.law.kp);
   json d{{"code", dem::code_name(c.dem.code)},
          {"dt", s.dt},
          {"steps", ps.first.steps},
@@ -68,6 +72,34 @@ json dem_collision_json(const Case& c) {
   return j;
 }
 
+json dem_collide_result(const Case& c) {
+  if (c.solver.record_trajectory)
+    throw std::invalid_argument("collide with dem: --csv and --plot are not available (the replay records no trajectory)");
+  json j = result_header("collide", c);
+  j.update(dem_collision_json(c));
+  return j;
+}
+
+std::string dem_sweep_text(const Case& c, bool csv, bool plot) {
+  check_dem(c);
+  if (plot) throw std::invalid_argument("sweep with dem: --plot is not available");
+  json j = result_header("sweep", c);
+  j["points"] = json::array();
+  std::ostringstream rows;
+  rows.precision(17);
+  rows << "velocity,restitution,stuck,contact_time,max_overlap,max_force,exit_velocity,restitution_min,restitution_max\n";
+  for (double v : c.sweep_velocities) {
+    dem::PhaseSummary ps;
+    json p = dem_point_json(c, v, &ps);
+    p["velocity"] = v;
+    rows << v << ',' << ps.mean << ',' << (ps.first.stuck ? 1 : 0) << ',' << (ps.first.stuck ? NAN : ps.first.contact_time)
+         << ',' << ps.first.max_overlap << ',' << ps.first.max_force << ',' << ps.mean * v << ',' << ps.min << ','
+         << ps.max << '\n';
+    j["points"].push_back(p);
+  }
+  return csv ? rows.str() : result_text(j);
+}
+
 json dem_curve_json(const Case& c) {
   check_dem(c);
   if (!(c.dem.path_step > 0.0)) throw InputError("dem.path_step", "missing (curve with dem needs the step length [m])");
@@ -89,32 +121,6 @@ json dem_curve_json(const Case& c) {
     }
   }
   return {{"points", pts}, {"dem", {{"code", dem::code_name(c.dem.code)}, {"path_step", c.dem.path_step}}}};
-}
-
-dem::ExportInput export_input(const Case& c, const std::string& target) {
-  dem::ExportInput in;
-  in.target = target;
-  in.k1 = c.law.k1;
-  in.kp = c.law.kp;
-  in.kc = c.law.kc;
-  in.phi_f = c.law.phi_f;
-  in.f0 = c.law.f0;
-  in.gamma_n = c.law.gamma_n;
-  // e of eq. (10) for this pair (exact inverse when γ_n was given directly).
-  const double z = c.law.gamma_n / (2.0 * std::sqrt(c.pair.m_eff * c.law.k1));
-  in.restitution = z < 1.0 ? std::exp(-M_PI * z / std::sqrt(1.0 - z * z)) : 0.0;
-  in.mu = c.scene.tangential.mu;
-  in.density = c.bodies[0].density;
-  in.radius = c.bodies[0].radius;
-  in.wall = c.bodies[1].wall;
-  in.m_eff = c.pair.m_eff;
-  in.r_eff = c.pair.r_eff;
-  if (c.dem.on) {
-    in.dt = dem_dt(c);
-    in.limit_force = c.dem.limit_force;
-    in.reset = c.dem.reset;
-  }
-  return in;
 }
 
 }  // namespace luding::io

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "model/parameter_table.hpp"
+#include "model/time_step.hpp"
 #include "results.hpp"
 
 namespace luding::io {
@@ -11,8 +12,7 @@ using nlohmann::json;
 
 double verlet_dt(const Case& c) {
   if (c.solver.method != "verlet") return NAN;
-  if (c.solver.dt > 0.0) return c.solver.dt;
-  return M_PI * std::sqrt(c.pair.m_eff / c.law.kp) / c.solver.steps_per_period;  // as integrate/verlet.cpp
+  return model::fixed_step(c.solver.dt, c.solver.steps_per_period, c.pair.m_eff, c.law.kp);
 }
 
 json to_json(const Case& c) {

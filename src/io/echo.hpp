@@ -15,7 +15,7 @@ nlohmann::json to_json(const Case& c);
 // Header of every JSON result: tool, version, command, to_json(c), notes.
 nlohmann::json result_header(const std::string& command, const Case& c);
 
-// The fixed Verlet step a case's solver takes: dt, or t_c/N with t_c = π √(m*/kp) (model.md §6);
+// The fixed Verlet step a case's solver takes (model::fixed_step, as integrate/verlet.cpp);
 // NaN for other methods.
 double verlet_dt(const Case& c);
 

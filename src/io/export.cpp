@@ -1,5 +1,7 @@
 #include "export.hpp"
 
+#include "dem.hpp"
+#include "dem/exports.hpp"
 #include "error.hpp"
 #include "json_read.hpp"
 
@@ -45,6 +47,16 @@ Case export_source(const nlohmann::json& j, const std::string& origin) {
   const bool fit = j.is_object() && j.contains("ludingcal") && j.at("ludingcal").is_object() &&
                    j.at("ludingcal").value("command", "") == "fit";
   return parse_case(fit ? fitted_case(j, origin) : j, Needs{.mass = true});
+}
+
+std::string export_case(const Case& c, const std::string& target) {
+  return dem::export_text(export_input(c, target));
+}
+
+json fitted_export(const Case& c, const model::LawParams& fitted, const std::string& code) {
+  Case f = c;
+  f.law = fitted;
+  return {{"code", code}, {"text", export_case(f, code)}};
 }
 
 }  // namespace luding::io

@@ -131,4 +131,9 @@ void check_finite(const json& result) {
   }
 }
 
+std::string result_text(const json& result) {
+  check_finite(result);
+  return result.dump(2) + "\n";
+}
+
 }  // namespace luding::io

@@ -31,6 +31,8 @@ void reject_unknown_keys(const json& object, const std::string& path,
 // The last check before a result is written: a NaN or infinity (nlohmann writes it as null) is an
 // internal error naming its path (std::logic_error, exit 1), never a silent null in the output.
 void check_finite(const json& result);
+// The text of a result document: check_finite, then two-space indented JSON and a newline.
+std::string result_text(const json& result);
 
 const json& require_string(const json& parent, const std::string& key, const std::string& path);
 const json& require_object(const json& parent, const std::string& key, const std::string& path);

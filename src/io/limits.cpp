@@ -8,6 +8,7 @@
 
 #include "error.hpp"
 #include "json_read.hpp"
+#include "model/time_step.hpp"
 #include "target.hpp"
 
 namespace luding::io::limits {
@@ -96,8 +97,8 @@ void check_solver(const Case& c, const std::string& path) {
   const double w = std::sqrt(c.law.kp / c.pair.m_eff);
   const double zeta = c.law.gamma_n / (2.0 * std::sqrt(c.pair.m_eff * c.law.kp));
   const double limit = 2.0 * (std::sqrt(1.0 + zeta * zeta) - zeta) / w;  // largest stable dt
-  const double dt = c.solver.dt > 0.0 ? c.solver.dt : M_PI / (w * c.solver.steps_per_period);
-  const double t_c = M_PI / w;  // contact time on the kp line
+  const double dt = model::fixed_step(c.solver.dt, c.solver.steps_per_period, c.pair.m_eff, c.law.kp);  // as verlet.cpp
+  const double t_c = model::contact_period(c.pair.m_eff, c.law.kp);  // contact time on the kp line
   if (dt < DBL_EPSILON * t_c)
     throw InputError(join_path(path, c.solver.dt > 0.0 ? "solver.dt" : "solver.steps_per_period"),
                      "verlet step dt = " + number(dt) + " s is below eps pi sqrt(m*/kp) = " + number(DBL_EPSILON * t_c) +

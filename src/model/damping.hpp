@@ -13,6 +13,14 @@ inline double gamma_from_restitution(double e, double m_eff, double k1) {
   return 2.0 * std::sqrt(m_eff * k1) * std::fabs(le) / std::sqrt(M_PI * M_PI + le * le);
 }
 
+// eq. (10) inverted: ζ = γ_n/(2 √(m* k1)), e = exp(−π ζ/√(1 − ζ²)); γ_n = 0 gives 1, ζ ≥ 1
+// (critical damping or more) gives 0.
+inline double restitution_from_gamma(double gamma_n, double m_eff, double k1) {
+  const double zeta = gamma_n / (2.0 * std::sqrt(m_eff * k1));
+  if (!(zeta < 1.0)) return 0.0;
+  return std::exp(-M_PI * zeta / std::sqrt(1.0 - zeta * zeta));
+}
+
 // eq. (11): St = m* |v_n| / (6 π μf R*²).
 inline double stokes_number(const Viscous& v, const Pair& pair, double speed) {
   return pair.m_eff * std::fabs(speed) / (6.0 * M_PI * v.fluid_viscosity * pair.r_eff * pair.r_eff);

@@ -7,8 +7,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli/cmd_fit.hpp"
-#include "cli/cmd_synth.hpp"
+#include "io/fit_problem.hpp"
+#include "io/fit_result.hpp"
+#include "io/synth.hpp"
 
 #include "io/case.hpp"
 #include "io/error.hpp"
@@ -36,9 +37,9 @@ TEST_CASE("worked examples: noise-free synthetic data are recovered to 1e-6", "[
   for (const char* name : kExamples) {
     SECTION(name) {
       const json spec = io::read_json_file(case_file(std::string(name) + ".synth.json"));
-      const io::Target t = io::parse_target(cli::synthesize(spec, false));  // --noise off
+      const io::Target t = io::parse_target(io::synthesize(spec, false));  // --noise off
       const auto t0 = std::chrono::steady_clock::now();
-      const fit::FitResult r = fit::fit(cli::build_problem(t), cli::fit_options(t.optimizer));
+      const fit::FitResult r = fit::fit(io::build_problem(t), io::fit_options(t.optimizer));
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       WARN(name << ": " << r.evaluations << " evaluations, " << s << " s");
       CHECK(r.converged);
@@ -60,8 +61,8 @@ TEST_CASE("f0 free and damping that follows k1: noise-free data recovered", "[fi
     "synth": {"seed": 3, "restitution": {"velocities": {"from": 0.05, "to": 3, "count": 14}, "sigma": 0.005},
               "pull_off": {"preload_forces": [0.005, 0.02, 0.05, 0.1], "relative_sigma": 0.01}}})");
   SECTION("f0") {
-    const io::Target t = io::parse_target(cli::synthesize(spec, false));
-    const fit::FitResult r = fit::fit(cli::build_problem(t), cli::fit_options(t.optimizer));
+    const io::Target t = io::parse_target(io::synthesize(spec, false));
+    const fit::FitResult r = fit::fit(io::build_problem(t), io::fit_options(t.optimizer));
     CHECK(r.params.size() == 5);
     CHECK(max_truth_error(t, r) <= 1e-6);
   }
@@ -70,10 +71,10 @@ TEST_CASE("f0 free and damping that follows k1: noise-free data recovered", "[fi
     spec["case"]["contact"]["coefficientRestitution"] = 0.8;
     spec["free"].erase("f0");
     spec["free"].erase("kp");  // kp = 5 k1 follows the fitted k1
-    const io::Target t = io::parse_target(cli::synthesize(spec, false));
+    const io::Target t = io::parse_target(io::synthesize(spec, false));
     REQUIRE(t.kp_ratio == 5);
     REQUIRE(t.restitution_coefficient == 0.8);
-    const fit::FitResult r = fit::fit(cli::build_problem(t), cli::fit_options(t.optimizer));
+    const fit::FitResult r = fit::fit(io::build_problem(t), io::fit_options(t.optimizer));
     CHECK(max_truth_error(t, r) <= 1e-6);
     CHECK(r.law.kp == 5 * r.law.k1);
   }
@@ -84,7 +85,7 @@ TEST_CASE("checked-in TARGET files are exactly what `ludingcal synth` makes of t
   for (const char* name : kExamples) {
     INFO(name);
     const json spec = io::read_json_file(case_file(std::string(name) + ".synth.json"));
-    json expected = cli::synthesize(spec);
+    json expected = io::synthesize(spec);
     json actual = io::read_json_file(case_file(std::string(name) + ".json"));
     expected["synthetic"].erase("generator");  // the version string may move on
     actual["synthetic"].erase("generator");
@@ -94,8 +95,8 @@ TEST_CASE("checked-in TARGET files are exactly what `ludingcal synth` makes of t
 
 TEST_CASE("the noisy example: truth within the reported 2 sigma, result fields of docs/fit.md", "[fit_cli]") {
   const io::Target t = io::load_target(case_file("fit-noisy.json"));
-  const fit::FitResult r = fit::fit(cli::build_problem(t), cli::fit_options(t.optimizer));
-  const json j = cli::fit_json(t, r, 4000, 1);
+  const fit::FitResult r = fit::fit(io::build_problem(t), io::fit_options(t.optimizer));
+  const json j = io::fit_json(t, r, 4000, 1);
   // The configuration echoes the fitted case, not the placeholders the fit started from.
   // (e is not a law field: the echo carries gamma_n, from which eq. (10) gives e.)
   for (const auto& [symbol, value] : j.at("parameters").items())
@@ -124,7 +125,7 @@ TEST_CASE("benchmark: 4 parameters, 12 restitution + 4 pull-off targets in under
   REQUIRE(t.restitution.size() == 12);
   REQUIRE(t.pull_off.size() == 4);
   const auto t0 = std::chrono::steady_clock::now();
-  const fit::FitResult r = fit::fit(cli::build_problem(t), cli::fit_options(t.optimizer));
+  const fit::FitResult r = fit::fit(io::build_problem(t), io::fit_options(t.optimizer));
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   WARN("fit-sticking-window: " << r.evaluations << " evaluations + " << r.uncertainty.evaluations
                                 << " for the Jacobian, " << s << " s wall");
@@ -143,10 +144,10 @@ TEST_CASE("robustness study on the engine: worked examples x seeds x pipelines",
     for (bool noise : {false, true}) {
       const json spec = io::read_json_file(case_file(std::string(name) + ".synth.json"));
       std::vector<io::Target> data;
-      for (int s = 1; s <= seeds; ++s) data.push_back(io::parse_target(cli::synthesize(spec, noise, 100 + s)));
+      for (int s = 1; s <= seeds; ++s) data.push_back(io::parse_target(io::synthesize(spec, noise, 100 + s)));
       std::vector<double> ref;
       for (const auto& t : data) {
-        fit::Problem p = cli::build_problem(t);
+        fit::Problem p = io::build_problem(t);
         for (auto& f : p.free) f.start = t.truth.at(fit::param_symbol(f.param)).get<double>();
         fit::FitOptions o;
         o.optimizer.algorithm = "bobyqa";
@@ -159,14 +160,14 @@ TEST_CASE("robustness study on the engine: worked examples x seeds x pipelines",
       std::vector<double> secs(algs.size(), 0.0);
       for (std::size_t a = 0; a < algs.size(); ++a)
         for (int s = 0; s < seeds; ++s) {
-          fit::FitOptions o = cli::fit_options(data[s].optimizer);
+          fit::FitOptions o = io::fit_options(data[s].optimizer);
           o.optimizer.algorithm = algs[a];
           o.optimizer.max_evaluations = budget;
           o.optimizer.seed = static_cast<unsigned>(s + 1);
           if (std::getenv("FRACTION")) o.optimizer.global_fraction = std::atof(std::getenv("FRACTION"));
           if (std::getenv("POP")) o.optimizer.population_per_dim = std::atoi(std::getenv("POP"));
           const auto t0 = std::chrono::steady_clock::now();
-          const fit::FitResult r = fit::fit(cli::build_problem(data[s]), o);
+          const fit::FitResult r = fit::fit(io::build_problem(data[s]), o);
           secs[a] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           obj[a][s] = r.objective;
           evals[a] += r.evaluations;
@@ -193,16 +194,16 @@ TEST_CASE("stage detail of one engine fit", "[.detail]") {
   const int s = std::getenv("SEED") ? std::atoi(std::getenv("SEED")) : 1;
   const bool noise = !std::getenv("NOISE_OFF");
   const json spec = io::read_json_file(case_file(name + ".synth.json"));
-  const io::Target t = io::parse_target(cli::synthesize(spec, noise, 100 + s));
-  fit::FitOptions o = cli::fit_options(t.optimizer);
+  const io::Target t = io::parse_target(io::synthesize(spec, noise, 100 + s));
+  fit::FitOptions o = io::fit_options(t.optimizer);
   if (std::getenv("ALG")) o.optimizer.algorithm = std::getenv("ALG");
   o.optimizer.seed = static_cast<unsigned>(s);
-  const fit::FitResult r = fit::fit(cli::build_problem(t), o);
+  const fit::FitResult r = fit::fit(io::build_problem(t), o);
   std::printf("objective %.10g converged %d\n", r.objective, r.converged);
   for (const auto& st : r.optimizer.stages)
     std::printf("  %-6s %-14s %-12s evals %5ld  status %-16s f %.6e\n", st.role.c_str(), st.algorithm.c_str(),
                 st.origin.c_str(), st.evaluations, st.status.c_str(), st.objective);
-  fit::Problem p = cli::build_problem(t);
+  fit::Problem p = io::build_problem(t);
   for (auto& f : p.free) f.start = t.truth.at(fit::param_symbol(f.param)).get<double>();
   o.optimizer.algorithm = "bobyqa";
   const fit::FitResult ref = fit::fit(p, o);
@@ -217,8 +218,8 @@ TEST_CASE("2 sigma coverage on the engine, worked examples re-synthesised with o
     const json spec = io::read_json_file(case_file(std::string(name) + ".synth.json"));
     int in1 = 0, in2 = 0, all2 = 0, n = 0;
     for (int s = 1; s <= reps; ++s) {
-      const io::Target t = io::parse_target(cli::synthesize(spec, true, 5000 + s));
-      const fit::FitResult r = fit::fit(cli::build_problem(t), cli::fit_options(t.optimizer));
+      const io::Target t = io::parse_target(io::synthesize(spec, true, 5000 + s));
+      const fit::FitResult r = fit::fit(io::build_problem(t), io::fit_options(t.optimizer));
       bool every = true;
       for (std::size_t i = 0; i < r.params.size(); ++i) {
         const double d = std::fabs(r.values[i] - t.truth.at(fit::param_symbol(r.params[i])).get<double>());
