@@ -8,6 +8,17 @@
 
 namespace luding::io {
 
+namespace {
+// The series of branch b in every panel (one per branch, in the order of first use): its index.
+std::size_t branch_series(std::map<model::Branch, std::size_t>& index, model::Branch b, std::initializer_list<Plot*> panels) {
+  const auto it = index.find(b);
+  if (it != index.end()) return it->second;
+  const std::size_t k = (*panels.begin())->series.size();
+  for (Plot* p : panels) p->series.push_back({model::branch_name(b), branch_style(b), {}});
+  return index[b] = k;
+}
+}  // namespace
+
 // Two panels: the force–overlap loop of the collision, and δ(t), coloured by branch.
 void plot_collision(const model::CollisionResult& r, const std::string& title, const std::string& file) {
   Plot loop{"force-overlap loop of the collision", "overlap {/Symbol d}", "normal force F_n", false, false, {}, {}, "m", "N"};
@@ -16,12 +27,7 @@ void plot_collision(const model::CollisionResult& r, const std::string& title, c
   for (std::size_t i = 0; i + 1 < r.trajectory.size(); ++i) {
     const auto& a = r.trajectory[i];
     const auto& b = r.trajectory[i + 1];
-    if (!index.count(a.branch)) {
-      index[a.branch] = loop.series.size();
-      loop.series.push_back({model::branch_name(a.branch), branch_style(a.branch), {}});
-      time.series.push_back({model::branch_name(a.branch), branch_style(a.branch), {}});
-    }
-    const std::size_t k = index[a.branch];
+    const std::size_t k = branch_series(index, a.branch, {&loop, &time});
     loop.series[k].rows.insert(loop.series[k].rows.end(), {{a.overlap, a.force}, {b.overlap, b.force}, {}});
     time.series[k].rows.insert(time.series[k].rows.end(), {{a.t, a.overlap}, {b.t, b.overlap}, {}});
   }
@@ -38,11 +44,7 @@ void plot_curve(const engine::Curve& curve, const std::string& title, const std:
   for (std::size_t i = 0; i + 1 < curve.vertices.size(); ++i) {
     const auto& a = curve.vertices[i];
     const auto& b = curve.vertices[i + 1];
-    if (!index.count(a.branch)) {
-      index[a.branch] = p.series.size();
-      p.series.push_back({model::branch_name(a.branch), branch_style(a.branch), {}});
-    }
-    auto& rows = p.series[index[a.branch]].rows;
+    auto& rows = p.series[branch_series(index, a.branch, {&p})].rows;
     rows.insert(rows.end(), {{a.overlap, a.force}, {b.overlap, b.force}, {}});
   }
   Series vertices{"vertices", "points pt 7 ps 0.6 lc rgb 'black'", {}};

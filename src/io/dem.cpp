@@ -7,6 +7,7 @@
 #include "json_read.hpp"
 #include "parameters.hpp"
 #include "model/damping.hpp"
+#include "model/parameter_table.hpp"
 #include "model/time_step.hpp"
 
 namespace luding::io {
@@ -25,6 +26,9 @@ In with_law(const model::LawParams& law) {
   in.gamma_n = law.gamma_n;
   return in;
 }
+
+// "contact." + the manual name of a row (model/parameter_table.hpp).
+std::string contact_key(const model::ParameterRow& r) { return std::string("contact.") + r.name; }
 
 bool has_f0(dem::Code c) { return c == dem::Code::liggghts_luding || c == dem::Code::aspherix; }
 
@@ -96,12 +100,13 @@ DemSection parse_dem(const json& j, const std::string& path) {
 void check_dem(const Case& c) {
   if (!c.dem.on) return;
   const std::string code = dem::code_name(c.dem.code);
-  if (c.law.viscous.on) throw InputError("contact.FluidViscosity", "Legendre (viscous) damping is not replayed by dem; give coefficientRestitution");
+  if (c.law.viscous.on)
+    throw InputError(contact_key(model::row("mu_f")), std::string("Legendre (viscous) damping is not replayed by dem; give ") + model::row("e").name);
   if (c.law.f0 != 0.0 && !has_f0(c.dem.code))
-    throw InputError("contact.pullOffForce", code + " has no pull-off force f0 (got " + std::to_string(c.law.f0) + "); use liggghts-luding or aspherix");
+    throw InputError(contact_key(model::row("f0")), code + " has no pull-off force f0 (got " + std::to_string(c.law.f0) + "); use liggghts-luding or aspherix");
   if (c.scene.angle_deg != 0.0) throw InputError("impact.angle_deg", "dem replays are head-on only, got " + std::to_string(c.scene.angle_deg));
   if (c.dem.code == dem::Code::mercurydpm && c.law.phi_f > 1.0)
-    throw InputError("contact.coefficientPlasticityDepth", "MercuryDPM setPlasticParameters needs phi_f <= 1, got " + std::to_string(c.law.phi_f));
+    throw InputError(contact_key(model::row("phi_f")), "MercuryDPM setPlasticParameters needs phi_f <= 1, got " + std::to_string(c.law.phi_f));
 }
 
 void refuse_dem_fit(const Case& c) {

@@ -4,6 +4,7 @@
 #include "dem/exports.hpp"
 #include "error.hpp"
 #include "json_read.hpp"
+#include "model/parameter_table.hpp"
 
 namespace luding::io {
 
@@ -17,17 +18,19 @@ json fitted_case(const json& result, const std::string& file) {
     throw InputError("configuration.input", "not found in fit result " + file + " (re-run `ludingcal fit`)");
   json c = *input;
   json& contact = c["contact"];
-  for (const char* k : {"k1", "kp", "kc", "phi_f", "f0", "elasticStiffness", "coefficientMaxElasticStiffness",
-                        "coefficientAdhesionStiffness", "coefficientPlasticityDepth", "pullOffForce",
-                        "characteristicVelocity"})
-    contact.erase(k);
+  for (const model::ParameterRow* r : {&model::row("k1"), &model::row("kp"), &model::row("kc"), &model::row("phi_f"),
+                                       &model::row("f0")}) {
+    contact.erase(r->name);
+    contact.erase(r->symbol);
+  }
+  contact.erase(model::row("V").name);  // the eq. (1) alternative to k1
   contact.update(result.at("manual"));
   const json& p = result.contains("parameters") ? result.at("parameters") : json::object();
   if (p.contains("e")) {
     contact.erase("gamma_n");
-    contact["coefficientRestitution"] = p.at("e");
+    contact[model::row("e").name] = p.at("e");
   } else if (p.contains("gamma_n")) {
-    contact.erase("coefficientRestitution");
+    contact.erase(model::row("e").name);
     contact["gamma_n"] = p.at("gamma_n");
   }
   return c;

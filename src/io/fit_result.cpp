@@ -8,6 +8,7 @@
 #include "echo.hpp"
 #include "fit/damping.hpp"
 #include "fit/manual.hpp"
+#include "fit/text.hpp"
 #include "results.hpp"
 
 namespace luding::io {
@@ -16,12 +17,7 @@ using nlohmann::json;
 
 namespace {
 
-std::string fmt(double x) {
-  std::ostringstream s;
-  s.precision(4);
-  s << x;
-  return s.str();
-}
+std::string fmt(double x) { return fit::num(x, 4); }
 
 // `parameters` in symbols (absolute kp, kc) and `manual` in the manual's names, with the
 // propagated standard deviations (fit/manual.hpp): every fittable row of the table.

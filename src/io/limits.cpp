@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "error.hpp"
+#include "fit/text.hpp"
 #include "json_read.hpp"
+#include "model/parameter_table.hpp"
 #include "model/time_step.hpp"
 #include "target.hpp"
 
@@ -17,12 +19,7 @@ double tiny() { return DBL_MIN / DBL_EPSILON; }
 double huge() { return DBL_MAX * DBL_EPSILON; }
 
 namespace {
-std::string number(double x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << x;
-  return s.str();
-}
+std::string number(double x) { return fit::num(x, 6); }
 
 // log10_s: the scale's decimal logarithm, summed from its factors so that it cannot under/overflow.
 void in_window(const std::string& path, const char* what, double log10_s, const std::string& formula) {
@@ -70,7 +67,8 @@ void check_pull_off(const model::LawParams& law, const model::Pair& pair, double
   if (law.f0 != 0.0 && kappa < DBL_EPSILON)
     throw InputError(path, "pull-off force over the impact force scale |f0| / (v sqrt(m* k1)) = " + number(kappa) +
                                " is below eps: f0 is below the resolution of the contact force and changes "
-                               "nothing the result can show; give pullOffForce = 0 (docs/cli.md \"Limits\")");
+                               "nothing the result can show; give " +
+                               model::row("f0").name + " = 0 (docs/cli.md \"Limits\")");
   if (kappa > kMaxPullOffRatio)
     throw InputError(path, "pull-off force over the impact force scale |f0| / (v sqrt(m* k1)) = " + number(kappa) +
                                " exceeds " + number(kMaxPullOffRatio) + ": the f0 well is ~kappa^2 deeper than the "

@@ -7,6 +7,7 @@
 #include "error.hpp"
 #include "json_read.hpp"
 #include "limits.hpp"
+#include "model/parameter_table.hpp"
 #include "model/stiffness.hpp"
 #include "parameters.hpp"
 
@@ -231,8 +232,8 @@ void material(const json& contact, Target& t) {
   if (yi && (yj || b[1].wall))
     t.y_eff = model::effective_modulus(model::compliance(b[0].youngs, b[0].poisson),
                                        yj ? model::compliance(b[1].youngs, b[1].poisson) : 0.0);
-  t.characteristic_velocity = number_at(contact, "characteristicVelocity");
-  const double e = number_at(contact, "coefficientRestitution");
+  t.characteristic_velocity = number_at(contact, model::row("V").name);
+  const double e = number_at(contact, model::row("e").name);
   for (auto& f : t.free)
     if (f.symbol == "e" && std::isnan(f.start) && e > 0.0 && (std::isnan(f.lo) || (e >= f.lo && e <= f.hi))) f.start = e;
 }
