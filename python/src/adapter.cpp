@@ -59,9 +59,9 @@ json fit(const json& target, const FitKeywords& k, const Poll& poll) {
   io::override_solver(t.c, k.solver.method, k.solver.rel_tol, k.solver.abs_tol);
   if (k.algorithm) t.optimizer.algorithm = *k.algorithm;
   if (k.max_evaluations) {  // the CLI's --max-evaluations range
-    if (*k.max_evaluations < 10 || *k.max_evaluations > 100000000)
-      throw std::invalid_argument("max_evaluations: must be in [10, 100000000], got " +
-                                  std::to_string(*k.max_evaluations));
+    if (*k.max_evaluations < io::kMinEvaluations || *k.max_evaluations > io::kMaxEvaluations)
+      throw std::invalid_argument("max_evaluations: must be in [" + std::to_string(io::kMinEvaluations) + ", " +
+                                  std::to_string(io::kMaxEvaluations) + "], got " + std::to_string(*k.max_evaluations));
     t.optimizer.max_evaluations = *k.max_evaluations;
   }
   if (k.seed) t.optimizer.seed = *k.seed;

@@ -12,6 +12,7 @@
 #include "io/fit_problem.hpp"
 #include "io/fit_result.hpp"
 #include "io/plot.hpp"
+#include "io/target.hpp"
 
 namespace luding::cli {
 
@@ -31,7 +32,7 @@ CLI::App* setup_fit(CLI::App& app, FitCommandOptions& o) {
                   "Optimizer pipeline: auto (= " + fit::auto_algorithm() + "), or stages joined by '+' "
                   "(direct_l, crs2, mlsl_lds, isres, ... then sbplx, bobyqa, neldermead, ...)");
   cmd->add_option("--max-evaluations", o.max_evaluations, "Objective evaluations over all stages")
-      ->check(CLI::Range(10L, 100000000L));
+      ->check(CLI::Range(io::kMinEvaluations, io::kMaxEvaluations));
   cmd->add_option("--seed", o.seed, "Seed of the stochastic stages (nlopt::srand)");
   add_export_option(*cmd, o.export_code);
   add_solver_options(*cmd, o.solver);

@@ -182,7 +182,8 @@ OptimizerSettings parse_optimizer(const json& j) {
       throw InputError("optimizer.algorithm", "must be a non-empty string (\"auto\", \"crs2+bobyqa\", ...), got " + show(j.at("algorithm")));
     s.algorithm = j.at("algorithm").get<std::string>();
   }
-  s.max_evaluations = parse_integer(j, "max_evaluations", "optimizer", 10, 1e8, s.max_evaluations);
+  s.max_evaluations = parse_integer(j, "max_evaluations", "optimizer", double(kMinEvaluations),
+                                    double(kMaxEvaluations), s.max_evaluations);
   s.seed = static_cast<unsigned>(parse_integer(j, "seed", "optimizer", 0, 4294967295.0, s.seed));
   if (j.contains("starts")) s.starts = static_cast<int>(parse_integer(j, "starts", "optimizer", 1, 50, 3));
   if (auto g = optional_number(j, "global_fraction", "optimizer"))

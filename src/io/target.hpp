@@ -27,6 +27,11 @@ struct PullOffDatum {
   double value = NAN, sigma = NAN;
 };
 
+// optimizer.max_evaluations, --max-evaluations and the Python keyword: objective evaluations over
+// all stages.
+inline constexpr long kMinEvaluations = 10;
+inline constexpr long kMaxEvaluations = 100000000;
+
 struct OptimizerSettings {
   std::string algorithm = "auto";
   long max_evaluations = 0;  // 0: the fit's default budget (scaled with free parameters and data)
