@@ -85,7 +85,7 @@ add("synth description list", "synth", text=open(os.path.join(ROOT, "cases/fit-n
 
 def bad_numbers(v, path="", stuck=False):
     if isinstance(v, dict) and v.get("stuck") is True:
-        stuck = True  # contact_time / restitution_tangential are null by definition (interface.md)
+        stuck = True  # contact_time / restitution_tangential are null by definition (docs/cli.md)
     if isinstance(v, dict):
         for k, x in v.items():
             yield from bad_numbers(x, f"{path}.{k}", stuck)

@@ -39,7 +39,7 @@ nlohmann::json synth(const nlohmann::json& spec, const std::optional<bool>& nois
 nlohmann::json params();
 
 // restitution(case, velocities): the exact solver (or the case's method) per velocity, no JSON
-// result, on `threads` threads (0: all cores). Stuck impacts give 0 (interface.md).
+// result, on `threads` threads (0: all cores). Stuck impacts give 0 (docs/python.md).
 std::vector<double> restitution(const nlohmann::json& c, const std::vector<double>& velocities,
                                 const SolverKeywords& k, unsigned threads);
 

@@ -1,5 +1,5 @@
 #pragma once
-// Where a result goes (interface.md "Outputs"). A regular file is replaced atomically: the text
+// Where a result goes (docs/cli.md "Outputs, limits and failures"). A regular file is replaced atomically: the text
 // is streamed into a temporary created with O_EXCL under an unpredictable name (mkstemp) in the
 // target's directory, renamed onto the target by commit(), removed otherwise (also on SIGINT /
 // SIGTERM, io/cleanup.hpp). A character device (/dev/null, a terminal) is written in place, never

@@ -11,7 +11,7 @@ SOURCE = pathlib.Path(os.environ.get("LUDINGCAL_SOURCE", pathlib.Path(__file__).
 BIN = pathlib.Path(os.environ.get("LUDINGCAL_BIN", SOURCE / "build" / "ludingcal"))
 CASES = sorted((SOURCE / "cases").glob("*.json"))
 
-# Fields that measure time, not results (interface.md: sweep "timing.seconds", fit
+# Fields that measure time, not results (docs/cli.md: sweep "timing.seconds", fit
 # "optimizer.seconds"); everything else must be identical.
 TIMING_FIELDS = [("timing", "seconds"), ("optimizer", "seconds")]
 

@@ -124,4 +124,4 @@ def test_restitution_fast_path_equals_the_sweep(lc):
     v = swept["arrays"]["velocity"]
     e = lc.restitution(case, v)
     assert np.array_equal(e, swept["arrays"]["restitution"])
-    assert (e[swept["arrays"]["stuck"]] == 0).all()  # stuck impacts give 0 (interface.md)
+    assert (e[swept["arrays"]["stuck"]] == 0).all()  # stuck impacts give 0 (docs/python.md)

@@ -35,7 +35,7 @@ ClosedForm below_plastic_limit(const Case& c) {
   ClosedForm f;
   f.max_overlap = double(dmax);
   const LD low = 2 * d0 - dmax, dmin = k2 * d0 / (k2 + kc);
-  if (low > dmin) {  // numerics.md "Sticking", way 1: the line's lower turning point is above δmin
+  if (low > dmin) {  // docs/exact-solver.md §3: sticking on the first line, its lower turning point above δmin
     f.stuck = true;
     f.orbit_low = double(low);
     f.orbit_high = double(dmax);
