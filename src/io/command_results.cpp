@@ -16,7 +16,8 @@ using nlohmann::json;
 json collide_result(const Case& c, model::CollisionResult* out) {
   const model::CollisionResult r = engine::collide(c.law, c.scene, c.solver);
   json j = result_header("collide", c);
-  j.update(collision_json(r, true));
+  json body = collision_json(r, true);
+  for (auto& [key, value] : body.items()) j[key] = std::move(value);  // as update(), without copies
   j["derived"] = derived_json(c.law, c.pair);
   j["solver"]["requested"] = c.solver.method;
   if (r.solver.method == std::string("verlet")) j["solver"]["dt"] = number_or_null(verlet_dt(c));

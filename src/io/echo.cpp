@@ -29,7 +29,9 @@ json to_json(const Case& c) {
 }
 
 json result_header(const std::string& command, const Case& c) {
-  json j{{"ludingcal", {{"version", LUDINGCAL_VERSION}, {"command", command}}}, {"configuration", to_json(c)}};
+  json j = json::object();  // members moved in: an initializer list would copy the echo
+  j["ludingcal"] = {{"version", LUDINGCAL_VERSION}, {"command", command}};
+  j["configuration"] = to_json(c);
   if (!c.notes.empty()) j["notes"] = c.notes;
   return j;
 }
