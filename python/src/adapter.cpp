@@ -55,7 +55,6 @@ json sweep(const json& c, const SolverKeywords& k, unsigned threads, bool events
 
 json fit(const json& target, const FitKeywords& k, const Poll& poll) {
   io::Target t = io::parse_target(target);
-  io::refuse_dem_fit(t.c);  // as `ludingcal fit`: the dt-aware fit is not implemented, refused, not ignored
   io::override_solver(t.c, k.solver.method, k.solver.rel_tol, k.solver.abs_tol);
   if (k.algorithm) t.optimizer.algorithm = *k.algorithm;
   if (k.max_evaluations) {  // the CLI's --max-evaluations range

@@ -40,6 +40,7 @@ nlohmann::json dem_curve_json(const Case& c);
 dem::ExportInput export_input(const Case& c, const std::string& target);
 
 // A TARGET whose case has `dem`: the dt-aware fit is not implemented, so it is refused (exit 2).
+// Called by `ludingcal fit` only; the dt-aware fit (another branch) deletes it and its one call.
 void refuse_dem_fit(const Case& c);
 
 }  // namespace luding::io

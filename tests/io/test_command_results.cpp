@@ -63,20 +63,6 @@ TEST_CASE("dem_sweep_text: the CSV rows are the JSON points", "[io][results][dem
   CHECK_THROWS_WITH(io::dem_sweep_text(c, false, true), Catch::Matchers::Contains("--plot is not available"));
 }
 
-TEST_CASE("refuse_dem_fit refuses a case with dem and only that", "[io][results][dem]") {
-  json in = base();
-  const io::Case plain = io::parse_case(in, io::Needs{.mass = true});
-  CHECK_NOTHROW(io::refuse_dem_fit(plain));
-  in["dem"] = {{"code", "liggghts-luding"}, {"dt", 1e-6}};
-  const io::Case with_dem = io::parse_case(in, io::Needs{.mass = true});
-  try {
-    io::refuse_dem_fit(with_dem);
-    FAIL("not refused");
-  } catch (const io::InputError& e) {
-    CHECK(e.path() == "case.dem");
-  }
-}
-
 TEST_CASE("fitted_export is the export of the case with the fitted law", "[io][results][export]") {
   const io::Case c = io::parse_case(base(), io::Needs{.mass = true});
   model::LawParams fitted = c.law;

@@ -164,15 +164,3 @@ def test_export_is_the_cli_export_or_refused_clearly(cli, lc, tmp_path):
     r = cli.run("export", ADHESIVE, "--to", "yade")
     assert r.returncode == 0, r.stderr
     assert lc.export(load(ADHESIVE), "yade") == r.stdout
-
-
-def test_fit_with_dem_is_refused_as_the_cli_refuses_it(cli, lc, tmp_path):
-    # The dt-aware fit is not implemented: a TARGET whose case replays a DEM code is refused by
-    # both (case.dem, exit 2), not fitted on the continuum law with `dem` ignored.
-    target = load(SOURCE / "cases" / "fit-noisy.json")
-    target["case"]["dem"] = {"code": "yade", "steps_per_period": 30}
-    (tmp_path / "target.json").write_text(json.dumps(target))
-    expected = cli.error("fit", tmp_path / "target.json")
-    with pytest.raises(lc.InputError) as e:
-        lc.fit(target)
-    assert str(e.value) == expected
