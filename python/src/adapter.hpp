@@ -1,7 +1,7 @@
 #pragma once
-// The one place where the module calls the library: parse a document (io/), run the engine or
-// the fit, build the result document with the CLI's own builders. Nothing here computes physics;
-// when the result builders move (cli/ → io/), only adapter.cpp changes.
+// The one place where the module calls the library: parse a document, run the engine or the fit,
+// build the result document — all with io/'s functions, the ones the CLI commands call (never
+// cli/). Nothing here computes physics.
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -39,7 +39,7 @@ nlohmann::json synth(const nlohmann::json& spec, const std::optional<bool>& nois
 nlohmann::json params();
 
 // restitution(case, velocities): the exact solver (or the case's method) per velocity, no JSON
-// result, on `threads` threads (0: all cores). Stuck impacts give 0 (interface.md).
+// result, on `threads` threads (0: all cores). Stuck impacts give 0 (docs/python.md).
 std::vector<double> restitution(const nlohmann::json& c, const std::vector<double>& velocities,
                                 const SolverKeywords& k, unsigned threads);
 

@@ -5,12 +5,25 @@
 #include <iostream>
 #include <memory>
 
-#include "dem_hooks.hpp"
+#include "dem/exports.hpp"
+#include "io/dem.hpp"
 #include "io/dem_fit.hpp"
+#include "io/export.hpp"
 #include "io/fit_plot.hpp"
+#include "io/fit_problem.hpp"
+#include "io/fit_result.hpp"
 #include "io/plot.hpp"
+#include "io/target.hpp"
 
 namespace luding::cli {
+
+namespace {
+// --export CODE (docs/dialects.md "Exports").
+void add_export_option(CLI::App& cmd, std::optional<std::string>& code) {
+  cmd.add_option("--export", code, "Add \"export\": {code, text}: the fitted parameters as input for that DEM code")
+      ->check(CLI::IsMember(dem::export_targets()));
+}
+}  // namespace
 
 CLI::App* setup_fit(CLI::App& app, FitCommandOptions& o) {
   CLI::App* cmd = app.add_subcommand("fit", "Calibrate k1, kp, kc, phi_f (and f0) to restitution, pull-off and "
@@ -20,7 +33,7 @@ CLI::App* setup_fit(CLI::App& app, FitCommandOptions& o) {
                   "Optimizer pipeline: auto (= " + fit::auto_algorithm() + "), or stages joined by '+' "
                   "(direct_l, crs2, mlsl_lds, isres, ... then sbplx, bobyqa, neldermead, ...)");
   cmd->add_option("--max-evaluations", o.max_evaluations, "Objective evaluations over all stages")
-      ->check(CLI::Range(10L, 100000000L));
+      ->check(CLI::Range(io::kMinEvaluations, io::kMaxEvaluations));
   cmd->add_option("--seed", o.seed, "Seed of the stochastic stages (nlopt::srand)");
   add_export_option(*cmd, o.export_code);
   add_solver_options(*cmd, o.solver);
@@ -69,7 +82,7 @@ int run_fit(const FitCommandOptions& o) {
     if (!o.out.quiet) report(r);
     nlohmann::json j = io::fit_json(t, r, r.optimizer.max_evaluations, fo.optimizer.seed);
     for (const auto& w : io::add_dem_fit(t, r, j)) if (!o.out.quiet) std::cerr << "fit: warning: " << w << "\n";
-    if (o.export_code) j["export"] = fitted_export(t.c, r.law, *o.export_code);
+    if (o.export_code) j["export"] = io::fitted_export(t.c, r.law, *o.export_code);
     if (!o.out.plot.empty()) {
       if (io::gnuplot_available()) io::plot_fit(t, r, o.out.plot);
       else std::cerr << "ludingcal: --plot skipped: gnuplot not found (apt-get install gnuplot-nox)\n";

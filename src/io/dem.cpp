@@ -6,10 +6,30 @@
 #include "error.hpp"
 #include "json_read.hpp"
 #include "parameters.hpp"
+#include "model/damping.hpp"
+#include "model/parameter_table.hpp"
+#include "model/time_step.hpp"
 
 namespace luding::io {
 
 namespace {
+// The law's parameters in a dem/ input: dem::Params and dem::ExportInput name them as LawParams
+// does (absolute k1, kp, kc [N/m], φf, f0 [N], γ_n [N s/m]); the rest is per struct.
+template <class In>
+In with_law(const model::LawParams& law) {
+  In in;
+  in.k1 = law.k1;
+  in.kp = law.kp;
+  in.kc = law.kc;
+  in.phi_f = law.phi_f;
+  in.f0 = law.f0;
+  in.gamma_n = law.gamma_n;
+  return in;
+}
+
+// "contact." + the manual name of a row (model/parameter_table.hpp).
+std::string contact_key(const model::ParameterRow& r) { return std::string("contact.") + r.name; }
+
 bool has_f0(dem::Code c) { return c == dem::Code::liggghts_luding || c == dem::Code::aspherix; }
 
 dem::Code parse_code(const json& j, const std::string& path) {
@@ -80,23 +100,19 @@ DemSection parse_dem(const json& j, const std::string& path) {
 void check_dem(const Case& c) {
   if (!c.dem.on) return;
   const std::string code = dem::code_name(c.dem.code);
-  if (c.law.viscous.on) throw InputError("contact.FluidViscosity", "Legendre (viscous) damping is not replayed by dem; give coefficientRestitution");
+  if (c.law.viscous.on)
+    throw InputError(contact_key(model::row("mu_f")), std::string("Legendre (viscous) damping is not replayed by dem; give ") + model::row("e").name);
   if (c.law.f0 != 0.0 && !has_f0(c.dem.code))
-    throw InputError("contact.pullOffForce", code + " has no pull-off force f0 (got " + std::to_string(c.law.f0) + "); use liggghts-luding or aspherix");
+    throw InputError(contact_key(model::row("f0")), code + " has no pull-off force f0 (got " + std::to_string(c.law.f0) + "); use liggghts-luding or aspherix");
   if (c.scene.angle_deg != 0.0) throw InputError("impact.angle_deg", "dem replays are head-on only, got " + std::to_string(c.scene.angle_deg));
   if (c.dem.code == dem::Code::mercurydpm && c.law.phi_f > 1.0)
-    throw InputError("contact.coefficientPlasticityDepth", "MercuryDPM setPlasticParameters needs phi_f <= 1, got " + std::to_string(c.law.phi_f));
+    throw InputError(contact_key(model::row("phi_f")), "MercuryDPM setPlasticParameters needs phi_f <= 1, got " + std::to_string(c.law.phi_f));
 }
 
 dem::Params dem_params(const Case& c) {
-  dem::Params p;
+  dem::Params p = with_law<dem::Params>(c.law);
   p.code = c.dem.code;
-  p.k1 = c.law.k1;
-  p.kp = c.law.kp;
-  p.kc = c.law.kc;
-  p.phi_f = c.law.phi_f;
-  p.gamma_n = c.law.gamma_n;
-  p.f0 = has_f0(p.code) ? c.law.f0 : 0.0;
+  if (!has_f0(p.code)) p.f0 = 0.0;
   p.delta_c = p.code == dem::Code::aspherix ? c.law.delta_c : 0.0;
   p.limit_force = c.dem.limit_force;
   p.reset = c.dem.reset;
@@ -108,7 +124,7 @@ dem::Params dem_params(const Case& c) {
 }
 
 double dem_dt(const Case& c) {
-  return c.dem.dt > 0.0 ? c.dem.dt : M_PI * std::sqrt(c.pair.m_eff / c.law.kp) / c.dem.steps_per_period;
+  return model::fixed_step(c.dem.dt, c.dem.steps_per_period, c.pair.m_eff, c.law.kp);
 }
 
 dem::ReplaySetup replay_setup(const Case& c, double v0) {
@@ -122,6 +138,25 @@ dem::ReplaySetup replay_setup(const Case& c, double v0) {
   s.start_gap = c.dem.start_gap;
   s.dt = dem_dt(c);
   return s;
+}
+
+dem::ExportInput export_input(const Case& c, const std::string& target) {
+  dem::ExportInput in = with_law<dem::ExportInput>(c.law);
+  in.target = target;
+  // e of eq. (10) for this pair (exact inverse when γ_n was given directly).
+  in.restitution = model::restitution_from_gamma(c.law.gamma_n, c.pair.m_eff, c.law.k1);
+  in.mu = c.scene.tangential.mu;
+  in.density = c.bodies[0].density;
+  in.radius = c.bodies[0].radius;
+  in.wall = c.bodies[1].wall;
+  in.m_eff = c.pair.m_eff;
+  in.r_eff = c.pair.r_eff;
+  if (c.dem.on) {
+    in.dt = dem_dt(c);
+    in.limit_force = c.dem.limit_force;
+    in.reset = c.dem.reset;
+  }
+  return in;
 }
 
 }  // namespace luding::io

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "model/parameter_table.hpp"
+#include "model/time_step.hpp"
 #include "results.hpp"
 
 namespace luding::io {
@@ -11,8 +12,7 @@ using nlohmann::json;
 
 double verlet_dt(const Case& c) {
   if (c.solver.method != "verlet") return NAN;
-  if (c.solver.dt > 0.0) return c.solver.dt;
-  return M_PI * std::sqrt(c.pair.m_eff / c.law.kp) / c.solver.steps_per_period;  // as integrate/verlet.cpp
+  return model::fixed_step(c.solver.dt, c.solver.steps_per_period, c.pair.m_eff, c.law.kp);
 }
 
 json to_json(const Case& c) {
@@ -29,7 +29,9 @@ json to_json(const Case& c) {
 }
 
 json result_header(const std::string& command, const Case& c) {
-  json j{{"ludingcal", {{"version", LUDINGCAL_VERSION}, {"command", command}}}, {"configuration", to_json(c)}};
+  json j = json::object();  // members moved in: an initializer list would copy the echo
+  j["ludingcal"] = {{"version", LUDINGCAL_VERSION}, {"command", command}};
+  j["configuration"] = to_json(c);
   if (!c.notes.empty()) j["notes"] = c.notes;
   return j;
 }

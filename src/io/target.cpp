@@ -7,6 +7,7 @@
 #include "error.hpp"
 #include "json_read.hpp"
 #include "limits.hpp"
+#include "model/parameter_table.hpp"
 #include "model/stiffness.hpp"
 #include "parameters.hpp"
 
@@ -181,7 +182,8 @@ OptimizerSettings parse_optimizer(const json& j) {
       throw InputError("optimizer.algorithm", "must be a non-empty string (\"auto\", \"crs2+bobyqa\", ...), got " + show(j.at("algorithm")));
     s.algorithm = j.at("algorithm").get<std::string>();
   }
-  s.max_evaluations = parse_integer(j, "max_evaluations", "optimizer", 10, 1e8, s.max_evaluations);
+  s.max_evaluations = parse_integer(j, "max_evaluations", "optimizer", double(kMinEvaluations),
+                                    double(kMaxEvaluations), s.max_evaluations);
   s.seed = static_cast<unsigned>(parse_integer(j, "seed", "optimizer", 0, 4294967295.0, s.seed));
   if (j.contains("starts")) s.starts = static_cast<int>(parse_integer(j, "starts", "optimizer", 1, 50, 3));
   if (auto g = optional_number(j, "global_fraction", "optimizer"))
@@ -231,8 +233,8 @@ void material(const json& contact, Target& t) {
   if (yi && (yj || b[1].wall))
     t.y_eff = model::effective_modulus(model::compliance(b[0].youngs, b[0].poisson),
                                        yj ? model::compliance(b[1].youngs, b[1].poisson) : 0.0);
-  t.characteristic_velocity = number_at(contact, "characteristicVelocity");
-  const double e = number_at(contact, "coefficientRestitution");
+  t.characteristic_velocity = number_at(contact, model::row("V").name);
+  const double e = number_at(contact, model::row("e").name);
   for (auto& f : t.free)
     if (f.symbol == "e" && std::isnan(f.start) && e > 0.0 && (std::isnan(f.lo) || (e >= f.lo && e <= f.hi))) f.start = e;
 }
