@@ -3,6 +3,7 @@
 #include "number_format.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -23,8 +24,7 @@ void JsonStream::element() {
   }
   if (open_ == 0) return;  // the top value
   const std::size_t spaces = 2 * std::size_t(depth_ + open_);
-  const std::size_t skip = empty_[open_ - 1] ? 1 : 0;  // no comma before the first element
-  empty_[open_ - 1] = false;
+  const std::size_t skip = count_[open_ - 1]++ == 0 ? 1 : 0;  // no comma before the first element
   if (spaces + 2 > kBreak.size()) {
     out_ += kBreak.substr(skip, 2 - skip);
     return indent(depth_ + open_);
@@ -36,12 +36,14 @@ JsonStream& JsonStream::open(char bracket) {
   element();
   out_ += bracket;
   if (open_ == kMaxOpen) throw std::logic_error("JsonStream: more than 32 levels open");
-  empty_[open_++] = true;
+  count_[open_] = 0;
+  key_[open_] = {};
+  array_[open_++] = bracket == '[';
   return *this;
 }
 
 JsonStream& JsonStream::close(char bracket) {
-  if (!empty_[--open_]) {
+  if (count_[--open_] != 0) {
     out_ += '\n';
     indent(depth_ + open_);
   }
@@ -51,6 +53,7 @@ JsonStream& JsonStream::close(char bracket) {
 
 JsonStream& JsonStream::key(std::string_view k) {
   element();
+  if (open_ > 0) key_[open_ - 1] = k;
   char buf[64];
   if (k.size() + 4 <= sizeof buf) {  // "key": in one append (keys are identifiers: nothing to escape)
     buf[0] = '"';
@@ -68,8 +71,8 @@ JsonStream& JsonStream::key(std::string_view k) {
 char* JsonStream::member_prefix(char* buf, std::string_view k) {
   const std::size_t spaces = 2 * std::size_t(depth_ + open_);
   if (after_key_ || open_ == 0 || k.size() > 60 || spaces + 2 > kBreak.size()) return nullptr;
-  const std::size_t skip = empty_[open_ - 1] ? 1 : 0;
-  empty_[open_ - 1] = false;
+  const std::size_t skip = count_[open_ - 1]++ == 0 ? 1 : 0;
+  key_[open_ - 1] = k;
   std::memcpy(buf, kBreak.data() + skip, spaces + 2 - skip);
   char* p = buf + spaces + 2 - skip;
   *p++ = '"';
@@ -82,8 +85,27 @@ JsonStream& JsonStream::member(std::string_view k, double x) {
   char buf[kBreak.size() + 64 + kNumberChars];
   char* p = member_prefix(buf, k);
   if (!p) return key(k).number(x);
+  if (!std::isfinite(x)) non_finite();
   out_.append(buf, json_number(p, x));
   return *this;
+}
+
+JsonStream& JsonStream::member_or_null(std::string_view k, double x) {
+  if (std::isfinite(x)) return member(k, x);
+  return key(k).null();
+}
+
+void JsonStream::non_finite() const {
+  std::string path;
+  for (int i = 0; i < open_; ++i) {
+    if (array_[i]) {
+      path += '[' + std::to_string(count_[i] - 1) + ']';
+    } else {
+      if (!path.empty()) path += '.';
+      path += key_[i];
+    }
+  }
+  throw NonFiniteNumber(path.empty() ? "(top level)" : path);
 }
 
 JsonStream& JsonStream::member(std::string_view k, long x) {
@@ -96,6 +118,7 @@ JsonStream& JsonStream::member(std::string_view k, long x) {
 
 JsonStream& JsonStream::number(double x) {
   element();
+  if (!std::isfinite(x)) non_finite();
   char buf[kNumberChars];
   out_.append(buf, json_number(buf, x));
   return *this;

@@ -1,8 +1,8 @@
 #include "result_stream.hpp"
 
 #include <cmath>
-
-#include <algorithm>
+#include <iterator>
+#include <stdexcept>
 
 #include "number_format.hpp"
 #include "results.hpp"
@@ -35,12 +35,13 @@ void write_collision(JsonStream& js, const model::CollisionResult& r, bool with_
     else js.member("kind", "rest").member("rest_overlap", r.rest_overlap);
     js.end_object();
   }
-  js.member("contact_time", r.contact_time);
+  if (r.stuck) js.member_or_null("contact_time", r.contact_time);  // undefined for a capture
+  else js.member("contact_time", r.contact_time);
   write_energy(js, r.energy, r.solver.method);
   if (with_events) write_events(js, r.events);
   js.member("exit_velocity", r.exit_velocity).member("max_force", r.max_force).member("max_overlap", r.max_overlap);
   js.member("residual_overlap", r.residual_overlap).member("restitution", r.restitution);
-  js.member("restitution_tangential", r.restitution_tangential);
+  js.member_or_null("restitution_tangential", r.restitution_tangential);  // null when head-on
   js.key("solver").begin_object().member("events", r.solver.events).member("method", r.solver.method);
   js.member("rhs_evaluations", r.solver.rhs_evaluations).member("steps", r.solver.steps).end_object();
   if (std::isfinite(r.spin_out_i)) js.key("spin_out").begin_array().number(r.spin_out_i).number(r.spin_out_j).end_array();
@@ -52,14 +53,22 @@ void write_collision(JsonStream& js, const model::CollisionResult& r, bool with_
 void append_sweep_csv(std::string& out, double velocity, const model::CollisionResult& r) {
   char buf[8 * (kNumberChars + 1)];
   char* p = buf;
-  for (double x : {velocity, r.restitution}) p = csv_number(p, x), *p++ = ',';
-  *p++ = r.stuck ? '1' : '0';
-  for (double x : {r.contact_time, r.max_overlap, r.max_force, r.residual_overlap, r.exit_velocity}) {
-    *p++ = ',';
-    if (!std::isnan(x)) p = csv_number(p, x);  // undefined (contact_time when stuck): an empty cell
+  const double cells[] = {velocity, r.restitution, r.contact_time, r.max_overlap,
+                          r.max_force, r.residual_overlap, r.exit_velocity};
+  for (std::size_t i = 0; i < std::size(cells); ++i) {
+    const double x = cells[i];
+    if (i == 2) *p++ = r.stuck ? '1' : '0', *p++ = ',';  // the stuck column sits between them
+    if (std::isfinite(x)) p = csv_number(p, x);
+    else if (!(i == 2 && r.stuck)) throw NonFiniteNumber(kSweepColumns[i < 2 ? i : i + 1].name);
+    // else: the contact_time of a capture is undefined, an empty cell
+    *p++ = i + 1 < std::size(cells) ? ',' : '\n';
   }
-  *p++ = '\n';
   out.append(buf, p);
+}
+
+void abandon_non_finite(const std::string& where) {
+  throw std::logic_error("internal error: the result holds a non-finite number at " + where +
+                         "; the output is abandoned (an -o file is not written)");
 }
 
 }  // namespace luding::io

@@ -16,7 +16,9 @@
 
 namespace luding::io {
 
-// One collision as collision_json (+ "velocity" when given), keys sorted.
+// One collision as collision_json (+ "velocity" when given), keys sorted. A non-finite number
+// throws NonFiniteNumber, except in the nullable contact_time (a capture) and
+// restitution_tangential (head-on), written as null.
 void write_collision(JsonStream& js, const model::CollisionResult& r, bool with_events, const double* velocity);
 
 struct SweepRequest {
@@ -29,17 +31,24 @@ struct SweepRequest {
 
 // Runs the sweep block by block and streams it: JSON (`head` holds the members that come before
 // "points": configuration, derived, ludingcal, notes) or CSV. `also`, when set, sees every block
-// after it is written (a plot keeps e(v), the Python module the points). Memory: one block of
-// results and one byte per point, plus what `also` keeps.
+// after it is formatted (a plot keeps e(v), the Python module the points). Memory: one block of
+// results, the text of two blocks and one byte per point, plus what `also` keeps. A non-finite
+// number where the result needs one ends the sweep with abandon_non_finite.
 engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& head, bool csv, Output& out,
                                   const engine::BlockSink& also = {});
 
-// A curve: JSON (head + "points" when dense + "vertices") or CSV (dense points, else vertices).
+// A curve: JSON (head + "points" when dense + "vertices") or CSV (dense points, else vertices);
+// a non-finite number ends it with abandon_non_finite.
 void stream_curve(const engine::Curve& c, const nlohmann::json& head, bool csv, Output& out);
 
 // The CSV line of one sweep point: velocity,restitution,stuck,contact_time,max_overlap,max_force,
-// residual_overlap,exit_velocity.
+// residual_overlap,exit_velocity. A non-finite number throws NonFiniteNumber naming its column,
+// except the contact_time of a capture (an empty cell).
 void append_sweep_csv(std::string& out, double velocity, const model::CollisionResult& r);
+
+// Throws std::logic_error (exit 1): a non-finite number at `where` ("points[7].max_force") was
+// about to be written. The Output is then destroyed without commit: an -o temporary is removed.
+[[noreturn]] void abandon_non_finite(const std::string& where);
 inline const std::string kSweepCsvHeader = csv_header(kSweepColumns);  // with units (io/columns.hpp)
 
 }  // namespace luding::io

@@ -1,6 +1,9 @@
 // stream_sweep and stream_curve (result_stream.hpp): the layout of nlohmann's dump(2) of the
 // result document, written member by member.
 #include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
 
 #include "number_format.hpp"
 #include "result_stream.hpp"
@@ -8,8 +11,28 @@
 namespace luding::io {
 
 namespace {
+// A non-finite number in the head (a small nlohmann block, dumped as null) is refused unless its
+// key is documented as nullable (docs/cli.md: m_eff without densities).
+void check_head(const nlohmann::json& head) {
+  std::vector<std::pair<const nlohmann::json*, std::string>> todo{{&head, ""}};
+  while (!todo.empty()) {
+    auto [v, path] = todo.back();
+    todo.pop_back();
+    if (v->is_object()) {
+      for (auto it = v->begin(); it != v->end(); ++it)
+        if (!(it.key() == "m_eff" && it->is_number_float()))
+          todo.emplace_back(&it.value(), path.empty() ? it.key() : path + "." + it.key());
+    } else if (v->is_array()) {
+      for (std::size_t i = 0; i < v->size(); ++i) todo.emplace_back(&(*v)[i], path + "[" + std::to_string(i) + "]");
+    } else if (v->is_number_float() && !std::isfinite(v->get<double>())) {
+      abandon_non_finite(path);
+    }
+  }
+}
+
 // The head members (all sort before "points"), leaving the top object open.
 void write_head(std::string& text, const nlohmann::json& head) {
+  check_head(head);
   JsonStream js(text);
   js.begin_object();
   for (const auto& [k, v] : head.items()) js.key(k).value(v);
@@ -19,12 +42,20 @@ void write_head(std::string& text, const nlohmann::json& head) {
 void element_prefix(std::string& text, std::size_t index) { text += index ? ",\n    " : "\n    "; }
 void close_array(std::string& text, std::size_t count) { text += count ? "\n  ]" : "]"; }
 
+std::string element_path(const char* array, std::size_t index, const char* inside) {
+  return std::string(array) + "[" + std::to_string(index) + "]." + inside;
+}
+
 void write_tail(std::string& text, const engine::SweepSummary& s) {
-  text += ",\n  \"sticking_windows\": ";
-  JsonStream w(text, 1);
-  w.begin_array();
-  for (const auto& [a, b] : s.sticking_windows) w.begin_array().number(a).number(b).end_array();
-  w.end_array();
+  try {
+    text += ",\n  \"sticking_windows\": ";
+    JsonStream w(text, 1);
+    w.begin_array();
+    for (const auto& [a, b] : s.sticking_windows) w.begin_array().number(a).number(b).end_array();
+    w.end_array();
+  } catch (const NonFiniteNumber& e) {
+    abandon_non_finite(std::string("sticking_windows") + e.what());
+  }
   text += ",\n  \"timing\": ";
   JsonStream t(text, 1);
   t.begin_object().member("collisions", s.collisions).member("seconds", s.seconds).end_object();
@@ -45,45 +76,73 @@ void write_vertices(std::string& text, const char* name, const std::vector<engin
   text += ",\n  \"";
   text += name;
   text += "\": [";
+  JsonStream js(text, 2);  // back at its top level after each vertex
   for (std::size_t i = 0; i < rows.size(); ++i) {
     element_prefix(text, i);
-    JsonStream js(text, 2);
-    write_vertex(js, rows[i], with_kind);
+    try {
+      write_vertex(js, rows[i], with_kind);
+    } catch (const NonFiniteNumber& e) {
+      abandon_non_finite(element_path(name, i, e.what()));
+    }
     if (text.size() > (1u << 20)) out.write(text), text.clear();
   }
   close_array(text, rows.size());
 }
+
+// Points [from, to) of a block (the first at index `first` of the sweep) appended to t.
+void format_points(std::string& t, const SweepRequest& q, bool csv, std::size_t first,
+                   std::span<const model::CollisionResult> block, std::size_t from, std::size_t to) {
+  JsonStream js(t, 2);  // back at its top level after each point
+  for (std::size_t i = from; i < to; ++i) {
+    const std::size_t k = first + i;
+    try {
+      if (csv) {
+        append_sweep_csv(t, q.velocities[k], block[i]);
+        continue;
+      }
+      element_prefix(t, k);
+      write_collision(js, block[i], q.options.keep_events, &q.velocities[k]);
+    } catch (const NonFiniteNumber& e) {
+      abandon_non_finite(element_path("points", k, e.what()));
+    }
+  }
+}
 }  // namespace
 
+// Each block is formatted in slices by all threads, into one of two sets of text buffers; the
+// block before it (the other set) is written by whichever thread takes task 0 meanwhile, so the
+// serial write overlaps the formatting. The timed collision phases (sweep_blocks) overlap neither.
 engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& head, bool csv, Output& out,
                                   const engine::BlockSink& also) {
   std::string text;
   if (csv) text = kSweepCsvHeader;
   else write_head(text, head), text += ",\n  \"points\": [";
   out.write(text);
-  // Formatting is split over the threads too: slices of each block, written in order afterwards.
   const unsigned threads = engine::worker_count(q.options.threads, q.velocities.size());
-  std::vector<std::string> slices(threads == 1 ? 1 : 4 * threads);
+  const std::size_t per_block = threads == 1 ? 1 : 4 * std::size_t(threads);
+  std::vector<std::string> sets[2] = {std::vector<std::string>(per_block), std::vector<std::string>(per_block)};
+  int current = 0;
+  bool pending = false;  // sets[1 - current] holds a formatted block not yet written
+  const auto write_pending = [&] {
+    for (const auto& t : sets[1 - current]) out.write(t);
+  };
   auto on_block = [&](std::size_t first, std::span<const model::CollisionResult> block) {
-    const std::size_t per = (block.size() + slices.size() - 1) / slices.size();
-    engine::parallel_for(slices.size(), threads, [&](std::size_t s) {
-      std::string& t = slices[s];
-      t.clear();
-      for (std::size_t i = s * per; i < std::min(block.size(), (s + 1) * per); ++i) {
-        const std::size_t k = first + i;
-        if (csv) {
-          append_sweep_csv(t, q.velocities[k], block[i]);
-          continue;
-        }
-        element_prefix(t, k);
-        JsonStream js(t, 2);
-        write_collision(js, block[i], q.options.keep_events, &q.velocities[k]);
-      }
+    std::vector<std::string>& slices = sets[current];
+    const std::size_t per = (block.size() + per_block - 1) / per_block;
+    const std::size_t skip = pending ? 1 : 0;
+    engine::parallel_for(per_block + skip, threads, [&](std::size_t s) {
+      if (s < skip) return write_pending();
+      s -= skip;
+      slices[s].clear();
+      format_points(slices[s], q, csv, first, block, std::min(block.size(), s * per),
+                    std::min(block.size(), (s + 1) * per));
     });
-    for (const auto& t : slices) out.write(t);
+    pending = true;
+    current = 1 - current;
     if (also) also(first, block);
   };
   const engine::SweepSummary s = engine::sweep_blocks(q.law, q.scene, q.velocities, q.solver, q.options, on_block);
+  if (pending) write_pending();
   if (!csv) {
     text.clear();
     close_array(text, q.velocities.size());
@@ -98,9 +157,15 @@ void stream_curve(const engine::Curve& c, const nlohmann::json& head, bool csv, 
   if (csv) {
     text = csv_header(kCurveColumns);
     const bool dense = !c.points.empty();
+    const auto& rows = dense ? c.points : c.vertices;
     char buf[kNumberChars];
-    for (const auto& v : dense ? c.points : c.vertices) {
-      for (double x : {v.overlap, v.force, v.f_hys}) text.append(buf, csv_number(buf, x)), text += ',';
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const engine::Vertex& v = rows[i];
+      const double cells[] = {v.overlap, v.force, v.f_hys};
+      for (std::size_t j = 0; j < 3; ++j) {
+        if (!std::isfinite(cells[j])) abandon_non_finite(element_path(dense ? "points" : "vertices", i, kCurveColumns[j].name));
+        text.append(buf, csv_number(buf, cells[j])), text += ',';
+      }
       text += model::branch_name(v.branch);
       text += ',';
       text += dense ? "point" : engine::vertex_kind_name(v.kind);
