@@ -1,6 +1,9 @@
 #include "number_format.hpp"
 
+#include "shortest.hpp"
+
 #include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <cstring>
 
@@ -55,6 +58,69 @@ char* layout(char* out, const char* digits, int k, int n) {
 }
 }  // namespace
 
+namespace {
+// The shortest round-trip digits of a finite x > 0 (io/shortest.hpp) as text: x = 0.digits × 10^n.
+struct Digits {
+  char text[24];
+  int k;  // digit count
+  int n;
+};
+
+// "00" ... "99".
+constexpr char kPairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+// The significand's decimal digits, two at a time from the right, then moved to text[0].
+void shortest(Digits& d, double x) {
+  const Decimal dec = shortest_decimal(x);
+  std::uint64_t m = dec.significand;
+  char* const end = d.text + sizeof d.text;
+  char* p = end;
+  for (; m >= 100; m /= 100) p -= 2, std::memcpy(p, kPairs + 2 * (m % 100), 2);
+  if (m >= 10) p -= 2, std::memcpy(p, kPairs + 2 * m, 2);
+  else *--p = char('0' + m);
+  d.k = int(end - p);
+  std::memmove(d.text, p, std::size_t(d.k));
+  d.n = d.k + dec.exponent;
+}
+
+// The %f text of 0.digits × 10^n: digits[000], dig.its or 0.[000]digits.
+char* fixed(char* out, const char* digits, int k, int n) {
+  if (n >= k) {
+    std::memcpy(out, digits, std::size_t(k));
+    std::memset(out + k, '0', std::size_t(n - k));
+    return out + n;
+  }
+  if (n > 0) {
+    std::memcpy(out, digits, std::size_t(n));
+    out[n] = '.';
+    std::memcpy(out + n + 1, digits + n, std::size_t(k - n));
+    return out + k + 1;
+  }
+  *out++ = '0';
+  *out++ = '.';
+  std::memset(out, '0', std::size_t(-n));
+  std::memcpy(out - n, digits, std::size_t(k));
+  return out - n + k;
+}
+
+// The %e text d[.ddd]e±XX (at least two exponent digits) of 0.digits × 10^n.
+char* scientific(char* out, const char* digits, int k, int n) {
+  *out++ = digits[0];
+  if (k > 1) {
+    *out++ = '.';
+    std::memcpy(out, digits + 1, std::size_t(k - 1));
+    out += k - 1;
+  }
+  *out++ = 'e';
+  return exponent(out, n - 1);
+}
+
+int exponent_digits(int e) { return e <= -100 || e >= 100 ? 3 : 2; }
+}  // namespace
+
 char* json_number(char* out, double x) {
   if (!std::isfinite(x)) {
     std::memcpy(out, "null", 4);
@@ -65,24 +131,28 @@ char* json_number(char* out, double x) {
     std::memcpy(out, "0.0", 3);
     return out + 3;
   }
-  // Shortest scientific form d[.ddd]e±X: its digits (the point removed) and exponent feed the layout.
-  char sci[kNumberChars];
-  char* const end = std::to_chars(sci, sci + sizeof sci, x, std::chars_format::scientific).ptr;
-  const char* digits = sci;
-  char* e = sci + 1;
-  if (*e == '.') {  // "d.ddd": move the first digit onto the point, the digits then start at sci + 1
-    sci[1] = sci[0];
-    digits = sci + 1;
-    while (*++e != 'e') {
-    }
-  }
-  int exp = 0;
-  for (const char* p = e + 2; p != end; ++p) exp = 10 * exp + (*p - '0');
-  if (e[1] == '-') exp = -exp;
-  return layout(out, digits, int(e - digits), exp + 1);
+  Digits d;
+  shortest(d, x);
+  return layout(out, d.text, d.k, d.n);
 }
 
-char* csv_number(char* out, double x) { return std::to_chars(out, out + kNumberChars, x).ptr; }
+// std::to_chars(out, end, x) without a format picks the shorter of the %f and %e texts of the
+// shortest digits, %f on a tie ([charconv.to.chars]); tests/io/test_output_format.cpp compares.
+char* csv_number(char* out, double x) {
+  if (!std::isfinite(x)) return std::to_chars(out, out + kNumberChars, x).ptr;
+  if (std::signbit(x)) *out++ = '-', x = -x;
+  if (x == 0.0) return *out = '0', out + 1;
+  Digits d;
+  shortest(d, x);
+  const int k = d.k, n = d.n;
+  const int fixed_length = n >= k ? n : n > 0 ? k + 1 : 2 - n + k;
+  const int scientific_length = k + (k > 1) + 2 + exponent_digits(n - 1);
+  if (fixed_length > scientific_length) return scientific(out, d.text, k, n);
+  // An integer of 2^53 or more in %f: libstdc++ prints its exact digits, not the shortest ones
+  // padded with zeros (both read back as x); that rare case is left to it.
+  if (n > k && x >= 0x1p53) return std::to_chars(out, out + kNumberChars, x).ptr;
+  return fixed(out, d.text, k, n);
+}
 
 char* integer_text(char* out, long x) { return std::to_chars(out, out + kNumberChars, x).ptr; }
 

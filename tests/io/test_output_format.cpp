@@ -1,6 +1,7 @@
 // Streamed results (io/result_stream.hpp) against the nlohmann mapping they replace
 // (io/results.hpp): same document, same layout; numbers in shortest round-trip form.
 #include <catch2/catch.hpp>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -66,6 +67,29 @@ TEST_CASE("json_number and csv_number round-trip every double and are never long
     shorter += ours.size() < theirs.size();
   }
   CHECK(shorter < 200000 / 20);  // the layouts agree; only Grisu2's rare longer digit strings differ
+}
+
+TEST_CASE("csv_number is std::to_chars' shortest text, byte for byte", "[output]") {
+  // Random bit patterns, then the %f / %e boundaries: integers, decimals and powers of ten.
+  const auto same = [](double x) {
+    char ours[io::kNumberChars], theirs[io::kNumberChars];
+    const std::string a(ours, io::csv_number(ours, x));
+    const std::string b(theirs, std::to_chars(theirs, theirs + sizeof theirs, x).ptr);
+    if (a != b) UNSCOPED_INFO(a << " != " << b);
+    return a == b;
+  };
+  std::mt19937_64 bits(20261218);
+  for (int i = 0; i < 1000000; ++i) {
+    std::uint64_t u = bits();
+    double x;
+    std::memcpy(&x, &u, sizeof x);
+    REQUIRE(same(x));
+  }
+  for (int e = -330; e <= 310; ++e)
+    for (double m : {1.0, 1.5, 9.99, 12.0, 123456.0, 100.0, 99999.0, 1.0 / 3.0})
+      for (double s : {1.0, -1.0}) REQUIRE(same(s * m * std::pow(10.0, e)));
+  for (double x : {0.0, -0.0, 5e-324, 1.7976931348623157e308, 1e5, 99999.0, 1e-5, 1e-4, 0.001, 123456.7, -4282315269676735488.0, 0x1p53, 0x1p53 + 2.0, 0x1p60, double(NAN), double(INFINITY)})
+    CHECK(same(x));
 }
 
 TEST_CASE("a streamed collision is collision_json's dump(2), byte for byte", "[output]") {
