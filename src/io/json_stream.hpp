@@ -42,8 +42,8 @@ class JsonStream {
   // of a head-on impact): null when x is not finite, as io::number_or_null.
   JsonStream& member_or_null(std::string_view k, double x);
   JsonStream& member(std::string_view k, long x);
-  JsonStream& member(std::string_view k, bool b) { return key(k).boolean(b); }
-  JsonStream& member(std::string_view k, const char* s) { return key(k).string(s); }
+  JsonStream& member(std::string_view k, bool b);
+  JsonStream& member(std::string_view k, const char* s);
 
  private:
   JsonStream& open(char bracket);

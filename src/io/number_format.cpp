@@ -72,18 +72,30 @@ constexpr char kPairs[] =
     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
     "8081828384858687888990919293949596979899";
 
-// The significand's decimal digits, two at a time from the right, then moved to text[0].
+constexpr std::uint64_t kPow10[] = {1u, 10u, 100u, 1000u, 10000u, 100000u, 1000000u, 10000000u, 100000000u,
+                                    1000000000u, 10000000000u, 100000000000u, 1000000000000u, 10000000000000u,
+                                    100000000000000u, 1000000000000000u, 10000000000000000u,
+                                    100000000000000000u, 1000000000000000000u, 10000000000000000000u};
+
+// Decimal digits of m > 0: from its bit length (1233 / 2^12 ≈ log10 2), one correction.
+int digit_count(std::uint64_t m) {
+  const int guess = ((64 - __builtin_clzll(m)) * 1233) >> 12;
+  return guess + (m >= kPow10[guess]);
+}
+
+// The significand's decimal digits, written in place two at a time from the right (32-bit
+// arithmetic once the rest fits).
 void shortest(Digits& d, double x) {
   const Decimal dec = shortest_decimal(x);
   std::uint64_t m = dec.significand;
-  char* const end = d.text + sizeof d.text;
-  char* p = end;
-  for (; m >= 100; m /= 100) p -= 2, std::memcpy(p, kPairs + 2 * (m % 100), 2);
-  if (m >= 10) p -= 2, std::memcpy(p, kPairs + 2 * m, 2);
-  else *--p = char('0' + m);
-  d.k = int(end - p);
-  std::memmove(d.text, p, std::size_t(d.k));
+  d.k = digit_count(m);
   d.n = d.k + dec.exponent;
+  char* p = d.text + d.k;
+  for (; m > 0xffffffffu; m /= 100) p -= 2, std::memcpy(p, kPairs + 2 * (m % 100), 2);
+  auto r = std::uint32_t(m);
+  for (; r >= 100; r /= 100) p -= 2, std::memcpy(p, kPairs + 2 * (r % 100), 2);
+  if (r >= 10) std::memcpy(p - 2, kPairs + 2 * r, 2);
+  else p[-1] = char('0' + r);
 }
 
 // The %f text of 0.digits × 10^n: digits[000], dig.its or 0.[000]digits.
