@@ -23,46 +23,51 @@ char* exponent(char* out, int e) {
   return out;
 }
 
+// Copies of digit strings are done 17 bytes at a time (fixed size: no call, no length branch):
+// a digit string is at most 17 long, its buffer (Digits) is padded, and every output buffer has
+// kNumberChars, enough for the overrun; what is copied past the digits is overwritten or past
+// the returned end.
+void copy17(char* out, const char* from) { std::memcpy(out, from, 17); }
+
 // digits[0..k) with the decimal point n places from their start (value = 0.digits × 10^n),
 // laid out as nlohmann's format_buffer does.
 char* layout(char* out, const char* digits, int k, int n) {
   if (k <= n && n <= kMaxExp) {  // digits[000].0
-    std::memcpy(out, digits, std::size_t(k));
-    std::memset(out + k, '0', std::size_t(n - k));
+    copy17(out, digits);
+    std::memset(out + k, '0', 16);  // n − k < 16
     out += n;
     *out++ = '.';
     *out++ = '0';
     return out;
   }
   if (0 < n && n <= kMaxExp) {  // dig.its
-    std::memcpy(out, digits, std::size_t(n));
+    copy17(out, digits);
     out[n] = '.';
-    std::memcpy(out + n + 1, digits + n, std::size_t(k - n));
+    copy17(out + n + 1, digits + n);
     return out + k + 1;
   }
   if (kMinExp < n && n <= 0) {  // 0.[000]digits
     *out++ = '0';
     *out++ = '.';
-    std::memset(out, '0', std::size_t(-n));
-    std::memcpy(out - n, digits, std::size_t(k));
+    std::memset(out, '0', 4);  // −n < 4
+    copy17(out - n, digits);
     return out - n + k;
   }
   *out++ = digits[0];  // d[.igits]e±XX
   if (k > 1) {
     *out++ = '.';
-    std::memcpy(out, digits + 1, std::size_t(k - 1));
+    copy17(out, digits + 1);
     out += k - 1;
   }
   *out++ = 'e';
   return exponent(out, n - 1);
 }
-}  // namespace
 
-namespace {
 // The shortest round-trip digits of a finite x > 0 (io/shortest.hpp) as text: x = 0.digits × 10^n.
 struct Digits {
-  char text[24];
-  int k;  // digit count
+  char text[40] = {};   // the 17-digit field (leading zeros) in [0, 17), padding after it
+  const char* digits;   // text + 17 − k
+  int k;                // digit count
   int n;
 };
 
@@ -83,38 +88,46 @@ int digit_count(std::uint64_t m) {
   return guess + (m >= kPow10[guess]);
 }
 
-// The significand's decimal digits, written in place two at a time from the right (32-bit
-// arithmetic once the rest fits).
-void shortest(Digits& d, double x) {
-  const Decimal dec = shortest_decimal(x);
-  std::uint64_t m = dec.significand;
-  d.k = digit_count(m);
-  d.n = d.k + dec.exponent;
-  char* p = d.text + d.k;
-  for (; m > 0xffffffffu; m /= 100) p -= 2, std::memcpy(p, kPairs + 2 * (m % 100), 2);
-  auto r = std::uint32_t(m);
-  for (; r >= 100; r /= 100) p -= 2, std::memcpy(p, kPairs + 2 * (r % 100), 2);
-  if (r >= 10) std::memcpy(p - 2, kPairs + 2 * r, 2);
-  else p[-1] = char('0' + r);
+// v < 1e8 as exactly 8 digits: four independent pairs (no loop-carried division).
+void write8(char* p, std::uint32_t v) {
+  const std::uint32_t a = v / 10000, b = v % 10000;
+  std::memcpy(p, kPairs + 2 * (a / 100), 2);
+  std::memcpy(p + 2, kPairs + 2 * (a % 100), 2);
+  std::memcpy(p + 4, kPairs + 2 * (b / 100), 2);
+  std::memcpy(p + 6, kPairs + 2 * (b % 100), 2);
 }
 
-// The %f text of 0.digits × 10^n: digits[000], dig.its or 0.[000]digits.
+void shortest(Digits& d, double x) {
+  const Decimal dec = shortest_decimal(x);
+  const std::uint64_t m = dec.significand;  // < 1e17
+  d.k = digit_count(m);
+  d.n = d.k + dec.exponent;
+  const std::uint64_t top = m / 100000000;  // < 1e9
+  const auto t = std::uint32_t(top);
+  d.text[0] = char('0' + t / 100000000);
+  write8(d.text + 1, t % 100000000);
+  write8(d.text + 9, std::uint32_t(m - top * 100000000));
+  d.digits = d.text + 17 - d.k;
+}
+
+// The %f text of 0.digits × 10^n (shortest_text_length chose it: n − k <= 6, −n <= 3):
+// digits[000], dig.its or 0.[000]digits.
 char* fixed(char* out, const char* digits, int k, int n) {
   if (n >= k) {
-    std::memcpy(out, digits, std::size_t(k));
-    std::memset(out + k, '0', std::size_t(n - k));
+    copy17(out, digits);
+    std::memset(out + k, '0', 8);
     return out + n;
   }
   if (n > 0) {
-    std::memcpy(out, digits, std::size_t(n));
+    copy17(out, digits);
     out[n] = '.';
-    std::memcpy(out + n + 1, digits + n, std::size_t(k - n));
+    copy17(out + n + 1, digits + n);
     return out + k + 1;
   }
   *out++ = '0';
   *out++ = '.';
-  std::memset(out, '0', std::size_t(-n));
-  std::memcpy(out - n, digits, std::size_t(k));
+  std::memset(out, '0', 4);
+  copy17(out - n, digits);
   return out - n + k;
 }
 
@@ -123,7 +136,7 @@ char* scientific(char* out, const char* digits, int k, int n) {
   *out++ = digits[0];
   if (k > 1) {
     *out++ = '.';
-    std::memcpy(out, digits + 1, std::size_t(k - 1));
+    copy17(out, digits + 1);
     out += k - 1;
   }
   *out++ = 'e';
@@ -145,7 +158,7 @@ char* json_number(char* out, double x) {
   }
   Digits d;
   shortest(d, x);
-  return layout(out, d.text, d.k, d.n);
+  return layout(out, d.digits, d.k, d.n);
 }
 
 // std::to_chars(out, end, x) without a format picks the shorter of the %f and %e texts of the
@@ -159,11 +172,11 @@ char* csv_number(char* out, double x) {
   const int k = d.k, n = d.n;
   const int fixed_length = n >= k ? n : n > 0 ? k + 1 : 2 - n + k;
   const int scientific_length = k + (k > 1) + 2 + exponent_digits(n - 1);
-  if (fixed_length > scientific_length) return scientific(out, d.text, k, n);
+  if (fixed_length > scientific_length) return scientific(out, d.digits, k, n);
   // An integer of 2^53 or more in %f: libstdc++ prints its exact digits, not the shortest ones
   // padded with zeros (both read back as x); that rare case is left to it.
   if (n > k && x >= 0x1p53) return std::to_chars(out, out + kNumberChars, x).ptr;
-  return fixed(out, d.text, k, n);
+  return fixed(out, d.digits, k, n);
 }
 
 char* integer_text(char* out, long x) { return std::to_chars(out, out + kNumberChars, x).ptr; }

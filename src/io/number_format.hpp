@@ -6,8 +6,9 @@
 
 namespace luding::io {
 
-// Large enough for any double in either layout ("-1.2345678901234567e-308" is 24 characters).
-inline constexpr std::size_t kNumberChars = 32;
+// Room a number may be written into: "-1.2345678901234567e-308" is 24 characters, and the writers
+// copy digits in fixed 17-byte pieces that may run up to 34 bytes past the start.
+inline constexpr std::size_t kNumberChars = 48;
 
 // nlohmann's layout: fixed point for 1e-5 <= |x| < 1e15 with at least one decimal ("1000.0",
 // "0.001"), otherwise d.ddde±XX ("6.25e-05", "1e+300"); non-finite numbers as null. Returns the end.
