@@ -32,7 +32,7 @@ struct SweepRequest {
 // Runs the sweep block by block and streams it: JSON (`head` holds the members that come before
 // "points": configuration, derived, ludingcal, notes) or CSV. `also`, when set, sees every block
 // after it is formatted (a plot keeps e(v), the Python module the points). Memory: one block of
-// results, the text of two blocks and one byte per point, plus what `also` keeps. A non-finite
+// results, the text of one block and one byte per point, plus what `also` keeps. A non-finite
 // number where the result needs one ends the sweep with abandon_non_finite.
 engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& head, bool csv, Output& out,
                                   const engine::BlockSink& also = {});

@@ -2,6 +2,7 @@
 // result document, written member by member.
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <utility>
 #include <vector>
 
@@ -109,9 +110,38 @@ void format_points(std::string& t, const SweepRequest& q, bool csv, std::size_t 
 }
 }  // namespace
 
-// Each block is formatted in slices by all threads, into one of two sets of text buffers; the
-// block before it (the other set) is written by whichever thread takes task 0 meanwhile, so the
-// serial write overlaps the formatting. The timed collision phases (sweep_blocks) overlap neither.
+// Each block is formatted in slices by all threads, each slice into its own reused text buffer;
+// a thread that finishes a slice writes every finished slice that is next in order, unless
+// another thread is writing, so the write overlaps the formatting and writes text still in the
+// cache. The timed collision phases (sweep_blocks) overlap neither.
+class OrderedWriter {
+ public:
+  OrderedWriter(std::vector<std::string>& slices, Output& out) : slices_(slices), out_(out), ready_(slices.size()) {}
+
+  void finished(std::size_t s) {
+    std::unique_lock<std::mutex> g(lock_);
+    ready_[s] = 1;
+    if (writing_) return;  // the writing thread sees it: it checks ready_ under the lock
+    writing_ = true;
+    while (written_ < slices_.size() && ready_[written_]) {
+      const std::size_t w = written_;
+      g.unlock();
+      out_.write(slices_[w]);
+      g.lock();
+      ++written_;
+    }
+    writing_ = false;
+  }
+
+ private:
+  std::vector<std::string>& slices_;
+  Output& out_;
+  std::mutex lock_;
+  std::vector<char> ready_;
+  std::size_t written_ = 0;
+  bool writing_ = false;
+};
+
 engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& head, bool csv, Output& out,
                                   const engine::BlockSink& also) {
   std::string text;
@@ -119,30 +149,19 @@ engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& h
   else write_head(text, head), text += ",\n  \"points\": [";
   out.write(text);
   const unsigned threads = engine::worker_count(q.options.threads, q.velocities.size());
-  const std::size_t per_block = threads == 1 ? 1 : 4 * std::size_t(threads);
-  std::vector<std::string> sets[2] = {std::vector<std::string>(per_block), std::vector<std::string>(per_block)};
-  int current = 0;
-  bool pending = false;  // sets[1 - current] holds a formatted block not yet written
-  const auto write_pending = [&] {
-    for (const auto& t : sets[1 - current]) out.write(t);
-  };
+  std::vector<std::string> slices(threads == 1 ? 1 : 4 * std::size_t(threads));
   auto on_block = [&](std::size_t first, std::span<const model::CollisionResult> block) {
-    std::vector<std::string>& slices = sets[current];
-    const std::size_t per = (block.size() + per_block - 1) / per_block;
-    const std::size_t skip = pending ? 1 : 0;
-    engine::parallel_for(per_block + skip, threads, [&](std::size_t s) {
-      if (s < skip) return write_pending();
-      s -= skip;
+    const std::size_t per = (block.size() + slices.size() - 1) / slices.size();
+    OrderedWriter writer(slices, out);
+    engine::parallel_for(slices.size(), threads, [&](std::size_t s) {
       slices[s].clear();
       format_points(slices[s], q, csv, first, block, std::min(block.size(), s * per),
                     std::min(block.size(), (s + 1) * per));
+      writer.finished(s);
     });
-    pending = true;
-    current = 1 - current;
     if (also) also(first, block);
   };
   const engine::SweepSummary s = engine::sweep_blocks(q.law, q.scene, q.velocities, q.solver, q.options, on_block);
-  if (pending) write_pending();
   if (!csv) {
     text.clear();
     close_array(text, q.velocities.size());
