@@ -15,9 +15,7 @@ namespace luding::engine {
 inline constexpr unsigned kMaxThreads = 256;
 // Points computed per block by sweep_blocks: every thread fills its part of one reused buffer of
 // this many results per thread (~0.3 KB each), so a sweep's memory does not grow with its length.
-// Each block costs a start and join of the helpers and a partly idle tail; 8192 keeps that near
-// 2 % of an exact block (~5 ms per thread) while a 1e6-point CSV sweep stays near 40 MB.
-inline constexpr std::size_t kBlockPerThread = 8192;
+inline constexpr std::size_t kBlockPerThread = 4096;
 
 struct SweepOptions {
   unsigned threads = 0;            // 0: all cores (at most kMaxThreads)
