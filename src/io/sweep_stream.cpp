@@ -155,6 +155,9 @@ engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& h
     OrderedWriter writer(slices, out);
     engine::parallel_for(slices.size(), threads, [&](std::size_t s) {
       slices[s].clear();
+      // One allocation of about the slice's size (a point is ~140 bytes of CSV, ~730 of JSON
+      // without events) rather than a doubling series, each step a fresh mmap to fault in.
+      slices[s].reserve(per * (csv ? 160 : 800));
       format_points(slices[s], q, csv, first, block, std::min(block.size(), s * per),
                     std::min(block.size(), (s + 1) * per));
       writer.finished(s);
