@@ -58,10 +58,15 @@ struct Force {
 };
 
 // δ* as the code forms it: kp/(kp − k1) φf a12 (0 for a Yade wall).
-double delta_star(const Params& p);
+inline double delta_star(const Params& p) { return p.kp / (p.kp - p.k1) * p.phi_f * p.a12; }
 
 // One call of the code's normal force routine at overlap δ and normal rate δ' = −v_n (> 0
 // approaching), the velocity that code's dashpot sees.
 Force contact_force(const Params& p, const State& s, double delta, double delta_dot);
+
+// δ0 of the code's un/reloading line for history s: the overlap at which its hysteretic force
+// would be zero (the dent, model.md eq. 3, as each code forms the line; Yade's DeltNull).
+// 0 for a history without contact.
+double plastic_overlap(const Params& p, const State& s);
 
 }  // namespace luding::dem
