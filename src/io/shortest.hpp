@@ -1,7 +1,7 @@
 #pragma once
 // The shortest decimal that reads back as a given double, nearest to it (ties to even): the digits
 // std::to_chars prints, found by Giulietti's Schubfach algorithm (2020, "The Schubfach way to
-// render doubles"), which costs about a third of libstdc++'s Ryu path. io/number_format.cpp lays
+// render doubles"), in less than half the time of libstdc++'s Ryu path. io/number_format.cpp lays
 // the digits out; tests/io/test_output_format.cpp compares them with std::to_chars.
 #include <cstdint>
 
