@@ -88,6 +88,10 @@ class Driver {
       local_starts(starts(global_points), reserve);
       restarts(reserve);
       agreement_restarts(reserve);
+      if (extend()) {
+        restarts(reserve);
+        agreement_restarts(reserve);
+      }
       if (o_.repolish && e_.has_best()) repolish();
     }
     if (e_.has_best() && remaining() > 0) snap_to_bounds();
@@ -109,6 +113,23 @@ class Driver {
     return k;
   }
 
+  // The default budget, spent, left an implausible χ² or a lone best minimum: on the randomly
+  // drawn six-parameter truths of the recovery study (docs/fit.md) 16 % of the fits ended in a
+  // wrong basin after 9000 evaluations and none after 20000. The budget grows once, so that the
+  // restarts and agreement restarts can go on where they stopped.
+  bool extend() {
+    if (o_.max_evaluations > 0 || o_.extend_factor <= 1.0 || (!poor() && agreed())) return false;
+    budget_ = std::lround(o_.extend_factor * double(budget_));
+    s_.extended = true;
+    return true;
+  }
+
+  // χ² far above its degrees of freedom: the search missed the basin.
+  bool poor() const {
+    const double dof = std::max<double>(1.0, double(e_.problem().residuals.size()) - double(e_.size()));
+    return !e_.has_best() || e_.best_objective() > dof + 4.0 * std::sqrt(2.0 * dof) + 1.0;
+  }
+
   // Two local searches from different starts ended at the best objective (Δχ² ≤ 0.01 + 1e-6 χ²).
   bool agreed() const {
     const double tol = 0.01 + 1e-6 * std::fabs(e_.best_objective());
@@ -120,9 +141,9 @@ class Driver {
   // restarts), as the budget allows: a lone best minimum may be a lucky or an unlucky one.
   void agreement_restarts(long reserve) {
     const long each = std::max<long>(100, 60 * static_cast<long>(e_.size() + 1));
-    for (int k = 0; k < o_.agree_restarts && !agreed() && remaining() - reserve >= each / 2; ++k) {
-      const unsigned long index = 1001 + 37ul * o_.seed + static_cast<unsigned long>(k);
-      chain({"agree_" + std::to_string(k + 1), halton(e_.size(), index)}, std::min(each * 2, remaining() - reserve));
+    for (int k = 0; k < o_.agree_restarts && !agreed() && remaining() - reserve >= each / 2; ++k, ++agree_k_) {
+      const unsigned long index = 1001 + 37ul * o_.seed + static_cast<unsigned long>(agree_k_);
+      chain({"agree_" + std::to_string(agree_k_ + 1), halton(e_.size(), index)}, std::min(each * 2, remaining() - reserve));
     }
   }
 
@@ -180,13 +201,10 @@ class Driver {
   // While the best fit is implausibly poor (χ² far above its degrees of freedom: the global
   // stage missed the basin), more local searches from Halton points, as the budget allows.
   void restarts(long reserve) {
-    const double dof = std::max<double>(1.0, double(e_.problem().residuals.size()) - double(e_.size()));
-    const double poor = dof + 4.0 * std::sqrt(2.0 * dof) + 1.0;
     const long each = std::max<long>(100, 60 * static_cast<long>(e_.size() + 1));
-    for (int k = 0; k < o_.restarts && remaining() - reserve >= each / 2; ++k) {
-      if (e_.has_best() && e_.best_objective() <= poor) return;
-      const unsigned long index = 1 + 37ul * o_.seed + static_cast<unsigned long>(k);
-      chain({"restart_" + std::to_string(k + 1), halton(e_.size(), index)}, std::min(each, remaining() - reserve));
+    for (int k = 0; k < o_.restarts && remaining() - reserve >= each / 2 && poor(); ++k, ++restart_k_) {
+      const unsigned long index = 1 + 37ul * o_.seed + static_cast<unsigned long>(restart_k_);
+      chain({"restart_" + std::to_string(restart_k_ + 1), halton(e_.size(), index)}, std::min(each, remaining() - reserve));
     }
   }
 
@@ -245,6 +263,7 @@ class Driver {
   std::string stage_name_;
   long start_evals_ = 0;
   long budget_ = 0;
+  int restart_k_ = 0, agree_k_ = 0;  // restarts so far: the next Halton index
   std::chrono::steady_clock::time_point t0_;
 };
 

@@ -24,6 +24,8 @@ struct OptimizerOptions {
   long max_evaluations = 0;          // objective calls over all stages (0: default_budget())
   double max_seconds = 0.0;          // wall-time bound (0: none; a bound trades reproducibility)
   int agree_restarts = 8;            // more local searches until two independent minima agree
+  double extend_factor = 3.0;        // default budget only: grows up to this factor while the best χ²
+                                     // is implausible or no two minima agree (docs/fit.md)
   unsigned seed = 1;                 // nlopt::srand before every stochastic stage
   double global_fraction = 0.3;      // share of the budget for the global stage
   int population_per_dim = 40;       // global population 40 (n + 1) (0: NLopt's default, 10 (n + 1))
@@ -68,7 +70,8 @@ struct OptimizerSummary {
   std::vector<double> u_best;        // best feasible point seen (empty if none)
   double objective = 0.0;
   long evaluations = 0;
-  long max_evaluations = 0;          // the budget used (default_budget() resolved)
+  long max_evaluations = 0;          // the budget used (default_budget() resolved, extension included)
+  bool extended = false;             // the default budget was extended (extend_factor)
   bool agreed = false;               // two independent local searches ended at the best objective
   bool timed_out = false;            // max_seconds reached
   bool converged = false;            // the best start's last stage met its tolerance
