@@ -106,8 +106,8 @@ double side(Context& c, std::size_t i, int dir, double delta, double from, doubl
 namespace {
 
 // Why the linearised interval of parameter i cannot be trusted ("" when it can): a bound within
-// 2σ, no determined σ, a near-degenerate direction, or χ² at the linear 1σ point of the
-// profile direction δ = C e_i / √C_ii (predicted Δχ² = s) off by more than the ratio.
+// 2σ, no determined σ, a near-degenerate direction, or χ² at the linear 1σ or 2σ point of the
+// profile direction δ = C e_i / √C_ii (predicted Δχ² = s, 4 s) off by more than the ratio.
 std::string reason(Context& c, const Uncertainty& unc, std::size_t i, const ProfileOptions& o) {
   const auto& co = c.e.coordinates();
   const std::size_t n = c.u0.size();
@@ -116,15 +116,18 @@ std::string reason(Context& c, const Uncertainty& unc, std::size_t i, const Prof
   if (c.u0[i] - 2 * su < 0.0 || c.u0[i] + 2 * su > 1.0) return "bound";
   for (std::size_t j = 0; j < n; ++j)
     if (j != i && std::fabs(unc.correlation[i][j]) > 0.99) return "degenerate";
-  for (int dir : {-1, 1}) {
-    std::vector<double> w = c.u0;
-    for (std::size_t j = 0; j < n; ++j)
-      w[j] += dir * unc.covariance[j][i] / std::fabs(co[j].dx_du(c.u0[j])) / (su * std::fabs(co[i].dx_du(c.u0[i])));
-    if (std::any_of(w.begin(), w.end(), [](double x) { return x < 0.0 || x > 1.0; })) return "bound";
-    ++c.evals;
-    const double ratio = (c.e.evaluate(w).objective - c.chi0) / c.s;
-    if (!(ratio < o.nonlinear_ratio && ratio > 1.0 / o.nonlinear_ratio)) return "non-linear";
-  }
+  // At 1σ and at 2σ (the level the 2σ interval is read at: a valley that bends or a second
+  // basin beyond 1σ shows there first; the recovery study in docs/fit.md).
+  for (const auto& [k, tol] : {std::pair{1, o.nonlinear_ratio}, std::pair{2, o.nonlinear_ratio_2sigma}})
+    for (int dir : {-1, 1}) {
+      std::vector<double> w = c.u0;
+      for (std::size_t j = 0; j < n; ++j)
+        w[j] += k * dir * unc.covariance[j][i] / std::fabs(co[j].dx_du(c.u0[j])) / (su * std::fabs(co[i].dx_du(c.u0[i])));
+      if (std::any_of(w.begin(), w.end(), [](double x) { return x < 0.0 || x > 1.0; })) return "bound";
+      ++c.evals;
+      const double ratio = (c.e.evaluate(w).objective - c.chi0) / (k * k * c.s);
+      if (!(ratio < tol && ratio > 1.0 / tol)) return "non-linear";
+    }
   return "";
 }
 
@@ -160,6 +163,7 @@ Profiles intervals(const Evaluator& e, const std::vector<double>& u, const Uncer
     if (why.empty()) {
       out.intervals.push_back(linearised(x[i], unc.std[i]));
       if (c.evals >= c.budget) out.intervals.back().reason = "profile budget used up";
+      if (!std::isfinite(unc.std[i])) out.intervals.back().kind = "undetermined";  // nothing to report
       continue;
     }
     out.intervals.push_back(profile(c, i, unc, why));

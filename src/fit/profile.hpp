@@ -21,6 +21,7 @@ struct Interval {
 struct ProfileOptions {
   long max_evaluations = 8000;  // over all profiles
   double nonlinear_ratio = 2.0; // Δχ² at the linear 1σ point off by more than this factor
+  double nonlinear_ratio_2sigma = 1.5;  // ... or at the linear 2σ point by more than this one
 };
 
 struct Profiles {

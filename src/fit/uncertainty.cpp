@@ -160,7 +160,10 @@ Uncertainty analyse(const Evaluator& e, const std::vector<double>& u, const Unce
   out.chi2 = e.evaluate(u).chi2;
   out.dof = static_cast<int>(J.rows() - J.cols());
   out.reduced_chi2 = out.dof > 0 ? out.chi2 / out.dof : NAN;
-  out.scaled = out.dof > 0;
+  // Scaled up only (the Particle Data Group's scale factor S = √(χ²/dof) when S > 1): σ that look
+  // too small widen the intervals, a χ² below its dof by chance never narrows them (scaling it
+  // down too made 2σ intervals Student-t ones, 93 % instead of 95 %, in the recovery study).
+  out.scaled = out.dof > 0 && out.reduced_chi2 > 1.0;
   covariance(e, u, spectrum(e, u, J, o, out), out);
   return out;
 }

@@ -1,7 +1,7 @@
 #pragma once
 // Uncertainty and identifiability at an optimum (docs/fit.md "Uncertainty"): finite-difference
 // Jacobian of the weighted residuals in unit-cube coordinates, covariance (JᵀJ)⁻¹ scaled by the
-// reduced χ², and the near-null directions of the column-normalised Jacobian.
+// reduced χ² when it exceeds 1, and the near-null directions of the column-normalised Jacobian.
 #include <vector>
 
 #include "fit/problem.hpp"
@@ -27,7 +27,7 @@ struct Uncertainty {
   double chi2 = 0.0;
   int dof = 0;                                      // data − free parameters
   double reduced_chi2 = 0.0;                        // χ²/dof (NaN when dof ≤ 0)
-  bool scaled = false;                              // covariance multiplied by the reduced χ²
+  bool scaled = false;                              // covariance multiplied by the reduced χ² (> 1)
   long evaluations = 0;                             // objective evaluations for the Jacobian
   double step = 0.0;                                // finite-difference step in u
 };

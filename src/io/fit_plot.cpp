@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <map>
 
 #include "engine/collide.hpp"
 #include "engine/pull_off.hpp"
@@ -13,6 +15,9 @@ namespace {
 
 constexpr const char* kDataStyle = "yerrorbars pt 7 ps 0.8 lc rgb '#d62728'";
 constexpr const char* kModelStyle = "lines lw 2 lc rgb '#1f77b4'";
+// Every panel keeps this right margin (characters): the panels align and the last one has room
+// for the parameter box beside its key.
+constexpr const char* kMargin = "set rmargin 36";
 
 std::vector<double> spaced(double a, double b, int n, bool log) {
   std::vector<double> v;
@@ -84,6 +89,67 @@ Plot pull_off_panel(const Target& t, const fit::FitResult& r) {
   return p;
 }
 
+std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c);
+  return buf;
+}
+
+// "k1 = 4542 ± 60 N/m" (linearised) or "kp = 4.1e+04 +3e+03/−2e+03 N/m (profile)": the 1σ interval.
+std::string parameter_line(fit::Param p, double x, const fit::Interval& iv) {
+  const auto& row = p.spec();
+  const std::string si = row.given == model::Given::ratio_to_k1 ? "N/m" : std::string(row.unit) == "-" ? "" : row.unit;
+  const Prefix pre = si.empty() ? Prefix{"", 1.0} : si_prefix(std::fabs(x));  // µm, mN as on the axes
+  const std::string unit = si.empty() ? "" : std::string(" ") + pre.symbol + si;
+  const double f = pre.factor;
+  std::string s = std::string(p == fit::Param::phi_f ? "φf" : fit::param_symbol(p)) + " = " + format("%.4g", x / f);
+  if (iv.kind == "undetermined" || !std::isfinite(iv.lo) || !std::isfinite(iv.hi)) return s + unit + " (undetermined)";
+  if (iv.kind == "linearised") return s + " ± " + format("%.2g", 0.5 * (iv.hi - iv.lo) / f) + unit;
+  return s + format(" +%.2g/−%.2g", (iv.hi - x) / f, (x - iv.lo) / f) + unit + " (profile)";
+}
+
+// The fitted values with their 1σ intervals and χ²/dof, as labels right of the residual panel.
+std::vector<std::string> parameter_box(const fit::FitResult& r) {
+  std::vector<std::string> lines;
+  for (std::size_t i = 0; i < r.params.size(); ++i)
+    lines.push_back(parameter_line(r.params[i], r.values[i], r.profiles.intervals.at(i)));
+  const int dof = r.uncertainty.dof;
+  lines.push_back(dof > 0 ? format("χ²/dof = %.4g/%.0f = %.3g", r.objective, dof, r.objective / dof)
+                          : format("χ² = %.4g (dof %.0f)", r.objective, dof));
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < lines.size(); ++k)
+    out.push_back("set label " + std::to_string(k + 1) + " '" + lines[k] + "' at graph 1.03, graph " +
+                  format("%.3f", 0.66 - 0.075 * double(k)) + " left noenhanced font ',10'");
+  return out;
+}
+
+// (model − data)/σ of every datum, one series per target, with the ±1 and ±2 lines; undefined
+// model values (a contact time of a pair that sticks) are left out.
+Plot residual_panel(const fit::FitResult& r) {
+  Plot p{"Normalised residuals", "datum (in target order)", "(model − data)/σ", false, false, {}, {}, "", ""};
+  static constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
+  std::map<std::string, std::size_t> series;
+  double largest = 2.5;
+  for (std::size_t i = 0; i < r.residuals.size(); ++i) {
+    const auto& res = r.residuals[i];
+    if (!std::isfinite(res.model)) continue;
+    auto [it, fresh] = series.emplace(res.datum.target, p.series.size());
+    if (fresh)
+      p.series.push_back({res.datum.target, std::string("impulses lw 6 lc rgb '") + kColours[it->second % 5] + "'", {}});
+    p.series[it->second].rows.push_back({double(i + 1), res.weighted});
+    largest = std::max(largest, std::fabs(res.weighted));
+  }
+  const std::string y = format("%.3g", 1.1 * largest);
+  p.extra = {kMargin, "set xrange [0:" + std::to_string(r.residuals.size() + 1) + "]", "set yrange [-" + y + ":" + y + "]",
+             "set xtics 1", "set arrow from graph 0, first 0 to graph 1, first 0 nohead lc rgb '#444444'"};
+  for (int level : {-2, -1, 1, 2})
+    p.extra.push_back("set arrow from graph 0, first " + std::to_string(level) + " to graph 1, first " +
+                      std::to_string(level) + " nohead dt 2 lc rgb '" + (std::abs(level) == 2 ? "#d62728" : "#888888") + "'");
+  const auto box = parameter_box(r);
+  p.extra.insert(p.extra.end(), box.begin(), box.end());
+  return p;
+}
+
 }  // namespace
 
 void plot_fit(const Target& t, const fit::FitResult& r, const std::string& file) {
@@ -91,6 +157,8 @@ void plot_fit(const Target& t, const fit::FitResult& r, const std::string& file)
   if (!t.restitution.empty()) panels.push_back(velocity_panel(t, r, t.restitution, false));
   if (!t.pull_off.empty()) panels.push_back(pull_off_panel(t, r));
   if (!t.contact_time.empty()) panels.push_back(velocity_panel(t, r, t.contact_time, true));
+  for (auto& p : panels) p.extra.push_back(kMargin);
+  if (!r.residuals.empty()) panels.push_back(residual_panel(r));
   render(panels, file, t.description);
 }
 

@@ -65,7 +65,7 @@ TEST_CASE("noisy data: the truth lies inside the reported 2 sigma in most replic
     o.optimizer.seed = static_cast<unsigned>(seed);
     const FitResult r = fit(synthetic::problem(ex, true, seed), o);
     REQUIRE(r.converged);
-    CHECK(r.uncertainty.scaled);
+    CHECK(r.uncertainty.scaled == (r.uncertainty.reduced_chi2 > 1.0));  // scaled up only
     for (std::size_t i = 0; i < r.params.size(); ++i) {
       REQUIRE(std::isfinite(r.uncertainty.std[i]));
       inside += std::fabs(r.values[i] - get(ex.truth, r.params[i])) <= 2 * r.uncertainty.std[i];

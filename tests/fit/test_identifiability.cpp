@@ -104,8 +104,8 @@ TEST_CASE("noise-free data: relative singular values and correlations are well d
     CHECK_THAT(unc.correlation[i][i], WithinRel(1.0, 1e-12));
     for (std::size_t j = 0; j < 4; ++j) CHECK_THAT(unc.correlation[i][j], WithinAbs(unc.correlation[j][i], 1e-12));
   }
-  // Covariance scaled by the reduced χ²: std ∝ √(χ²/dof) (the unscaled one at the same point).
-  CHECK(unc.scaled);
+  // Covariance scaled by the reduced χ² only when it exceeds 1 (std ∝ √(χ²/dof) then).
+  CHECK(unc.scaled == (unc.reduced_chi2 > 1.0));
   CHECK_THAT(unc.reduced_chi2, WithinRel(unc.chi2 / 12, 1e-14));
 }
 
