@@ -233,3 +233,44 @@ TEST_CASE("2 sigma coverage on the engine, worked examples re-synthesised with o
                 reps, in1 / double(n), in2 / double(n), all2 / double(reps));
   }
 }
+
+TEST_CASE("recovery study: fits that ended in a wrong basin reach chi^2 at or below the truth's", "[fit_cli]") {
+  // Truths 10 and 28 of tools/bench/fit_study.py (its spec(seed), six free parameters, 12 + 4 + 4
+  // noisy data). With the 9000-evaluation default budget alone they ended at χ² = 5262 and 36.3
+  // (χ² at the truth: 18.9 and 11.7, docs/fit.md "Recovery study"); the budget extension goes on
+  // until the χ² is plausible and two minima agree. χ² at the truth = Σ ((exact − measured)/σ)²,
+  // exact from the same SPEC with the noise off.
+  const char* contact[] = {
+      R"({"elasticStiffness": 1863.6853829961333, "coefficientMaxElasticStiffness": 3.988509034014778,
+          "coefficientAdhesionStiffness": 0.09570136271910724, "coefficientPlasticityDepth": 0.03214609529451144,
+          "coefficientRestitution": 0.8846624379750619, "pullOffForce": -0.001332351662577067})",
+      R"({"elasticStiffness": 648.525675181034, "coefficientMaxElasticStiffness": 2.4688331223138227,
+          "coefficientAdhesionStiffness": 0.10080064430136726, "coefficientPlasticityDepth": 0.03013529305540679,
+          "coefficientRestitution": 0.6463738517707365, "pullOffForce": -0.0005822755465858927})"};
+  const int seeds[] = {10, 28};
+  for (int k = 0; k < 2; ++k) {
+    json spec = json::parse(R"({"case": {"bodies": [{"radius": 0.001, "density": 2000}, {"radius": 0.001, "density": 2000}]},
+        "free": {"k1": [100, 1e5], "kp": [101, 1e7], "kc": [0, 1e5], "phi_f": [1e-4, 0.5], "e": [0.3, 1.0], "f0": [-0.01, 0]},
+        "optimizer": {"seed": 1},
+        "synth": {"noise": "on", "restitution": {"velocities": {"from": 0.05, "to": 3.0, "count": 12, "spacing": "log"}, "sigma": 0.01},
+                  "pull_off": {"preload_forces": [0.01, 0.03, 0.1, 0.3], "relative_sigma": 0.02},
+                  "contact_time": {"velocities": [0.05, 0.1, 0.2, 0.4], "relative_sigma": 0.01}}})");
+    spec["case"]["contact"] = json::parse(contact[k]);
+    spec["case"]["contact"]["contact_distance_factor"] = 1.0;
+    spec["synth"]["seed"] = seeds[k];
+    const json noisy = cli::synthesize(spec), exact = cli::synthesize(spec, false);
+    double chi2_truth = 0.0;
+    for (const auto& [target, list] : noisy.at("targets").items())
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        const double d = exact.at("targets").at(target).at(i).at("value").get<double>() - list[i].at("value").get<double>();
+        chi2_truth += std::pow(d / list[i].at("sigma").get<double>(), 2);
+      }
+    const io::Target t = io::parse_target(noisy);
+    const fit::FitResult r = fit::fit(cli::build_problem(t), cli::fit_options(t.optimizer));
+    INFO("truth " << seeds[k] << ": chi2 " << r.objective << " at the fit, " << chi2_truth << " at the truth");
+    CHECK(r.optimizer.extended);
+    CHECK(r.optimizer.max_evaluations == 27000);  // 3 × 250 n² for n = 6
+    CHECK(r.objective <= chi2_truth);
+    CHECK(max_truth_error(t, r) <= 0.1);
+  }
+}
