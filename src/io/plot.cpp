@@ -53,6 +53,29 @@ std::string quoted(const std::string& s) {
   return out;
 }
 
+// A figure title as a double-quoted gnuplot string, broken at spaces into lines of at most 90
+// characters (a case description is often a sentence or two; one line would run off the figure).
+std::string title_string(const std::string& s) {
+  std::string out = "\"", word;
+  std::size_t line = 0;
+  auto flush = [&] {
+    if (word.empty()) return;
+    if (line > 0 && line + 1 + word.size() > 90) out += "\\n", line = 0;
+    else if (line > 0) out += ' ', ++line;
+    out += word;
+    line += word.size();
+    word.clear();
+  };
+  for (char c : s) {
+    if (c == ' ' || c == '\n') flush();
+    else if (c == '`') word += '\'';  // backquotes would be command substitution in gnuplot
+    else if (c == '"' || c == '\\') word += std::string("\\") + c;
+    else word += c;
+  }
+  flush();
+  return out + "\"";
+}
+
 // Every file of the private directory is registered, so a signal can remove them and the directory.
 std::ofstream create(const fs::path& file, std::vector<CleanupEntry>& entries) {
   entries.emplace_back(file.string(), false);
@@ -106,7 +129,7 @@ void write_script(const std::vector<Plot>& panels, const std::string& term, cons
   const bool multiplot = panels.size() > 1 || !title.empty();  // the multiplot title heads the figure
   if (multiplot)
     gp << "set multiplot layout " << panels.size() << ",1"
-       << (title.empty() ? "" : " title " + quoted(title) + " noenhanced") << "\n";
+       << (title.empty() ? "" : " title " + title_string(title) + " noenhanced") << "\n";
   for (std::size_t i = 0; i < panels.size(); ++i) write_panel(gp, panels[i], dir, i, entries);
   if (multiplot) gp << "unset multiplot\n";
   gp << "unset output\n";
