@@ -35,7 +35,8 @@ if(TARGET ludingcal AND "LUDINGCAL_FIT_TARGETS=1" IN_LIST fit_defs)
             grep -q '\"converged\": true' fit_cli_exact_result.json && \
             grep -Eq '\"max_relative_error\": (0(\\.0)?,|[0-9.]+e-(0[7-9]|[1-9][0-9]))' fit_cli_exact_result.json")
   add_test(NAME fit/cli/noisy_example_with_plot COMMAND sh -c
-           "${LUDINGCAL} fit ${CASES}/fit-noisy.json --plot fit_cli_plot.svg -o fit_cli_noisy.json && grep -q '<svg' fit_cli_plot.svg && grep -q '\"uncertainty\"' fit_cli_noisy.json")
+           "${LUDINGCAL} fit ${CASES}/fit-noisy.json --plot fit_cli_plot.svg -o fit_cli_noisy.json && grep -q '<svg' fit_cli_plot.svg && grep -q '\"uncertainty\"' fit_cli_noisy.json && \
+            grep -q 'Normalised residuals' fit_cli_plot.svg && grep -q 'dof = ' fit_cli_plot.svg && grep -q 'k1 = ' fit_cli_plot.svg")
   # Without gnuplot on PATH the plot is skipped with a message and the fit still succeeds.
   add_test(NAME fit/cli/plot_without_gnuplot COMMAND sh -c
            "PATH=/nonexistent ${LUDINGCAL} fit ${CASES}/fit-noisy.json --plot fit_cli_none.svg -o fit_cli_none.json 2>&1 | grep -q 'plot skipped' && test -s fit_cli_none.json && test ! -e fit_cli_none.svg")
