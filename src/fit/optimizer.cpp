@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "fit/nlopt_stage.hpp"
 
@@ -86,10 +87,10 @@ class Driver {
     if (!pipe_.local.empty()) {
       const long reserve = o_.repolish ? std::lround(o_.repolish_share * remaining()) : 0;
       local_starts(starts(global_points), reserve);
-      restarts(reserve);
+      restarts(reserve, o_.restarts);
       agreement_restarts(reserve);
-      if (extend()) {
-        restarts(reserve);
+      if (extend()) {  // χ² restarts as long as the extended budget lasts, then agreement ones
+        restarts(reserve, std::numeric_limits<int>::max());
         agreement_restarts(reserve);
       }
       if (o_.repolish && e_.has_best()) repolish();
@@ -200,11 +201,11 @@ class Driver {
 
   // While the best fit is implausibly poor (χ² far above its degrees of freedom: the global
   // stage missed the basin), more local searches from Halton points, as the budget allows.
-  void restarts(long reserve) {
+  void restarts(long reserve, int count) {
     const long each = std::max<long>(100, 60 * static_cast<long>(e_.size() + 1));
-    for (int k = 0; k < o_.restarts && remaining() - reserve >= each / 2 && poor(); ++k, ++restart_k_) {
+    for (int k = 0; k < count && remaining() - reserve >= each / 2 && poor(); ++k, ++restart_k_) {
       const unsigned long index = 1 + 37ul * o_.seed + static_cast<unsigned long>(restart_k_);
-      chain({"restart_" + std::to_string(restart_k_ + 1), halton(e_.size(), index)}, std::min(each, remaining() - reserve));
+      chain({"restart_" + std::to_string(restart_k_ + 1), halton(e_.size(), index)}, std::min(2 * each, remaining() - reserve));
     }
   }
 
