@@ -80,7 +80,7 @@ def run_fit(exe, tg, out):
 
 def record(seed, res, chi2_truth, wall, cpu, rng):
     truth = res["truth"]["values"]
-    rec = {"seed": seed, "chi2_fit": res["objective"], "chi2_truth": chi2_truth, "wall": wall, "cpu": cpu,
+    rec = {"seed": seed, "chi2_fit": res["objective"], "chi2_truth": chi2_truth, "dof": res["uncertainty"]["dof"], "wall": wall, "cpu": cpu,
            "evaluations": res["evaluations"], "profile_evaluations": res.get("profile_evaluations", 0),
            "agreed": res["optimizer"]["agreed"], "joint_ideal": joint_coverage(res["uncertainty"]["correlation"], rng),
            "params": {}}
@@ -105,6 +105,9 @@ def summary(recs, failed, skipped, first, last):
     recovered = sum(all(p["within_10pc"] for p in r["params"].values()) for r in recs)
     opt_fail = [r for r in recs if r["chi2_fit"] > r["chi2_truth"] + 1e-6 * (1 + r["chi2_truth"])]
     ideal = [r["joint_ideal"] for r in recs if math.isfinite(r["joint_ideal"])]
+    # The joint 90 % region of six parameters: chi2_truth - chi2_fit <= 10.645 s (the chi2_6 90 %
+    # quantile; s = max(1, chi2/dof), the fit's convention, docs/fit.md "Uncertainty").
+    region = sum(r["chi2_truth"] - r["chi2_fit"] <= 10.645 * max(1.0, r["chi2_fit"] / max(1, r["dof"])) for r in recs)
     med = lambda v: sorted(v)[len(v) // 2]
     q90 = lambda v: sorted(v)[int(0.9 * (len(v) - 1))]
     walls, cpus = [r["wall"] for r in recs], [r["cpu"] for r in recs]
@@ -116,6 +119,7 @@ def summary(recs, failed, skipped, first, last):
     print(f"all six truths inside 2 sigma:   {all_inside}/{n}")
     if ideal:
         print(f"  exact marginal 2 sigma would give jointly (fitted correlations): {100 * sum(ideal) / len(ideal):.1f} %")
+    print(f"truth inside the joint 90 % region (delta chi2 <= 10.645 s): {region}/{n}")
     print("per parameter inside 2 sigma:    " + ", ".join(f"{s} {inside[s]}" for s in SYMBOLS))
     print("interval kinds:                  " + ", ".join(f"{k} {v}" for k, v in sorted(kinds.items())))
     print(f"optimisation failures (chi2 fit > chi2 truth): {len(opt_fail)}"
