@@ -201,11 +201,18 @@ class Driver {
 
   // While the best fit is implausibly poor (χ² far above its degrees of freedom: the global
   // stage missed the basin), more local searches from Halton points, as the budget allows.
+  // After the budget extension every other one is a basin hop instead: the best point moved by up
+  // to ±0.2 per coordinate (a Halton offset), since the wrong basins left over lie near the best
+  // one along the kp–φf valley (factors 2–5, i.e. 0.1–0.2 in u; docs/fit.md "Recovery study").
   void restarts(long reserve, int count) {
     const long each = std::max<long>(100, 60 * static_cast<long>(e_.size() + 1));
     for (int k = 0; k < count && remaining() - reserve >= each / 2 && poor(); ++k, ++restart_k_) {
       const unsigned long index = 1 + 37ul * o_.seed + static_cast<unsigned long>(restart_k_);
-      chain({"restart_" + std::to_string(restart_k_ + 1), halton(e_.size(), index)}, std::min(2 * each, remaining() - reserve));
+      std::vector<double> u = halton(e_.size(), index);
+      const bool hop = s_.extended && e_.has_best() && k % 2 == 1;
+      if (hop)
+        for (std::size_t i = 0; i < u.size(); ++i) u[i] = std::clamp(e_.best_u()[i] + 0.4 * (u[i] - 0.5), 0.0, 1.0);
+      chain({(hop ? "hop_" : "restart_") + std::to_string(restart_k_ + 1), u}, std::min(2 * each, remaining() - reserve));
     }
   }
 
