@@ -259,7 +259,7 @@ TEST_CASE("recovery study: fits that ended in a wrong basin reach chi^2 at or be
     spec["case"]["contact"] = json::parse(contact[k]);
     spec["case"]["contact"]["contact_distance_factor"] = 1.0;
     spec["synth"]["seed"] = seeds[k];
-    const json noisy = cli::synthesize(spec), exact = cli::synthesize(spec, false);
+    const json noisy = io::synthesize(spec), exact = io::synthesize(spec, false);
     double chi2_truth = 0.0;
     for (const auto& [target, list] : noisy.at("targets").items())
       for (std::size_t i = 0; i < list.size(); ++i) {
@@ -267,7 +267,7 @@ TEST_CASE("recovery study: fits that ended in a wrong basin reach chi^2 at or be
         chi2_truth += std::pow(d / list[i].at("sigma").get<double>(), 2);
       }
     const io::Target t = io::parse_target(noisy);
-    const fit::FitResult r = fit::fit(cli::build_problem(t), cli::fit_options(t.optimizer));
+    const fit::FitResult r = fit::fit(io::build_problem(t), io::fit_options(t.optimizer));
     INFO("truth " << seeds[k] << ": chi2 " << r.objective << " at the fit, " << chi2_truth << " at the truth");
     CHECK(r.optimizer.extended);
     CHECK(r.optimizer.max_evaluations == 27000);  // 3 × 250 n² for n = 6
