@@ -1,6 +1,8 @@
 // What every piece adds to the result, each quantity computed on its own (so that the energy
 // balance impact = rebound + plastic + viscous + left is a real check):
 // plastic = ∫ f_hys dδ of the piecewise-linear f_hys, viscous = ∫ γ δ'² dt of the closed form.
+// piece() returns a piece's Tally; finish() hands the run's totals to the ledger
+// (model/ledger.hpp), which closes the balance as for the GSL loop and Verlet.
 #include <algorithm>
 #include <utility>
 
@@ -41,38 +43,36 @@ double Solver::conservative_potential(double x) const {
   return model::conservative_potential(p_, x * sc_.D) / (force_unit_ * sc_.D);
 }
 
-void Solver::account(const Motion& mo, double t_end, const Phase& end) {
-  ++pieces_;
-  if (o_.record_trajectory) sample(mo, t_end);
+Tally Solver::piece(const Motion& mo, double t_end, const Phase& end) const {
+  Tally t;
   const Oscillator& o = mo.oscillator();
   const double x0 = mo.x0();
-  max_x_ = std::fmax(max_x_, std::fmax(x0, end.x));  // x is monotone on the piece
+  t.max_x = std::fmax(x0, end.x);  // x is monotone on the piece
   // F_n / (k1 D) = −x'': undamped it is monotone in x; damped its extrema are zeros of x'''.
-  max_f_ = std::fmax(max_f_, std::fmax(-mo.a0(), -mo.accel(end)));
+  t.max_f = std::fmax(-mo.a0(), -mo.accel(end));
   if (o.eta > 0.0) {
     Zero z = mo.next_zero(mo.j0(), mo.s0());
     for (int k = 0; k < 2 && z.t < t_end; ++k, z.t += z.period) {
-      max_f_ = std::fmax(max_f_, -mo.accel(mo.at(z.t)));
+      t.max_f = std::fmax(t.max_f, -mo.accel(mo.at(z.t)));
     }
-    viscous_ += 2.0 * o.eta * mo.speed_squared_integral(t_end, end);
+    t.viscous = 2.0 * o.eta * mo.speed_squared_integral(t_end, end);
   }
   if (model::in_contact(b_)) {
-    contact_ += t_end;
-    plastic_ += (end.x - x0) * (o.w2 * 0.5 * (x0 + end.x) + hysteretic_offset(lf_));
-    if (b_ == Branch::free && model::clipping(p_)) clipped_work(x0, end.x);
+    t.contact = t_end;
+    t.plastic = (end.x - x0) * (o.w2 * 0.5 * (x0 + end.x) + hysteretic_offset(lf_));
+    if (b_ == Branch::free && model::clipping(p_)) t.clip = clipped_work(x0, end.x);
   }
+  return t;
 }
 
 // limitForce: on the clipped dent F_n = 0, but the law's f_hys = k2 (δ − δ0) > 0 down to δ0
 // (eq. 5). `plastic` is ∫ f_hys dδ of the law (as in the GSL and Verlet engines), so the spring
 // part is counted there and the clip that swallows it as dissipation in `viscous`.
-void Solver::clipped_work(double x0, double x1) {
+double Solver::clipped_work(double x0, double x1) const {
   const model::Line l = model::unloading_line(p_, h_.delta_max);
   const double k2 = l.k2 / sc_.k1, d0 = l.delta0 / sc_.D;
   const double a = std::fmax(x0 - d0, 0.0), b = std::fmax(x1 - d0, 0.0);
-  const double work = 0.5 * k2 * (b * b - a * a);
-  plastic_ += work;
-  viscous_ -= work;
+  return 0.5 * k2 * (b * b - a * a);
 }
 
 void Solver::sample(const Motion& mo, double t_end) {
@@ -80,35 +80,27 @@ void Solver::sample(const Motion& mo, double t_end) {
   for (int i = 0; i < n; ++i) {
     const double t = t_end * i / n;
     const Phase ph = mo.at(t);
-    res_.trajectory.push_back({(t_ + t) * sc_.T, ph.x * sc_.D, ph.v * sc_.v0,
+    ledger_.result().trajectory.push_back({(t_ + t) * sc_.T, ph.x * sc_.D, ph.v * sc_.v0,
                                -mo.accel(ph) * sc_.k1 * sc_.D, b_});
   }
 }
 
 model::CollisionResult Solver::finish(ExactReport& report) {
-  const double energy = sc_.k1 * sc_.D * sc_.D;  // = m* v0²
-  res_.restitution = res_.stuck ? 0.0 : exit_v_;
-  res_.exit_velocity = res_.stuck ? 0.0 : exit_v_ * sc_.v0;
-  res_.contact_time = res_.stuck ? NAN : contact_ * sc_.T;
-  res_.max_overlap = max_x_ * sc_.D;
-  res_.max_force = max_f_ * sc_.k1 * sc_.D;
-  res_.energy.impact = 0.5 * energy;
-  res_.energy.rebound = 0.5 * energy * exit_v_ * exit_v_ * (res_.stuck ? 0.0 : 1.0);
-  res_.energy.plastic = plastic_ * energy;
-  res_.energy.viscous = viscous_ * energy;
-  res_.energy.friction = 0.0;
-  res_.solver.method = "exact";
-  res_.solver.steps = pieces_;
-  res_.solver.rhs_evaluations = evals_ + pieces_;
-  res_.solver.events = static_cast<long>(res_.events.size());
-  if (o_.record_trajectory) {
-    res_.trajectory.push_back({t_ * sc_.T, x_ * sc_.D, v_ * sc_.v0,
-                               force_si(b_, x_, v_), b_});
+  if (!stuck_) {
+    ledger_.exit(exit_v_, exit_v_ * sc_.v0, tally_.contact * sc_.T, 0.5, 0.5 * exit_v_ * exit_v_,
+                 {tally_.plastic, tally_.viscous, 0.0});
   }
-  res_.energy.left = left_ * energy;
-  report.energy_left = res_.energy.left;
+  ledger_.observe(tally_.max_x * sc_.D, tally_.max_f * sc_.k1 * sc_.D);
+  model::CollisionResult& r = ledger_.result();
+  r.solver.steps = pieces_;
+  r.solver.rhs_evaluations = evals_ + pieces_;
+  r.solver.events = ledger_.events();
+  if (o_.record_trajectory) {
+    r.trajectory.push_back({t_ * sc_.T, x_ * sc_.D, v_ * sc_.v0, force_si(b_, x_, v_), b_});
+  }
+  report.energy_left = r.energy.left;
   report.pieces = pieces_;
-  return std::move(res_);
+  return ledger_.take();
 }
 
 }  // namespace luding::analytic::detail

@@ -1,11 +1,12 @@
 // Level crossings on a monotone piece (docs/exact-solver.md "Events", item 3): in closed form
 // when the piece is undamped, else by the bracketed Halley iteration of roots.hpp started from a
-// closed-form estimate; the state at the crossing is kept in hit_ for the event.
+// closed-form estimate. Every function returns its crossing (time, state, evaluations) as a value.
+#include "crossing.hpp"
+
 #include <stdexcept>
 
 #include "model/switching.hpp"
 #include "roots.hpp"
-#include "solver.hpp"
 
 namespace luding::analytic::detail {
 
@@ -13,46 +14,56 @@ namespace {
 // Doublings of t1 that span every double from the smallest subnormal (2^−1074) to overflow
 // (2^1024): past them t1 is infinite, so a crossing not bracketed by then does not exist.
 constexpr int kMaxDoublings = 1074 + 1024 + 2;
+
+Crossing final_crossing(const Motion& mo, double level, int dir, double s0);
+Crossing crossing(const Motion& mo, double level, int dir, double s0, double t1, double s1,
+                  double start = NAN, long evals = 0);
+Crossing carried(const Motion& mo, Crossing from, double t, double accel);
+Crossing undamped_crossing(const Motion& mo, double level, int dir, double tau);
+Phase tanh_crossing(const Motion& mo, double d, double y, double ve);
+double first_guess(const Motion& mo, double level, int dir, double t1, double s1);
 }  // namespace
 
 // Crossing of x = level in direction dir on the monotone piece [0, tau]. A guard that starts
 // (within rounding) on its level only fires when the piece moves through it in its direction.
-double Solver::level_time(const Motion& mo, double level, int dir, double tau,
-                          const Phase& end) const {
-  if (mo.direction() != dir) return INFINITY;
+Crossing level_crossing(const Motion& mo, double level, int dir, double tau, const Phase& end) {
+  if (mo.direction() != dir) return {};
   const double s0 = dir * (mo.x0() - level);
-  if (s0 > model::level_tolerance(level, mo.x0())) return INFINITY;  // already beyond: no crossing ahead
-  if (s0 >= 0.0) return 0.0;
-  const bool undamped = mo.oscillator().eta == 0.0;
-  if (std::isfinite(tau)) {
-    const double s1 = dir * (end.x - level);
-    if (s1 < 0.0) return INFINITY;
-    const double t = undamped ? undamped_crossing(mo, level, dir, tau) : NAN;
-    return std::isnan(t) ? crossing(mo, level, dir, s0, tau, s1) : t;
+  if (s0 > model::level_tolerance(level, mo.x0())) return {};  // already beyond: no crossing ahead
+  if (s0 >= 0.0) return {0.0, {}, false, 0};
+  if (!std::isfinite(tau)) return final_crossing(mo, level, dir, s0);
+  const double s1 = dir * (end.x - level);
+  if (s1 < 0.0) return {};
+  if (mo.oscillator().eta == 0.0) {
+    const Crossing c = undamped_crossing(mo, level, dir, tau);
+    if (!std::isnan(c.t)) return c;
   }
-  return final_crossing(mo, level, dir, s0);
+  return crossing(mo, level, dir, s0, tau, s1);
 }
+
+namespace {
 
 // The level on a final piece (no turning point ahead), which settles at mo.limit(): no
 // crossing when that stops short of the level, or reaches it only asymptotically (e.g. an
 // overdamped line creeping to δ0 = δmin, kc = 0).
-double Solver::final_crossing(const Motion& mo, double level, int dir, double s0) const {
+Crossing final_crossing(const Motion& mo, double level, int dir, double s0) {
   const double lim = mo.limit();
   if (std::isfinite(lim) && !(dir * (lim - level) > model::level_tolerance(level, lim))) {
-    return INFINITY;
+    return {};
   }
   if (mo.oscillator().eta == 0.0) {
-    const double t = undamped_crossing(mo, level, dir, INFINITY);
-    if (!std::isnan(t)) return t;
+    const Crossing c = undamped_crossing(mo, level, dir, INFINITY);
+    if (!std::isnan(c.t)) return c;
   }
   // Bracket by doubling t from just beyond the closed-form estimate (exact for a free drift, so
   // then the first end is already past the root by 1e-12 and the root takes one more evaluation).
   const double g = first_guess(mo, level, dir, INFINITY, 0.0);
   double t1 = g > 0.0 && std::isfinite(g) ? g * (1.0 + 1e-12) : 1.0;
+  long evals = 0;
   for (int i = 0; i < kMaxDoublings; ++i, t1 *= 2.0) {
     const Phase e1 = mo.at(t1);
     const double s1 = dir * (e1.x - level);
-    ++evals_;
+    ++evals;
     if (s1 < 0.0) continue;
     // t1 is past the root: when the estimate was exact (free drift), by ~1e-12 t1, and the
     // Halley step back from t1 is the root; otherwise it starts the iteration.
@@ -60,11 +71,9 @@ double Solver::final_crossing(const Motion& mo, double level, int dir, double s0
     const Jet f{s1, dir * e1.v, dir * a1, dir * mo.jerk(e1, a1)};
     const double step = halley_step(f), t = t1 - step;
     if (t > 0.0 && converged_step(f, step, t, kTinyStep * t1)) {
-      hit_ = {t1, e1};
-      carry_hit(mo, t, a1);
-      return t;
+      return carried(mo, {t1, e1, true, evals}, t, a1);
     }
-    return crossing(mo, level, dir, s0, t1, s1, t);
+    return crossing(mo, level, dir, s0, t1, s1, t, evals);
   }
   throw std::runtime_error("luding::analytic::collide: no bracket for a level crossing");
 }
@@ -77,13 +86,13 @@ double Solver::final_crossing(const Motion& mo, double level, int dir, double s0
 // keeps its absolute accuracy ε |v0| near a turning point, where v from v² would not. Every
 // difference is taken from x0, so a crossing soon after the start is as accurate as the start.
 // w2 < 0 far from a turn is the opposite case (tanh_crossing). Returns NaN where the formula
-// does not apply (then the root finder decides); sets hit_.
-double Solver::undamped_crossing(const Motion& mo, double level, int dir, double tau) const {
+// does not apply (then the root finder decides).
+Crossing undamped_crossing(const Motion& mo, double level, int dir, double tau) {
   const double w2 = mo.oscillator().w2, r = mo.shape().r(), v0 = mo.v0(), f = mo.a0();
   const double d = level - mo.x0();
   const double v2 = v0 * v0 + d * (2.0 * f - w2 * d);
   const double ve = dir * std::sqrt(std::fmax(v2, 0.0)), den = v0 + ve;  // ve: v from energy
-  if (!(dir * den >= 0.0)) return NAN;
+  if (!(dir * den >= 0.0)) return {NAN, {}, false, 0};
   double t = NAN, v = NAN;
   if (w2 == 0.0) {
     t = 2.0 * d / den;
@@ -98,9 +107,8 @@ double Solver::undamped_crossing(const Motion& mo, double level, int dir, double
       t = h.x, v = h.v;
     }
   }
-  if (!(t > 0.0 && t <= tau)) return NAN;
-  hit_ = {t, {level, v}};
-  return t;
+  if (!(t > 0.0 && t <= tau)) return {NAN, {}, false, 0};
+  return {t, {level, v}, true, 0};
 }
 
 // w2 = −r² < 0 (undamped_crossing; y = tanh(ψ/2) ≥ 0, ve = the speed from energy): returns
@@ -110,7 +118,7 @@ double Solver::undamped_crossing(const Motion& mo, double level, int dir, double
 // energy), compared without division, and only once y > 1/2 (below, the angle form is within
 // 4/3 of its own conditioning). Where the energy wins, so does the time: the growing mode
 // p = x' + r (x − x0) + f/r obeys p' = r p, so e^ψ = p/p0 at the level, no 1 − y to cancel.
-Phase Solver::tanh_crossing(const Motion& mo, double d, double y, double ve) const {
+Phase tanh_crossing(const Motion& mo, double d, double y, double ve) {
   const double r = mo.shape().r(), v0 = mo.v0(), f = mo.a0(), fr = f / r, y2 = y * y;
   const double c = 1.0 - y2, av = std::fabs(ve);
   const auto angle_better = [&] {  // both amplifications times ve² (1 − y²)
@@ -129,7 +137,7 @@ Phase Solver::tanh_crossing(const Motion& mo, double d, double y, double ve) con
 // of undamped_crossing does not apply). On an oscillating piece ending at its turning point t1:
 // the undamped half cosine x = eq + (x(t1) − eq) cos(ωd (t − t1)) (s1 = dir (x(t1) − level)).
 // Otherwise a quadratic in z, below; NaN when it never reaches the level.
-double Solver::first_guess(const Motion& mo, double level, int dir, double t1, double s1) const {
+double first_guess(const Motion& mo, double level, int dir, double t1, double s1) {
   const Oscillator& o = mo.oscillator();
   if (mo.shape().trig()) {
     const double eq = o.beta / o.w2, amp = dir * s1 + level - eq;  // x(t1) − eq
@@ -154,31 +162,41 @@ double Solver::first_guess(const Motion& mo, double level, int dir, double t1, d
   return r > 0.0 ? std::log1p(r * z) / r : z;
 }
 
-double Solver::crossing(const Motion& mo, double level, int dir, double s0, double t1, double s1,
-                        double start) const {
+// The root of the bracket [0, t1] (s0 < 0 ≤ s1), from `start` or the first guess; the state at
+// the root is the last one evaluated, or carried from it when that close (carried).
+Crossing crossing(const Motion& mo, double level, int dir, double s0, double t1, double s1,
+                  double start, long evals) {
   const double guess = std::isnan(start) ? first_guess(mo, level, dir, t1, s1) : start;
-  double a = NAN;  // x'' at hit_ (NaN: nothing evaluated here, hit_ is not this crossing's)
+  double a = NAN;  // x'' at `last` (NaN: nothing evaluated here)
+  Crossing last{NAN, {}, true};
   auto fn = [&](double t) {
     const Phase ph = mo.at(t);
     a = mo.accel(ph);
-    hit_ = {t, ph};
+    last.t = t;
+    last.at = ph;
     return Jet{dir * (ph.x - level), dir * ph.v, dir * a, dir * mo.jerk(ph, a)};
   };
-  const double t = increasing_root(fn, 0.0, s0, t1, s1, evals_, guess);
-  if (!std::isnan(a) && std::fabs(t - hit_.t) <= kTinyStep * t1) carry_hit(mo, t, a);
-  return t;
+  const double t = increasing_root(fn, 0.0, s0, t1, s1, evals, guess);
+  last.evals = evals;
+  if (!std::isnan(a) && std::fabs(t - last.t) <= kTinyStep * t1) return carried(mo, last, t, a);
+  return {t, last.at, last.t == t, evals};
 }
 
-// A root returned unevaluated lies within kTinyStep of its piece from hit_ (x'' = accel there):
-// carry the state over by Taylor to third order (x''' and x'''' from the ODE), exact to
-// ~1e-19 of the motion's size.
-void Solver::carry_hit(const Motion& mo, double t, double accel) const {
-  const double h = t - hit_.t;
-  if (h == 0.0) return;
-  const Phase& p = hit_.at;
+// A root returned unevaluated lies within kTinyStep of its piece from the state `from`
+// (x'' = accel there): carry the state over by Taylor to third order (x''' and x'''' from the
+// ODE), exact to ~1e-19 of the motion's size.
+Crossing carried(const Motion& mo, Crossing from, double t, double accel) {
+  const double h = t - from.t;
+  if (h == 0.0) return from;
+  const Phase& p = from.at;
   const double j = mo.jerk(p, accel), s = mo.snap(accel, j);
-  hit_ = {t, {p.x + h * (p.v + h * (0.5 * accel + h * j / 6.0)),
-              p.v + h * (accel + h * (0.5 * j + h * s / 6.0))}};
+  return {t,
+          {p.x + h * (p.v + h * (0.5 * accel + h * j / 6.0)),
+           p.v + h * (accel + h * (0.5 * j + h * s / 6.0))},
+          true,
+          from.evals};
 }
+
+}  // namespace
 
 }  // namespace luding::analytic::detail

@@ -37,7 +37,7 @@ ArmedList armed_guards(const GuardEnv& env, model::Branch b, const double* y) {
     out.push_back(a);
   }
   if (env.ctx->oblique) {
-    TGuard tg[2];
+    TGuard tg[kMaxTangentialGuards];
     const int n = tangential_guards(env.ctx->tm, env.ctx->bf, env.ctx->ts, y, tg);
     for (int i = 0; i < n; ++i) {
       Armed a;

@@ -27,7 +27,9 @@ struct Armed {
 };
 
 // The armed guards of one branch, without heap allocation (re-armed at every event): at most
-// 6 of the switching table, a silent turning point and 2 tangential guards.
+// one per switching function of the table, a silent turning point and the tangential guards.
+inline constexpr int kMaxTangentialGuards = 2;
+inline constexpr int kMaxArmed = model::kSwitchCount + 1 + kMaxTangentialGuards;
 class ArmedList {
  public:
   void push_back(const Armed& a) { list_[count_++] = a; }
@@ -38,7 +40,7 @@ class ArmedList {
   const Armed* end() const { return list_ + count_; }
 
  private:
-  Armed list_[10];
+  Armed list_[kMaxArmed];
   int count_ = 0;
 };
 

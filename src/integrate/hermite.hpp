@@ -19,6 +19,17 @@ struct Quintic {
   }
 };
 
+// Cubic Hermite interpolant from values and rates at both ends (the tangential state of an
+// oblique trajectory between the ends of a step, for dense output only).
+struct Cubic {
+  double c[4] = {0, 0, 0, 0};  // y(s) = Σ c_i s^i, s ∈ [0, 1]
+  double y(double s) const { return c[0] + s * (c[1] + s * (c[2] + s * c[3])); }
+};
+inline Cubic hermite3(double h, double ya, double da, double yb, double db) {
+  const double d = yb - ya, ma = h * da, mb = h * db;
+  return {{ya, ma, 3 * d - 2 * ma - mb, -2 * d + ma + mb}};
+}
+
 inline Quintic hermite(double h, double xa, double va, double aa, double xb, double vb, double ab) {
   Quintic q;
   q.h = h;

@@ -107,7 +107,7 @@ void EventLoop::configure(bool decide_tangential) {
   if (ctx_.oblique && decide_tangential) ctx_.ts = decide_mode(ctx_.tm, ctx_.bf, ctx_.ts, y_.data());
   armed_ = armed_guards(env(), branch_, y_.data());
   cap_ = step_cap(ctx_.bf, ctx_.tm, ctx_.oblique);
-  const double h_last = h_branch_[static_cast<int>(branch_)];
+  const double h_last = h_branch_[static_cast<std::size_t>(branch_)];
   // A branch visited before starts at the step it ended with; not an uncapped free drift, where
   // any step is exact and the one remembered could reach the time limit in one go.
   if (h_last > 0.0 && std::isfinite(cap_)) h_ = h_last;
@@ -137,7 +137,7 @@ bool EventLoop::step() {
   check(gsl_odeiv2_evolve_apply(main_->e, main_->c, main_->s, &sys_, &t_, t1, &h_, y_.data()),
         "odeiv2_evolve_apply");
   ++steps_;
-  if (std::isfinite(cap_)) h_branch_[static_cast<int>(branch_)] = h_;  // the control's proposal here
+  if (std::isfinite(cap_)) h_branch_[static_cast<std::size_t>(branch_)] = h_;  // the control's proposal here
   if (t_ >= t_limit_)
     throw std::runtime_error("collide_gsl: time limit of " + std::to_string(o_.max_time_periods) +
                              " periods 2π√(m*/k1) hit on branch " + model::branch_name(branch_) +
@@ -145,32 +145,43 @@ bool EventLoop::step() {
   ctx_.rhs(y_.data(), fb);
   const Quintic q = hermite(t_ - ta, ya[X], ya[V], fa[V], y_[X], y_[V], fb[V]);
   std::optional<Hit> hit = first_crossing(env(), armed_, ya.data(), y_.data(), q);
+  const std::optional<TangentialStep> tangential = tangential_step(q.h, ya, fa, y_, fb);
   if (!hit) {
     std::copy(fb, fb + ctx_.dim(), f_start_);  // the next step starts here, on the same branch
     f_valid_ = true;
-    observe_step(ta, ya, q, 1.0, y_);
-    rec_.sample(t_ * sc_.T, y_[X] * sc_.D, y_[V] * sc_.v0, force_si(y_), branch_);
+    observe_step(ta, ya, q, 1.0, y_, tangential);
+    sample_now(t_);
     // γ(|δ'|) of a local Stokes number changes along the motion; a damped motion may also have
     // converged to its equilibrium before the next turning point (a vanishing oscillation).
     return try_settle(t_) || try_converged(t_);
   }
-  double t = 0.0;
-  State y;
-  locate_earliest(*hit, ta, ya, q, t, y);
-  observe_step(ta, ya, q, (t - ta) / q.h, y);
-  apply(armed_[hit->index], t, y);
+  const Located e = locate_earliest(*hit, ta, ya, q);
+  observe_step(ta, ya, q, (e.at.t - ta) / q.h, e.at.y, tangential);
+  apply(armed_[e.index], e.at.t, e.at.y);
   return true;
 }
 
-void EventLoop::observe_step(double ta, const State& ya, const Quintic& q, double s_end,
-                             const State& yb) {
+std::optional<EventLoop::TangentialStep> EventLoop::tangential_step(double h, const State& ya,
+                                                                    const double* fa, const State& yb,
+                                                                    const double* fb) const {
+  if (!ctx_.oblique || !o_.record_trajectory) return std::nullopt;
+  return TangentialStep{hermite3(h, ya[U], fa[U], yb[U], fb[U]), hermite3(h, ya[XI], fa[XI], yb[XI], fb[XI])};
+}
+
+void EventLoop::observe_step(double ta, const State& ya, const Quintic& q, double s_end, const State& yb,
+                             const std::optional<TangentialStep>& tangential) {
   rec_.observe(yb[X] * sc_.D, force_si(yb));
   const BranchForce& bf = ctx_.bf;
   if (o_.record_trajectory) {  // dense output for plots: the step's quintic interpolant
     for (int k = 1; k < kSamplesPerStep; ++k) {
       const double s = s_end * k / kSamplesPerStep, x = q.x(s), v = q.v(s);
-      const double f = bf.force(x, v) * sc_.force_unit();
-      rec_.sample((ta + s * q.h) * sc_.T, x * sc_.D, v * sc_.v0, f, branch_);
+      const double f = bf.force(x, v) * sc_.force_unit(), t = (ta + s * q.h) * sc_.T;
+      if (tangential) {
+        const model::TangentialSample ts = tangential_sample(x, v, tangential->u.y(s), tangential->xi.y(s));
+        rec_.sample(t, x * sc_.D, v * sc_.v0, f, branch_, ts);
+      } else {
+        rec_.sample(t, x * sc_.D, v * sc_.v0, f, branch_);
+      }
     }
   }
   if (!bf.contact || !(bf.local || bf.g > 0.0)) return;  // undamped: maxima sit at the events
@@ -217,7 +228,7 @@ void EventLoop::observe_to_turn() {
           "odeiv2_evolve_apply (peak of a capture)");
     ctx_.rhs(y.data(), fb);
     const Quintic q = hermite(t - ta, ya[X], ya[V], fa[V], y[X], y[V], fb[V]);
-    observe_step(ta, ya, q, 1.0, y);
+    observe_step(ta, ya, q, 1.0, y, tangential_step(q.h, ya, fa, y, fb));
     if (y[V] > 0.0) continue;
     // δ is stationary at the turn: re-integrated to the interpolant's estimate of it, δ is exact
     // to second order in that estimate's error.

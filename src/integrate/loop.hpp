@@ -3,6 +3,7 @@
 // test the armed switching functions after every accepted step, locate the earliest crossing by
 // re-integration from the saved state, commit the history there, reset the stepper, continue.
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "collide.hpp"
@@ -27,6 +28,16 @@ class EventLoop {
 
  private:
   using State = std::array<double, kMaxDim>;
+  // A state on the trajectory and its time (scaled).
+  struct Point {
+    double t = 0.0;
+    State y{};
+  };
+  // The crossing of armed guard `index`, located on the integrated trajectory.
+  struct Located {
+    int index = -1;
+    Point at;
+  };
   void start();
   void configure(bool decide_tangential);
   bool entry_decides();                  // capture decided at a branch entry
@@ -34,16 +45,26 @@ class EventLoop {
   void observe_to_turn();                // damped capture heading up: the peak still to come
   void check_chattering();               // refuses a re-contact sequence beyond the switch limit
   bool step();                           // one accepted step; true when the branch ended
-  void locate_earliest(Hit& hit, double ta, const State& ya, const Quintic& q, double& t, State& y);
-  void locate(const Hit& hit, double ta, const State& ya, double h, double& t, State& y);
+  Located locate_earliest(Hit hit, double ta, const State& ya, const Quintic& q);
+  Point locate(const Hit& hit, double ta, const State& ya, double h);
   State integrate_to(double ta, const State& ya, double t);
-  bool taylor_root(const Armed& a, double lo, double hi, double tol, double& t, State& y);
+  std::optional<Point> taylor_root(const Armed& a, double lo, double hi, double tol, const Point& near);
   void apply(const Armed& a, double t, State y);
   void apply_normal(const model::Guard& g, double t, State y);
   void apply_tangential(const TGuard& g, double t, State y);
   bool leaves_cone(const TGuard& g);
   void freeze_damping();
-  void observe_step(double ta, const State& ya, const Quintic& q, double s_end, const State& yb);
+  // u and ξ across an accepted step, for the dense output of an oblique trajectory (cubic
+  // Hermite from the ends; smooth inside a step, as modes switch at events only).
+  struct TangentialStep {
+    Cubic u, xi;
+  };
+  std::optional<TangentialStep> tangential_step(double h, const State& ya, const double* fa,
+                                                const State& yb, const double* fb) const;
+  void observe_step(double ta, const State& ya, const Quintic& q, double s_end, const State& yb,
+                    const std::optional<TangentialStep>& tangential);
+  void sample_now(double t);  // the trajectory sample of y_ at scaled t
+  model::TangentialSample tangential_sample(double x, double v, double u, double xi) const;
   bool try_trap(double t);
   bool try_settle(double t);
   bool try_converged(double t);
@@ -91,7 +112,7 @@ class EventLoop {
   // The step size GSL proposed last on each branch: a branch visited again (the ~10⁵ re-contacts
   // of a chattering capture) starts there instead of growing ×5 per step from the step of the
   // branch before (e.g. from the kp line, 1e3 times stiffer than the non-contact range).
-  double h_branch_[8] = {};
+  std::array<double, model::kBranchCount> h_branch_{};
 };
 
 }  // namespace luding::integrate::detail

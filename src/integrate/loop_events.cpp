@@ -44,7 +44,27 @@ void EventLoop::check_chattering() {
 
 void EventLoop::record_event(double t, model::EventKind k) {
   rec_.event(t * sc_.T, k, branch_, y_[X] * sc_.D, force_si(y_));
-  rec_.sample(t * sc_.T, y_[X] * sc_.D, y_[V] * sc_.v0, force_si(y_), branch_);
+  sample_now(t);
+}
+
+void EventLoop::sample_now(double t) {
+  const double x = y_[X], v = y_[V];
+  if (ctx_.oblique && o_.record_trajectory) {
+    rec_.sample(t * sc_.T, x * sc_.D, v * sc_.v0, force_si(y_), branch_, tangential_sample(x, v, y_[U], y_[XI]));
+  } else {
+    rec_.sample(t * sc_.T, x * sc_.D, v * sc_.v0, force_si(y_), branch_);
+  }
+}
+
+// SI tangential state at scaled (x, v, u, ξ) in the current mode: ξ on the cone while sliding,
+// no spring out of contact (a new contact starts relaxed, tangential.cpp decide_mode).
+model::TangentialSample EventLoop::tangential_sample(double x, double v, double u, double xi) const {
+  const TangentialModel& tm = ctx_.tm;
+  const BranchForce& bf = ctx_.bf;
+  if (ctx_.ts.mode == TMode::slip) xi = slaved_spring(tm, bf, ctx_.ts.s, x, v, u);
+  if (ctx_.ts.mode == TMode::off) xi = 0.0;
+  const double f = tangential_force(tm, ctx_.ts, bf, x, v, u, xi);
+  return {xi * sc_.D, u * sc_.v0, f * sc_.force_unit()};
 }
 
 void EventLoop::apply(const Armed& a, double t, State y) {

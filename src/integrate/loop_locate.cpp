@@ -20,10 +20,11 @@ constexpr int kNewtonIterations = 8;  // then bisection (converges on jumps too)
 // then that one is the earliest; re-check the shortened step until the choice is stable.
 // Crossings closer than kTie of the step are simultaneous: a normal switch then goes first
 // (e.g. on the adhesive branch A = F_n + kc δ − f0 = γ δ' vanishes exactly with δ').
-void EventLoop::locate_earliest(Hit& hit, double ta, const State& ya, const Quintic& q, double& t,
-                                State& y) {
+EventLoop::Located EventLoop::locate_earliest(Hit hit, double ta, const State& ya, const Quintic& q) {
   constexpr double kTie = 1e-9;
-  locate(hit, ta, ya, q.h, t, y);
+  Point at = locate(hit, ta, ya, q.h);
+  const double& t = at.t;
+  const State& y = at.y;
   for (int round = 0; round < 6; ++round) {
     double fa[kMaxDim], fb[kMaxDim];
     ctx_.rhs(ya.data(), fa);
@@ -37,25 +38,20 @@ void EventLoop::locate_earliest(Hit& hit, double ta, const State& ya, const Quin
       const std::optional<Hit> c = first_crossing(env(), some, ya.data(), y.data(), qs);
       if (!c) continue;
       if (c->s > 1.0 - kTie) {  // simultaneous
-        if (!tangential && armed_[hit.index].tangential) {
-          hit.index = c->index;
-          return;
-        }
+        if (!tangential && armed_[hit.index].tangential) return {c->index, at};
         continue;
       }
       if (!earlier || c->s < earlier->s) earlier = c;
     }
-    if (!earlier) return;
+    if (!earlier) return {hit.index, at};
     const double f = (t - ta) / q.h;  // fractions of the shortened step → of the whole step
-    Hit h = {earlier->index, earlier->s * f, earlier->lo * f, earlier->hi * f};
-    double t2 = 0.0;
-    State y2;
-    locate(h, ta, ya, q.h, t2, y2);
-    if (!(t2 < t)) return;
+    const Hit h = {earlier->index, earlier->s * f, earlier->lo * f, earlier->hi * f};
+    const Point p = locate(h, ta, ya, q.h);
+    if (!(p.t < t)) return {hit.index, at};
     hit = h;
-    t = t2;
-    y = y2;
+    at = p;
   }
+  return {hit.index, at};
 }
 
 EventLoop::State EventLoop::integrate_to(double ta, const State& ya, double t) {
@@ -82,19 +78,22 @@ EventLoop::State EventLoop::integrate_to(double ta, const State& ya, double t) {
   return y;
 }
 
-void EventLoop::locate(const Hit& hit, double ta, const State& ya, double h, double& t, State& y) {
+EventLoop::Point EventLoop::locate(const Hit& hit, double ta, const State& ya, double h) {
   const Armed& a = armed_[hit.index];
   const GuardEnv e = env();
   const int dir = a.direction();
   double lo = ta + hit.lo * h, hi = ta + hit.hi * h;
-  t = ta + hit.s * h;
+  double t = ta + hit.s * h;
+  State y;
   const double tol = 4.0 * 2.2e-16 * (std::fabs(t) + h);
   for (int it = 0; it < 120; ++it) {
     y = integrate_to(ta, ya, t);
     const double g = e.value(a, y.data());
-    if (g == 0.0) return;
+    if (g == 0.0) return {t, y};
     (dir * g >= 0.0 ? hi : lo) = t;
-    if (!a.tangential && taylor_root(a, lo, hi, tol, t, y)) return;
+    if (!a.tangential) {
+      if (const std::optional<Point> p = taylor_root(a, lo, hi, tol, {t, y})) return *p;
+    }
     // Newton on τ with dg/dτ = ∇g · ẏ by a central difference along the flow.
     double f[kMaxDim];
     ctx_.rhs(y.data(), f);
@@ -108,15 +107,12 @@ void EventLoop::locate(const Hit& hit, double ta, const State& ya, double h, dou
     double tn = t - g / dg;
     if (std::isfinite(tn) && std::fabs(tn - t) <= tol) {  // converged to round-off
       if (tn != t) y = integrate_to(ta, ya, t = tn);
-      return;
+      return {t, y};
     }
     // Safeguard: bisect when Newton leaves the bracket, and after a few iterations (a switching
     // function that jumps — S where A = 0 flips sign(A) — makes Newton crawl).
     if (!(tn > lo && tn < hi) || it >= kNewtonIterations) tn = 0.5 * (lo + hi);
-    if (hi - lo <= tol) {
-      y = integrate_to(ta, ya, t = hi);
-      return;
-    }
+    if (hi - lo <= tol) return {hi, integrate_to(ta, ya, hi)};
     t = tn;
   }
   throw std::runtime_error("collide_gsl: event location did not converge");
@@ -128,8 +124,11 @@ void EventLoop::locate(const Hit& hit, double ta, const State& ya, double h, dou
 // i.e. round-off — the Hermite estimate of a step is usually 1e-8 of it. The switching
 // functions of the normal guards are smooth (linear in δ, δ'), so Newton on the polynomial
 // converges in two iterations; tangential guards (S jumps with sign A) never come here.
-bool EventLoop::taylor_root(const Armed& a, double lo, double hi, double tol, double& t, State& y) {
+std::optional<EventLoop::Point> EventLoop::taylor_root(const Armed& a, double lo, double hi, double tol,
+                                                       const Point& near) {
   const int n = ctx_.dim();
+  const double t = near.t;
+  const State& y = near.y;
   double f[kMaxDim], J[kMaxDim * kMaxDim], acc[kMaxDim];
   ctx_.rhs(y.data(), f);
   ctx_.jacobian(y.data(), J);
@@ -150,16 +149,14 @@ bool EventLoop::taylor_root(const Armed& a, double lo, double hi, double tol, do
     const double g = e.value(a, at(d, 0.0).data()), eta = 1e-6 * reach;
     const double dg = (e.value(a, at(d, eta).data()) - e.value(a, at(d, -eta).data())) / (2.0 * eta);
     const double dn = d - g / dg;
-    if (!std::isfinite(dn) || std::fabs(dn) > reach) return false;
+    if (!std::isfinite(dn) || std::fabs(dn) > reach) return std::nullopt;
     const bool converged = std::fabs(dn - d) <= tol;
     d = dn;
     if (!converged) continue;
-    if (!(t + d > lo && t + d <= hi)) return false;
-    y = at(d, 0.0);
-    t += d;
-    return true;
+    if (!(t + d > lo && t + d <= hi)) return std::nullopt;
+    return Point{t + d, at(d, 0.0)};
   }
-  return false;
+  return std::nullopt;
 }
 
 }  // namespace luding::integrate::detail

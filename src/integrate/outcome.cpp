@@ -16,46 +16,49 @@ namespace luding::integrate::detail {
 
 Recorder::Recorder(const model::LawParams& p, const model::Scene& s, bool trajectory,
                    const char* method)
-    : p_(p), s_(s), trajectory_(trajectory) {
-  r_.solver.method = method;
-  r_.events.reserve(8);  // a typical collision has 3–6 events: no regrowth
+    : p_(p), s_(s), trajectory_(trajectory), ledger_(1.0, method) {
+  ledger_.observe(0.0, 0.0);  // the maxima of these engines start at 0 (no contact: 0)
 }
 
 void Recorder::event(double t, model::EventKind k, model::Branch b, double overlap, double force) {
-  r_.events.push_back({t, k, b, overlap, force});
+  ledger_.event({t, k, b, overlap, force});
   if (k == model::EventKind::contact_start) contact_since_ = t;
   if (k == model::EventKind::separation) contact_time_ += t - contact_since_;
   observe(overlap, force);
 }
 
 void Recorder::sample(double t, double overlap, double rate, double force, model::Branch b) {
-  if (trajectory_) r_.trajectory.push_back({t, overlap, rate, force, b});
+  if (trajectory_) ledger_.result().trajectory.push_back({t, overlap, rate, force, b});
 }
 
-void Recorder::observe(double overlap, double force) {
-  if (overlap > r_.max_overlap) r_.max_overlap = overlap;
-  if (force > r_.max_force) r_.max_force = force;
+void Recorder::sample(double t, double overlap, double rate, double force, model::Branch b,
+                      const model::TangentialSample& tangential) {
+  if (!trajectory_) return;
+  ledger_.result().trajectory.push_back({t, overlap, rate, force, b});
+  ledger_.result().tangential_trajectory.push_back(tangential);
 }
+
+void Recorder::observe(double overlap, double force) { ledger_.observe(overlap, force); }
 
 void Recorder::peak(const model::History& after) {
-  r_.residual_overlap = model::unloading_line(p_, after.delta_max).delta0;
+  ledger_.residual(model::unloading_line(p_, after.delta_max).delta0);
 }
 
 void Recorder::finish_exit(double, double exit_speed, double u_out, const Work& w) {
   const double m = s_.pair.m_eff, v0 = s_.approach_speed;
-  r_.exit_velocity = exit_speed;
-  r_.restitution = exit_speed / v0;
-  r_.contact_time = contact_time_;
-  r_.energy = {0.5 * m * v0 * v0, 0.5 * m * exit_speed * exit_speed, w.plastic, w.viscous, w.friction};
-  if (s_.head_on()) return;
-  // Tangential work changes ½ m_t u² exactly (d/dt(½ m* v_t² + ½ Σ I ω²) = F_t u).
-  const double mt = s_.tangential.m_t, u_in = s_.tangential_speed();
-  const double impulse = mt * (u_out - u_in);
-  r_.restitution_tangential = -u_out / u_in;
-  r_.spin_out_i = s_.tangential.lever_i * impulse;
-  r_.spin_out_j = s_.tangential.lever_j * impulse;
-  r_.energy.impact += 0.5 * mt * u_in * u_in;
-  r_.energy.rebound += 0.5 * mt * u_out * u_out;
+  double impact = 0.5 * m * v0 * v0, rebound = 0.5 * m * exit_speed * exit_speed;
+  if (!s_.head_on()) {
+    // Tangential work changes ½ m_t u² exactly (d/dt(½ m* v_t² + ½ Σ I ω²) = F_t u).
+    model::CollisionResult& r = ledger_.result();
+    const double mt = s_.tangential.m_t, u_in = s_.tangential_speed();
+    const double impulse = mt * (u_out - u_in);
+    r.restitution_tangential = -u_out / u_in;
+    r.spin_out_i = s_.tangential.lever_i * impulse;
+    r.spin_out_j = s_.tangential.lever_j * impulse;
+    impact += 0.5 * mt * u_in * u_in;
+    rebound += 0.5 * mt * u_out * u_out;
+  }
+  ledger_.exit(exit_speed / v0, exit_speed, contact_time_, impact, rebound, w);
 }
 
 namespace {
@@ -104,23 +107,15 @@ void Recorder::finish_stuck(double t, const Capture& c, const Work& w) {
   const double tail_p = be.potential(end) - be.potential(c.delta);
   const double tail_v = 0.5 * m * (c.rate * c.rate - v_end * v_end) - tail_p +
                         conservative_potential(p_, c.delta) - conservative_potential(p_, end);
-  const double stored = be.stored(end);
-  energy_left_ = 0.5 * m * v_end * v_end + stored + conservative_potential(p_, end) +
-                 c.tangential_kinetic + c.tangential_spring;
-  r_.energy = {0.5 * m * v0 * v0, 0.0, w.plastic + tail_p - stored, w.viscous + tail_v,
-              w.friction - c.tangential_spring, energy_left_};
+  const model::Kept kept{0.5 * m * v_end * v_end, be.stored(end), conservative_potential(p_, end),
+                         c.tangential_kinetic, c.tangential_spring};
+  double impact = 0.5 * m * v0 * v0;
   if (!s_.head_on()) {
     const double u_in = s_.tangential_speed();
-    r_.energy.impact += 0.5 * s_.tangential.m_t * u_in * u_in;
+    impact += 0.5 * s_.tangential.m_t * u_in * u_in;
   }
-  r_.stuck = true;
-  r_.restitution = 0.0;
-  r_.exit_velocity = 0.0;
-  r_.contact_time = NAN;
-  r_.orbit = c.orbit;
-  r_.orbit_low = c.orbit ? c.low : NAN;
-  r_.orbit_high = c.orbit ? c.high : NAN;
-  r_.rest_overlap = c.rest;
+  ledger_.capture(impact, {w.plastic + tail_p, w.viscous + tail_v, w.friction}, kept,
+                  {c.orbit, c.low, c.high, c.rest});
   event(t, model::EventKind::stuck, c.branch, c.delta, c.force);
   if (std::isfinite(c.high)) observe(c.high, be.f(c.high) + p_.f0);  // an orbit's top is to come
 }

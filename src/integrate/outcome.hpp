@@ -1,8 +1,11 @@
 #pragma once
-// Bookkeeping shared by the GSL loop and the Verlet baseline: events, contact time, maxima,
-// residual overlap, and the final result of an exit or a capture (brief conventions, SI units).
+// Bookkeeping of the GSL loop and the Verlet baseline: the shared ledger of every engine
+// (model/ledger.hpp: events, maxima, residual overlap, the closing energy balance) fed in SI
+// units, plus what only these engines need — contact time from the contact events, the energy
+// of a capture state along its branch, the oblique rebound.
 #include "model/collision.hpp"
 #include "model/history.hpp"
+#include "model/ledger.hpp"
 #include "model/switching.hpp"
 #include "model/trap.hpp"
 #include "model/params.hpp"
@@ -10,9 +13,7 @@
 namespace luding::integrate::detail {
 
 // Work integrals as integrated [J]: ∫ f_hys δ' dt, ∫ (damping force) δ' dt, −∫ F_t u dt.
-struct Work {
-  double plastic = 0.0, viscous = 0.0, friction = 0.0;
-};
+using Work = model::Work;
 
 // State at a capture decision (SI): an undamped orbit on a line (trap_on_line), or rest at
 // `rest` — on a damped line, at the equilibrium an overdamped branch creeps to, or where the
@@ -34,6 +35,9 @@ class Recorder {
   Recorder(const model::LawParams& p, const model::Scene& s, bool trajectory, const char* method);
   void event(double t, model::EventKind k, model::Branch b, double overlap, double force);
   void sample(double t, double overlap, double rate, double force, model::Branch b);
+  // An oblique run's sample: its tangential part too.
+  void sample(double t, double overlap, double rate, double force, model::Branch b,
+              const model::TangentialSample& tangential);
   void observe(double overlap, double force);  // running maxima
   void peak(const model::History& after);      // residual overlap: δ0 of the line after a peak
   // Left the interaction range at exit_speed; u_out: tangential contact-point velocity (oblique).
@@ -41,15 +45,15 @@ class Recorder {
   void finish_stuck(double t, const Capture& c, const Work& w);
   // Energy a captured pair keeps [J] (0 after an exit), also model::Energy::left:
   // impact = rebound + plastic + viscous + friction + left.
-  double energy_left() const { return energy_left_; }
-  model::CollisionResult& result() { return r_; }
+  double energy_left() const { return ledger_.energy_left(); }
+  model::CollisionResult& result() { return ledger_.result(); }
 
  private:
   const model::LawParams& p_;
   const model::Scene& s_;
   bool trajectory_;
-  double contact_since_ = NAN, contact_time_ = 0.0, energy_left_ = 0.0;
-  model::CollisionResult r_;
+  double contact_since_ = NAN, contact_time_ = 0.0;
+  model::Ledger ledger_;  // SI: energies in J
 };
 
 // Relative width admitted by trap_on_line / trap_through_adhesion for grazing orbits:

@@ -17,18 +17,28 @@ inline constexpr Column kCurveColumns[] = {
 // `collide --csv`: the recorded trajectory.
 inline constexpr Column kTrajectoryColumns[] = {
     {"t", "s"}, {"overlap", "m"}, {"rate", "m/s"}, {"force", "N"}, {"branch", ""}};
+// Oblique impacts: appended to kTrajectoryColumns (model::TangentialSample: the spring
+// elongation ξ of eq. 12, the contact-point velocity u, the tangential force F_t).
+inline constexpr Column kTangentialTrajectoryColumns[] = {
+    {"tangential_displacement", "m"}, {"tangential_velocity", "m/s"}, {"tangential_force", "N"}};
 // `sweep --csv`: one row per velocity; contact_time is empty when the pair sticks.
 inline constexpr Column kSweepColumns[] = {
     {"velocity", "m/s"}, {"restitution", ""},   {"stuck", ""},           {"contact_time", "s"},
     {"max_overlap", "m"}, {"max_force", "N"},   {"residual_overlap", "m"}, {"exit_velocity", "m/s"}};
 
-// "overlap [m],force [N],...,branch\n".
-inline std::string csv_header(std::span<const Column> columns) {
+// Oblique impacts: appended to kSweepColumns (empty when the pair sticks).
+inline constexpr Column kTangentialSweepColumns[] = {
+    {"restitution_tangential", ""}, {"spin_out_i", "rad/s"}, {"spin_out_j", "rad/s"}};
+
+// "overlap [m],force [N],...,branch\n"; `more` (may be empty) continues the row.
+inline std::string csv_header(std::span<const Column> columns, std::span<const Column> more = {}) {
   std::string s;
-  for (const Column& c : columns) {
-    if (!s.empty()) s += ',';
-    s += c.name;
-    if (*c.unit) s += std::string(" [") + c.unit + "]";
+  for (std::span<const Column> part : {columns, more}) {
+    for (const Column& c : part) {
+      if (!s.empty()) s += ',';
+      s += c.name;
+      if (*c.unit) s += std::string(" [") + c.unit + "]";
+    }
   }
   return s + "\n";
 }

@@ -49,14 +49,20 @@ void write_collision(JsonStream& js, const model::CollisionResult& r, bool with_
   js.end_object();
 }
 
-void append_sweep_csv(std::string& out, double velocity, const model::CollisionResult& r) {
-  char buf[8 * (kNumberChars + 1)];
+void append_sweep_csv(std::string& out, double velocity, const model::CollisionResult& r, bool oblique) {
+  char buf[11 * (kNumberChars + 1)];
   char* p = buf;
   for (double x : {velocity, r.restitution}) p = csv_number(p, x), *p++ = ',';
   *p++ = r.stuck ? '1' : '0';
   for (double x : {r.contact_time, r.max_overlap, r.max_force, r.residual_overlap, r.exit_velocity}) {
     *p++ = ',';
     if (!std::isnan(x)) p = csv_number(p, x);  // undefined (contact_time when stuck): an empty cell
+  }
+  if (oblique) {
+    for (double x : {r.restitution_tangential, r.spin_out_i, r.spin_out_j}) {
+      *p++ = ',';
+      if (!std::isnan(x)) p = csv_number(p, x);  // undefined when stuck: an empty cell
+    }
   }
   *p++ = '\n';
   out.append(buf, p);

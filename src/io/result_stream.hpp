@@ -39,7 +39,9 @@ void stream_curve(const engine::Curve& c, const nlohmann::json& head, bool csv, 
 
 // The CSV line of one sweep point: velocity,restitution,stuck,contact_time,max_overlap,max_force,
 // residual_overlap,exit_velocity.
-void append_sweep_csv(std::string& out, double velocity, const model::CollisionResult& r);
+// `oblique`: the row goes on with kTangentialSweepColumns.
+void append_sweep_csv(std::string& out, double velocity, const model::CollisionResult& r, bool oblique = false);
 inline const std::string kSweepCsvHeader = csv_header(kSweepColumns);  // with units (io/columns.hpp)
+inline const std::string kSweepObliqueCsvHeader = csv_header(kSweepColumns, kTangentialSweepColumns);
 
 }  // namespace luding::io

@@ -82,9 +82,18 @@ json collision_json(const model::CollisionResult& r, bool with_events) {
 std::string trajectory_csv(const model::CollisionResult& r) {
   std::ostringstream s;
   s.precision(17);
-  s << csv_header(kTrajectoryColumns);
-  for (const auto& x : r.trajectory)
-    s << x.t << ',' << x.overlap << ',' << x.rate << ',' << x.force << ',' << model::branch_name(x.branch) << '\n';
+  // Oblique runs carry a tangential part per sample (model::TangentialSample); head-on none.
+  const bool oblique = !r.tangential_trajectory.empty() && r.tangential_trajectory.size() == r.trajectory.size();
+  s << (oblique ? csv_header(kTrajectoryColumns, kTangentialTrajectoryColumns) : csv_header(kTrajectoryColumns));
+  for (std::size_t i = 0; i < r.trajectory.size(); ++i) {
+    const auto& x = r.trajectory[i];
+    s << x.t << ',' << x.overlap << ',' << x.rate << ',' << x.force << ',' << model::branch_name(x.branch);
+    if (oblique) {
+      const auto& u = r.tangential_trajectory[i];
+      s << ',' << u.displacement << ',' << u.velocity << ',' << u.force;
+    }
+    s << '\n';
+  }
   return s.str();
 }
 

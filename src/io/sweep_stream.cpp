@@ -58,7 +58,7 @@ void write_vertices(std::string& text, const char* name, const std::vector<engin
 engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& head, bool csv, Output& out,
                                   const engine::BlockSink& also) {
   std::string text;
-  if (csv) text = kSweepCsvHeader;
+  if (csv) text = q.scene.head_on() ? kSweepCsvHeader : kSweepObliqueCsvHeader;
   else write_head(text, head), text += ",\n  \"points\": [";
   out.write(text);
   // Formatting is split over the threads too: slices of each block, written in order afterwards.
@@ -72,7 +72,7 @@ engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& h
       for (std::size_t i = s * per; i < std::min(block.size(), (s + 1) * per); ++i) {
         const std::size_t k = first + i;
         if (csv) {
-          append_sweep_csv(t, q.velocities[k], block[i]);
+          append_sweep_csv(t, q.velocities[k], block[i], !q.scene.head_on());
           continue;
         }
         element_prefix(t, k);

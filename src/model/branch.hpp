@@ -14,6 +14,9 @@ enum class Branch {
   separated       // out of the interaction range: no force at all
 };
 
+// Number of branches (enumerators of Branch): the size of any table indexed by a branch.
+inline constexpr int kBranchCount = static_cast<int>(Branch::separated) + 1;
+
 inline const char* branch_name(Branch b) {
   switch (b) {
     case Branch::loading: return "loading";

@@ -57,6 +57,13 @@ struct Sample {
   Branch branch;
 };
 
+// The tangential part of a trajectory sample of an oblique impact (eq. 12): the spring
+// elongation ξ (on the Coulomb cone while sliding, 0 out of contact), the contact-point velocity
+// u and the tangential force F_t. Head-on runs have none.
+struct TangentialSample {
+  double displacement, velocity, force;
+};
+
 struct CollisionResult {
   double restitution = 0.0;       // |v_n out| / |v_n in|, 0 when stuck
   bool stuck = false;
@@ -74,6 +81,8 @@ struct CollisionResult {
   Energy energy;
   SolverStats solver;
   std::vector<Sample> trajectory;  // filled only when asked for (plots)
+  // Oblique runs only: one per trajectory sample (empty head-on, so a head-on run pays nothing).
+  std::vector<TangentialSample> tangential_trajectory;
 };
 
 }  // namespace luding::model

@@ -45,8 +45,11 @@ struct Guard {
   int direction = -1;  // +1: g crosses from < 0 to ≥ 0; −1: from > 0 to ≤ 0
   Branch next = Branch::separated;
 };
+// Most guards armed on one branch: the number of switching functions (enumerators of Switch),
+// since a branch arms each at most once.
+inline constexpr int kSwitchCount = static_cast<int>(Switch::force_zero) + 1;
 struct Guards {
-  Guard list[6];
+  Guard list[kSwitchCount];
   int count = 0;
 };
 

@@ -192,3 +192,57 @@ TEST_CASE("stick and slip events: the mode a contact starts in and every change"
     CHECK(mode_events(integrate::collide_gsl(p, scene(0.5))).empty());
   }
 }
+
+// The tangential part of the trajectory (model::TangentialSample, the CSV columns of an oblique
+// collide): in the sticking limit (μ = ∞, ξ = 0 at contact) it is the undamped oscillator of
+// mass m_t and stiffness k_t, u = u_in cos(ω_t t), ξ = (u_in/ω_t) sin(ω_t t), F_t = −k_t ξ, with
+// t from contact start (the scene starts at contact: no non-contact range). Samples inside a
+// step are interpolated (cubic Hermite), hence the tolerance of 1e-4 of the amplitude.
+TEST_CASE("oblique trajectory: the tangential samples follow the sticking oscillator", "[oblique]") {
+  const double kt = 100, mt = 2.0 / 7.0, wt = std::sqrt(kt / mt), u_in = 0.1 * std::tan(M_PI / 6);
+  integrate::GslOptions o;
+  o.record_trajectory = true;
+  const model::CollisionResult r = integrate::collide_gsl(table(0), oblique(0.1, 30, kt, INFINITY), o);
+  REQUIRE(r.trajectory.size() > 20);
+  REQUIRE(r.tangential_trajectory.size() == r.trajectory.size());
+  CHECK(r.tangential_trajectory.front().velocity == u_in);
+  for (std::size_t i = 0; i < r.trajectory.size(); ++i) {
+    const model::Sample& s = r.trajectory[i];
+    const model::TangentialSample& ts = r.tangential_trajectory[i];
+    INFO("sample " << i << " t " << s.t << " branch " << model::branch_name(s.branch));
+    if (!model::in_contact(s.branch)) {  // the spring is gone once the contact opens
+      CHECK(ts.displacement == 0.0);
+      CHECK(ts.force == 0.0);
+      continue;
+    }
+    CHECK_THAT(ts.velocity, WithinAbs(u_in * std::cos(wt * s.t), 1e-4 * u_in));
+    CHECK_THAT(ts.displacement, WithinAbs(u_in / wt * std::sin(wt * s.t), 1e-4 * u_in / wt));
+    CHECK_THAT(ts.force, WithinAbs(-kt * ts.displacement, 1e-12 * kt * u_in / wt));
+  }
+  // The last sample is the exit: its u is the rebound's, −e_t u_in.
+  CHECK_THAT(r.tangential_trajectory.back().velocity, WithinRel(-r.restitution_tangential * u_in, 1e-12));
+}
+
+TEST_CASE("oblique trajectory: a sliding contact stays on the Coulomb cone", "[oblique]") {
+  // μ small: the contact slides throughout, F_t = −μ F_n sign(u) (kc = 0, f0 = 0: F_C = μ |F_n|).
+  const double mu = 0.05;
+  integrate::GslOptions o;
+  o.record_trajectory = true;
+  const model::CollisionResult r = integrate::collide_gsl(table(0), oblique(0.1, 30, 100, mu), o);
+  REQUIRE(r.tangential_trajectory.size() == r.trajectory.size());
+  for (std::size_t i = 0; i < r.trajectory.size(); ++i) {
+    const model::Sample& s = r.trajectory[i];
+    if (!model::in_contact(s.branch)) continue;
+    INFO("sample " << i << " t " << s.t);
+    CHECK(r.tangential_trajectory[i].velocity > 0.0);
+    CHECK_THAT(r.tangential_trajectory[i].force, WithinAbs(-mu * std::fabs(s.force), 1e-12 * std::fabs(s.force) + 1e-300));
+  }
+}
+
+TEST_CASE("head-on trajectory carries no tangential part", "[oblique]") {
+  integrate::GslOptions o;
+  o.record_trajectory = true;
+  const model::CollisionResult r = integrate::collide_gsl(table(100), scene(0.1), o);
+  CHECK(!r.trajectory.empty());
+  CHECK(r.tangential_trajectory.empty());
+}
