@@ -47,3 +47,12 @@ add_test(NAME cli/verlet_reports_dt COMMAND sh -c
          "${LUDINGCAL} collide ${CASES}/collide-adhesive.json --method verlet | grep -q '\"dt\": [0-9]'")
 # synth has no plot option any more (it writes a TARGET.json).
 add_test(NAME cli/synth_has_no_plot COMMAND sh -c "${LUDINGCAL} synth --help | grep -q -- --plot; test $? -ne 0")
+# Oblique results carry their tangential part in CSV (issue 11 item 9): collide appends the
+# tangential displacement, velocity and force of every sample, sweep the tangential restitution
+# and the spins; every row has as many cells as the header. Head-on headers are unchanged.
+add_test(NAME cli/oblique_collide_csv_has_tangential_columns COMMAND sh -c
+         "${LUDINGCAL} collide ${CASES}/collide-oblique.json -q --csv > oblique.csv && head -1 oblique.csv | grep -qx 't \\[s\\],overlap \\[m\\],rate \\[m/s\\],force \\[N\\],branch,tangential_displacement \\[m\\],tangential_velocity \\[m/s\\],tangential_force \\[N\\]' && awk -F, 'NF != 8 { exit 1 }' oblique.csv")
+add_test(NAME cli/head_on_collide_csv_has_no_tangential_columns COMMAND sh -c
+         "${LUDINGCAL} collide ${CASES}/collide-adhesive.json -q --csv | head -1 | grep -qx 't \\[s\\],overlap \\[m\\],rate \\[m/s\\],force \\[N\\],branch'")
+add_test(NAME cli/oblique_sweep_csv_has_tangential_columns COMMAND sh -c
+         "${LUDINGCAL} sweep ${CMAKE_CURRENT_SOURCE_DIR}/oblique/sweep-oblique.json -q --csv > oblique_sweep.csv && head -1 oblique_sweep.csv | grep -q ',exit_velocity \\[m/s\\],restitution_tangential,spin_out_i \\[rad/s\\],spin_out_j \\[rad/s\\]$' && awk -F, 'NF != 11 { exit 1 }' oblique_sweep.csv && test $(wc -l < oblique_sweep.csv) -eq 8")

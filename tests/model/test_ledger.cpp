@@ -69,7 +69,7 @@ TEST_CASE("ledger: an orbit reports its bounds, rest none", "[ledger]") {
   CHECK(r.energy.plastic == 0.5);
 }
 
-TEST_CASE("ledger: maxima start below any value; events and the residual are kept", "[ledger]") {
+TEST_CASE("ledger: maxima start below any value, events and the residual are kept", "[ledger]") {
   model::Ledger l(1.0, "exact");
   l.observe(-1e-6, -2.0);  // a repulsive f0 turns the pair back before contact
   CHECK(l.result().max_overlap == -1e-6);
