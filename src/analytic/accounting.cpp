@@ -1,7 +1,7 @@
 // What every piece adds to the result, each quantity computed on its own (so that the energy
 // balance impact = rebound + plastic + viscous + left is a real check):
 // plastic = ∫ f_hys dδ of the piecewise-linear f_hys, viscous = ∫ γ δ'² dt of the closed form.
-// piece() returns a piece's Tally; finish() hands the run's totals to the ledger
+// account() adds a piece to the run's Tally; finish() hands the run's totals to the ledger
 // (model/ledger.hpp), which closes the balance as for the GSL loop and Verlet.
 #include <algorithm>
 #include <utility>
@@ -43,26 +43,31 @@ double Solver::conservative_potential(double x) const {
   return model::conservative_potential(p_, x * sc_.D) / (force_unit_ * sc_.D);
 }
 
-Tally Solver::piece(const Motion& mo, double t_end, const Phase& end) const {
-  Tally t;
+// Adds one piece to the run's tally. (Accumulated in place, not returned: this runs for every
+// piece of every collision, and a returned Tally costs ~2 % of the instructions of a collision.)
+void Solver::account(const Motion& mo, double t_end, const Phase& end) {
+  Tally& t = tally_;
   const Oscillator& o = mo.oscillator();
   const double x0 = mo.x0();
-  t.max_x = std::fmax(x0, end.x);  // x is monotone on the piece
+  t.max_x = std::fmax(t.max_x, std::fmax(x0, end.x));  // x is monotone on the piece
   // F_n / (k1 D) = −x'': undamped it is monotone in x; damped its extrema are zeros of x'''.
-  t.max_f = std::fmax(-mo.a0(), -mo.accel(end));
+  t.max_f = std::fmax(t.max_f, std::fmax(-mo.a0(), -mo.accel(end)));
   if (o.eta > 0.0) {
     Zero z = mo.next_zero(mo.j0(), mo.s0());
     for (int k = 0; k < 2 && z.t < t_end; ++k, z.t += z.period) {
       t.max_f = std::fmax(t.max_f, -mo.accel(mo.at(z.t)));
     }
-    t.viscous = 2.0 * o.eta * mo.speed_squared_integral(t_end, end);
+    t.viscous += 2.0 * o.eta * mo.speed_squared_integral(t_end, end);
   }
   if (model::in_contact(b_)) {
-    t.contact = t_end;
-    t.plastic = (end.x - x0) * (o.w2 * 0.5 * (x0 + end.x) + hysteretic_offset(lf_));
-    if (b_ == Branch::free && model::clipping(p_)) t.clip = clipped_work(x0, end.x);
+    t.contact += t_end;
+    t.plastic += (end.x - x0) * (o.w2 * 0.5 * (x0 + end.x) + hysteretic_offset(lf_));
+    if (b_ == Branch::free && model::clipping(p_)) {
+      const double work = clipped_work(x0, end.x);
+      t.plastic += work;
+      t.viscous -= work;
+    }
   }
-  return t;
 }
 
 // limitForce: on the clipped dent F_n = 0, but the law's f_hys = k2 (δ − δ0) > 0 down to δ0
@@ -85,11 +90,15 @@ void Solver::sample(const Motion& mo, double t_end) {
   }
 }
 
+// The pair left the range at |v_| (scaled: the restitution): the ledger closes the run.
+bool Solver::exit() {
+  const double e = std::fabs(v_);
+  ledger_.exit(e, e * sc_.v0, tally_.contact * sc_.T, 0.5, 0.5 * e * e,
+               {tally_.plastic, tally_.viscous, 0.0});
+  return false;
+}
+
 model::CollisionResult Solver::finish(ExactReport& report) {
-  if (!stuck_) {
-    ledger_.exit(exit_v_, exit_v_ * sc_.v0, tally_.contact * sc_.T, 0.5, 0.5 * exit_v_ * exit_v_,
-                 {tally_.plastic, tally_.viscous, 0.0});
-  }
   ledger_.observe(tally_.max_x * sc_.D, tally_.max_f * sc_.k1 * sc_.D);
   model::CollisionResult& r = ledger_.result();
   r.solver.steps = pieces_;

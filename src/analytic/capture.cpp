@@ -145,7 +145,6 @@ bool Solver::close(const Captured& c) {
     h_.delta_max = c.delta_max;
     ledger_.residual(model::unloading_line(p_, h_.delta_max).delta0);
   }
-  stuck_ = true;
   const model::Work w{tally_.plastic, tally_.viscous, 0.0};
   ledger_.capture(0.5, w, c.kept, c.ending);
   record(model::EventKind::stuck);

@@ -15,9 +15,9 @@ namespace {
 // (2^1024): past them t1 is infinite, so a crossing not bracketed by then does not exist.
 constexpr int kMaxDoublings = 1074 + 1024 + 2;
 
-Crossing final_crossing(const Motion& mo, double level, int dir, double s0);
+Crossing final_crossing(const Motion& mo, double level, int dir, double s0, long& evals);
 Crossing crossing(const Motion& mo, double level, int dir, double s0, double t1, double s1,
-                  double start = NAN, long evals = 0);
+                  long& evals, double start = NAN);
 Crossing carried(const Motion& mo, Crossing from, double t, double accel);
 Crossing undamped_crossing(const Motion& mo, double level, int dir, double tau);
 Phase tanh_crossing(const Motion& mo, double d, double y, double ve);
@@ -26,19 +26,16 @@ double first_guess(const Motion& mo, double level, int dir, double t1, double s1
 
 // Crossing of x = level in direction dir on the monotone piece [0, tau]. A guard that starts
 // (within rounding) on its level only fires when the piece moves through it in its direction.
-Crossing level_crossing(const Motion& mo, double level, int dir, double tau, const Phase& end) {
-  if (mo.direction() != dir) return {};
-  const double s0 = dir * (mo.x0() - level);
-  if (s0 > model::level_tolerance(level, mo.x0())) return {};  // already beyond: no crossing ahead
-  if (s0 >= 0.0) return {0.0, {}, false, 0};
-  if (!std::isfinite(tau)) return final_crossing(mo, level, dir, s0);
+Crossing crossing_ahead(const Motion& mo, double level, int dir, double s0, double tau,
+                        const Phase& end, long& evals) {
+  if (!std::isfinite(tau)) return final_crossing(mo, level, dir, s0, evals);
   const double s1 = dir * (end.x - level);
   if (s1 < 0.0) return {};
   if (mo.oscillator().eta == 0.0) {
     const Crossing c = undamped_crossing(mo, level, dir, tau);
     if (!std::isnan(c.t)) return c;
   }
-  return crossing(mo, level, dir, s0, tau, s1);
+  return crossing(mo, level, dir, s0, tau, s1, evals);
 }
 
 namespace {
@@ -46,7 +43,7 @@ namespace {
 // The level on a final piece (no turning point ahead), which settles at mo.limit(): no
 // crossing when that stops short of the level, or reaches it only asymptotically (e.g. an
 // overdamped line creeping to δ0 = δmin, kc = 0).
-Crossing final_crossing(const Motion& mo, double level, int dir, double s0) {
+Crossing final_crossing(const Motion& mo, double level, int dir, double s0, long& evals) {
   const double lim = mo.limit();
   if (std::isfinite(lim) && !(dir * (lim - level) > model::level_tolerance(level, lim))) {
     return {};
@@ -59,7 +56,6 @@ Crossing final_crossing(const Motion& mo, double level, int dir, double s0) {
   // then the first end is already past the root by 1e-12 and the root takes one more evaluation).
   const double g = first_guess(mo, level, dir, INFINITY, 0.0);
   double t1 = g > 0.0 && std::isfinite(g) ? g * (1.0 + 1e-12) : 1.0;
-  long evals = 0;
   for (int i = 0; i < kMaxDoublings; ++i, t1 *= 2.0) {
     const Phase e1 = mo.at(t1);
     const double s1 = dir * (e1.x - level);
@@ -71,9 +67,9 @@ Crossing final_crossing(const Motion& mo, double level, int dir, double s0) {
     const Jet f{s1, dir * e1.v, dir * a1, dir * mo.jerk(e1, a1)};
     const double step = halley_step(f), t = t1 - step;
     if (t > 0.0 && converged_step(f, step, t, kTinyStep * t1)) {
-      return carried(mo, {t1, e1, true, evals}, t, a1);
+      return carried(mo, {t1, e1, true}, t, a1);
     }
-    return crossing(mo, level, dir, s0, t1, s1, t, evals);
+    return crossing(mo, level, dir, s0, t1, s1, evals, t);
   }
   throw std::runtime_error("luding::analytic::collide: no bracket for a level crossing");
 }
@@ -92,7 +88,7 @@ Crossing undamped_crossing(const Motion& mo, double level, int dir, double tau) 
   const double d = level - mo.x0();
   const double v2 = v0 * v0 + d * (2.0 * f - w2 * d);
   const double ve = dir * std::sqrt(std::fmax(v2, 0.0)), den = v0 + ve;  // ve: v from energy
-  if (!(dir * den >= 0.0)) return {NAN, {}, false, 0};
+  if (!(dir * den >= 0.0)) return {NAN, {}, false};
   double t = NAN, v = NAN;
   if (w2 == 0.0) {
     t = 2.0 * d / den;
@@ -107,8 +103,8 @@ Crossing undamped_crossing(const Motion& mo, double level, int dir, double tau) 
       t = h.x, v = h.v;
     }
   }
-  if (!(t > 0.0 && t <= tau)) return {NAN, {}, false, 0};
-  return {t, {level, v}, true, 0};
+  if (!(t > 0.0 && t <= tau)) return {NAN, {}, false};
+  return {t, {level, v}, true};
 }
 
 // w2 = −r² < 0 (undamped_crossing; y = tanh(ψ/2) ≥ 0, ve = the speed from energy): returns
@@ -165,7 +161,7 @@ double first_guess(const Motion& mo, double level, int dir, double t1, double s1
 // The root of the bracket [0, t1] (s0 < 0 ≤ s1), from `start` or the first guess; the state at
 // the root is the last one evaluated, or carried from it when that close (carried).
 Crossing crossing(const Motion& mo, double level, int dir, double s0, double t1, double s1,
-                  double start, long evals) {
+                  long& evals, double start) {
   const double guess = std::isnan(start) ? first_guess(mo, level, dir, t1, s1) : start;
   double a = NAN;  // x'' at `last` (NaN: nothing evaluated here)
   Crossing last{NAN, {}, true};
@@ -177,9 +173,8 @@ Crossing crossing(const Motion& mo, double level, int dir, double s0, double t1,
     return Jet{dir * (ph.x - level), dir * ph.v, dir * a, dir * mo.jerk(ph, a)};
   };
   const double t = increasing_root(fn, 0.0, s0, t1, s1, evals, guess);
-  last.evals = evals;
   if (!std::isnan(a) && std::fabs(t - last.t) <= kTinyStep * t1) return carried(mo, last, t, a);
-  return {t, last.at, last.t == t, evals};
+  return {t, last.at, last.t == t};
 }
 
 // A root returned unevaluated lies within kTinyStep of its piece from the state `from`
@@ -193,8 +188,7 @@ Crossing carried(const Motion& mo, Crossing from, double t, double accel) {
   return {t,
           {p.x + h * (p.v + h * (0.5 * accel + h * j / 6.0)),
            p.v + h * (accel + h * (0.5 * j + h * s / 6.0))},
-          true,
-          from.evals};
+          true};
 }
 
 }  // namespace

@@ -52,7 +52,6 @@ bool Solver::step() {
   const Phase end = std::isfinite(turn.t) ? mo.at(turn) : Phase{};
   const model::Guards gs = model::guards(p_, h_, b_);
   const Hit hit = earliest(gs, mo, turn, end);
-  evals_ += hit.at.evals;
   if (hit.guard < 0 && !std::isfinite(turn.t)) {
     ++pieces_;
     return close(settle(mo));
@@ -61,7 +60,7 @@ bool Solver::step() {
   const Phase at = t_end == turn.t ? end : (hit.at.known ? hit.at.at : mo.at(t_end));
   ++pieces_;
   if (o_.record_trajectory) sample(mo, t_end);
-  tally_.add(piece(mo, t_end, at));
+  account(mo, t_end, at);
   t_ += t_end;
   if (hit.guard >= 0) return fire(gs.list[hit.guard], at);
   x_ = at.x;  // a turning point that ends no branch (non-contact zone, kp line, reset none)
@@ -72,11 +71,11 @@ bool Solver::step() {
 }
 
 // The earliest crossing of the armed guards on the piece [0, turn.t]; ties: the earlier guard
-// of the table wins. `evals` sums the evaluations of every guard's search.
+// of the table wins. Counts the closed-form evaluations of every guard's search in evals_.
 Solver::Hit Solver::earliest(const model::Guards& gs, const Motion& mo, const Zero& turn,
-                             const Phase& end) const {
+                             const Phase& end) {
   Hit best;
-  long evals = 0;
+  const int moving = mo.direction();
   for (int i = 0; i < gs.count; ++i) {
     const model::Guard& g = gs.list[i];
     Crossing c;
@@ -88,12 +87,10 @@ Solver::Hit Solver::earliest(const model::Guards& gs, const Motion& mo, const Ze
       if (z.direction != -g.direction) z.t += z.period;
       if (z.t <= turn.t) c.t = z.t;
     } else {
-      c = level_crossing(mo, level_of(g), g.direction, turn.t, end);
+      c = level_crossing(mo, moving, level_of(g), g.direction, turn.t, end, evals_);
     }
-    evals += c.evals;
     if (c.t < best.at.t) best = {i, c};
   }
-  best.at.evals = evals;
   return best;
 }
 
@@ -112,10 +109,7 @@ bool Solver::fire(const model::Guard& g, Phase at) {
   if (kind == EventKind::contact_start) touch();
   record(kind);
   if (kind == EventKind::peak) ledger_.residual(model::unloading_line(p_, h_.delta_max).delta0);
-  if (b_ == Branch::separated) {
-    exit_v_ = std::fabs(v_);
-    return false;
-  }
+  if (b_ == Branch::separated) return exit();
   if (const auto c = trapped_on_line()) return close(*c);
   return true;
 }

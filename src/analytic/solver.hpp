@@ -16,18 +16,15 @@
 
 namespace luding::analytic::detail {
 
-// What one monotone piece adds to the run (scaled): time in contact, hysteretic and viscous
-// work (`clip`: the spring work of a limitForce clip, counted in plastic and taken out of
-// viscous), and the largest overlap and force it reaches.
+// What the run's pieces, or a capture's infinite tail, add (scaled): time in contact,
+// hysteretic and viscous work, and the largest overlap and force reached.
 struct Tally {
-  double contact = 0.0, plastic = 0.0, viscous = 0.0, clip = 0.0;
+  double contact = 0.0, plastic = 0.0, viscous = 0.0;
   double max_x = -INFINITY, max_f = -INFINITY;
   void add(const Tally& t) {
     contact += t.contact;
     plastic += t.plastic;
-    plastic += t.clip;
     viscous += t.viscous;
-    viscous -= t.clip;
     max_x = std::fmax(max_x, t.max_x);
     max_f = std::fmax(max_f, t.max_f);
   }
@@ -55,7 +52,7 @@ class Solver {
   // solver.cpp: the branch pieces and their events.
   void start();
   bool step();
-  Hit earliest(const model::Guards& gs, const Motion& mo, const Zero& turn, const Phase& end) const;
+  Hit earliest(const model::Guards& gs, const Motion& mo, const Zero& turn, const Phase& end);
   double level_of(const model::Guard& g) const;
   bool fire(const model::Guard& g, Phase at);
   void touch();
@@ -70,7 +67,7 @@ class Solver {
   double stored_energy(double x_end, const model::History& h) const;
   bool close(const Captured& c);
   // accounting.cpp: what every piece adds to the result (exact per piece).
-  Tally piece(const Motion& mo, double t_end, const Phase& end) const;
+  void account(const Motion& mo, double t_end, const Phase& end);
   double clipped_work(double x0, double x1) const;
   void sample(const Motion& mo, double t_end);
   Oscillator scaled(const model::LinearForce& lf) const;
@@ -78,6 +75,7 @@ class Solver {
   double force_si(model::Branch b, double x, double v) const;
   const model::LinearForce& force_now();
   double conservative_potential(double x) const;
+  bool exit();
   model::CollisionResult finish(ExactReport& report);
 
   const model::LawParams& p_;
@@ -100,8 +98,6 @@ class Solver {
   } lf_key_;
   // Scaled accumulators.
   Tally tally_;
-  double exit_v_ = 0.0;
-  bool stuck_ = false;
   long pieces_ = 0, evals_ = 0;
 };
 

@@ -63,7 +63,7 @@ EventLoop::EventLoop(const model::LawParams& p, const model::Scene& s, const Gsl
 
 model::CollisionResult EventLoop::run() {
   start();
-  while (!done_) {
+  while (!rec_.closed()) {
     if (entry_decides()) break;
     if (passes_through()) continue;
     while (!step()) {

@@ -101,7 +101,6 @@ class EventLoop {
   model::History hist_;
   double gamma_const_ = 0.0;  // γ where it is constant (viscous off, or frozen at first touch)
   bool touched_ = false;
-  bool done_ = false;
   long steps_ = 0, events_ = 0;
   long recontacts_ = 0, events_at_contact_ = 0;  // chattering in the f0 well (check_chattering)
   double contact_energy_ = NAN;                  // ½ v² at the last re-contact (scaled)

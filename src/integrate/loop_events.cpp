@@ -277,13 +277,11 @@ void EventLoop::finish_stuck(double t, Capture c) {
     c.tangential_spring = 0.5 * s_.tangential.k_t * spring * spring;
   }
   rec_.finish_stuck(t * sc_.T, c, work());
-  done_ = true;
 }
 
 void EventLoop::finish_exit(double t) {
   const double u_out = ctx_.oblique ? y_[U] * sc_.v0 : NAN;
   rec_.finish_exit(t * sc_.T, std::fabs(y_[V]) * sc_.v0, u_out, work());
-  done_ = true;
 }
 
 }  // namespace luding::integrate::detail

@@ -47,6 +47,7 @@ class Recorder {
   // impact = rebound + plastic + viscous + friction + left.
   double energy_left() const { return ledger_.energy_left(); }
   model::CollisionResult& result() { return ledger_.result(); }
+  bool closed() const { return ledger_.closed(); }  // finish_exit or finish_stuck was called
 
  private:
   const model::LawParams& p_;

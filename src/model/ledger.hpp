@@ -67,28 +67,34 @@ class Ledger {
     r_.contact_time = contact_time;
     r_.energy = {impact * unit_, rebound * unit_, w.plastic * unit_, w.viscous * unit_,
                  w.friction * unit_, 0.0};
+    closed_ = true;
   }
   // The pair is captured: what it keeps is `left`; the stored elastic and tangential spring
   // energies are not dissipated (out of plastic and friction).
+  // A run closes once, so restitution, exit_velocity (0), contact_time, orbit_low/high and
+  // rest_overlap (NaN) still hold their defaults, which are a capture's values.
   void capture(double impact, const Work& w, const Kept& k, const Ending& e) {
     const double left = k.total();
     r_.energy = {impact * unit_, 0.0, (w.plastic - k.stored) * unit_, w.viscous * unit_,
                  (w.friction - k.tangential_spring) * unit_, left * unit_};
     r_.stuck = true;
-    r_.restitution = 0.0;
-    r_.exit_velocity = 0.0;
-    r_.contact_time = NAN;
-    r_.orbit = e.orbit;
-    r_.orbit_low = e.orbit ? e.low : NAN;
-    r_.orbit_high = e.orbit ? e.high : NAN;
+    if (e.orbit) {
+      r_.orbit = true;
+      r_.orbit_low = e.low;
+      r_.orbit_high = e.high;
+    }
     r_.rest_overlap = e.rest;
+    closed_ = true;
   }
+  // The run has ended: exit() or capture() was called.
+  bool closed() const { return closed_; }
   // Energy a captured pair keeps [J] (0 after an exit): model::Energy::left.
   double energy_left() const { return r_.energy.left; }
   CollisionResult take() { return std::move(r_); }
 
  private:
   double unit_;
+  bool closed_ = false;
   CollisionResult r_;
 };
 
