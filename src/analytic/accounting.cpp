@@ -49,13 +49,13 @@ void Solver::account(const Motion& mo, double t_end, const Phase& end) {
   Tally& t = tally_;
   const Oscillator& o = mo.oscillator();
   const double x0 = mo.x0();
-  t.max_x = std::fmax(t.max_x, std::fmax(x0, end.x));  // x is monotone on the piece
+  t.max_x = larger(larger(t.max_x, x0), end.x);  // x is monotone on the piece
   // F_n / (k1 D) = −x'': undamped it is monotone in x; damped its extrema are zeros of x'''.
-  t.max_f = std::fmax(t.max_f, std::fmax(-mo.a0(), -mo.accel(end)));
+  t.max_f = larger(larger(t.max_f, -mo.a0()), -mo.accel(end));
   if (o.eta > 0.0) {
     Zero z = mo.next_zero(mo.j0(), mo.s0());
     for (int k = 0; k < 2 && z.t < t_end; ++k, z.t += z.period) {
-      t.max_f = std::fmax(t.max_f, -mo.accel(mo.at(z.t)));
+      t.max_f = larger(t.max_f, -mo.accel(mo.at(z.t)));
     }
     t.viscous += 2.0 * o.eta * mo.speed_squared_integral(t_end, end);
   }

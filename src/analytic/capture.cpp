@@ -104,9 +104,9 @@ Tally Solver::tail(const Motion& mo, double x_end) const {
   if (std::isfinite(turn.t)) t.max_x = mo.at(turn).x;
   Zero z = mo.next_zero(mo.j0(), mo.s0());  // dF/dt = 0: the force extrema still ahead
   for (int k = 0; k < 2 && std::isfinite(z.t); ++k, z.t += z.period) {
-    t.max_f = std::fmax(t.max_f, -mo.accel(mo.at(z.t)));
+    t.max_f = larger(t.max_f, -mo.accel(mo.at(z.t)));
   }
-  t.max_x = std::fmax(t.max_x, std::fmax(x_, x_end));
+  t.max_x = larger(larger(t.max_x, x_), x_end);
   return t;
 }
 

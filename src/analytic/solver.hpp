@@ -16,6 +16,10 @@
 
 namespace luding::analytic::detail {
 
+// The larger of a running maximum a and a value b; a NaN b is ignored, as by std::fmax (which
+// GCC calls out of line, ~10 instructions, without -ffinite-math-only; a is never NaN here).
+inline double larger(double a, double b) { return b > a ? b : a; }
+
 // What the run's pieces, or a capture's infinite tail, add (scaled): time in contact,
 // hysteretic and viscous work, and the largest overlap and force reached.
 struct Tally {
@@ -25,8 +29,8 @@ struct Tally {
     contact += t.contact;
     plastic += t.plastic;
     viscous += t.viscous;
-    max_x = std::fmax(max_x, t.max_x);
-    max_f = std::fmax(max_f, t.max_f);
+    max_x = larger(max_x, t.max_x);
+    max_f = larger(max_f, t.max_f);
   }
 };
 
