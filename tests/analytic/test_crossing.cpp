@@ -7,11 +7,13 @@
 #include <cmath>
 
 #include "analytic/collide.hpp"
+#include "analytic/crossing.hpp"
 #include "model/damping.hpp"
 #include "model/law.hpp"
 
 using namespace luding;
 using namespace luding::analytic;
+using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 namespace {
@@ -106,5 +108,48 @@ TEST_CASE("long chattering captures after a slow entry keep the energy balance",
     REQUIRE(r.stuck);
     CHECK(r.events.size() > 1000);
     CHECK(std::fabs(imbalance(r)) <= 1e-12 * dynamic(p, r));  // regression: 1.1e-8
+  }
+}
+
+// level_crossing (analytic/crossing.hpp) returns its crossing as a value: the time, and the
+// state there when the search has it. On x'' + x = 0 from (0, 1), x = sin t: the level 1/2 is
+// crossed upward at t = π/6 with x' = cos(π/6) = √3/2 (closed form, undamped branch).
+TEST_CASE("level crossing as a value: the undamped closed form", "[crossing]") {
+  const Motion mo({1.0, 0.0, 0.0}, 0.0, 1.0);
+  const Zero turn = mo.next_turning();
+  const Phase end = mo.at(turn);
+  long evals = 0;
+  const detail::Crossing c = detail::level_crossing(mo, mo.direction(), 0.5, +1, turn.t, end, evals);
+  CHECK_THAT(c.t, WithinRel(M_PI / 6, 1e-15));
+  REQUIRE(c.known);
+  CHECK(c.at.x == 0.5);
+  CHECK_THAT(c.at.v, WithinRel(std::sqrt(3.0) / 2, 1e-15));
+  CHECK(evals == 0);  // closed form: no evaluation of the motion
+  // Downward guards, levels beyond the turning point (x ≤ 1) and levels already passed: none.
+  CHECK(std::isinf(detail::level_crossing(mo, mo.direction(), 0.5, -1, turn.t, end, evals).t));
+  CHECK(std::isinf(detail::level_crossing(mo, mo.direction(), 1.5, +1, turn.t, end, evals).t));
+  CHECK(std::isinf(detail::level_crossing(mo, mo.direction(), -0.5, +1, turn.t, end, evals).t));
+  // A level the piece starts on counts at once, moving through it in its direction.
+  const detail::Crossing on = detail::level_crossing(mo, mo.direction(), 0.0, +1, turn.t, end, evals);
+  CHECK(on.t == 0.0);
+  CHECK(!on.known);
+}
+
+// Damped (η = 0.3): no closed form for the time, so the root finder decides; its state at the
+// root (when returned) is the motion's own there, and the crossing is on the level to round-off.
+TEST_CASE("level crossing as a value: the damped root and its state", "[crossing]") {
+  const Motion mo({1.0, 0.3, 0.0}, 0.0, 1.0);
+  const Zero turn = mo.next_turning();
+  const Phase end = mo.at(turn);
+  long evals = 0;
+  const detail::Crossing c = detail::level_crossing(mo, mo.direction(), 0.4, +1, turn.t, end, evals);
+  REQUIRE(c.t > 0.0);
+  REQUIRE(c.t < turn.t);
+  CHECK(evals > 0);
+  const Phase exact = mo.at(c.t);
+  CHECK_THAT(exact.x, WithinAbs(0.4, 1e-15));
+  if (c.known) {
+    CHECK_THAT(c.at.x, WithinAbs(exact.x, 1e-15));
+    CHECK_THAT(c.at.v, WithinAbs(exact.v, 1e-15));
   }
 }
