@@ -50,8 +50,8 @@ void write_collision(JsonStream& js, const model::CollisionResult& r, bool with_
   js.end_object();
 }
 
-void append_sweep_csv(std::string& out, double velocity, const model::CollisionResult& r) {
-  char buf[8 * (kNumberChars + 1)];
+void append_sweep_csv(std::string& out, double velocity, const model::CollisionResult& r, bool oblique) {
+  char buf[11 * (kNumberChars + 1)];
   char* p = buf;
   const double cells[] = {velocity, r.restitution, r.contact_time, r.max_overlap,
                           r.max_force, r.residual_overlap, r.exit_velocity};
@@ -61,8 +61,17 @@ void append_sweep_csv(std::string& out, double velocity, const model::CollisionR
     if (std::isfinite(x)) p = csv_number(p, x);
     else if (!(i == 2 && r.stuck)) throw NonFiniteNumber(kSweepColumns[i < 2 ? i : i + 1].name);
     // else: the contact_time of a capture is undefined, an empty cell
-    *p++ = i + 1 < std::size(cells) ? ',' : '\n';
+    if (i + 1 < std::size(cells)) *p++ = ',';
   }
+  if (oblique) {  // kTangentialSweepColumns: undefined only for a capture (an empty cell)
+    const double more[] = {r.restitution_tangential, r.spin_out_i, r.spin_out_j};
+    for (std::size_t j = 0; j < std::size(more); ++j) {
+      *p++ = ',';
+      if (std::isfinite(more[j])) p = csv_number(p, more[j]);
+      else if (!r.stuck) throw NonFiniteNumber(kTangentialSweepColumns[j].name);
+    }
+  }
+  *p++ = '\n';
   out.append(buf, p);
 }
 

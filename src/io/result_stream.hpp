@@ -44,11 +44,13 @@ void stream_curve(const engine::Curve& c, const nlohmann::json& head, bool csv, 
 // The CSV line of one sweep point: velocity,restitution,stuck,contact_time,max_overlap,max_force,
 // residual_overlap,exit_velocity. A non-finite number throws NonFiniteNumber naming its column,
 // except the contact_time of a capture (an empty cell).
-void append_sweep_csv(std::string& out, double velocity, const model::CollisionResult& r);
+// `oblique`: the row goes on with kTangentialSweepColumns.
+void append_sweep_csv(std::string& out, double velocity, const model::CollisionResult& r, bool oblique = false);
 
 // Throws std::logic_error (exit 1): a non-finite number at `where` ("points[7].max_force") was
 // about to be written. The Output is then destroyed without commit: an -o temporary is removed.
 [[noreturn]] void abandon_non_finite(const std::string& where);
 inline const std::string kSweepCsvHeader = csv_header(kSweepColumns);  // with units (io/columns.hpp)
+inline const std::string kSweepObliqueCsvHeader = csv_header(kSweepColumns, kTangentialSweepColumns);
 
 }  // namespace luding::io

@@ -98,7 +98,7 @@ void format_points(std::string& t, const SweepRequest& q, bool csv, std::size_t 
     const std::size_t k = first + i;
     try {
       if (csv) {
-        append_sweep_csv(t, q.velocities[k], block[i]);
+        append_sweep_csv(t, q.velocities[k], block[i], !q.scene.head_on());
         continue;
       }
       element_prefix(t, k);
@@ -145,7 +145,7 @@ class OrderedWriter {
 engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& head, bool csv, Output& out,
                                   const engine::BlockSink& also) {
   std::string text;
-  if (csv) text = kSweepCsvHeader;
+  if (csv) text = q.scene.head_on() ? kSweepCsvHeader : kSweepObliqueCsvHeader;
   else write_head(text, head), text += ",\n  \"points\": [";
   out.write(text);
   const unsigned threads = engine::worker_count(q.options.threads, q.velocities.size());
