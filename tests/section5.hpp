@@ -9,7 +9,11 @@ namespace luding::testing {
 
 inline model::LawParams table(double kc = 100) {
   model::LawParams p;
-  p.k1 = 100; p.kp = 500; p.kc = kc; p.phi_f = 0.05; p.a12 = 0.5;
+  p.k1 = 100;
+  p.kp = 500;
+  p.kc = kc;
+  p.phi_f = 0.05;
+  p.a12 = 0.5;
   return p;
 }
 

@@ -3,12 +3,12 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "io/dem_fit.hpp"
 #include "engine/collide.hpp"
 #include "engine/sweep.hpp"
 #include "io/case.hpp"
 #include "io/command_results.hpp"
 #include "io/dem.hpp"
+#include "io/dem_fit.hpp"
 #include "io/export.hpp"
 #include "io/fit_problem.hpp"
 #include "io/fit_result.hpp"
@@ -49,7 +49,7 @@ json sweep(const json& c, const SolverKeywords& k, unsigned threads, bool events
   engine::SweepOptions so;
   so.threads = threads;
   so.keep_events = events;
-  if (poll) so.progress = [&](std::size_t, std::size_t) { poll(); };  // after each block of points
+  if (poll) so.progress = [&](std::size_t, std::size_t) { poll(); };        // after each block of points
   if (cs.dem.on) return json::parse(io::dem_sweep_text(cs, false, false));  // as `ludingcal sweep`
   return io::sweep_result(cs, so);
 }
@@ -82,10 +82,14 @@ json params() {
   json rows = json::array();
   for (const auto& p : io::contact_parameters()) {
     const char* free = p.free == model::Free::yes ? "yes" : p.free == model::Free::later ? "later" : "no";
-    rows.push_back({{"name", p.name}, {"symbol", p.symbol}, {"symbol_in_contact", p.symbol_in_contact},
-                    {"unit", p.unit}, {"restriction", io::bound_of(p.domain).describe()},
+    rows.push_back({{"name", p.name},
+                    {"symbol", p.symbol},
+                    {"symbol_in_contact", p.symbol_in_contact},
+                    {"unit", p.unit},
+                    {"restriction", io::bound_of(p.domain).describe()},
                     {"default", std::isnan(p.fallback) ? json(nullptr) : json(p.fallback)},
-                    {"fit_free", free}, {"doc", p.doc}});
+                    {"fit_free", free},
+                    {"doc", p.doc}});
   }
   return rows;
 }

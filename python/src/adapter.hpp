@@ -40,8 +40,8 @@ nlohmann::json params();
 
 // restitution(case, velocities): the exact solver (or the case's method) per velocity, no JSON
 // result, on `threads` threads (0: all cores). Stuck impacts give 0 (docs/python.md).
-std::vector<double> restitution(const nlohmann::json& c, const std::vector<double>& velocities,
-                                const SolverKeywords& k, unsigned threads);
+std::vector<double> restitution(const nlohmann::json& c, const std::vector<double>& velocities, const SolverKeywords& k,
+                                unsigned threads);
 
 // The DEM-code export (ludingcal export FILE --to CODE); throws std::logic_error while the
 // library has none.

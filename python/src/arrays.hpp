@@ -3,8 +3,8 @@
 // names), under a result's "arrays" key: one array per field instead of a list of records.
 #include <pybind11/pybind11.h>
 
-#include "engine/curve.hpp"
 #include <nlohmann/json.hpp>
+#include "engine/curve.hpp"
 #include "model/collision.hpp"
 
 namespace luding::python {

@@ -1,8 +1,8 @@
 #pragma once
 // Python objects <-> nlohmann::json, so that the module takes and returns the CLI's documents.
 // Input errors name the JSON path of the offending value, like io/ does for a file.
-#include <nlohmann/json.hpp>
 #include <pybind11/pybind11.h>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace luding::python {

@@ -19,7 +19,8 @@ Document document(py::handle h) {
 void register_errors(py::module_& m) {
   static py::exception<io::InputError> input_error(m, "InputError", PyExc_ValueError);
   input_error.attr("__module__") = "ludingcal";
-  input_error.attr("__doc__") = "Invalid input: the message is the CLI's (JSON path and value); .path is the JSON path.";
+  input_error.attr("__doc__") =
+      "Invalid input: the message is the CLI's (JSON path and value); .path is the JSON path.";
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);

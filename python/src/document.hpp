@@ -5,8 +5,8 @@
 //   std::invalid_argument → ValueError                                                  [CLI exit 2]
 //   NotAvailable          → NotImplementedError
 //   any other exception   → RuntimeError                                                [CLI exit 1]
-#include <nlohmann/json.hpp>
 #include <pybind11/pybind11.h>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 

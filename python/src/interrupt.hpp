@@ -5,10 +5,10 @@
 // handlers (PyErr_CheckSignals runs them only on the main thread). When a handler raised, the
 // Python error is kept and Interrupted is thrown through the engine, which stops and rethrows it
 // (engine::parallel_for, fit's NLopt trampoline); the binding then restores the Python error.
+#include <pybind11/pybind11.h>
 #include <chrono>
 #include <exception>
 #include <optional>
-#include <pybind11/pybind11.h>
 #include <thread>
 
 namespace luding::python {

@@ -26,7 +26,8 @@ using OptD = std::optional<double>;
 
 unsigned thread_count(const std::optional<long>& threads) {
   if (!threads) return 0;  // all cores, as the CLI's default
-  if (*threads < 1) throw std::invalid_argument("threads: must be >= 1 (or None: all cores), got " + std::to_string(*threads));
+  if (*threads < 1)
+    throw std::invalid_argument("threads: must be >= 1 (or None: all cores), got " + std::to_string(*threads));
   return unsigned(*threads);
 }
 
@@ -58,9 +59,8 @@ py::dict sweep(py::handle c, std::optional<long> threads, bool events, Opt metho
   const SolverKeywords k{method, rel_tol, abs_tol};
   const unsigned n = thread_count(threads);
   Interrupt stop;
-  const nlohmann::json doc = stop.run([&] {
-    return d.guard([&] { return python::sweep(d.json, k, n, events, [&] { stop.poll(); }); });
-  });
+  const nlohmann::json doc =
+      stop.run([&] { return d.guard([&] { return python::sweep(d.json, k, n, events, [&] { stop.poll(); }); }); });
   return with_arrays(doc, sweep_arrays(doc));
 }
 
@@ -80,15 +80,18 @@ py::dict synth(py::handle spec, std::optional<bool> noise, std::optional<unsigne
 py::array_t<double> restitution(py::handle c, py::array_t<double, py::array::c_style | py::array::forcecast> v,
                                 std::optional<long> threads, Opt method, OptD rel_tol, OptD abs_tol) {
   const Document d = document(c);
-  if (v.ndim() != 1) throw std::invalid_argument("velocities: must be one-dimensional, got " + std::to_string(v.ndim()) + " dimensions");
+  if (v.ndim() != 1)
+    throw std::invalid_argument("velocities: must be one-dimensional, got " + std::to_string(v.ndim()) + " dimensions");
   std::vector<double> in(v.data(), v.data() + v.size());
   for (std::size_t i = 0; i < in.size(); ++i)  // JSON cannot hold them, so io/ would show them as null
-    if (!std::isfinite(in[i])) throw io::InputError("velocities[" + std::to_string(i) + "]", "must be finite, got " + std::to_string(in[i]));
+    if (!std::isfinite(in[i]))
+      throw io::InputError("velocities[" + std::to_string(i) + "]", "must be finite, got " + std::to_string(in[i]));
   if (in.empty()) return py::array_t<double>(0);
   const SolverKeywords k{method, rel_tol, abs_tol};
   const unsigned n = thread_count(threads);
   Interrupt stop;  // released GIL; restitution has no progress hook, it returns in ~µs per velocity
-  const std::vector<double> e = stop.run([&] { return d.guard([&] { return python::restitution(d.json, in, k, n); }); });
+  const std::vector<double> e =
+      stop.run([&] { return d.guard([&] { return python::restitution(d.json, in, k, n); }); });
   return py::array_t<double>(py::ssize_t(e.size()), e.data());
 }
 
@@ -103,8 +106,9 @@ std::string export_text(py::handle doc, const std::string& code) {
 
 PYBIND11_MODULE(_core, m) {
   namespace lp = luding::python;
-  m.doc() = "ludingcal: the Luding (2008) adhesive elasto-plastic contact law - exact curves, collisions, "
-            "sweeps, calibration (docs/python.md)";
+  m.doc() =
+      "ludingcal: the Luding (2008) adhesive elasto-plastic contact law - exact curves, collisions, "
+      "sweeps, calibration (docs/python.md)";
   m.attr("__version__") = lp::version();
   m.attr("_export_available") = lp::export_available();
   lp::register_errors(m);
@@ -126,7 +130,9 @@ PYBIND11_MODULE(_core, m) {
         "Normal restitution at each velocity (NumPy float64 in and out), without JSON results.");
   m.def("export", &lp::bind::export_text, "result_or_case"_a, "code"_a,
         "Ready-to-paste DEM input text for a fit result or a case (ludingcal export).");
-  m.def("_echo", [](py::handle doc) { return lp::to_python(lp::to_json(doc)); },
-        "The document through the JSON conversion and back (tests, benchmarks).");
-  m.def("params", [] { return lp::to_python(lp::params()); }, "The contact parameter table (ludingcal params).");
+  m.def(
+      "_echo", [](py::handle doc) { return lp::to_python(lp::to_json(doc)); },
+      "The document through the JSON conversion and back (tests, benchmarks).");
+  m.def(
+      "params", [] { return lp::to_python(lp::params()); }, "The contact parameter table (ludingcal params).");
 }

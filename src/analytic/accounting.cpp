@@ -19,9 +19,7 @@ Oscillator Solver::scaled(const model::LinearForce& lf) const {
 }
 
 // f_hys = k δ + (c − f0) on the branches in contact (F_n = f_hys + f0 + γ δ', eq. 7); scaled.
-double Solver::hysteretic_offset(const model::LinearForce& lf) const {
-  return (lf.c - p_.f0) / force_unit_;
-}
+double Solver::hysteretic_offset(const model::LinearForce& lf) const { return (lf.c - p_.f0) / force_unit_; }
 
 // lf_ = model::branch_force of (b_, h_, γ), recomputed only when one of them changed: an event
 // records the force on the new branch, and the next piece starts on that same branch.
@@ -85,16 +83,15 @@ void Solver::sample(const Motion& mo, double t_end) {
   for (int i = 0; i < n; ++i) {
     const double t = t_end * i / n;
     const Phase ph = mo.at(t);
-    ledger_.result().trajectory.push_back({(t_ + t) * sc_.T, ph.x * sc_.D, ph.v * sc_.v0,
-                               -mo.accel(ph) * sc_.k1 * sc_.D, b_});
+    ledger_.result().trajectory.push_back(
+        {(t_ + t) * sc_.T, ph.x * sc_.D, ph.v * sc_.v0, -mo.accel(ph) * sc_.k1 * sc_.D, b_});
   }
 }
 
 // The pair left the range at |v_| (scaled: the restitution): the ledger closes the run.
 bool Solver::exit() {
   const double e = std::fabs(v_);
-  ledger_.exit(e, e * sc_.v0, tally_.contact * sc_.T, 0.5, 0.5 * e * e,
-               {tally_.plastic, tally_.viscous, 0.0});
+  ledger_.exit(e, e * sc_.v0, tally_.contact * sc_.T, 0.5, 0.5 * e * e, {tally_.plastic, tally_.viscous, 0.0});
   return false;
 }
 

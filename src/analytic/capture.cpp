@@ -18,8 +18,7 @@ using model::Branch;
 // point of the piece that computed it.
 std::optional<Captured> Solver::trapped_on_line() const {
   if (b_ != Branch::unloading && b_ != Branch::plastic_limit) return std::nullopt;
-  const model::Trap t = model::trap_on_line(p_, h_, b_, x_ * sc_.D, v_ * sc_.v0, sc_.m, gamma_,
-                                            o_.trap_rel_tol);
+  const model::Trap t = model::trap_on_line(p_, h_, b_, x_ * sc_.D, v_ * sc_.v0, sc_.m, gamma_, o_.trap_rel_tol);
   if (!t.trapped) return std::nullopt;
   Captured c;
   if (gamma_ > 0.0) {  // damped: rest at δeq = δ0 − f0/k2
@@ -56,8 +55,8 @@ std::optional<Captured> Solver::trapped_through_adhesion() const {
   if (gamma_ > 0.0) {
     // ∫ f_hys dδ from x_ to eq: adhesive part, then the line (f_hys = k2 (δ − δ0)).
     const double kc = p_.kc / sc_.k1, dmin = model::delta_min(p_, l) / sc_.D, eq = t.rest / sc_.D;
-    const double work = -0.5 * kc * (dmin * dmin - x_ * x_) +
-                        0.5 * k2 * ((eq - d0) * (eq - d0) - (dmin - d0) * (dmin - d0));
+    const double work =
+        -0.5 * kc * (dmin * dmin - x_ * x_) + 0.5 * k2 * ((eq - d0) * (eq - d0) - (dmin - d0) * (dmin - d0));
     c.tail.plastic = work;
     c.tail.viscous = -work - f * (eq - x_);  // ½ v² = 0 at both ends
     c.ending.rest = t.rest;
@@ -123,8 +122,7 @@ double Solver::stored_energy(double x_end, const model::History& h) const {
   if (p_.conv.adhesive_reset != model::AdhesiveReset::none) return 0.0;  // dent: f_hys = 0
   const model::Line l = model::unloading_line(p_, h.delta_max);
   const double dmin = model::delta_min(p_, l) / sc_.D, d0 = l.delta0 / sc_.D;
-  return 0.5 * l.k2 / sc_.k1 * (dmin - d0) * (dmin - d0) +
-         0.5 * p_.kc / sc_.k1 * (dmin * dmin - x_end * x_end);
+  return 0.5 * l.k2 / sc_.k1 * (dmin - d0) * (dmin - d0) + 0.5 * p_.kc / sc_.k1 * (dmin * dmin - x_end * x_end);
 }
 
 // Energy the captured pair keeps (ExactReport::energy_left), scaled: kinetic + the stored

@@ -12,13 +12,9 @@ double v_star(const LawParams& p, double m) { return model::delta_star(p) * omeg
 
 double delta_max(const LawParams& p, double m, double v0) { return v0 / omega1(p, m); }
 double time_to_peak(const LawParams& p, double m) { return 0.5 * M_PI / omega1(p, m); }
-double k2_after(const LawParams& p, double m, double v0) {
-  return p.k1 + (p.kp - p.k1) * v0 / v_star(p, m);
-}
+double k2_after(const LawParams& p, double m, double v0) { return p.k1 + (p.kp - p.k1) * v0 / v_star(p, m); }
 
-double e_kc0(const LawParams& p, double m, double v0) {
-  return std::sqrt(p.k1 / k2_after(p, m, v0));
-}
+double e_kc0(const LawParams& p, double m, double v0) { return std::sqrt(p.k1 / k2_after(p, m, v0)); }
 
 double contact_time_kc0(const LawParams& p, double m, double v0) {
   const double k2 = k2_after(p, m, v0), e = std::sqrt(p.k1 / k2);
@@ -35,13 +31,10 @@ double e2_line(const LawParams& p, double k2) {
 
 double e2_below(const LawParams& p, double m, double v0) { return e2_line(p, k2_after(p, m, v0)); }
 
-double v_s1(const LawParams& p, double m) {
-  return v_star(p, m) * p.k1 * (p.k1 + p.kc) / (p.kc * (p.kp - p.k1));
-}
+double v_s1(const LawParams& p, double m) { return v_star(p, m) * p.k1 * (p.k1 + p.kc) / (p.kc * (p.kp - p.k1)); }
 
 double above_bracket(const LawParams& p) {
-  return (1.0 - p.k1 / p.kp) +
-         p.kc * (p.kp - p.k1) * (p.kp - p.k1) / (p.k1 * p.kp * (p.kp + p.kc));
+  return (1.0 - p.k1 / p.kp) + p.kc * (p.kp - p.k1) * (p.kp - p.k1) / (p.k1 * p.kp * (p.kp + p.kc));
 }
 
 double e2_above(const LawParams& p, double m, double v0) {

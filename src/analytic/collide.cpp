@@ -25,8 +25,8 @@ const char* unsupported(const model::LawParams& p, const model::Scene& s) {
 
 bool supports(const model::LawParams& p, const model::Scene& s) { return unsupported(p, s) == nullptr; }
 
-model::CollisionResult collide(const model::LawParams& p, const model::Scene& s,
-                               const ExactOptions& o, ExactReport& report) {
+model::CollisionResult collide(const model::LawParams& p, const model::Scene& s, const ExactOptions& o,
+                               ExactReport& report) {
   if (const char* why = unsupported(p, s)) {
     std::string text = why;
     if (!s.head_on()) text += " (angle_deg = " + std::to_string(s.angle_deg) + ")";
@@ -36,8 +36,7 @@ model::CollisionResult collide(const model::LawParams& p, const model::Scene& s,
   return solver.run(report);
 }
 
-model::CollisionResult collide(const model::LawParams& p, const model::Scene& s,
-                               const ExactOptions& o) {
+model::CollisionResult collide(const model::LawParams& p, const model::Scene& s, const ExactOptions& o) {
   ExactReport report;
   return collide(p, s, o, report);
 }

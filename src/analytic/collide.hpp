@@ -14,7 +14,7 @@ struct ExactOptions {
   bool record_trajectory = false;  // fill CollisionResult::trajectory (samples per branch piece)
   int samples_per_piece = 32;
   double trap_rel_tol = model::kTrapRelTol;  // passed to model::trap_on_line, trap_through_adhesion
-  long max_events = 1000000;       // a real limit: exceeding it throws std::runtime_error naming it
+  long max_events = 1000000;                 // a real limit: exceeding it throws std::runtime_error naming it
 };
 
 // What the exact solver knows beyond model::CollisionResult.
@@ -30,10 +30,9 @@ struct ExactReport {
 // Head-on collision, constant damping (viscous off, or viscous on with stokes = impact: γ frozen
 // at first touch via model::damping_at at the touch speed). Throws std::invalid_argument for
 // scenes it cannot solve exactly (oblique, viscous with local Stokes number) or invalid input.
-model::CollisionResult collide(const model::LawParams& p, const model::Scene& s,
-                               const ExactOptions& o = {});
-model::CollisionResult collide(const model::LawParams& p, const model::Scene& s,
-                               const ExactOptions& o, ExactReport& report);
+model::CollisionResult collide(const model::LawParams& p, const model::Scene& s, const ExactOptions& o = {});
+model::CollisionResult collide(const model::LawParams& p, const model::Scene& s, const ExactOptions& o,
+                               ExactReport& report);
 
 // True when collide() can solve the scene.
 bool supports(const model::LawParams& p, const model::Scene& s);

@@ -16,8 +16,8 @@ namespace {
 constexpr int kMaxDoublings = 1074 + 1024 + 2;
 
 Crossing final_crossing(const Motion& mo, double level, int dir, double s0, long& evals);
-Crossing crossing(const Motion& mo, double level, int dir, double s0, double t1, double s1,
-                  long& evals, double start = NAN);
+Crossing crossing(const Motion& mo, double level, int dir, double s0, double t1, double s1, long& evals,
+                  double start = NAN);
 Crossing carried(const Motion& mo, Crossing from, double t, double accel);
 Crossing undamped_crossing(const Motion& mo, double level, int dir, double tau);
 Phase tanh_crossing(const Motion& mo, double d, double y, double ve);
@@ -26,8 +26,7 @@ double first_guess(const Motion& mo, double level, int dir, double t1, double s1
 
 // Crossing of x = level in direction dir on the monotone piece [0, tau]. A guard that starts
 // (within rounding) on its level only fires when the piece moves through it in its direction.
-Crossing crossing_ahead(const Motion& mo, double level, int dir, double s0, double tau,
-                        const Phase& end, long& evals) {
+Crossing crossing_ahead(const Motion& mo, double level, int dir, double s0, double tau, const Phase& end, long& evals) {
   if (!std::isfinite(tau)) return final_crossing(mo, level, dir, s0, evals);
   const double s1 = dir * (end.x - level);
   if (s1 < 0.0) return {};
@@ -160,8 +159,7 @@ double first_guess(const Motion& mo, double level, int dir, double t1, double s1
 
 // The root of the bracket [0, t1] (s0 < 0 ≤ s1), from `start` or the first guess; the state at
 // the root is the last one evaluated, or carried from it when that close (carried).
-Crossing crossing(const Motion& mo, double level, int dir, double s0, double t1, double s1,
-                  long& evals, double start) {
+Crossing crossing(const Motion& mo, double level, int dir, double s0, double t1, double s1, long& evals, double start) {
   const double guess = std::isnan(start) ? first_guess(mo, level, dir, t1, s1) : start;
   double a = NAN;  // x'' at `last` (NaN: nothing evaluated here)
   Crossing last{NAN, {}, true};
@@ -185,10 +183,8 @@ Crossing carried(const Motion& mo, Crossing from, double t, double accel) {
   if (h == 0.0) return from;
   const Phase& p = from.at;
   const double j = mo.jerk(p, accel), s = mo.snap(accel, j);
-  return {t,
-          {p.x + h * (p.v + h * (0.5 * accel + h * j / 6.0)),
-           p.v + h * (accel + h * (0.5 * j + h * s / 6.0))},
-          true};
+  return {
+      t, {p.x + h * (p.v + h * (0.5 * accel + h * j / 6.0)), p.v + h * (accel + h * (0.5 * j + h * s / 6.0))}, true};
 }
 
 }  // namespace

@@ -12,10 +12,10 @@ int sign(double x) { return (x > 0.0) - (x < 0.0); }
 double phi(double lambda, double t) { return lambda == 0.0 ? t : std::expm1(lambda * t) / lambda; }
 
 // 10-point Gauss–Legendre rule on [−1, 1] (nodes ±x_i, weights w_i).
-constexpr double kNode[5] = {0.1488743389816312, 0.4333953941292472, 0.6794095682990244,
-                             0.8650633666889845, 0.9739065285171717};
-constexpr double kWeight[5] = {0.2955242247147529, 0.2692667193099963, 0.2190863625159820,
-                               0.1494513491505806, 0.0666713443086881};
+constexpr double kNode[5] = {0.1488743389816312, 0.4333953941292472, 0.6794095682990244, 0.8650633666889845,
+                             0.9739065285171717};
+constexpr double kWeight[5] = {0.2955242247147529, 0.2692667193099963, 0.2190863625159820, 0.1494513491505806,
+                               0.0666713443086881};
 // 1/n for the Taylor series of I1 (rounded once, at compile time).
 constexpr int kTerms = 60;
 constexpr std::array<double, kTerms> inverses() {
@@ -121,20 +121,18 @@ Zero Shape::next_zero(double y0, double dy0, double slow) const {
     if (rho > 0.0 && std::isfinite(rho)) z.cos_rt = X / rho, z.sin_rt = Y / rho;
     return z;
   }
-  if (A == 0.0 || B == 0.0) return z;  // only the zero at t = 0, or none (cosh > 0)
-  const double tau0 = -A / B;          // tanh(rt)/r = −A/B
+  if (A == 0.0 || B == 0.0) return z;                           // only the zero at t = 0, or none (cosh > 0)
+  const double tau0 = -A / B;                                   // tanh(rt)/r = −A/B
   const double w = (std::isnan(slow) ? B + A * r_ : slow) / B;  // 1 − tanh(rt)
   if (!(tau0 > 0.0) || !(w > 0.0)) return z;
   const double zz = r_ * tau0;
-  z.t = zz < 0.5 ? (zz == 0.0 ? tau0 : tau0 * std::atanh(zz) / zz)
-                 : 0.5 * std::log((1.0 + zz) / w) / r_;
+  z.t = zz < 0.5 ? (zz == 0.0 ? tau0 : tau0 * std::atanh(zz) / zz) : 0.5 * std::log((1.0 + zz) / w) / r_;
   z.direction = -sign(A);
   return z;
 }
 
 Motion::Motion(const Oscillator& o, double x0, double v0)
-    : o_(o), shape_(o.eta, o.w2), x0_(x0), v0_(v0), f_(o.beta - o.w2 * x0),
-      a0_(f_ - 2.0 * o.eta * v0) {}
+    : o_(o), shape_(o.eta, o.w2), x0_(x0), v0_(v0), f_(o.beta - o.w2 * x0), a0_(f_ - 2.0 * o.eta * v0) {}
 
 Phase Motion::at(double t) const {
   const Basis b = shape_.at(t);

@@ -79,9 +79,7 @@ class Motion {
   // x' = v0 y1' + f y1; its slow amplitude a0 + (η + r) v0 is f + λ+ v0 (λ+ = r − η), formed
   // without the cancellation of −2η v0 against (η + r) v0: in the damped dent (w2 = 0, λ+ = 0)
   // it is f itself, which a tiny f0 (below the rounding of η v0) would otherwise lose.
-  Zero next_turning() const {
-    return shape_.next_zero(v0_, a0_, f_ + shape_.lambda_plus() * v0_);
-  }
+  Zero next_turning() const { return shape_.next_zero(v0_, a0_, f_ + shape_.lambda_plus() * v0_); }
   Zero next_zero(double y0, double dy0) const { return shape_.next_zero(y0, dy0); }
   // Sign of x' on the first monotone piece (0 when the point rests).
   int direction() const;

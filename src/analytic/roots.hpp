@@ -22,9 +22,9 @@ constexpr double kTinyStep = 1e-5;
 // refinement; INFINITY where f' ≤ 0).
 inline double halley_step(const Jet& f) {
   if (!(f.slope > 0.0)) return INFINITY;
-  double step = f.value / f.slope;                                  // Newton
+  double step = f.value / f.slope;  // Newton
   const double halley = 1.0 - 0.5 * step * f.curvature / f.slope;
-  if (halley > 0.5 && halley < 2.0) step /= halley;                 // Halley, when it refines
+  if (halley > 0.5 && halley < 2.0) step /= halley;  // Halley, when it refines
   return step;
 }
 
@@ -49,8 +49,7 @@ inline bool converged_step(const Jet& f, double step, double next, double tiny) 
 // caller extrapolates its state by at most kTinyStep of the bracket).
 // `evals` counts the evaluations of fn.
 template <class Fn>
-double increasing_root(Fn&& fn, double a, double fa, double b, double fb, long& evals,
-                       double start = NAN) {
+double increasing_root(Fn&& fn, double a, double fa, double b, double fb, long& evals, double start = NAN) {
   if (fb == 0.0) return b;
   double t = start;
   if (!(t > a && t < b)) t = a - fa * (b - a) / (fb - fa);  // regula falsi start

@@ -72,8 +72,7 @@ bool Solver::step() {
 
 // The earliest crossing of the armed guards on the piece [0, turn.t]; ties: the earlier guard
 // of the table wins. Counts the closed-form evaluations of every guard's search in evals_.
-Solver::Hit Solver::earliest(const model::Guards& gs, const Motion& mo, const Zero& turn,
-                             const Phase& end) {
+Solver::Hit Solver::earliest(const model::Guards& gs, const Motion& mo, const Zero& turn, const Phase& end) {
   Hit best;
   const int moving = mo.direction();
   for (int i = 0; i < gs.count; ++i) {
@@ -98,8 +97,10 @@ Solver::Hit Solver::earliest(const model::Guards& gs, const Motion& mo, const Ze
 double Solver::level_of(const model::Guard& g) const { return model::level(p_, h_, g.kind) / sc_.D; }
 
 bool Solver::fire(const model::Guard& g, Phase at) {
-  if (g.kind == Switch::turning) at.v = 0.0;
-  else if (g.kind != Switch::force_zero) at.x = level_of(g);  // exactly on the level
+  if (g.kind == Switch::turning)
+    at.v = 0.0;
+  else if (g.kind != Switch::force_zero)
+    at.x = level_of(g);  // exactly on the level
   const Branch from = b_;
   h_ = model::commit(p_, h_, from, g, at.x * sc_.D);
   b_ = g.next;
@@ -116,9 +117,8 @@ bool Solver::fire(const model::Guard& g, Phase at) {
 
 void Solver::record(EventKind kind) {
   if (ledger_.events() >= o_.max_events) {
-    throw std::runtime_error("luding::analytic::collide: more than max_events = " +
-                             std::to_string(o_.max_events) + " events (t = " +
-                             std::to_string(t_ * sc_.T) + " s) without exit or capture");
+    throw std::runtime_error("luding::analytic::collide: more than max_events = " + std::to_string(o_.max_events) +
+                             " events (t = " + std::to_string(t_ * sc_.T) + " s) without exit or capture");
   }
   const model::LinearForce& lf = force_now();
   ledger_.event({t_ * sc_.T, kind, b_, x_ * sc_.D, lf.k * x_ * sc_.D + lf.c + lf.gamma * v_ * sc_.v0});

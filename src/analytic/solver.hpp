@@ -38,7 +38,7 @@ struct Tally {
 // where it ends; `delta_max` the history the rest point commits (settling on the loading line).
 struct Captured {
   Tally tail;
-  model::Kept kept;  // scaled
+  model::Kept kept;      // scaled
   model::Ending ending;  // SI
   double delta_max = NAN;
 };
@@ -85,10 +85,10 @@ class Solver {
   const model::LawParams& p_;
   const model::Scene& s_;
   const ExactOptions& o_;
-  model::Scaling sc_;  // model/scaling.hpp; every tolerance below is relative to it
+  model::Scaling sc_;                           // model/scaling.hpp; every tolerance below is relative to it
   double force_unit_ = 0.0, ratio_unit_ = 0.0;  // sc_.force_unit(), sc_.ratio_unit(): once per run
-  model::Ledger ledger_;  // events, maxima, the closing energy balance (model/ledger.hpp)
-  double gamma_ = 0.0;  // SI damping, frozen at first touch
+  model::Ledger ledger_;                        // events, maxima, the closing energy balance (model/ledger.hpp)
+  double gamma_ = 0.0;                          // SI damping, frozen at first touch
   bool touched_ = false;
   // The run's state between pieces.
   model::Branch b_ = model::Branch::separated;

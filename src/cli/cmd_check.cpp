@@ -14,7 +14,8 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 CLI::App* setup_check(CLI::App& app, CheckOptions& o) {
-  CLI::App* cmd = app.add_subcommand("check", "Compare every reference file in DIR with a fresh run; exit 1 on a mismatch");
+  CLI::App* cmd =
+      app.add_subcommand("check", "Compare every reference file in DIR with a fresh run; exit 1 on a mismatch");
   cmd->add_option("dir", o.dir, "Directory of reference files (default: reference)");
   cmd->add_flag("--regenerate", o.regenerate, "Recompute and rewrite the expected values of every file");
   cmd->add_flag("-v,--verbose", o.verbose, "List every file checked");

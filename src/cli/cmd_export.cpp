@@ -10,8 +10,9 @@ CLI::App* setup_export(CLI::App& app, ExportOptions& o) {
   cmd->add_option("file", o.file, "CASE.json or a `fit` result")->required()->check(CLI::ExistingFile);
   cmd->add_option("--to", o.to, "Target code")->required()->check(CLI::IsMember(dem::export_targets()));
   add_output_options(*cmd, o.out, false);
-  cmd->footer("Codes: mercurydpm liggghts-luding liggghts-hysteresis liggghts-hysteresis-3.0.4 aspherix yade woo lammps "
-              "(lammps: elastic limit kp = k1, kc = 0, f0 = 0 only).");
+  cmd->footer(
+      "Codes: mercurydpm liggghts-luding liggghts-hysteresis liggghts-hysteresis-3.0.4 aspherix yade woo lammps "
+      "(lammps: elastic limit kp = k1, kc = 0, f0 = 0 only).");
   return cmd;
 }
 

@@ -26,12 +26,14 @@ void add_export_option(CLI::App& cmd, std::optional<std::string>& code) {
 }  // namespace
 
 CLI::App* setup_fit(CLI::App& app, FitCommandOptions& o) {
-  CLI::App* cmd = app.add_subcommand("fit", "Calibrate k1, kp, kc, phi_f (and f0) to restitution, pull-off and "
-                                            "contact-time data (TARGET.json)");
+  CLI::App* cmd = app.add_subcommand("fit",
+                                     "Calibrate k1, kp, kc, phi_f (and f0) to restitution, pull-off and "
+                                     "contact-time data (TARGET.json)");
   cmd->add_option("target", o.target_file, "TARGET.json")->required()->check(CLI::ExistingFile);
   cmd->add_option("--algorithm", o.algorithm,
-                  "Optimizer pipeline: auto (= " + fit::auto_algorithm() + "), or stages joined by '+' "
-                  "(direct_l, crs2, mlsl_lds, isres, ... then sbplx, bobyqa, neldermead, ...)");
+                  "Optimizer pipeline: auto (= " + fit::auto_algorithm() +
+                      "), or stages joined by '+' "
+                      "(direct_l, crs2, mlsl_lds, isres, ... then sbplx, bobyqa, neldermead, ...)");
   cmd->add_option("--max-evaluations", o.max_evaluations, "Objective evaluations over all stages")
       ->check(CLI::Range(io::kMinEvaluations, io::kMaxEvaluations));
   cmd->add_option("--seed", o.seed, "Seed of the stochastic stages (nlopt::srand)");
@@ -51,8 +53,8 @@ std::function<void(const fit::Progress&)> progress_printer(const OutputOptions& 
     const auto now = std::chrono::steady_clock::now();
     if (now - *last < std::chrono::milliseconds(200) && p.evaluations < budget) return;
     *last = now;
-    std::fprintf(stderr, "\rfit: %-40.40s evaluations %6ld/%ld  best objective %.6g   ", p.stage.c_str(),
-                 p.evaluations, budget, p.best);
+    std::fprintf(stderr, "\rfit: %-40.40s evaluations %6ld/%ld  best objective %.6g   ", p.stage.c_str(), p.evaluations,
+                 budget, p.best);
   };
 }
 
@@ -75,17 +77,22 @@ int run_fit(const FitCommandOptions& o) {
     if (o.seed) t.optimizer.seed = *o.seed;
     fit::FitOptions fo = io::fit_options(t.optimizer);
     fit::Problem problem = io::build_problem(t);
-    const long budget = fo.optimizer.max_evaluations > 0 ? fo.optimizer.max_evaluations
-                                                          : fit::default_budget(problem.free.size(), t.restitution.size() + t.contact_time.size(), t.pull_off.size());
+    const long budget =
+        fo.optimizer.max_evaluations > 0
+            ? fo.optimizer.max_evaluations
+            : fit::default_budget(problem.free.size(), t.restitution.size() + t.contact_time.size(), t.pull_off.size());
     fo.optimizer.progress = progress_printer(o.out, budget);
     const fit::FitResult r = fit::fit(problem, fo);
     if (!o.out.quiet) report(r);
     nlohmann::json j = io::fit_json(t, r, r.optimizer.max_evaluations, fo.optimizer.seed);
-    for (const auto& w : io::add_dem_fit(t, r, j)) if (!o.out.quiet) std::cerr << "fit: warning: " << w << "\n";
+    for (const auto& w : io::add_dem_fit(t, r, j))
+      if (!o.out.quiet) std::cerr << "fit: warning: " << w << "\n";
     if (o.export_code) j["export"] = io::fitted_export(t.c, r.law, *o.export_code);
     if (!o.out.plot.empty()) {
-      if (io::gnuplot_available()) io::plot_fit(t, r, o.out.plot);
-      else std::cerr << "ludingcal: --plot skipped: gnuplot not found (apt-get install gnuplot-nox)\n";
+      if (io::gnuplot_available())
+        io::plot_fit(t, r, o.out.plot);
+      else
+        std::cerr << "ludingcal: --plot skipped: gnuplot not found (apt-get install gnuplot-nox)\n";
     }
     emit(o.out, dump(j));
   });

@@ -25,9 +25,7 @@ int run_sweep(const SweepOptions& o) {
     engine::SweepOptions so;
     so.threads = o.threads;
     so.keep_events = o.events;
-    so.progress = [&](std::size_t done, std::size_t total) {
-      progress(o.out, "sweep: collisions", done, total);
-    };
+    so.progress = [&](std::size_t done, std::size_t total) { progress(o.out, "sweep: collisions", done, total); };
     if (c.dem.on)  // docs/dialects.md "Replay"
       return emit(o.out, io::dem_sweep_text(c, o.out.csv, !o.out.plot.empty()));
     // Streamed into the output as computed; a file appears (rename) only after the plot.
@@ -35,7 +33,9 @@ int run_sweep(const SweepOptions& o) {
     std::vector<double> e;  // e(v) for the plot
     engine::BlockSink keep;
     if (!o.out.plot.empty())
-      keep = [&](std::size_t, auto block) { for (const auto& r : block) e.push_back(r.restitution); };
+      keep = [&](std::size_t, auto block) {
+        for (const auto& r : block) e.push_back(r.restitution);
+      };
     const engine::SweepSummary s =
         io::stream_sweep({c.law, c.scene, c.sweep_velocities, c.solver, so}, io::sweep_head(c), o.out.csv, out, keep);
     if (!o.out.plot.empty()) io::plot_sweep(c.sweep_velocities, e, s.sticking_windows, c.description, o.out.plot);

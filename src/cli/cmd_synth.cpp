@@ -7,8 +7,9 @@
 namespace luding::cli {
 
 CLI::App* setup_synth(CLI::App& app, SynthOptions& o) {
-  CLI::App* cmd = app.add_subcommand("synth", "Synthetic TARGET.json for `fit` from known parameters "
-                                              "(velocities, preloads, noise sigma, seed in SPEC.json)");
+  CLI::App* cmd = app.add_subcommand("synth",
+                                     "Synthetic TARGET.json for `fit` from known parameters "
+                                     "(velocities, preloads, noise sigma, seed in SPEC.json)");
   cmd->add_option("spec", o.spec_file, "SPEC.json")->required()->check(CLI::ExistingFile);
   cmd->add_option("--noise", o.noise, "on|off: override synth.noise")->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--seed", o.seed, "Override synth.seed");

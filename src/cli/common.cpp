@@ -1,7 +1,7 @@
 #include "common.hpp"
 
-#include <iostream>
 #include <unistd.h>
+#include <iostream>
 
 #include "io/error.hpp"
 #include "io/json_read.hpp"

@@ -5,8 +5,8 @@
 namespace luding::dem {
 
 const std::vector<std::string>& code_names() {
-  static const std::vector<std::string> names{"mercurydpm", "liggghts-luding", "liggghts-hysteresis",
-                                              "liggghts-hysteresis-3.0.4", "aspherix", "yade", "woo"};
+  static const std::vector<std::string> names{
+      "mercurydpm", "liggghts-luding", "liggghts-hysteresis", "liggghts-hysteresis-3.0.4", "aspherix", "yade", "woo"};
   return names;
 }
 

@@ -24,8 +24,8 @@ double time_step(const ExportInput& in) { return in.dt > 0.0 ? in.dt : M_PI * st
 std::string advice(const ExportInput& in, const std::string& c, const std::string& code_note) {
   const double tc = M_PI * std::sqrt(in.m_eff / in.kp);
   return c + " units: SI (m, kg, s, N). dt = " + num(time_step(in)) + " s = t_c/" + num(tc / time_step(in)) +
-         " with t_c = pi sqrt(m*/kp) = " + num(tc) + " s for this pair (m* = " + num(in.m_eff) +
-         " kg).\n" + c + " " + code_note + "\n" + c +
+         " with t_c = pi sqrt(m*/kp) = " + num(tc) + " s for this pair (m* = " + num(in.m_eff) + " kg).\n" + c + " " +
+         code_note + "\n" + c +
          " The fixed step changes e and the sticking threshold: replay with `ludingcal collide` and a `dem` section.\n";
 }
 
@@ -50,15 +50,18 @@ std::string liggghts_luding(const ExportInput& in) {
 }
 
 std::string liggghts_hysteresis(const ExportInput& in, bool v304) {
-  if (in.f0 != 0.0) throw std::invalid_argument("hooke/hysteresis has no pull-off force f0 (pullOffForce = " + num(in.f0) + ")");
+  if (in.f0 != 0.0)
+    throw std::invalid_argument("hooke/hysteresis has no pull-off force f0 (pullOffForce = " + num(in.f0) + ")");
   const double y = hysteresis_young(in.k1, in.r_eff, in.m_eff, in.v_char, in.poisson);
-  const std::string pair = v304 ? "# LIGGGHTS 2.x: pair_style gran/hooke/history/hysteresis; 3.0.0-3.0.4: as below\n" : "";
+  const std::string pair =
+      v304 ? "# LIGGGHTS 2.x: pair_style gran/hooke/history/hysteresis; 3.0.0-3.0.4: as below\n" : "";
   return std::string("# ludingcal export: LIGGGHTS `model hooke/hysteresis` ") +
          (v304 ? "<= 3.0.4 (behaviour (i), no adhesive reset)\n" : ">= 3.0.5 (consistent reset)\n") +
          advice(in, "#", "LIGGGHTS does not derive dt from kp.") +
          "# hooke/hysteresis has no k1 input: k1 = 16/15 sqrt(R*) Y* (15 m* V^2/(16 sqrt(R*) Y*))^(1/5).\n"
-         "# youngsModulus below gives k1 = " + num(in.k1) + " N/m ONLY for this pair (R* = " + num(in.r_eff) +
-         " m, m* = " + num(in.m_eff) + " kg, nu = " + num(in.poisson) + ", V = " + num(in.v_char) + " m/s).\n" +
+         "# youngsModulus below gives k1 = " +
+         num(in.k1) + " N/m ONLY for this pair (R* = " + num(in.r_eff) + " m, m* = " + num(in.m_eff) +
+         " kg, nu = " + num(in.poisson) + ", V = " + num(in.v_char) + " m/s).\n" +
          "fix m0 all property/global youngsModulus peratomtype " + num(y) + "\n" +
          "fix m9 all property/global poissonsRatio peratomtype " + num(in.poisson) + "\n" + liggghts_common(in) +
          "fix m5 all property/global characteristicVelocity scalar " + num(in.v_char) + "\n" +
@@ -74,12 +77,12 @@ std::string aspherix(const ExportInput& in) {
   return "# ludingcal export: Aspherix `normal luding` (manual names; the layout is inferred, check it)\n" +
          advice(in, "#", "Aspherix check_timestep compares dt with Rayleigh/Hertz times only.") +
          "# calibrated with dem.adhesive_reset = " + reset + " (Aspherix does not document its reset)\n" +
-         "materials {m1}\nmaterial_properties m1 density " + num(in.density) + " youngsModulus 5e6 poissonsRatio 0.45 &\n" +
-         "  coefficientRestitution " + num(in.restitution) + " coefficientFriction " + num(in.mu) +
-         " elasticStiffness " + num(in.k1) + " &\n  coefficientMaxElasticStiffness " + num(in.kp / in.k1) +
-         " coefficientAdhesionStiffness " + num(in.kc / in.k1) + " &\n  coefficientPlasticityDepth " +
-         num(in.phi_f) + " pullOffForce " + num(in.f0) + "\n" +
-         "particle_contact_model normal luding tangential history settings tangential_damping on viscous off\n" +
+         "materials {m1}\nmaterial_properties m1 density " + num(in.density) +
+         " youngsModulus 5e6 poissonsRatio 0.45 &\n" + "  coefficientRestitution " + num(in.restitution) +
+         " coefficientFriction " + num(in.mu) + " elasticStiffness " + num(in.k1) +
+         " &\n  coefficientMaxElasticStiffness " + num(in.kp / in.k1) + " coefficientAdhesionStiffness " +
+         num(in.kc / in.k1) + " &\n  coefficientPlasticityDepth " + num(in.phi_f) + " pullOffForce " + num(in.f0) +
+         "\n" + "particle_contact_model normal luding tangential history settings tangential_damping on viscous off\n" +
          "simulation_timestep " + num(time_step(in)) + "\n";
 }
 
@@ -90,57 +93,64 @@ std::string mercury(const ExportInput& in) {
          "// Stiffnesses BEFORE setRestitutionCoefficient (it uses the current k1); never use\n"
          "// setCollisionTimeAndRestitutionCoefficient (it overwrites kp = k1).\n"
          "auto s = speciesHandler.copyAndAddObject(LinearPlasticViscoelasticSlidingFrictionSpecies());\n"
-         "s->setDensity(" + num(in.density) + ");\n" +
-         "s->setPlasticParameters(" + num(in.k1) + ", " + num(in.kp) + ", " + num(in.kc) + ", " + num(in.phi_f) +
-         ");  // k1, kp, kc, phi_f (absolute)\n" +
-         "const Mdouble mHarm = " + num(mass) + ";  // 2/(1/m1 + 1/m2) = 2 m*\n" +
-         "s->setRestitutionCoefficient(" + num(in.restitution) + ", mHarm);  // gamma_n = " +
-         num(mercury_dissipation(in.restitution, mass, in.k1)) + " N s/m\n" +
-         "s->setSlidingFrictionCoefficient(" + num(in.mu) + ");\n" +
-         "setTimeStep(" + num(time_step(in)) + ");\n" + (in.f0 != 0.0 ? "// MercuryDPM has no f0: the pull-off force is not exported\n" : "");
+         "s->setDensity(" +
+         num(in.density) + ");\n" + "s->setPlasticParameters(" + num(in.k1) + ", " + num(in.kp) + ", " + num(in.kc) +
+         ", " + num(in.phi_f) + ");  // k1, kp, kc, phi_f (absolute)\n" + "const Mdouble mHarm = " + num(mass) +
+         ";  // 2/(1/m1 + 1/m2) = 2 m*\n" + "s->setRestitutionCoefficient(" + num(in.restitution) +
+         ", mHarm);  // gamma_n = " + num(mercury_dissipation(in.restitution, mass, in.k1)) + " N s/m\n" +
+         "s->setSlidingFrictionCoefficient(" + num(in.mu) + ");\n" + "setTimeStep(" + num(time_step(in)) + ");\n" +
+         (in.f0 != 0.0 ? "// MercuryDPM has no f0: the pull-off force is not exported\n" : "");
 }
 
 std::string yade(const ExportInput& in) {
   return "# ludingcal export: Yade 2023.02a LudingMat (pkg/dem/LudingPM)\n" +
          advice(in, "#", "PWaveTimeStep() does not see LudingMat (returns 1.0): O.dt is set by hand.") +
          "import math\n"
-         "mat = O.materials.append(LudingMat(density=" + num(in.density) + ", k1=" + num(in.k1) + ", kp=" +
-         num(in.kp) + ", kc=" + num(in.kc) + ", PhiF=" + num(in.phi_f) + ",\n    ks=" + num(2.0 / 7.0 * in.k1) +
-         ", G0=" + num(in.gamma_n) + ", frictionAngle=math.atan(" + num(in.mu) + ")))\n" +
-         (in.wall ? "# Yade sphere-wall contacts have delta* = 0: an elastic kp spring, no plasticity, no adhesion\n" : "") +
-         "O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()" + (in.wall ? ", Bo1_Wall_Aabb()" : "") +
-         "]),\n  InteractionLoop([Ig2_Sphere_Sphere_ScGeom()" + (in.wall ? ", Ig2_Wall_Sphere_ScGeom()" : "") +
+         "mat = O.materials.append(LudingMat(density=" +
+         num(in.density) + ", k1=" + num(in.k1) + ", kp=" + num(in.kp) + ", kc=" + num(in.kc) +
+         ", PhiF=" + num(in.phi_f) + ",\n    ks=" + num(2.0 / 7.0 * in.k1) + ", G0=" + num(in.gamma_n) +
+         ", frictionAngle=math.atan(" + num(in.mu) + ")))\n" +
+         (in.wall ? "# Yade sphere-wall contacts have delta* = 0: an elastic kp spring, no plasticity, no adhesion\n"
+                  : "") +
+         "O.engines = [ForceResetter(), InsertionSortCollider([Bo1_Sphere_Aabb()" +
+         (in.wall ? ", Bo1_Wall_Aabb()" : "") + "]),\n  InteractionLoop([Ig2_Sphere_Sphere_ScGeom()" +
+         (in.wall ? ", Ig2_Wall_Sphere_ScGeom()" : "") +
          "], [Ip2_LudingMat_LudingMat_LudingPhys()],\n"
          "                  [Law2_ScGeom_LudingPhys_Basic()]),\n"
          "  NewtonIntegrator(damping=0.0, gravity=(0, 0, 0))]   # the default damping is 0.2\n"
-         "O.dt = " + num(time_step(in)) + "\n";
+         "O.dt = " +
+         num(time_step(in)) + "\n";
 }
 
 std::string woo(const ExportInput& in) {
   const double l2 = in.wall ? in.radius : in.r_eff * in.radius / (in.radius - in.r_eff);
   return "# ludingcal export: Woo LudingMat (src/dem/Luding.cpp); ratios are to kp\n" +
-         advice(in, "#", "DynDt would use the current k2 with 0.9 of the stability limit: dynDtPeriod=0 and S.dt by hand.") +
+         advice(in, "#",
+                "DynDt would use the current k2 with 0.9 of the stability limit: dynDtPeriod=0 and S.dt by hand.") +
          "# young gives k2hat = kp = " + num(in.kp) + " N/m for this pair only" +
          (in.wall ? " (Woo wall: a12 = R, half of the other codes)\n" : "\n") +
          "import woo, woo.models\nfrom woo.core import *; from woo.dem import *\n"
-         "m = LudingMat(density=" + num(in.density) + ", young=" + num(woo_young(in.kp, in.radius, l2)) +
-         ", k1DivKn=" + num(in.k1 / in.kp) + ", kaDivKn=" + num(in.kc / in.kp) + ", deltaLimRel=" + num(in.phi_f) +
-         ",\n    viscN=" + num(in.gamma_n) + ", tanPhi=" + num(in.mu) +
-         ", ktDivKn=" + num(2.0 / 7.0 * in.k1 / in.kp) + ", dynDivStat=1.0, viscT=0., krDivKn=0., statR=0., viscR=0., kwDivKn=0., statW=0., viscW=0.)\n" +
+         "m = LudingMat(density=" +
+         num(in.density) + ", young=" + num(woo_young(in.kp, in.radius, l2)) + ", k1DivKn=" + num(in.k1 / in.kp) +
+         ", kaDivKn=" + num(in.kc / in.kp) + ", deltaLimRel=" + num(in.phi_f) + ",\n    viscN=" + num(in.gamma_n) +
+         ", tanPhi=" + num(in.mu) + ", ktDivKn=" + num(2.0 / 7.0 * in.k1 / in.kp) +
+         ", dynDivStat=1.0, viscT=0., krDivKn=0., statR=0., viscR=0., kwDivKn=0., statW=0., viscW=0.)\n" +
          "S = woo.master.scene = Scene(fields=[DemField(par=[])], dtSafety=0.9,\n"
          "      engines=DemField.minimalEngines(model=woo.models.ContactModelSelector(name='luding'), dynDtPeriod=0))\n"
-         "S.dt = " + num(time_step(in)) + "\n";
+         "S.dt = " +
+         num(time_step(in)) + "\n";
 }
 
 std::string lammps(const ExportInput& in) {
   if (!(in.kp == in.k1 && in.kc == 0.0 && in.f0 == 0.0))
-    throw std::invalid_argument("LAMMPS granular has no hysteretic-linear (Luding) normal model: only the elastic limit kp = k1, "
-                                "kc = 0, f0 = 0 can be exported (kp/k1 = " + num(in.kp / in.k1) + ", kc = " + num(in.kc) +
-                                ", f0 = " + num(in.f0) + ")");
+    throw std::invalid_argument(
+        "LAMMPS granular has no hysteretic-linear (Luding) normal model: only the elastic limit kp = k1, "
+        "kc = 0, f0 = 0 can be exported (kp/k1 = " +
+        num(in.kp / in.k1) + ", kc = " + num(in.kc) + ", f0 = " + num(in.f0) + ")");
   return "# ludingcal export: LAMMPS pair_style granular, elastic limit only (hooke + coeff_restitution = eq. 10)\n" +
          advice(in, "#", "fix nve/sphere (velocity Verlet).") + "pair_style granular\npair_coeff * * hooke " +
-         num(in.k1) + " " + num(in.restitution) + " tangential linear_history " + num(2.0 / 7.0 * in.k1) +
-         " 1.0 " + num(in.mu) + " damping coeff_restitution\ntimestep " + num(time_step(in)) + "\n";
+         num(in.k1) + " " + num(in.restitution) + " tangential linear_history " + num(2.0 / 7.0 * in.k1) + " 1.0 " +
+         num(in.mu) + " damping coeff_restitution\ntimestep " + num(time_step(in)) + "\n";
 }
 }  // namespace
 

@@ -9,7 +9,7 @@
 namespace luding::dem {
 
 struct ExportInput {
-  std::string target;  // a code_names() entry or "lammps"
+  std::string target;                                          // a code_names() entry or "lammps"
   double k1 = 0.0, kp = 0.0, kc = 0.0, phi_f = 0.0, f0 = 0.0;  // absolute [N/m], [-], [N]
   double restitution = 1.0;  // e of eq. (10) for this pair (derived from γ_n when γ_n is given)
   double gamma_n = 0.0;      // [N s/m]
@@ -18,11 +18,11 @@ struct ExportInput {
   double radius = 0.0;       // body 1 [m]
   bool wall = false;         // body 2 is a wall
   double m_eff = 0.0, r_eff = 0.0;
-  double dt = 0.0;             // [s]; 0: the export proposes t_c/50 on kp
-  bool limit_force = true;     // liggghts-luding / aspherix
+  double dt = 0.0;                  // [s]; 0: the export proposes t_c/50 on kp
+  bool limit_force = true;          // liggghts-luding / aspherix
   Reset reset = Reset::consistent;  // aspherix (not an input of the code: stated in a comment)
-  double v_char = 1.0;         // hooke/hysteresis characteristicVelocity [m/s]
-  double poisson = 0.45;       // hooke/hysteresis poissonsRatio
+  double v_char = 1.0;              // hooke/hysteresis characteristicVelocity [m/s]
+  double poisson = 0.45;            // hooke/hysteresis poissonsRatio
 };
 
 // Every accepted `--to` value.

@@ -41,8 +41,10 @@ inline Force mercury(const Params& p, const State& s, double delta, double delta
 inline State yade_update(const Params& p, const State& s, double delta) {
   State n = s;
   const double dpmax = delta_star(p), dpnull = p.phi_f * p.a12;
-  if (n.delta_max / dpmax >= 1.0) n.k2 = p.kp;
-  else n.k2 = n.k1 + (p.kp - n.k1) * n.delta_max / dpmax;
+  if (n.delta_max / dpmax >= 1.0)
+    n.k2 = p.kp;
+  else
+    n.k2 = n.k1 + (p.kp - n.k1) * n.delta_max / dpmax;
   if (n.k2 > p.kp) n.k2 = p.kp;
   if (n.k1 > n.k2) n.k1 = n.k2;
   if (delta > n.delta_max) {
@@ -71,7 +73,7 @@ inline Force yade(const Params& p, const State& s, double delta, double delta_do
     f = t;
     out.branch = peak && delta > 0.0 ? Branch::loading : Branch::unloading;
   } else if (t <= kcd) {
-    f = t;  // while δ increases the force may stay below −kc δ
+    f = t;                             // while δ increases the force may stay below −kc δ
     if (delta - n.delta_prev < 0.0) {  // Singh's reset only while δ decreases, lagged k2
       f = kcd;
       out.branch = adhesive_branch(p);

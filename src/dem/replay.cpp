@@ -16,13 +16,20 @@ constexpr double kMaxSteps = 1e9;  // hard bound on one replay (a step is a few 
 // switch of contact_force runs once per replay, in dispatch()).
 template <Code C>
 Force routine(const Params& p, const State& s, double delta, double delta_dot) {
-  if constexpr (C == Code::mercurydpm) return detail::mercury(p, s, delta, delta_dot);
-  else if constexpr (C == Code::liggghts_luding) return detail::liggghts_luding(p, s, delta, delta_dot);
-  else if constexpr (C == Code::liggghts_hysteresis) return detail::liggghts_hysteresis(p, s, delta, delta_dot);
-  else if constexpr (C == Code::liggghts_hysteresis_304) return detail::liggghts_304(p, s, delta, delta_dot);
-  else if constexpr (C == Code::aspherix) return detail::aspherix(p, s, delta, delta_dot);
-  else if constexpr (C == Code::yade) return detail::yade(p, s, delta, delta_dot);
-  else return detail::woo(p, s, delta, delta_dot);
+  if constexpr (C == Code::mercurydpm)
+    return detail::mercury(p, s, delta, delta_dot);
+  else if constexpr (C == Code::liggghts_luding)
+    return detail::liggghts_luding(p, s, delta, delta_dot);
+  else if constexpr (C == Code::liggghts_hysteresis)
+    return detail::liggghts_hysteresis(p, s, delta, delta_dot);
+  else if constexpr (C == Code::liggghts_hysteresis_304)
+    return detail::liggghts_304(p, s, delta, delta_dot);
+  else if constexpr (C == Code::aspherix)
+    return detail::aspherix(p, s, delta, delta_dot);
+  else if constexpr (C == Code::yade)
+    return detail::yade(p, s, delta, delta_dot);
+  else
+    return detail::woo(p, s, delta, delta_dot);
 }
 
 // Two bodies on a line: body 1 left, moving right; body 2 right (or a fixed wall surface).
@@ -67,8 +74,7 @@ class Runner {
 
 template <Code C>
 Runner<C>::Runner(const ReplaySetup& s)
-    : law_(s.law), wall_(s.m2 == 0.0), m1_(s.m1), m2_(s.m2),
-      reach_(s.r1 + (wall_ ? 0.0 : s.r2)), dt_(s.dt) {
+    : law_(s.law), wall_(s.m2 == 0.0), m1_(s.m1), m2_(s.m2), reach_(s.r1 + (wall_ ? 0.0 : s.r2)), dt_(s.dt) {
   // Each body of a free pair moves with its momentum share (zero total momentum).
   const double share1 = wall_ ? 1.0 : s.m2 / (s.m1 + s.m2);
   v1_ = s.v0 * share1;
@@ -99,8 +105,8 @@ void Runner<C>::step() {
 }
 
 void check(const ReplaySetup& s) {
-  const bool ok = s.law.k1 > 0.0 && s.law.kp > s.law.k1 && s.m1 > 0.0 && s.m2 >= 0.0 && s.r1 > 0.0 &&
-                  s.v0 > 0.0 && s.dt > 0.0 && std::isfinite(s.dt) && s.start_gap >= 0.0;
+  const bool ok = s.law.k1 > 0.0 && s.law.kp > s.law.k1 && s.m1 > 0.0 && s.m2 >= 0.0 && s.r1 > 0.0 && s.v0 > 0.0 &&
+                  s.dt > 0.0 && std::isfinite(s.dt) && s.start_gap >= 0.0;
   if (!ok) throw std::invalid_argument("dem replay: needs k1 > 0, kp > k1, masses > 0, v0 > 0, dt > 0, start_gap >= 0");
   const double approach = s.start_gap / (s.v0 * s.dt);
   const double contact = s.stuck_periods * contact_period(s, s.law.k1) / s.dt;

@@ -8,13 +8,13 @@ namespace luding::dem {
 
 struct ReplaySetup {
   Params law;
-  double m1 = 0.0, m2 = 0.0;  // [kg]; m2 = 0: body 2 is a fixed wall
-  double r1 = 0.0, r2 = 0.0;  // radii [m] (r2 unused for a wall)
-  double v0 = 0.0;            // relative normal approach speed [m/s], > 0
-  double start_gap = 0.0;     // surface gap at t = 0 [m]
-  double dt = 0.0;            // [s]
-  double x1 = 0.0;            // position of body 1 at t = 0 (body 2 follows from the gap)
-  double stuck_periods = 100; // not separated after this many t_c = π √(m*/k1): stuck
+  double m1 = 0.0, m2 = 0.0;   // [kg]; m2 = 0: body 2 is a fixed wall
+  double r1 = 0.0, r2 = 0.0;   // radii [m] (r2 unused for a wall)
+  double v0 = 0.0;             // relative normal approach speed [m/s], > 0
+  double start_gap = 0.0;      // surface gap at t = 0 [m]
+  double dt = 0.0;             // [s]
+  double x1 = 0.0;             // position of body 1 at t = 0 (body 2 follows from the gap)
+  double stuck_periods = 100;  // not separated after this many t_c = π √(m*/k1): stuck
 };
 
 // Positions and *reported* velocities (full-step for VV, mid-step for leapfrog) of both bodies.

@@ -12,10 +12,10 @@
 namespace luding::engine {
 
 struct SolverConfig {
-  std::string method = "auto";  // auto | exact | verlet | a GSL stepper name
+  std::string method = "auto";                 // auto | exact | verlet | a GSL stepper name
   double rel_tol = integrate::kDefaultRelTol;  // GSL, on scaled variables
   double abs_tol = integrate::kDefaultAbsTol;
-  double dt = 0.0;  // verlet: fixed step [s] (0: use steps_per_period)
+  double dt = 0.0;                                              // verlet: fixed step [s] (0: use steps_per_period)
   double steps_per_period = integrate::kDefaultStepsPerPeriod;  // verlet: dt = π √(m*/kp) / N
   bool record_trajectory = false;
 };

@@ -108,12 +108,12 @@ struct Walker {
     const model::HysteresisResult r = model::hysteretic_force(p, h, delta);
     const double before = delta == 0.0 ? force_at_zero(-s_in) : total_force(r.force, delta);
     h = r.next;
-    const Branch leaving = s_next != 0 ? moving_branch(delta, s_next)
-                           : (s_in != 0 ? arriving : branch_at(r, delta));  // a one-point path
+    const Branch leaving =
+        s_next != 0 ? moving_branch(delta, s_next) : (s_in != 0 ? arriving : branch_at(r, delta));  // a one-point path
     Vertex v{delta, before, r.force, h.delta_max, leaving, kind};
     // A jump (f0 at an unranged contact, a fixed_k2 reset moving the point): two vertices.
-    const double after = delta == 0.0 ? force_at_zero(s_next)
-                                      : total_force(model::hysteretic_force(p, h, delta).force, delta);
+    const double after =
+        delta == 0.0 ? force_at_zero(s_next) : total_force(model::hysteretic_force(p, h, delta).force, delta);
     if (s_next != 0 && s_in != 0 && std::fabs(after - before) > 1e-12 * (std::fabs(before) + p.kp * scale)) {
       out.push_back(v);
       v.force = after;
@@ -143,8 +143,7 @@ void densify(Curve& c, int n) {
 }
 }  // namespace
 
-Curve quasi_static_curve(const model::LawParams& p, const std::vector<double>& path,
-                         int points_per_interval) {
+Curve quasi_static_curve(const model::LawParams& p, const std::vector<double>& path, int points_per_interval) {
   Curve c;
   if (path.empty()) return c;
   Walker w{p, {}, model::delta_star(p)};

@@ -15,9 +15,9 @@ const char* vertex_kind_name(VertexKind k);
 
 struct Vertex {
   double overlap = 0.0;
-  double force = 0.0;   // total quasi-static normal force: f_hys + f0 in contact, eq. (8) outside
+  double force = 0.0;  // total quasi-static normal force: f_hys + f0 in contact, eq. (8) outside
   double f_hys = 0.0;
-  double delta_max = 0.0;  // committed history after the vertex
+  double delta_max = 0.0;                           // committed history after the vertex
   model::Branch branch = model::Branch::separated;  // branch the curve continues on
   VertexKind kind = VertexKind::branch_change;
 };
@@ -28,7 +28,6 @@ struct Curve {
 };
 
 // points_per_interval > 1 adds that many evenly spaced points per vertex interval.
-Curve quasi_static_curve(const model::LawParams& p, const std::vector<double>& path,
-                         int points_per_interval = 0);
+Curve quasi_static_curve(const model::LawParams& p, const std::vector<double>& path, int points_per_interval = 0);
 
 }  // namespace luding::engine

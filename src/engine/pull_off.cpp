@@ -12,8 +12,7 @@ double preload_overlap(const model::LawParams& p, const Preload& load) {
   if (!(f > 0.0)) throw std::invalid_argument("preload_force must exceed pullOffForce f0");
   const double on_k1 = f / p.k1;
   const double ds = model::delta_star(p);
-  if (on_k1 <= ds || p.conv.above_plastic_limit == model::AbovePlasticLimit::k1_unbounded)
-    return on_k1;
+  if (on_k1 <= ds || p.conv.above_plastic_limit == model::AbovePlasticLimit::k1_unbounded) return on_k1;
   return model::unloading_line(p, ds).delta0 + f / p.kp;  // kp (δ − δ0*) = f beyond δ*
 }
 

@@ -50,7 +50,7 @@ void parallel_for(std::size_t n, unsigned threads, const std::function<void(std:
   threads = worker_count(threads, n);
   const std::size_t chunk = std::clamp<std::size_t>(n / (32 * std::size_t(threads)), 1, 256);
   alignas(64) std::atomic<std::size_t> next{0};  // own cache line: written once per chunk
-  alignas(64) std::atomic<bool> stop{false};      // read before every index
+  alignas(64) std::atomic<bool> stop{false};     // read before every index
   std::mutex lock;
   std::exception_ptr error;
   const bool report = static_cast<bool>(after_each);
@@ -89,8 +89,8 @@ model::CollisionResult run(const model::LawParams& p, model::Scene s, double v, 
 }
 
 // Bisection in log v on the stuck flag between lo (stuck == lo_stuck) and hi (the other).
-double locate_transition(const model::LawParams& p, const model::Scene& s, const SolverConfig& c, double lo,
-                         double hi, bool lo_stuck, double rel_tol, std::atomic<long>& count) {
+double locate_transition(const model::LawParams& p, const model::Scene& s, const SolverConfig& c, double lo, double hi,
+                         bool lo_stuck, double rel_tol, std::atomic<long>& count) {
   while ((hi - lo) > rel_tol * lo) {
     const double mid = std::sqrt(lo * hi);
     if (mid <= lo || mid >= hi) break;
@@ -128,8 +128,10 @@ std::vector<std::pair<double, double>> sticking_windows(const model::LawParams& 
   bool open = !order.empty() && stuck[order.front()];
   double start = open ? velocities[order.front()] : 0.0;
   for (std::size_t e = 0; e < edges.size(); ++e) {
-    if (open) windows.emplace_back(start, at[e]);
-    else start = at[e];
+    if (open)
+      windows.emplace_back(start, at[e]);
+    else
+      start = at[e];
     open = !open;
   }
   if (open) windows.emplace_back(start, velocities[order.back()]);

@@ -18,8 +18,8 @@ inline constexpr unsigned kMaxThreads = 256;
 inline constexpr std::size_t kBlockPerThread = 4096;
 
 struct SweepOptions {
-  unsigned threads = 0;            // 0: all cores (at most kMaxThreads)
-  double window_rel_tol = 1e-9;    // sticking-window bounds, relative
+  unsigned threads = 0;          // 0: all cores (at most kMaxThreads)
+  double window_rel_tol = 1e-9;  // sticking-window bounds, relative
   bool keep_events = false;
   std::function<void(std::size_t done, std::size_t total)> progress;  // after each block, calling thread
 };
@@ -27,13 +27,13 @@ struct SweepOptions {
 // What a sweep reports besides its points.
 struct SweepSummary {
   std::vector<std::pair<double, double>> sticking_windows;
-  double seconds = 0.0;   // wall time of the collisions (bisection included), not of the output
-  long collisions = 0;    // grid points plus bisection steps
+  double seconds = 0.0;  // wall time of the collisions (bisection included), not of the output
+  long collisions = 0;   // grid points plus bisection steps
 };
 
 struct SweepResult : SweepSummary {
-  std::vector<double> velocities;               // as given
-  std::vector<model::CollisionResult> points;   // same order
+  std::vector<double> velocities;              // as given
+  std::vector<model::CollisionResult> points;  // same order
 };
 
 // Receives consecutive points [first, first + block.size()) in index order, on the calling thread.

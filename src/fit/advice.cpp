@@ -66,15 +66,17 @@ std::string poor_fit_diagnosis(const Evaluator& e, const Point& pt, double reduc
     // so is every residual of a kind on one side by more than 2σ on average (a missing mechanism);
     // the poor fit is known already, the question is only which explanation fits it.
     const bool one_sided = n >= 2 && s.sign_changes == 0 && s.chi2 > 4.0 * double(n);
-    const bool trend = n >= 3 && s.sign_changes <= std::max<int>(1, static_cast<int>((n - 1) / 3)) && s.chi2 > 2.0 * double(n);
+    const bool trend =
+        n >= 3 && s.sign_changes <= std::max<int>(1, static_cast<int>((n - 1) / 3)) && s.chi2 > 2.0 * double(n);
     if (!one_sided && !trend) continue;
     const Datum& a = e.problem().residuals[s.rows.front()]->datum();
     const Datum& b = e.problem().residuals[s.rows.back()]->datum();
-    shape += (shape.empty() ? "" : "; ") + std::string("the law cannot follow the shape of the ") + name + " data (inconsistent with the law "
+    shape += (shape.empty() ? "" : "; ") + std::string("the law cannot follow the shape of the ") + name +
+             " data (inconsistent with the law "
              "together with the other data): from " +
              a.abscissa_name + " " + num(a.abscissa) + " to " + num(b.abscissa) + " the measured values go " +
-             num(a.measured) + " to " + num(b.measured) + ", the fitted model " + num(pt.model[s.rows.front()]) + " to " +
-             num(pt.model[s.rows.back()]) + " (residuals change sign " + std::to_string(s.sign_changes) +
+             num(a.measured) + " to " + num(b.measured) + ", the fitted model " + num(pt.model[s.rows.front()]) +
+             " to " + num(pt.model[s.rows.back()]) + " (residuals change sign " + std::to_string(s.sign_changes) +
              " times): " + shape_advice(e, name);
   }
   if (!shape.empty()) return shape;
@@ -84,13 +86,16 @@ std::string poor_fit_diagnosis(const Evaluator& e, const Point& pt, double reduc
 
 std::string bound_advice(Param q, bool at_lower, double lo, double hi) {
   const std::string s = param_symbol(q);
-  if (q == Param::kc && at_lower && lo == 0.0) return "the data need no adhesion stiffness: fix kc = 0 (drop it from free)";
-  if (q == Param::f0 && !at_lower && hi == 0.0) return "the data need no constant pull-off: fix f0 = 0 (drop it from free)";
+  if (q == Param::kc && at_lower && lo == 0.0)
+    return "the data need no adhesion stiffness: fix kc = 0 (drop it from free)";
+  if (q == Param::f0 && !at_lower && hi == 0.0)
+    return "the data need no constant pull-off: fix f0 = 0 (drop it from free)";
   if (q == Param::e && !at_lower && hi == 1.0) return "the data need no damping: drop e from free (e = 1)";
   if (q == Param::gamma_n && at_lower && lo == 0.0) return "the data need no damping: drop gamma_n from free";
   const double wider = at_lower ? (lo > 0.0 ? lo / 10.0 : lo * 10.0) : (hi > 0.0 ? hi * 10.0 : hi / 10.0);
   return "widen free." + s + " (" + (at_lower ? "lower" : "upper") + " bound to " + num(wider) +
-         ") if the bound is not physical; if it is, the data ask for more than the law allows: check their sign and units";
+         ") if the bound is not physical; if it is, the data ask for more than the law allows: check their sign and "
+         "units";
 }
 
 }  // namespace luding::fit

@@ -108,8 +108,9 @@ double dem_pull_off(const dem::Params& law, const engine::Preload& preload, int 
 }
 
 DemPullOffTarget::DemPullOffTarget(int index, engine::Preload preload, double value, double sigma, dem::Params law)
-    : Residual(std::isnan(preload.force) ? make_datum("pull_off", index, value, sigma, "preload_overlap", preload.overlap)
-                                         : make_datum("pull_off", index, value, sigma, "preload_force", preload.force)),
+    : Residual(std::isnan(preload.force)
+                   ? make_datum("pull_off", index, value, sigma, "preload_overlap", preload.overlap)
+                   : make_datum("pull_off", index, value, sigma, "preload_force", preload.force)),
       preload_(preload),
       law_(law) {}
 

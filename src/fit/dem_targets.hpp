@@ -15,8 +15,8 @@ namespace luding::fit {
 // reset, limitForce) are kept; k1, kp, kc, φf, γn, f0, δc follow the fitted LawParams.
 struct DemForward {
   dem::ReplaySetup setup;
-  int phases = 1;                // 1: `phase: given`
-  double steps_per_period = NAN; // set: dt = π √(m*/kp)/N follows the fitted kp; NaN: dt fixed
+  int phases = 1;                 // 1: `phase: given`
+  double steps_per_period = NAN;  // set: dt = π √(m*/kp)/N follows the fitted kp; NaN: dt fixed
 };
 
 // setup.law with the law parameters of p; dt resolved (DemForward::steps_per_period).

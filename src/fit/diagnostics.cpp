@@ -34,8 +34,7 @@ std::vector<Param> params_of(const Evaluator& e) {
 }
 
 bool has_target(const Problem& p, const std::string& t) {
-  return std::any_of(p.residuals.begin(), p.residuals.end(),
-                     [&](const auto& r) { return r->datum().target == t; });
+  return std::any_of(p.residuals.begin(), p.residuals.end(), [&](const auto& r) { return r->datum().target == t; });
 }
 
 // Which data would constrain a degenerate direction (docs/fit.md "Identifiability").
@@ -56,8 +55,7 @@ std::string advice(const Evaluator& e, const Degeneracy& d, const model::LawPara
   if (involves(Param::kp) && std::isfinite(p.m_eff)) {
     const double v_star = model::delta_star(law) * std::sqrt(law.k1 / p.m_eff);
     bool beyond = false;
-    for (const auto& r : p.residuals)
-      beyond |= r->datum().abscissa_name == "velocity" && r->datum().abscissa > v_star;
+    for (const auto& r : p.residuals) beyond |= r->datum().abscissa_name == "velocity" && r->datum().abscissa > v_star;
     if (!beyond)
       tips.push_back("restitution above v* = " + num(v_star, 4) +
                      " m/s (beyond delta*, where kp separates from phi_f)");
@@ -87,11 +85,10 @@ std::string degeneracy_warning(const Evaluator& e, const std::vector<double>& u,
     }
   std::string moves;
   for (auto it = by_exponent.rbegin(); it != by_exponent.rend(); ++it)
-    moves += (moves.empty() ? "" : " and ") + it->second + " by s" +
-             (it->first == 1.0 ? "" : "^" + num(it->first, 3));
-  return "not identifiable: the data fix only " + determined_combinations(d, params, x) +
-         " (scaling " + moves + " leaves every model value unchanged, relative singular value " +
-         num(d.singular_value, 2) + "); " + advice(e, d, law);
+    moves += (moves.empty() ? "" : " and ") + it->second + " by s" + (it->first == 1.0 ? "" : "^" + num(it->first, 3));
+  return "not identifiable: the data fix only " + determined_combinations(d, params, x) + " (scaling " + moves +
+         " leaves every model value unchanged, relative singular value " + num(d.singular_value, 2) + "); " +
+         advice(e, d, law);
 }
 
 }  // namespace
@@ -109,8 +106,10 @@ std::string determined_combinations(const Degeneracy& d, const std::vector<Param
   std::string out;
   for (std::size_t j : inv) {
     if (j == ref) continue;
-    const std::string term = at_zero ? "a combination of " + std::string(param_symbol(params[j])) + " and " + param_symbol(params[ref])
-                                     : param_symbol(params[j]) + times_power(param_symbol(params[ref]), snap(-d.direction[j] / d.direction[ref]));
+    const std::string term =
+        at_zero ? "a combination of " + std::string(param_symbol(params[j])) + " and " + param_symbol(params[ref])
+                : param_symbol(params[j]) +
+                      times_power(param_symbol(params[ref]), snap(-d.direction[j] / d.direction[ref]));
     out += (out.empty() ? "" : ", ") + term;
   }
   return out;
@@ -122,9 +121,9 @@ std::vector<std::string> reachability_warnings(const Problem& p) {
     const Datum& d = r->datum();
     const auto [lo, hi] = r->attainable();
     if (d.measured < lo - 3 * d.sigma || d.measured > hi + 3 * d.sigma)
-      w.push_back("unreachable: targets." + d.target + "[" + std::to_string(d.index) + "] value " +
-                  num(d.measured, 6) + " lies more than 3 sigma outside what the law can give [" +
-                  num(lo, 6) + ", " + num(hi, 6) + "]; check its sign and units (pull-off forces are negative, "
+      w.push_back("unreachable: targets." + d.target + "[" + std::to_string(d.index) + "] value " + num(d.measured, 6) +
+                  " lies more than 3 sigma outside what the law can give [" + num(lo, 6) + ", " + num(hi, 6) +
+                  "]; check its sign and units (pull-off forces are negative, "
                   "0 <= e <= 1, contact times > 0) or drop it");
   }
   return w;
@@ -136,8 +135,8 @@ void correlation_warnings(const std::vector<Param>& params, const Uncertainty& u
   for (std::size_t i = 0; i < params.size(); ++i)
     for (std::size_t j = i + 1; j < params.size(); ++j)
       if (std::fabs(unc.correlation[i][j]) > 0.99)
-        w.push_back(std::string("strongly correlated: ") + param_symbol(params[i]) + " and " +
-                    param_symbol(params[j]) + " (correlation " + num(unc.correlation[i][j], 5) +
+        w.push_back(std::string("strongly correlated: ") + param_symbol(params[i]) + " and " + param_symbol(params[j]) +
+                    " (correlation " + num(unc.correlation[i][j], 5) +
                     "): only a combination of them is well determined; fix one of them, or add data of another "
                     "kind (contact_time targets, pull_off at another preload)");
 }
@@ -162,7 +161,8 @@ void poor_fit_warning(const Evaluator& e, const std::vector<double>& u, const Un
   const Point pt = e.evaluate(u);
   std::vector<std::size_t> order(pt.weighted.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return std::fabs(pt.weighted[a]) > std::fabs(pt.weighted[b]); });
+  std::sort(order.begin(), order.end(),
+            [&](auto a, auto b) { return std::fabs(pt.weighted[a]) > std::fabs(pt.weighted[b]); });
   std::string worst;
   for (std::size_t k = 0; k < std::min<std::size_t>(3, order.size()); ++k) {
     const Datum& d = e.problem().residuals[order[k]]->datum();
@@ -175,8 +175,8 @@ void poor_fit_warning(const Evaluator& e, const std::vector<double>& u, const Un
 
 // Local searches from the other starts: an equally good fit elsewhere means the data do not pin
 // the parameters down; worse minima mean the landscape is multimodal.
-void start_warnings(const Evaluator& e, const std::vector<double>& u, const OptimizerSummary& s,
-                    const Uncertainty& unc, std::vector<std::string>& w) {
+void start_warnings(const Evaluator& e, const std::vector<double>& u, const OptimizerSummary& s, const Uncertainty& unc,
+                    std::vector<std::string>& w) {
   std::string worse;
   int n_worse = 0;
   for (const auto& m : s.minima) {
@@ -193,7 +193,8 @@ void start_warnings(const Evaluator& e, const std::vector<double>& u, const Opti
       at += (i ? ", " : "") + std::string(param_symbol(e.coordinates()[i].param())) + " = " + num(xm[i], 6);
     if (m.objective - s.objective < 1.0) {
       w.push_back("starts disagree: the local search from " + m.origin + " ends at an equally good fit (objective " +
-                  num(m.objective, 6) + ") at different parameters (" + at + "): the data do not pin them down; fix one parameter or add "
+                  num(m.objective, 6) + ") at different parameters (" + at +
+                  "): the data do not pin them down; fix one parameter or add "
                   "contact_time targets or pull_off at another preload");
     } else {
       ++n_worse;
@@ -202,15 +203,14 @@ void start_warnings(const Evaluator& e, const std::vector<double>& u, const Opti
   }
   if (n_worse > 0)
     w.push_back("local minima: " + std::to_string(n_worse) + " of " + std::to_string(s.minima.size()) +
-                " local searches ended in worse minima than the best (objective " + num(s.objective, 6) + "): " +
-                worse + "; the best is kept; if in doubt raise optimizer.starts or optimizer.max_evaluations");
+                " local searches ended in worse minima than the best (objective " + num(s.objective, 6) +
+                "): " + worse + "; the best is kept; if in doubt raise optimizer.starts or optimizer.max_evaluations");
 }
 
 }  // namespace
 
-std::vector<std::string> fit_warnings(const Evaluator& e, const std::vector<double>& u,
-                                      const OptimizerSummary& s, const Uncertainty& unc,
-                                      long max_evaluations) {
+std::vector<std::string> fit_warnings(const Evaluator& e, const std::vector<double>& u, const OptimizerSummary& s,
+                                      const Uncertainty& unc, long max_evaluations) {
   std::vector<std::string> w;
   for (const auto& d : unc.degeneracies) w.push_back(degeneracy_warning(e, u, d));
   correlation_warnings(params_of(e), unc, w);

@@ -19,8 +19,7 @@ std::string determined_combinations(const Degeneracy& d, const std::vector<Param
                                     const std::vector<double>& x);
 
 // After fitting, at the best point u.
-std::vector<std::string> fit_warnings(const Evaluator& e, const std::vector<double>& u,
-                                      const OptimizerSummary& s, const Uncertainty& unc,
-                                      long max_evaluations);
+std::vector<std::string> fit_warnings(const Evaluator& e, const std::vector<double>& u, const OptimizerSummary& s,
+                                      const Uncertainty& unc, long max_evaluations);
 
 }  // namespace luding::fit

@@ -14,8 +14,7 @@ namespace {
 // kp > k1 must be possible somewhere in the box, else every point is penalised.
 void check_kp_feasible(const Evaluator& e) {
   std::vector<double> u(e.size(), 0.0);
-  for (std::size_t i = 0; i < e.size(); ++i)
-    u[i] = e.coordinates()[i].param() == Param::kp ? 1.0 : 0.0;
+  for (std::size_t i = 0; i < e.size(); ++i) u[i] = e.coordinates()[i].param() == Param::kp ? 1.0 : 0.0;
   if (e.evaluate_law_violation(u) > 0.0) {
     const model::LawParams law = e.law(u);
     std::ostringstream msg;
@@ -35,8 +34,9 @@ FitResult fit(const Problem& given, const FitOptions& o) {
   r.warnings = reachability_warnings(e.problem());
   r.optimizer = minimize(e, o.optimizer);
   if (r.optimizer.u_best.empty())
-    throw std::runtime_error("fit: no evaluated parameter set had a finite objective (kp > k1 held nowhere, "
-                             "or chi^2 overflowed: a sigma too small for the residuals)");
+    throw std::runtime_error(
+        "fit: no evaluated parameter set had a finite objective (kp > k1 held nowhere, "
+        "or chi^2 overflowed: a sigma too small for the residuals)");
   const std::vector<double>& u = r.optimizer.u_best;
   for (const auto& c : e.coordinates()) {
     r.params.push_back(c.param());
@@ -53,8 +53,7 @@ FitResult fit(const Problem& given, const FitOptions& o) {
     const auto& res = *e.problem().residuals[i];
     r.residuals.push_back({res.datum(), pt.model[i], pt.weighted[i], res.method(r.law)});
     const std::string& m = r.residuals.back().method;
-    if (!m.empty() && std::find(r.methods.begin(), r.methods.end(), m) == r.methods.end())
-      r.methods.push_back(m);
+    if (!m.empty() && std::find(r.methods.begin(), r.methods.end(), m) == r.methods.end()) r.methods.push_back(m);
   }
   r.uncertainty = analyse(e, u, o.uncertainty);
   r.profiles = intervals(e, u, r.uncertainty, o.profile);

@@ -27,16 +27,16 @@ struct ResidualReport {
 
 struct FitResult {
   std::vector<Param> params;
-  std::vector<double> values;  // fitted, physical units, in `params` order
+  std::vector<double> values;                     // fitted, physical units, in `params` order
   std::vector<std::pair<double, double>> bounds;  // as fitted (derived ones filled in)
-  double k1_hertz = NAN;       // eq. (1) for the bodies (NaN: no material given)
-  model::LawParams law;        // complete fitted parameter set
+  double k1_hertz = NAN;                          // eq. (1) for the bodies (NaN: no material given)
+  model::LawParams law;                           // complete fitted parameter set
   bool converged = false;
-  double objective = NAN;      // Σ ((model − measured)/σ)²
-  long evaluations = 0;        // objective calls by the optimizer
+  double objective = NAN;  // Σ ((model − measured)/σ)²
+  long evaluations = 0;    // objective calls by the optimizer
   std::vector<ResidualReport> residuals;
   Uncertainty uncertainty;
-  Profiles profiles;           // one interval per free parameter, with its kind
+  Profiles profiles;  // one interval per free parameter, with its kind
   std::vector<std::string> warnings;
   OptimizerSummary optimizer;
   std::vector<std::string> methods;  // distinct engines of the forward model

@@ -13,7 +13,10 @@ struct Covariance {
       if (r.params[i] == q) return int(i);
     return -1;
   }
-  double sd(Param q) const { const int i = index(q); return i < 0 ? 0.0 : r.uncertainty.std[i]; }
+  double sd(Param q) const {
+    const int i = index(q);
+    return i < 0 ? 0.0 : r.uncertainty.std[i];
+  }
   double cov(Param a, Param b) const {
     const int i = index(a), j = index(b);
     return i < 0 || j < 0 ? 0.0 : r.uncertainty.covariance[i][j];

@@ -37,7 +37,8 @@ std::pair<double, double> k1_box(const Problem& p) {
   const double f = p.material.k1_hertz_factor, kh = hertz_k1(p);
   if (!std::isnan(f)) {
     if (!std::isfinite(kh))
-      no_scale(Param::k1, "hertz_factor needs youngsModulus/poissonsRatio on the bodies, their densities and a velocity");
+      no_scale(Param::k1,
+               "hertz_factor needs youngsModulus/poissonsRatio on the bodies, their densities and a velocity");
     return {kh / f, kh * f};
   }
   const double r = p.material.r_eff, v = largest(p, "velocity"), force = largest(p, "preload_force");
@@ -75,9 +76,9 @@ std::pair<double, double> default_box(const Problem& p, Param q, double k_lo, do
         ratio = std::max(ratio, std::fabs(r->datum().measured) / r->datum().abscissa);
     return {0.0, ratio > 0.0 ? std::min(10.0 * k_hi, 100.0 * ratio * k_hi) : 10.0 * k_hi};
   }
-  if (q == Param::phi_f) return {1e-4, 1.0};  // model.md §2: 0 < φf ≤ 1
+  if (q == Param::phi_f) return {1e-4, 1.0};                   // model.md §2: 0 < φf ≤ 1
   if (q == Param::e) return {std::nextafter(0.05, 1.0), 1.0};  // table domain (0.05, 1]; e = 1: γ_n = 0
-  if (q == Param::gamma_n) {                  // up to critical damping at the stiffest k1
+  if (q == Param::gamma_n) {                                   // up to critical damping at the stiffest k1
     if (!(p.m_eff > 0.0)) no_scale(q, "the effective mass is unknown");
     return {0.0, 2.0 * std::sqrt(p.m_eff * k_hi)};
   }
@@ -106,8 +107,9 @@ Problem resolve_bounds(Problem p) {
   if (!std::isnan(p.material.k1_hertz_prior)) {
     const double kh = hertz_k1(p);
     if (!std::isfinite(kh))
-      throw std::invalid_argument("free.k1.hertz_prior: needs youngsModulus/poissonsRatio on the bodies, their "
-                                  "densities and a velocity (eq. 1)");
+      throw std::invalid_argument(
+          "free.k1.hertz_prior: needs youngsModulus/poissonsRatio on the bodies, their "
+          "densities and a velocity (eq. 1)");
     p.residuals.push_back(std::make_shared<HertzPrior>(kh, p.material.k1_hertz_prior));
   }
   return p;
@@ -146,8 +148,8 @@ std::vector<std::string> sanity_warnings(const Problem& p, const model::LawParam
                 "{\"hertz_factor\": 10}");
   const double kh = hertz_k1(p);
   if (std::isfinite(kh) && std::fabs(std::log(law.k1 / kh)) > std::log(kHertzFar))
-    w.push_back("far from Hertz: k1 = " + num(law.k1) + " N/m is " + num(law.k1 / kh) +
-                " times the Hertz-equivalent " + num(kh) + " N/m of the given material (eq. 1 at v = " +
+    w.push_back("far from Hertz: k1 = " + num(law.k1) + " N/m is " + num(law.k1 / kh) + " times the Hertz-equivalent " +
+                num(kh) + " N/m of the given material (eq. 1 at v = " +
                 num(std::isfinite(p.material.hertz_velocity) ? p.material.hertz_velocity : largest(p, "velocity")) +
                 " m/s); check youngsModulus/poissonsRatio, or bound k1 with free.k1 = {\"hertz_factor\": 10}");
   return w;

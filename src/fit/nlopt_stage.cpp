@@ -10,19 +10,18 @@ namespace luding::fit::detail {
 
 namespace {
 
-constexpr Stage stages[] = {
-    {"direct_l", "GN_DIRECT_L", nlopt::GN_DIRECT_L, true},
-    {"direct_l_rand", "GN_DIRECT_L_RAND", nlopt::GN_DIRECT_L_RAND, true},
-    {"direct", "GN_DIRECT", nlopt::GN_DIRECT, true},
-    {"crs2", "GN_CRS2_LM", nlopt::GN_CRS2_LM, true},
-    {"mlsl_lds", "G_MLSL_LDS", nlopt::G_MLSL_LDS, true},
-    {"isres", "GN_ISRES", nlopt::GN_ISRES, true},
-    {"esch", "GN_ESCH", nlopt::GN_ESCH, true},
-    {"sbplx", "LN_SBPLX", nlopt::LN_SBPLX, false},
-    {"bobyqa", "LN_BOBYQA", nlopt::LN_BOBYQA, false},
-    {"neldermead", "LN_NELDERMEAD", nlopt::LN_NELDERMEAD, false},
-    {"cobyla", "LN_COBYLA", nlopt::LN_COBYLA, false},
-    {"praxis", "LN_PRAXIS", nlopt::LN_PRAXIS, false}};
+constexpr Stage stages[] = {{"direct_l", "GN_DIRECT_L", nlopt::GN_DIRECT_L, true},
+                            {"direct_l_rand", "GN_DIRECT_L_RAND", nlopt::GN_DIRECT_L_RAND, true},
+                            {"direct", "GN_DIRECT", nlopt::GN_DIRECT, true},
+                            {"crs2", "GN_CRS2_LM", nlopt::GN_CRS2_LM, true},
+                            {"mlsl_lds", "G_MLSL_LDS", nlopt::G_MLSL_LDS, true},
+                            {"isres", "GN_ISRES", nlopt::GN_ISRES, true},
+                            {"esch", "GN_ESCH", nlopt::GN_ESCH, true},
+                            {"sbplx", "LN_SBPLX", nlopt::LN_SBPLX, false},
+                            {"bobyqa", "LN_BOBYQA", nlopt::LN_BOBYQA, false},
+                            {"neldermead", "LN_NELDERMEAD", nlopt::LN_NELDERMEAD, false},
+                            {"cobyla", "LN_COBYLA", nlopt::LN_COBYLA, false},
+                            {"praxis", "LN_PRAXIS", nlopt::LN_PRAXIS, false}};
 
 const char* status_name(nlopt::result r) {
   switch (r) {
@@ -67,7 +66,8 @@ Pipeline parse_pipeline(const std::string& spec) {
   std::string known;
   for (const Stage& s : stages) known += std::string(known.empty() ? "" : ", ") + s.name;
   for (std::string token; std::getline(in, token, '+');) {
-    const auto* it = std::find_if(std::begin(stages), std::end(stages), [&](const Stage& s) { return token == s.name; });
+    const auto* it =
+        std::find_if(std::begin(stages), std::end(stages), [&](const Stage& s) { return token == s.name; });
     if (it == std::end(stages))
       throw std::invalid_argument("optimizer.algorithm: unknown stage '" + token + "' (known: auto, " + known + ")");
     if (it->global && (!p.local.empty() || !p.global.empty()))
@@ -96,8 +96,8 @@ StageReport run_stage(Evaluator& e, const Stage& stage, std::vector<double> u, l
     opt.set_initial_step(0.02);
   } else {
     nlopt::srand(o.seed);
-    const bool population = stage.algorithm == nlopt::GN_CRS2_LM || stage.algorithm == nlopt::GN_ISRES ||
-                            stage.algorithm == nlopt::GN_ESCH;
+    const bool population =
+        stage.algorithm == nlopt::GN_CRS2_LM || stage.algorithm == nlopt::GN_ISRES || stage.algorithm == nlopt::GN_ESCH;
     if (population && o.population_per_dim > 0)
       opt.set_population(static_cast<unsigned>(o.population_per_dim) * (n + 1));
   }

@@ -150,13 +150,16 @@ class Driver {
     const long each = std::max<long>(100, 60 * static_cast<long>(e_.size() + 1));
     for (int k = 0; k < o_.agree_restarts && !agreed() && remaining() - reserve >= each / 2; ++k, ++agree_k_) {
       const unsigned long index = 1001 + 37ul * o_.seed + static_cast<unsigned long>(agree_k_);
-      chain({"agree_" + std::to_string(agree_k_ + 1), halton(e_.size(), index)}, std::min(each * 2, remaining() - reserve));
+      chain({"agree_" + std::to_string(agree_k_ + 1), halton(e_.size(), index)},
+            std::min(each * 2, remaining() - reserve));
     }
   }
 
-  StageReport stage(const Stage& st, const std::vector<double>& u, long budget, double xtol, const std::string& origin) {
+  StageReport stage(const Stage& st, const std::vector<double>& u, long budget, double xtol,
+                    const std::string& origin) {
     t_.seconds_left = o_.max_seconds > 0.0 ? std::max(1e-3, o_.max_seconds - elapsed()) : 0.0;
-    stage_name_ = std::string(st.global ? "global " : "local ") + st.nlopt_name + (origin.empty() ? "" : " from " + origin);
+    stage_name_ =
+        std::string(st.global ? "global " : "local ") + st.nlopt_name + (origin.empty() ? "" : " from " + origin);
     StageReport r = detail::run_stage(e_, st, u, budget, xtol, o_, t_);
     r.origin = origin;
     s_.stages.push_back(r);
@@ -218,7 +221,8 @@ class Driver {
       const bool hop = s_.extended && e_.has_best() && k % 2 == 1;
       if (hop)
         for (std::size_t i = 0; i < u.size(); ++i) u[i] = std::clamp(e_.best_u()[i] + 0.4 * (u[i] - 0.5), 0.0, 1.0);
-      chain({(hop ? "hop_" : "restart_") + std::to_string(restart_k_ + 1), u}, std::min(2 * each, remaining() - reserve));
+      chain({(hop ? "hop_" : "restart_") + std::to_string(restart_k_ + 1), u},
+            std::min(2 * each, remaining() - reserve));
     }
   }
 

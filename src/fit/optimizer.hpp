@@ -21,22 +21,22 @@ struct OptimizerOptions {
   // crs2, mlsl_lds, isres, esch) followed by local ones (sbplx, bobyqa, neldermead, cobyla,
   // praxis) run in sequence from every start, e.g. "direct_l+sbplx", "crs2+bobyqa", "sbplx".
   std::string algorithm = "auto";
-  long max_evaluations = 0;          // objective calls over all stages (0: default_budget())
-  double max_seconds = 0.0;          // wall-time bound (0: none; a bound trades reproducibility)
-  int agree_restarts = 8;            // more local searches until two independent minima agree
-  double extend_factor = 3.0;        // default budget only: grows up to this factor while the best χ²
-                                     // is implausible or no two minima agree (docs/fit.md)
-  double extend_cpu_seconds = 2.0;   // ... if that projects to at most this much more CPU time
-  unsigned seed = 1;                 // nlopt::srand before every stochastic stage
-  double global_fraction = 0.3;      // share of the budget for the global stage
-  int population_per_dim = 40;       // global population 40 (n + 1) (0: NLopt's default, 10 (n + 1))
-  int starts = 3;                    // local starts: global best, the given start, other minima
-  double xtol = 1e-10;               // last local stage's stop: step in unit-cube coordinates
-  double polish_xtol = 1e-6;         // earlier local stages (they only have to reach the basin)
-  double primary_share = 2.0 / 3.0;  // of the local budget for the first start (global best)
-  int restarts = 10;                 // more local searches while the best χ² is implausibly high
-  bool repolish = true;              // then Nelder–Mead + the last local stage from the best point
-  double repolish_share = 0.15;      // of the budget left after the global stage, kept for it
+  long max_evaluations = 0;                       // objective calls over all stages (0: default_budget())
+  double max_seconds = 0.0;                       // wall-time bound (0: none; a bound trades reproducibility)
+  int agree_restarts = 8;                         // more local searches until two independent minima agree
+  double extend_factor = 3.0;                     // default budget only: grows up to this factor while the best χ²
+                                                  // is implausible or no two minima agree (docs/fit.md)
+  double extend_cpu_seconds = 2.0;                // ... if that projects to at most this much more CPU time
+  unsigned seed = 1;                              // nlopt::srand before every stochastic stage
+  double global_fraction = 0.3;                   // share of the budget for the global stage
+  int population_per_dim = 40;                    // global population 40 (n + 1) (0: NLopt's default, 10 (n + 1))
+  int starts = 3;                                 // local starts: global best, the given start, other minima
+  double xtol = 1e-10;                            // last local stage's stop: step in unit-cube coordinates
+  double polish_xtol = 1e-6;                      // earlier local stages (they only have to reach the basin)
+  double primary_share = 2.0 / 3.0;               // of the local budget for the first start (global best)
+  int restarts = 10;                              // more local searches while the best χ² is implausibly high
+  bool repolish = true;                           // then Nelder–Mead + the last local stage from the best point
+  double repolish_share = 0.15;                   // of the budget left after the global stage, kept for it
   std::function<void(const Progress&)> progress;  // optional
 };
 
@@ -53,9 +53,9 @@ struct StageReport {
   std::string algorithm;  // NLopt name, e.g. "GN_DIRECT_L"
   std::string origin;     // local: "global_best", "start", "candidate_2", ...
   long evaluations = 0;
-  std::string status;     // "xtol_reached", "maxeval_reached", "roundoff_limited", ...
-  double objective = 0.0; // best value this stage returned
-  std::vector<double> u;  // where it ended (unit cube)
+  std::string status;      // "xtol_reached", "maxeval_reached", "roundoff_limited", ...
+  double objective = 0.0;  // best value this stage returned
+  std::vector<double> u;   // where it ended (unit cube)
 };
 
 struct LocalMinimum {
@@ -65,18 +65,18 @@ struct LocalMinimum {
 };
 
 struct OptimizerSummary {
-  std::string algorithm;             // resolved pipeline, e.g. "direct_l+sbplx+bobyqa"
+  std::string algorithm;  // resolved pipeline, e.g. "direct_l+sbplx+bobyqa"
   std::vector<StageReport> stages;
   std::vector<LocalMinimum> minima;  // end of the local chain from each start
   std::vector<double> u_best;        // best feasible point seen (empty if none)
   double objective = 0.0;
   long evaluations = 0;
-  long max_evaluations = 0;          // the budget used (default_budget() resolved, extension included)
-  bool extended = false;             // the default budget was extended (extend_factor)
-  bool agreed = false;               // two independent local searches ended at the best objective
-  bool timed_out = false;            // max_seconds reached
-  bool converged = false;            // the best start's last stage met its tolerance
-  std::string status;                // that stage's status
+  long max_evaluations = 0;  // the budget used (default_budget() resolved, extension included)
+  bool extended = false;     // the default budget was extended (extend_factor)
+  bool agreed = false;       // two independent local searches ended at the best objective
+  bool timed_out = false;    // max_seconds reached
+  bool converged = false;    // the best start's last stage met its tolerance
+  std::string status;        // that stage's status
   double seconds = 0.0;
 };
 

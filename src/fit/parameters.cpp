@@ -64,8 +64,10 @@ std::string outside_domain(const FreeParameter& f) {
   const model::Domain& d = f.param.spec().fit_domain;
   std::ostringstream m;
   m.precision(17);
-  if (!(d.lo_open ? f.lo > d.lo : f.lo >= d.lo)) m << "lower bound must be " << (d.lo_open ? "> " : ">= ") << d.lo << ", got " << f.lo;
-  else if (!(d.hi_open ? f.hi < d.hi : f.hi <= d.hi)) m << "upper bound must be " << (d.hi_open ? "< " : "<= ") << d.hi << ", got " << f.hi;
+  if (!(d.lo_open ? f.lo > d.lo : f.lo >= d.lo))
+    m << "lower bound must be " << (d.lo_open ? "> " : ">= ") << d.lo << ", got " << f.lo;
+  else if (!(d.hi_open ? f.hi < d.hi : f.hi <= d.hi))
+    m << "upper bound must be " << (d.hi_open ? "< " : "<= ") << d.hi << ", got " << f.hi;
   return m.str();
 }
 }  // namespace
@@ -79,13 +81,16 @@ void validate_bounds(const FreeParameter& f) {
     throw std::invalid_argument(msg.str());
   }
   const std::string domain = outside_domain(f);
-  if (!domain.empty()) msg << domain;
+  if (!domain.empty())
+    msg << domain;
   else if (!std::isnan(f.start) && !(f.start >= f.lo && f.start <= f.hi))
     msg << "start " << f.start << " is outside the bounds [" << f.lo << ", " << f.hi << "]";
-  else if (f.scale == Scale::log && !(f.lo > 0.0)) msg << "log scale needs lo > 0, got " << f.lo;
+  else if (f.scale == Scale::log && !(f.lo > 0.0))
+    msg << "log scale needs lo > 0, got " << f.lo;
   else if (f.scale == Scale::shifted_log && !(f.lo >= 0.0 && f.hi > 0.0))
     msg << "shifted_log scale needs 0 <= lo < hi, got [" << f.lo << ", " << f.hi << "]";
-  else return;
+  else
+    return;
   throw std::invalid_argument(msg.str());
 }
 

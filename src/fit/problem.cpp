@@ -13,8 +13,7 @@ void validate(const Problem& p) {
   for (std::size_t i = 0; i < p.free.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (p.free[i].param == p.free[j].param)
-        throw std::invalid_argument(std::string("free.") + param_symbol(p.free[i].param) +
-                                    ": listed twice");
+        throw std::invalid_argument(std::string("free.") + param_symbol(p.free[i].param) + ": listed twice");
   for (const auto& f : p.free)
     if (f.param == Param::e && !(p.m_eff > 0.0))
       throw std::invalid_argument("free.e: eq. (10) needs the effective mass (give the body densities)");
@@ -54,7 +53,7 @@ std::vector<double> Evaluator::start() const {
   for (std::size_t i = 0; i < coords_.size(); ++i) {
     const FreeParameter& f = problem_.free[i];
     const double base = get(problem_.base, f.param);
-    const double x = !std::isnan(f.start) ? f.start
+    const double x = !std::isnan(f.start)             ? f.start
                      : (base >= f.lo && base <= f.hi) ? base
                                                       : coords_[i].to_physical(0.5);
     u.push_back(coords_[i].to_unit(x));
@@ -103,8 +102,7 @@ Point Evaluator::evaluate(const std::vector<double>& u) const {
       m = r->model(law);
     } catch (const std::exception& ex) {
       std::ostringstream msg;
-      msg << "targets." << d.target << "[" << d.index << "] at " << describe(*this, u) << ": "
-          << ex.what();
+      msg << "targets." << d.target << "[" << d.index << "] at " << describe(*this, u) << ": " << ex.what();
       throw EvaluationError(msg.str());
     }
     const double w = std::isfinite(m) ? (m - d.measured) / d.sigma : missing_penalty;

@@ -15,11 +15,11 @@
 namespace luding::fit {
 
 struct Datum {
-  std::string target;          // "restitution", "pull_off", "contact_time", ...
-  int index = 0;               // position in its target list
+  std::string target;  // "restitution", "pull_off", "contact_time", ...
+  int index = 0;       // position in its target list
   double measured = 0.0;
-  double sigma = 1.0;          // > 0
-  std::string abscissa_name;   // "velocity", "preload_force", ... (reports and plots)
+  double sigma = 1.0;         // > 0
+  std::string abscissa_name;  // "velocity", "preload_force", ... (reports and plots)
   double abscissa = NAN;
 };
 
@@ -56,8 +56,8 @@ struct Material {
 };
 
 struct Problem {
-  model::LawParams base;               // every parameter that is not fitted
-  std::vector<FreeParameter> free;     // fitted parameters, in this order
+  model::LawParams base;            // every parameter that is not fitted
+  std::vector<FreeParameter> free;  // fitted parameters, in this order
   std::vector<ResidualPtr> residuals;
   // Recomputes quantities derived from fitted ones (γ_n from coefficientRestitution and k1,
   // eq. 10); called after the free values are set. Optional.
@@ -73,11 +73,11 @@ class EvaluationError : public std::runtime_error {
 };
 
 struct Point {
-  double objective = NAN;          // χ² + penalty (kp ≤ k1 is penalised, see problem.cpp)
-  double chi2 = NAN;               // Σ weighted² at the repaired parameters
-  double violation = 0.0;          // > 0: infeasible (kp ≤ k1)
-  std::vector<double> model;       // model values (NaN: undefined)
-  std::vector<double> weighted;    // (model − measured)/σ, missing_penalty when undefined
+  double objective = NAN;        // χ² + penalty (kp ≤ k1 is penalised, see problem.cpp)
+  double chi2 = NAN;             // Σ weighted² at the repaired parameters
+  double violation = 0.0;        // > 0: infeasible (kp ≤ k1)
+  std::vector<double> model;     // model values (NaN: undefined)
+  std::vector<double> weighted;  // (model − measured)/σ, missing_penalty when undefined
 };
 
 // Evaluates a problem in unit-cube coordinates u; counts objective calls and keeps the best
@@ -90,10 +90,10 @@ class Evaluator {
   std::size_t size() const { return coords_.size(); }
   const Problem& problem() const { return problem_; }
   const std::vector<Coordinate>& coordinates() const { return coords_; }
-  std::vector<double> start() const;                                // unit coordinates
+  std::vector<double> start() const;  // unit coordinates
   std::vector<double> physical(const std::vector<double>& u) const;
-  model::LawParams law(const std::vector<double>& u) const;         // derived, kp repaired
-  Point evaluate(const std::vector<double>& u) const;               // not counted
+  model::LawParams law(const std::vector<double>& u) const;           // derived, kp repaired
+  Point evaluate(const std::vector<double>& u) const;                 // not counted
   double evaluate_law_violation(const std::vector<double>& u) const;  // kp ≤ k1 measure, 0 if ok
 
   // Counted; tracks the best (a tie replaces it only with accept_tie).

@@ -95,8 +95,10 @@ double side(Context& c, std::size_t i, int dir, double delta, double from, doubl
   for (int k = 0, last = 0; k < 8 && std::fabs(b - a) > 1e-3 * step && c.evals < c.budget; ++k) {
     const double t = a + (delta - pa) * (b - a) / (pb - pa);
     const double pt = profile_at(c, i, t, w);
-    if (pt < delta) a = t, pa = pt, pb = last == -1 ? delta + (pb - delta) / 2 : pb, last = -1;
-    else b = t, pb = pt, pa = last == 1 ? delta + (pa - delta) / 2 : pa, last = 1;
+    if (pt < delta)
+      a = t, pa = pt, pb = last == -1 ? delta + (pb - delta) / 2 : pb, last = -1;
+    else
+      b = t, pb = pt, pa = last == 1 ? delta + (pa - delta) / 2 : pa, last = 1;
   }
   return a + (delta - pa) * (b - a) / (pb - pa);
 }
@@ -122,7 +124,8 @@ std::string reason(Context& c, const Uncertainty& unc, std::size_t i, const Prof
     for (int dir : {-1, 1}) {
       std::vector<double> w = c.u0;
       for (std::size_t j = 0; j < n; ++j)
-        w[j] += k * dir * unc.covariance[j][i] / std::fabs(co[j].dx_du(c.u0[j])) / (su * std::fabs(co[i].dx_du(c.u0[i])));
+        w[j] +=
+            k * dir * unc.covariance[j][i] / std::fabs(co[j].dx_du(c.u0[j])) / (su * std::fabs(co[i].dx_du(c.u0[i])));
       if (std::any_of(w.begin(), w.end(), [](double x) { return x < 0.0 || x > 1.0; })) return "bound";
       ++c.evals;
       const double ratio = (c.e.evaluate(w).objective - c.chi0) / (k * k * c.s);

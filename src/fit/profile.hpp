@@ -11,16 +11,16 @@
 namespace luding::fit {
 
 struct Interval {
-  std::string kind;     // "linearised", "profile", "undetermined"
-  std::string reason;   // why a profile: "bound", "non-linear", "degenerate" ("" for linearised)
+  std::string kind;                         // "linearised", "profile", "undetermined"
+  std::string reason;                       // why a profile: "bound", "non-linear", "degenerate" ("" for linearised)
   double lo = NAN, hi = NAN;                // 1σ: Δχ² = s (s = reduced χ² when the covariance is scaled)
   double lo_2sigma = NAN, hi_2sigma = NAN;  // Δχ² = 4 s
   bool lo_at_bound = false, hi_at_bound = false;  // the profile stays below Δχ² up to the bound
 };
 
 struct ProfileOptions {
-  long max_evaluations = 8000;  // over all profiles
-  double nonlinear_ratio = 2.0; // Δχ² at the linear 1σ point off by more than this factor
+  long max_evaluations = 8000;          // over all profiles
+  double nonlinear_ratio = 2.0;         // Δχ² at the linear 1σ point off by more than this factor
   double nonlinear_ratio_2sigma = 1.5;  // ... or at the linear 2σ point by more than this one
 };
 

@@ -33,12 +33,12 @@ std::string CollisionTarget::method(const model::LawParams& p) const {
   return solver_.method == "auto" ? engine::resolve_method(p, scene_, solver_) : solver_.method;
 }
 
-RestitutionTarget::RestitutionTarget(int index, double velocity, double value, double sigma,
-                                     const model::Pair& pair, const engine::SolverConfig& solver)
+RestitutionTarget::RestitutionTarget(int index, double velocity, double value, double sigma, const model::Pair& pair,
+                                     const engine::SolverConfig& solver)
     : CollisionTarget(make_datum("restitution", index, value, sigma, "velocity", velocity), pair, solver) {}
 
-ContactTimeTarget::ContactTimeTarget(int index, double velocity, double value, double sigma,
-                                     const model::Pair& pair, const engine::SolverConfig& solver)
+ContactTimeTarget::ContactTimeTarget(int index, double velocity, double value, double sigma, const model::Pair& pair,
+                                     const engine::SolverConfig& solver)
     : CollisionTarget(make_datum("contact_time", index, value, sigma, "velocity", velocity), pair, solver) {}
 
 double ContactTimeTarget::model(const model::LawParams& p) const {
@@ -58,9 +58,7 @@ PullOffTarget::PullOffTarget(int index, engine::Preload preload, double value, d
 
 double PullOffTarget::model(const model::LawParams& p) const { return engine::pull_off(p, preload_); }
 
-std::pair<double, double> PullOffTarget::attainable() const {
-  return {-std::numeric_limits<double>::infinity(), 0.0};
-}
+std::pair<double, double> PullOffTarget::attainable() const { return {-std::numeric_limits<double>::infinity(), 0.0}; }
 
 std::function<void(model::LawParams&)> derive_fixed(const FixedForms& forms, const model::Pair& pair,
                                                     const std::vector<Param>& fitted) {

@@ -78,9 +78,9 @@ namespace {
 // The sensitive columns, normalised, with the pseudo-inverse of their JᵀJ over the
 // non-degenerate singular directions (Cn), and what is undetermined.
 struct Spectrum {
-  Eigen::VectorXd norm;           // column norms of J
-  std::vector<int> cols;          // columns with an influence (norm > 1e-10 max)
-  Eigen::MatrixXd Cn;             // (JnᵀJn)⁺ on those columns
+  Eigen::VectorXd norm;   // column norms of J
+  std::vector<int> cols;  // columns with an influence (norm > 1e-10 max)
+  Eigen::MatrixXd Cn;     // (JnᵀJn)⁺ on those columns
   std::vector<bool> undetermined;
 };
 
@@ -136,8 +136,8 @@ void covariance(const Evaluator& e, const std::vector<double>& u, const Spectrum
   for (Eigen::Index a = 0; a < k; ++a)
     for (Eigen::Index b = 0; b < k; ++b) {
       const int i = sp.cols[a], j = sp.cols[b];
-      C(i, j) = sp.Cn(a, b) / (sp.norm(i) * sp.norm(j)) * e.coordinates()[i].dx_du(u[i]) *
-                e.coordinates()[j].dx_du(u[j]);
+      C(i, j) =
+          sp.Cn(a, b) / (sp.norm(i) * sp.norm(j)) * e.coordinates()[i].dx_du(u[i]) * e.coordinates()[j].dx_du(u[j]);
     }
   out.correlation.assign(n, std::vector<double>(n, NAN));
   for (Eigen::Index i = 0; i < n; ++i)

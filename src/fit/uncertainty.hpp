@@ -18,22 +18,22 @@ struct Degeneracy {
 };
 
 struct Uncertainty {
-  std::vector<double> std;                          // physical units; NaN = not determined
-  std::vector<std::vector<double>> correlation;     // NaN rows/columns for undetermined ones
-  std::vector<std::vector<double>> covariance;      // physical units
-  std::vector<std::vector<double>> jacobian;        // ∂((model − measured)/σ)/∂u, rows = data
-  std::vector<double> singular_values;              // column-normalised J, relative, descending
+  std::vector<double> std;                       // physical units; NaN = not determined
+  std::vector<std::vector<double>> correlation;  // NaN rows/columns for undetermined ones
+  std::vector<std::vector<double>> covariance;   // physical units
+  std::vector<std::vector<double>> jacobian;     // ∂((model − measured)/σ)/∂u, rows = data
+  std::vector<double> singular_values;           // column-normalised J, relative, descending
   std::vector<Degeneracy> degeneracies;
   double chi2 = 0.0;
-  int dof = 0;                                      // data − free parameters
-  double reduced_chi2 = 0.0;                        // χ²/dof (NaN when dof ≤ 0)
-  bool scaled = false;                              // covariance multiplied by the reduced χ² (> 1)
-  long evaluations = 0;                             // objective evaluations for the Jacobian
-  double step = 0.0;                                // finite-difference step in u
+  int dof = 0;                // data − free parameters
+  double reduced_chi2 = 0.0;  // χ²/dof (NaN when dof ≤ 0)
+  bool scaled = false;        // covariance multiplied by the reduced χ² (> 1)
+  long evaluations = 0;       // objective evaluations for the Jacobian
+  double step = 0.0;          // finite-difference step in u
 };
 
 struct UncertaintyOptions {
-  double step = 1e-5;            // ≈ ε^(1/3) on the unit cube: central-difference optimum
+  double step = 1e-5;              // ≈ ε^(1/3) on the unit cube: central-difference optimum
   double degenerate_below = 1e-6;  // relative singular value of a non-identifiable direction
 };
 

@@ -39,23 +39,21 @@ struct IntegrateReport {
 
 // Throws std::invalid_argument for bad options or scene, std::runtime_error when GSL fails or
 // the time / event limit is hit (never a silent result).
-model::CollisionResult collide_gsl(const model::LawParams& p, const model::Scene& s,
-                                   const GslOptions& o = {});
-model::CollisionResult collide_gsl(const model::LawParams& p, const model::Scene& s,
-                                   const GslOptions& o, IntegrateReport& report);
+model::CollisionResult collide_gsl(const model::LawParams& p, const model::Scene& s, const GslOptions& o = {});
+model::CollisionResult collide_gsl(const model::LawParams& p, const model::Scene& s, const GslOptions& o,
+                                   IntegrateReport& report);
 
 struct VerletOptions {
-  double dt = 0.0;                 // fixed step [s]; if 0, use steps_per_period
+  double dt = 0.0;                                   // fixed step [s]; if 0, use steps_per_period
   double steps_per_period = kDefaultStepsPerPeriod;  // dt = t_c/N, t_c = π √(m*/kp)
   bool record_trajectory = false;
-  long max_steps = 100000000;      // real limit: throws
+  long max_steps = 100000000;  // real limit: throws
 };
 
 // Head-on only (oblique scenes: std::invalid_argument).
-model::CollisionResult collide_verlet(const model::LawParams& p, const model::Scene& s,
-                                      const VerletOptions& o = {});
-model::CollisionResult collide_verlet(const model::LawParams& p, const model::Scene& s,
-                                      const VerletOptions& o, IntegrateReport& report);
+model::CollisionResult collide_verlet(const model::LawParams& p, const model::Scene& s, const VerletOptions& o = {});
+model::CollisionResult collide_verlet(const model::LawParams& p, const model::Scene& s, const VerletOptions& o,
+                                      IntegrateReport& report);
 
 // Names accepted by GslOptions::stepper.
 std::vector<std::string> gsl_steppers();

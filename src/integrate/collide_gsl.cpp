@@ -3,8 +3,8 @@
 
 namespace luding::integrate {
 
-model::CollisionResult collide_gsl(const model::LawParams& p, const model::Scene& s,
-                                   const GslOptions& o, IntegrateReport& report) {
+model::CollisionResult collide_gsl(const model::LawParams& p, const model::Scene& s, const GslOptions& o,
+                                   IntegrateReport& report) {
   detail::silence_gsl_errors();
   detail::EventLoop loop(p, s, o);
   model::CollisionResult r = loop.run();
@@ -12,8 +12,7 @@ model::CollisionResult collide_gsl(const model::LawParams& p, const model::Scene
   return r;
 }
 
-model::CollisionResult collide_gsl(const model::LawParams& p, const model::Scene& s,
-                                   const GslOptions& o) {
+model::CollisionResult collide_gsl(const model::LawParams& p, const model::Scene& s, const GslOptions& o) {
   IntegrateReport unused;
   return collide_gsl(p, s, o, unused);
 }

@@ -18,12 +18,10 @@ struct NamedStepper {
 };
 const std::vector<NamedStepper>& table() {
   static const std::vector<NamedStepper> t = {
-      {"rk2", &gsl_odeiv2_step_rk2},         {"rk4", &gsl_odeiv2_step_rk4},
-      {"rkf45", &gsl_odeiv2_step_rkf45},     {"rkck", &gsl_odeiv2_step_rkck},
-      {"rk8pd", &gsl_odeiv2_step_rk8pd},     {"msadams", &gsl_odeiv2_step_msadams},
-      {"msbdf", &gsl_odeiv2_step_msbdf},      {"rk4imp", &gsl_odeiv2_step_rk4imp},
-      {"rk2imp", &gsl_odeiv2_step_rk2imp},    {"rk1imp", &gsl_odeiv2_step_rk1imp},
-      {"bsimp", &gsl_odeiv2_step_bsimp}};
+      {"rk2", &gsl_odeiv2_step_rk2},       {"rk4", &gsl_odeiv2_step_rk4},       {"rkf45", &gsl_odeiv2_step_rkf45},
+      {"rkck", &gsl_odeiv2_step_rkck},     {"rk8pd", &gsl_odeiv2_step_rk8pd},   {"msadams", &gsl_odeiv2_step_msadams},
+      {"msbdf", &gsl_odeiv2_step_msbdf},   {"rk4imp", &gsl_odeiv2_step_rk4imp}, {"rk2imp", &gsl_odeiv2_step_rk2imp},
+      {"rk1imp", &gsl_odeiv2_step_rk1imp}, {"bsimp", &gsl_odeiv2_step_bsimp}};
   return t;
 }
 const NamedStepper& find(const std::string& name) {
@@ -46,16 +44,15 @@ namespace detail {
 const gsl_odeiv2_step_type* stepper_type(const std::string& name) { return *find(name).type; }
 const char* stepper_name(const std::string& name) { return find(name).name; }
 
-Driver make_driver(const gsl_odeiv2_system* sys, const gsl_odeiv2_step_type* type, double h0,
-                   double abs_tol, double rel_tol) {
+Driver make_driver(const gsl_odeiv2_system* sys, const gsl_odeiv2_step_type* type, double h0, double abs_tol,
+                   double rel_tol) {
   Driver d(gsl_odeiv2_driver_alloc_y_new(sys, type, h0, abs_tol, rel_tol));
   if (!d || !d->s || !d->c || !d->e) throw std::runtime_error("GSL: cannot allocate an odeiv2 driver");
   return d;
 }
 
-gsl_odeiv2_driver* pooled_driver(int slot, const gsl_odeiv2_system* sys,
-                                 const gsl_odeiv2_step_type* type, double h0, double abs_tol,
-                                 double rel_tol) {
+gsl_odeiv2_driver* pooled_driver(int slot, const gsl_odeiv2_system* sys, const gsl_odeiv2_step_type* type, double h0,
+                                 double abs_tol, double rel_tol) {
   struct Entry {
     Driver d;
     const gsl_odeiv2_step_type* type = nullptr;
@@ -64,8 +61,7 @@ gsl_odeiv2_driver* pooled_driver(int slot, const gsl_odeiv2_system* sys,
   };
   thread_local Entry pool[2];
   Entry& e = pool[slot];
-  if (!e.d || e.type != type || e.dim != sys->dimension || e.abs_tol != abs_tol ||
-      e.rel_tol != rel_tol) {
+  if (!e.d || e.type != type || e.dim != sys->dimension || e.abs_tol != abs_tol || e.rel_tol != rel_tol) {
     e.d.reset();
     e.d = make_driver(sys, type, h0, abs_tol, rel_tol);
     e.type = type;
@@ -87,8 +83,7 @@ void silence_gsl_errors() {
 }
 
 void throw_gsl(const char* what, int status, const std::string& context) {
-  throw std::runtime_error(std::string("GSL ") + what + ": " + gsl_strerror(status) + " (" +
-                           context + ")");
+  throw std::runtime_error(std::string("GSL ") + what + ": " + gsl_strerror(status) + " (" + context + ")");
 }
 
 }  // namespace detail

@@ -18,16 +18,15 @@ const gsl_odeiv2_step_type* stepper_type(const std::string& name);
 const char* stepper_name(const std::string& name);
 
 // A driver (stepper + y_new control + evolve, linked as msadams/msbdf require), never null.
-Driver make_driver(const gsl_odeiv2_system* sys, const gsl_odeiv2_step_type* type, double h0,
-                   double abs_tol, double rel_tol);
+Driver make_driver(const gsl_odeiv2_system* sys, const gsl_odeiv2_step_type* type, double h0, double abs_tol,
+                   double rel_tol);
 
 // A driver kept alive across collisions on this thread (slot 0: the main loop, 1: event
 // re-integration), re-allocated only when the stepper, dimension or tolerances change: allocating
 // two drivers per collision was ~5 % of its cost. Re-pointed at `sys` and reset on every call;
 // valid until the next call with the same slot on this thread (one collision at a time).
-gsl_odeiv2_driver* pooled_driver(int slot, const gsl_odeiv2_system* sys,
-                                 const gsl_odeiv2_step_type* type, double h0, double abs_tol,
-                                 double rel_tol);
+gsl_odeiv2_driver* pooled_driver(int slot, const gsl_odeiv2_system* sys, const gsl_odeiv2_step_type* type, double h0,
+                                 double abs_tol, double rel_tol);
 
 // Turns GSL's abort-on-error handler off once per process: the engine checks every return code
 // itself, and GSL stays inside integrate/ (no caller has to remember it).

@@ -70,8 +70,7 @@ int monotone_nodes(const double* ya, const double* yb, const Quintic& q, Node* n
   return count;
 }
 
-std::optional<Hit> normal_crossing(const GuardEnv& env, const Armed& a, const Node* n, int count,
-                                   const Quintic& q) {
+std::optional<Hit> normal_crossing(const GuardEnv& env, const Armed& a, const Node* n, int count, const Quintic& q) {
   const model::Guard& g = a.normal;
   for (int j = 0; j + 1 < count; ++j) {
     const double g0 = env.value_xv(a, n[j].x, n[j].v), g1 = env.value_xv(a, n[j + 1].x, n[j + 1].v);
@@ -89,8 +88,8 @@ std::optional<Hit> normal_crossing(const GuardEnv& env, const Armed& a, const No
 }
 }  // namespace
 
-std::optional<Hit> first_crossing(const GuardEnv& env, const ArmedList& armed,
-                                  const double* ya, const double* yb, const Quintic& q) {
+std::optional<Hit> first_crossing(const GuardEnv& env, const ArmedList& armed, const double* ya, const double* yb,
+                                  const Quintic& q) {
   Node nodes[3];
   const int count = monotone_nodes(ya, yb, q, nodes);
   std::optional<Hit> best;

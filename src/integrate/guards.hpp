@@ -2,9 +2,9 @@
 // The switching functions armed on the current branch — the model's (model/switching.hpp, the
 // same the exact solver uses) and those of the tangential mode — and the earliest one that
 // crosses in an accepted step.
-#include <optional>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 
 #include "hermite.hpp"
 #include "model/switching.hpp"
@@ -61,15 +61,15 @@ struct GuardEnv {
 ArmedList armed_guards(const GuardEnv& env, model::Branch b, const double* y);
 
 struct Hit {
-  int index = -1;       // into the armed list
-  double s = 1.0;       // estimated crossing, fraction of the step
+  int index = -1;             // into the armed list
+  double s = 1.0;             // estimated crossing, fraction of the step
   double lo = 0.0, hi = 1.0;  // bracket (fractions of the step)
 };
 
 // Earliest crossing in the step from ya to yb. Normal guards are checked on the monotone pieces
 // of δ (split at a turning point inside the step, located on the interpolant q), so a level
 // crossed twice around a turning point is never missed; tangential guards at the step ends.
-std::optional<Hit> first_crossing(const GuardEnv& env, const ArmedList& armed,
-                                  const double* ya, const double* yb, const Quintic& q);
+std::optional<Hit> first_crossing(const GuardEnv& env, const ArmedList& armed, const double* ya, const double* yb,
+                                  const Quintic& q);
 
 }  // namespace luding::integrate::detail

@@ -8,9 +8,7 @@ namespace luding::integrate::detail {
 struct Quintic {
   double c[6] = {0, 0, 0, 0, 0, 0};  // x(s) = Σ c_i s^i, s = (τ − τ_a)/h ∈ [0, 1]
   double h = 0.0;
-  double x(double s) const {
-    return c[0] + s * (c[1] + s * (c[2] + s * (c[3] + s * (c[4] + s * c[5]))));
-  }
+  double x(double s) const { return c[0] + s * (c[1] + s * (c[2] + s * (c[3] + s * (c[4] + s * c[5])))); }
   double v(double s) const {  // dx/dτ
     return (c[1] + s * (2 * c[2] + s * (3 * c[3] + s * (4 * c[4] + s * 5 * c[5])))) / h;
   }

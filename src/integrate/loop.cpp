@@ -14,7 +14,7 @@
 namespace luding::integrate::detail {
 
 namespace {
-constexpr int kSamplesPerStep = 8;     // trajectory samples per accepted step (record_trajectory)
+constexpr int kSamplesPerStep = 8;  // trajectory samples per accepted step (record_trajectory)
 
 double step_cap(const BranchForce& bf, const TangentialModel& tm, bool oblique) {
   double w = std::sqrt(std::fabs(bf.k));
@@ -38,8 +38,7 @@ void validate(const model::LawParams& p, const model::Scene& s, const GslOptions
        "needs rel_tol > 0, abs_tol >= 0, max_time_periods > 0");
   if (s.head_on()) return;
   need(s.angle_deg > 0.0 && s.angle_deg < 90.0, "impact angle must be in [0, 90) degrees");
-  need(s.tangential.m_t > 0.0 && s.tangential.k_t >= 0.0 && s.tangential.gamma_t >= 0.0 &&
-           s.tangential.mu >= 0.0,
+  need(s.tangential.m_t > 0.0 && s.tangential.k_t >= 0.0 && s.tangential.gamma_t >= 0.0 && s.tangential.mu >= 0.0,
        "oblique impact needs m_t > 0, k_t >= 0, gamma_t >= 0, mu >= 0");
 }
 }  // namespace
@@ -122,20 +121,22 @@ void EventLoop::configure(bool decide_tangential) {
 void EventLoop::check(int status, const char* what) {
   if (ctx_.error) std::rethrow_exception(std::exchange(ctx_.error, nullptr));
   if (status == GSL_SUCCESS) return;
-  throw_gsl(what, status, "stepper " + o_.stepper + ", t = " + std::to_string(t_ * sc_.T) +
-                              " s on branch " + model::branch_name(branch_));
+  throw_gsl(
+      what, status,
+      "stepper " + o_.stepper + ", t = " + std::to_string(t_ * sc_.T) + " s on branch " + model::branch_name(branch_));
 }
 
 bool EventLoop::step() {
   const State ya = y_;
   const double ta = t_;
   double fa[kMaxDim], fb[kMaxDim];
-  if (f_valid_) std::copy(f_start_, f_start_ + ctx_.dim(), fa);
-  else ctx_.rhs(ya.data(), fa);
+  if (f_valid_)
+    std::copy(f_start_, f_start_ + ctx_.dim(), fa);
+  else
+    ctx_.rhs(ya.data(), fa);
   h_ = std::min(h_, cap_);
   const double t1 = std::min(t_ + cap_, t_limit_);
-  check(gsl_odeiv2_evolve_apply(main_->e, main_->c, main_->s, &sys_, &t_, t1, &h_, y_.data()),
-        "odeiv2_evolve_apply");
+  check(gsl_odeiv2_evolve_apply(main_->e, main_->c, main_->s, &sys_, &t_, t1, &h_, y_.data()), "odeiv2_evolve_apply");
   ++steps_;
   if (std::isfinite(cap_)) h_branch_[static_cast<std::size_t>(branch_)] = h_;  // the control's proposal here
   if (t_ >= t_limit_)
@@ -161,9 +162,8 @@ bool EventLoop::step() {
   return true;
 }
 
-std::optional<EventLoop::TangentialStep> EventLoop::tangential_step(double h, const State& ya,
-                                                                    const double* fa, const State& yb,
-                                                                    const double* fb) const {
+std::optional<EventLoop::TangentialStep> EventLoop::tangential_step(double h, const State& ya, const double* fa,
+                                                                    const State& yb, const double* fb) const {
   if (!ctx_.oblique || !o_.record_trajectory) return std::nullopt;
   return TangentialStep{hermite3(h, ya[U], fa[U], yb[U], fb[U]), hermite3(h, ya[XI], fa[XI], yb[XI], fb[XI])};
 }
@@ -223,8 +223,7 @@ void EventLoop::observe_to_turn() {
     const double ta = t;
     double fa[kMaxDim], fb[kMaxDim];
     ctx_.rhs(ya.data(), fa);
-    check(gsl_odeiv2_evolve_apply(main_->e, main_->c, main_->s, &sys_, &t, std::min(t + cap_, t_limit_),
-                                  &h, y.data()),
+    check(gsl_odeiv2_evolve_apply(main_->e, main_->c, main_->s, &sys_, &t, std::min(t + cap_, t_limit_), &h, y.data()),
           "odeiv2_evolve_apply (peak of a capture)");
     ctx_.rhs(y.data(), fb);
     const Quintic q = hermite(t - ta, ya[X], ya[V], fa[V], y[X], y[V], fb[V]);

@@ -40,11 +40,11 @@ class EventLoop {
   };
   void start();
   void configure(bool decide_tangential);
-  bool entry_decides();                  // capture decided at a branch entry
-  bool passes_through();                 // a level guard on its level at the entry fires at once
-  void observe_to_turn();                // damped capture heading up: the peak still to come
-  void check_chattering();               // refuses a re-contact sequence beyond the switch limit
-  bool step();                           // one accepted step; true when the branch ended
+  bool entry_decides();     // capture decided at a branch entry
+  bool passes_through();    // a level guard on its level at the entry fires at once
+  void observe_to_turn();   // damped capture heading up: the peak still to come
+  void check_chattering();  // refuses a re-contact sequence beyond the switch limit
+  bool step();              // one accepted step; true when the branch ended
   Located locate_earliest(Hit hit, double ta, const State& ya, const Quintic& q);
   Point locate(const Hit& hit, double ta, const State& ya, double h);
   State integrate_to(double ta, const State& ya, double t);
@@ -59,8 +59,8 @@ class EventLoop {
   struct TangentialStep {
     Cubic u, xi;
   };
-  std::optional<TangentialStep> tangential_step(double h, const State& ya, const double* fa,
-                                                const State& yb, const double* fb) const;
+  std::optional<TangentialStep> tangential_step(double h, const State& ya, const double* fa, const State& yb,
+                                                const double* fb) const;
   void observe_step(double ta, const State& ya, const Quintic& q, double s_end, const State& yb,
                     const std::optional<TangentialStep>& tangential);
   void sample_now(double t);  // the trajectory sample of y_ at scaled t
@@ -89,7 +89,7 @@ class EventLoop {
   LocalDamping local_;
   OdeContext ctx_;
   gsl_odeiv2_system sys_;
-  gsl_odeiv2_driver* main_ = nullptr;    // thread's pooled drivers (gsl_handles.hpp)
+  gsl_odeiv2_driver* main_ = nullptr;  // thread's pooled drivers (gsl_handles.hpp)
   gsl_odeiv2_driver* refine_ = nullptr;
   bool one_step_ = false;  // explicit Runge–Kutta: re-integrate to an event in one step
   Recorder rec_;

@@ -15,9 +15,7 @@ Work EventLoop::work() const {
 // (f_hys depends on δ only there), summed over the branches as the exact solver sums its pieces.
 // As an integrated component it carried the integration error of every branch: over ~3e4
 // re-contacts of an f0 well (~1e-12 each) 4.5e-8 of the dynamic energy; and it cost a component.
-double EventLoop::plastic_at(const State& y) const {
-  return wp_entry_ + ctx_.bf.hysteretic_work(x_entry_, y[X]);
-}
+double EventLoop::plastic_at(const State& y) const { return wp_entry_ + ctx_.bf.hysteretic_work(x_entry_, y[X]); }
 
 // On the limitForce dent W_v' = −f_hys v (the clip, undamped): W_v too is a closed form there.
 // Integrated, it would carry the error of the step across the kink of f_hys at δ0 (no event

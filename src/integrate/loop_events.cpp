@@ -37,8 +37,7 @@ void EventLoop::check_chattering() {
                 "collide_gsl: chattering capture in the f0 well needs more than the limit of %ld "
                 "switches per collision: after %ld re-contacts each loses %.3g of the energy left "
                 "above the contact level (%.3g switches per re-contact, ~%.3g to come)",
-                kMaxEvents, recontacts_, loss > 0.0 ? loss / e : 0.0, per_contact,
-                remaining * per_contact);
+                kMaxEvents, recontacts_, loss > 0.0 ? loss / e : 0.0, per_contact, remaining * per_contact);
   throw std::runtime_error(what);
 }
 
@@ -166,12 +165,10 @@ void EventLoop::apply_normal(const model::Guard& g, double t, State y) {
 // Capture decisions at a branch entry (and at turning points, which enter the same line):
 // trap_on_line on un/reloading lines, the creep of an overdamped branch, the damped dent.
 bool EventLoop::entry_decides() {
-  if ((branch_ == model::Branch::unloading || branch_ == model::Branch::plastic_limit) && try_trap(t_))
-    return true;
+  if ((branch_ == model::Branch::unloading || branch_ == model::Branch::plastic_limit) && try_trap(t_)) return true;
   if (try_settle(t_)) return true;
   if (y_[V] == 0.0 && (branch_ == model::Branch::adhesive || branch_ == model::Branch::free)) {
-    const model::Trap a = model::trap_through_adhesion(p_, hist_, y_[X] * sc_.D, gamma_si(0.0),
-                                                   kTrapRelTol);
+    const model::Trap a = model::trap_through_adhesion(p_, hist_, y_[X] * sc_.D, gamma_si(0.0), kTrapRelTol);
     if (a.trapped) {  // a turn below the line with reset none (the only turning point there)
       Capture c;
       c.through_adhesion = true;
@@ -218,8 +215,8 @@ bool EventLoop::passes_through() {
 }
 
 bool EventLoop::try_trap(double t) {
-  const model::Trap tr = model::trap_on_line(p_, hist_, branch_, y_[X] * sc_.D, y_[V] * sc_.v0,
-                                             s_.pair.m_eff, gamma_si(y_[V]), kTrapRelTol);
+  const model::Trap tr = model::trap_on_line(p_, hist_, branch_, y_[X] * sc_.D, y_[V] * sc_.v0, s_.pair.m_eff,
+                                             gamma_si(y_[V]), kTrapRelTol);
   if (!tr.trapped) return false;
   Capture c;
   c.orbit = !std::isfinite(tr.rest);
@@ -233,8 +230,7 @@ bool EventLoop::try_trap(double t) {
 
 // Over- or critically damped branches that creep to rest (outcome.hpp creep_rest).
 bool EventLoop::try_settle(double t) {
-  const double eq = creep_rest(p_, hist_, branch_, s_.pair.m_eff, gamma_si(y_[V]), y_[X] * sc_.D,
-                               y_[V] * sc_.v0);
+  const double eq = creep_rest(p_, hist_, branch_, s_.pair.m_eff, gamma_si(y_[V]), y_[X] * sc_.D, y_[V] * sc_.v0);
   if (!std::isfinite(eq)) return false;
   settle_at(t, eq);
   return true;
@@ -254,8 +250,8 @@ void EventLoop::settle_at(double t, double rest) {
 // is at rest there, even if the next turning point of the closed form is still far (a barely
 // under-damped creep, e.g. γ(|δ'|) → 2 √(m* k1) with the equilibrium on the dent's edge).
 bool EventLoop::try_converged(double t) {
-  const double eq = converged_rest(p_, hist_, branch_, s_.pair.m_eff, gamma_si(y_[V]), y_[X] * sc_.D,
-                                   y_[V] * sc_.v0, rest_tolerance(o_.rel_tol));
+  const double eq = converged_rest(p_, hist_, branch_, s_.pair.m_eff, gamma_si(y_[V]), y_[X] * sc_.D, y_[V] * sc_.v0,
+                                   rest_tolerance(o_.rel_tol));
   if (!std::isfinite(eq)) return false;
   if (branch_ != model::Branch::loading) return try_trap(t);
   settle_at(t, eq);
@@ -269,9 +265,8 @@ void EventLoop::finish_stuck(double t, Capture c) {
   c.rate = y_[V] * sc_.v0;
   c.force = force_si(y_);
   if (ctx_.oblique) {
-    const double xi = ctx_.ts.mode == TMode::slip
-                          ? slaved_spring(ctx_.tm, ctx_.bf, ctx_.ts.s, y_[X], y_[V], y_[U])
-                          : y_[XI];
+    const double xi =
+        ctx_.ts.mode == TMode::slip ? slaved_spring(ctx_.tm, ctx_.bf, ctx_.ts.s, y_[X], y_[V], y_[U]) : y_[XI];
     const double u = y_[U] * sc_.v0, spring = xi * sc_.D;
     c.tangential_kinetic = 0.5 * s_.tangential.m_t * u * u;
     c.tangential_spring = 0.5 * s_.tangential.k_t * spring * spring;

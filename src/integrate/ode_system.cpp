@@ -75,8 +75,8 @@ bool all_finite(const double* a) {
 }
 
 [[gnu::cold, gnu::noinline]] int non_finite_derivative(OdeContext* c) {
-  c->error = std::make_exception_ptr(std::runtime_error(
-      "non-finite derivative on branch " + std::string(model::branch_name(c->bf.branch))));
+  c->error = std::make_exception_ptr(
+      std::runtime_error("non-finite derivative on branch " + std::string(model::branch_name(c->bf.branch))));
   return GSL_EBADFUNC;
 }
 

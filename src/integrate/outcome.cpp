@@ -14,8 +14,7 @@
 
 namespace luding::integrate::detail {
 
-Recorder::Recorder(const model::LawParams& p, const model::Scene& s, bool trajectory,
-                   const char* method)
+Recorder::Recorder(const model::LawParams& p, const model::Scene& s, bool trajectory, const char* method)
     : p_(p), s_(s), trajectory_(trajectory), ledger_(1.0, method) {
   ledger_.observe(0.0, 0.0);  // the maxima of these engines start at 0 (no contact: 0)
 }
@@ -105,23 +104,22 @@ void Recorder::finish_stuck(double t, const Capture& c, const Work& w) {
   // The tail to rest (all on the capture branch): hysteretic work Φ(end) − Φ(δ), the rest of
   // the mechanical energy goes to the damping.
   const double tail_p = be.potential(end) - be.potential(c.delta);
-  const double tail_v = 0.5 * m * (c.rate * c.rate - v_end * v_end) - tail_p +
-                        conservative_potential(p_, c.delta) - conservative_potential(p_, end);
-  const model::Kept kept{0.5 * m * v_end * v_end, be.stored(end), conservative_potential(p_, end),
-                         c.tangential_kinetic, c.tangential_spring};
+  const double tail_v = 0.5 * m * (c.rate * c.rate - v_end * v_end) - tail_p + conservative_potential(p_, c.delta) -
+                        conservative_potential(p_, end);
+  const model::Kept kept{0.5 * m * v_end * v_end, be.stored(end), conservative_potential(p_, end), c.tangential_kinetic,
+                         c.tangential_spring};
   double impact = 0.5 * m * v0 * v0;
   if (!s_.head_on()) {
     const double u_in = s_.tangential_speed();
     impact += 0.5 * s_.tangential.m_t * u_in * u_in;
   }
-  ledger_.capture(impact, {w.plastic + tail_p, w.viscous + tail_v, w.friction}, kept,
-                  {c.orbit, c.low, c.high, c.rest});
+  ledger_.capture(impact, {w.plastic + tail_p, w.viscous + tail_v, w.friction}, kept, {c.orbit, c.low, c.high, c.rest});
   event(t, model::EventKind::stuck, c.branch, c.delta, c.force);
   if (std::isfinite(c.high)) observe(c.high, be.f(c.high) + p_.f0);  // an orbit's top is to come
 }
 
-double creep_rest(const model::LawParams& p, const model::History& h, model::Branch b, double m,
-                  double gamma, double delta, double rate) {
+double creep_rest(const model::LawParams& p, const model::History& h, model::Branch b, double m, double gamma,
+                  double delta, double rate) {
   if (!model::in_contact(b) || b == model::Branch::free) return NAN;
   const model::LinearForce lf = model::branch_force(p, h, b, gamma);
   const double disc = lf.gamma * lf.gamma - 4.0 * m * lf.k;
@@ -142,8 +140,8 @@ double creep_rest(const model::LawParams& p, const model::History& h, model::Bra
   return eq;
 }
 
-double converged_rest(const model::LawParams& p, const model::History& h, model::Branch b, double m,
-                      double gamma, double delta, double rate, double rel_tol) {
+double converged_rest(const model::LawParams& p, const model::History& h, model::Branch b, double m, double gamma,
+                      double delta, double rate, double rel_tol) {
   if (!model::in_contact(b) || b == model::Branch::free) return NAN;
   const model::LinearForce lf = model::branch_force(p, h, b, gamma);
   if (!(lf.k > 0.0) || !(lf.gamma > 0.0)) return NAN;
@@ -166,14 +164,12 @@ double inverse_damping(double v, void* params) {
 }
 }  // namespace
 
-double dent_stopping_distance(const model::LawParams& p, const model::Pair& pair, double speed,
-                              double gamma_const) {
+double dent_stopping_distance(const model::LawParams& p, const model::Pair& pair, double speed, double gamma_const) {
   if (speed == 0.0) return 0.0;
   if (!(p.viscous.on && p.conv.stokes == model::StokesMode::local))
     return gamma_const > 0.0 ? pair.m_eff * speed / gamma_const : INFINITY;
   constexpr size_t kIntervals = 200;
-  std::unique_ptr<gsl_integration_workspace, WorkspaceDeleter> ws(
-      gsl_integration_workspace_alloc(kIntervals));
+  std::unique_ptr<gsl_integration_workspace, WorkspaceDeleter> ws(gsl_integration_workspace_alloc(kIntervals));
   if (!ws) throw std::runtime_error("GSL: cannot allocate an integration workspace");
   DentIntegrand data{&p, pair};
   gsl_function f{inverse_damping, &data};

@@ -6,9 +6,9 @@
 #include "model/collision.hpp"
 #include "model/history.hpp"
 #include "model/ledger.hpp"
+#include "model/params.hpp"
 #include "model/switching.hpp"
 #include "model/trap.hpp"
-#include "model/params.hpp"
 
 namespace luding::integrate::detail {
 
@@ -25,7 +25,7 @@ struct Capture {
   bool orbit = false;
   double low = NAN, high = NAN;  // orbit bounds
   double rest = NAN;
-  bool through_adhesion = false;  // reset `none`: the orbit runs through the adhesive branch
+  bool through_adhesion = false;    // reset `none`: the orbit runs through the adhesive branch
   double tangential_kinetic = 0.0;  // ½ m_t u² still in the pair
   double tangential_spring = 0.0;   // ½ k_t ξ² stored (taken out of `friction`)
 };
@@ -67,29 +67,26 @@ constexpr double kTrapRelTol = model::kTrapRelTol;
 
 // Amplitude below which a damped motion has died out (converged_rest): that is a statement about
 // the integrated state, known to the integration accuracy: kTrapRelTol or 10 rel_tol.
-inline double rest_tolerance(double rel_tol) {
-  return rel_tol * 10.0 > kTrapRelTol ? rel_tol * 10.0 : kTrapRelTol;
-}
+inline double rest_tolerance(double rel_tol) { return rel_tol * 10.0 > kTrapRelTol ? rel_tol * 10.0 : kTrapRelTol; }
 
 // An over- or critically damped branch (m* δ'' + γ δ' + k (δ − δeq) = 0, γ² ≥ 4 m* k) whose
 // rate has no zero ahead creeps monotonically to δeq; if no armed level (model::guards) lies
 // strictly between, the pair comes to rest there without any further event: returns δeq, else NaN.
-double creep_rest(const model::LawParams& p, const model::History& h, model::Branch b, double m,
-                  double gamma, double delta, double rate);
+double creep_rest(const model::LawParams& p, const model::History& h, model::Branch b, double m, double gamma,
+                  double delta, double rate);
 
 // A damped branch (k > 0) whose motion has died out to its equilibrium δeq within rel_tol |δeq|
 // (amplitude √((δ − δeq)² + m* δ'²/k)) is at rest there, even if the next turning point is still
 // far (a barely under-damped creep, e.g. γ(|δ'|) → 2 √(m* k1) with δeq on the dent's edge):
 // returns δeq, else NaN.
-double converged_rest(const model::LawParams& p, const model::History& h, model::Branch b, double m,
-                      double gamma, double delta, double rate, double rel_tol);
+double converged_rest(const model::LawParams& p, const model::History& h, model::Branch b, double m, double gamma,
+                      double delta, double rate, double rel_tol);
 
 // Reset `none` captures through the adhesive branch: model::trap_through_adhesion (trap.hpp),
 // shared with the exact solver.
 
 // Distance the force-free dent (kc = 0, f0 = 0) lets a pair coast at `speed` before the damping
 // stops it: m* ∫0^speed dv / γ(v) (γ constant: m* speed/γ; ∞ when undamped).
-double dent_stopping_distance(const model::LawParams& p, const model::Pair& pair, double speed,
-                              double gamma_const);
+double dent_stopping_distance(const model::LawParams& p, const model::Pair& pair, double speed, double gamma_const);
 
 }  // namespace luding::integrate::detail

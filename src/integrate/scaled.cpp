@@ -8,9 +8,7 @@
 
 namespace luding::integrate::detail {
 
-double LocalDamping::g(double v) const {
-  return model::damping_at(*p, pair, std::fabs(v) * sc.v0) / sc.gamma_unit();
-}
+double LocalDamping::g(double v) const { return model::damping_at(*p, pair, std::fabs(v) * sc.v0) / sc.gamma_unit(); }
 
 double BranchForce::damping_slope(double v) const {
   if (!local) return g;
@@ -30,8 +28,8 @@ double BranchForce::force_rate(double x, double v) const {
   return k * v + damping_slope(v) * a;
 }
 
-BranchForce make_branch_force(const model::LawParams& p, const Scaling& sc, const model::History& h,
-                              model::Branch b, double gamma_si, const LocalDamping* local) {
+BranchForce make_branch_force(const model::LawParams& p, const Scaling& sc, const model::History& h, model::Branch b,
+                              double gamma_si, const LocalDamping* local) {
   BranchForce bf;
   bf.branch = b;
   const model::LinearForce lf = model::branch_force(p, h, b, gamma_si);

@@ -26,12 +26,12 @@ struct LocalDamping {
 struct BranchForce {
   model::Branch branch = model::Branch::separated;
   double k = 0.0, c = 0.0;
-  double g = 0.0;                        // constant damping (γ T/m*)
-  const LocalDamping* local = nullptr;   // set: damping depends on |v| (eq. 11 local)
-  bool contact = false;                  // δ > 0 here: f0, Coulomb force and tangential act
-  double hk = 0.0, hc = 0.0;             // f_hys = hk x + hc (both 0 off contact)
+  double g = 0.0;                       // constant damping (γ T/m*)
+  const LocalDamping* local = nullptr;  // set: damping depends on |v| (eq. 11 local)
+  bool contact = false;                 // δ > 0 here: f0, Coulomb force and tangential act
+  double hk = 0.0, hc = 0.0;            // f_hys = hk x + hc (both 0 off contact)
   bool hclip = false;
-  double f0 = 0.0, kc = 0.0;             // scaled f0 and kc/k1 (for F_C, eq. 12)
+  double f0 = 0.0, kc = 0.0;  // scaled f0 and kc/k1 (for F_C, eq. 12)
 
   double g_at(double v) const { return local ? local->g(v) : g; }
   double damping(double v) const { return g_at(v) * v; }
@@ -41,7 +41,7 @@ struct BranchForce {
     const double f = hk * x + hc;
     return (hclip && f < 0.0) ? 0.0 : f;
   }
-  double conservative(double x) const;   // f0 in contact, eq. (8) outside (both conservative)
+  double conservative(double x) const;  // f0 in contact, eq. (8) outside (both conservative)
   // ∫ f_hys dx from xa to xb in closed form (f_hys is linear in x on a branch, clipped at 0 on
   // the limitForce dent), the trapezoid written as the exact solver's accounting writes it.
   double hysteretic_work(double xa, double xb) const {
@@ -61,14 +61,12 @@ struct BranchForce {
   // A = F_n + kc δ − f0 (the Coulomb normal force of eq. 12 is μ|A|) and dA/dτ, summed so that
   // A = γ δ' holds exactly on the adhesive branch and in the dent (k + kc = 0, c − f0 = 0).
   double coulomb_base(double x, double v) const { return (k + kc) * x + (c - f0) + damping(v); }
-  double coulomb_base_rate(double x, double v) const {
-    return (k + kc) * v - damping_slope(v) * force(x, v);
-  }
+  double coulomb_base_rate(double x, double v) const { return (k + kc) * v - damping_slope(v) * force(x, v); }
 };
 
 // gamma_si: the damping of branches where it is constant (γ_n, or γ frozen at first touch).
-BranchForce make_branch_force(const model::LawParams& p, const Scaling& sc, const model::History& h,
-                              model::Branch b, double gamma_si, const LocalDamping* local);
+BranchForce make_branch_force(const model::LawParams& p, const Scaling& sc, const model::History& h, model::Branch b,
+                              double gamma_si, const LocalDamping* local);
 
 // Whether γ depends on the instantaneous speed (viscous on, local Stokes number).
 inline bool local_stokes(const model::LawParams& p) {

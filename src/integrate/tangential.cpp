@@ -32,8 +32,8 @@ double coulomb_rate(const TangentialModel& tm, const BranchForce& bf, double x, 
   return tm.mu * (a != 0.0 ? sign_of(a) * ar : std::fabs(ar));  // d|A|/dt, one-sided at A = 0
 }
 
-double tangential_force(const TangentialModel& tm, const TState& ts, const BranchForce& bf,
-                        double x, double v, double u, double xi) {
+double tangential_force(const TangentialModel& tm, const TState& ts, const BranchForce& bf, double x, double v,
+                        double u, double xi) {
   switch (ts.mode) {
     case TMode::off: return 0.0;
     case TMode::stick: return -tm.kt * xi - tm.gt * u;
@@ -42,20 +42,17 @@ double tangential_force(const TangentialModel& tm, const TState& ts, const Branc
   return 0.0;
 }
 
-double slip_persistence(const TangentialModel& tm, const BranchForce& bf, int s, double x,
-                        double v, double u) {
+double slip_persistence(const TangentialModel& tm, const BranchForce& bf, int s, double x, double v, double u) {
   const double fc = coulomb_limit(tm, bf, x, v);
   return -s * tm.kt * u - tm.gt * tm.r * fc - coulomb_rate(tm, bf, x, v);
 }
 
-double slaved_spring(const TangentialModel& tm, const BranchForce& bf, int s, double x, double v,
-                     double u) {
+double slaved_spring(const TangentialModel& tm, const BranchForce& bf, int s, double x, double v, double u) {
   if (tm.kt == 0.0) return 0.0;
   return -(s * coulomb_limit(tm, bf, x, v) + tm.gt * u) / tm.kt;
 }
 
-TState decide_mode(const TangentialModel& tm, const BranchForce& bf, TState ts, double* y,
-                   int forbid) {
+TState decide_mode(const TangentialModel& tm, const BranchForce& bf, TState ts, double* y, int forbid) {
   const double x = y[X], v = y[V], u = y[U];
   if (!bf.contact) return {TMode::off, 0, 0};
   if (ts.mode == TMode::off) y[XI] = 0.0;  // a new contact starts with a relaxed spring
@@ -81,8 +78,8 @@ TState decide_mode(const TangentialModel& tm, const BranchForce& bf, TState ts, 
   return {TMode::stick, 0, 0};
 }
 
-double tangential_switch_value(const TangentialModel& tm, const BranchForce& bf, const TState& ts,
-                               TSwitch k, const double* y) {
+double tangential_switch_value(const TangentialModel& tm, const BranchForce& bf, const TState& ts, TSwitch k,
+                               const double* y) {
   const double x = y[X], v = y[V], u = y[U];
   switch (k) {
     case TSwitch::stick_plus:
@@ -96,8 +93,8 @@ double tangential_switch_value(const TangentialModel& tm, const BranchForce& bf,
   return 0.0;
 }
 
-int tangential_guards(const TangentialModel& tm, const BranchForce& bf, const TState& ts,
-                      const double* y, TGuard* out) {
+int tangential_guards(const TangentialModel& tm, const BranchForce& bf, const TState& ts, const double* y,
+                      TGuard* out) {
   if (ts.mode == TMode::off || std::isinf(tm.mu)) return 0;
   if (ts.mode == TMode::stick) {
     out[0] = {TSwitch::stick_plus, +1};

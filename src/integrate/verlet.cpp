@@ -70,8 +70,7 @@ Verlet::Verlet(const model::LawParams& p, const model::Scene& s, const VerletOpt
 }
 
 double Verlet::damping(double v) {
-  if (p_.viscous.on && p_.conv.stokes == model::StokesMode::local)
-    return model::damping_at(p_, s_.pair, std::fabs(v));
+  if (p_.viscous.on && p_.conv.stokes == model::StokesMode::local) return model::damping_at(p_, s_.pair, std::fabs(v));
   return gamma_;
 }
 
@@ -98,9 +97,8 @@ model::CollisionResult Verlet::run(IntegrateReport& report) {
 
 bool Verlet::step() {
   if (++steps_ > o_.max_steps)
-    throw std::runtime_error("collide_verlet: max_steps = " + std::to_string(o_.max_steps) +
-                             " reached on branch " + model::branch_name(b_) + " (t = " +
-                             std::to_string(t_) + " s) without exit or capture");
+    throw std::runtime_error("collide_verlet: max_steps = " + std::to_string(o_.max_steps) + " reached on branch " +
+                             model::branch_name(b_) + " (t = " + std::to_string(t_) + " s) without exit or capture");
   const double v_half = v_ - 0.5 * dt_ * f_ / m_;
   x1_ = x_ + dt_ * v_half;
   if (x1_ > 0.0 && !touched_) {
@@ -236,14 +234,13 @@ void Verlet::stuck(detail::Capture c) {
 
 }  // namespace
 
-model::CollisionResult collide_verlet(const model::LawParams& p, const model::Scene& s,
-                                      const VerletOptions& o, IntegrateReport& report) {
+model::CollisionResult collide_verlet(const model::LawParams& p, const model::Scene& s, const VerletOptions& o,
+                                      IntegrateReport& report) {
   Verlet v(p, s, o);
   return v.run(report);
 }
 
-model::CollisionResult collide_verlet(const model::LawParams& p, const model::Scene& s,
-                                      const VerletOptions& o) {
+model::CollisionResult collide_verlet(const model::LawParams& p, const model::Scene& s, const VerletOptions& o) {
   IntegrateReport unused;
   return collide_verlet(p, s, o, unused);
 }

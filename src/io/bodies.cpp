@@ -18,7 +18,8 @@ Body parse_body(const json& b, const std::string& path, bool need_mass) {
   reject_unknown_keys(b, path, {"radius", "density", "youngsModulus", "poissonsRatio", "wall"});
   Body body;
   if (b.contains("wall")) {
-    if (!b.at("wall").is_boolean()) throw InputError(join_path(path, "wall"), "must be true or false, got " + show(b.at("wall")));
+    if (!b.at("wall").is_boolean())
+      throw InputError(join_path(path, "wall"), "must be true or false, got " + show(b.at("wall")));
     body.wall = b.at("wall").get<bool>();
   }
   if (body.wall) {
@@ -44,12 +45,10 @@ Body parse_body(const json& b, const std::string& path, bool need_mass) {
 }
 }  // namespace
 
-Geometry parse_bodies(const json& bodies, const std::string& path, bool need_mass,
-                      std::vector<Body>& out) {
+Geometry parse_bodies(const json& bodies, const std::string& path, bool need_mass, std::vector<Body>& out) {
   if (!bodies.is_array() || bodies.size() != 2)
     throw InputError(path, "must be an array of two bodies, got " + show(bodies));
-  out = {parse_body(bodies[0], join_path(path, 0), need_mass),
-         parse_body(bodies[1], join_path(path, 1), need_mass)};
+  out = {parse_body(bodies[0], join_path(path, 0), need_mass), parse_body(bodies[1], join_path(path, 1), need_mass)};
   if (out[0].wall) throw InputError(join_path(path, 0), "the first body must be a sphere (a wall may be the second)");
   Geometry g;
   g.wall = out[1].wall;
@@ -57,7 +56,7 @@ Geometry parse_bodies(const json& bodies, const std::string& path, bool need_mas
   g.r_j = g.wall ? INFINITY : out[1].radius;
   g.pair.r_eff = g.wall ? g.r_i : g.r_i * g.r_j / (g.r_i + g.r_j);  // §1: R*, wall R* = R_i
   const double mi = out[0].mass(), mj = out[1].mass();
-  g.pair.m_eff = g.wall ? mi : mi * mj / (mi + mj);                  // §1: m*, wall m* = m_i
+  g.pair.m_eff = g.wall ? mi : mi * mj / (mi + mj);  // §1: m*, wall m* = m_i
   const bool yi = !std::isnan(out[0].youngs), yj = !std::isnan(out[1].youngs);
   if (yi && (yj || g.wall)) {
     const double cj = yj ? model::compliance(out[1].youngs, out[1].poisson) : 0.0;  // rigid wall

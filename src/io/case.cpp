@@ -10,8 +10,8 @@
 #include "error.hpp"
 #include "json_read.hpp"
 #include "limits.hpp"
-#include "parameters.hpp"
 #include "model/switching.hpp"
+#include "parameters.hpp"
 
 namespace luding::io {
 
@@ -19,12 +19,15 @@ model::Conventions parse_conventions(const json& j, const std::string& path) {
   model::Conventions c;
   if (j.is_null()) return c;
   expect_object(j, path);
-  reject_unknown_keys(j, path, {"above_plastic_limit", "adhesive_reset", "limit_force", "stokes", "tangential_stiffness"});
+  reject_unknown_keys(j, path,
+                      {"above_plastic_limit", "adhesive_reset", "limit_force", "stokes", "tangential_stiffness"});
   if (auto a = optional_choice(j, "above_plastic_limit", path, {"kp_line", "k1_unbounded"}))
-    c.above_plastic_limit = *a == "kp_line" ? model::AbovePlasticLimit::kp_line : model::AbovePlasticLimit::k1_unbounded;
+    c.above_plastic_limit =
+        *a == "kp_line" ? model::AbovePlasticLimit::kp_line : model::AbovePlasticLimit::k1_unbounded;
   if (auto r = optional_choice(j, "adhesive_reset", path, {"consistent", "fixed_k2", "none"}))
     c.adhesive_reset = *r == "consistent" ? model::AdhesiveReset::consistent
-                       : *r == "fixed_k2" ? model::AdhesiveReset::fixed_k2 : model::AdhesiveReset::none;
+                       : *r == "fixed_k2" ? model::AdhesiveReset::fixed_k2
+                                          : model::AdhesiveReset::none;
   if (auto l = optional_switch(j, "limit_force", path)) c.limit_force = *l;
   if (auto s = optional_choice(j, "stokes", path, {"local", "impact"}))
     c.stokes = *s == "local" ? model::StokesMode::local : model::StokesMode::impact;
@@ -38,11 +41,13 @@ engine::SolverConfig parse_solver(const json& j, const std::string& path) {
   reject_unknown_keys(j, path, {"method", "rel_tol", "abs_tol", "dt", "steps_per_period"});
   std::optional<std::string> method;
   if (j.contains("method")) {
-    if (!j.at("method").is_string()) throw InputError(join_path(path, "method"), "must be a string, got " + show(j.at("method")));
+    if (!j.at("method").is_string())
+      throw InputError(join_path(path, "method"), "must be a string, got " + show(j.at("method")));
     method = j.at("method").get<std::string>();
   }
   override_solver(s, method, optional_number(j, "rel_tol", path), optional_number(j, "abs_tol", path));
-  if (auto dt = optional_number(j, "dt", path)) s.dt = check_bound(join_path(path, "dt"), Bound::open_closed(0, 1e308), *dt);
+  if (auto dt = optional_number(j, "dt", path))
+    s.dt = check_bound(join_path(path, "dt"), Bound::open_closed(0, 1e308), *dt);
   if (auto n = optional_number(j, "steps_per_period", path))
     s.steps_per_period = check_bound(join_path(path, "steps_per_period"), Bound::closed(1, 1e9), *n);
   return s;
@@ -121,9 +126,11 @@ void check_derived(const Case& c, const Needs& needs, const std::string& path) {
 std::vector<double> parse_velocity_list(const json& j, const std::string& path) {
   if (j.is_array()) {
     if (j.empty()) throw InputError(path, "must be a non-empty array of velocities, got " + show(j));
-    if (j.size() > kMaxPoints) throw InputError(path, "too many velocities (" + std::to_string(j.size()) + " > 1000000)");
+    if (j.size() > kMaxPoints)
+      throw InputError(path, "too many velocities (" + std::to_string(j.size()) + " > 1000000)");
     std::vector<double> v;
-    for (std::size_t i = 0; i < j.size(); ++i) v.push_back(limits::velocity(join_path(path, i), as_number(j[i], join_path(path, i))));
+    for (std::size_t i = 0; i < j.size(); ++i)
+      v.push_back(limits::velocity(join_path(path, i), as_number(j[i], join_path(path, i))));
     return v;
   }
   expect_object(j, path);
@@ -162,7 +169,8 @@ Case parse_case(const json& j, const Needs& needs, const std::string& path) {
   expect_object(j, path.empty() ? "(top level)" : path);
   reject_fit_file(j, path);
   check_depth(j, path.empty() ? "(top level)" : path);  // a value built in memory, not read by parse_json
-  reject_unknown_keys(j, path, {"description", "bodies", "contact", "conventions", "impact", "path", "sweep", "solver", "dem"});
+  reject_unknown_keys(j, path,
+                      {"description", "bodies", "contact", "conventions", "impact", "path", "sweep", "solver", "dem"});
   Case c;
   if (j.contains("description")) {
     if (!j.at("description").is_string())
@@ -176,11 +184,12 @@ Case parse_case(const json& j, const Needs& needs, const std::string& path) {
   const std::string cp = join_path(path, "conventions");
   const json& conv = j.contains("conventions") ? j.at("conventions") : json();
   const model::Conventions conventions = parse_conventions(conv, cp);
-  const bool two_sevenths = optional_choice(conv.is_object() ? conv : json::object(), "tangential_stiffness", cp,
-                                            {"k1", "two_sevenths"}).value_or("k1") == "two_sevenths";
+  const bool two_sevenths =
+      optional_choice(conv.is_object() ? conv : json::object(), "tangential_stiffness", cp, {"k1", "two_sevenths"})
+          .value_or("k1") == "two_sevenths";
   const json& contact = require_object(j, "contact", path);
-  c.resolved["contact"] = parse_contact(contact, join_path(path, "contact"), g, c.law, c.scene.tangential,
-                                        conventions, two_sevenths);
+  c.resolved["contact"] =
+      parse_contact(contact, join_path(path, "contact"), g, c.law, c.scene.tangential, conventions, two_sevenths);
   c.scene.pair = c.pair;
   if (needs.impact || j.contains("impact")) {
     if (!j.contains("impact")) throw InputError(join_path(path, "impact"), "missing (required here)");
@@ -202,13 +211,16 @@ Case parse_case(const json& j, const Needs& needs, const std::string& path) {
   check_derived(c, needs, path);
   limits::check_case(c, path);
   if (model::has_non_contact(c.law))
-    c.notes.push_back("non-contact force f0 (1 + δ/δc) is a reconstruction of the manual's lost formula (docs/model.md eq. 8)");
+    c.notes.push_back(
+        "non-contact force f0 (1 + δ/δc) is a reconstruction of the manual's lost formula (docs/model.md eq. 8)");
   if (c.law.conv.adhesive_reset == model::AdhesiveReset::fixed_k2)
-    c.notes.push_back("adhesive_reset fixed_k2 is applied once per step by verlet and once per vertex by curve; "
-                      "the exact and GSL engines use its dt -> 0 limit, the consistent reset (docs/model.md A2)");
+    c.notes.push_back(
+        "adhesive_reset fixed_k2 is applied once per step by verlet and once per vertex by curve; "
+        "the exact and GSL engines use its dt -> 0 limit, the consistent reset (docs/model.md A2)");
   c.resolved["input"] = j;
-  c.resolved["pair"] = {{"m_eff", std::isfinite(c.pair.m_eff) ? json(c.pair.m_eff) : json(nullptr)},  // null: no mass given
-                        {"r_eff", c.pair.r_eff}};
+  c.resolved["pair"] = {
+      {"m_eff", std::isfinite(c.pair.m_eff) ? json(c.pair.m_eff) : json(nullptr)},  // null: no mass given
+      {"r_eff", c.pair.r_eff}};
   return c;
 }
 

@@ -39,8 +39,8 @@ struct Case {
   std::vector<double> path;
   std::vector<double> sweep_velocities;
   engine::SolverConfig solver;
-  DemSection dem;  // `dem` (docs/cli.md "dem"): replay a DEM code at its time step
-  nlohmann::json resolved;  // what the parser resolved beyond the law (input, switches); see io/echo.hpp
+  DemSection dem;                  // `dem` (docs/cli.md "dem"): replay a DEM code at its time step
+  nlohmann::json resolved;         // what the parser resolved beyond the law (input, switches); see io/echo.hpp
   std::vector<std::string> notes;  // e.g. reconstructed non-contact force, fixed_k2 in a continuous engine
 };
 

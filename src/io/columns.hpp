@@ -22,9 +22,9 @@ inline constexpr Column kTrajectoryColumns[] = {
 inline constexpr Column kTangentialTrajectoryColumns[] = {
     {"tangential_displacement", "m"}, {"tangential_velocity", "m/s"}, {"tangential_force", "N"}};
 // `sweep --csv`: one row per velocity; contact_time is empty when the pair sticks.
-inline constexpr Column kSweepColumns[] = {
-    {"velocity", "m/s"}, {"restitution", ""},   {"stuck", ""},           {"contact_time", "s"},
-    {"max_overlap", "m"}, {"max_force", "N"},   {"residual_overlap", "m"}, {"exit_velocity", "m/s"}};
+inline constexpr Column kSweepColumns[] = {{"velocity", "m/s"},       {"restitution", ""},     {"stuck", ""},
+                                           {"contact_time", "s"},     {"max_overlap", "m"},    {"max_force", "N"},
+                                           {"residual_overlap", "m"}, {"exit_velocity", "m/s"}};
 
 // Oblique impacts: appended to kSweepColumns (empty when the pair sticks).
 inline constexpr Column kTangentialSweepColumns[] = {

@@ -10,7 +10,8 @@ namespace luding::io {
 
 namespace {
 // The series of branch b in every panel (one per branch, in the order of first use): its index.
-std::size_t branch_series(std::map<model::Branch, std::size_t>& index, model::Branch b, std::initializer_list<Plot*> panels) {
+std::size_t branch_series(std::map<model::Branch, std::size_t>& index, model::Branch b,
+                          std::initializer_list<Plot*> panels) {
   const auto it = index.find(b);
   if (it != index.end()) return it->second;
   const std::size_t k = (*panels.begin())->series.size();
@@ -21,7 +22,8 @@ std::size_t branch_series(std::map<model::Branch, std::size_t>& index, model::Br
 
 // Two panels: the force–overlap loop of the collision, and δ(t), coloured by branch.
 void plot_collision(const model::CollisionResult& r, const std::string& title, const std::string& file) {
-  Plot loop{"force-overlap loop of the collision", "overlap {/Symbol d}", "normal force F_n", false, false, {}, {}, "m", "N"};
+  Plot loop{
+      "force-overlap loop of the collision", "overlap {/Symbol d}", "normal force F_n", false, false, {}, {}, "m", "N"};
   Plot time{"overlap history", "time t", "overlap {/Symbol d}", false, false, {}, {}, "s", "m"};
   std::map<model::Branch, std::size_t> index;
   for (std::size_t i = 0; i + 1 < r.trajectory.size(); ++i) {
@@ -39,7 +41,8 @@ void plot_collision(const model::CollisionResult& r, const std::string& title, c
 }
 
 void plot_curve(const engine::Curve& curve, const std::string& title, const std::string& file) {
-  Plot p{"Luding normal force along the path", "overlap {/Symbol d}", "normal force F_n", false, false, {}, {}, "m", "N"};
+  Plot p{
+      "Luding normal force along the path", "overlap {/Symbol d}", "normal force F_n", false, false, {}, {}, "m", "N"};
   std::map<model::Branch, std::size_t> index;
   for (std::size_t i = 0; i + 1 < curve.vertices.size(); ++i) {
     const auto& a = curve.vertices[i];
@@ -55,8 +58,17 @@ void plot_curve(const engine::Curve& curve, const std::string& title, const std:
 }
 
 void plot_sweep(const std::vector<double>& v, const std::vector<double>& e,
-                const std::vector<std::pair<double, double>>& windows, const std::string& title, const std::string& file) {
-  Plot p{"normal restitution vs impact velocity", "impact velocity v_0 [m/s]", "restitution e_n", true, false, {}, {}, "", ""};
+                const std::vector<std::pair<double, double>>& windows, const std::string& title,
+                const std::string& file) {
+  Plot p{"normal restitution vs impact velocity",
+         "impact velocity v_0 [m/s]",
+         "restitution e_n",
+         true,
+         false,
+         {},
+         {},
+         "",
+         ""};
   Series line{"e_n", "linespoints pt 7 ps 0.5 lw 2 lc rgb '#1f77b4'", {}};
   std::vector<std::size_t> order(v.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;

@@ -16,6 +16,7 @@ void plot_collision(const model::CollisionResult& r, const std::string& title, c
 void plot_curve(const engine::Curve& curve, const std::string& title, const std::string& file);
 // e(v) of a sweep (sorted by v), the sticking windows shaded.
 void plot_sweep(const std::vector<double>& v, const std::vector<double>& e,
-                const std::vector<std::pair<double, double>>& windows, const std::string& title, const std::string& file);
+                const std::vector<std::pair<double, double>>& windows, const std::string& title,
+                const std::string& file);
 
 }  // namespace luding::io

@@ -6,8 +6,7 @@
 
 namespace luding::io {
 
-std::vector<Mismatch> compare(const json& expected, const json& actual, const Tolerance& tol,
-                              const std::string& path) {
+std::vector<Mismatch> compare(const json& expected, const json& actual, const Tolerance& tol, const std::string& path) {
   std::vector<Mismatch> out;
   auto mismatch = [&](const std::string& p) { out.push_back({p, show(expected), show(actual)}); };
   if (expected.is_number() && actual.is_number()) {

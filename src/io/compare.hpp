@@ -18,7 +18,7 @@ struct Mismatch {
 };
 
 // Every key of `expected` must be in `actual`; keys only in `actual` are ignored.
-std::vector<Mismatch> compare(const nlohmann::json& expected, const nlohmann::json& actual,
-                              const Tolerance& tol, const std::string& path = "");
+std::vector<Mismatch> compare(const nlohmann::json& expected, const nlohmann::json& actual, const Tolerance& tol,
+                              const std::string& path = "");
 
 }  // namespace luding::io

@@ -56,14 +56,16 @@ double resolve_k1(const json& c, const std::string& path, const Geometry& g, jso
   if (v && (!k1 || use_v)) {
     // eq. (1) needs Y*, R*, m*.
     if (std::isnan(g.y_eff))
-      throw InputError(join_path(path, v_row.name), "k1 from eq. (1) needs youngsModulus and poissonsRatio on the bodies");
-    if (std::isnan(g.pair.m_eff)) throw InputError(join_path(path, v_row.name), "k1 from eq. (1) needs the body densities");
+      throw InputError(join_path(path, v_row.name),
+                       "k1 from eq. (1) needs youngsModulus and poissonsRatio on the bodies");
+    if (std::isnan(g.pair.m_eff))
+      throw InputError(join_path(path, v_row.name), "k1 from eq. (1) needs the body densities");
     echo["k1_source"] = std::string(v_row.name) + " (eq. 1)";
     return model::k1_from_characteristic_velocity(g.y_eff, g.pair.r_eff, g.pair.m_eff, *v);
   }
   if (!k1)
-    throw InputError(join_path(path, k1_row.name), std::string("missing (give ") + k1_row.name + ", k1, or " + v_row.name +
-                                                       " with youngsModulus)");
+    throw InputError(join_path(path, k1_row.name),
+                     std::string("missing (give ") + k1_row.name + ", k1, or " + v_row.name + " with youngsModulus)");
   echo["k1_source"] = c.contains("k1") ? "k1" : k1_row.name;
   return *k1;
 }
@@ -100,24 +102,35 @@ json parse_contact(const json& c, const std::string& path, const Geometry& g, mo
   const ParameterRow &e_row = row("e"), &gamma_row = row("gamma_n");
   const auto e = quantity(c, path, e_row);
   const auto gamma = quantity(c, path, gamma_row);
-  if (e && gamma) throw InputError(join_path(path, gamma_row.name), std::string("given twice (also as ") + e_row.name + ")");
+  if (e && gamma)
+    throw InputError(join_path(path, gamma_row.name), std::string("given twice (also as ") + e_row.name + ")");
   if (e && std::isnan(g.pair.m_eff) && *e < 1.0)
     throw InputError(join_path(path, e_row.name), "damping from eq. (10) needs the body densities");
   law.gamma_n = gamma ? *gamma : (e && *e < 1.0 ? model::gamma_from_restitution(*e, g.pair.m_eff, law.k1) : 0.0);
   tan.mu = quantity(c, path, row("mu")).value_or(row("mu").fallback);
   if (const auto mr = quantity(c, path, row("mu_r")); mr && *mr != 0.0)  // issue 10 item 8: not silently ignored
-    throw InputError(join_path(path, row("mu_r").name),
-                     "rolling resistance is not implemented (no rolling model in any engine); only 0 is accepted, got " +
-                         show(c.at(row("mu_r").name)));
-  tan.k_t = two_sevenths ? 2.0 / 7.0 * law.k1 : law.k1;                      // eq. (12)
+    throw InputError(
+        join_path(path, row("mu_r").name),
+        "rolling resistance is not implemented (no rolling model in any engine); only 0 is accepted, got " +
+            show(c.at(row("mu_r").name)));
+  tan.k_t = two_sevenths ? 2.0 / 7.0 * law.k1 : law.k1;  // eq. (12)
   const bool tdamp = optional_switch(c, "tangential_damping", path).value_or(true);
   tan.gamma_t = tdamp ? law.gamma_n : 0.0;
-  echo.update(json{{"k1", law.k1}, {"kp", law.kp}, {"kc", law.kc}, {"phi_f", law.phi_f}, {"f0", law.f0},
-                   {"gamma_n", law.gamma_n}, {row("cdf").name, cdf}, {"delta_c", law.delta_c},
-                   {"delta_star", model::delta_star(law)}, {"viscous", law.viscous.on ? "on" : "off"},
-                   {"tangential_damping", tdamp ? "on" : "off"}, {row("mu").name, tan.mu}});
+  echo.update(json{{"k1", law.k1},
+                   {"kp", law.kp},
+                   {"kc", law.kc},
+                   {"phi_f", law.phi_f},
+                   {"f0", law.f0},
+                   {"gamma_n", law.gamma_n},
+                   {row("cdf").name, cdf},
+                   {"delta_c", law.delta_c},
+                   {"delta_star", model::delta_star(law)},
+                   {"viscous", law.viscous.on ? "on" : "off"},
+                   {"tangential_damping", tdamp ? "on" : "off"},
+                   {row("mu").name, tan.mu}});
   if (law.viscous.on)
-    echo.update(json{{row("mu_f").name, law.viscous.fluid_viscosity}, {row("St_c").name, law.viscous.critical_stokes},
+    echo.update(json{{row("mu_f").name, law.viscous.fluid_viscosity},
+                     {row("St_c").name, law.viscous.critical_stokes},
                      {row("e_max").name, law.viscous.max_restitution}});
   return echo;
 }

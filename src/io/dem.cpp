@@ -5,10 +5,10 @@
 
 #include "error.hpp"
 #include "json_read.hpp"
-#include "parameters.hpp"
 #include "model/damping.hpp"
 #include "model/parameter_table.hpp"
 #include "model/time_step.hpp"
+#include "parameters.hpp"
 
 namespace luding::io {
 
@@ -41,7 +41,8 @@ dem::Code parse_code(const json& j, const std::string& path) {
   const auto it = std::find(names.begin(), names.end(), name);
   if (it == names.end()) {
     const std::string hint = closest(name, names);
-    throw InputError(p, "unknown DEM code \"" + name + "\"" + (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
+    throw InputError(p,
+                     "unknown DEM code \"" + name + "\"" + (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
   }
   return static_cast<dem::Code>(it - names.begin());
 }
@@ -58,9 +59,11 @@ void parse_step(const json& j, const std::string& path, DemSection& d) {
 void parse_phase(const json& j, const std::string& path, DemSection& d) {
   d.average = optional_choice(j, "phase", path, {"given", "average"}).value_or("given") == "average";
   if (auto k = optional_number(j, "phases", path)) {
-    if (!d.average) throw InputError(join_path(path, "phases"), "only with \"phase\": \"average\", got " + show(j.at("phases")));
+    if (!d.average)
+      throw InputError(join_path(path, "phases"), "only with \"phase\": \"average\", got " + show(j.at("phases")));
     check_bound(join_path(path, "phases"), {1, 4096, false, false}, *k);
-    if (*k != std::floor(*k)) throw InputError(join_path(path, "phases"), "must be an integer, got " + show(j.at("phases")));
+    if (*k != std::floor(*k))
+      throw InputError(join_path(path, "phases"), "must be an integer, got " + show(j.at("phases")));
     d.phases = int(*k);
   }
 }
@@ -71,7 +74,8 @@ void parse_code_options(const json& j, const std::string& path, DemSection& d) {
       throw InputError(join_path(path, "adhesive_reset"), std::string("only for aspherix (") + dem::code_name(d.code) +
                                                               " has one reset rule, docs/dialects.md)");
     d.reset = *optional_choice(j, "adhesive_reset", path, {"consistent", "fixed_k2"}) == "consistent"
-                  ? dem::Reset::consistent : dem::Reset::fixed_k2;
+                  ? dem::Reset::consistent
+                  : dem::Reset::fixed_k2;
   }
   if (j.contains("limit_force")) {
     if (!has_f0(d.code))
@@ -84,15 +88,18 @@ void parse_code_options(const json& j, const std::string& path, DemSection& d) {
 
 DemSection parse_dem(const json& j, const std::string& path) {
   expect_object(j, path);
-  reject_unknown_keys(j, path, {"code", "dt", "steps_per_period", "start_gap", "phase", "phases", "path_step",
-                                "adhesive_reset", "limit_force"});
+  reject_unknown_keys(
+      j, path,
+      {"code", "dt", "steps_per_period", "start_gap", "phase", "phases", "path_step", "adhesive_reset", "limit_force"});
   DemSection d;
   d.on = true;
   d.code = parse_code(j, path);
   parse_step(j, path, d);
-  if (auto g = optional_number(j, "start_gap", path)) d.start_gap = check_bound(join_path(path, "start_gap"), {0, 1e3, false, false}, *g);
+  if (auto g = optional_number(j, "start_gap", path))
+    d.start_gap = check_bound(join_path(path, "start_gap"), {0, 1e3, false, false}, *g);
   parse_phase(j, path, d);
-  if (auto s = optional_number(j, "path_step", path)) d.path_step = check_bound(join_path(path, "path_step"), {0, 1e3, true, false}, *s);
+  if (auto s = optional_number(j, "path_step", path))
+    d.path_step = check_bound(join_path(path, "path_step"), {0, 1e3, true, false}, *s);
   parse_code_options(j, path, d);
   return d;
 }
@@ -101,12 +108,17 @@ void check_dem(const Case& c) {
   if (!c.dem.on) return;
   const std::string code = dem::code_name(c.dem.code);
   if (c.law.viscous.on)
-    throw InputError(contact_key(model::row("mu_f")), std::string("Legendre (viscous) damping is not replayed by dem; give ") + model::row("e").name);
+    throw InputError(contact_key(model::row("mu_f")),
+                     std::string("Legendre (viscous) damping is not replayed by dem; give ") + model::row("e").name);
   if (c.law.f0 != 0.0 && !has_f0(c.dem.code))
-    throw InputError(contact_key(model::row("f0")), code + " has no pull-off force f0 (got " + std::to_string(c.law.f0) + "); use liggghts-luding or aspherix");
-  if (c.scene.angle_deg != 0.0) throw InputError("impact.angle_deg", "dem replays are head-on only, got " + std::to_string(c.scene.angle_deg));
+    throw InputError(
+        contact_key(model::row("f0")),
+        code + " has no pull-off force f0 (got " + std::to_string(c.law.f0) + "); use liggghts-luding or aspherix");
+  if (c.scene.angle_deg != 0.0)
+    throw InputError("impact.angle_deg", "dem replays are head-on only, got " + std::to_string(c.scene.angle_deg));
   if (c.dem.code == dem::Code::mercurydpm && c.law.phi_f > 1.0)
-    throw InputError(contact_key(model::row("phi_f")), "MercuryDPM setPlasticParameters needs phi_f <= 1, got " + std::to_string(c.law.phi_f));
+    throw InputError(contact_key(model::row("phi_f")),
+                     "MercuryDPM setPlasticParameters needs phi_f <= 1, got " + std::to_string(c.law.phi_f));
 }
 
 dem::Params dem_params(const Case& c) {
@@ -117,15 +129,13 @@ dem::Params dem_params(const Case& c) {
   p.limit_force = c.dem.limit_force;
   p.reset = c.dem.reset;
   const bool wall = c.bodies.size() == 2 && c.bodies[1].wall;
-  p.a12 = c.law.a12;  // 2R*; against a wall 2R (LIGGGHTS reff = radi, MercuryDPM)
-  if (wall && p.code == dem::Code::yade) p.a12 = 0.0;              // LudingPM.cpp:62-69: a = 0 for a non-sphere
+  p.a12 = c.law.a12;                                   // 2R*; against a wall 2R (LIGGGHTS reff = radi, MercuryDPM)
+  if (wall && p.code == dem::Code::yade) p.a12 = 0.0;  // LudingPM.cpp:62-69: a = 0 for a non-sphere
   if (wall && p.code == dem::Code::woo) p.a12 = c.bodies[0].radius;  // Wall.cpp:82: lens (r, r), a12 = r
   return p;
 }
 
-double dem_dt(const Case& c) {
-  return model::fixed_step(c.dem.dt, c.dem.steps_per_period, c.pair.m_eff, c.law.kp);
-}
+double dem_dt(const Case& c) { return model::fixed_step(c.dem.dt, c.dem.steps_per_period, c.pair.m_eff, c.law.kp); }
 
 dem::ReplaySetup replay_setup(const Case& c, double v0) {
   dem::ReplaySetup s;

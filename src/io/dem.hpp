@@ -20,7 +20,7 @@ DemSection parse_dem(const nlohmann::json& j, const std::string& path);
 void check_dem(const Case& c);
 
 dem::Params dem_params(const Case& c);
-double dem_dt(const Case& c);                              // dt resolved from dt or steps_per_period
+double dem_dt(const Case& c);                             // dt resolved from dt or steps_per_period
 dem::ReplaySetup replay_setup(const Case& c, double v0);  // v0: the approach speed
 
 // `collide` with dem: replay fields + "dem" block + "continuum" (exact solver) + "difference".

@@ -57,22 +57,32 @@ void restitution_rows(const Target& t, const fit::FitResult& r, const fit::DemFo
     const model::CollisionResult cont = engine::collide(r.law, scene, solver);
     const double steps = ps.first.stuck ? NAN : ps.first.contact_time / s.dt;
     const double bias = ps.mean - cont.restitution;
-    out.rows.push_back({{"velocity", d.velocity}, {"measured", d.value}, {"sigma", d.sigma}, {"replay", ps.mean},
-                        {"replay_min", ps.min}, {"replay_max", ps.max}, {"phases_stuck", ps.stuck},
-                        {"continuum", cont.restitution}, {"continuum_stuck", cont.stuck}, {"dt_bias", bias},
+    out.rows.push_back({{"velocity", d.velocity},
+                        {"measured", d.value},
+                        {"sigma", d.sigma},
+                        {"replay", ps.mean},
+                        {"replay_min", ps.min},
+                        {"replay_max", ps.max},
+                        {"phases_stuck", ps.stuck},
+                        {"continuum", cont.restitution},
+                        {"continuum_stuck", cont.stuck},
+                        {"dt_bias", bias},
                         {"steps_per_contact", std::isnan(steps) ? nlohmann::json() : nlohmann::json(steps)}});
     if (std::fabs(bias) / d.sigma > out.max_bias_sigma) out.max_bias_sigma = std::fabs(bias) / d.sigma;
     out.max_bias = std::max(out.max_bias, std::fabs(bias));
     if (steps < kMinStepsPerContact)
       out.warnings.push_back(code + fmt(" at this dt: %.3g steps per contact at v = %g m/s (fewer than 10): dt is too "
-                                        "coarse for these data; e depends on the step phase", steps, d.velocity));
+                                        "coarse for these data; e depends on the step phase",
+                                        steps, d.velocity));
     if ((ps.stuck > 0 && ps.stuck < f.phases) || (ps.stuck == f.phases) != cont.stuck)
-      out.warnings.push_back(code + fmt(" at v = %g m/s: %g of %g start phases stick, the continuum law ", d.velocity,
-                                        ps.stuck, f.phases) +
-                             (cont.stuck ? "sticks" : "does not") + ": the sticking threshold moves with dt here");
+      out.warnings.push_back(
+          code +
+          fmt(" at v = %g m/s: %g of %g start phases stick, the continuum law ", d.velocity, ps.stuck, f.phases) +
+          (cont.stuck ? "sticks" : "does not") + ": the sticking threshold moves with dt here");
     if (ps.max - ps.min > d.sigma)
-      out.warnings.push_back(code + fmt(" at v = %g m/s: e spreads by %.3g over the start phases, more than sigma = %.3g",
-                                        d.velocity, ps.max - ps.min, d.sigma));
+      out.warnings.push_back(code +
+                             fmt(" at v = %g m/s: e spreads by %.3g over the start phases, more than sigma = %.3g",
+                                 d.velocity, ps.max - ps.min, d.sigma));
   }
 }
 
@@ -91,8 +101,9 @@ void use_dem_forward_model(const Target& t, fit::Problem& p) {
   if (!t.c.dem.on) return;
   check_dem(t.c);
   if (!t.contact_time.empty())
-    throw InputError("targets.contact_time", "not fitted through a DEM replay (case.dem): remove case.dem or the "
-                                             "contact_time data");
+    throw InputError("targets.contact_time",
+                     "not fitted through a DEM replay (case.dem): remove case.dem or the "
+                     "contact_time data");
   for (const auto& f : t.free)
     if (f.symbol == "f0" && !has_f0(t.c.dem.code))
       throw InputError("free.f0", std::string(dem::code_name(t.c.dem.code)) + " has no pull-off force f0");
@@ -117,8 +128,10 @@ std::vector<std::string> add_dem_fit(const Target& t, const fit::FitResult& r, n
   const double dt = fit::dem_setup(f, r.law, 1.0).dt;
   const std::string code = dem::code_name(t.c.dem.code);
   if (c.max_bias_sigma > 1.0)
-    c.warnings.push_back("the fitted parameters hold for " + code + fmt(" at dt = %.4g s: the continuum law with "
-                         "them gives e different by up to %.3g (%.3g sigma)", dt, c.max_bias, c.max_bias_sigma));
+    c.warnings.push_back("the fitted parameters hold for " + code +
+                         fmt(" at dt = %.4g s: the continuum law with "
+                             "them gives e different by up to %.3g (%.3g sigma)",
+                             dt, c.max_bias, c.max_bias_sigma));
   j["dem"] = {{"code", code},
               {"dt", dt},
               {"steps_per_period", M_PI * std::sqrt(t.c.pair.m_eff / r.law.kp) / dt},

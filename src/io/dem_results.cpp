@@ -25,11 +25,14 @@ json replay_fields(const dem::PhaseSummary& ps, const dem::ReplaySetup& s) {
           {"max_overlap", r.max_overlap},
           {"max_force", r.max_force},
           {"residual_overlap", r.residual_overlap},  // δ0 of the code's line at separation (replay.hpp)
-          {"exit_velocity", e * s.v0},  // consistent with the (phase-averaged) restitution
-          {"restitution_tangential", json()},  // head-on: undefined, null as in collide's head-on result
+          {"exit_velocity", e * s.v0},               // consistent with the (phase-averaged) restitution
+          {"restitution_tangential", json()},        // head-on: undefined, null as in collide's head-on result
           {"energy", {{"impact", 0.5 * m * s.v0 * s.v0}, {"rebound", 0.5 * m * r.exit_velocity * r.exit_velocity}}},
-          {"solver", {{"method", std::string("dem:") + dem::code_name(s.law.code)}, {"steps", r.steps},
-                      {"rhs_evaluations", r.steps}, {"events", 0}}}};
+          {"solver",
+           {{"method", std::string("dem:") + dem::code_name(s.law.code)},
+            {"steps", r.steps},
+            {"rhs_evaluations", r.steps},
+            {"events", 0}}}};
 }
 
 json dem_block(const Case& c, const dem::PhaseSummary& ps, const dem::ReplaySetup& s) {
@@ -49,7 +52,8 @@ json dem_block(const Case& c, const dem::PhaseSummary& ps, const dem::ReplaySetu
   }
   if (c.dem.code == dem::Code::aspherix)
     d["adhesive_reset"] = c.dem.reset == dem::Reset::consistent ? "consistent" : "fixed_k2";
-  if (c.dem.code == dem::Code::aspherix || c.dem.code == dem::Code::liggghts_luding) d["limit_force"] = c.dem.limit_force;
+  if (c.dem.code == dem::Code::aspherix || c.dem.code == dem::Code::liggghts_luding)
+    d["limit_force"] = c.dem.limit_force;
   return d;
 }
 }  // namespace
@@ -74,7 +78,8 @@ json dem_collision_json(const Case& c) {
 
 json dem_collide_result(const Case& c) {
   if (c.solver.record_trajectory)
-    throw std::invalid_argument("collide with dem: --csv and --plot are not available (the replay records no trajectory)");
+    throw std::invalid_argument(
+        "collide with dem: --csv and --plot are not available (the replay records no trajectory)");
   json j = result_header("collide", c);
   j.update(dem_collision_json(c));
   return j;
@@ -87,14 +92,15 @@ std::string dem_sweep_text(const Case& c, bool csv, bool plot) {
   j["points"] = json::array();
   std::ostringstream rows;
   rows.precision(17);
-  rows << "velocity,restitution,stuck,contact_time,max_overlap,max_force,exit_velocity,restitution_min,restitution_max\n";
+  rows << "velocity,restitution,stuck,contact_time,max_overlap,max_force,exit_velocity,restitution_min,restitution_"
+          "max\n";
   for (double v : c.sweep_velocities) {
     dem::PhaseSummary ps;
     json p = dem_point_json(c, v, &ps);
     p["velocity"] = v;
-    rows << v << ',' << ps.mean << ',' << (ps.first.stuck ? 1 : 0) << ',' << (ps.first.stuck ? NAN : ps.first.contact_time)
-         << ',' << ps.first.max_overlap << ',' << ps.first.max_force << ',' << ps.mean * v << ',' << ps.min << ','
-         << ps.max << '\n';
+    rows << v << ',' << ps.mean << ',' << (ps.first.stuck ? 1 : 0) << ','
+         << (ps.first.stuck ? NAN : ps.first.contact_time) << ',' << ps.first.max_overlap << ',' << ps.first.max_force
+         << ',' << ps.mean * v << ',' << ps.min << ',' << ps.max << '\n';
     j["points"].push_back(p);
   }
   return csv ? rows.str() : result_text(j);

@@ -13,9 +13,9 @@ struct DemSection {
   double start_gap = 0.0;         // [m]
   bool average = false;           // phase: "average"
   int phases = 16;
-  double path_step = 0.0;         // curve [m]; 0: not given
+  double path_step = 0.0;                     // curve [m]; 0: not given
   dem::Reset reset = dem::Reset::consistent;  // aspherix: documented default (docs/dialects.md)
-  bool limit_force = true;        // liggghts-luding / aspherix: the codes' default (on)
+  bool limit_force = true;                    // liggghts-luding / aspherix: the codes' default (on)
 };
 
 }  // namespace luding::io

@@ -18,8 +18,8 @@ json fitted_case(const json& result, const std::string& file) {
     throw InputError("configuration.input", "not found in fit result " + file + " (re-run `ludingcal fit`)");
   json c = *input;
   json& contact = c["contact"];
-  for (const model::ParameterRow* r : {&model::row("k1"), &model::row("kp"), &model::row("kc"), &model::row("phi_f"),
-                                       &model::row("f0")}) {
+  for (const model::ParameterRow* r :
+       {&model::row("k1"), &model::row("kp"), &model::row("kc"), &model::row("phi_f"), &model::row("f0")}) {
     contact.erase(r->name);
     contact.erase(r->symbol);
   }
@@ -52,9 +52,7 @@ Case export_source(const nlohmann::json& j, const std::string& origin) {
   return parse_case(fit ? fitted_case(j, origin) : j, Needs{.mass = true});
 }
 
-std::string export_case(const Case& c, const std::string& target) {
-  return dem::export_text(export_input(c, target));
-}
+std::string export_case(const Case& c, const std::string& target) { return dem::export_text(export_input(c, target)); }
 
 json fitted_export(const Case& c, const model::LawParams& fitted, const std::string& code) {
   Case f = c;

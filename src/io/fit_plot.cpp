@@ -49,7 +49,14 @@ Series collision_curve(const Target& t, const fit::FitResult& r, double lo, doub
 template <class D>
 Plot velocity_panel(const Target& t, const fit::FitResult& r, const std::vector<D>& data, bool time) {
   Plot p{time ? "Contact time vs impact velocity" : "Restitution vs impact velocity (head-on)",
-         "approach velocity v_0 [m/s]", time ? "contact time" : "restitution e", true, false, {}, {}, "", time ? "s" : ""};
+         "approach velocity v_0 [m/s]",
+         time ? "contact time" : "restitution e",
+         true,
+         false,
+         {},
+         {},
+         "",
+         time ? "s" : ""};
   Series d{"data (1 sigma)", kDataStyle, {}};
   double lo = INFINITY, hi = 0;
   for (const auto& x : data) {
@@ -62,9 +69,17 @@ Plot velocity_panel(const Target& t, const fit::FitResult& r, const std::vector<
 }
 
 Plot pull_off_panel(const Target& t, const fit::FitResult& r) {
-  const bool by_force = std::all_of(t.pull_off.begin(), t.pull_off.end(), [](const auto& d) { return !std::isnan(d.preload_force); });
-  Plot p{"Pull-off force vs preload", by_force ? "preload force" : "preload overlap",
-         "pull-off force (most negative F_n)", false, false, {}, {}, by_force ? "N" : "m", "N"};
+  const bool by_force =
+      std::all_of(t.pull_off.begin(), t.pull_off.end(), [](const auto& d) { return !std::isnan(d.preload_force); });
+  Plot p{"Pull-off force vs preload",
+         by_force ? "preload force" : "preload overlap",
+         "pull-off force (most negative F_n)",
+         false,
+         false,
+         {},
+         {},
+         by_force ? "N" : "m",
+         "N"};
   Series d{"data (1 sigma)", kDataStyle, {}};
   double hi = 0;
   for (const auto& x : t.pull_off) {
@@ -135,16 +150,19 @@ Plot residual_panel(const fit::FitResult& r) {
     if (!std::isfinite(res.model)) continue;
     auto [it, fresh] = series.emplace(res.datum.target, p.series.size());
     if (fresh)
-      p.series.push_back({res.datum.target, std::string("impulses lw 6 lc rgb '") + kColours[it->second % 5] + "'", {}});
+      p.series.push_back(
+          {res.datum.target, std::string("impulses lw 6 lc rgb '") + kColours[it->second % 5] + "'", {}});
     p.series[it->second].rows.push_back({double(i + 1), res.weighted});
     largest = std::max(largest, std::fabs(res.weighted));
   }
   const std::string y = format("%.3g", 1.1 * largest);
-  p.extra = {kMargin, "set xrange [0:" + std::to_string(r.residuals.size() + 1) + "]", "set yrange [-" + y + ":" + y + "]",
-             "set xtics 1", "set arrow from graph 0, first 0 to graph 1, first 0 nohead lc rgb '#444444'"};
+  p.extra = {kMargin, "set xrange [0:" + std::to_string(r.residuals.size() + 1) + "]",
+             "set yrange [-" + y + ":" + y + "]", "set xtics 1",
+             "set arrow from graph 0, first 0 to graph 1, first 0 nohead lc rgb '#444444'"};
   for (int level : {-2, -1, 1, 2})
     p.extra.push_back("set arrow from graph 0, first " + std::to_string(level) + " to graph 1, first " +
-                      std::to_string(level) + " nohead dt 2 lc rgb '" + (std::abs(level) == 2 ? "#d62728" : "#888888") + "'");
+                      std::to_string(level) + " nohead dt 2 lc rgb '" + (std::abs(level) == 2 ? "#d62728" : "#888888") +
+                      "'");
   const auto box = parameter_box(r);
   p.extra.insert(p.extra.end(), box.begin(), box.end());
   return p;

@@ -25,14 +25,17 @@ fit::Problem build_problem(const Target& t) {
     q.lo = f.lo;
     q.hi = f.hi;
     q.start = f.start;
-    if (f.scale) q.scale = *f.scale == "log" ? fit::Scale::log : *f.scale == "linear" ? fit::Scale::linear
-                                                                                       : fit::Scale::shifted_log;
+    if (f.scale)
+      q.scale = *f.scale == "log"      ? fit::Scale::log
+                : *f.scale == "linear" ? fit::Scale::linear
+                                       : fit::Scale::shifted_log;
     p.free.push_back(q);
   }
   const model::Pair& pair = t.c.pair;
   for (std::size_t i = 0; i < t.restitution.size(); ++i) {
     const auto& d = t.restitution[i];
-    p.residuals.push_back(std::make_shared<fit::RestitutionTarget>(int(i), d.velocity, d.value, d.sigma, pair, t.c.solver));
+    p.residuals.push_back(
+        std::make_shared<fit::RestitutionTarget>(int(i), d.velocity, d.value, d.sigma, pair, t.c.solver));
   }
   for (std::size_t i = 0; i < t.pull_off.size(); ++i) {
     const auto& d = t.pull_off[i];
@@ -43,7 +46,8 @@ fit::Problem build_problem(const Target& t) {
   }
   for (std::size_t i = 0; i < t.contact_time.size(); ++i) {
     const auto& d = t.contact_time[i];
-    p.residuals.push_back(std::make_shared<fit::ContactTimeTarget>(int(i), d.velocity, d.value, d.sigma, pair, t.c.solver));
+    p.residuals.push_back(
+        std::make_shared<fit::ContactTimeTarget>(int(i), d.velocity, d.value, d.sigma, pair, t.c.solver));
   }
   std::vector<fit::Param> fitted;
   for (const auto& f : p.free) fitted.push_back(f.param);

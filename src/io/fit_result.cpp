@@ -47,10 +47,14 @@ json intervals_json(const fit::FitResult& r) {
   json out = json::object();
   for (std::size_t i = 0; i < r.params.size() && i < r.profiles.intervals.size(); ++i) {
     const fit::Interval& v = r.profiles.intervals[i];
-    out[fit::param_symbol(r.params[i])] = {
-        {"interval_kind", v.kind}, {"reason", v.reason}, {"lower", number_or_null(v.lo)}, {"upper", number_or_null(v.hi)},
-        {"lower_2sigma", number_or_null(v.lo_2sigma)}, {"upper_2sigma", number_or_null(v.hi_2sigma)},
-        {"lower_at_bound", v.lo_at_bound}, {"upper_at_bound", v.hi_at_bound}};
+    out[fit::param_symbol(r.params[i])] = {{"interval_kind", v.kind},
+                                           {"reason", v.reason},
+                                           {"lower", number_or_null(v.lo)},
+                                           {"upper", number_or_null(v.hi)},
+                                           {"lower_2sigma", number_or_null(v.lo_2sigma)},
+                                           {"upper_2sigma", number_or_null(v.hi_2sigma)},
+                                           {"lower_at_bound", v.lo_at_bound},
+                                           {"upper_at_bound", v.hi_at_bound}};
   }
   return out;
 }
@@ -93,24 +97,35 @@ json uncertainty_json(const fit::FitResult& r) {
   for (const auto& d : u.degeneracies) {
     json dir = json::object();
     for (std::size_t i = 0; i < r.params.size(); ++i) dir[fit::param_symbol(r.params[i])] = d.direction[i];
-    degeneracies.push_back({{"direction_exponents", dir}, {"relative_singular_value", d.singular_value},
+    degeneracies.push_back({{"direction_exponents", dir},
+                            {"relative_singular_value", d.singular_value},
                             {"determined", fit::determined_combinations(d, r.params, r.values)}});
   }
-  return {{"std", std_j}, {"relative_std", rel}, {"order", order}, {"correlation", matrix_json(u.correlation)},
-          {"covariance", matrix_json(u.covariance)}, {"manual_std", manual_std_json(fit::manual_form(r))},
-          {"chi2", u.chi2}, {"dof", u.dof}, {"reduced_chi2", number_or_null(u.reduced_chi2)},
-          {"scaled_by_reduced_chi2", u.scaled}, {"relative_singular_values", u.singular_values},
-          {"degeneracies", degeneracies}, {"jacobian_evaluations", u.evaluations}, {"jacobian_step", u.step},
-          {"note", "linearised at the optimum: finite-difference Jacobian in the fitted coordinates, "
-                   "covariance (J^T W J)^-1 scaled by the reduced chi^2 when dof > 0; null = not identifiable"}};
+  return {{"std", std_j},
+          {"relative_std", rel},
+          {"order", order},
+          {"correlation", matrix_json(u.correlation)},
+          {"covariance", matrix_json(u.covariance)},
+          {"manual_std", manual_std_json(fit::manual_form(r))},
+          {"chi2", u.chi2},
+          {"dof", u.dof},
+          {"reduced_chi2", number_or_null(u.reduced_chi2)},
+          {"scaled_by_reduced_chi2", u.scaled},
+          {"relative_singular_values", u.singular_values},
+          {"degeneracies", degeneracies},
+          {"jacobian_evaluations", u.evaluations},
+          {"jacobian_step", u.step},
+          {"note",
+           "linearised at the optimum: finite-difference Jacobian in the fitted coordinates, "
+           "covariance (J^T W J)^-1 scaled by the reduced chi^2 when dof > 0; null = not identifiable"}};
 }
 
 json residuals_json(const fit::FitResult& r) {
   json a = json::array();
   for (const auto& res : r.residuals) {
-    json e{{"target", res.datum.target}, {"index", res.datum.index}, {"measured", res.datum.measured},
-           {"model", number_or_null(res.model)}, {"sigma", res.datum.sigma},
-           {"normalized", number_or_null(res.weighted)}};
+    json e{{"target", res.datum.target},     {"index", res.datum.index},
+           {"measured", res.datum.measured}, {"model", number_or_null(res.model)},
+           {"sigma", res.datum.sigma},       {"normalized", number_or_null(res.weighted)}};
     e[res.datum.abscissa_name] = res.datum.abscissa;
     if (!res.method.empty()) e["method"] = res.method;
     a.push_back(e);
@@ -122,12 +137,23 @@ json optimizer_json(const fit::FitResult& r, long max_evaluations, unsigned seed
   const auto& s = r.optimizer;
   json stages = json::array(), minima = json::array();
   for (const auto& st : s.stages)
-    stages.push_back({{"role", st.role}, {"algorithm", st.algorithm}, {"origin", st.origin},
-                      {"evaluations", st.evaluations}, {"status", st.status}, {"objective", st.objective}});
+    stages.push_back({{"role", st.role},
+                      {"algorithm", st.algorithm},
+                      {"origin", st.origin},
+                      {"evaluations", st.evaluations},
+                      {"status", st.status},
+                      {"objective", st.objective}});
   for (const auto& m : s.minima) minima.push_back({{"origin", m.origin}, {"objective", m.objective}});
-  return {{"algorithm", s.algorithm}, {"status", s.status}, {"converged", s.converged}, {"agreed", s.agreed},
-          {"evaluations", s.evaluations}, {"max_evaluations", max_evaluations}, {"seed", seed},
-          {"seconds", s.seconds}, {"stages", stages}, {"local_minima", minima}};
+  return {{"algorithm", s.algorithm},
+          {"status", s.status},
+          {"converged", s.converged},
+          {"agreed", s.agreed},
+          {"evaluations", s.evaluations},
+          {"max_evaluations", max_evaluations},
+          {"seed", seed},
+          {"seconds", s.seconds},
+          {"stages", stages},
+          {"local_minima", minima}};
 }
 
 json derived_fit_json(const Target& t, const fit::FitResult& r) {
@@ -169,9 +195,8 @@ std::string fit_table(const fit::FitResult& r) {
   for (std::size_t i = 0; i < r.params.size(); ++i) {
     const double sd = i < r.uncertainty.std.size() ? r.uncertainty.std[i] : NAN;
     s << "fit: " << std::left << std::setw(11) << fit::param_symbol(r.params[i]) << std::setw(15) << r.values[i]
-      << std::setw(15) << (std::isnan(sd) ? std::string("n/a") : "± " + fmt(sd))
-      << r.params[i].spec().name << (r.params[i].spec().given == model::Given::ratio_to_k1 ? " (as ratio to k1)" : "")
-      << "\n";
+      << std::setw(15) << (std::isnan(sd) ? std::string("n/a") : "± " + fmt(sd)) << r.params[i].spec().name
+      << (r.params[i].spec().given == model::Given::ratio_to_k1 ? " (as ratio to k1)" : "") << "\n";
   }
   return s.str();
 }
@@ -181,13 +206,23 @@ json fit_json(const Target& t, const fit::FitResult& r, long max_evaluations, un
   json free = json::array();
   for (auto q : r.params) free.push_back(fit::param_symbol(q));
   const double m = t.c.pair.m_eff;
-  j.update(json{{"parameters", parameters_json(r.law, m)}, {"manual", manual_json(fit::manual_form(r), r.law, m)},
-                {"free", free}, {"bounds", bounds_json(r)}, {"k1_hertz", number_or_null(r.k1_hertz)},
-                {"converged", r.converged}, {"objective", r.objective}, {"evaluations", r.evaluations},
-                {"residuals", residuals_json(r)}, {"uncertainty", uncertainty_json(r)}, {"intervals", intervals_json(r)},
-                {"profile_evaluations", r.profiles.evaluations}, {"warnings", r.warnings},
-                {"derived", derived_fit_json(t, r)}, {"optimizer", optimizer_json(r, max_evaluations, seed)},
-                {"methods", r.methods}, {"method", r.methods.empty() ? json(nullptr) : json(r.methods.front())}});
+  j.update(json{{"parameters", parameters_json(r.law, m)},
+                {"manual", manual_json(fit::manual_form(r), r.law, m)},
+                {"free", free},
+                {"bounds", bounds_json(r)},
+                {"k1_hertz", number_or_null(r.k1_hertz)},
+                {"converged", r.converged},
+                {"objective", r.objective},
+                {"evaluations", r.evaluations},
+                {"residuals", residuals_json(r)},
+                {"uncertainty", uncertainty_json(r)},
+                {"intervals", intervals_json(r)},
+                {"profile_evaluations", r.profiles.evaluations},
+                {"warnings", r.warnings},
+                {"derived", derived_fit_json(t, r)},
+                {"optimizer", optimizer_json(r, max_evaluations, seed)},
+                {"methods", r.methods},
+                {"method", r.methods.empty() ? json(nullptr) : json(r.methods.front())}});
   if (!t.truth.is_null()) j["truth"] = truth_json(t, r);
   if (!t.synthetic.is_null()) j["synthetic"] = t.synthetic;
   return j;

@@ -3,8 +3,8 @@
 // dump() and the destructor-free echo of a 1e5-deep value, so depth is refused here, at the edge.
 #include <cmath>
 #include <fstream>
-#include <stdexcept>
 #include <set>
+#include <stdexcept>
 #include <tuple>
 #include <vector>
 
@@ -49,8 +49,8 @@ class Guard {
   }
   bool open(bool object) {
     if (stack_.size() >= static_cast<std::size_t>(limits::kMaxDepth))
-      throw InputError(here(), "nesting deeper than " + std::to_string(limits::kMaxDepth) +
-                                   " levels in " + source_ + " (docs/cli.md \"Limits\")");
+      throw InputError(here(), "nesting deeper than " + std::to_string(limits::kMaxDepth) + " levels in " + source_ +
+                                   " (docs/cli.md \"Limits\")");
     Frame f;
     f.path = stack_.empty() ? std::string() : here();
     f.object = object;
@@ -61,8 +61,9 @@ class Guard {
     Frame& f = stack_.back();
     f.key = k;
     if (!f.keys.insert(k).second)
-      throw InputError(join_path(f.path, k), "duplicate key in one object (JSON would keep only the last value; "
-                                             "give it once)");
+      throw InputError(join_path(f.path, k),
+                       "duplicate key in one object (JSON would keep only the last value; "
+                       "give it once)");
     return true;
   }
   std::string source_;
@@ -107,10 +108,11 @@ void check_depth(const json& value, const std::string& path) {
     todo.pop_back();
     if (!v->is_structured()) continue;
     if (depth > limits::kMaxDepth)
-      throw InputError(at.empty() ? path : at, "nesting deeper than " + std::to_string(limits::kMaxDepth) +
-                                                   " levels (docs/cli.md \"Limits\")");
+      throw InputError(at.empty() ? path : at,
+                       "nesting deeper than " + std::to_string(limits::kMaxDepth) + " levels (docs/cli.md \"Limits\")");
     if (v->is_object())
-      for (auto it = v->begin(); it != v->end(); ++it) todo.emplace_back(&it.value(), depth + 1, join_path(at, it.key()));
+      for (auto it = v->begin(); it != v->end(); ++it)
+        todo.emplace_back(&it.value(), depth + 1, join_path(at, it.key()));
     else
       for (std::size_t i = 0; i < v->size(); ++i) todo.emplace_back(&(*v)[i], depth + 1, join_path(at, i));
   }

@@ -15,7 +15,6 @@ std::string join_path(const std::string& parent, std::size_t index) {
   return parent + "[" + std::to_string(index) + "]";
 }
 
-
 namespace {
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
@@ -25,8 +24,8 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
     row[0] = i;
     for (std::size_t j = 1; j <= b.size(); ++j) {
       const std::size_t up = row[j];
-      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      const bool same =
+          std::tolower(static_cast<unsigned char>(a[i - 1])) == std::tolower(static_cast<unsigned char>(b[j - 1]));
       row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (same ? 0 : 1)});
       diag = up;
     }
@@ -46,8 +45,7 @@ std::string closest(const std::string& word, const std::vector<std::string>& can
   return best;
 }
 
-void reject_unknown_keys(const json& object, const std::string& path,
-                         const std::vector<std::string>& known) {
+void reject_unknown_keys(const json& object, const std::string& path, const std::vector<std::string>& known) {
   for (auto it = object.begin(); it != object.end(); ++it) {
     if (std::find(known.begin(), known.end(), it.key()) != known.end()) continue;
     const std::string hint = closest(it.key(), known);
@@ -81,14 +79,12 @@ double as_number(const json& value, const std::string& path) {
   return x;
 }
 
-std::optional<double> optional_number(const json& object, const std::string& key,
-                                      const std::string& path) {
+std::optional<double> optional_number(const json& object, const std::string& key, const std::string& path) {
   if (!object.contains(key)) return std::nullopt;
   return as_number(object.at(key), join_path(path, key));
 }
 
-std::optional<std::string> optional_choice(const json& object, const std::string& key,
-                                           const std::string& path,
+std::optional<std::string> optional_choice(const json& object, const std::string& key, const std::string& path,
                                            std::initializer_list<const char*> choices) {
   if (!object.contains(key)) return std::nullopt;
   const json& v = object.at(key);
@@ -100,8 +96,7 @@ std::optional<std::string> optional_choice(const json& object, const std::string
   throw InputError(join_path(path, key), "must be one of " + list + ", got " + show(v));
 }
 
-std::optional<bool> optional_switch(const json& object, const std::string& key,
-                                    const std::string& path) {
+std::optional<bool> optional_switch(const json& object, const std::string& key, const std::string& path) {
   if (!object.contains(key)) return std::nullopt;
   const json& v = object.at(key);
   if (v.is_boolean()) return v.get<bool>();

@@ -26,8 +26,7 @@ json read_json_bounded(const std::string& file);
 void check_depth(const json& value, const std::string& path);
 
 // Throws InputError on any key of `object` not in `known`, with the closest known key as a hint.
-void reject_unknown_keys(const json& object, const std::string& path,
-                         const std::vector<std::string>& known);
+void reject_unknown_keys(const json& object, const std::string& path, const std::vector<std::string>& known);
 // The last check before a result is written: a NaN or infinity (nlohmann writes it as null) is an
 // internal error naming its path (std::logic_error, exit 1), never a silent null in the output.
 void check_finite(const json& result);
@@ -40,10 +39,8 @@ void expect_object(const json& value, const std::string& path);
 
 // A finite number (rejects strings such as "NaN", booleans, null, overflowed 1e999).
 double as_number(const json& value, const std::string& path);
-std::optional<double> optional_number(const json& object, const std::string& key,
-                                      const std::string& path);
-std::optional<std::string> optional_choice(const json& object, const std::string& key,
-                                           const std::string& path,
+std::optional<double> optional_number(const json& object, const std::string& key, const std::string& path);
+std::optional<std::string> optional_choice(const json& object, const std::string& key, const std::string& path,
                                            std::initializer_list<const char*> choices);
 std::optional<bool> optional_switch(const json& object, const std::string& key,
                                     const std::string& path);  // "on"/"off" or true/false

@@ -73,8 +73,10 @@ char* JsonStream::member_prefix(char* buf, std::string_view k) {
   if (after_key_ || open_ == 0 || k.size() > 60 || spaces + 2 > kBreak.size()) return nullptr;
   const std::size_t skip = count_[open_ - 1]++ == 0 ? 1 : 0;
   key_[open_ - 1] = k;
-  if (spaces + 2 <= 16) std::memcpy(buf, kBreak.data() + skip, 16);  // fixed size: no call
-  else std::memcpy(buf, kBreak.data() + skip, spaces + 2 - skip);
+  if (spaces + 2 <= 16)
+    std::memcpy(buf, kBreak.data() + skip, 16);  // fixed size: no call
+  else
+    std::memcpy(buf, kBreak.data() + skip, spaces + 2 - skip);
   char* p = buf + spaces + 2 - skip;
   *p++ = '"';
   std::memcpy(p, k.data(), k.size());
@@ -95,8 +97,10 @@ JsonStream& JsonStream::member(std::string_view k, bool b) {
   char buf[kBreak.size() + 64 + 8];
   char* p = member_prefix(buf, k);
   if (!p) return key(k).boolean(b);
-  if (b) std::memcpy(p, "true", 4), p += 4;
-  else std::memcpy(p, "false", 5), p += 5;
+  if (b)
+    std::memcpy(p, "true", 4), p += 4;
+  else
+    std::memcpy(p, "false", 5), p += 5;
   out_.append(buf, p);
   return *this;
 }
@@ -106,8 +110,8 @@ JsonStream& JsonStream::member(std::string_view k, const char* s) {
   char buf[kBreak.size() + 64 + 40];
   const std::size_t n = std::strlen(s);
   const bool plain = n <= 32 && std::all_of(s, s + n, [](char c) {
-    return c != '"' && c != '\\' && static_cast<unsigned char>(c) >= 0x20;
-  });
+                       return c != '"' && c != '\\' && static_cast<unsigned char>(c) >= 0x20;
+                     });
   char* p = plain ? member_prefix(buf, k) : nullptr;
   if (!p) return key(k).string(s);
   *p++ = '"';

@@ -58,7 +58,7 @@ class JsonStream {
 
   std::string& out_;
   int depth_;
-  int open_ = 0;              // containers open in this stream
+  int open_ = 0;  // containers open in this stream
   // Per open container: elements written so far (0: empty; an array's last index is count − 1),
   // whether it is an array, and the last key written in it (the path of a non-finite number).
   std::size_t count_[kMaxOpen] = {};

@@ -26,9 +26,8 @@ void in_window(const std::string& path, const char* what, double log10_s, const 
   if (log10_s >= std::log10(tiny()) && log10_s <= std::log10(huge())) return;
   const double e = std::floor(log10_s);
   const std::string value = number(std::round(10 * std::pow(10.0, log10_s - e)) / 10) + "e" + number(e);
-  throw InputError(path, std::string(what) + " " + formula + " = " + value + " is outside [" +
-                             number(tiny()) + ", " + number(huge()) +
-                             "], the range double precision resolves (docs/cli.md \"Limits\")");
+  throw InputError(path, std::string(what) + " " + formula + " = " + value + " is outside [" + number(tiny()) + ", " +
+                             number(huge()) + "], the range double precision resolves (docs/cli.md \"Limits\")");
 }
 }  // namespace
 
@@ -71,7 +70,8 @@ void check_pull_off(const model::LawParams& law, const model::Pair& pair, double
                                model::row("f0").name + " = 0 (docs/cli.md \"Limits\")");
   if (kappa > kMaxPullOffRatio)
     throw InputError(path, "pull-off force over the impact force scale |f0| / (v sqrt(m* k1)) = " + number(kappa) +
-                               " exceeds " + number(kMaxPullOffRatio) + ": the f0 well is ~kappa^2 deeper than the "
+                               " exceeds " + number(kMaxPullOffRatio) +
+                               ": the f0 well is ~kappa^2 deeper than the "
                                "impact energy, more than the energy accounts resolve (docs/cli.md \"Limits\")");
 }
 
@@ -79,8 +79,8 @@ void check_damping(const Case& c, const std::string& path) {
   const std::string p = join_path(path, "contact");
   const double zeta = c.law.gamma_n / (2.0 * std::sqrt(c.pair.m_eff * c.law.k1));
   if (zeta > max_damping_ratio())
-    throw InputError(p, "damping ratio gamma_n / (2 sqrt(m* k1)) = " + number(zeta) + " exceeds 1/sqrt(eps) = " +
-                            number(max_damping_ratio()) + " (docs/cli.md \"Limits\")");
+    throw InputError(p, "damping ratio gamma_n / (2 sqrt(m* k1)) = " + number(zeta) +
+                            " exceeds 1/sqrt(eps) = " + number(max_damping_ratio()) + " (docs/cli.md \"Limits\")");
   const model::Tangential& t = c.scene.tangential;
   if (c.scene.head_on() || !(t.gamma_t > 0.0)) return;
   const double zeta_t = t.gamma_t / (2.0 * std::sqrt(t.m_t * t.k_t));
@@ -99,20 +99,25 @@ void check_solver(const Case& c, const std::string& path) {
   const double t_c = model::contact_period(c.pair.m_eff, c.law.kp);  // contact time on the kp line
   if (dt < DBL_EPSILON * t_c)
     throw InputError(join_path(path, c.solver.dt > 0.0 ? "solver.dt" : "solver.steps_per_period"),
-                     "verlet step dt = " + number(dt) + " s is below eps pi sqrt(m*/kp) = " + number(DBL_EPSILON * t_c) +
+                     "verlet step dt = " + number(dt) +
+                         " s is below eps pi sqrt(m*/kp) = " + number(DBL_EPSILON * t_c) +
                          " s: t + dt would not advance the time of a contact (docs/cli.md \"Limits\")");
   if (dt < limit) return;
   throw InputError(join_path(path, c.solver.dt > 0.0 ? "solver.dt" : "solver.steps_per_period"),
-                   "verlet step dt = " + number(dt) + " s is not below its stability limit 2 (sqrt(1 + zeta^2) - "
-                   "zeta) / sqrt(kp/m*) = " + number(limit) + " s (docs/cli.md \"Limits\")");
+                   "verlet step dt = " + number(dt) +
+                       " s is not below its stability limit 2 (sqrt(1 + zeta^2) - "
+                       "zeta) / sqrt(kp/m*) = " +
+                       number(limit) + " s (docs/cli.md \"Limits\")");
 }
 
 namespace {
 void check_sigma(double value, double sigma, const std::string& path) {
   const double floor = std::fmax(DBL_MIN, DBL_EPSILON * std::fabs(value));
   if (sigma >= floor) return;
-  throw InputError(join_path(path, "sigma"), "must be at least eps |value| = " + number(floor) + " (below the value's "
-                   "double resolution; its chi^2 term would overflow), got " + number(sigma));
+  throw InputError(join_path(path, "sigma"), "must be at least eps |value| = " + number(floor) +
+                                                 " (below the value's "
+                                                 "double resolution; its chi^2 term would overflow), got " +
+                                                 number(sigma));
 }
 }  // namespace
 

@@ -3,8 +3,8 @@
 #include "shortest.hpp"
 
 #include <charconv>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 namespace luding::io {
@@ -65,9 +65,9 @@ char* layout(char* out, const char* digits, int k, int n) {
 
 // The shortest round-trip digits of a finite x > 0 (io/shortest.hpp) as text: x = 0.digits × 10^n.
 struct Digits {
-  char text[40] = {};   // the 17-digit field (leading zeros) in [0, 17), padding after it
-  const char* digits;   // text + 17 − k
-  int k;                // digit count
+  char text[40] = {};  // the 17-digit field (leading zeros) in [0, 17), padding after it
+  const char* digits;  // text + 17 − k
+  int k;               // digit count
   int n;
 };
 
@@ -77,10 +77,26 @@ constexpr char kPairs[] =
     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
     "8081828384858687888990919293949596979899";
 
-constexpr std::uint64_t kPow10[] = {1u, 10u, 100u, 1000u, 10000u, 100000u, 1000000u, 10000000u, 100000000u,
-                                    1000000000u, 10000000000u, 100000000000u, 1000000000000u, 10000000000000u,
-                                    100000000000000u, 1000000000000000u, 10000000000000000u,
-                                    100000000000000000u, 1000000000000000000u, 10000000000000000000u};
+constexpr std::uint64_t kPow10[] = {1u,
+                                    10u,
+                                    100u,
+                                    1000u,
+                                    10000u,
+                                    100000u,
+                                    1000000u,
+                                    10000000u,
+                                    100000000u,
+                                    1000000000u,
+                                    10000000000u,
+                                    100000000000u,
+                                    1000000000000u,
+                                    10000000000000u,
+                                    100000000000000u,
+                                    1000000000000000u,
+                                    10000000000000000u,
+                                    100000000000000000u,
+                                    1000000000000000000u,
+                                    10000000000000000000u};
 
 // Decimal digits of m > 0: from its bit length (1233 / 2^12 ≈ log10 2), one correction.
 int digit_count(std::uint64_t m) {

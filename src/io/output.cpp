@@ -1,14 +1,14 @@
 #include "output.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fcntl.h>
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "error.hpp"
 
@@ -49,7 +49,8 @@ bool check_target(const std::string& file, const std::string& option) {
     return false;
   }
   if (S_ISCHR(st.st_mode)) return true;
-  throw InputError(option, "\"" + file + "\" is " + kind_of(st.st_mode) + "; give a regular file or a character device");
+  throw InputError(option,
+                   "\"" + file + "\" is " + kind_of(st.st_mode) + "; give a regular file or a character device");
 }
 
 Output Output::standard_output() {
@@ -87,8 +88,14 @@ Output::Output(const std::string& file, const std::string& option) : name_(file)
 }
 
 Output::Output(Output&& o) noexcept
-    : fd_(o.fd_), memory_(o.memory_), owns_fd_(o.owns_fd_), name_(std::move(o.name_)), target_(std::move(o.target_)),
-      temp_(std::move(o.temp_)), entry_(std::move(o.entry_)), buffer_(std::move(o.buffer_)) {
+    : fd_(o.fd_),
+      memory_(o.memory_),
+      owns_fd_(o.owns_fd_),
+      name_(std::move(o.name_)),
+      target_(std::move(o.target_)),
+      temp_(std::move(o.temp_)),
+      entry_(std::move(o.entry_)),
+      buffer_(std::move(o.buffer_)) {
   o.fd_ = -1;
   o.owns_fd_ = false;
   o.temp_.clear();

@@ -37,8 +37,10 @@ double check_bound(const std::string& path, const Bound& b, double x) {
   const bool two_sided = b.lo > -1e307 && b.hi < 1e307 && b.lo_open && !b.hi_open && b.hi <= 1.0;
   Bound side = b;
   if (!two_sided) {
-    if (low) side.hi = 1e308, side.hi_open = false;
-    else side.lo = -1e308, side.lo_open = false;
+    if (low)
+      side.hi = 1e308, side.hi_open = false;
+    else
+      side.lo = -1e308, side.lo_open = false;
   }
   std::ostringstream s;
   s.precision(15);
@@ -83,15 +85,15 @@ std::string parameters_markdown() {
        "also\nshows the symbol, the symbol gives the absolute value instead (kp and kc in N/m, not "
        "ratios to k1).\nOne quantity may not be given twice. A fit's `free` block and the `parameters` and "
        "`truth` blocks of\nTARGET.json and the fit result use the symbols; `manual` uses the names. "
-       "\"not yet\": the row can be made\nfree by its one flag in the table once the fit can set it. Default \"none\": the quantity must be given\nwhere it "
+       "\"not yet\": the row can be made\nfree by its one flag in the table once the fit can set it. Default \"none\": "
+       "the quantity must be given\nwhere it "
        "applies (k1 or its eq. (1) alternative; the viscous ones with viscous on).\n\n";
   s << "| contact key | symbol | unit | restriction | default | fit `free` | meaning |\n"
        "|---|---|---|---|---|---|---|\n";
   for (const auto& p : contact_parameters())
     s << "| " << p.name << (p.symbol_in_contact ? std::string(" or ") + p.symbol + " (absolute)" : "") << " | "
-      << p.symbol << " | "
-      << p.unit << " | " << bound_of(p.domain).describe() << " | " << fallback_text(p.fallback) << " | "
-      << free_text(p.free) << " | " << p.doc << " |\n";
+      << p.symbol << " | " << p.unit << " | " << bound_of(p.domain).describe() << " | " << fallback_text(p.fallback)
+      << " | " << free_text(p.free) << " | " << p.doc << " |\n";
   return s.str();
 }
 

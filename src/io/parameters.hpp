@@ -12,10 +12,10 @@ struct Bound {
   double lo = -1e308, hi = 1e308;
   bool lo_open = false, hi_open = false;
   // Named by interval notation, so no call site spells the two bools.
-  static constexpr Bound closed(double lo, double hi) { return {lo, hi, false, false}; }       // [lo, hi]
-  static constexpr Bound open_closed(double lo, double hi) { return {lo, hi, true, false}; }   // (lo, hi]
-  static constexpr Bound closed_open(double lo, double hi) { return {lo, hi, false, true}; }   // [lo, hi)
-  static constexpr Bound open(double lo, double hi) { return {lo, hi, true, true}; }           // (lo, hi)
+  static constexpr Bound closed(double lo, double hi) { return {lo, hi, false, false}; }      // [lo, hi]
+  static constexpr Bound open_closed(double lo, double hi) { return {lo, hi, true, false}; }  // (lo, hi]
+  static constexpr Bound closed_open(double lo, double hi) { return {lo, hi, false, true}; }  // [lo, hi)
+  static constexpr Bound open(double lo, double hi) { return {lo, hi, true, true}; }          // (lo, hi)
   bool contains(double x) const;
   std::string describe() const;  // e.g. "must be > 1"
 };

@@ -3,6 +3,7 @@
 #include "error.hpp"
 #include "output.hpp"
 
+#include <unistd.h>
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -11,7 +12,6 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace luding::io {
 
@@ -60,17 +60,23 @@ std::string title_string(const std::string& s) {
   std::size_t line = 0;
   auto flush = [&] {
     if (word.empty()) return;
-    if (line > 0 && line + 1 + word.size() > 90) out += "\\n", line = 0;
-    else if (line > 0) out += ' ', ++line;
+    if (line > 0 && line + 1 + word.size() > 90)
+      out += "\\n", line = 0;
+    else if (line > 0)
+      out += ' ', ++line;
     out += word;
     line += word.size();
     word.clear();
   };
   for (char c : s) {
-    if (c == ' ' || c == '\n') flush();
-    else if (c == '`') word += '\'';  // backquotes would be command substitution in gnuplot
-    else if (c == '"' || c == '\\') word += std::string("\\") + c;
-    else word += c;
+    if (c == ' ' || c == '\n')
+      flush();
+    else if (c == '`')
+      word += '\'';  // backquotes would be command substitution in gnuplot
+    else if (c == '"' || c == '\\')
+      word += std::string("\\") + c;
+    else
+      word += c;
   }
   flush();
   return out + "\"";
@@ -104,9 +110,9 @@ void write_panel(std::ofstream& gp, const Plot& p, const fs::path& dir, std::siz
                  std::vector<CleanupEntry>& entries) {
   const auto [xlabel, fx] = axis(p.xlabel, p.xunit, largest(p, 0));
   const auto [ylabel, fy] = axis(p.ylabel, p.yunit, std::max(largest(p, 1), largest(p, 2)));
-  gp << "set title " << quoted(p.title) << "\nset xlabel " << quoted(xlabel) << "\nset ylabel "
-     << quoted(ylabel) << "\n" << (p.logx ? "set logscale x\n" : "unset logscale x\n")
-     << (p.logy ? "set logscale y\n" : "unset logscale y\n");
+  gp << "set title " << quoted(p.title) << "\nset xlabel " << quoted(xlabel) << "\nset ylabel " << quoted(ylabel)
+     << "\n"
+     << (p.logx ? "set logscale x\n" : "unset logscale x\n") << (p.logy ? "set logscale y\n" : "unset logscale y\n");
   for (const auto& e : p.extra) gp << e << "\n";
   gp << "plot ";
   for (std::size_t s = 0; s < p.series.size(); ++s) {

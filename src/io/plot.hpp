@@ -8,7 +8,7 @@ namespace luding::io {
 
 struct Series {
   std::string title;
-  std::string style;  // gnuplot "with ..." clause, e.g. "lines lw 2 lc rgb '#1f77b4'"
+  std::string style;                      // gnuplot "with ..." clause, e.g. "lines lw 2 lc rgb '#1f77b4'"
   std::vector<std::vector<double>> rows;  // columns as the style needs (x y [yerr])
 };
 

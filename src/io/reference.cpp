@@ -14,21 +14,23 @@ using nlohmann::json;
 
 const std::map<std::string, ReplayEntry>& replays() {
   static const std::map<std::string, ReplayEntry> table = {
-      {"curve", {Needs{.path = true}, [](Case& c, const json& opt) {
-                   return curve_result(c, opt.value("points", 0));
-                 }}},
+      {"curve",
+       {Needs{.path = true}, [](Case& c, const json& opt) { return curve_result(c, opt.value("points", 0)); }}},
       {"collide", {Needs{.mass = true, .impact = true}, [](Case& c, const json&) { return collide_result(c); }}},
-      {"sweep", {Needs{.mass = true, .sweep = true}, [](Case& c, const json&) {
-                   // Pin the physics of every point, not solver statistics.
-                   json j = sweep_result(c, engine::SweepOptions{});
-                   for (auto& p : j["points"]) {
-                     json keep;
-                     for (const char* k : {"velocity", "restitution", "stuck", "contact_time", "max_overlap", "residual_overlap"})
-                       keep[k] = p[k];
-                     p = keep;
-                   }
-                   return j;
-                 }}},
+      {"sweep",
+       {Needs{.mass = true, .sweep = true},
+        [](Case& c, const json&) {
+          // Pin the physics of every point, not solver statistics.
+          json j = sweep_result(c, engine::SweepOptions{});
+          for (auto& p : j["points"]) {
+            json keep;
+            for (const char* k :
+                 {"velocity", "restitution", "stuck", "contact_time", "max_overlap", "residual_overlap"})
+              keep[k] = p[k];
+            p = keep;
+          }
+          return j;
+        }}},
   };
   return table;
 }
@@ -49,9 +51,9 @@ json pick(const json& result, const json& fields) {
 
 std::vector<Mismatch> check_reference_file(const fs::path& file, bool regenerate) {
   json ref = read_json_file(file.string());
-  reject_unknown_keys(ref, file.filename().string(),
-                      {"description", "command", "case_file", "options", "fields", "tolerance", "generated_by",
-                       "source", "expected"});
+  reject_unknown_keys(
+      ref, file.filename().string(),
+      {"description", "command", "case_file", "options", "fields", "tolerance", "generated_by", "source", "expected"});
   const std::string where = file.filename().string();
   const std::string command = require_string(ref, "command", where).get<std::string>();
   const std::string case_file = require_string(ref, "case_file", where).get<std::string>();
@@ -71,7 +73,8 @@ std::vector<Mismatch> check_reference_file(const fs::path& file, bool regenerate
   const json actual = pick(result, ref.at("fields"));
   if (regenerate) {
     ref["expected"] = actual;
-    ref["generated_by"] = "ludingcal check --regenerate " + file.parent_path().string() + " (ludingcal " LUDINGCAL_VERSION ")";
+    ref["generated_by"] =
+        "ludingcal check --regenerate " + file.parent_path().string() + " (ludingcal " LUDINGCAL_VERSION ")";
     write_atomic(file.string(), ref.dump(2) + "\n");
     return {};
   }

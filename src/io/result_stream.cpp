@@ -31,12 +31,16 @@ void write_collision(JsonStream& js, const model::CollisionResult& r, bool with_
   js.begin_object();
   if (r.stuck) {
     js.key("capture").begin_object();
-    if (r.orbit) js.member("kind", "orbit").member("overlap_high", r.orbit_high).member("overlap_low", r.orbit_low);
-    else js.member("kind", "rest").member("rest_overlap", r.rest_overlap);
+    if (r.orbit)
+      js.member("kind", "orbit").member("overlap_high", r.orbit_high).member("overlap_low", r.orbit_low);
+    else
+      js.member("kind", "rest").member("rest_overlap", r.rest_overlap);
     js.end_object();
   }
-  if (r.stuck) js.member_or_null("contact_time", r.contact_time);  // undefined for a capture
-  else js.member("contact_time", r.contact_time);
+  if (r.stuck)
+    js.member_or_null("contact_time", r.contact_time);  // undefined for a capture
+  else
+    js.member("contact_time", r.contact_time);
   write_energy(js, r.energy, r.solver.method);
   if (with_events) write_events(js, r.events);
   js.member("exit_velocity", r.exit_velocity).member("max_force", r.max_force).member("max_overlap", r.max_overlap);
@@ -44,7 +48,8 @@ void write_collision(JsonStream& js, const model::CollisionResult& r, bool with_
   js.member_or_null("restitution_tangential", r.restitution_tangential);  // null when head-on
   js.key("solver").begin_object().member("events", r.solver.events).member("method", r.solver.method);
   js.member("rhs_evaluations", r.solver.rhs_evaluations).member("steps", r.solver.steps).end_object();
-  if (std::isfinite(r.spin_out_i)) js.key("spin_out").begin_array().number(r.spin_out_i).number(r.spin_out_j).end_array();
+  if (std::isfinite(r.spin_out_i))
+    js.key("spin_out").begin_array().number(r.spin_out_i).number(r.spin_out_j).end_array();
   js.member("stuck", r.stuck);
   if (velocity) js.member("velocity", *velocity);
   js.end_object();
@@ -53,13 +58,15 @@ void write_collision(JsonStream& js, const model::CollisionResult& r, bool with_
 void append_sweep_csv(std::string& out, double velocity, const model::CollisionResult& r, bool oblique) {
   char buf[11 * (kNumberChars + 1)];
   char* p = buf;
-  const double cells[] = {velocity, r.restitution, r.contact_time, r.max_overlap,
+  const double cells[] = {velocity,    r.restitution,      r.contact_time, r.max_overlap,
                           r.max_force, r.residual_overlap, r.exit_velocity};
   for (std::size_t i = 0; i < std::size(cells); ++i) {
     const double x = cells[i];
     if (i == 2) *p++ = r.stuck ? '1' : '0', *p++ = ',';  // the stuck column sits between them
-    if (std::isfinite(x)) p = csv_number(p, x);
-    else if (!(i == 2 && r.stuck)) throw NonFiniteNumber(kSweepColumns[i < 2 ? i : i + 1].name);
+    if (std::isfinite(x))
+      p = csv_number(p, x);
+    else if (!(i == 2 && r.stuck))
+      throw NonFiniteNumber(kSweepColumns[i < 2 ? i : i + 1].name);
     // else: the contact_time of a capture is undefined, an empty cell
     if (i + 1 < std::size(cells)) *p++ = ',';
   }
@@ -67,8 +74,10 @@ void append_sweep_csv(std::string& out, double velocity, const model::CollisionR
     const double more[] = {r.restitution_tangential, r.spin_out_i, r.spin_out_j};
     for (std::size_t j = 0; j < std::size(more); ++j) {
       *p++ = ',';
-      if (std::isfinite(more[j])) p = csv_number(p, more[j]);
-      else if (!r.stuck) throw NonFiniteNumber(kTangentialSweepColumns[j].name);
+      if (std::isfinite(more[j]))
+        p = csv_number(p, more[j]);
+      else if (!r.stuck)
+        throw NonFiniteNumber(kTangentialSweepColumns[j].name);
     }
   }
   *p++ = '\n';

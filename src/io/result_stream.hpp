@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "columns.hpp"
 #include "engine/curve.hpp"
 #include "engine/sweep.hpp"
-#include "columns.hpp"
 #include "json_stream.hpp"
 #include "model/collision.hpp"
 #include "output.hpp"

@@ -14,8 +14,7 @@ json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr
 
 namespace {
 json vertex_json(const engine::Vertex& v, bool with_kind) {
-  json j{{"overlap", v.overlap}, {"force", v.force}, {"f_hys", v.f_hys},
-         {"branch", model::branch_name(v.branch)}};
+  json j{{"overlap", v.overlap}, {"force", v.force}, {"f_hys", v.f_hys}, {"branch", model::branch_name(v.branch)}};
   if (with_kind) j["kind"] = engine::vertex_kind_name(v.kind), j["delta_max"] = v.delta_max;
   return j;
 }
@@ -43,8 +42,10 @@ std::string curve_csv(const engine::Curve& c) {
 }
 
 json derived_json(const model::LawParams& p, const model::Pair& pair) {
-  json j{{"delta_star", model::delta_star(p)}, {"delta_c", p.delta_c},
-          {"m_eff", number_or_null(pair.m_eff)}, {"r_eff", pair.r_eff}};
+  json j{{"delta_star", model::delta_star(p)},
+         {"delta_c", p.delta_c},
+         {"m_eff", number_or_null(pair.m_eff)},
+         {"r_eff", pair.r_eff}};
   for (const auto& row : model::kParameters)  // every law field of the table, by symbol
     if (row.field) j[row.symbol] = p.*(row.field);
   return j;
@@ -59,11 +60,18 @@ json collision_json(const model::CollisionResult& r, bool with_events) {
          {"residual_overlap", r.residual_overlap},
          {"exit_velocity", r.exit_velocity},
          {"restitution_tangential", number_or_null(r.restitution_tangential)},
-         {"energy", {{"impact", r.energy.impact}, {"rebound", r.energy.rebound}, {"plastic", r.energy.plastic},
-                     {"viscous", r.energy.viscous}, {"friction", r.energy.friction},
-                     {"left", r.energy.left}}},
-         {"solver", {{"method", r.solver.method}, {"steps", r.solver.steps},
-                     {"rhs_evaluations", r.solver.rhs_evaluations}, {"events", r.solver.events}}}};
+         {"energy",
+          {{"impact", r.energy.impact},
+           {"rebound", r.energy.rebound},
+           {"plastic", r.energy.plastic},
+           {"viscous", r.energy.viscous},
+           {"friction", r.energy.friction},
+           {"left", r.energy.left}}},
+         {"solver",
+          {{"method", r.solver.method},
+           {"steps", r.solver.steps},
+           {"rhs_evaluations", r.solver.rhs_evaluations},
+           {"events", r.solver.events}}}};
   if (std::string_view(r.solver.method) == "verlet") j["energy"]["note"] = kVerletEnergyNote;
   if (std::isfinite(r.spin_out_i)) j["spin_out"] = {number_or_null(r.spin_out_i), number_or_null(r.spin_out_j)};
   if (r.stuck) {
@@ -73,8 +81,11 @@ json collision_json(const model::CollisionResult& r, bool with_events) {
   if (with_events) {
     j["events"] = json::array();
     for (const auto& e : r.events)
-      j["events"].push_back({{"t", e.t}, {"kind", model::event_name(e.kind)}, {"branch", model::branch_name(e.branch)},
-                             {"overlap", e.overlap}, {"force", e.force}});
+      j["events"].push_back({{"t", e.t},
+                             {"kind", model::event_name(e.kind)},
+                             {"branch", model::branch_name(e.branch)},
+                             {"overlap", e.overlap},
+                             {"force", e.force}});
   }
   return j;
 }

@@ -145,8 +145,10 @@ class OrderedWriter {
 engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& head, bool csv, Output& out,
                                   const engine::BlockSink& also) {
   std::string text;
-  if (csv) text = q.scene.head_on() ? kSweepCsvHeader : kSweepObliqueCsvHeader;
-  else write_head(text, head), text += ",\n  \"points\": [";
+  if (csv)
+    text = q.scene.head_on() ? kSweepCsvHeader : kSweepObliqueCsvHeader;
+  else
+    write_head(text, head), text += ",\n  \"points\": [";
   out.write(text);
   const unsigned threads = engine::worker_count(q.options.threads, q.velocities.size());
   std::vector<std::string> slices(threads == 1 ? 1 : 4 * std::size_t(threads));
@@ -185,7 +187,8 @@ void stream_curve(const engine::Curve& c, const nlohmann::json& head, bool csv, 
       const engine::Vertex& v = rows[i];
       const double cells[] = {v.overlap, v.force, v.f_hys};
       for (std::size_t j = 0; j < 3; ++j) {
-        if (!std::isfinite(cells[j])) abandon_non_finite(element_path(dense ? "points" : "vertices", i, kCurveColumns[j].name));
+        if (!std::isfinite(cells[j]))
+          abandon_non_finite(element_path(dense ? "points" : "vertices", i, kCurveColumns[j].name));
         text.append(buf, csv_number(buf, cells[j])), text += ',';
       }
       text += model::branch_name(v.branch);

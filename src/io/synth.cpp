@@ -4,12 +4,12 @@
 
 #include "engine/collide.hpp"
 #include "engine/pull_off.hpp"
-#include "fit/dem_targets.hpp"
-#include "io/dem.hpp"
 #include "error.hpp"
 #include "fit/damping.hpp"
+#include "fit/dem_targets.hpp"
 #include "fit/parameters.hpp"
 #include "fit/synth.hpp"
+#include "io/dem.hpp"
 #include "json_read.hpp"
 #include "parameters.hpp"
 #include "target.hpp"
@@ -47,9 +47,11 @@ Sigma parse_sigma(const json& o, const std::string& path, bool allow_relative) {
   Sigma s;
   const bool a = o.contains("sigma"), r = allow_relative && o.contains("relative_sigma");
   if (a == r) throw InputError(path, allow_relative ? "give exactly one of sigma and relative_sigma" : "sigma missing");
-  if (a) s.absolute = check_bound(join_path(path, "sigma"), kPositive, as_number(o.at("sigma"), join_path(path, "sigma")));
-  else s.relative = check_bound(join_path(path, "relative_sigma"), kPositive,
-                                    as_number(o.at("relative_sigma"), join_path(path, "relative_sigma")));
+  if (a)
+    s.absolute = check_bound(join_path(path, "sigma"), kPositive, as_number(o.at("sigma"), join_path(path, "sigma")));
+  else
+    s.relative = check_bound(join_path(path, "relative_sigma"), kPositive,
+                             as_number(o.at("relative_sigma"), join_path(path, "relative_sigma")));
   return s;
 }
 
@@ -91,7 +93,8 @@ struct Generator {
         const double exact = c.dem.on ? fit::dem_pull_off(dem_params(c), load) : engine::pull_off(c.law, load);
         const double s = sg.at(exact, join_path(join_path(path, key), i));
         targets["pull_off"].push_back({{force ? "preload_force" : "preload_overlap", loads[i]},
-                                       {"value", fit::synthetic_value(exact, s, noise, false, normals)}, {"sigma", s}});
+                                       {"value", fit::synthetic_value(exact, s, noise, false, normals)},
+                                       {"sigma", s}});
       }
     }
   }
@@ -104,7 +107,9 @@ struct Generator {
     return r;
   }
   void contact_time(const json& o, const std::string& path) {
-    if (c.dem.on) throw InputError(path, "not synthesised through a DEM replay (case.dem): a dt-aware fit has no contact_time targets");
+    if (c.dem.on)
+      throw InputError(path,
+                       "not synthesised through a DEM replay (case.dem): a dt-aware fit has no contact_time targets");
     reject_unknown_keys(o, path, {"velocities", "sigma", "relative_sigma"});
     const Sigma sg = parse_sigma(o, path, true);
     const auto vs = positive_list(o, "velocities", path);
@@ -114,7 +119,8 @@ struct Generator {
       if (r.stuck) throw InputError(p, "the pair sticks at " + show(json(vs[i])) + " m/s: no contact time exists");
       const double s = sg.at(r.contact_time, p);
       targets["contact_time"].push_back({{"velocity", vs[i]},
-                                         {"value", fit::synthetic_value(r.contact_time, s, noise, false, normals)}, {"sigma", s}});
+                                         {"value", fit::synthetic_value(r.contact_time, s, noise, false, normals)},
+                                         {"sigma", s}});
     }
   }
 };
@@ -139,13 +145,17 @@ json synthesize(const json& spec, const std::optional<bool>& noise, const std::o
   if (s.contains("pull_off")) g.pull_off(require_object(s, "pull_off", "synth"), "synth.pull_off");
   if (s.contains("contact_time")) g.contact_time(require_object(s, "contact_time", "synth"), "synth.contact_time");
   if (g.targets.empty()) throw InputError("synth", "no data requested (restitution, pull_off or contact_time)");
-  const json description = spec.contains("description") ? require_string(spec, "description", "") : json("synthetic fit target");
+  const json description =
+      spec.contains("description") ? require_string(spec, "description", "") : json("synthetic fit target");
   json target{{"description", description},
               {"case", spec.at("case")},
               {"targets", g.targets},
               {"truth", truth_of(c.law, c.pair.m_eff)},
-              {"synthetic", {{"generator", "ludingcal synth " LUDINGCAL_VERSION}, {"seed", sd}, {"noise", on ? "on" : "off"},
-                             {"method", c.solver.method}}}};
+              {"synthetic",
+               {{"generator", "ludingcal synth " LUDINGCAL_VERSION},
+                {"seed", sd},
+                {"noise", on ? "on" : "off"},
+                {"method", c.solver.method}}}};
   if (spec.contains("free")) {
     // The fit must not start from the truth: the free parameters leave case.contact.
     target["free"] = spec.at("free");

@@ -27,15 +27,22 @@ double centre(const FreeBound& f) {
 
 // Domain of each symbol (model.md §2): the bounds must stay inside it.
 void check_domain(const FreeBound& f, const std::string& path) {
-  auto fail = [&](const std::string& what, double x) {
-    throw InputError(path, what + ", got " + show(json(x)));
-  };
-  if (!(f.lo < f.hi)) throw InputError(path, "bounds must satisfy lo < hi, got [" + show(json(f.lo)) + ", " + show(json(f.hi)) + "]");
+  auto fail = [&](const std::string& what, double x) { throw InputError(path, what + ", got " + show(json(x))); };
+  if (!(f.lo < f.hi))
+    throw InputError(path, "bounds must satisfy lo < hi, got [" + show(json(f.lo)) + ", " + show(json(f.hi)) + "]");
   const model::Domain& d = parameter(f.symbol).fit_domain;
-  auto limit = [](double x) { std::ostringstream s; s.precision(15); s << x; return s.str(); };
-  if (!(d.lo_open ? f.lo > d.lo : f.lo >= d.lo)) fail(std::string("lower bound must be ") + (d.lo_open ? "> " : ">= ") + limit(d.lo), f.lo);
+  auto limit = [](double x) {
+    std::ostringstream s;
+    s.precision(15);
+    s << x;
+    return s.str();
+  };
+  if (!(d.lo_open ? f.lo > d.lo : f.lo >= d.lo))
+    fail(std::string("lower bound must be ") + (d.lo_open ? "> " : ">= ") + limit(d.lo), f.lo);
   if (!(d.hi_open ? f.hi < d.hi : f.hi <= d.hi))
-    fail(std::string("upper bound must be ") + (d.hi_open ? "< " : "<= ") + limit(d.hi) + (d.hi == 0.0 ? " (attractive forces are negative)" : ""), f.hi);
+    fail(std::string("upper bound must be ") + (d.hi_open ? "< " : "<= ") + limit(d.hi) +
+             (d.hi == 0.0 ? " (attractive forces are negative)" : ""),
+         f.hi);
   if (!std::isnan(f.start) && !(f.start >= f.lo && f.start <= f.hi))
     throw InputError(join_path(path, "start"), "must lie inside the bounds [" + show(json(f.lo)) + ", " +
                                                    show(json(f.hi)) + "], got " + show(json(f.start)));
@@ -86,11 +93,11 @@ void point_to_symbols(const json& j) {
     if (i == model::kParameterCount || it.key() == model::kParameters[i].symbol) continue;
     const model::ParameterRow& p = model::kParameters[i];
     const bool fittable = p.free == model::Free::yes;
-    throw InputError(join_path("free", it.key()),
-                     !fittable ? std::string("cannot be fitted")
-                     : p.given == model::Given::ratio_to_k1
-                         ? std::string("free takes symbols: use \"") + p.symbol + "\" with absolute bounds in N/m (not the ratio to k1)"
-                         : std::string("free takes symbols: use \"") + p.symbol + "\"");
+    throw InputError(join_path("free", it.key()), !fittable ? std::string("cannot be fitted")
+                                                  : p.given == model::Given::ratio_to_k1
+                                                      ? std::string("free takes symbols: use \"") + p.symbol +
+                                                            "\" with absolute bounds in N/m (not the ratio to k1)"
+                                                      : std::string("free takes symbols: use \"") + p.symbol + "\"");
   }
 }
 
@@ -137,15 +144,16 @@ std::vector<T> parse_list(const json& t, const char* name, const std::vector<std
 void parse_targets(const json& t, Target& out) {
   expect_object(t, "targets");
   reject_unknown_keys(t, "targets", {"restitution", "pull_off", "contact_time"});
-  out.restitution = parse_list<RestitutionDatum>(t, "restitution", {"velocity", "value", "sigma"},
-      [](const json&, const std::string&, auto need, auto positive) {
+  out.restitution = parse_list<RestitutionDatum>(
+      t, "restitution", {"velocity", "value", "sigma"}, [](const json&, const std::string&, auto need, auto positive) {
         return RestitutionDatum{positive("velocity"), need("value"), positive("sigma")};
       });
-  out.contact_time = parse_list<ContactTimeDatum>(t, "contact_time", {"velocity", "value", "sigma"},
-      [](const json&, const std::string&, auto, auto positive) {
+  out.contact_time = parse_list<ContactTimeDatum>(
+      t, "contact_time", {"velocity", "value", "sigma"}, [](const json&, const std::string&, auto, auto positive) {
         return ContactTimeDatum{positive("velocity"), positive("value"), positive("sigma")};
       });
-  out.pull_off = parse_list<PullOffDatum>(t, "pull_off", {"preload_force", "preload_overlap", "value", "sigma"},
+  out.pull_off = parse_list<PullOffDatum>(
+      t, "pull_off", {"preload_force", "preload_overlap", "value", "sigma"},
       [](const json& e, const std::string& p, auto need, auto positive) {
         PullOffDatum d;
         const bool f = e.contains("preload_force"), o = e.contains("preload_overlap");
@@ -154,7 +162,8 @@ void parse_targets(const json& t, Target& out) {
         d.value = need("value");
         if (d.value > 0.0)
           throw InputError(join_path(p, "value"), "must be <= 0: attractive forces are negative (a pull-off of " +
-                                                      show(json(d.value)) + " N is written " + show(json(-d.value)) + ")");
+                                                      show(json(d.value)) + " N is written " + show(json(-d.value)) +
+                                                      ")");
         d.sigma = positive("sigma");
         return d;
       });
@@ -174,16 +183,18 @@ OptimizerSettings parse_optimizer(const json& j) {
   OptimizerSettings s;
   if (j.is_null()) return s;
   expect_object(j, "optimizer");
-  reject_unknown_keys(j, "optimizer", {"algorithm", "max_evaluations", "max_seconds", "seed", "starts", "global_fraction"});
+  reject_unknown_keys(j, "optimizer",
+                      {"algorithm", "max_evaluations", "max_seconds", "seed", "starts", "global_fraction"});
   if (auto t = optional_number(j, "max_seconds", "optimizer"))
     s.max_seconds = check_bound("optimizer.max_seconds", {0, 86400, false, false}, *t);
   if (j.contains("algorithm")) {
     if (!j.at("algorithm").is_string() || j.at("algorithm").get<std::string>().empty())
-      throw InputError("optimizer.algorithm", "must be a non-empty string (\"auto\", \"crs2+bobyqa\", ...), got " + show(j.at("algorithm")));
+      throw InputError("optimizer.algorithm",
+                       "must be a non-empty string (\"auto\", \"crs2+bobyqa\", ...), got " + show(j.at("algorithm")));
     s.algorithm = j.at("algorithm").get<std::string>();
   }
-  s.max_evaluations = parse_integer(j, "max_evaluations", "optimizer", double(kMinEvaluations),
-                                    double(kMaxEvaluations), s.max_evaluations);
+  s.max_evaluations = parse_integer(j, "max_evaluations", "optimizer", double(kMinEvaluations), double(kMaxEvaluations),
+                                    s.max_evaluations);
   s.seed = static_cast<unsigned>(parse_integer(j, "seed", "optimizer", 0, 4294967295.0, s.seed));
   if (j.contains("starts")) s.starts = static_cast<int>(parse_integer(j, "starts", "optimizer", 1, 50, 3));
   if (auto g = optional_number(j, "global_fraction", "optimizer"))
@@ -200,14 +211,17 @@ json complete_contact(json contact, const std::vector<FreeBound>& free, std::vec
     const auto keys = contact_keys_of(f.symbol);
     if (std::any_of(keys.begin(), keys.end(), [&](const std::string& k) { return contact.contains(k); })) continue;
     placeholders.push_back(f.symbol);
-    if (f.symbol == "kp") contact[model::row("kp").name] = 2.0;  // any valid kp > k1
-    else contact[f.symbol] = centre(f);
+    if (f.symbol == "kp")
+      contact[model::row("kp").name] = 2.0;  // any valid kp > k1
+    else
+      contact[f.symbol] = centre(f);
   }
   return contact;
 }
 
 double number_at(const json& contact, const char* key) {
-  return contact.is_object() && contact.contains(key) && contact.at(key).is_number() ? contact.at(key).get<double>() : NAN;
+  return contact.is_object() && contact.contains(key) && contact.at(key).is_number() ? contact.at(key).get<double>()
+                                                                                     : NAN;
 }
 
 // truth (true parameters of synthetic data) and synthetic (how synth made them).
@@ -215,7 +229,8 @@ void parse_metadata(const json& j, Target& t) {
   if (j.contains("truth")) {
     expect_object(j.at("truth"), "truth");
     reject_unknown_keys(j.at("truth"), "truth", fit_symbols());
-    for (auto it = j.at("truth").begin(); it != j.at("truth").end(); ++it) as_number(it.value(), join_path("truth", it.key()));
+    for (auto it = j.at("truth").begin(); it != j.at("truth").end(); ++it)
+      as_number(it.value(), join_path("truth", it.key()));
     t.truth = j.at("truth");
   }
   if (j.contains("synthetic")) {
@@ -236,7 +251,8 @@ void material(const json& contact, Target& t) {
   t.characteristic_velocity = number_at(contact, model::row("V").name);
   const double e = number_at(contact, model::row("e").name);
   for (auto& f : t.free)
-    if (f.symbol == "e" && std::isnan(f.start) && e > 0.0 && (std::isnan(f.lo) || (e >= f.lo && e <= f.hi))) f.start = e;
+    if (f.symbol == "e" && std::isnan(f.start) && e > 0.0 && (std::isnan(f.lo) || (e >= f.lo && e <= f.hi)))
+      f.start = e;
 }
 
 }  // namespace
@@ -263,7 +279,8 @@ Target parse_target(const json& j) {
   reject_unknown_keys(j, "", {"description", "case", "free", "targets", "optimizer", "truth", "synthetic"});
   Target t;
   if (j.contains("description")) {
-    if (!j.at("description").is_string()) throw InputError("description", "must be a string, got " + show(j.at("description")));
+    if (!j.at("description").is_string())
+      throw InputError("description", "must be a string, got " + show(j.at("description")));
     t.description = j.at("description").get<std::string>();
   }
   if (!j.contains("free")) throw InputError("free", "missing (the parameters to fit, with bounds)");

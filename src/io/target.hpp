@@ -12,16 +12,20 @@
 namespace luding::io {
 
 struct FreeBound {
-  std::string symbol;               // k1, kp, kc, phi_f, f0, e, gamma_n
-  double lo = NAN, hi = NAN;        // NaN: derived by the fit from the bodies and data (docs/fit.md)
-  double hertz_factor = NAN;        // k1 only: bounds [k_H/f, k_H f] around eq. (1)
-  double hertz_prior = NAN;         // k1 only: Gaussian prior on ln k1 around eq. (1), sigma ln(f)
-  double start = NAN;               // NaN: the case's value when inside, else the box centre
-  std::optional<std::string> scale; // "log", "linear", "shifted_log" (default: by the bounds)
+  std::string symbol;                // k1, kp, kc, phi_f, f0, e, gamma_n
+  double lo = NAN, hi = NAN;         // NaN: derived by the fit from the bodies and data (docs/fit.md)
+  double hertz_factor = NAN;         // k1 only: bounds [k_H/f, k_H f] around eq. (1)
+  double hertz_prior = NAN;          // k1 only: Gaussian prior on ln k1 around eq. (1), sigma ln(f)
+  double start = NAN;                // NaN: the case's value when inside, else the box centre
+  std::optional<std::string> scale;  // "log", "linear", "shifted_log" (default: by the bounds)
 };
 
-struct RestitutionDatum { double velocity = NAN, value = NAN, sigma = NAN; };
-struct ContactTimeDatum { double velocity = NAN, value = NAN, sigma = NAN; };
+struct RestitutionDatum {
+  double velocity = NAN, value = NAN, sigma = NAN;
+};
+struct ContactTimeDatum {
+  double velocity = NAN, value = NAN, sigma = NAN;
+};
 struct PullOffDatum {
   double preload_force = NAN, preload_overlap = NAN;  // exactly one is set
   double value = NAN, sigma = NAN;
@@ -42,8 +46,8 @@ struct OptimizerSettings {
 };
 
 struct Target {
-  std::string description;             // free text ("" if none): plot titles
-  Case c;                              // case.*; free parameters hold a placeholder or NaN
+  std::string description;  // free text ("" if none): plot titles
+  Case c;                   // case.*; free parameters hold a placeholder or NaN
   std::vector<FreeBound> free;
   std::vector<RestitutionDatum> restitution;
   std::vector<PullOffDatum> pull_off;
@@ -52,10 +56,10 @@ struct Target {
   // How case.contact gave the parameters that stay fixed (they follow a fitted k1 when given as
   // ratios: docs/fit.md "Fixed parameters"). NaN: absolute, or not applicable.
   double kp_ratio = NAN, kc_ratio = NAN, restitution_coefficient = NAN;
-  double y_eff = NAN;                   // Y* of the bodies (NaN: no youngsModulus)
-  double characteristic_velocity = NAN; // case.contact.characteristicVelocity (NaN: not given)
-  nlohmann::json truth;                // true parameters of synthetic data (null if absent)
-  nlohmann::json synthetic;            // how `ludingcal synth` made the data (null if absent)
+  double y_eff = NAN;                    // Y* of the bodies (NaN: no youngsModulus)
+  double characteristic_velocity = NAN;  // case.contact.characteristicVelocity (NaN: not given)
+  nlohmann::json truth;                  // true parameters of synthetic data (null if absent)
+  nlohmann::json synthetic;              // how `ludingcal synth` made the data (null if absent)
 };
 
 // Throws InputError naming the JSON path (exit 2).

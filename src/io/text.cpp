@@ -51,8 +51,7 @@ std::string printable_message(const std::string& s) {
 std::string printable(const std::string& s, std::size_t max_bytes) {
   // Every key of every parsed document passes here (io::join_path): printable ASCII within the
   // budget is its own printable form.
-  if (s.size() <= max_bytes &&
-      std::all_of(s.begin(), s.end(), [](char ch) { return ch >= 0x20 && ch < 0x7F; }))
+  if (s.size() <= max_bytes && std::all_of(s.begin(), s.end(), [](char ch) { return ch >= 0x20 && ch < 0x7F; }))
     return s;
   std::string out;
   for (std::size_t i = 0; i < s.size();) {

@@ -32,8 +32,8 @@ inline const char* branch_name(Branch b) {
 
 // Branches on which the overlap is positive (the contact is closed).
 inline bool in_contact(Branch b) {
-  return b == Branch::loading || b == Branch::unloading || b == Branch::adhesive ||
-         b == Branch::plastic_limit || b == Branch::free;
+  return b == Branch::loading || b == Branch::unloading || b == Branch::adhesive || b == Branch::plastic_limit ||
+         b == Branch::free;
 }
 
 }  // namespace luding::model

@@ -12,11 +12,10 @@ bool finite_at_least(double x, double low) { return std::isfinite(x) && x >= low
 const char* law_violation(const LawParams& p) {
   // One branch-free test first (this runs on every collision, twice with the engine's dispatch):
   // x > low && x < ∞ is false for NaN and ±∞. The messages only when it fails.
-  const bool ok = (p.k1 > 0.0) & (p.k1 < INFINITY) & (p.kp > p.k1) & (p.kp < INFINITY) &
-                  (p.kc >= 0.0) & (p.kc < INFINITY) & (p.phi_f > 0.0) & (p.phi_f < INFINITY) &
-                  (p.a12 > 0.0) & (p.a12 < INFINITY) & (p.f0 <= 0.0) & (p.f0 > -INFINITY) &
-                  (p.delta_c >= 0.0) & (p.delta_c < INFINITY) & (p.gamma_n >= 0.0) &
-                  (p.gamma_n < INFINITY);
+  const bool ok = (p.k1 > 0.0) & (p.k1 < INFINITY) & (p.kp > p.k1) & (p.kp < INFINITY) & (p.kc >= 0.0) &
+                  (p.kc < INFINITY) & (p.phi_f > 0.0) & (p.phi_f < INFINITY) & (p.a12 > 0.0) & (p.a12 < INFINITY) &
+                  (p.f0 <= 0.0) & (p.f0 > -INFINITY) & (p.delta_c >= 0.0) & (p.delta_c < INFINITY) &
+                  (p.gamma_n >= 0.0) & (p.gamma_n < INFINITY);
   if (ok) return nullptr;
   if (!finite_above(p.k1, 0.0)) return "needs a finite k1 > 0";
   if (!finite_above(p.kp, p.k1)) return "needs a finite kp > k1";

@@ -13,12 +13,12 @@ namespace luding::model {
 
 // Oblique impacts, eq. (12). Contact-point tangential mass m_t = 1/(1/m* + Σ R_i²/I_i).
 struct Tangential {
-  double mu = 0.0;           // Coulomb friction coefficient
-  double k_t = 0.0;          // tangential spring stiffness (k1 or 2/7 k1)
-  double gamma_t = 0.0;      // tangential damping (γ_n with tangential_damping on, else 0)
-  double m_t = 0.0;          // effective tangential mass at the contact point [kg]
-  double lever_i = 0.0;      // R_i / I_i: spin-up of body i per unit tangential impulse [1/(kg m)]
-  double lever_j = 0.0;      // R_j / I_j (0 for a wall)
+  double mu = 0.0;       // Coulomb friction coefficient
+  double k_t = 0.0;      // tangential spring stiffness (k1 or 2/7 k1)
+  double gamma_t = 0.0;  // tangential damping (γ_n with tangential_damping on, else 0)
+  double m_t = 0.0;      // effective tangential mass at the contact point [kg]
+  double lever_i = 0.0;  // R_i / I_i: spin-up of body i per unit tangential impulse [1/(kg m)]
+  double lever_j = 0.0;  // R_j / I_j (0 for a wall)
 };
 
 struct Scene {
@@ -65,14 +65,14 @@ struct TangentialSample {
 };
 
 struct CollisionResult {
-  double restitution = 0.0;       // |v_n out| / |v_n in|, 0 when stuck
+  double restitution = 0.0;  // |v_n out| / |v_n in|, 0 when stuck
   bool stuck = false;
-  double contact_time = NAN;      // time with δ > 0 (NaN = null when stuck)
+  double contact_time = NAN;  // time with δ > 0 (NaN = null when stuck)
   double max_overlap = 0.0;
   double max_force = 0.0;
-  double residual_overlap = 0.0;  // δ0 of the line after the last compression peak
-  double exit_velocity = 0.0;     // relative normal speed after leaving the range, 0 when stuck
-  double restitution_tangential = NAN;  // −u_out/u_in at the contact point (NaN: head-on)
+  double residual_overlap = 0.0;              // δ0 of the line after the last compression peak
+  double exit_velocity = 0.0;                 // relative normal speed after leaving the range, 0 when stuck
+  double restitution_tangential = NAN;        // −u_out/u_in at the contact point (NaN: head-on)
   double spin_out_i = NAN, spin_out_j = NAN;  // rebound angular velocities [rad/s]
   // Capture: an undamped orbit [orbit_low, orbit_high] on a k2 line, or rest at rest_overlap.
   bool orbit = false;

@@ -35,8 +35,8 @@ inline double legendre_restitution(const Viscous& v, double st) {
 // Damping coefficient at normal speed |δ'| (viscous on) or the constant γ_n (viscous off).
 inline double damping_at(const LawParams& p, const Pair& pair, double speed) {
   if (!p.viscous.on) return p.gamma_n;
-  return gamma_from_restitution(legendre_restitution(p.viscous, stokes_number(p.viscous, pair, speed)),
-                                pair.m_eff, p.k1);
+  return gamma_from_restitution(legendre_restitution(p.viscous, stokes_number(p.viscous, pair, speed)), pair.m_eff,
+                                p.k1);
 }
 
 }  // namespace luding::model

@@ -54,8 +54,7 @@ namespace {
 // Branch of a point on the line (not at a new peak): kp line beyond δ*, or the k2 line.
 Branch line_branch(const LawParams& p, double delta_max, double delta) {
   const bool kp_line = p.conv.above_plastic_limit == AbovePlasticLimit::kp_line;
-  return (kp_line && delta_max >= delta_star(p) && delta > delta_star(p)) ? Branch::plastic_limit
-                                                                          : Branch::unloading;
+  return (kp_line && delta_max >= delta_star(p) && delta > delta_star(p)) ? Branch::plastic_limit : Branch::unloading;
 }
 }  // namespace
 
@@ -84,8 +83,7 @@ double non_contact_force(const LawParams& p, double delta) {
   return p.f0 * (1.0 + delta / p.delta_c);
 }
 
-double total_normal_force(const LawParams& p, double f_hys, double delta, double delta_dot,
-                          double gamma_n) {
+double total_normal_force(const LawParams& p, double f_hys, double delta, double delta_dot, double gamma_n) {
   if (!(delta > 0.0)) return non_contact_force(p, delta);
   const double f = f_hys + gamma_n * delta_dot + p.f0;  // eq. (7), −γ v_n = γ δ'
   if (clipping(p) && f < 0.0) return 0.0;

@@ -23,8 +23,8 @@ double adhesive_reset(const LawParams& p, const History& h, double delta);
 struct HysteresisResult {
   double force = 0.0;  // f_hys [N]
   Branch branch = Branch::separated;
-  History next;        // state after this evaluation (commit it only for accepted steps)
-  bool peak = false;   // δ reached a new maximum in this evaluation (loading / plastic_limit)
+  History next;       // state after this evaluation (commit it only for accepted steps)
+  bool peak = false;  // δ reached a new maximum in this evaluation (loading / plastic_limit)
 };
 
 // eq. (5), (6): hysteretic force at overlap δ given the history. δ ≤ 0 clears the history.
@@ -34,7 +34,6 @@ HysteresisResult hysteretic_force(const LawParams& p, const History& h, double d
 double non_contact_force(const LawParams& p, double delta);
 
 // eq. (7) (+ (8) for δ ≤ 0): total normal force, repulsive positive. delta_dot = δ' = −v_n.
-double total_normal_force(const LawParams& p, double f_hys, double delta, double delta_dot,
-                          double gamma_n);
+double total_normal_force(const LawParams& p, double f_hys, double delta, double delta_dot, double gamma_n);
 
 }  // namespace luding::model

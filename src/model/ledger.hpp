@@ -23,10 +23,10 @@ struct Work {
 
 // Mechanical energy a captured pair keeps at its end state (rest, or a point of its orbit).
 struct Kept {
-  double kinetic = 0.0;    // ½ m* δ'²
-  double stored = 0.0;     // elastic energy on its line, (f_hys)²/(2 k2): not dissipated, so
-                           // taken out of `plastic`
-  double potential = 0.0;  // of f0 and the non-contact force (model::conservative_potential)
+  double kinetic = 0.0;             // ½ m* δ'²
+  double stored = 0.0;              // elastic energy on its line, (f_hys)²/(2 k2): not dissipated, so
+                                    // taken out of `plastic`
+  double potential = 0.0;           // of f0 and the non-contact force (model::conservative_potential)
   double tangential_kinetic = 0.0;  // ½ m_t u² (oblique)
   double tangential_spring = 0.0;   // ½ k_t ξ², taken out of `friction` (oblique)
   double total() const { return kinetic + stored + potential + tangential_kinetic + tangential_spring; }
@@ -60,13 +60,12 @@ class Ledger {
 
   // The pair left the interaction range: restitution |v_out|/|v_in|, exit speed [m/s], time in
   // contact [s]; impact and rebound kinetic energies and the work, in ledger units.
-  void exit(double restitution, double exit_velocity, double contact_time, double impact,
-            double rebound, const Work& w) {
+  void exit(double restitution, double exit_velocity, double contact_time, double impact, double rebound,
+            const Work& w) {
     r_.restitution = restitution;
     r_.exit_velocity = exit_velocity;
     r_.contact_time = contact_time;
-    r_.energy = {impact * unit_, rebound * unit_, w.plastic * unit_, w.viscous * unit_,
-                 w.friction * unit_, 0.0};
+    r_.energy = {impact * unit_, rebound * unit_, w.plastic * unit_, w.viscous * unit_, w.friction * unit_, 0.0};
     closed_ = true;
   }
   // The pair is captured: what it keeps is `left`; the stored elastic and tangential spring
@@ -75,8 +74,12 @@ class Ledger {
   // rest_overlap (NaN) still hold their defaults, which are a capture's values.
   void capture(double impact, const Work& w, const Kept& k, const Ending& e) {
     const double left = k.total();
-    r_.energy = {impact * unit_, 0.0, (w.plastic - k.stored) * unit_, w.viscous * unit_,
-                 (w.friction - k.tangential_spring) * unit_, left * unit_};
+    r_.energy = {impact * unit_,
+                 0.0,
+                 (w.plastic - k.stored) * unit_,
+                 w.viscous * unit_,
+                 (w.friction - k.tangential_spring) * unit_,
+                 left * unit_};
     r_.stuck = true;
     if (e.orbit) {
       r_.orbit = true;

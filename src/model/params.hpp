@@ -28,14 +28,14 @@ struct Viscous {
 
 // Everything the force law needs. a12 = 2R*, delta_c = range of the non-contact force (0 = off).
 struct LawParams {
-  double k1 = 0.0;      // loading stiffness [N/m]
-  double kp = 0.0;      // maximal un/reloading stiffness [N/m], kp > k1
-  double kc = 0.0;      // adhesion stiffness [N/m], >= 0
-  double phi_f = 0.0;   // plasticity depth [-], > 0
-  double f0 = 0.0;      // constant pull-off force [N], <= 0
-  double a12 = 0.0;     // reduced radius 2R* [m]
-  double delta_c = 0.0; // non-contact range (cdf − 1)(R_i + R_j) [m], eq. (8)
-  double gamma_n = 0.0; // normal viscous damping [N s/m], eq. (10)
+  double k1 = 0.0;       // loading stiffness [N/m]
+  double kp = 0.0;       // maximal un/reloading stiffness [N/m], kp > k1
+  double kc = 0.0;       // adhesion stiffness [N/m], >= 0
+  double phi_f = 0.0;    // plasticity depth [-], > 0
+  double f0 = 0.0;       // constant pull-off force [N], <= 0
+  double a12 = 0.0;      // reduced radius 2R* [m]
+  double delta_c = 0.0;  // non-contact range (cdf − 1)(R_i + R_j) [m], eq. (8)
+  double gamma_n = 0.0;  // normal viscous damping [N s/m], eq. (10)
   Viscous viscous;
   Conventions conv;
 };

@@ -13,9 +13,7 @@ void add(Guards& gs, Switch s, int dir, Branch next) { gs.list[gs.count++] = {s,
 Branch below_line(const LawParams& p) { return p.kc > 0.0 ? Branch::adhesive : Branch::free; }
 }  // namespace
 
-Branch branch_outside(const LawParams& p) {
-  return has_non_contact(p) ? Branch::non_contact : Branch::separated;
-}
+Branch branch_outside(const LawParams& p) { return has_non_contact(p) ? Branch::non_contact : Branch::separated; }
 
 LinearForce branch_force(const LawParams& p, const History& h, Branch b, double gamma) {
   switch (b) {
@@ -27,8 +25,7 @@ LinearForce branch_force(const LawParams& p, const History& h, Branch b, double 
     }
     case Branch::adhesive: return {-p.kc, p.f0, gamma};
     case Branch::free: return {0.0, p.f0, clipping(p) ? 0.0 : gamma};
-    case Branch::non_contact:
-      return has_non_contact(p) ? LinearForce{p.f0 / p.delta_c, p.f0, 0.0} : LinearForce{};
+    case Branch::non_contact: return has_non_contact(p) ? LinearForce{p.f0 / p.delta_c, p.f0, 0.0} : LinearForce{};
     case Branch::separated: return {};
   }
   return {};
@@ -69,8 +66,10 @@ Guards guards(const LawParams& p, const History& h, Branch b) {
       break;
     case Branch::adhesive:
     case Branch::free:
-      if (none) add(gs, Switch::adhesion, +1, Branch::unloading);
-      else if (!(b == Branch::free && clipping(p))) add(gs, Switch::turning, +1, Branch::unloading);
+      if (none)
+        add(gs, Switch::adhesion, +1, Branch::unloading);
+      else if (!(b == Branch::free && clipping(p)))
+        add(gs, Switch::turning, +1, Branch::unloading);
       add(gs, Switch::contact, -1, branch_outside(p));
       break;
     case Branch::non_contact:
@@ -78,19 +77,19 @@ Guards guards(const LawParams& p, const History& h, Branch b) {
       add(gs, Switch::range, -1, Branch::separated);
       break;
     case Branch::separated:
-      if (has_non_contact(p)) add(gs, Switch::range, +1, Branch::non_contact);
-      else add(gs, Switch::contact, +1, Branch::loading);
+      if (has_non_contact(p))
+        add(gs, Switch::range, +1, Branch::non_contact);
+      else
+        add(gs, Switch::contact, +1, Branch::loading);
       break;
   }
   return gs;
 }
 
-double switch_value(const LawParams& p, const History& h, Switch s, double delta, double delta_dot,
-                    double gamma) {
+double switch_value(const LawParams& p, const History& h, Switch s, double delta, double delta_dot, double gamma) {
   switch (s) {
     case Switch::turning: return delta_dot;
-    case Switch::reload:
-      return kp_line_reached(p, h) ? delta - delta_star(p) : delta - h.delta_max;
+    case Switch::reload: return kp_line_reached(p, h) ? delta - delta_star(p) : delta - h.delta_max;
     case Switch::adhesion: return delta - delta_min(p, unloading_line(p, h.delta_max));
     case Switch::plastic_limit: return delta - delta_star(p);
     case Switch::contact: return delta;
@@ -123,8 +122,7 @@ EventKind event_of(const Guard& g, Branch from) {
 History history_on_branch(const LawParams& p, const History& committed, Branch b, double delta) {
   switch (b) {
     case Branch::loading: return {delta > committed.delta_max ? delta : committed.delta_max};
-    case Branch::plastic_limit:
-      return {delta > committed.delta_max ? delta : committed.delta_max};
+    case Branch::plastic_limit: return {delta > committed.delta_max ? delta : committed.delta_max};
     case Branch::adhesive:
     case Branch::free:
       if (p.conv.adhesive_reset == AdhesiveReset::none) return committed;
@@ -136,8 +134,7 @@ History history_on_branch(const LawParams& p, const History& committed, Branch b
   return committed;
 }
 
-History commit(const LawParams& p, const History& committed, Branch from, const Guard& g,
-               double delta) {
+History commit(const LawParams& p, const History& committed, Branch from, const Guard& g, double delta) {
   if (g.kind == Switch::contact || g.kind == Switch::range) return {};
   History h = history_on_branch(p, committed, from, delta);
   if (g.kind == Switch::plastic_limit && from == Branch::loading) h.delta_max = delta_star(p);

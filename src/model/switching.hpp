@@ -57,8 +57,7 @@ struct Guards {
 Guards guards(const LawParams& p, const History& h, Branch b);
 
 // Value of a switching function at state (δ, δ'); gamma is the damping in force (force_zero).
-double switch_value(const LawParams& p, const History& h, Switch s, double delta, double delta_dot,
-                    double gamma);
+double switch_value(const LawParams& p, const History& h, Switch s, double delta, double delta_dot, double gamma);
 
 // The level L of a level switch (is_level) with history h: L = −g(0), exact, where δ − g(δ) would
 // lose the digits of a small L (δmin ~ 1e-13 δ*) to the round-off of a large δ. +0 for contact.
@@ -82,8 +81,7 @@ EventKind event_of(const Guard& g, Branch from);
 History history_on_branch(const LawParams& p, const History& committed, Branch b, double delta);
 
 // History committed when guard g fires at overlap δ (contact switches clear it).
-History commit(const LawParams& p, const History& committed, Branch from, const Guard& g,
-               double delta);
+History commit(const LawParams& p, const History& committed, Branch from, const Guard& g, double delta);
 
 // Branch entered through the closing contact (δ ↑ 0) and through the range (δ ↓ −δc / ↑ −δc).
 Branch branch_outside(const LawParams& p);

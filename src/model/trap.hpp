@@ -27,8 +27,8 @@ struct Trap {
 
 // rel_tol admits grazing orbits: after a turn on the adhesive branch (consistent reset) or a
 // loading peak, an undamped orbit touches its line's end with δ' = 0 exactly.
-inline Trap trap_on_line(const LawParams& p, const History& h, Branch b, double delta,
-                         double delta_dot, double m_eff, double gamma, double rel_tol) {
+inline Trap trap_on_line(const LawParams& p, const History& h, Branch b, double delta, double delta_dot, double m_eff,
+                         double gamma, double rel_tol) {
   Trap t;
   if (b != Branch::unloading && b != Branch::plastic_limit) return t;
   const bool kp_line = p.conv.above_plastic_limit == AbovePlasticLimit::kp_line;
@@ -56,8 +56,7 @@ inline Trap trap_on_line(const LawParams& p, const History& h, Branch b, double 
 // f0) dδ and climbs the line to δeq + √((δmin − δeq)² + u²/k2), δeq = δ0 − f0/k2; unless that
 // reaches the line's top (reload), the pair is captured: undamped, a periodic orbit through both
 // branches [δ, high]; damped, rest at δeq after infinitely many passes (`rest`).
-inline Trap trap_through_adhesion(const LawParams& p, const History& h, double delta, double gamma,
-                                  double rel_tol) {
+inline Trap trap_through_adhesion(const LawParams& p, const History& h, double delta, double gamma, double rel_tol) {
   Trap t;
   if (p.conv.adhesive_reset != AdhesiveReset::none || clipping(p)) return t;
   const Line l = unloading_line(p, h.delta_max);

@@ -6,16 +6,16 @@
 
 #include "analytic/closed_forms.hpp"
 #include "analytic/collide.hpp"
-#include "section5.hpp"
 #include "model/damping.hpp"
 #include "model/law.hpp"
+#include "section5.hpp"
 
 using namespace luding;
 using namespace luding::analytic;
-using luding::testing::scene;
-using luding::testing::table;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
+using luding::testing::scene;
+using luding::testing::table;
 
 namespace {
 double imbalance(const model::CollisionResult& r, const ExactReport& rep) {
@@ -25,18 +25,21 @@ double imbalance(const model::CollisionResult& r, const ExactReport& rep) {
 }  // namespace
 
 TEST_CASE("energy balance: damped, adhesive, pull-off, non-contact, stuck or not", "[accounting]") {
-  struct Case { double kc, gamma, f0, dc, v0; };
-  const Case cases[] = {{100, 3, 0, 0, 0.1},         {100, 3, 0, 0, 0.6},
-                        {100, 3, -0.2, 0.004, 1.0}, {100, 3, -0.2, 0.004, 0.1},
-                        {100, 0, -0.2, 0.004, 0.3}, {0, 2, 0, 0, 0.2},
+  struct Case {
+    double kc, gamma, f0, dc, v0;
+  };
+  const Case cases[] = {{100, 3, 0, 0, 0.1},        {100, 3, 0, 0, 0.6},         {100, 3, -0.2, 0.004, 1.0},
+                        {100, 3, -0.2, 0.004, 0.1}, {100, 0, -0.2, 0.004, 0.3},  {0, 2, 0, 0, 0.2},
                         {300, 0, 0, 0, 0.234375},   {100, 0.5, -0.5, 0.01, 0.05}};
   for (const Case& c : cases) {
     model::LawParams p = table(c.kc);
-    p.gamma_n = c.gamma; p.f0 = c.f0; p.delta_c = c.dc;
+    p.gamma_n = c.gamma;
+    p.f0 = c.f0;
+    p.delta_c = c.dc;
     ExactReport rep;
     const model::CollisionResult r = collide(p, scene(c.v0), {}, rep);
-    INFO("kc " << c.kc << " gamma " << c.gamma << " f0 " << c.f0 << " dc " << c.dc << " v0 " << c.v0
-               << " stuck " << r.stuck);
+    INFO("kc " << c.kc << " gamma " << c.gamma << " f0 " << c.f0 << " dc " << c.dc << " v0 " << c.v0 << " stuck "
+               << r.stuck);
     CHECK_THAT(imbalance(r, rep), WithinAbs(0.0, 1e-12));
     CHECK(r.energy.plastic >= 0.0);
     CHECK(r.energy.viscous >= 0.0);
@@ -80,10 +83,10 @@ TEST_CASE("max force of the damped elastic contact", "[accounting]") {
   }
 }
 
-TEST_CASE("contact time: time with delta > 0, not the approach through the range",
-          "[accounting]") {
+TEST_CASE("contact time: time with delta > 0, not the approach through the range", "[accounting]") {
   model::LawParams p = table();
-  p.f0 = -0.5; p.delta_c = 0.01;
+  p.f0 = -0.5;
+  p.delta_c = 0.01;
   const double v0 = 0.5;
   const model::CollisionResult r = collide(p, scene(v0));
   REQUIRE_FALSE(r.stuck);
@@ -100,7 +103,8 @@ TEST_CASE("contact time: time with delta > 0, not the approach through the range
 TEST_CASE("repeated contacts inside the range until capture", "[accounting]") {
   // Out of contact with less energy than the ramp's |f0| δc/2: pulled back, contact again.
   model::LawParams p = table(20);
-  p.f0 = -0.05; p.delta_c = 0.01;
+  p.f0 = -0.05;
+  p.delta_c = 0.01;
   ExactReport rep;
   const model::CollisionResult r = collide(p, scene(0.01), {}, rep);
   int starts = 0, separations = 0;
@@ -119,7 +123,8 @@ TEST_CASE("trajectory replayed through the force law", "[accounting]") {
   // the law's own history tracking (model::hysteretic_force, eq. 5–6).
   for (double v0 : {0.1, 0.25, 0.6}) {
     model::LawParams p = table();
-    p.gamma_n = 0.5; p.f0 = -0.1;
+    p.gamma_n = 0.5;
+    p.f0 = -0.1;
     ExactOptions o;
     o.record_trajectory = true;
     o.samples_per_piece = 64;

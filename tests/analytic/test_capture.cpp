@@ -10,10 +10,10 @@
 
 using namespace luding;
 using namespace luding::analytic;
-using luding::testing::scene;
-using luding::testing::table;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
+using luding::testing::scene;
+using luding::testing::table;
 
 namespace {
 const model::Event* find(const model::CollisionResult& r, model::EventKind k) {
@@ -30,7 +30,7 @@ int count(const model::CollisionResult& r, model::EventKind k) {
 
 TEST_CASE("undamped orbit after a turn on the adhesive branch", "[capture]") {
   const model::LawParams p = table();
-  const double v0 = 0.25, dmax = 0.025, ds = 0.03125;  // v_s1 < v0 < v*: sticks
+  const double v0 = 0.25, dmax = 0.025, ds = 0.03125;                               // v_s1 < v0 < v*: sticks
   const double k2 = p.k1 + (p.kp - p.k1) * dmax / ds, d0 = (1 - p.k1 / k2) * dmax;  // eq. (3), (4)
   const double dmin = k2 * d0 / (k2 + p.kc);                                        // eq. (5)
   // Speed at δmin from the line's energy, then the adhesive branch (½ δ'² − ½ kc δ² conserved)
@@ -92,7 +92,8 @@ TEST_CASE("overdamped line: rest at delta0, decided by the closed form settling"
 
 TEST_CASE("damped capture by the pull-off force: rest at delta0 - f0/k2", "[capture]") {
   model::LawParams p = table();
-  p.gamma_n = 3.0; p.f0 = -0.2;
+  p.gamma_n = 3.0;
+  p.f0 = -0.2;
   const model::CollisionResult r = collide(p, scene(0.05));
   REQUIRE(r.stuck);
   REQUIRE(count(r, model::EventKind::peak) == 1);
@@ -125,7 +126,8 @@ TEST_CASE("viscous sticking in the dent: the drift stops at delta + m* delta'/ga
 
 TEST_CASE("pull-off force with the non-contact zone: e_far and the capture test", "[capture]") {
   model::LawParams p = table(20);
-  p.f0 = -0.02; p.delta_c = 0.004;
+  p.f0 = -0.02;
+  p.delta_c = 0.004;
   // §4: the only loss is the loop area W(δmax); e_far² = 1 − 2W/(m* v0²) while the loop closes
   // (the line's lower turn 2 δeq − δmax lies below δmin, δeq = δ0 − f0/k2).
   for (double v0 : {0.005, 0.011, 0.03, 0.1, 0.25}) {

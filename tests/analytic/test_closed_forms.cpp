@@ -15,7 +15,11 @@ namespace {
 // model.md §5 parameters (δ* = 0.03125), m* = 1: ω1 = 10, v* = 0.3125.
 model::LawParams table() {
   model::LawParams p;
-  p.k1 = 100; p.kp = 500; p.kc = 100; p.phi_f = 0.05; p.a12 = 0.5;
+  p.k1 = 100;
+  p.kp = 500;
+  p.kc = 100;
+  p.phi_f = 0.05;
+  p.a12 = 0.5;
   return p;
 }
 }  // namespace
@@ -23,7 +27,7 @@ model::LawParams table() {
 TEST_CASE("scales of section 4", "[closed_forms]") {
   const model::LawParams p = table();
   CHECK_THAT(omega1(p, 1.0), WithinRel(10.0, 1e-15));
-  CHECK_THAT(v_star(p, 1.0), WithinRel(0.3125, 1e-15));       // δ* ω1
+  CHECK_THAT(v_star(p, 1.0), WithinRel(0.3125, 1e-15));           // δ* ω1
   CHECK_THAT(k2_after(p, 1.0, 0.3125), WithinRel(500.0, 1e-15));  // k2(v*) = kp, eq. (3)
   CHECK_THAT(time_to_peak(p, 1.0), WithinRel(M_PI / 20, 1e-15));
 }
@@ -59,7 +63,8 @@ TEST_CASE("loop work W: the e^2 of a closed loop, and the capture test", "[close
     CHECK_THAT(e2_far(p, 1.0, v), WithinAbs(e2_below(p, 1.0, v), 1e-15));
   }
   // δmax solves ½ k1 δmax² = ½ m* v0² + |f0| δc/2 + |f0| δmax (energy at the peak).
-  p.f0 = -0.2; p.delta_c = 0.004;
+  p.f0 = -0.2;
+  p.delta_c = 0.004;
   const double d = delta_max_f0(p, 1.0, 0.1);
   CHECK_THAT(0.5 * p.k1 * d * d, WithinRel(0.5 * 0.01 + 0.2 * 0.002 + 0.2 * d, 1e-15));
   CHECK(captured_f0(p, 1.0, 0.1) == (e2_far(p, 1.0, 0.1) <= 0.0));

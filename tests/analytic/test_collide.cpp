@@ -7,20 +7,18 @@
 
 #include "analytic/closed_forms.hpp"
 #include "analytic/collide.hpp"
-#include "section5.hpp"
 #include "model/damping.hpp"
+#include "section5.hpp"
 
 using namespace luding;
 using namespace luding::analytic;
-using luding::testing::scene;
-using luding::testing::table;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
+using luding::testing::scene;
+using luding::testing::table;
 
 namespace {
-model::CollisionResult run(const model::LawParams& p, double v0, double m = 1.0) {
-  return collide(p, scene(v0, m));
-}
+model::CollisionResult run(const model::LawParams& p, double v0, double m = 1.0) { return collide(p, scene(v0, m)); }
 double event_time(const model::CollisionResult& r, model::EventKind k, int nth = 0) {
   for (const model::Event& e : r.events)
     if (e.kind == k && nth-- == 0) return e.t;
@@ -45,11 +43,10 @@ TEST_CASE("kc = 0 below v*: e = sqrt(k1/k2), contact time, peak", "[collide]") {
     CHECK_THAT(r.restitution, WithinRel(closed::e_kc0(p, 1.0, v0), 1e-13));
     CHECK_THAT(r.contact_time, WithinRel(closed::contact_time_kc0(p, 1.0, v0), 1e-13));
     CHECK_THAT(r.max_overlap, WithinRel(closed::delta_max(p, 1.0, v0), 1e-14));  // v0/ω1
-    CHECK_THAT(r.max_force, WithinRel(v0 * std::sqrt(p.k1), 1e-14));           // v0 √(m* k1)
+    CHECK_THAT(r.max_force, WithinRel(v0 * std::sqrt(p.k1), 1e-14));             // v0 √(m* k1)
     const double k2 = closed::k2_after(p, 1.0, v0);
     CHECK_THAT(r.residual_overlap, WithinRel((1 - p.k1 / k2) * v0 / 10, 1e-14));  // eq. (4)
-    CHECK_THAT(event_time(r, model::EventKind::peak),
-               WithinRel(closed::time_to_peak(p, 1.0), 1e-14));
+    CHECK_THAT(event_time(r, model::EventKind::peak), WithinRel(closed::time_to_peak(p, 1.0), 1e-14));
     CHECK_THAT(r.exit_velocity, WithinRel(r.restitution * v0, 1e-15));
   }
 }
@@ -62,8 +59,7 @@ TEST_CASE("above v*: both conventions, with and without adhesion", "[collide]") 
       for (double v0 : {0.4, 2.0, 20.0}) {
         const double e2 = closed::e2_above(p, 1.0, v0);
         const model::CollisionResult r = run(p, v0);
-        INFO("kc = " << kc << " k1_unbounded = " << (conv != model::AbovePlasticLimit::kp_line)
-                     << " v0 = " << v0);
+        INFO("kc = " << kc << " k1_unbounded = " << (conv != model::AbovePlasticLimit::kp_line) << " v0 = " << v0);
         REQUIRE(r.stuck == (e2 <= 0));
         if (e2 > 0) CHECK_THAT(r.restitution * r.restitution, WithinRel(e2, 1e-12));
         // kp_line: the dent is δ0* = φf a12; k1_unbounded: δ0 = (1 − k1/kp) v0/ω1 (eq. 4).
@@ -146,19 +142,26 @@ TEST_CASE("viscous on, stokes = impact: e(St) in the elastic limit (eq. 11)", "[
 
 TEST_CASE("the same dimensionless collision in any SI magnitudes", "[collide]") {
   model::LawParams p = table();
-  p.gamma_n = 3.0; p.f0 = -0.2; p.delta_c = 0.004;
+  p.gamma_n = 3.0;
+  p.f0 = -0.2;
+  p.delta_c = 0.004;
   const double v0 = 1.0;
   const model::CollisionResult ref = run(p, v0);
   REQUIRE_FALSE(ref.stuck);
   // Stiffnesses × 1e6, mass × 1e-6: T × 1e-6; v0 × 1e6 keeps D, f0 × 1e6 keeps f0/(k1 D).
   model::LawParams q = p;
-  q.k1 *= 1e6; q.kp *= 1e6; q.kc *= 1e6; q.f0 *= 1e6;
+  q.k1 *= 1e6;
+  q.kp *= 1e6;
+  q.kc *= 1e6;
+  q.f0 *= 1e6;
   const model::CollisionResult a = run(q, v0 * 1e6, 1e-6);
   CHECK_THAT(a.restitution, WithinRel(ref.restitution, 1e-13));
   CHECK_THAT(a.contact_time, WithinRel(ref.contact_time * 1e-6, 1e-13));
   // Lengths × 1e-3 (a12, δc), v0 × 1e-3, f0 × 1e-3.
   q = p;
-  q.a12 *= 1e-3; q.delta_c *= 1e-3; q.f0 *= 1e-3;
+  q.a12 *= 1e-3;
+  q.delta_c *= 1e-3;
+  q.f0 *= 1e-3;
   const model::CollisionResult b = run(q, v0 * 1e-3);
   CHECK_THAT(b.restitution, WithinRel(ref.restitution, 1e-13));
   CHECK_THAT(b.max_overlap, WithinRel(ref.max_overlap * 1e-3, 1e-13));

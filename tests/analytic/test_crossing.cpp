@@ -24,7 +24,11 @@ namespace {
 // sinh ψ (an ill-conditioned input, not an error of the crossing).
 model::LawParams ramp_law(double kc, double kp, double phi_f, double gamma) {
   model::LawParams p;
-  p.k1 = 64; p.kp = kp; p.kc = kc; p.phi_f = phi_f; p.a12 = 0.5;
+  p.k1 = 64;
+  p.kp = kp;
+  p.kc = kc;
+  p.phi_f = phi_f;
+  p.a12 = 0.5;
   p.delta_c = 1.0 / 128;
   p.f0 = -0.25 * p.k1 * p.delta_c;
   p.gamma_n = gamma;
@@ -98,7 +102,11 @@ TEST_CASE("long chattering captures after a slow entry keep the energy balance",
     // δc = 0.01 (Ri + Rj), f0 = −0.2 k1 δc, γ from e = 0.06 (eq. 10).
     const double mi = 2000.0 * 4.0 / 3.0 * M_PI * 1e-9, mj = 8 * mi, m = mi * mj / (mi + mj);
     model::LawParams p;
-    p.k1 = 1000; p.kp = 1e6 * p.k1; p.kc = 1e3 * p.k1; p.phi_f = 1e-6; p.a12 = 2 * (2e-3 / 3);
+    p.k1 = 1000;
+    p.kp = 1e6 * p.k1;
+    p.kc = 1e3 * p.k1;
+    p.phi_f = 1e-6;
+    p.a12 = 2 * (2e-3 / 3);
     p.delta_c = 0.01 * 3e-3;
     p.f0 = -0.2 * p.k1 * p.delta_c;
     p.gamma_n = model::gamma_from_restitution(0.06, m, p.k1);

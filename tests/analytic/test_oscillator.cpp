@@ -17,7 +17,9 @@ struct Ref {
 // Entire function: the series converges for every t; 400 terms in long double for |rate t| ≲ 10.
 Ref series(const Oscillator& o, double x0, double v0, double t) {
   long double d[402];
-  d[0] = x0; d[1] = v0; d[2] = o.beta - 2.0L * o.eta * v0 - (long double)o.w2 * x0;
+  d[0] = x0;
+  d[1] = v0;
+  d[2] = o.beta - 2.0L * o.eta * v0 - (long double)o.w2 * x0;
   for (int n = 3; n < 402; ++n) d[n] = -2.0L * o.eta * d[n - 1] - (long double)o.w2 * d[n - 2];
   long double x = 0, v = 0, p = 1;  // p = t^n / n!
   for (int n = 0; n < 401; ++n) {
@@ -71,8 +73,7 @@ TEST_CASE("closed form matches the ODE series in every regime", "[oscillator]") 
 TEST_CASE("heavily overdamped and hyperbolic motions at long times", "[oscillator]") {
   // Two exponentials, x = eq + c+ e^{λ+ t} + c− e^{λ− t}, λ± = −η ± √(η² − w2): far from
   // critical damping this textbook form is well conditioned (long double).
-  for (const Oscillator o : {Oscillator{1.0, 40.0, 0.2}, Oscillator{-1.0, 0.0, 0.0},
-                             Oscillator{-2.0, 0.7, -0.3}}) {
+  for (const Oscillator o : {Oscillator{1.0, 40.0, 0.2}, Oscillator{-1.0, 0.0, 0.0}, Oscillator{-2.0, 0.7, -0.3}}) {
     const double x0 = 0.3, v0 = -0.4;
     const long double s = std::sqrt((long double)o.eta * o.eta - o.w2);
     const long double lp = -o.eta + s, lm = -o.eta - s, eq = o.beta / (long double)o.w2;
@@ -95,17 +96,14 @@ TEST_CASE("turning points in closed form", "[oscillator]") {
   CHECK(z.direction == +1);  // the line pushes down first (x0 above equilibrium 1/3.56)
   // Damped loading from 0 at speed 1: peak where tan(ωd t) = ωd/η (δ = e^{−ηt} sin(ωd t)/ωd).
   const double wd = std::sqrt(1 - 0.09);
-  CHECK_THAT(Motion({1.0, 0.3, 0.0}, 0.0, 1.0).next_turning().t,
-             WithinRel(std::atan2(wd, 0.3) / wd, 1e-15));
+  CHECK_THAT(Motion({1.0, 0.3, 0.0}, 0.0, 1.0).next_turning().t, WithinRel(std::atan2(wd, 0.3) / wd, 1e-15));
   // Overdamped: δ = e^{−ηt} sinh(st)/s peaks where tanh(st) = s/η, s = √(η² − w2).
   const double s = std::sqrt(9.0 - 1.0);
-  CHECK_THAT(Motion({1.0, 3.0, 0.0}, 0.0, 1.0).next_turning().t,
-             WithinRel(std::atanh(s / 3.0) / s, 1e-14));
+  CHECK_THAT(Motion({1.0, 3.0, 0.0}, 0.0, 1.0).next_turning().t, WithinRel(std::atanh(s / 3.0) / s, 1e-14));
   // Critical: δ = t e^{−ηt} peaks at 1/η.
   CHECK_THAT(Motion({0.25, 0.5, 0.0}, 0.0, 1.0).next_turning().t, WithinRel(2.0, 1e-15));
   // Adhesive branch, k < 0: δ' = v0 cosh(rt) + (δ0 r) sinh(rt) vanishes at tanh(rt) = −v0/(r δ0).
-  CHECK_THAT(Motion({-1.0, 0.0, 0.0}, 0.39, -0.2).next_turning().t,
-             WithinRel(std::atanh(0.2 / 0.39), 1e-14));
+  CHECK_THAT(Motion({-1.0, 0.0, 0.0}, 0.39, -0.2).next_turning().t, WithinRel(std::atanh(0.2 / 0.39), 1e-14));
   // Escapes without turning when −v0 ≥ r δ0; a free undamped drift never turns.
   CHECK(std::isinf(Motion({-1.0, 0.0, 0.0}, 0.39, -0.6).next_turning().t));
   CHECK(std::isinf(Motion({0.0, 0.0, 0.0}, 0.3, -1.0).next_turning().t));
@@ -160,16 +158,14 @@ TEST_CASE("integral of the squared speed", "[oscillator]") {
     }
   }
   // Exponential regimes: x' = c+ λ+ e^{λ+ t} + c− λ− e^{λ− t}, squared and integrated exactly.
-  for (const Oscillator o : {Oscillator{1.0, 40.0, 0.2}, Oscillator{1.0, 3.0, 0.0},
-                             Oscillator{-2.0, 0.7, -0.3}}) {
+  for (const Oscillator o : {Oscillator{1.0, 40.0, 0.2}, Oscillator{1.0, 3.0, 0.0}, Oscillator{-2.0, 0.7, -0.3}}) {
     const double x0 = 0.3, v0 = -0.4;
     const long double s = std::sqrt((long double)o.eta * o.eta - o.w2);
     const long double lp = -o.eta + s, lm = -o.eta - s, eq = o.beta / (long double)o.w2;
     const long double cp = (v0 - lm * (x0 - eq)) / (lp - lm), cm = (x0 - eq) - cp;
     auto phi = [](long double l, long double t) { return std::expm1(l * t) / l; };
     for (double t : {0.5, 3.0, 12.0}) {
-      const long double ref = cp * cp * lp * lp * phi(2 * lp, t) +
-                              2 * cp * cm * lp * lm * phi(lp + lm, t) +
+      const long double ref = cp * cp * lp * lp * phi(2 * lp, t) + 2 * cp * cm * lp * lm * phi(lp + lm, t) +
                               cm * cm * lm * lm * phi(2 * lm, t);
       INFO("w2 = " << o.w2 << " eta = " << o.eta << " t = " << t);
       CHECK_THAT(Motion(o, x0, v0).speed_squared_integral(t), WithinRel((double)ref, 1e-12));
@@ -180,6 +176,5 @@ TEST_CASE("integral of the squared speed", "[oscillator]") {
   const Motion rest({3.56, 0.3, 3.56 * 0.25}, 1.0, 0.0);
   CHECK_THAT(rest.speed_squared_integral_to_rest(), WithinRel(3.56 * 0.75 * 0.75 / 1.2, 1e-14));
   // Damped drift: ∫0^∞ v0² e^{−4ηt} = v0²/(4η).
-  CHECK_THAT(Motion({0.0, 0.6, 0.0}, 0.3, -0.2).speed_squared_integral_to_rest(),
-             WithinRel(0.04 / 2.4, 1e-15));
+  CHECK_THAT(Motion({0.0, 0.6, 0.0}, 0.3, -0.2).speed_squared_integral_to_rest(), WithinRel(0.04 / 2.4, 1e-15));
 }

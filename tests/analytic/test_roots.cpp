@@ -19,9 +19,7 @@ TEST_CASE("simple root to machine precision in a few evaluations", "[roots]") {
 TEST_CASE("root at a turning point (zero slope) by bisection", "[roots]") {
   // (t − 1)³ has a triple root: f is known to ~1e-16 only, so t to ~(1e-16)^(1/3).
   long evals = 0;
-  auto f = [](double t) {
-    return Jet{std::pow(t - 1.0, 3), 3.0 * (t - 1.0) * (t - 1.0), 6.0 * (t - 1.0)};
-  };
+  auto f = [](double t) { return Jet{std::pow(t - 1.0, 3), 3.0 * (t - 1.0) * (t - 1.0), 6.0 * (t - 1.0)}; };
   const double r = increasing_root(f, 0.0, -1.0, 3.0, 8.0, evals);
   CHECK(std::fabs(r - 1.0) < 1e-5);
   CHECK(evals < 400);
@@ -38,8 +36,14 @@ TEST_CASE("a converged Halley step is returned unevaluated, still to machine pre
   // f = e^t − 2 on [0, 1], root ln 2. With f''' known the cubic error bound of the last Halley
   // step decides convergence: fewer evaluations, same accuracy as without it.
   long with = 0, without = 0;
-  auto f3 = [](double t) { const double e = std::exp(t); return Jet{e - 2.0, e, e, e}; };
-  auto f2 = [](double t) { const double e = std::exp(t); return Jet{e - 2.0, e, e}; };
+  auto f3 = [](double t) {
+    const double e = std::exp(t);
+    return Jet{e - 2.0, e, e, e};
+  };
+  auto f2 = [](double t) {
+    const double e = std::exp(t);
+    return Jet{e - 2.0, e, e};
+  };
   const double r3 = increasing_root(f3, 0.0, -1.0, 1.0, M_E - 2.0, with, 0.67);
   const double r2 = increasing_root(f2, 0.0, -1.0, 1.0, M_E - 2.0, without, 0.67);
   CHECK(std::fabs(r3 - std::log(2.0)) <= 2 * DBL_EPSILON * std::log(2.0));

@@ -3,8 +3,8 @@
 //   build/tests/dem/dem_bench [N [CODE]]   N collisions per code (default 20000); CODE: one code only
 // For instruction counts run one code under callgrind with N and N + 1000 and take the difference.
 #include <cstdio>
-#include <ctime>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include "scenes.hpp"
 using namespace luding::dem;

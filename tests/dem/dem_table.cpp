@@ -67,7 +67,9 @@ double continuum_e(double v) {
 }  // namespace
 
 int main() {
-  std::printf("| code | N = t_c/dt | e at v0 = 2 m/s (mean [min, max] of 16 phases) | sticking window [m/s] |\n|---|---|---|---|\n");
+  std::printf(
+      "| code | N = t_c/dt | e at v0 = 2 m/s (mean [min, max] of 16 phases) | sticking window [m/s] "
+      "|\n|---|---|---|---|\n");
   const auto wc = window([](double v) { return continuum_e(v) == 0.0; });
   std::printf("| continuum (exact) | - | %.4f | [%.4g, %.4g] |\n", continuum_e(kV0), wc.first, wc.second);
   for (std::size_t c = 0; c < dem::code_names().size(); ++c) {

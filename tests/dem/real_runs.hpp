@@ -16,12 +16,12 @@ inline bool on_path(const std::string& exe) {
 }
 
 // Skips the running test case (with a message) when the binary `exe` is not on PATH.
-#define REAL_RUNS_NEED_BINARY(exe)                                                  \
-  do {                                                                              \
-    if (!real_runs::on_path(exe)) {                                                 \
-      WARN("skipped: " exe " not on PATH (apt-get install " exe ")");               \
-      return;                                                                       \
-    }                                                                               \
+#define REAL_RUNS_NEED_BINARY(exe)                                    \
+  do {                                                                \
+    if (!real_runs::on_path(exe)) {                                   \
+      WARN("skipped: " exe " not on PATH (apt-get install " exe ")"); \
+      return;                                                         \
+    }                                                                 \
   } while (false)
 
 // A number as the input scripts take it: every digit of the double (%.17g).

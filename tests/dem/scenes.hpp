@@ -50,7 +50,8 @@ inline Scene make_scene(const std::string& name, luding::dem::Code code, double 
   x.limit_force = limit;
   p.law.code = code;
   p.law.k1 = code == Code::liggghts_hysteresis
-                 ? hysteresis_k1(hysteresis_young(k1, r_eff, m_eff, 1.0, 0.45) / (2.0 * (1.0 - 0.45 * 0.45)), r_eff, m_eff, 1.0)
+                 ? hysteresis_k1(hysteresis_young(k1, r_eff, m_eff, 1.0, 0.45) / (2.0 * (1.0 - 0.45 * 0.45)), r_eff,
+                                 m_eff, 1.0)
                  : k1;
   p.law.kp = kp_k1 * p.law.k1;
   p.law.kc = kc_k1 * p.law.k1;

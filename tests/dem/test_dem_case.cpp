@@ -11,9 +11,12 @@ using nlohmann::json;
 namespace {
 json base_case(const json& dem) {
   return {{"bodies", {{{"radius", 0.001}, {"density", 2500}}, {{"radius", 0.001}, {"density", 2500}}}},
-          {"contact", {{"elasticStiffness", 1e4}, {"coefficientMaxElasticStiffness", 5},
-                       {"coefficientAdhesionStiffness", 0.5}, {"coefficientPlasticityDepth", 0.05},
-                       {"coefficientRestitution", 0.8}}},
+          {"contact",
+           {{"elasticStiffness", 1e4},
+            {"coefficientMaxElasticStiffness", 5},
+            {"coefficientAdhesionStiffness", 0.5},
+            {"coefficientPlasticityDepth", 0.05},
+            {"coefficientRestitution", 0.8}}},
           {"impact", {{"velocity", 1.0}}},
           {"dem", dem}};
 }

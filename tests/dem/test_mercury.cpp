@@ -37,7 +37,9 @@ TEST_CASE("mercurydpm: PlasticForceUnitTest setup numbers (delta*, dt)", "[dem][
 }
 
 TEST_CASE("mercurydpm: PlasticForceUnitTest left particle after 100 steps to 1e-12", "[dem][mercury]") {
-  struct Row { double chi, v, x; };
+  struct Row {
+    double chi, v, x;
+  };
   // PlasticForceUnitTest.cpp: the four (v, x) pairs of the left particle.
   const Row rows[] = {{0.34, -0.032721738352012, 0.995546292935715},
                       {0.69, -0.0138683231953154, 1.00695193269955},

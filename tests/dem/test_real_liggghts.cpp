@@ -19,8 +19,8 @@ std::string driver(const Scene& s, long steps, long every) {
          "communicate single vel yes\nregion box block -0.01 0.01 -0.01 0.01 -0.01 0.01 units box\n"
          "create_box 1 box\nneighbor 0.0005 bin\n" +
          export_text(s.in) + "create_atoms 1 single " + num(p.x1) + " 0 0 units box\n" + "create_atoms 1 single " +
-         num(x2) + " 0 0 units box\n" + "set atom 1 diameter " + num(2 * p.r1) + " density 2500 vx " +
-         num(0.5 * p.v0) + "\nset atom 2 diameter " + num(2 * p.r2) + " density 2500 vx " + num(-0.5 * p.v0) +
+         num(x2) + " 0 0 units box\n" + "set atom 1 diameter " + num(2 * p.r1) + " density 2500 vx " + num(0.5 * p.v0) +
+         "\nset atom 2 diameter " + num(2 * p.r2) + " density 2500 vx " + num(-0.5 * p.v0) +
          "\nfix integr all nve/sphere\ndump d all custom " + std::to_string(every) +
          " out.dump id x vx\ndump_modify d format \"%d %.17g %.17g\" sort id\nrun " + std::to_string(steps) + "\n";
 }
@@ -52,7 +52,8 @@ void check_scene(const Scene& s) {
   const ReplayResult whole = replay(s.setup);
   const long steps = whole.steps + 5;
   real_runs::Scratch dir("liggghts");
-  REQUIRE(real_runs::run_script(dir, "in.scene", driver(s, steps, 10), "liggghts -in in.scene -echo none -log none") == 0);
+  REQUIRE(real_runs::run_script(dir, "in.scene", driver(s, steps, 10), "liggghts -in in.scene -echo none -log none") ==
+          0);
   const std::vector<Frame> fr = frames(real_runs::read(dir.file("out.dump")));
   REQUIRE(fr.size() == std::size_t(steps / 10 + 1));
   double worst = 0.0;
@@ -71,7 +72,8 @@ void check_scene(const Scene& s) {
 TEST_CASE("real liggghts: model luding and hooke/hysteresis two-sphere runs match the replay", "[dem][real]") {
   REAL_RUNS_NEED_BINARY("liggghts");
   const Scene scenes[] = {
-      make_scene("luding damped, adhesive, dt 6.4e-7", Code::liggghts_luding, 1e4, 5, 0.5, 0.05, 0, 0.8, 1.0, 6.4e-7, 0),
+      make_scene("luding damped, adhesive, dt 6.4e-7", Code::liggghts_luding, 1e4, 5, 0.5, 0.05, 0, 0.8, 1.0, 6.4e-7,
+                 0),
       make_scene("luding coarse dt 4e-6, gap", Code::liggghts_luding, 1e4, 5, 0.5, 0.05, 0, 0.8, 1.0, 4e-6, 1e-6),
       make_scene("luding f0 = -1e-3 N", Code::liggghts_luding, 1e4, 5, 0.2, 0.05, -1e-3, 0.7, 0.5, 1e-6, 0),
       make_scene("luding limitForce on, kc = 0", Code::liggghts_luding, 1e4, 3, 0, 0.05, 0, 0.3, 1.0, 6.4e-7, 0, true),

@@ -29,8 +29,8 @@ TEST_CASE("replay: phase average brackets the given phase; coarse steps spread e
   CHECK(ps.mean <= ps.max);
   CHECK(ps.first.restitution >= ps.min);
   CHECK(ps.max - ps.min > 1e-4);  // t_c/12: the start phase matters
-  const PhaseSummary fine = replay_phases(make_scene("fine", Code::liggghts_luding, 1e4, 5, 0.5, 0.05, 0, 0.8, 1.0,
-                                                     1e-8, 0).setup, 4);
+  const PhaseSummary fine =
+      replay_phases(make_scene("fine", Code::liggghts_luding, 1e4, 5, 0.5, 0.05, 0, 0.8, 1.0, 1e-8, 0).setup, 4);
   CHECK(fine.max - fine.min < 1e-2 * (ps.max - ps.min));  // dt 600 times smaller
 }
 

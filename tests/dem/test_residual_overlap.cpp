@@ -21,7 +21,8 @@ TEST_CASE("residual overlap: (1 - k1/k2) delta_max of the replay's own peak (no 
   }
 }
 
-TEST_CASE("residual overlap: Yade reports its DeltNull; beyond delta* the kp line's (1 - k1/kp) delta*", "[dem][replay]") {
+TEST_CASE("residual overlap: Yade reports its DeltNull; beyond delta* the kp line's (1 - k1/kp) delta*",
+          "[dem][replay]") {
   const Scene y = make_scene("y", Code::yade, 1e4, 5, 0.0, 0.5, 0, 0.8, 1.0, 1e-7, 0);
   const ReplayResult ry = replay(y.setup);
   // DeltNull = min((1 − k1/k2) DeltMax, φf a12) with k2 from the step before the peak (one-step lag):

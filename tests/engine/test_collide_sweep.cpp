@@ -20,7 +20,11 @@ struct Setup {
 };
 Setup sticky() {
   Setup x;
-  x.p.k1 = 1000; x.p.kp = 5000; x.p.kc = 2000; x.p.phi_f = 0.05; x.p.a12 = 1e-3;
+  x.p.k1 = 1000;
+  x.p.kp = 5000;
+  x.p.kc = 2000;
+  x.p.phi_f = 0.05;
+  x.p.a12 = 1e-3;
   x.s.pair = {4.18879020478639e-6, 5e-4};
   x.s.approach_speed = 0.5;
   return x;
@@ -70,7 +74,10 @@ TEST_CASE("sweep: a window open at the top ends at the last velocity", "[sweep]"
 }
 
 TEST_CASE("parallel_for rethrows the first exception", "[sweep]") {
-  CHECK_THROWS_AS(engine::parallel_for(10, 2, [](std::size_t i) { if (i == 3) throw std::runtime_error("x"); }),
+  CHECK_THROWS_AS(engine::parallel_for(10, 2,
+                                       [](std::size_t i) {
+                                         if (i == 3) throw std::runtime_error("x");
+                                       }),
                   std::runtime_error);
 }
 
@@ -80,7 +87,8 @@ TEST_CASE("parallel_for runs every index exactly once, in chunks, with after_eac
     for (unsigned threads : {1u, 2u, 3u}) {
       std::vector<std::atomic<int>> hits(n);
       long calls = 0;  // after_each runs under parallel_for's lock
-      engine::parallel_for(n, threads, [&](std::size_t i) { ++hits[i]; }, [&] { ++calls; });
+      engine::parallel_for(
+          n, threads, [&](std::size_t i) { ++hits[i]; }, [&] { ++calls; });
       long once = 0;
       for (const auto& h : hits) once += h.load() == 1;
       CHECK(once == long(n));
@@ -91,10 +99,11 @@ TEST_CASE("parallel_for runs every index exactly once, in chunks, with after_eac
 
 TEST_CASE("parallel_for stops handing out work after an exception", "[sweep]") {
   std::atomic<long> ran{0};
-  CHECK_THROWS_AS(engine::parallel_for(100000, 2, [&](std::size_t i) {
-                    ++ran;
-                    if (i == 10) throw std::runtime_error("x");
-                  }),
+  CHECK_THROWS_AS(engine::parallel_for(100000, 2,
+                                       [&](std::size_t i) {
+                                         ++ran;
+                                         if (i == 10) throw std::runtime_error("x");
+                                       }),
                   std::runtime_error);
   // At most the chunks already taken finish (≤ 256 indices per thread beyond the failing one).
   CHECK(ran.load() < 100000);

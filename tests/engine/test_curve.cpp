@@ -12,15 +12,21 @@ using model::Branch;
 namespace {
 model::LawParams table_params() {
   model::LawParams p;
-  p.k1 = 100; p.kp = 500; p.kc = 100; p.phi_f = 0.05; p.a12 = 0.5;
+  p.k1 = 100;
+  p.kp = 500;
+  p.kc = 100;
+  p.phi_f = 0.05;
+  p.a12 = 0.5;
   return p;
 }
-struct Expect { double overlap, force; Branch branch; };
+struct Expect {
+  double overlap, force;
+  Branch branch;
+};
 
 // Reference: the law itself stepped densely along segments of the path (history committed at
 // every step); returns the force at the end of `steps` of `n` along segment `segment`.
-double law_along(const model::LawParams& p, const std::vector<double>& path, std::size_t segment,
-                 int steps, int n) {
+double law_along(const model::LawParams& p, const std::vector<double>& path, std::size_t segment, int steps, int n) {
   model::History h = model::hysteretic_force(p, {}, path[0]).next;
   double f = 0;
   for (std::size_t i = 1; i <= segment; ++i) {
@@ -107,7 +113,9 @@ TEST_CASE("kc = 0: the dent is force free and reloading starts at the dent", "[c
 
 TEST_CASE("f0 and the non-contact ramp add to the curve", "[curve]") {
   model::LawParams p = table_params();
-  p.kc = 0; p.f0 = -0.2; p.delta_c = 0.01;
+  p.kc = 0;
+  p.f0 = -0.2;
+  p.delta_c = 0.01;
   const auto c = engine::quasi_static_curve(p, {-0.02, 0.01, -0.02});
   // −0.02 (separated) → −δc (enter range, eq. 8 = 0) → 0 (f0) → 0.01 (k1 δ + f0) → back.
   REQUIRE(c.vertices.size() >= 5);

@@ -35,7 +35,11 @@ TEST_CASE("known_methods is auto, exact, verlet and every GSL stepper, once", "[
 
 TEST_CASE("auto falls back to the default stepper where the exact solver cannot go", "[methods]") {
   model::LawParams p;
-  p.k1 = 1e5; p.kp = 5e5; p.kc = 0.0; p.phi_f = 0.05; p.a12 = 1e-3;
+  p.k1 = 1e5;
+  p.kp = 5e5;
+  p.kc = 0.0;
+  p.phi_f = 0.05;
+  p.a12 = 1e-3;
   model::Scene s;
   s.pair.m_eff = 1e-3;
   s.approach_speed = 0.1;

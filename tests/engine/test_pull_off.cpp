@@ -9,13 +9,17 @@
 #include "model/law.hpp"
 
 using namespace luding;
-using Catch::Matchers::WithinRel;
 using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
 
 namespace {
 model::LawParams params() {
   model::LawParams p;
-  p.k1 = 100; p.kp = 500; p.kc = 100; p.phi_f = 0.05; p.a12 = 0.5;
+  p.k1 = 100;
+  p.kp = 500;
+  p.kc = 100;
+  p.phi_f = 0.05;
+  p.a12 = 0.5;
   return p;
 }
 double curve_minimum(const model::LawParams& p, double dpre) {

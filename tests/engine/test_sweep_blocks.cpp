@@ -17,7 +17,11 @@ struct Sticky {
   model::LawParams p;
   model::Scene s;
   Sticky() {
-    p.k1 = 1000; p.kp = 5000; p.kc = 2000; p.phi_f = 0.05; p.a12 = 1e-3;
+    p.k1 = 1000;
+    p.kp = 5000;
+    p.kc = 2000;
+    p.phi_f = 0.05;
+    p.a12 = 1e-3;
     s.pair = {4.18879020478639e-6, 5e-4};
   }
 };
@@ -44,16 +48,16 @@ TEST_CASE("sweep_blocks hands over consecutive blocks in index order and keeps n
       progress = done;
       total_seen = total;
     };
-    const engine::SweepSummary s = engine::sweep_blocks(x.p, x.s, v, engine::SolverConfig{}, o,
-                                                        [&](std::size_t first, auto block) {
-      CHECK(first == next);
-      CHECK(block.size() <= engine::kBlockPerThread * threads);
-      for (std::size_t i = 0; i < block.size(); ++i)
-        same = same && block[i].restitution == whole.points[first + i].restitution &&
-               block[i].stuck == whole.points[first + i].stuck;
-      next += block.size();
-      ++blocks;
-    });
+    const engine::SweepSummary s =
+        engine::sweep_blocks(x.p, x.s, v, engine::SolverConfig{}, o, [&](std::size_t first, auto block) {
+          CHECK(first == next);
+          CHECK(block.size() <= engine::kBlockPerThread * threads);
+          for (std::size_t i = 0; i < block.size(); ++i)
+            same = same && block[i].restitution == whole.points[first + i].restitution &&
+                   block[i].stuck == whole.points[first + i].stuck;
+          next += block.size();
+          ++blocks;
+        });
     CHECK(same);
     CHECK(next == v.size());
     CHECK(progress == v.size());

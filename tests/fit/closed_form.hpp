@@ -69,8 +69,7 @@ class Residual : public luding::fit::Residual {
  private:
   static luding::fit::Datum datum(Kind k, double x, double value, double sigma, int index) {
     const char* names[] = {"restitution", "contact_time", "pull_off"};
-    return {names[static_cast<int>(k)], index, value, sigma,
-            k == Kind::pull_off ? "preload_force" : "velocity", x};
+    return {names[static_cast<int>(k)], index, value, sigma, k == Kind::pull_off ? "preload_force" : "velocity", x};
   }
   Kind kind_;
   double m_, x_;
@@ -82,7 +81,11 @@ inline double m_eff() { return 0.5 * 2000.0 * 4.0 / 3.0 * M_PI * radius * radius
 
 inline LawParams truth(double k1, double kp, double kc, double phi_f) {
   LawParams p;
-  p.k1 = k1; p.kp = kp; p.kc = kc; p.phi_f = phi_f; p.a12 = radius;
+  p.k1 = k1;
+  p.kp = kp;
+  p.kc = kc;
+  p.phi_f = phi_f;
+  p.a12 = radius;
   return p;
 }
 

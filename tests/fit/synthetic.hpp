@@ -18,12 +18,12 @@ using luding::model::LawParams;
 struct Example {
   std::string name;
   LawParams truth;
-  std::vector<double> velocities;  // restitution targets
-  std::vector<double> preloads;    // pull-off targets [N]
+  std::vector<double> velocities;          // restitution targets
+  std::vector<double> preloads;            // pull-off targets [N]
   std::vector<double> contact_velocities;  // contact-time targets (kc = 0 only)
-  double sigma_e = 0.01;           // restitution
-  double sigma_f = 0.02;           // relative, pull-off
-  double sigma_t = 0.01;           // relative, contact time
+  double sigma_e = 0.01;                   // restitution
+  double sigma_f = 0.02;                   // relative, pull-off
+  double sigma_t = 0.01;                   // relative, contact time
 };
 
 inline std::vector<double> log_spaced(double a, double b, int n) {
@@ -34,18 +34,23 @@ inline std::vector<double> log_spaced(double a, double b, int n) {
 
 // Sticking window: v* = 0.966 m/s, window [0.724, 1.009] m/s (model.md §4 closed forms).
 inline Example sticking_window() {
-  return {"sticking_window", closed_form::truth(1000, 5000, 500, 0.05), log_spaced(0.05, 3.0, 12),
-          {0.005, 0.02, 0.05, 0.1}, {}};
+  return {"sticking_window",
+          closed_form::truth(1000, 5000, 500, 0.05),
+          log_spaced(0.05, 3.0, 12),
+          {0.005, 0.02, 0.05, 0.1},
+          {}};
 }
 // Beyond δ*: v* = 0.486 m/s, most impacts pass δ* and follow the kp line; no sticking.
 inline Example beyond_delta_star() {
-  return {"beyond_delta_star", closed_form::truth(2000, 20000, 100, 0.02), log_spaced(0.05, 5.0, 12),
-          {0.005, 0.02, 0.04, 0.1}, {}};
+  return {"beyond_delta_star",
+          closed_form::truth(2000, 20000, 100, 0.02),
+          log_spaced(0.05, 5.0, 12),
+          {0.005, 0.02, 0.04, 0.1},
+          {}};
 }
 // Moderate plasticity and adhesion, v* = 1.93 m/s, sticking from v = 1.45 m/s.
 inline Example moderate() {
-  return {"moderate", closed_form::truth(1000, 5000, 500, 0.1), log_spaced(0.02, 2.0, 12),
-          {0.01, 0.03, 0.1, 0.3}, {}};
+  return {"moderate", closed_form::truth(1000, 5000, 500, 0.1), log_spaced(0.02, 2.0, 12), {0.01, 0.03, 0.1, 0.3}, {}};
 }
 
 // free = the interface.md example bounds.

@@ -53,7 +53,8 @@ TEST_CASE("dem pull-off above delta*: LIGGGHTS follows the kp line, 3.0.4 loads 
   // ≥ 3.0.5 and MercuryDPM: the line kp (δ − δ0*), δ0* = (1 − k1/kp) δ*, as the law.
   CHECK_THAT(fit::dem_pull_off(code_params(dem::Code::liggghts_luding, p), load),
              WithinRel(engine::pull_off(p, load), 1e-12));
-  CHECK_THAT(fit::dem_pull_off(code_params(dem::Code::mercurydpm, p), load), WithinRel(engine::pull_off(p, load), 1e-12));
+  CHECK_THAT(fit::dem_pull_off(code_params(dem::Code::mercurydpm, p), load),
+             WithinRel(engine::pull_off(p, load), 1e-12));
   // 3.0.4: k2 = kp and δ0 = (1 − k1/kp) δp; the line meets −kc δ at kp δ0/(kp + kc).
   const double d0 = (1.0 - p.k1 / p.kp) * load.overlap;
   CHECK_THAT(fit::dem_pull_off(code_params(dem::Code::liggghts_hysteresis_304, p), load),

@@ -128,7 +128,7 @@ TEST_CASE("benchmark: 4 parameters, 12 restitution + 4 pull-off targets in under
   const fit::FitResult r = fit::fit(io::build_problem(t), io::fit_options(t.optimizer));
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   WARN("fit-sticking-window: " << r.evaluations << " evaluations + " << r.uncertainty.evaluations
-                                << " for the Jacobian, " << s << " s wall");
+                               << " for the Jacobian, " << s << " s wall");
   CHECK(s < 1.0);
 }
 
@@ -136,7 +136,9 @@ TEST_CASE("robustness study on the engine: worked examples x seeds x pipelines",
   // Success: the objective within 1e-6 (relative) + 1e-9 of a local polish started at the truth.
   const char* env = std::getenv("ALGS");
   std::vector<std::string> algs;
-  std::stringstream in(env ? env : "crs2+bobyqa,direct_l+bobyqa,mlsl_lds+bobyqa,isres+bobyqa,direct_l+neldermead+bobyqa,crs2+sbplx,crs2+neldermead+bobyqa");
+  std::stringstream in(env ? env
+                           : "crs2+bobyqa,direct_l+bobyqa,mlsl_lds+bobyqa,isres+bobyqa,direct_l+neldermead+bobyqa,crs2+"
+                             "sbplx,crs2+neldermead+bobyqa");
   for (std::string a; std::getline(in, a, ',');) algs.push_back(a);
   const int seeds = std::getenv("SEEDS") ? std::atoi(std::getenv("SEEDS")) : 10;
   const long budget = std::getenv("BUDGET") ? std::atol(std::getenv("BUDGET")) : 4000;
@@ -178,7 +180,8 @@ TEST_CASE("robustness study on the engine: worked examples x seeds x pipelines",
         std::string gaps;
         for (int s = 0; s < seeds; ++s) {
           ok += obj[a][s] <= ref[s] + 0.01;
-          if (obj[a][s] > ref[s] + 0.01) gaps += " " + std::to_string(s + 1) + ":+" + std::to_string(obj[a][s] - ref[s]);
+          if (obj[a][s] > ref[s] + 0.01)
+            gaps += " " + std::to_string(s + 1) + ":+" + std::to_string(obj[a][s] - ref[s]);
         }
         const std::string& alg = algs[a];
         const double ms = 1e3 * secs[a] / seeds;
@@ -250,7 +253,8 @@ TEST_CASE("recovery study: fits that ended in a wrong basin reach chi^2 at or be
           "coefficientRestitution": 0.6463738517707365, "pullOffForce": -0.0005822755465858927})"};
   const int seeds[] = {10, 28};
   for (int k = 0; k < 2; ++k) {
-    json spec = json::parse(R"({"case": {"bodies": [{"radius": 0.001, "density": 2000}, {"radius": 0.001, "density": 2000}]},
+    json spec =
+        json::parse(R"({"case": {"bodies": [{"radius": 0.001, "density": 2000}, {"radius": 0.001, "density": 2000}]},
         "free": {"k1": [100, 1e5], "kp": [101, 1e7], "kc": [0, 1e5], "phi_f": [1e-4, 0.5], "e": [0.3, 1.0], "f0": [-0.01, 0]},
         "optimizer": {"seed": 1},
         "synth": {"noise": "on", "restitution": {"velocities": {"from": 0.05, "to": 3.0, "count": 12, "spacing": "log"}, "sigma": 0.01},
@@ -263,7 +267,8 @@ TEST_CASE("recovery study: fits that ended in a wrong basin reach chi^2 at or be
     double chi2_truth = 0.0;
     for (const auto& [target, list] : noisy.at("targets").items())
       for (std::size_t i = 0; i < list.size(); ++i) {
-        const double d = exact.at("targets").at(target).at(i).at("value").get<double>() - list[i].at("value").get<double>();
+        const double d =
+            exact.at("targets").at(target).at(i).at("value").get<double>() - list[i].at("value").get<double>();
         chi2_truth += std::pow(d / list[i].at("sigma").get<double>(), 2);
       }
     const io::Target t = io::parse_target(noisy);

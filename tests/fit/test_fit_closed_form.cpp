@@ -50,7 +50,8 @@ TEST_CASE("noise-free data of the worked examples are recovered to 1e-6", "[fit]
       CHECK_FALSE(any_warning(r, "not identifiable"));
       CHECK_FALSE(any_warning(r, "poor fit"));
       CHECK_FALSE(any_warning(r, "not converged"));
-      for (const auto& res : r.residuals) CHECK_THAT(res.model, WithinAbs(res.datum.measured, 1e-6 * res.datum.sigma + 1e-300));
+      for (const auto& res : r.residuals)
+        CHECK_THAT(res.model, WithinAbs(res.datum.measured, 1e-6 * res.datum.sigma + 1e-300));
     }
   }
 }

@@ -25,7 +25,8 @@ Problem restitution_only(synthetic::Example ex, std::vector<FreeParameter> free 
 }
 }  // namespace
 
-TEST_CASE("restitution alone: k1, kp, kc, phi_f are not identifiable, and it says which combination", "[identifiability]") {
+TEST_CASE("restitution alone: k1, kp, kc, phi_f are not identifiable, and it says which combination",
+          "[identifiability]") {
   const auto ex = synthetic::sticking_window();
   const Problem p = restitution_only(ex);
   Evaluator e(p);
@@ -39,8 +40,8 @@ TEST_CASE("restitution alone: k1, kp, kc, phi_f are not identifiable, and it say
   CHECK_THAT(w[2], WithinAbs(1.0, 1e-4));
   CHECK_THAT(w[3], WithinAbs(-0.5, 1e-4));
   for (double s : unc.std) CHECK(std::isnan(s));
-  CHECK(determined_combinations(unc.degeneracies[0], {Param::k1, Param::kp, Param::kc, Param::phi_f},
-                                e.physical(u)) == "kp/k1, kc/k1, phi_f*sqrt(k1)");
+  CHECK(determined_combinations(unc.degeneracies[0], {Param::k1, Param::kp, Param::kc, Param::phi_f}, e.physical(u)) ==
+        "kp/k1, kc/k1, phi_f*sqrt(k1)");
 
   FitOptions o;
   o.optimizer.max_evaluations = 2000;

@@ -115,7 +115,8 @@ TEST_CASE("a parameter on its bound gets a one-sided profile interval", "[materi
   f0.lo = -1.0;
   f0.hi = 0.0;  // x = −f0 ≥ 0: the optimum x = 0 is the bound f0 = 0
   p.free.push_back(f0);
-  for (int i = 0; i < 3; ++i) p.residuals.push_back(std::make_shared<Identity>(i, std::vector<double>{0.05, -0.05, 0.0}[i]));
+  for (int i = 0; i < 3; ++i)
+    p.residuals.push_back(std::make_shared<Identity>(i, std::vector<double>{0.05, -0.05, 0.0}[i]));
   const FitResult r = fit(p, {});
   REQUIRE(r.profiles.intervals.size() == 1);
   const Interval& iv = r.profiles.intervals[0];

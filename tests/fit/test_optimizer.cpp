@@ -27,7 +27,8 @@ TEST_CASE("an exception in the objective stops NLopt and is rethrown with the da
   OptimizerOptions o;
   CHECK_THROWS_AS(minimize(e, o), EvaluationError);
   CHECK(e.evaluations() < 100);  // stopped at once, not after the budget
-  CHECK_THROWS_WITH(fit(p, FitOptions{}), Contains("targets.restitution[7] at k1 = ") && Contains("time limit reached"));
+  CHECK_THROWS_WITH(fit(p, FitOptions{}),
+                    Contains("targets.restitution[7] at k1 = ") && Contains("time limit reached"));
 }
 
 TEST_CASE("the evaluation budget holds for every pipeline", "[optimizer]") {

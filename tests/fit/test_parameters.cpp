@@ -29,7 +29,8 @@ TEST_CASE("symbols map to LawParams fields", "[parameters]") {
   CHECK(law.kc == 3.0);
   CHECK(law.phi_f == 4.0);
   CHECK(law.f0 == 5.0);
-  CHECK(param_from_symbol("gamma_n") == Param::gamma_n);  // fittable since the fit sets gamma_n and e  // Free::later: not fittable yet
+  CHECK(param_from_symbol("gamma_n") ==
+        Param::gamma_n);  // fittable since the fit sets gamma_n and e  // Free::later: not fittable yet
 }
 
 TEST_CASE("the fittable parameters are exactly the table's Free::yes rows, by symbol or manual name", "[parameters]") {
@@ -61,8 +62,8 @@ TEST_CASE("default scales: log over decades, shifted log from 0, else linear", "
 }
 
 TEST_CASE("coordinates are exact at the bounds and invert inside", "[parameters]") {
-  for (const auto& f : {free_param(Param::k1, 100, 1e5), free_param(Param::kc, 0, 1e5),
-                        free_param(Param::f0, -1e-3, 0), free_param(Param::phi_f, 0.01, 0.05)}) {
+  for (const auto& f : {free_param(Param::k1, 100, 1e5), free_param(Param::kc, 0, 1e5), free_param(Param::f0, -1e-3, 0),
+                        free_param(Param::phi_f, 0.01, 0.05)}) {
     const Coordinate c(f);
     CHECK(c.to_physical(0.0) == f.lo);  // kc pinned at 0 must be exactly cohesionless
     CHECK(c.to_physical(1.0) == f.hi);

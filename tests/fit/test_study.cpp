@@ -40,8 +40,11 @@ synthetic::Example random_example(unsigned long seed) {
   auto t = closed_form::truth(k1, k1 * logu(1.5, 20), k1 * logu(0.02, 2), logu(0.005, 0.2));
   const double v_star = luding::model::delta_star(t) * std::sqrt(t.k1 / closed_form::m_eff());
   const double f_star = t.k1 * luding::model::delta_star(t);
-  synthetic::Example ex{"random_" + std::to_string(seed), t, synthetic::log_spaced(0.05 * v_star, 3 * v_star, 12),
-                        synthetic::log_spaced(0.1 * f_star, 2 * f_star, 4), {}};
+  synthetic::Example ex{"random_" + std::to_string(seed),
+                        t,
+                        synthetic::log_spaced(0.05 * v_star, 3 * v_star, 12),
+                        synthetic::log_spaced(0.1 * f_star, 2 * f_star, 4),
+                        {}};
   return ex;
 }
 }  // namespace
@@ -119,8 +122,10 @@ TEST_CASE("2 sigma coverage study", "[.coverage]") {
         in2[i] += d <= 2 * r.uncertainty.std[i];
       }
     }
-    std::printf("%-18s reps %d converged %d mean reduced chi2 %.3f | 1sigma k1 %.2f kp %.2f kc %.2f phi %.2f | 2sigma k1 %.2f kp %.2f kc %.2f phi %.2f\n",
-                ex.name.c_str(), n, conv, chi / n, in1[0] / double(n), in1[1] / double(n), in1[2] / double(n),
-                in1[3] / double(n), in2[0] / double(n), in2[1] / double(n), in2[2] / double(n), in2[3] / double(n));
+    std::printf(
+        "%-18s reps %d converged %d mean reduced chi2 %.3f | 1sigma k1 %.2f kp %.2f kc %.2f phi %.2f | 2sigma k1 %.2f "
+        "kp %.2f kc %.2f phi %.2f\n",
+        ex.name.c_str(), n, conv, chi / n, in1[0] / double(n), in1[1] / double(n), in1[2] / double(n),
+        in1[3] / double(n), in2[0] / double(n), in2[1] / double(n), in2[2] / double(n), in2[3] / double(n));
   }
 }

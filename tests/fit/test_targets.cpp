@@ -74,7 +74,8 @@ TEST_CASE("fixed ratios and damping follow a fitted k1", "[targets]") {
   CHECK(p.kc == 300);  // absolute: stays
   // eq. (10): γ = 2 √(m* k1) |ln e| / √(π² + ln² e).
   const double le = std::log(0.9);
-  CHECK_THAT(p.gamma_n, WithinRel(2 * std::sqrt(closed_form::m_eff() * 2000) * -le / std::sqrt(M_PI * M_PI + le * le), 1e-14));
+  CHECK_THAT(p.gamma_n,
+             WithinRel(2 * std::sqrt(closed_form::m_eff() * 2000) * -le / std::sqrt(M_PI * M_PI + le * le), 1e-14));
   CHECK_FALSE(derive_fixed(forms, pair(), {Param::phi_f}));  // k1 fixed: nothing to follow
 }
 

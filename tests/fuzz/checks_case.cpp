@@ -9,8 +9,8 @@
 
 #include "case_mutator.hpp"
 #include "checks.hpp"
-#include "invariants.hpp"
 #include "engine/curve.hpp"
+#include "invariants.hpp"
 #include "io/case.hpp"
 #include "io/error.hpp"
 #include "io/json_read.hpp"
@@ -28,8 +28,7 @@ void require(bool ok, const std::string& what) {
 }
 // The case's own path (first points) or a default one through every branch, in units of δ*.
 std::vector<double> curve_path(const io::Case& c) {
-  if (!c.path.empty())
-    return {c.path.begin(), c.path.begin() + std::min(c.path.size(), kMaxCurvePoints)};
+  if (!c.path.empty()) return {c.path.begin(), c.path.begin() + std::min(c.path.size(), kMaxCurvePoints)};
   const double ds = model::delta_star(c.law);
   return {0.0, 0.6 * ds, 0.05 * ds, 1.5 * ds, 0.02 * ds, 3.0 * ds, -0.5 * c.law.delta_c, 0.0};
 }
@@ -44,9 +43,9 @@ void check_curve(const io::Case& c) {
   if (!(bound < 1e300)) return;
   const engine::Curve curve = engine::quasi_static_curve(p, path);
   require(!curve.vertices.empty(), "quasi_static_curve returned no vertex");
-  require(curve.vertices.size() <= 16 * path.size(),
-          "quasi_static_curve: " + std::to_string(curve.vertices.size()) + " vertices for " +
-              std::to_string(path.size()) + " path points");
+  require(curve.vertices.size() <= 16 * path.size(), "quasi_static_curve: " + std::to_string(curve.vertices.size()) +
+                                                         " vertices for " + std::to_string(path.size()) +
+                                                         " path points");
   const auto [lo, hi] = std::minmax_element(path.begin(), path.end());
   for (const engine::Vertex& v : curve.vertices) {
     const std::string at = " at vertex overlap " + num(v.overlap);
@@ -59,15 +58,18 @@ void check_curve(const io::Case& c) {
       require(model::in_contact(v.branch), std::string("open branch ") + model::branch_name(v.branch) + at);
     if (v.overlap < 0.0)
       require(!model::in_contact(v.branch), std::string("contact branch ") + model::branch_name(v.branch) + at);
-    require(std::fabs(v.force) <= 1.000001 * bound + 1e-300, "vertex force " + num(v.force) +
-                                                                 " beyond (kp + kc) max|δ| + |f0|" + at);
+    require(std::fabs(v.force) <= 1.000001 * bound + 1e-300,
+            "vertex force " + num(v.force) + " beyond (kp + kc) max|δ| + |f0|" + at);
   }
   require(curve.vertices.front().overlap == path.front(), "first vertex is not the first path point");
 }
 
-const io::Needs kNeeds[] = {
-    {}, {.mass = true}, {.mass = true, .impact = true}, {.path = true}, {.sweep = true},
-    {.mass = true, .impact = true, .path = true, .sweep = true}};
+const io::Needs kNeeds[] = {{},
+                            {.mass = true},
+                            {.mass = true, .impact = true},
+                            {.path = true},
+                            {.sweep = true},
+                            {.mass = true, .impact = true, .path = true, .sweep = true}};
 }  // namespace
 
 void check_case_input(const std::uint8_t* data, std::size_t size) {

@@ -26,8 +26,9 @@ model::LawParams decode_law(ByteReader& in) {
   const std::uint8_t conv = in.byte();
   p.conv.above_plastic_limit = conv & 1 ? model::AbovePlasticLimit::k1_unbounded : model::AbovePlasticLimit::kp_line;
   const int reset = (conv >> 1) & 3;
-  p.conv.adhesive_reset = reset == 1 ? model::AdhesiveReset::fixed_k2
-                          : reset == 2 ? model::AdhesiveReset::none : model::AdhesiveReset::consistent;
+  p.conv.adhesive_reset = reset == 1   ? model::AdhesiveReset::fixed_k2
+                          : reset == 2 ? model::AdhesiveReset::none
+                                       : model::AdhesiveReset::consistent;
   p.conv.limit_force = conv & 8;
   p.k1 = in.log_uniform(1e-3, 1e9);
   p.kp = p.k1 * (1.0 + in.log_uniform(1e-12, 1e6 - 1.0));
@@ -95,9 +96,7 @@ void check_in_contact(const Step& s) {
     case Branch::loading:
       if (kp_line) s.require(d <= ds * (1.0 + 1e-12), "loading line beyond δ* with kp_line");
       break;
-    case Branch::plastic_limit:
-      s.require(kp_line && d >= ds * (1.0 - 1e-12), "kp line below δ*");
-      break;
+    case Branch::plastic_limit: s.require(kp_line && d >= ds * (1.0 - 1e-12), "kp line below δ*"); break;
     case Branch::unloading:
       s.require(value(model::Switch::adhesion) >= -dtol, "un/reloading line below its adhesion level δmin");
       s.require(value(model::Switch::reload) <= dtol, "un/reloading line above its reload level");
@@ -143,14 +142,16 @@ void check_law_input(const std::uint8_t* data, std::size_t size) {
     const Step s{p, h, d, r, tol};
     s.require(std::isfinite(r.force), "force not finite");
     s.require(std::isfinite(r.next.delta_max) && r.next.delta_max >= 0.0, "history not finite or negative");
-    if (d > 0.0) check_in_contact(s);
-    else s.require(r.force == 0.0 && r.branch == Branch::separated && r.next.delta_max == 0.0,
-                   "open contact must have no force and a cleared history");
+    if (d > 0.0)
+      check_in_contact(s);
+    else
+      s.require(r.force == 0.0 && r.branch == Branch::separated && r.next.delta_max == 0.0,
+                "open contact must have no force and a cleared history");
     check_total_force(s);
     if (continuous) {
       const model::HysteresisResult again = model::hysteretic_force(p, r.next, d);
-      s.require(s.near(again.force, r.force), "re-evaluation with the committed history changes the force to " +
-                                                  num(again.force));
+      s.require(s.near(again.force, r.force),
+                "re-evaluation with the committed history changes the force to " + num(again.force));
       const double jump_tol = tol + 1e-12 * (p.kp + p.kc) * std::fabs(prev);
       s.require(std::fabs(r.force - prev_force) <= lip * std::fabs(d - prev) * (1.0 + 1e-12) + jump_tol,
                 "force jumps from " + num(prev_force) + " at " + num(prev));

@@ -36,7 +36,8 @@ void check_free(const io::Target& t) {
     if (f.symbol == "k1" || f.symbol == "kp" || f.symbol == "phi_f") require(f.lo > 0.0, at + "lower bound <= 0");
     if (f.symbol == "kc") require(f.lo >= 0.0, at + "lower bound < 0");
     if (f.symbol == "f0") require(f.hi <= 0.0, at + "upper bound > 0");
-    require(std::isnan(f.start) || (f.start >= f.lo && f.start <= f.hi), at + "start " + num(f.start) + " outside the bounds");
+    require(std::isnan(f.start) || (f.start >= f.lo && f.start <= f.hi),
+            at + "start " + num(f.start) + " outside the bounds");
     if (f.scale && *f.scale == "log") require(f.lo > 0.0, at + "log scale with lo <= 0");
   }
 }
@@ -45,11 +46,11 @@ void check_data(const io::Target& t) {
   require(!t.restitution.empty() || !t.pull_off.empty() || !t.contact_time.empty(), "no target data");
   auto pos = [](double x) { return std::isfinite(x) && x > 0.0; };
   for (const auto& d : t.restitution)
-    require(pos(d.velocity) && std::isfinite(d.value) && pos(d.sigma), "restitution datum v = " + num(d.velocity) +
-                                                                          ", value " + num(d.value) + ", sigma " + num(d.sigma));
+    require(pos(d.velocity) && std::isfinite(d.value) && pos(d.sigma),
+            "restitution datum v = " + num(d.velocity) + ", value " + num(d.value) + ", sigma " + num(d.sigma));
   for (const auto& d : t.contact_time)
-    require(pos(d.velocity) && pos(d.value) && pos(d.sigma), "contact_time datum v = " + num(d.velocity) +
-                                                                 ", value " + num(d.value) + ", sigma " + num(d.sigma));
+    require(pos(d.velocity) && pos(d.value) && pos(d.sigma),
+            "contact_time datum v = " + num(d.velocity) + ", value " + num(d.value) + ", sigma " + num(d.sigma));
   for (const auto& d : t.pull_off) {
     require(pos(d.preload_force) != pos(d.preload_overlap), "pull_off datum needs exactly one preload");
     require(std::isfinite(d.value) && pos(d.sigma), "pull_off datum value " + num(d.value) + ", sigma " + num(d.sigma));
@@ -57,11 +58,12 @@ void check_data(const io::Target& t) {
   const io::OptimizerSettings& o = t.optimizer;
   // 0: the default budget of fit::default_budget (scaled with free parameters and data).
   require(!o.algorithm.empty(), "empty optimizer.algorithm");
-  require((o.max_evaluations == 0 || o.max_evaluations >= 10) && o.max_evaluations <= 100000000, "optimizer.max_evaluations = " +
-                                                                          std::to_string(o.max_evaluations));
+  require((o.max_evaluations == 0 || o.max_evaluations >= 10) && o.max_evaluations <= 100000000,
+          "optimizer.max_evaluations = " + std::to_string(o.max_evaluations));
   if (o.starts) require(*o.starts >= 1 && *o.starts <= 50, "optimizer.starts = " + std::to_string(*o.starts));
   if (o.global_fraction)
-    require(*o.global_fraction >= 0.0 && *o.global_fraction < 1.0, "optimizer.global_fraction = " + num(*o.global_fraction));
+    require(*o.global_fraction >= 0.0 && *o.global_fraction < 1.0,
+            "optimizer.global_fraction = " + num(*o.global_fraction));
 }
 }  // namespace
 

@@ -12,10 +12,14 @@ void fail(const char* target, const std::string& what) {
 }
 
 bool check_input(const std::string& target, const std::uint8_t* data, std::size_t size) {
-  if (target == "case") check_case_input(data, size);
-  else if (target == "law") check_law_input(data, size);
-  else if (target == "target") check_target_input(data, size);
-  else return false;
+  if (target == "case")
+    check_case_input(data, size);
+  else if (target == "law")
+    check_law_input(data, size);
+  else if (target == "target")
+    check_target_input(data, size);
+  else
+    return false;
   return true;
 }
 

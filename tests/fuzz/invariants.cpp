@@ -28,9 +28,7 @@ struct Checker {
 void check_law(const char* target, const model::LawParams& p, const std::string& nan_ok) {
   const Checker require{target};
   // A free parameter's placeholder: NaN is allowed, and invariants through it are skipped.
-  auto skip = [&](const char* symbol, double x) {
-    return std::isnan(x) && nan_ok.find(symbol) != std::string::npos;
-  };
+  auto skip = [&](const char* symbol, double x) { return std::isnan(x) && nan_ok.find(symbol) != std::string::npos; };
   const bool k1 = skip("k1", p.k1), kp = skip("kp", p.kp);
   if (!k1) require(finite_pos(p.k1), "k1 = " + num(p.k1) + " (must be finite > 0)");
   if (!kp) require(std::isfinite(p.kp), "kp = " + num(p.kp) + " (must be finite)");

@@ -47,8 +47,8 @@ TEST_CASE("kc = 0 below v*: e = sqrt(k1/k2) and the closed-form contact time", "
     const model::CollisionResult r = integrate::collide_gsl(p, scene(v0));
     CHECK_THAT(r.restitution, WithinRel(analytic::closed::e_kc0(p, 1, v0), 1e-9));
     CHECK_THAT(r.contact_time, WithinRel(analytic::closed::contact_time_kc0(p, 1, v0), 1e-9));
-    CHECK_THAT(r.max_overlap, WithinRel(v0 / 10.0, 1e-9));   // δmax = v0/ω1
-    CHECK_THAT(r.max_force, WithinRel(v0 * 10.0, 1e-9));     // f_max = v0 √(m* k1)
+    CHECK_THAT(r.max_overlap, WithinRel(v0 / 10.0, 1e-9));                            // δmax = v0/ω1
+    CHECK_THAT(r.max_force, WithinRel(v0 * 10.0, 1e-9));                              // f_max = v0 √(m* k1)
     CHECK_THAT(event_time(r, model::EventKind::peak), WithinRel(M_PI / 20.0, 1e-9));  // (π/2)/ω1
   }
 }
@@ -99,8 +99,7 @@ TEST_CASE("damped elastic limit: e = exp(-eta pi / omega_1d), contact time pi/om
   CHECK_THAT(r.restitution, WithinRel(analytic::closed::e_damped_elastic(p, 1), 1e-9));
 }
 
-TEST_CASE("f0 with a non-contact range: e_far^2 = 1 - 2 W/(m v0^2), capture iff W >= m v0^2/2",
-          "[exact]") {
+TEST_CASE("f0 with a non-contact range: e_far^2 = 1 - 2 W/(m v0^2), capture iff W >= m v0^2/2", "[exact]") {
   model::LawParams p = table(50);
   p.f0 = -0.5;
   p.delta_c = 0.005;

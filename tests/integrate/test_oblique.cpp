@@ -43,8 +43,7 @@ TEST_CASE("sticking limit: u = u_in cos(w_t t) during the contact", "[oblique]")
     const model::CollisionResult r = integrate::collide_gsl(table(0), oblique(0.1, 30, kt, INFINITY));
     const double wt = std::sqrt(kt * 3.5), u_in = 0.1 * std::tan(M_PI / 6);
     CHECK_THAT(r.restitution_tangential, WithinAbs(-std::cos(wt * r.contact_time), 1e-9));
-    if (wt * r.contact_time < 1.5 * M_PI)
-      CHECK((r.restitution_tangential > 0) == (M_PI / (2 * wt) < r.contact_time));
+    if (wt * r.contact_time < 1.5 * M_PI) CHECK((r.restitution_tangential > 0) == (M_PI / (2 * wt) < r.contact_time));
     const double u_out = -r.restitution_tangential * u_in;
     CHECK_THAT(r.spin_out_i, WithinRel(10.0 * (2.0 / 7.0) * (u_out - u_in), 1e-12));  // (R/I) m_t Δu
     CHECK(r.spin_out_j == 0.0);
@@ -132,14 +131,24 @@ TEST_CASE("stick/slip on a vanishing or grazing cone: regressions from random sc
     double v0, angle, mu, kt;
   };
   const Scene scenes[] = {
-      {1024.28, 68.9212, 0.0615441, 0, -0.68657, 0.0079011, model::AdhesiveReset::consistent, false, 7.49577, 17.1476, 0.629554, 100},
-      {1073.4719426238198, 29.738324064073968, 0.094613466810247751, 0, 0, 0, model::AdhesiveReset::fixed_k2, true, 2.938590364542303, 45.567424666828096, 0.18015003268054977, 100.0 * 2 / 7},
-      {1088.7202134726501, 0, 0.013513983480770484, 0, -1.4647560294534898, 0.0043350366060939897, model::AdhesiveReset::consistent, false, 0.046477925896630842, 48.975785987648273, 0.72509649278709876, 100.0 * 2 / 7},
-      {1144.7078933526529, 175.26147937499408, 0.012409351443324852, 0, -1.5666037435675071, 0.0048425656912066137, model::AdhesiveReset::fixed_k2, false, 0.01794969515129272, 25.7366617312437, 0.015415036399310666, 100.0 * 2 / 7},
+      {1024.28, 68.9212, 0.0615441, 0, -0.68657, 0.0079011, model::AdhesiveReset::consistent, false, 7.49577, 17.1476,
+       0.629554, 100},
+      {1073.4719426238198, 29.738324064073968, 0.094613466810247751, 0, 0, 0, model::AdhesiveReset::fixed_k2, true,
+       2.938590364542303, 45.567424666828096, 0.18015003268054977, 100.0 * 2 / 7},
+      {1088.7202134726501, 0, 0.013513983480770484, 0, -1.4647560294534898, 0.0043350366060939897,
+       model::AdhesiveReset::consistent, false, 0.046477925896630842, 48.975785987648273, 0.72509649278709876,
+       100.0 * 2 / 7},
+      {1144.7078933526529, 175.26147937499408, 0.012409351443324852, 0, -1.5666037435675071, 0.0048425656912066137,
+       model::AdhesiveReset::fixed_k2, false, 0.01794969515129272, 25.7366617312437, 0.015415036399310666,
+       100.0 * 2 / 7},
   };
   for (const Scene& c : scenes) {
     model::LawParams p = table(c.kc);
-    p.kp = c.kp; p.phi_f = c.phi; p.gamma_n = c.gamma; p.f0 = c.f0; p.delta_c = c.dc;
+    p.kp = c.kp;
+    p.phi_f = c.phi;
+    p.gamma_n = c.gamma;
+    p.f0 = c.f0;
+    p.delta_c = c.dc;
     p.conv.adhesive_reset = c.reset;
     if (c.viscous) {
       p.viscous = {true, 0.0017567096785919578, 2.0924461403688372, 0.56392196238489078};
@@ -235,7 +244,8 @@ TEST_CASE("oblique trajectory: a sliding contact stays on the Coulomb cone", "[o
     if (!model::in_contact(s.branch)) continue;
     INFO("sample " << i << " t " << s.t);
     CHECK(r.tangential_trajectory[i].velocity > 0.0);
-    CHECK_THAT(r.tangential_trajectory[i].force, WithinAbs(-mu * std::fabs(s.force), 1e-12 * std::fabs(s.force) + 1e-300));
+    CHECK_THAT(r.tangential_trajectory[i].force,
+               WithinAbs(-mu * std::fabs(s.force), 1e-12 * std::fabs(s.force) + 1e-300));
   }
 }
 

@@ -16,8 +16,8 @@ using namespace itest;
 
 TEST_CASE("the stepper list", "[steppers]") {
   const std::vector<std::string> s = integrate::gsl_steppers();
-  for (const char* name : {"rk2", "rk4", "rkf45", "rkck", "rk8pd", "msadams", "msbdf", "rk4imp",
-                           "rk2imp", "rk1imp", "bsimp"}) {
+  for (const char* name :
+       {"rk2", "rk4", "rkf45", "rkck", "rk8pd", "msadams", "msbdf", "rk4imp", "rk2imp", "rk1imp", "bsimp"}) {
     CHECK(std::find(s.begin(), s.end(), name) != s.end());
   }
   CHECK(s.size() == 11);

@@ -33,7 +33,11 @@ double observed_order(const model::LawParams& p, const model::Scene& s) {
   int n = 0;
   for (double n0 : {50.0, 100.0, 200.0, 400.0}) {
     const double x = std::log2(n0), y = std::log2(envelope(p, s, exact, n0));
-    sx += x; sy += y; sxx += x * x; sxy += x * y; ++n;
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+    ++n;
   }
   return -(n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
@@ -123,8 +127,7 @@ TEST_CASE("local Stokes number: GSL and Verlet agree as dt -> 0", "[verlet]") {
   }
 }
 
-TEST_CASE("the per-step fixed_k2 reset lags the consistent one by O(step) on the adhesive branch",
-          "[verlet]") {
+TEST_CASE("the per-step fixed_k2 reset lags the consistent one by O(step) on the adhesive branch", "[verlet]") {
   // Walk down the adhesive branch in overlap steps Δ as a Verlet run does (one law evaluation,
   // one history commit per step): δmax lags model::consistent_reset by ~0.8 Δ — first order in
   // the history. The lag vanishes where the motion turns (Δ = |δ'| dt → 0), which is why the

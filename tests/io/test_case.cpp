@@ -29,8 +29,8 @@ TEST_CASE("ratios and geometry resolve as in docs/model.md section 1-2", "[case]
   CHECK(c.law.k1 == 1000);
   CHECK(c.law.kp == 5000);
   CHECK(c.law.kc == 500);
-  CHECK_THAT(c.pair.r_eff, WithinRel(2e-3 / 3, 1e-15));          // R* = R_i R_j/(R_i + R_j)
-  CHECK_THAT(c.law.a12, WithinRel(4e-3 / 3, 1e-15));             // a12 = 2R*
+  CHECK_THAT(c.pair.r_eff, WithinRel(2e-3 / 3, 1e-15));  // R* = R_i R_j/(R_i + R_j)
+  CHECK_THAT(c.law.a12, WithinRel(4e-3 / 3, 1e-15));     // a12 = 2R*
   const double mi = 2000 * 4.0 / 3 * M_PI * 1e-9, mj = 8 * mi;
   CHECK_THAT(c.pair.m_eff, WithinRel(mi * mj / (mi + mj), 1e-14));
   CHECK_THAT(c.law.gamma_n, WithinRel(model::gamma_from_restitution(0.7, c.pair.m_eff, 1000), 1e-15));

@@ -47,7 +47,7 @@ TEST_CASE("printable escapes control characters and cuts only between UTF-8 char
   CHECK(io::printable("\xff") == "\\xff");
   const std::string e = "\xc3\xa9";  // é, two bytes
   const std::string cut = io::printable(e + e + e, 5);
-  CHECK(cut == e + e + "...");  // 4 bytes of whole characters, never 5 (half an é)
+  CHECK(cut == e + e + "...");                     // 4 bytes of whole characters, never 5 (half an é)
   CHECK(io::utf8_length("\xed\xa0\x80", 0) == 0);  // a UTF-16 surrogate is not UTF-8
   CHECK(io::utf8_length("\xf0\x9f\x98\x80", 0) == 4);
 }

@@ -1,14 +1,14 @@
 // io::Output (io/output.hpp): atomic replacement through an O_EXCL temporary, device nodes in
 // place, refused targets, write errors, and temporaries removed by SIGTERM (io/cleanup.hpp).
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <catch2/catch.hpp>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <sys/resource.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "engine/sweep.hpp"
 #include "io/cleanup.hpp"
@@ -73,7 +73,8 @@ TEST_CASE("non-regular targets are refused with the option named; an empty name 
   fs::create_directory(d.path / "dir");
   REQUIRE(::mkfifo((d.path / "fifo").c_str(), 0600) == 0);
   CHECK_THROWS_WITH(io::Output((d.path / "dir").string()), Catch::Contains("-o: ") && Catch::Contains("a directory"));
-  CHECK_THROWS_WITH(io::Output((d.path / "fifo").string(), "--plot"), Catch::Contains("--plot: ") && Catch::Contains("a FIFO"));
+  CHECK_THROWS_WITH(io::Output((d.path / "fifo").string(), "--plot"),
+                    Catch::Contains("--plot: ") && Catch::Contains("a FIFO"));
   CHECK_THROWS_AS(io::Output(""), io::InputError);
   CHECK(d.entries() == 2);
 }
@@ -107,7 +108,8 @@ TEST_CASE("SIGTERM while a result is being written removes the temporary", "[out
   CHECK(d.entries() == 0);
 }
 
-TEST_CASE("threads above the cap are refused; a thread that cannot start is an error, not terminate", "[output][threads]") {
+TEST_CASE("threads above the cap are refused; a thread that cannot start is an error, not terminate",
+          "[output][threads]") {
   CHECK_THROWS_WITH(engine::worker_count(engine::kMaxThreads + 1, 1000), Catch::Contains("limit of 256"));
   CHECK(engine::worker_count(0, 1000) >= 1);
   const pid_t child = ::fork();

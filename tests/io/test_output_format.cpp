@@ -45,8 +45,9 @@ model::CollisionResult every_block(bool orbit) {
 
 TEST_CASE("json_number lays out as nlohmann does at its fixed/exponent boundaries", "[output]") {
   // nlohmann: fixed point for 1e-5 <= |x| < 1e15 with ".0" on integers, else d.ddde±XX.
-  for (double x : {0.0, -0.0, 1.0, -2.5, 1000.0, 1e14, 123456789012345.0, 1e15, 1e16, 1e-4, 1e-5, 1.5e-5,
-                   9.99e-6, 0.001, 6.25e-05, 100.5, 5e-324, 1.7976931348623157e308, -1e-300, 0.1, 1.0 / 3.0})
+  for (double x :
+       {0.0,    -0.0,    1.0,   -2.5,     1000.0, 1e14,   123456789012345.0,      1e15,    1e16, 1e-4,     1e-5,
+        1.5e-5, 9.99e-6, 0.001, 6.25e-05, 100.5,  5e-324, 1.7976931348623157e308, -1e-300, 0.1,  1.0 / 3.0})
     CHECK(json_text(x) == json(x).dump());
   CHECK(json_text(NAN) == "null");
   CHECK(json_text(INFINITY) == "null");
@@ -88,7 +89,8 @@ TEST_CASE("csv_number is std::to_chars' shortest text, byte for byte", "[output]
   for (int e = -330; e <= 310; ++e)
     for (double m : {1.0, 1.5, 9.99, 12.0, 123456.0, 100.0, 99999.0, 1.0 / 3.0})
       for (double s : {1.0, -1.0}) REQUIRE(same(s * m * std::pow(10.0, e)));
-  for (double x : {0.0, -0.0, 5e-324, 1.7976931348623157e308, 1e5, 99999.0, 1e-5, 1e-4, 0.001, 123456.7, -4282315269676735488.0, 0x1p53, 0x1p53 + 2.0, 0x1p60, double(NAN), double(INFINITY)})
+  for (double x : {0.0, -0.0, 5e-324, 1.7976931348623157e308, 1e5, 99999.0, 1e-5, 1e-4, 0.001, 123456.7,
+                   -4282315269676735488.0, 0x1p53, 0x1p53 + 2.0, 0x1p60, double(NAN), double(INFINITY)})
     CHECK(same(x));
 }
 

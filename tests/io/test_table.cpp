@@ -77,6 +77,6 @@ TEST_CASE("SI prefixes put the largest value of an axis between 1 and 1000", "[p
   CHECK(std::string(io::si_prefix(1e-3).symbol) == "m");  // exactly 1 mN is 1 mN
   CHECK(std::string(io::si_prefix(0.9991).symbol) == "m");
   CHECK(std::string(io::si_prefix(5.0).symbol).empty());
-  CHECK(std::string(io::si_prefix(0.0).symbol).empty());  // an all-zero axis stays unscaled
+  CHECK(std::string(io::si_prefix(0.0).symbol).empty());   // an all-zero axis stays unscaled
   CHECK(std::string(io::si_prefix(2e-14).symbol) == "p");  // below the table: the smallest prefix
 }

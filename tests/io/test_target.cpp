@@ -96,18 +96,26 @@ TEST_CASE("malformed TARGET.json names the key", "[target]") {
   CHECK_THAT(error_of(with("/free/kc", json::array({-1, 2}))), Contains("free.kc: lower bound must be >= 0"));
   CHECK_THAT(error_of(with("/free/f0", json::array({-1, 1}))), Contains("free.f0: upper bound must be <= 0"));
   CHECK_THAT(error_of(with("/free/phi_f/start", 0.9)), Contains("free.phi_f.start: must lie inside the bounds"));
-  CHECK_THAT(error_of(with("/free/phi_f/bound", json::array({1, 2}))), Contains("free.phi_f.bound: unknown key (did you mean \"bounds\"?)"));
-  CHECK_THAT(error_of(with("/targets/restitution/0/sigma", 0)), Contains("targets.restitution[0].sigma: must be > 0, got 0"));
-  CHECK_THAT(error_of(with("/targets/restitution/0/velocity", "fast")), Contains("targets.restitution[0].velocity: must be a number"));
-  CHECK_THAT(error_of(with("/targets/restitution/0/valeu", 1)), Contains("targets.restitution[0].valeu: unknown key (did you mean \"value\"?)"));
+  CHECK_THAT(error_of(with("/free/phi_f/bound", json::array({1, 2}))),
+             Contains("free.phi_f.bound: unknown key (did you mean \"bounds\"?)"));
+  CHECK_THAT(error_of(with("/targets/restitution/0/sigma", 0)),
+             Contains("targets.restitution[0].sigma: must be > 0, got 0"));
+  CHECK_THAT(error_of(with("/targets/restitution/0/velocity", "fast")),
+             Contains("targets.restitution[0].velocity: must be a number"));
+  CHECK_THAT(error_of(with("/targets/restitution/0/valeu", 1)),
+             Contains("targets.restitution[0].valeu: unknown key (did you mean \"value\"?)"));
   CHECK_THAT(error_of(with("/targets/restitution", json::object())), Contains("targets.restitution: must be an array"));
-  CHECK_THAT(error_of(with("/targets/pull_off/0/preload_overlap", 1e-5)), Contains("targets.pull_off[0]: give exactly one of preload_force and preload_overlap"));
-  CHECK_THAT(error_of(with("/targets/contact_times", json::array())), Contains("targets.contact_times: unknown key (did you mean \"contact_time\"?)"));
+  CHECK_THAT(error_of(with("/targets/pull_off/0/preload_overlap", 1e-5)),
+             Contains("targets.pull_off[0]: give exactly one of preload_force and preload_overlap"));
+  CHECK_THAT(error_of(with("/targets/contact_times", json::array())),
+             Contains("targets.contact_times: unknown key (did you mean \"contact_time\"?)"));
   CHECK_THAT(error_of(with("/targets", json::object())), Contains("targets: no data"));
-  CHECK_THAT(error_of(with("/optimizer/max_evaluations", 10.5)), Contains("optimizer.max_evaluations: must be an integer"));
+  CHECK_THAT(error_of(with("/optimizer/max_evaluations", 10.5)),
+             Contains("optimizer.max_evaluations: must be an integer"));
   CHECK_THAT(error_of(with("/optimizer/seed", -1)), Contains("optimizer.seed: must be"));
   CHECK_THAT(error_of(with("/optimizer/algorithm", 3)), Contains("optimizer.algorithm: must be a non-empty string"));
-  CHECK_THAT(error_of(with("/optimizer/max_evaluation", 3)), Contains("optimizer.max_evaluation: unknown key (did you mean \"max_evaluations\"?)"));
+  CHECK_THAT(error_of(with("/optimizer/max_evaluation", 3)),
+             Contains("optimizer.max_evaluation: unknown key (did you mean \"max_evaluations\"?)"));
   CHECK_THAT(error_of(with("/truth/k3", 1)), Contains("truth.k3: unknown key"));
   CHECK_THAT(error_of(with("/tagrets", 1)), Contains("tagrets: unknown key (did you mean \"targets\"?)"));
   // The embedded case is parsed by parse_case, with its own paths under case.

@@ -13,9 +13,9 @@ TEST_CASE("restitution_from_gamma inverts eq. (10)", "[damping]") {
   const double m = 2.6e-6, k1 = 1e3;
   for (double e : {0.01, 0.3, 0.5, 0.9, 0.999})
     CHECK(restitution_from_gamma(gamma_from_restitution(e, m, k1), m, k1) == Approx(e).epsilon(1e-13));
-  CHECK(restitution_from_gamma(0.0, m, k1) == 1.0);                            // undamped
-  CHECK(restitution_from_gamma(2.0 * std::sqrt(m * k1), m, k1) == 0.0);        // ζ = 1: critical
-  CHECK(restitution_from_gamma(3.0 * std::sqrt(m * k1), m, k1) == 0.0);        // overdamped
+  CHECK(restitution_from_gamma(0.0, m, k1) == 1.0);                      // undamped
+  CHECK(restitution_from_gamma(2.0 * std::sqrt(m * k1), m, k1) == 0.0);  // ζ = 1: critical
+  CHECK(restitution_from_gamma(3.0 * std::sqrt(m * k1), m, k1) == 0.0);  // overdamped
   // ζ = 1/√(1 + π²): e = exp(−π ζ/√(1 − ζ²)) = exp(−1).
   const double zeta = 1.0 / std::sqrt(1.0 + M_PI * M_PI);
   CHECK(restitution_from_gamma(2.0 * zeta * std::sqrt(m * k1), m, k1) == Approx(std::exp(-1.0)).epsilon(1e-14));

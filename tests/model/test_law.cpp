@@ -12,10 +12,18 @@ namespace {
 // §5: k1 = 100, kp = 500, kc = 100, φf = 0.05, R_i = R_j = 0.5 → a12 = 0.5.
 LawParams table_params() {
   LawParams p;
-  p.k1 = 100; p.kp = 500; p.kc = 100; p.phi_f = 0.05; p.a12 = 0.5;
+  p.k1 = 100;
+  p.kp = 500;
+  p.kc = 100;
+  p.phi_f = 0.05;
+  p.a12 = 0.5;
   return p;
 }
-struct Row { double delta, force; Branch branch; bool at_switch = false; };
+struct Row {
+  double delta, force;
+  Branch branch;
+  bool at_switch = false;
+};
 }  // namespace
 
 TEST_CASE("plastic limit overlap and its line, eq. (2)-(4)", "[law]") {
@@ -155,7 +163,8 @@ TEST_CASE("kc = 0: the force-free dent tracks delta on unloading", "[law]") {
 
 TEST_CASE("open contact clears the history; non-contact force, eq. (8)", "[law]") {
   LawParams p = table_params();
-  p.f0 = -0.3; p.delta_c = 0.01;
+  p.f0 = -0.3;
+  p.delta_c = 0.01;
   const HysteresisResult r = hysteretic_force(p, History{0.02}, -1e-3);
   CHECK(r.next.delta_max == 0.0);
   CHECK(r.force == 0.0);

@@ -50,8 +50,7 @@ TEST_CASE("ledger: a capture keeps its stored and spring energy out of the dissi
   CHECK(r.energy.friction == 0.1875);
   CHECK(r.energy.left == 0.0);  // 0.125 + 0.25 − 0.5 + 0.0625 + 0.0625
   CHECK(r.energy.impact == 1.1875);
-  CHECK(r.energy.impact == r.energy.rebound + r.energy.plastic + r.energy.viscous + r.energy.friction +
-                               r.energy.left);
+  CHECK(r.energy.impact == r.energy.rebound + r.energy.plastic + r.energy.viscous + r.energy.friction + r.energy.left);
   CHECK(!r.orbit);
   CHECK(std::isnan(r.orbit_low));
   CHECK(r.rest_overlap == 0.001);

@@ -17,7 +17,11 @@ using namespace luding::model;
 namespace {
 LawParams params() {
   LawParams p;
-  p.k1 = 100; p.kp = 500; p.kc = 100; p.phi_f = 0.05; p.a12 = 0.5;
+  p.k1 = 100;
+  p.kp = 500;
+  p.kc = 100;
+  p.phi_f = 0.05;
+  p.a12 = 0.5;
   return p;
 }
 const Branch kBranches[] = {Branch::loading,     Branch::unloading, Branch::adhesive, Branch::plastic_limit,
@@ -35,7 +39,10 @@ std::vector<LawParams> variants() {
         p.conv.adhesive_reset = a2;
         if (force >= 1) p.kc = 0.0;
         if (force == 2) p.conv.limit_force = true;
-        if (force == 3) { p.f0 = -0.1; p.delta_c = 0.01; }
+        if (force == 3) {
+          p.f0 = -0.1;
+          p.delta_c = 0.01;
+        }
         out.push_back(p);
       }
   return out;
@@ -51,8 +58,8 @@ TEST_CASE("event_of agrees with the guard table on every branch", "[rules]") {
         for (int i = 0; i < gs.count; ++i) {
           const Guard& g = gs.list[i];
           const EventKind k = event_of(g, from);
-          INFO(branch_name(from) << " --" << switch_name(g.kind) << "(" << g.direction << ")--> "
-                                 << branch_name(g.next) << ": " << event_name(k));
+          INFO(branch_name(from) << " --" << switch_name(g.kind) << "(" << g.direction << ")--> " << branch_name(g.next)
+                                 << ": " << event_name(k));
           ++checked;
           switch (k) {  // what each reported kind claims about the transition
             case EventKind::contact_start: CHECK((!in_contact(from) && in_contact(g.next))); break;
@@ -90,7 +97,8 @@ TEST_CASE("event_of on the transitions of a head-on collision", "[rules]") {
 
 TEST_CASE("level of a level switch is the zero of its switching function", "[rules]") {
   LawParams p = params();
-  p.f0 = -0.1; p.delta_c = 0.01;
+  p.f0 = -0.1;
+  p.delta_c = 0.01;
   for (const History h : {History{0.02}, History{0.04}}) {
     for (Switch s : {Switch::reload, Switch::adhesion, Switch::plastic_limit, Switch::contact, Switch::range}) {
       INFO(switch_name(s) << " delta_max " << h.delta_max);
@@ -113,8 +121,8 @@ TEST_CASE("level of a level switch is the zero of its switching function", "[rul
 TEST_CASE("level tolerance admits round-off only", "[rules]") {
   const double L = 1e-13;  // a δmin far below δ* = 1
   CHECK(level_tolerance(L, 1.0) > 0.0);
-  CHECK(level_tolerance(L, 1.0) < 1e-13);          // a small level is not swallowed
-  CHECK(1.0 + level_tolerance(1.0, 1.0) > 1.0);    // but one ulp of the overlap is inside
+  CHECK(level_tolerance(L, 1.0) < 1e-13);        // a small level is not swallowed
+  CHECK(1.0 + level_tolerance(1.0, 1.0) > 1.0);  // but one ulp of the overlap is inside
   CHECK(level_tolerance(1.0, 1.0) < 1e-13);
 }
 
@@ -146,12 +154,18 @@ TEST_CASE("law_violation names the first broken parameter", "[rules]") {
     double value;
     const char* name;
   };
-  const Bad bad[] = {{&LawParams::k1, 0.0, "k1"},        {&LawParams::k1, NAN, "k1"},
-                     {&LawParams::kp, 100.0, "kp"},      {&LawParams::kp, INFINITY, "kp"},
-                     {&LawParams::kc, -1.0, "kc"},       {&LawParams::phi_f, 0.0, "phi_f"},
-                     {&LawParams::a12, -0.5, "a12"},     {&LawParams::f0, 0.1, "f0"},
-                     {&LawParams::f0, -INFINITY, "f0"},  {&LawParams::delta_c, -1e-3, "delta_c"},
-                     {&LawParams::gamma_n, -1.0, "gamma_n"}, {&LawParams::gamma_n, NAN, "gamma_n"}};
+  const Bad bad[] = {{&LawParams::k1, 0.0, "k1"},
+                     {&LawParams::k1, NAN, "k1"},
+                     {&LawParams::kp, 100.0, "kp"},
+                     {&LawParams::kp, INFINITY, "kp"},
+                     {&LawParams::kc, -1.0, "kc"},
+                     {&LawParams::phi_f, 0.0, "phi_f"},
+                     {&LawParams::a12, -0.5, "a12"},
+                     {&LawParams::f0, 0.1, "f0"},
+                     {&LawParams::f0, -INFINITY, "f0"},
+                     {&LawParams::delta_c, -1e-3, "delta_c"},
+                     {&LawParams::gamma_n, -1.0, "gamma_n"},
+                     {&LawParams::gamma_n, NAN, "gamma_n"}};
   for (const Bad& b : bad) {
     LawParams p = params();
     p.*b.field = b.value;

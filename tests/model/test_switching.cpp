@@ -11,7 +11,11 @@ using Catch::Matchers::WithinAbs;
 namespace {
 LawParams params() {
   LawParams p;
-  p.k1 = 100; p.kp = 500; p.kc = 100; p.phi_f = 0.05; p.a12 = 0.5;
+  p.k1 = 100;
+  p.kp = 500;
+  p.kc = 100;
+  p.phi_f = 0.05;
+  p.a12 = 0.5;
   return p;
 }
 bool armed(const Guards& gs, Switch s, int dir, Branch next) {
@@ -44,7 +48,8 @@ TEST_CASE("guard table of every branch", "[switching]") {
   CHECK(armed(guards(p, History{0.04}, Branch::unloading), Switch::reload, +1, Branch::plastic_limit));
   CHECK(armed(guards(p, h, Branch::adhesive), Switch::turning, +1, Branch::unloading));
   CHECK(armed(guards(p, h, Branch::adhesive), Switch::contact, -1, Branch::separated));
-  p.f0 = -0.1; p.delta_c = 0.01;
+  p.f0 = -0.1;
+  p.delta_c = 0.01;
   CHECK(armed(guards(p, h, Branch::adhesive), Switch::contact, -1, Branch::non_contact));
   CHECK(armed(guards(p, h, Branch::separated), Switch::range, +1, Branch::non_contact));
   p.conv.above_plastic_limit = AbovePlasticLimit::k1_unbounded;
@@ -84,7 +89,11 @@ TEST_CASE("commit: adhesive turn resets onto the line, contact clears", "[switch
 
 TEST_CASE("trap: undamped orbit inside the line, escape when it reaches an end", "[trap]") {
   LawParams p;
-  p.k1 = 100; p.kp = 500; p.kc = 100; p.phi_f = 0.05; p.a12 = 0.5;
+  p.k1 = 100;
+  p.kp = 500;
+  p.kc = 100;
+  p.phi_f = 0.05;
+  p.a12 = 0.5;
   const History h{0.02};
   const Line l = unloading_line(p, 0.02);
   // At rest at δ0 on the line: trapped with a zero orbit.

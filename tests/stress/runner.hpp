@@ -39,9 +39,27 @@ struct Wire {  // the scalars of a Run, sent through a pipe
 inline Wire to_wire(const Run& r) {
   Wire w{};
   const model::CollisionResult& x = r.r;
-  w = {r.ok, r.cpu_seconds, x.restitution, x.contact_time, x.max_overlap, x.max_force, x.residual_overlap,
-       x.exit_velocity, x.stuck, x.orbit, x.orbit_low, x.orbit_high, x.rest_overlap, x.energy.impact,
-       x.energy.rebound, x.energy.plastic, x.energy.viscous, x.energy.friction, x.energy.left, r.events, {}};
+  w = {r.ok,
+       r.cpu_seconds,
+       x.restitution,
+       x.contact_time,
+       x.max_overlap,
+       x.max_force,
+       x.residual_overlap,
+       x.exit_velocity,
+       x.stuck,
+       x.orbit,
+       x.orbit_low,
+       x.orbit_high,
+       x.rest_overlap,
+       x.energy.impact,
+       x.energy.rebound,
+       x.energy.plastic,
+       x.energy.viscous,
+       x.energy.friction,
+       x.energy.left,
+       r.events,
+       {}};
   std::strncpy(w.error, r.error.c_str(), sizeof w.error - 1);
   return w;
 }
@@ -53,9 +71,16 @@ inline Run from_wire(const Wire& w) {
   r.error = w.error;
   r.events = w.events;
   model::CollisionResult& x = r.r;
-  x.restitution = w.restitution; x.contact_time = w.contact_time; x.max_overlap = w.max_overlap;
-  x.max_force = w.max_force; x.residual_overlap = w.residual; x.exit_velocity = w.exit_velocity;
-  x.stuck = w.stuck; x.orbit = w.orbit; x.orbit_low = w.orbit_low; x.orbit_high = w.orbit_high;
+  x.restitution = w.restitution;
+  x.contact_time = w.contact_time;
+  x.max_overlap = w.max_overlap;
+  x.max_force = w.max_force;
+  x.residual_overlap = w.residual;
+  x.exit_velocity = w.exit_velocity;
+  x.stuck = w.stuck;
+  x.orbit = w.orbit;
+  x.orbit_low = w.orbit_low;
+  x.orbit_high = w.orbit_high;
   x.rest_overlap = w.rest;
   x.energy = {w.impact, w.rebound, w.plastic, w.viscous, w.friction, w.left};
   return r;
@@ -63,8 +88,7 @@ inline Run from_wire(const Wire& w) {
 }  // namespace detail
 
 // `run` in a child limited to cpu_limit seconds of CPU (× kSlowdown under sanitizers).
-inline Run run_limited(const model::LawParams& p, const model::Scene& s, const std::string& method,
-                       int cpu_limit = 1) {
+inline Run run_limited(const model::LawParams& p, const model::Scene& s, const std::string& method, int cpu_limit = 1) {
   int fd[2];
   if (pipe(fd) != 0) return run(p, s, method);
   const pid_t pid = fork();

@@ -62,8 +62,8 @@ inline model::Scene scene(const Point& x) {
 
 struct Run {
   bool ok = false;
-  bool killed = false;  // exceeded the CPU limit (runner.hpp)
-  std::string error;    // what() of a refusal
+  bool killed = false;       // exceeded the CPU limit (runner.hpp)
+  std::string error;         // what() of a refusal
   model::CollisionResult r;  // through runner.hpp: scalars only, no events / trajectory
   long events = 0;
   double cpu_seconds = 0.0;
@@ -88,9 +88,9 @@ inline Run run(const model::LawParams& p, const model::Scene& s, const std::stri
 
 inline bool all_finite(const model::CollisionResult& r) {
   bool ok = std::isfinite(r.restitution) && std::isfinite(r.max_overlap) && std::isfinite(r.max_force) &&
-            std::isfinite(r.residual_overlap) && std::isfinite(r.exit_velocity) &&
-            std::isfinite(r.energy.impact) && std::isfinite(r.energy.rebound) && std::isfinite(r.energy.plastic) &&
-            std::isfinite(r.energy.viscous) && std::isfinite(r.energy.left);
+            std::isfinite(r.residual_overlap) && std::isfinite(r.exit_velocity) && std::isfinite(r.energy.impact) &&
+            std::isfinite(r.energy.rebound) && std::isfinite(r.energy.plastic) && std::isfinite(r.energy.viscous) &&
+            std::isfinite(r.energy.left);
   if (!r.stuck) ok = ok && std::isfinite(r.contact_time);
   for (const auto& e : r.events) ok = ok && std::isfinite(e.t) && std::isfinite(e.overlap) && std::isfinite(e.force);
   return ok;
@@ -107,11 +107,11 @@ inline double dynamic_energy(const model::LawParams& p, const model::CollisionRe
 
 // Differences between two results, each relative to its natural scale.
 struct Diff {
-  bool same_outcome = true;  // stuck flag and orbit/rest kind
-  double e2 = 0.0;           // |Δ e²| / κ (e² ∈ [0, 1]; κ = dynamic / impact energy)
-  double contact_time = 0.0; // relative (runs that exit)
-  double max_overlap = 0.0;  // relative
-  double energy = 0.0;       // max |Δ| of plastic, viscous, left over the dynamic energy
+  bool same_outcome = true;   // stuck flag and orbit/rest kind
+  double e2 = 0.0;            // |Δ e²| / κ (e² ∈ [0, 1]; κ = dynamic / impact energy)
+  double contact_time = 0.0;  // relative (runs that exit)
+  double max_overlap = 0.0;   // relative
+  double energy = 0.0;        // max |Δ| of plastic, viscous, left over the dynamic energy
   double kappa = 1.0;
   double worst() const { return std::fmax(std::fmax(e2, contact_time), std::fmax(max_overlap, energy)); }
 };
@@ -127,9 +127,10 @@ inline Diff compare(const model::LawParams& p, const model::CollisionResult& a, 
   d.e2 = std::fabs(a.restitution * a.restitution - b.restitution * b.restitution) / d.kappa;
   if (!a.stuck && !b.stuck) d.contact_time = rel(a.contact_time, b.contact_time);
   d.max_overlap = rel(a.max_overlap, b.max_overlap);
-  d.energy = std::fmax(std::fabs(a.energy.plastic - b.energy.plastic),
-                       std::fmax(std::fabs(a.energy.viscous - b.energy.viscous),
-                                 std::fabs(a.energy.left - b.energy.left))) / dyn;
+  d.energy =
+      std::fmax(std::fabs(a.energy.plastic - b.energy.plastic),
+                std::fmax(std::fabs(a.energy.viscous - b.energy.viscous), std::fabs(a.energy.left - b.energy.left))) /
+      dyn;
   return d;
 }
 

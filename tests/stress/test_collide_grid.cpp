@@ -33,7 +33,12 @@ std::vector<Point> grid(int stride) {
               for (bool wall : {true, false}) {
                 if (i++ % stride != 0) continue;
                 Point x;
-                x.kp_ratio = kp; x.kc_ratio = kc; x.phi_f = phi; x.v0 = v; x.e = e; x.f0 = f0;
+                x.kp_ratio = kp;
+                x.kc_ratio = kc;
+                x.phi_f = phi;
+                x.v0 = v;
+                x.e = e;
+                x.f0 = f0;
                 x.g = wall ? sphere_wall() : sphere_sphere();
                 out.push_back(x);
               }
@@ -42,8 +47,8 @@ std::vector<Point> grid(int stride) {
 
 std::string describe(const Point& x) {
   char b[200];
-  std::snprintf(b, sizeof b, "kp/k1 %.10g kc/k1 %g phi_f %g v0 %g e %g f0 %s %s", x.kp_ratio, x.kc_ratio, x.phi_f,
-                x.v0, x.e, x.f0 ? "on" : "off", x.g.wall ? "wall" : "pair");
+  std::snprintf(b, sizeof b, "kp/k1 %.10g kc/k1 %g phi_f %g v0 %g e %g f0 %s %s", x.kp_ratio, x.kc_ratio, x.phi_f, x.v0,
+                x.e, x.f0 ? "on" : "off", x.g.wall ? "wall" : "pair");
   return b;
 }
 
@@ -86,12 +91,15 @@ void check_point(const Point& x, Summary& s) {
   // the range after the first bounce or re-enters is then decided by the sign of that rounding,
   // in each engine its own: the number of bounces, hence the contact time, is undetermined (e²
   // is checked relative to κ above, as everywhere).
-  if (d.kappa * DBL_EPSILON < 1.0) CHECK(d.contact_time <= 1e-8);
-  else ++s.undetermined;
+  if (d.kappa * DBL_EPSILON < 1.0)
+    CHECK(d.contact_time <= 1e-8);
+  else
+    ++s.undetermined;
   CHECK(d.max_overlap <= 1e-8);
   CHECK(d.energy <= 1e-8);
   if (!(d.kappa * DBL_EPSILON < 1.0)) d.contact_time = 0.0;  // not a disagreement: see above
-  if (d.worst() > std::fmax(std::fmax(s.worst_e2, s.worst_tc), std::fmax(s.worst_dmax, s.worst_energy))) s.worst_at = at;
+  if (d.worst() > std::fmax(std::fmax(s.worst_e2, s.worst_tc), std::fmax(s.worst_dmax, s.worst_energy)))
+    s.worst_at = at;
   s.worst_e2 = std::fmax(s.worst_e2, d.e2);
   if (d.kappa * DBL_EPSILON < 1.0) s.worst_tc = std::fmax(s.worst_tc, d.contact_time);
   s.worst_dmax = std::fmax(s.worst_dmax, d.max_overlap);
@@ -107,12 +115,13 @@ void check_point(const Point& x, Summary& s) {
 }
 
 void report(const char* name, const Summary& s) {
-  std::printf("stress %s: %d points (%d stuck, %d with kappa eps >= 1), refused: exact %d, rk8pd %d; worst "
-              "exact-vs-rk8pd |de2| %.2e, contact time %.2e, max overlap %.2e, energies %.2e (at %s); closed form "
-              "(%d points) %.2e; "
-              "slowest run %.3f s CPU (%s)\n",
-              name, s.points, s.stuck, s.undetermined, s.refused_exact, s.refused_gsl, s.worst_e2, s.worst_tc, s.worst_dmax,
-              s.worst_energy, s.worst_at.c_str(), s.closed_checked, s.worst_closed, s.slowest, s.slowest_at.c_str());
+  std::printf(
+      "stress %s: %d points (%d stuck, %d with kappa eps >= 1), refused: exact %d, rk8pd %d; worst "
+      "exact-vs-rk8pd |de2| %.2e, contact time %.2e, max overlap %.2e, energies %.2e (at %s); closed form "
+      "(%d points) %.2e; "
+      "slowest run %.3f s CPU (%s)\n",
+      name, s.points, s.stuck, s.undetermined, s.refused_exact, s.refused_gsl, s.worst_e2, s.worst_tc, s.worst_dmax,
+      s.worst_energy, s.worst_at.c_str(), s.closed_checked, s.worst_closed, s.slowest, s.slowest_at.c_str());
 }
 }  // namespace
 

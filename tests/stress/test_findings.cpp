@@ -14,7 +14,11 @@ using namespace stress;
 namespace {
 Point point(double kp, double kc, double phi, double v0, double e, bool wall = true) {
   Point x;
-  x.kp_ratio = kp; x.kc_ratio = kc; x.phi_f = phi; x.v0 = v0; x.e = e;
+  x.kp_ratio = kp;
+  x.kc_ratio = kc;
+  x.phi_f = phi;
+  x.v0 = v0;
+  x.e = e;
   x.g = wall ? sphere_wall() : sphere_sphere();
   return x;
 }
@@ -84,15 +88,15 @@ TEST_CASE("damped dent with a tiny pull-off turns back (fit study seeds 44 and 1
   p.a12 = 1e-3;
   model::Scene s;
   s.pair = {0.5 * sphere_mass(1e-3), 0.5e-3};  // two glass beads R = 1 mm: m*, R*
-  p.gamma_n = 0.054376595381520149;  // e = 0.35888 by eq. (10), as the fit evaluated it
+  p.gamma_n = 0.054376595381520149;            // e = 0.35888 by eq. (10), as the fit evaluated it
   s.approach_speed = 3.0;
   const Run ex = run_limited(p, s, "exact"), gs = run_limited(p, s, "rk8pd");
   INFO("exact: " << (ex.ok ? "ok" : ex.error) << "; rk8pd: " << (gs.ok ? "ok" : gs.error));
   REQUIRE(ex.ok);
   REQUIRE(gs.ok);
   const Diff d = compare(p, gs.r, ex.r);
-  INFO("stuck " << ex.r.stuck << " / " << gs.r.stuck << "; rest " << ex.r.rest_overlap << " / "
-                 << gs.r.rest_overlap << " m");
+  INFO("stuck " << ex.r.stuck << " / " << gs.r.stuck << "; rest " << ex.r.rest_overlap << " / " << gs.r.rest_overlap
+                << " m");
   CHECK(d.same_outcome);
   CHECK(d.e2 <= 1e-8);
   CHECK(d.max_overlap <= 1e-8);

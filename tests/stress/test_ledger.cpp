@@ -81,8 +81,8 @@ std::vector<Point> grid() {  // every 7th point of kp × kc × φf × v0 × e ×
 
 std::string describe(const Point& x) {
   char b[160];
-  std::snprintf(b, sizeof b, "kp/k1 %g kc/k1 %g phi_f %g v0 %g e %g f0 %s", x.kp_ratio, x.kc_ratio, x.phi_f, x.v0,
-                x.e, x.f0 ? "on" : "off");
+  std::snprintf(b, sizeof b, "kp/k1 %g kc/k1 %g phi_f %g v0 %g e %g f0 %s", x.kp_ratio, x.kc_ratio, x.phi_f, x.v0, x.e,
+                x.f0 ? "on" : "off");
   return b;
 }
 

@@ -19,7 +19,11 @@ constexpr int kCycles = 100000;
 // model.md §5: k1 = 100, kp = 500, kc = 100, φf = 0.05, a12 = 0.5 → δ* = 0.03125.
 model::LawParams table() {
   model::LawParams p;
-  p.k1 = 100; p.kp = 500; p.kc = 100; p.phi_f = 0.05; p.a12 = 0.5;
+  p.k1 = 100;
+  p.kp = 500;
+  p.kc = 100;
+  p.phi_f = 0.05;
+  p.a12 = 0.5;
   return p;
 }
 
@@ -57,9 +61,15 @@ void require_periodic(const engine::Curve& c, double hi, std::size_t ref, double
   REQUIRE(period >= 2);
   std::size_t bad = 0;
   for (std::size_t k = ref; k + 1 < t.size(); ++k) {
-    if (t[k + 1] - t[k] != period) { ++bad; continue; }
+    if (t[k + 1] - t[k] != period) {
+      ++bad;
+      continue;
+    }
     for (std::size_t j = 0; j < period; ++j)
-      if (!same(c.vertices[t[k] + j], c.vertices[t[ref] + j], rel)) { ++bad; break; }
+      if (!same(c.vertices[t[k] + j], c.vertices[t[ref] + j], rel)) {
+        ++bad;
+        break;
+      }
   }
   INFO("cycles differing from cycle " << ref << ": " << bad << " of " << kCycles);
   CHECK(bad == 0);
@@ -147,7 +157,11 @@ TEST_CASE("loop work of the quasi-static curve against W(dmax) over a parameter 
         for (double frac : {0.3, 1.0, 2.5})
           for (auto a1 : {model::AbovePlasticLimit::kp_line, model::AbovePlasticLimit::k1_unbounded}) {
             model::LawParams p;
-            p.k1 = 1000.0; p.kp = kp * p.k1; p.kc = kc * p.k1; p.phi_f = phi; p.a12 = 2e-3;
+            p.k1 = 1000.0;
+            p.kp = kp * p.k1;
+            p.kc = kc * p.k1;
+            p.phi_f = phi;
+            p.a12 = 2e-3;
             p.conv.above_plastic_limit = a1;
             const double dmax = frac * model::delta_star(p);
             const engine::Curve c = engine::quasi_static_curve(p, {0.0, dmax, 0.0});
@@ -175,8 +189,8 @@ TEST_CASE("loop work of the quasi-static curve against W(dmax) over a parameter 
             for (const engine::Vertex& v : c.vertices)
               if (v.overlap > 0.0) CHECK(v.branch != model::Branch::separated);
           }
-  std::printf("stress quasi-static loop work: %d curves, worst |W - W_closed| / (kp + kc) dmax^2 = %.2e\n",
-              points, worst);
+  std::printf("stress quasi-static loop work: %d curves, worst |W - W_closed| / (kp + kc) dmax^2 = %.2e\n", points,
+              worst);
 }
 
 // Regression (engine/curve.cpp, Walker::moving_branch): a branch probe of 1e-12 δ* beyond the
@@ -185,7 +199,11 @@ TEST_CASE("loop work of the quasi-static curve against W(dmax) over a parameter 
 // now stops short of the next structural level and levels are −g(0); δmin is eq. (5).
 TEST_CASE("a shallow load keeps the adhesive label down to separation", "[quasi_static]") {
   model::LawParams p;
-  p.k1 = 1000; p.kp = (1 + 1e-9) * 1000; p.kc = 1e6; p.phi_f = 1e-6; p.a12 = 2e-3;
+  p.k1 = 1000;
+  p.kp = (1 + 1e-9) * 1000;
+  p.kc = 1e6;
+  p.phi_f = 1e-6;
+  p.a12 = 2e-3;
   const double dmax = 0.3 * model::delta_star(p);
   const engine::Curve c = engine::quasi_static_curve(p, {0.0, dmax, 0.0});
   REQUIRE(c.vertices.size() == 4);

@@ -17,7 +17,10 @@ using namespace stress;
 namespace {
 Point base(double kp, double kc, bool wall = true) {
   Point x;
-  x.kp_ratio = kp; x.kc_ratio = kc; x.phi_f = 0.05; x.e = 1.0;
+  x.kp_ratio = kp;
+  x.kc_ratio = kc;
+  x.phi_f = 0.05;
+  x.e = 1.0;
   x.g = wall ? sphere_wall() : sphere_sphere();
   return x;
 }
@@ -121,7 +124,8 @@ TEST_CASE("grazing orbits: the lower turning point touches delta_min", "[collide
     Point x = x0;
     x.v0 = vg * (1.0 + off);
     const Run ex = run_limited(p, scene(x), "exact"), gs = run_limited(p, scene(x), "rk8pd");
-    INFO("v0 = v_g (1 + " << off << "); exact: " << (ex.ok ? "ok" : ex.error) << "; rk8pd: " << (gs.ok ? "ok" : gs.error));
+    INFO("v0 = v_g (1 + " << off << "); exact: " << (ex.ok ? "ok" : ex.error)
+                          << "; rk8pd: " << (gs.ok ? "ok" : gs.error));
     REQUIRE(ex.ok);
     REQUIRE(gs.ok);
     const auto [lo, hi] = orbit_closed(p, m, x.v0);

@@ -23,7 +23,7 @@ std::vector<Case> standard_cases();
 
 // Two equal spheres (radius r, density rho) or a sphere on a wall: m*, R*, a12, δc, γ_n, eq. (8)/(10),
 // tangential masses for solid spheres (I = 2/5 m R²).
-Case make_case(const std::string& name, const std::string& description, bool wall, double kp_ratio,
-               double kc_ratio, double restitution, double v0, double cdf = 1.0, double f0 = 0.0);
+Case make_case(const std::string& name, const std::string& description, bool wall, double kp_ratio, double kc_ratio,
+               double restitution, double v0, double cdf = 1.0, double f0 = 0.0);
 
 }  // namespace luding::bench

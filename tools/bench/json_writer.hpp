@@ -81,10 +81,14 @@ class JsonWriter {
   void string(const std::string& s) {
     os_ << '"';
     for (char ch : s) {
-      if (ch == '"' || ch == '\\') os_ << '\\' << ch;
-      else if (ch == '\n') os_ << "\\n";
-      else if (static_cast<unsigned char>(ch) < 0x20) os_ << ' ';
-      else os_ << ch;
+      if (ch == '"' || ch == '\\')
+        os_ << '\\' << ch;
+      else if (ch == '\n')
+        os_ << "\\n";
+      else if (static_cast<unsigned char>(ch) < 0x20)
+        os_ << ' ';
+      else
+        os_ << ch;
     }
     os_ << '"';
   }

@@ -24,7 +24,7 @@ struct Point {
   Errors err;
   long steps = 0, rhs_evaluations = 0, events = 0;
   double first_call_seconds = 0.0;  // the untimed first run (also when it failed)
-  std::string failure;  // exception text, or "skipped: ..." (then time and err are meaningless)
+  std::string failure;              // exception text, or "skipped: ..." (then time and err are meaningless)
   bool ok() const { return failure.empty(); }
 };
 

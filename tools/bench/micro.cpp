@@ -13,9 +13,9 @@
 #include "engine/curve.hpp"
 #include "engine/sweep.hpp"
 #include "measure.hpp"
-#include "timing.hpp"
 #include "model/law.hpp"
 #include "model/switching.hpp"
+#include "timing.hpp"
 
 namespace lb = luding::bench;
 namespace model = luding::model;
@@ -87,7 +87,7 @@ void BM_Collide(benchmark::State& st, engine::SolverConfig cfg, const char* name
   for (auto _ : st) benchmark::DoNotOptimize(engine::collide(c.law, c.scene, cfg).restitution);
 }
 BENCHMARK_CAPTURE(BM_Collide, exact, lb::exact_config(), "adhesive")->ComputeStatistics("min", min_of);
-BENCHMARK_CAPTURE(BM_Collide, rk8pd_1e-10, lb::gsl_config("rk8pd", 1e-10, 1e-14), "adhesive")
+BENCHMARK_CAPTURE(BM_Collide, rk8pd_1e - 10, lb::gsl_config("rk8pd", 1e-10, 1e-14), "adhesive")
     ->ComputeStatistics("min", min_of);
 BENCHMARK_CAPTURE(BM_Collide, verlet_tc_over_50, lb::verlet_config(50), "adhesive")->ComputeStatistics("min", min_of);
 
@@ -121,11 +121,21 @@ void BM_Sweep(benchmark::State& st, engine::SolverConfig cfg, int n) {
   st.counters["cpu_us_per_collision"] = 1e6 * (lb::process_cpu_seconds() - cpu0) / double(std::max(collisions, 1L));
 }
 BENCHMARK_CAPTURE(BM_Sweep, exact, lb::exact_config(), 20000)
-    ->Arg(1)->Arg(2)->UseRealTime()->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond)
-    ->ComputeStatistics("min", min_of)->ComputeStatistics("max", max_of);
-BENCHMARK_CAPTURE(BM_Sweep, rk8pd_1e-10, lb::gsl_config("rk8pd", 1e-10, 1e-14), 2000)
-    ->Arg(1)->Arg(2)->UseRealTime()->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond)
-    ->ComputeStatistics("min", min_of)->ComputeStatistics("max", max_of);
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", min_of)
+    ->ComputeStatistics("max", max_of);
+BENCHMARK_CAPTURE(BM_Sweep, rk8pd_1e - 10, lb::gsl_config("rk8pd", 1e-10, 1e-14), 2000)
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", min_of)
+    ->ComputeStatistics("max", max_of);
 
 }  // namespace
 

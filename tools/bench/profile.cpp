@@ -43,10 +43,11 @@ int run_cases(const std::string& method, long calls, const std::string& only) {
       for (long i = 0; i < calls; ++i) r = engine::collide(c.law, c.scene, cfg);
       const auto closed = lb::closed_form(c);  // the long-double closed forms of reference.cpp
       const double err = closed ? lb::compare(r, *closed).combined : NAN;
-      std::printf("%-18s %s %ld calls: e %.17g t_c %.17g max_overlap %.17g max_force %.17g rest %.17g "
-                  "viscous %.17g closed_err %.3g events %zu evals %ld\n", c.name.c_str(), method.c_str(), calls,
-                  r.restitution, r.contact_time, r.max_overlap, r.max_force, r.rest_overlap, r.energy.viscous, err,
-                  r.events.size(), r.solver.rhs_evaluations);
+      std::printf(
+          "%-18s %s %ld calls: e %.17g t_c %.17g max_overlap %.17g max_force %.17g rest %.17g "
+          "viscous %.17g closed_err %.3g events %zu evals %ld\n",
+          c.name.c_str(), method.c_str(), calls, r.restitution, r.contact_time, r.max_overlap, r.max_force,
+          r.rest_overlap, r.energy.viscous, err, r.events.size(), r.solver.rhs_evaluations);
       continue;
     }
     const lb::Timing tm = lb::time_calls([&] { return engine::collide(c.law, c.scene, cfg).max_overlap; }, t);
@@ -89,9 +90,12 @@ int main(int argc, char** argv) {
     std::string only;
     for (int i = 3; i + 1 < argc; i += 2) {
       const std::string a = argv[i];
-      if (a == "--calls") calls = std::atol(argv[i + 1]);
-      else if (a == "--case") only = argv[i + 1];
-      else throw std::invalid_argument("unknown option " + a);
+      if (a == "--calls")
+        calls = std::atol(argv[i + 1]);
+      else if (a == "--case")
+        only = argv[i + 1];
+      else
+        throw std::invalid_argument("unknown option " + a);
     }
     return run_cases(method, calls, only);
   } catch (const std::exception& e) {

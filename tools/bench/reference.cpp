@@ -13,7 +13,7 @@ double rel(double a, double b) { return std::fabs(a - b) / std::fabs(b); }
 // hyperbolic adhesive branch (m δ'' = kc δ) to δ = 0; kc = 0: uniform drift through the dent.
 LD unload_and_separate(LD m, LD k2, LD kc, LD d0, LD amp, LD& v_exit) {
   const LD w2 = std::sqrt(k2 / m);
-  const LD dmin = k2 * d0 / (k2 + kc);  // eq. (5)
+  const LD dmin = k2 * d0 / (k2 + kc);                  // eq. (5)
   const LD t_line = std::acos((dmin - d0) / amp) / w2;  // from the peak δ0 + amp
   const LD v = amp * w2 * std::sin(w2 * t_line);        // outward speed at δmin
   if (kc == 0) {
@@ -101,8 +101,10 @@ Errors compare(const model::CollisionResult& r, const model::CollisionResult& re
   if (ref.orbit) f.orbit_low = ref.orbit_low, f.orbit_high = ref.orbit_high;
   Errors e = compare(r, f);
   if (ref.stuck && !ref.orbit && e.same_outcome) {
-    if (r.orbit) e.same_outcome = false, e.tc = 1.0;
-    else e.tc = std::fabs(r.rest_overlap - ref.rest_overlap) / ref.max_overlap;
+    if (r.orbit)
+      e.same_outcome = false, e.tc = 1.0;
+    else
+      e.tc = std::fabs(r.rest_overlap - ref.rest_overlap) / ref.max_overlap;
     e.combined = std::fmax(e.combined, e.tc);
   }
   return e;
@@ -119,8 +121,8 @@ Errors compare(const model::CollisionResult& r, const ClosedForm& ref) {
     e.e = std::isnan(ref.restitution) ? 0.0 : rel(r.restitution, ref.restitution);
     e.tc = std::isnan(ref.contact_time) ? 0.0 : rel(r.contact_time, ref.contact_time);
   } else if (std::isfinite(ref.orbit_low)) {
-    e.tc = std::fmax(std::fabs(r.orbit_low - ref.orbit_low), std::fabs(r.orbit_high - ref.orbit_high)) /
-           ref.max_overlap;
+    e.tc =
+        std::fmax(std::fabs(r.orbit_low - ref.orbit_low), std::fabs(r.orbit_high - ref.orbit_high)) / ref.max_overlap;
   }
   e.dmax = std::isnan(ref.max_overlap) ? 0.0 : rel(r.max_overlap, ref.max_overlap);
   e.combined = std::fmax(e.e, std::fmax(e.tc, e.dmax));

@@ -182,8 +182,8 @@ void print_summary(const Summary& s) {
   std::printf("%-8s %-9s %5s %12s %12s %10s %10s %10s\n", "method", "param", "cases", "t_mean[s]", "t_max[s]",
               "err_max", "err_e_max", "err_obl");
   for (const Aggregate& a : s.aggregates)
-    std::printf("%-8s %-9.3g %5d %12.4e %12.4e %10.2e %10.2e %10.2e\n", a.method.c_str(), a.param, a.cases,
-                a.time_mean, a.time_max, a.err_max, a.err_e_max, a.err_oblique);
+    std::printf("%-8s %-9.3g %5d %12.4e %12.4e %10.2e %10.2e %10.2e\n", a.method.c_str(), a.param, a.cases, a.time_mean,
+                a.time_max, a.err_max, a.err_e_max, a.err_oblique);
   std::printf("\nexact vs closed forms: max combined error %.2e\n", s.exact_err_closed);
   std::printf("\nper case: exact, rk8pd 1e-10, verlet t_c/50 [s]; rk8pd/verlet, exact/verlet; rk8pd e_n error\n");
   for (const CaseCosts& k : s.case_costs)

@@ -15,8 +15,8 @@ void write_report(const Options& o, const std::vector<CaseResult>& cases, const 
                   const Summary& s, const std::string& load_before);
 
 // Writes DIR/work_precision*.dat and DIR/work_precision.gp (plots into DIR/*.svg).
-void write_plot_files(const std::string& dir, const std::vector<CaseResult>& cases,
-                      const std::vector<GridPoint>& grid, const Summary& s);
+void write_plot_files(const std::string& dir, const std::vector<CaseResult>& cases, const std::vector<GridPoint>& grid,
+                      const Summary& s);
 
 void print_summary(const Summary& s);
 

@@ -12,21 +12,21 @@
 namespace luding::bench {
 
 struct Options {
-  bool quick = false;         // smoke mode: 2 cases, 2 steppers, 2 tolerances, tiny batches
+  bool quick = false;  // smoke mode: 2 cases, 2 steppers, 2 tolerances, tiny batches
   std::string out_dir = ".";
   TimingOptions timing;
-  bool grid = true;           // the v0 × kp/k1 cost grid
-  bool extended = true;       // Verlet N = 3e4 .. 1e6 for the equal-accuracy check
+  bool grid = true;             // the v0 × kp/k1 cost grid
+  bool extended = true;         // Verlet N = 3e4 .. 1e6 for the equal-accuracy check
   double budget_seconds = 1.0;  // per collision: slower points end their method's series
-  bool cpu_metric = true;     // cost = thread CPU time (false: wall time), both are recorded
+  bool cpu_metric = true;       // cost = thread CPU time (false: wall time), both are recorded
 };
 
 struct CaseResult {
   Case c;
-  std::string ref_method;          // "exact", or the GSL reference of the oblique case
+  std::string ref_method;  // "exact", or the GSL reference of the oblique case
   model::CollisionResult ref;
   std::optional<ClosedForm> closed;
-  Errors exact_vs_closed;          // meaningful when `closed`
+  Errors exact_vs_closed;  // meaningful when `closed`
   std::vector<Point> points;
 };
 
@@ -44,27 +44,27 @@ struct GridPoint {
 struct Aggregate {
   std::string method;
   double param = 0.0;
-  int cases = 0;             // head-on cases that ran
-  bool complete = false;     // every head-on case ran without failure
-  int failures = 0;          // cases (oblique included) where the method threw (not: skipped)
-  double time_mean = 0.0;    // mean over head-on cases of the per-collision time [s]
+  int cases = 0;           // head-on cases that ran
+  bool complete = false;   // every head-on case ran without failure
+  int failures = 0;        // cases (oblique included) where the method threw (not: skipped)
+  double time_mean = 0.0;  // mean over head-on cases of the per-collision time [s]
   double time_max = 0.0;
-  double err_max = 0.0;      // max over head-on cases of the combined error
-  double err_e_max = 0.0;    // max over head-on cases of the e_n error
-  double err_oblique = -1.0; // combined error on the oblique case (GSL; −1: not run)
+  double err_max = 0.0;       // max over head-on cases of the combined error
+  double err_e_max = 0.0;     // max over head-on cases of the e_n error
+  double err_oblique = -1.0;  // combined error on the oblique case (GSL; −1: not run)
   double time_oblique = 0.0;
 };
 
 struct EqualAccuracy {
   std::string case_name;
   double target = 1e-8;
-  double gsl_time = 0.0;        // cheapest GSL point with combined error ≤ target
+  double gsl_time = 0.0;  // cheapest GSL point with combined error ≤ target
   std::string gsl_method;
   double gsl_tol = 0.0;
-  double verlet_time = 0.0;     // Verlet cost at that error, log-log interpolated in N
+  double verlet_time = 0.0;  // Verlet cost at that error, log-log interpolated in N
   double verlet_n = 0.0;
   bool verlet_extrapolated = false;
-  double ratio = 0.0;           // verlet_time / gsl_time
+  double ratio = 0.0;  // verlet_time / gsl_time
 };
 
 // The cost targets per case: exact and the default GSL configuration (rk8pd, 1e-10 /

@@ -58,7 +58,8 @@ void verlet_at(const CaseResult& cr, EqualAccuracy& q, bool cpu) {
   std::size_t i = 1;
   while (i + 1 < v.size() && v[i]->err.combined > q.target) ++i;
   const Point &a = *v[i - 1], &b = *v[i];
-  const double s = (std::log(q.target) - std::log(a.err.combined)) / (std::log(b.err.combined) - std::log(a.err.combined));
+  const double s =
+      (std::log(q.target) - std::log(a.err.combined)) / (std::log(b.err.combined) - std::log(a.err.combined));
   q.verlet_extrapolated = b.err.combined > q.target;
   q.verlet_n = std::exp(std::log(a.run.param) + s * (std::log(b.run.param) - std::log(a.run.param)));
   q.verlet_time = std::exp(std::log(a.time.cost(cpu)) + s * (std::log(b.time.cost(cpu)) - std::log(a.time.cost(cpu))));
@@ -92,14 +93,15 @@ Recommendation recommend(const std::vector<Aggregate>& agg, double target) {
     bool safe = true;
     std::pair<double, double> best{0.0, 0.0};
     for (const Aggregate* a : v) {
-      const bool meets = a->complete && a->failures == 0 && a->err_oblique >= 0.0 &&
-                         std::max(a->err_max, a->err_oblique) <= target;
+      const bool meets =
+          a->complete && a->failures == 0 && a->err_oblique >= 0.0 && std::max(a->err_max, a->err_oblique) <= target;
       if (a->complete && !meets) safe = false;
       if (safe && meets && (best.second == 0.0 || a->time_mean < best.second)) best = {a->param, a->time_mean};
     }
     if (best.second == 0.0) continue;
     r.per_stepper.push_back({m, best});
-    if (r.stepper.empty() || best.second < r.time_mean) r.stepper = m, r.rel_tol = best.first, r.time_mean = best.second;
+    if (r.stepper.empty() || best.second < r.time_mean)
+      r.stepper = m, r.rel_tol = best.first, r.time_mean = best.second;
   }
   return r;
 }
@@ -114,7 +116,8 @@ CaseCosts case_costs(const CaseResult& cr, bool cpu) {
   CaseCosts k;
   k.case_name = cr.c.name;
   if (const Point* p = find(cr, "exact", 0.0)) k.exact = p->time.cost(cpu);
-  if (const Point* p = find(cr, "rk8pd", 1e-10)) k.gsl = p->time.cost(cpu), k.gsl_err_e = p->err.e, k.gsl_err = p->err.combined;
+  if (const Point* p = find(cr, "rk8pd", 1e-10))
+    k.gsl = p->time.cost(cpu), k.gsl_err_e = p->err.e, k.gsl_err = p->err.combined;
   if (const Point* p = find(cr, "verlet", 50)) k.verlet50 = p->time.cost(cpu), k.verlet50_err = p->err.combined;
   return k;
 }

@@ -21,10 +21,10 @@ struct TimingOptions {
 };
 
 struct Timing {
-  double min = 0.0;     // wall seconds per call, minimum over batches
-  double median = 0.0;  // wall seconds per call, median over batches
-  double cpu_min = 0.0; // thread CPU seconds per call, minimum over batches
-  long calls = 0;       // calls per batch
+  double min = 0.0;      // wall seconds per call, minimum over batches
+  double median = 0.0;   // wall seconds per call, median over batches
+  double cpu_min = 0.0;  // thread CPU seconds per call, minimum over batches
+  long calls = 0;        // calls per batch
   int batches = 0;
   double cost(bool cpu) const { return cpu ? cpu_min : min; }
 };

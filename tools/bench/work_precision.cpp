@@ -4,10 +4,10 @@
 //                        [--no-extended] [--budget SECONDS] [--wall]
 // Costs are thread CPU time per collision (--wall: steady_clock wall time); both are recorded.
 // Writes DIR/work_precision.json, DIR/work_precision*.dat and DIR/work_precision.gp (gnuplot).
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <algorithm>
 #include <exception>
 #include <string>
 
@@ -64,8 +64,8 @@ void run_case(lb::CaseResult& cr, const lb::RunPlan& plan, const lb::Options& o)
     lb::Point p = lb::measure(cr.c, run, cr.ref, o.timing);
     if (std::max(p.first_call_seconds, p.time.min) > o.budget_seconds) slow_method = run.method;
     std::fprintf(stderr, "  %-18s %-8s %-8.3g %10.3e s (cpu %10.3e s)  err %.2e%s%s\n", cr.c.name.c_str(),
-                 run.method.c_str(), run.param, p.time.min, p.time.cpu_min, p.err.combined, p.ok() ? "" : "  FAILED: ",
-                 p.failure.c_str());
+                 run.method.c_str(), run.param, p.time.min, p.time.cpu_min, p.err.combined,
+                 p.ok() ? "" : "  FAILED: ", p.failure.c_str());
     cr.points.push_back(p);
   }
 }
@@ -78,15 +78,24 @@ lb::Options parse(int argc, char** argv) {
       if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
       return argv[++i];
     };
-    if (a == "--quick") o.quick = true;
-    else if (a == "--out") o.out_dir = next();
-    else if (a == "--repeats") o.timing.repeats = std::atoi(next());
-    else if (a == "--batch") o.timing.min_batch_seconds = std::atof(next());
-    else if (a == "--budget") o.budget_seconds = std::atof(next());
-    else if (a == "--no-grid") o.grid = false;
-    else if (a == "--no-extended") o.extended = false;
-    else if (a == "--wall") o.cpu_metric = false;
-    else throw std::invalid_argument("unknown option " + a);
+    if (a == "--quick")
+      o.quick = true;
+    else if (a == "--out")
+      o.out_dir = next();
+    else if (a == "--repeats")
+      o.timing.repeats = std::atoi(next());
+    else if (a == "--batch")
+      o.timing.min_batch_seconds = std::atof(next());
+    else if (a == "--budget")
+      o.budget_seconds = std::atof(next());
+    else if (a == "--no-grid")
+      o.grid = false;
+    else if (a == "--no-extended")
+      o.extended = false;
+    else if (a == "--wall")
+      o.cpu_metric = false;
+    else
+      throw std::invalid_argument("unknown option " + a);
   }
   if (o.quick) o.timing = {0.002, 2, 0.1}, o.grid = false, o.budget_seconds = 0.05;
   if (o.timing.repeats < 1) throw std::invalid_argument("--repeats must be >= 1");
