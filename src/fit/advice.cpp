@@ -48,9 +48,11 @@ std::string shape_advice(const Evaluator& e, const std::string& target) {
            "sticking at low v; a trend it cannot make points at another mechanism (or a misread velocity)";
   }
   if (target == "pull_off") {
-    if (!is_free(e, Param::f0)) return "free f0 (a preload-independent pull-off, eq. 5)";
+    if (!is_free(e, Param::f0) && e.problem().f0_available) return "free f0 (a preload-independent pull-off, eq. 5)";
+    // eq. (5) with k2 of eq. (3): -kc*delta_min = -kc (k2 - k1) delta_max / (k2 + kc), k2 - k1 proportional
+    // to delta_max below delta*: quadratic in the preload there, linear beyond delta* (k2 = kp).
     return "add pull_off at another preload or check the preloads: the law's pull-off f0 - kc*delta_min grows "
-           "linearly with the preload below delta*";
+           "as the square of the preload well below delta* and linearly beyond it";
   }
   if (target == "contact_time") return "free k1 or check the contact times (they set sqrt(m*/k1))";
   return "check these data";

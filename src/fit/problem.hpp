@@ -62,8 +62,9 @@ struct Problem {
   // Recomputes quantities derived from fitted ones (γ_n from coefficientRestitution and k1,
   // eq. 10); called after the free values are set. Optional.
   std::function<void(model::LawParams&)> derive;
-  double m_eff = NAN;  // m* of the collisions, if any: for v* in advice and the DEM time step
-  Material material;   // bodies and Hertz settings: default bounds, prior, sanity (fit/material.hpp)
+  double m_eff = NAN;        // m* of the collisions, if any: for v* in advice and the DEM time step
+  Material material;         // bodies and Hertz settings: default bounds, prior, sanity (fit/material.hpp)
+  bool f0_available = true;  // false: the forward model has no f0 (a DEM code without it): never advised
 };
 
 // A residual threw: names the datum and the parameters (the original message follows).

@@ -280,3 +280,30 @@ TEST_CASE("recovery study: fits that ended in a wrong basin reach chi^2 at or be
     CHECK(max_truth_error(t, r) <= 0.1);
   }
 }
+
+// A poor pull-off fit through a DEM code without f0 (yade) must not advise "free f0", which that
+// code refuses (free.f0: exit 2); the continuum fit of the same data does advise it. The data
+// fall with the preload, which eq. (5) cannot follow with any kc (its pull-off grows with it).
+TEST_CASE("fit/advice: no free-f0 advice for a DEM code without f0", "[fit][dem]") {
+  json spec = json::parse(R"({"case": {"bodies": [{"radius": 0.001, "density": 2500}, {"radius": 0.001, "density": 2500}],
+      "contact": {"elasticStiffness": 1000, "coefficientMaxElasticStiffness": 5,
+                  "coefficientAdhesionStiffness": 0.5, "coefficientPlasticityDepth": 0.1}},
+      "free": {"kc": [1, 1e4]}, "optimizer": {"max_evaluations": 200, "seed": 1},
+      "targets": {"pull_off": [{"preload_force": 1e-4, "value": -2e-5, "sigma": 1e-7},
+                               {"preload_force": 1e-3, "value": -1e-6, "sigma": 1e-7},
+                               {"preload_force": 1e-2, "value": -1e-7, "sigma": 1e-8}]}})");
+  auto advised_f0 = [](const json& target) {
+    const io::Target t = io::parse_target(target);
+    const fit::FitResult r = fit::fit(io::build_problem(t), io::fit_options(t.optimizer));
+    bool poor = false, f0 = false;
+    for (const auto& w : r.warnings) {
+      poor = poor || w.find("poor fit") != std::string::npos;
+      f0 = f0 || w.find("free f0") != std::string::npos;
+    }
+    CHECK(poor);
+    return f0;
+  };
+  CHECK(advised_f0(spec));
+  spec["case"]["dem"] = json::parse(R"({"code": "yade", "steps_per_period": 50})");
+  CHECK_FALSE(advised_f0(spec));
+}
