@@ -1,6 +1,8 @@
 #include "problem.hpp"
 
 #include <algorithm>
+#include <exception>
+#include <functional>
 #include <sstream>
 
 #include "fit/damping.hpp"
@@ -46,6 +48,42 @@ std::string describe(const Evaluator& e, const std::vector<double>& u) {
 Evaluator::Evaluator(Problem p) : problem_(std::move(p)) {
   validate(problem_);
   for (const auto& f : problem_.free) coords_.emplace_back(f);
+  if (const unsigned h = pool_helpers(problem_.threads, problem_.residuals.size()); h > 0)
+    pool_ = std::make_shared<WorkerPool>(h);
+}
+
+// The model value of every residual, in order; a residual's exception becomes an EvaluationError
+// naming its datum (the first in target order, whichever thread ran it).
+std::vector<double> Evaluator::models(const model::LawParams& law, const std::vector<double>& u) const {
+  const auto& res = problem_.residuals;
+  std::vector<double> m(res.size(), NAN);
+  std::vector<std::exception_ptr> error(res.size());
+  const std::function<void(std::size_t)> one = [&](std::size_t i) {
+    try {
+      m[i] = res[i]->model(law);
+    } catch (...) {
+      error[i] = std::current_exception();
+    }
+  };
+  if (pool_)
+    pool_->run(res.size(), one);
+  else
+    for (std::size_t i = 0; i < res.size(); ++i) one(i);
+  for (std::size_t i = 0; i < res.size(); ++i) {
+    if (!error[i]) continue;
+    const Datum& d = res[i]->datum();
+    std::ostringstream msg;
+    msg << "targets." << d.target << "[" << d.index << "] at " << describe(*this, u) << ": ";
+    try {
+      std::rethrow_exception(error[i]);
+    } catch (const std::exception& ex) {
+      msg << ex.what();
+    } catch (...) {
+      msg << "unknown error";
+    }
+    throw EvaluationError(msg.str());
+  }
+  return m;
 }
 
 std::vector<double> Evaluator::start() const {
@@ -95,16 +133,10 @@ Point Evaluator::evaluate(const std::vector<double>& u) const {
   Point pt;
   pt.violation = assemble(u, law);
   pt.chi2 = 0.0;
-  for (const auto& r : problem_.residuals) {
-    const Datum& d = r->datum();
-    double m = NAN;
-    try {
-      m = r->model(law);
-    } catch (const std::exception& ex) {
-      std::ostringstream msg;
-      msg << "targets." << d.target << "[" << d.index << "] at " << describe(*this, u) << ": " << ex.what();
-      throw EvaluationError(msg.str());
-    }
+  const std::vector<double> all = models(law, u);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const Datum& d = problem_.residuals[i]->datum();
+    const double m = all[i];
     const double w = std::isfinite(m) ? (m - d.measured) / d.sigma : missing_penalty;
     pt.model.push_back(m);
     pt.weighted.push_back(w);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "fit/parameters.hpp"
+#include "fit/workers.hpp"
 #include "model/params.hpp"
 
 namespace luding::fit {
@@ -64,6 +65,7 @@ struct Problem {
   std::function<void(model::LawParams&)> derive;
   double m_eff = NAN;        // m* of the collisions, if any: for v* in advice and the DEM time step
   Material material;         // bodies and Hertz settings: default bounds, prior, sanity (fit/material.hpp)
+  unsigned threads = 1;      // residuals of one objective call on this many threads (0: one per core)
   bool f0_available = true;  // false: the forward model has no f0 (a DEM code without it): never advised
 };
 
@@ -112,6 +114,8 @@ class Evaluator {
   std::vector<double> best_u_;
   double best_f_ = std::numeric_limits<double>::infinity();
   std::function<void(long, double)> observer_;
+  std::shared_ptr<WorkerPool> pool_;  // Problem::threads != 1: the residuals in parallel
+  std::vector<double> models(const model::LawParams& law, const std::vector<double>& u) const;
   double assemble(const std::vector<double>& u, model::LawParams& law) const;  // kp ≤ k1 violation
 };
 

@@ -109,6 +109,7 @@ void use_dem_forward_model(const Target& t, fit::Problem& p) {
       throw InputError("free.f0", std::string(dem::code_name(t.c.dem.code)) + " has no pull-off force f0");
   const fit::DemForward f = forward_of(t.c);
   p.f0_available = has_f0(t.c.dem.code);
+  p.threads = 0;  // a replay datum costs ~75 µs (16 phases): the residuals on every core (fit/workers.hpp)
   p.residuals.clear();
   for (std::size_t i = 0; i < t.restitution.size(); ++i) {
     const auto& d = t.restitution[i];

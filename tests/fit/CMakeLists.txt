@@ -1,6 +1,6 @@
 # Fit core on closed-form forward models; the engine-backed targets once engine/ collides.
 set(fit_tests test_parameters.cpp test_fit_closed_form.cpp test_identifiability.cpp test_optimizer.cpp
-              test_study.cpp test_synth.cpp test_material.cpp)
+              test_study.cpp test_synth.cpp test_material.cpp test_workers.cpp)
 get_target_property(fit_defs luding_fit INTERFACE_COMPILE_DEFINITIONS)
 if(fit_defs AND "LUDINGCAL_FIT_TARGETS=1" IN_LIST fit_defs)
   list(APPEND fit_tests test_targets.cpp test_dem_targets.cpp)
