@@ -30,6 +30,8 @@ class DemRestitutionTarget : public Residual {
   std::string method(const model::LawParams&) const override;
   std::pair<double, double> attainable() const override { return {0.0, 1.0}; }
   double peak_overlap(const model::LawParams& p) const override { return summary(p).first.max_overlap; }
+  // One replay of ~50 steps is ~5 µs (dem_bench at t_c/50, docs/dialects.md), once per phase.
+  double nominal_seconds() const override { return 5e-6 * forward_.phases; }
   dem::PhaseSummary summary(const model::LawParams& p) const;
   const DemForward& forward() const { return forward_; }
 
@@ -49,6 +51,7 @@ class DemPullOffTarget : public Residual {
   double model(const model::LawParams& p) const override;
   std::string method(const model::LawParams&) const override;
   std::pair<double, double> attainable() const override;
+  double nominal_seconds() const override { return 4e-5; }  // 2 × 400 routine calls + refinement
 
  private:
   engine::Preload preload_;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <limits>
 
 #include "fit/nlopt_stage.hpp"
@@ -83,7 +82,6 @@ class Driver {
 
   OptimizerSummary run() {
     t0_ = std::chrono::steady_clock::now();
-    cpu0_ = std::clock();
     std::vector<std::pair<double, std::vector<double>>> global_points;
     if (!pipe_.global.empty()) global_stage(global_points);
     if (!pipe_.local.empty()) {
@@ -120,12 +118,14 @@ class Driver {
   // drawn six-parameter truths of the recovery study (docs/fit.md) 16 % of the fits ended in a
   // wrong basin after 9000 evaluations and none after 20000. The budget grows once, so that the
   // restarts and agreement restarts can go on where they stopped.
-  // Only when the extension's projected CPU time (the default budget's so far × (factor − 1))
-  // stays within extend_cpu_seconds: a dt-aware DEM fit (~1 ms per evaluation) is not tripled.
+  // Only when the extension's nominal cost (budget × (factor − 1) × Σ Residual::nominal_seconds,
+  // a cost model, so the decision does not depend on the machine or a sanitizer build) stays within
+  // extend_cpu_seconds: a dt-aware DEM fit (~1 ms per evaluation) is not tripled.
   bool extend() {
     if (o_.max_evaluations > 0 || o_.extend_factor <= 1.0 || (!poor() && agreed())) return false;
-    const double cpu = double(std::clock() - cpu0_) / CLOCKS_PER_SEC;
-    if (cpu * (o_.extend_factor - 1.0) > o_.extend_cpu_seconds) return false;
+    double per_eval = 0.0;
+    for (const auto& r : e_.problem().residuals) per_eval += r->nominal_seconds();
+    if (double(budget_) * (o_.extend_factor - 1.0) * per_eval > o_.extend_cpu_seconds) return false;
     budget_ = std::lround(o_.extend_factor * double(budget_));
     s_.extended = true;
     return true;
@@ -283,7 +283,6 @@ class Driver {
   long budget_ = 0;
   int restart_k_ = 0, agree_k_ = 0;  // restarts so far: the next Halton index
   std::chrono::steady_clock::time_point t0_;
-  std::clock_t cpu0_ = 0;
 };
 
 }  // namespace

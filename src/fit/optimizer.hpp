@@ -26,7 +26,7 @@ struct OptimizerOptions {
   int agree_restarts = 8;                         // more local searches until two independent minima agree
   double extend_factor = 3.0;                     // default budget only: grows up to this factor while the best χ²
                                                   // is implausible or no two minima agree (docs/fit.md)
-  double extend_cpu_seconds = 2.0;                // ... if that projects to at most this much more CPU time
+  double extend_cpu_seconds = 2.0;                // ... if that costs at most this much more (nominal)
   unsigned seed = 1;                              // nlopt::srand before every stochastic stage
   double global_fraction = 0.3;                   // share of the budget for the global stage
   int population_per_dim = 40;                    // global population 40 (n + 1) (0: NLopt's default, 10 (n + 1))

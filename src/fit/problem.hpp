@@ -40,6 +40,9 @@ class Residual {
   const Datum& datum() const { return datum_; }
   // Largest overlap the datum's scene reaches (NaN: no collision): for the sanity checks.
   virtual double peak_overlap(const model::LawParams&) const { return NAN; }
+  // Nominal CPU seconds of one model() call, a cost model rather than a clock (deterministic):
+  // 3 µs for a collision datum, 1 µs for any other (fit/optimizer.hpp default_budget).
+  virtual double nominal_seconds() const { return datum().abscissa_name == "velocity" ? 3e-6 : 1e-6; }
 
  private:
   Datum datum_;
