@@ -156,12 +156,16 @@ engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& h
     const std::size_t per = (block.size() + slices.size() - 1) / slices.size();
     OrderedWriter writer(slices, out);
     engine::parallel_for(slices.size(), threads, [&](std::size_t s) {
-      slices[s].clear();
+      // Formatted into a string object on this thread's stack and moved back (the buffer is
+      // kept): two std::string objects share a cache line in the vector, and every append writes
+      // the size field, so appending to slices[s] in place made the threads' lines bounce.
+      std::string text = std::move(slices[s]);
+      text.clear();
       // One allocation of about the slice's size (a point is ~140 bytes of CSV, ~730 of JSON
       // without events) rather than a doubling series, each step a fresh mmap to fault in.
-      slices[s].reserve(per * (csv ? 160 : 800));
-      format_points(slices[s], q, csv, first, block, std::min(block.size(), s * per),
-                    std::min(block.size(), (s + 1) * per));
+      text.reserve(per * (csv ? 160 : 800));
+      format_points(text, q, csv, first, block, std::min(block.size(), s * per), std::min(block.size(), (s + 1) * per));
+      slices[s] = std::move(text);
       writer.finished(s);
     });
     if (also) also(first, block);
