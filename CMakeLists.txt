@@ -21,6 +21,6 @@ endif()
 add_subdirectory(python)  # `import ludingcal` (pybind11; LUDINGCAL_PYTHON=AUTO|ON|OFF, docs/python.md)
 
 option(LUDINGCAL_BENCHMARKS "Build the benchmarks in tools/" ON)
-if(LUDINGCAL_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/CMakeLists.txt)
+if(LUDINGCAL_BENCHMARKS)
   add_subdirectory(tools)
 endif()

@@ -107,28 +107,4 @@ std::string trajectory_csv(const model::CollisionResult& r) {
   }
   return s.str();
 }
-
-namespace {
-// A number, or nothing for NaN (an undefined value: the contact time of a pair that sticks).
-struct Cell {
-  double x;
-};
-std::ostream& operator<<(std::ostream& s, Cell c) {
-  if (!std::isnan(c.x)) s << c.x;
-  return s;
-}
-}  // namespace
-
-std::string sweep_csv(const engine::SweepResult& r) {
-  std::ostringstream s;
-  s.precision(17);
-  s << csv_header(kSweepColumns);
-  for (std::size_t i = 0; i < r.points.size(); ++i) {
-    const auto& p = r.points[i];
-    s << r.velocities[i] << ',' << p.restitution << ',' << (p.stuck ? 1 : 0) << ',' << Cell{p.contact_time} << ','
-      << p.max_overlap << ',' << p.max_force << ',' << p.residual_overlap << ',' << p.exit_velocity << '\n';
-  }
-  return s.str();
-}
-
 }  // namespace luding::io

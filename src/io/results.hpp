@@ -23,6 +23,5 @@ inline constexpr const char* kVerletEnergyNote =
     "fixed-step (verlet) accounts: the sinks differ from the impact energy by the scheme's own energy "
     "error (order dt^2, larger in f0 wells); use method exact or a GSL stepper for a balanced ledger";
 std::string trajectory_csv(const model::CollisionResult& r);
-std::string sweep_csv(const engine::SweepResult& r);  // contact_time empty when stuck
 
 }  // namespace luding::io

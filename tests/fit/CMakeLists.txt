@@ -1,17 +1,13 @@
-# Fit core on closed-form forward models; the engine-backed targets once engine/ collides.
+# Fit core on closed-form forward models, and the engine- and replay-backed targets.
 set(fit_tests test_parameters.cpp test_fit_closed_form.cpp test_identifiability.cpp test_optimizer.cpp
-              test_study.cpp test_synth.cpp test_material.cpp test_workers.cpp)
-get_target_property(fit_defs luding_fit INTERFACE_COMPILE_DEFINITIONS)
-if(fit_defs AND "LUDINGCAL_FIT_TARGETS=1" IN_LIST fit_defs)
-  list(APPEND fit_tests test_targets.cpp test_dem_targets.cpp)
-endif()
+              test_study.cpp test_synth.cpp test_material.cpp test_workers.cpp test_targets.cpp test_dem_targets.cpp)
 add_executable(test_fit ${fit_tests})
 target_link_libraries(test_fit PRIVATE luding_fit luding_model luding_test_main luding_warnings)
 catch_discover_tests(test_fit TEST_PREFIX "fit/")
 
 # The fit command end to end (TARGET.json → result, SPEC.json → TARGET.json) and the worked
 # examples of cases/, once the command-line library exists.
-if(TARGET luding_cli AND "LUDINGCAL_FIT_TARGETS=1" IN_LIST fit_defs)
+if(TARGET luding_cli)
   add_executable(test_fit_cli test_fit_cli.cpp)
   target_link_libraries(test_fit_cli PRIVATE luding_cli luding_fit luding_test_main luding_warnings)
   target_compile_definitions(test_fit_cli PRIVATE LUDINGCAL_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
@@ -19,7 +15,7 @@ if(TARGET luding_cli AND "LUDINGCAL_FIT_TARGETS=1" IN_LIST fit_defs)
 endif()
 
 # `ludingcal fit` / `synth` on the command line (docs/cli.md exit codes, output, plot).
-if(TARGET ludingcal AND "LUDINGCAL_FIT_TARGETS=1" IN_LIST fit_defs)
+if(TARGET ludingcal)
   set(LUDINGCAL $<TARGET_FILE:ludingcal>)
   set(CASES ${PROJECT_SOURCE_DIR}/cases)
   add_test(NAME fit/cli/help COMMAND ${LUDINGCAL} fit --help)
@@ -47,7 +43,7 @@ endif()
 
 # The glass-bead walk-through of docs/fit.md: k1 bounded by Hertz (eq. 1), a sane parameter set
 # (no overlap / time-step / Hertz warning) and a poor-fit warning naming the pull-off data.
-if(TARGET ludingcal AND "LUDINGCAL_FIT_TARGETS=1" IN_LIST fit_defs)
+if(TARGET ludingcal)
   add_test(NAME fit/cli/glass_beads COMMAND sh -c
            "${LUDINGCAL} fit ${PROJECT_SOURCE_DIR}/cases/fit-glass-beads.json -q -o fit_cli_glass.json && \
             grep -q 'cannot follow the shape of the pull_off data' fit_cli_glass.json && \
@@ -57,7 +53,7 @@ endif()
 
 # The dt-aware fit (docs/fit.md "dt-aware fit"): noise-free data synthesised by the LIGGGHTS
 # replay at dt = 5 us with 16 phases, fitted through the same replay: the truth comes back (1e-6).
-if(TARGET ludingcal AND "LUDINGCAL_FIT_TARGETS=1" IN_LIST fit_defs)
+if(TARGET ludingcal)
   add_test(NAME fit/cli/dem_synth_then_fit COMMAND sh -c
            "${LUDINGCAL} synth ${PROJECT_SOURCE_DIR}/cases/fit-dem-liggghts.synth.json --noise off -o fit_dem_exact.json && \
             ${LUDINGCAL} fit fit_dem_exact.json -q -o fit_dem_exact_result.json && \
@@ -66,7 +62,7 @@ if(TARGET ludingcal AND "LUDINGCAL_FIT_TARGETS=1" IN_LIST fit_defs)
 endif()
 
 # The dt warnings of a dt-aware fit: 6-7 steps per contact (fewer than 10), e spread over phases > sigma.
-if(TARGET ludingcal AND "LUDINGCAL_FIT_TARGETS=1" IN_LIST fit_defs)
+if(TARGET ludingcal)
   add_test(NAME fit/cli/dem_coarse_dt_warns COMMAND sh -c
            "${LUDINGCAL} synth ${CMAKE_CURRENT_SOURCE_DIR}/data/dem_coarse_dt.synth.json -o fit_dem_coarse.json && \
             ${LUDINGCAL} fit fit_dem_coarse.json -q -o fit_dem_coarse_result.json && \
