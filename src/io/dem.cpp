@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "error.hpp"
+#include "fit/dem_targets.hpp"
 #include "json_read.hpp"
 #include "model/damping.hpp"
 #include "model/parameter_table.hpp"
@@ -122,10 +123,9 @@ void check_dem(const Case& c) {
 }
 
 dem::Params dem_params(const Case& c) {
-  dem::Params p = with_law<dem::Params>(c.law);
+  dem::Params p;
   p.code = c.dem.code;
-  if (!has_f0(p.code)) p.f0 = 0.0;
-  p.delta_c = p.code == dem::Code::aspherix ? c.law.delta_c : 0.0;
+  p = fit::with_law(p, c.law);  // the law's values, f0 and δc only where the code has them
   p.limit_force = c.dem.limit_force;
   p.reset = c.dem.reset;
   const bool wall = c.bodies.size() == 2 && c.bodies[1].wall;
