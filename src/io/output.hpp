@@ -27,10 +27,11 @@ class Output {
   ~Output();  // without commit(): the temporary is removed, the target untouched
 
   void write(std::string_view text) {
-    if (buffer_.size() + text.size() > kFlushAt) {
-      flush();
-      if (text.size() >= kFlushAt) return write_all(text);  // a large block: no copy
+    if (text.size() >= kDirectAt) {  // a large piece (a sweep's slice): handed over without a copy
+      if (!buffer_.empty()) flush();
+      return write_all(text);
     }
+    if (buffer_.size() + text.size() > kFlushAt) flush();
     buffer_.append(text);
   }
   void flush();   // hands the buffer to the kernel; throws on error
@@ -41,7 +42,8 @@ class Output {
  private:
   Output() = default;
   void write_all(std::string_view text);
-  static constexpr std::size_t kFlushAt = 1 << 20;
+  static constexpr std::size_t kFlushAt = 1 << 20;   // small pieces are gathered up to this size
+  static constexpr std::size_t kDirectAt = 1 << 15;  // pieces this large are written as they are
   int fd_ = -1;
   std::string* memory_ = nullptr;
   bool owns_fd_ = false;

@@ -21,6 +21,12 @@ namespace luding::io {
 // restitution_tangential (head-on), written as null.
 void write_collision(JsonStream& js, const model::CollisionResult& r, bool with_events, const double* velocity);
 
+// The same text for a point of a sweep's "points" (its separator first: "\n    {" for the first
+// point, ",\n    {" after), without events, in one append from fixed pieces: a sweep's JSON is
+// mostly these. Returns false, having written nothing, when write_collision must do it: a
+// non-finite number where one is needed (write_collision names it) or a name to escape.
+bool append_sweep_point_json(std::string& out, const model::CollisionResult& r, double velocity, bool first);
+
 struct SweepRequest {
   const model::LawParams& law;
   const model::Scene& scene;

@@ -101,6 +101,7 @@ void format_points(std::string& t, const SweepRequest& q, bool csv, std::size_t 
         append_sweep_csv(t, q.velocities[k], block[i], !q.scene.head_on());
         continue;
       }
+      if (!q.options.keep_events && append_sweep_point_json(t, block[i], q.velocities[k], k == 0)) continue;
       element_prefix(t, k);
       write_collision(js, block[i], q.options.keep_events, &q.velocities[k]);
     } catch (const NonFiniteNumber& e) {
@@ -110,33 +111,65 @@ void format_points(std::string& t, const SweepRequest& q, bool csv, std::size_t 
 }
 }  // namespace
 
-// Each block is formatted in slices by all threads, each slice into its own reused text buffer;
-// a thread that finishes a slice writes every finished slice that is next in order, unless
-// another thread is writing, so the write overlaps the formatting and writes text still in the
-// cache. The timed collision phases (sweep_blocks) overlap neither.
-class OrderedWriter {
- public:
-  OrderedWriter(std::vector<std::string>& slices, Output& out) : slices_(slices), out_(out), ready_(slices.size()) {}
+// Each block is formatted in slices of about kSliceBytes by all threads. A thread formats a slice
+// into a buffer it takes from a pool, on its own stack (two std::string objects side by side in
+// a vector share a cache line, and every append writes the size field: the lines would bounce
+// between the cores); a thread that finishes a slice writes every finished slice that is next in
+// order, unless another thread is writing, and gives the buffers back. The write overlaps the
+// formatting, the text is written while it is still in the cache, and the pool holds only the
+// slices in flight, so no fresh memory is faulted in block after block (a page fault costs
+// about as much as formatting 4 KB). The timed collision phases (sweep_blocks) overlap neither.
+constexpr std::size_t kSliceBytes = 64 * 1024;
 
-  void finished(std::size_t s) {
+class SliceWriter {
+ public:
+  explicit SliceWriter(Output& out) : out_(out) {}
+
+  void start_block(std::size_t slices) {
+    text_.assign(slices, {});
+    ready_.assign(slices, 0);
+    written_ = 0;
+  }
+
+  std::string take(std::size_t reserve) {
+    std::string text;
+    {
+      std::lock_guard<std::mutex> g(lock_);
+      if (!pool_.empty()) text = std::move(pool_.back()), pool_.pop_back();
+    }
+    text.clear();
+    text.reserve(reserve);
+    return text;
+  }
+
+  void finished(std::size_t s, std::string text) {
     std::unique_lock<std::mutex> g(lock_);
+    text_[s] = std::move(text);
     ready_[s] = 1;
     if (writing_) return;  // the writing thread sees it: it checks ready_ under the lock
     writing_ = true;
-    while (written_ < slices_.size() && ready_[written_]) {
-      const std::size_t w = written_;
-      g.unlock();
-      out_.write(slices_[w]);
-      g.lock();
-      ++written_;
+    try {
+      while (written_ < text_.size() && ready_[written_]) {
+        std::string w = std::move(text_[written_]);
+        g.unlock();
+        out_.write(w);
+        g.lock();
+        pool_.push_back(std::move(w));
+        ++written_;
+      }
+    } catch (...) {
+      if (!g.owns_lock()) g.lock();
+      writing_ = false;
+      throw;
     }
     writing_ = false;
   }
 
  private:
-  std::vector<std::string>& slices_;
   Output& out_;
   std::mutex lock_;
+  std::vector<std::string> pool_;  // free buffers, kept from block to block
+  std::vector<std::string> text_;  // per slice of the block: formatted, not yet written
   std::vector<char> ready_;
   std::size_t written_ = 0;
   bool writing_ = false;
@@ -151,22 +184,18 @@ engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& h
     write_head(text, head), text += ",\n  \"points\": [";
   out.write(text);
   const unsigned threads = engine::worker_count(q.options.threads, q.velocities.size());
-  std::vector<std::string> slices(threads == 1 ? 1 : 4 * std::size_t(threads));
+  // A point is ~140 bytes of CSV and ~730 of JSON without events (a reserve of about the slice,
+  // not a doubling series); a slice of kSliceBytes is written in one call.
+  const std::size_t point_bytes = csv ? 160 : q.options.keep_events ? 2000 : 800;
+  const std::size_t per = std::max<std::size_t>(1, kSliceBytes / point_bytes);
+  SliceWriter writer(out);
   auto on_block = [&](std::size_t first, std::span<const model::CollisionResult> block) {
-    const std::size_t per = (block.size() + slices.size() - 1) / slices.size();
-    OrderedWriter writer(slices, out);
-    engine::parallel_for(slices.size(), threads, [&](std::size_t s) {
-      // Formatted into a string object on this thread's stack and moved back (the buffer is
-      // kept): two std::string objects share a cache line in the vector, and every append writes
-      // the size field, so appending to slices[s] in place made the threads' lines bounce.
-      std::string text = std::move(slices[s]);
-      text.clear();
-      // One allocation of about the slice's size (a point is ~140 bytes of CSV, ~730 of JSON
-      // without events) rather than a doubling series, each step a fresh mmap to fault in.
-      text.reserve(per * (csv ? 160 : 800));
-      format_points(text, q, csv, first, block, std::min(block.size(), s * per), std::min(block.size(), (s + 1) * per));
-      slices[s] = std::move(text);
-      writer.finished(s);
+    const std::size_t slices = (block.size() + per - 1) / per;
+    writer.start_block(slices);
+    engine::parallel_for(slices, threads, [&](std::size_t s) {
+      std::string text = writer.take(per * point_bytes);
+      format_points(text, q, csv, first, block, s * per, std::min(block.size(), (s + 1) * per));
+      writer.finished(s, std::move(text));
     });
     if (also) also(first, block);
   };

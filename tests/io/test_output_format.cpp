@@ -1,5 +1,6 @@
 // Streamed results (io/result_stream.hpp) against the nlohmann mapping they replace
 // (io/results.hpp): same document, same layout; numbers in shortest round-trip form.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <charconv>
 #include <cmath>
@@ -7,6 +8,7 @@
 #include <cstring>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "engine/collide.hpp"
 #include "io/json_stream.hpp"
@@ -138,4 +140,66 @@ TEST_CASE("JsonStream nests, re-indents dumped blocks and writes empty container
   js.begin_object().end_object().integer(-7).boolean(false).null().end_array().end_object();
   const json dom = {{"block", block}, {"list", {json::array(), json::object(), -7, false, nullptr}}};
   CHECK(text == dom.dump(2));
+}
+
+namespace {
+// What format_points wrote before the fixed-piece writer: the separator, then write_collision at
+// level 2 (the point is an element of the top object's "points").
+std::string general_point(const model::CollisionResult& r, double v, bool first) {
+  std::string text = first ? "\n    " : ",\n    ";
+  io::JsonStream js(text, 2);
+  io::write_collision(js, r, false, &v);
+  return text;
+}
+}  // namespace
+
+TEST_CASE("a sweep point from fixed pieces is write_collision's text, byte for byte", "[output]") {
+  std::vector<model::CollisionResult> shapes{every_block(false), every_block(true)};
+  model::LawParams p;
+  p.k1 = 1e3, p.kp = 5e3, p.kc = 2e3, p.phi_f = 0.05, p.a12 = 1e-3;  // cases/sweep-sticking.json
+  model::Scene s;
+  s.pair.m_eff = 4.2e-6, s.pair.r_eff = 5e-4;
+  for (const char* method : {"exact", "rk8pd", "verlet"})  // verlet: the energy note
+    for (double v : {1e-3, 0.1, 3.0}) {                    // 1e-3 sticks (a capture)
+      s.approach_speed = v;
+      engine::SolverConfig c;
+      c.method = method;
+      shapes.push_back(engine::collide(p, s, c));
+    }
+  shapes.push_back(shapes.back());
+  shapes.back().contact_time = NAN, shapes.back().stuck = true, shapes.back().rest_overlap = 2e-7;  // null contact_time
+  shapes.back().restitution_tangential = 0.25, shapes.back().spin_out_i = 1.0, shapes.back().spin_out_j = -2.0;
+  for (std::size_t i = 0; i < shapes.size(); ++i)
+    for (bool first : {true, false}) {
+      const model::CollisionResult& r = shapes[i];
+      INFO("shape " << i << ": " << general_point(r, 0.125, first));
+      std::string fast;
+      REQUIRE(io::append_sweep_point_json(fast, r, 0.125, first));
+      CHECK(fast == general_point(r, 0.125, first));
+    }
+}
+
+TEST_CASE("the fixed-piece sweep point leaves a non-finite number or an odd name to write_collision", "[output]") {
+  const auto declines = [](const model::CollisionResult& r) {
+    std::string text = "kept";
+    const bool wrote = io::append_sweep_point_json(text, r, 0.5, false);
+    return !wrote && text == "kept";
+  };
+  model::CollisionResult r = every_block(false);
+  r.energy.viscous = NAN;
+  CHECK(declines(r));
+  r = every_block(true);
+  r.orbit_low = INFINITY;
+  CHECK(declines(r));
+  r = every_block(false);
+  r.stuck = false;  // a rebound needs its contact time
+  CHECK(declines(r));
+  r = every_block(false);
+  r.spin_out_j = NAN;
+  CHECK(declines(r));
+  r = every_block(false);
+  r.solver.method = "odd\"name";
+  CHECK(declines(r));
+  std::string text;
+  CHECK_FALSE(io::append_sweep_point_json(text, every_block(false), NAN, true));  // the velocity
 }
