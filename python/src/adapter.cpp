@@ -49,7 +49,7 @@ json sweep(const json& c, const SolverKeywords& k, unsigned threads, bool events
   engine::SweepOptions so;
   so.threads = threads;
   so.keep_events = events;
-  if (poll) so.progress = [&](std::size_t, std::size_t) { poll(); };        // after each block of points
+  if (poll) so.progress = [&](std::size_t, std::size_t) { poll(); };        // as chunks of points finish
   if (cs.dem.on) return json::parse(io::dem_sweep_text(cs, false, false));  // as `ludingcal sweep`
   return io::sweep_result(cs, so);
 }

@@ -25,7 +25,10 @@ int run_sweep(const SweepOptions& o) {
     engine::SweepOptions so;
     so.threads = o.threads;
     so.keep_events = o.events;
-    so.progress = [&](std::size_t done, std::size_t total) { progress(o.out, "sweep: collisions", done, total); };
+    std::size_t shown = 0;
+    so.progress = [&](std::size_t done, std::size_t total) {
+      progress(o.out, "sweep: collisions", done, total, shown);
+    };
     if (c.dem.on)  // docs/dialects.md "Replay"
       return emit(o.out, io::dem_sweep_text(c, o.out.csv, !o.out.plot.empty()));
     // Streamed into the output as computed; a file appears (rename) only after the plot.

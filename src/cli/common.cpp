@@ -75,11 +75,13 @@ int guarded(const std::function<void()>& body) {
   }
 }
 
-void progress(const OutputOptions& o, const std::string& what, std::size_t done, std::size_t total) {
+void progress(const OutputOptions& o, const std::string& what, std::size_t done, std::size_t total,
+              std::size_t& shown) {
   if (o.quiet) return;
   if (stderr_is_terminal()) {
     std::cerr << "\r" << what << " " << done << "/" << total << (done == total ? "\n" : "") << std::flush;
-  } else if (done == total || (10 * done / total) != (10 * (done - 1) / total)) {
+  } else if (const std::size_t tenths = 10 * done / total; tenths > shown) {
+    shown = tenths;
     std::cerr << what << " " << done << "/" << total << "\n";  // logs: one line per 10 %
   }
 }

@@ -38,8 +38,8 @@ std::string dump(const nlohmann::json& j);
 int guarded(const std::function<void()>& body);
 
 // Progress line on stderr, unless quiet: overwritten in place with \r on a terminal, else one
-// line per 10 % (logs).
-void progress(const OutputOptions& o, const std::string& what, std::size_t done, std::size_t total);
+// line per 10 % (logs); `shown` keeps the tenths already logged (calls may jump several).
+void progress(const OutputOptions& o, const std::string& what, std::size_t done, std::size_t total, std::size_t& shown);
 bool stderr_is_terminal();
 
 }  // namespace luding::cli

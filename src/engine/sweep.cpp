@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <exception>
 #include <mutex>
 #include <numeric>
@@ -25,14 +26,14 @@ unsigned worker_count(unsigned threads, std::size_t n) {
 namespace {
 // threads − 1 helpers running worker; when one cannot be created (EAGAIN: out of threads or
 // address space) the others are stopped and joined, and the failure is an error, never terminate.
-template <class Worker>
-std::vector<std::thread> start_pool(unsigned helpers, Worker& worker, std::atomic<bool>& stop) {
+template <class Worker, class Stop>
+std::vector<std::thread> start_pool(unsigned helpers, Worker& worker, Stop stop) {
   std::vector<std::thread> pool;
   pool.reserve(helpers);
   try {
     for (unsigned t = 0; t < helpers; ++t) pool.emplace_back(worker);
   } catch (const std::system_error& e) {
-    stop = true;
+    stop();
     for (auto& t : pool) t.join();
     throw std::runtime_error("cannot start worker thread " + std::to_string(pool.size() + 2) + " of " +
                              std::to_string(helpers + 1) + " (" + e.what() + "); use fewer --threads");
@@ -74,7 +75,7 @@ void parallel_for(std::size_t n, unsigned threads, const std::function<void(std:
       }
     }
   };
-  std::vector<std::thread> pool = start_pool(threads - 1, worker, stop);
+  std::vector<std::thread> pool = start_pool(threads - 1, worker, [&] { stop = true; });
   worker();
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);
@@ -139,24 +140,95 @@ std::vector<std::pair<double, double>> sticking_windows(const model::LawParams& 
 }
 }  // namespace
 
-SweepSummary sweep_blocks(const model::LawParams& p, const model::Scene& base, const std::vector<double>& velocities,
-                          const SolverConfig& c, const SweepOptions& o, const BlockSink& on_block) {
+namespace {
+// The chunks' hand-out and hand-back: a worker takes the next chunk once it is less than
+// kChunksAhead after the lowest one not handed back (`done` is the count of chunks handed back
+// in order), and stops when the sweep is stopped.
+class ChunkBoard {
+ public:
+  explicit ChunkBoard(std::size_t chunks) : back_(chunks) {}
+
+  // The next chunk to compute, or chunks() when there is none (all taken, or stopped).
+  std::size_t take() {
+    const std::size_t k = next_.fetch_add(1, std::memory_order_relaxed);
+    if (k >= back_.size()) return back_.size();
+    std::unique_lock<std::mutex> g(lock_);
+    moved_.wait(g, [&] { return stop_ || k < done_ + kChunksAhead; });
+    return stop_ ? back_.size() : k;
+  }
+  // Chunk k handed back; returns the points done in order when that count grew (else 0).
+  std::size_t handed_back(std::size_t k, std::size_t points) {
+    std::lock_guard<std::mutex> g(lock_);
+    back_[k] = 1;
+    const std::size_t before = done_;
+    while (done_ < back_.size() && back_[done_]) ++done_;
+    if (done_ == before) return 0;
+    moved_.notify_all();
+    return std::min(points, done_ * kChunkPoints);
+  }
+  void stop(std::exception_ptr e) {
+    std::lock_guard<std::mutex> g(lock_);
+    if (!error_) error_ = e;
+    stop_ = true;
+    moved_.notify_all();
+  }
+  std::size_t chunks() const { return back_.size(); }
+  void rethrow() const {
+    if (error_) std::rethrow_exception(error_);
+  }
+
+ private:
+  alignas(64) std::atomic<std::size_t> next_{0};
+  std::mutex lock_;
+  std::condition_variable moved_;
+  std::vector<char> back_;
+  std::size_t done_ = 0;
+  bool stop_ = false;
+  std::exception_ptr error_;
+};
+}  // namespace
+
+SweepSummary sweep_chunks(const model::LawParams& p, const model::Scene& base, const std::vector<double>& velocities,
+                          const SolverConfig& c, const SweepOptions& o, const ChunkSink& on_chunk) {
   const std::size_t n = velocities.size();
   const unsigned threads = worker_count(o.threads, n);
-  const std::size_t block = kBlockPerThread * threads;
-  std::vector<model::CollisionResult> buffer(std::min(block, n));  // reused: touched once, by block 0
-  std::vector<char> stuck(n);
-  std::atomic<long> count{long(n)};  // the grid, plus every bisection step
-  SweepSummary s;
-  for (std::size_t first = 0; first < n; first += block) {
-    const std::size_t m = std::min(block, n - first);
-    const auto t0 = Clock::now();
-    parallel_for(m, threads, [&](std::size_t i) { buffer[i] = run(p, base, velocities[first + i], c, o.keep_events); });
-    s.seconds += since(t0);
-    for (std::size_t i = 0; i < m; ++i) stuck[first + i] = buffer[i].stuck;
-    on_block(first, std::span<const model::CollisionResult>(buffer.data(), m));
-    if (o.progress) o.progress(first + m, n);
+  std::vector<char> stuck(n);  // each worker writes its own chunks' flags
+  ChunkBoard board(chunk_count(n));
+  std::mutex lock;  // the progress callback and the busiest worker's seconds
+  double collision_seconds = 0.0;
+  auto worker = [&] {
+    std::vector<model::CollisionResult> buffer(std::min(kChunkPoints, n));  // this worker's, reused
+    double seconds = 0.0;
+    for (std::size_t k; (k = board.take()) < board.chunks();) {
+      try {
+        const std::size_t first = k * kChunkPoints, m = std::min(kChunkPoints, n - first);
+        const auto t0 = Clock::now();
+        for (std::size_t i = 0; i < m; ++i) buffer[i] = run(p, base, velocities[first + i], c, o.keep_events);
+        seconds += since(t0);
+        for (std::size_t i = 0; i < m; ++i) stuck[first + i] = buffer[i].stuck;
+        on_chunk(k, first, std::span<const model::CollisionResult>(buffer.data(), m));
+        const std::size_t done = board.handed_back(k, n);
+        if (done && o.progress) {
+          std::lock_guard<std::mutex> g(lock);
+          o.progress(done, n);
+        }
+      } catch (...) {
+        board.stop(std::current_exception());
+        break;
+      }
+    }
+    std::lock_guard<std::mutex> g(lock);
+    collision_seconds = std::max(collision_seconds, seconds);
+  };
+  {
+    std::vector<std::thread> pool = start_pool(threads - 1, worker, [&] { board.stop(nullptr); });
+    worker();
+    for (auto& t : pool) t.join();
   }
+  board.rethrow();
+  SweepSummary s;
+  s.seconds = collision_seconds;
+  std::atomic<long> count{long(n)};  // the grid, plus every bisection step
   const auto t1 = Clock::now();
   s.sticking_windows = sticking_windows(p, base, velocities, stuck, c, o, count);
   s.seconds += since(t1);
@@ -168,10 +240,11 @@ SweepResult sweep(const model::LawParams& p, const model::Scene& base, const std
                   const SolverConfig& c, const SweepOptions& o) {
   SweepResult r;
   r.velocities = velocities;
-  r.points.reserve(velocities.size());
-  static_cast<SweepSummary&>(r) = sweep_blocks(p, base, velocities, c, o, [&](std::size_t, auto block) {
-    r.points.insert(r.points.end(), block.begin(), block.end());
-  });
+  r.points.resize(velocities.size());
+  static_cast<SweepSummary&>(r) =
+      sweep_chunks(p, base, velocities, c, o, [&](std::size_t, std::size_t first, auto chunk) {
+        std::copy(chunk.begin(), chunk.end(), r.points.begin() + std::ptrdiff_t(first));
+      });
   return r;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Restitution etc. over many impact velocities, on every core, with the sticking windows located
-// by bisection on the `stuck` flag (interface.md `sweep`).
+// by bisection on the `stuck` flag (docs/cli.md `sweep`).
 #include <functional>
 #include <span>
 #include <utility>
@@ -13,22 +13,28 @@ namespace luding::engine {
 // Worker threads are capped: each costs a stack (8 MB of address space by default) and the
 // collisions are independent, so more threads than this only waste memory.
 inline constexpr unsigned kMaxThreads = 256;
-// Points computed per block by sweep_blocks: every thread fills its part of one reused buffer of
-// this many results per thread (~0.3 KB each), so a sweep's memory does not grow with its length.
-inline constexpr std::size_t kBlockPerThread = 4096;
+// Points a worker of sweep_chunks computes and hands over at a time: 256 results (~70 KB) stay in
+// its cache while the sink formats them, and the last chunks leave little imbalance.
+inline constexpr std::size_t kChunkPoints = 256;
+// How far ahead of the lowest unfinished chunk a worker may start one: bounds what an in-order
+// sink holds back (kChunksAhead chunks) when one chunk is slow (its points stick).
+inline constexpr std::size_t kChunksAhead = 64;
 
 struct SweepOptions {
   unsigned threads = 0;          // 0: all cores (at most kMaxThreads)
   double window_rel_tol = 1e-9;  // sticking-window bounds, relative
   bool keep_events = false;
-  std::function<void(std::size_t done, std::size_t total)> progress;  // after each block, calling thread
+  // As chunks finish in order: points done so far; serialized, on any thread.
+  std::function<void(std::size_t done, std::size_t total)> progress;
 };
 
 // What a sweep reports besides its points.
 struct SweepSummary {
   std::vector<std::pair<double, double>> sticking_windows;
-  double seconds = 0.0;  // wall time of the collisions (bisection included), not of the output
-  long collisions = 0;   // grid points plus bisection steps
+  // The collisions' own time: the longest any worker spent in collisions, plus the
+  // sticking-window bisection; not the sinks' work (formatting, writing) between the chunks.
+  double seconds = 0.0;
+  long collisions = 0;  // grid points plus bisection steps
 };
 
 struct SweepResult : SweepSummary {
@@ -36,13 +42,21 @@ struct SweepResult : SweepSummary {
   std::vector<model::CollisionResult> points;  // same order
 };
 
-// Receives consecutive points [first, first + block.size()) in index order, on the calling thread.
+// Receives the points [first, first + chunk.size()) of chunk `index` (first = index ·
+// kChunkPoints) on a worker thread, as soon as they are computed: chunks arrive concurrently and
+// in any order, a chunk at most kChunksAhead after the lowest one not yet handed back. An
+// exception stops the sweep (the other workers finish their chunk) and is rethrown.
+using ChunkSink =
+    std::function<void(std::size_t index, std::size_t first, std::span<const model::CollisionResult> chunk)>;
+// Consecutive points in index order, one call at a time (io's ordered writer calls it).
 using BlockSink = std::function<void(std::size_t first, std::span<const model::CollisionResult> block)>;
 
-// The sweep without keeping its points: each block is handed to on_block and its buffer reused;
-// only one stuck flag per point is kept (the sticking-window search needs them).
-SweepSummary sweep_blocks(const model::LawParams& p, const model::Scene& base, const std::vector<double>& velocities,
-                          const SolverConfig& c, const SweepOptions& o, const BlockSink& on_block);
+inline std::size_t chunk_count(std::size_t points) { return (points + kChunkPoints - 1) / kChunkPoints; }
+
+// The sweep without keeping its points: every worker computes a chunk, hands it to on_chunk and
+// reuses its buffer; only one stuck flag per point is kept (the sticking-window search needs them).
+SweepSummary sweep_chunks(const model::LawParams& p, const model::Scene& base, const std::vector<double>& velocities,
+                          const SolverConfig& c, const SweepOptions& o, const ChunkSink& on_chunk);
 
 // The whole sweep in memory (tests, small sweeps).
 SweepResult sweep(const model::LawParams& p, const model::Scene& base, const std::vector<double>& velocities,

@@ -109,27 +109,19 @@ void format_points(std::string& t, const SweepRequest& q, bool csv, std::size_t 
     }
   }
 }
-}  // namespace
 
-// Each block is formatted in slices of about kSliceBytes by all threads. A thread formats a slice
-// into a buffer it takes from a pool, on its own stack (two std::string objects side by side in
-// a vector share a cache line, and every append writes the size field: the lines would bounce
-// between the cores); a thread that finishes a slice writes every finished slice that is next in
-// order, unless another thread is writing, and gives the buffers back. The write overlaps the
-// formatting, the text is written while it is still in the cache, and the pool holds only the
-// slices in flight, so no fresh memory is faulted in block after block (a page fault costs
-// about as much as formatting 4 KB). The timed collision phases (sweep_blocks) overlap neither.
-constexpr std::size_t kSliceBytes = 64 * 1024;
-
-class SliceWriter {
+// The chunks of a sweep (engine::sweep_chunks) arrive from the workers in any order. A worker
+// formats its chunk into a buffer taken from a pool, on its own stack (two std::string objects
+// side by side in a vector share a cache line, and every append writes the size field: the lines
+// would bounce between the cores), while the chunk's results are still in its cache. A worker
+// that hands back a chunk writes every chunk that is next in order, unless another one is
+// writing, and gives the buffers back; so the writing overlaps the collisions and the formatting,
+// and the pool holds only the chunks in flight (no fresh memory faulted in for every chunk: a
+// page fault costs about as much as formatting 4 KB). `also` sees the chunks in order too.
+class ChunkWriter {
  public:
-  explicit SliceWriter(Output& out) : out_(out) {}
-
-  void start_block(std::size_t slices) {
-    text_.assign(slices, {});
-    ready_.assign(slices, 0);
-    written_ = 0;
-  }
+  ChunkWriter(std::size_t chunks, Output& out, const engine::BlockSink& also)
+      : out_(out), also_(also), text_(chunks), points_(also ? chunks : 0), ready_(chunks) {}
 
   std::string take(std::size_t reserve) {
     std::string text;
@@ -142,19 +134,24 @@ class SliceWriter {
     return text;
   }
 
-  void finished(std::size_t s, std::string text) {
+  void finished(std::size_t k, std::string text, std::span<const model::CollisionResult> chunk) {
     std::unique_lock<std::mutex> g(lock_);
-    text_[s] = std::move(text);
-    ready_[s] = 1;
+    text_[k] = std::move(text);
+    if (also_) points_[k].assign(chunk.begin(), chunk.end());
+    ready_[k] = 1;
     if (writing_) return;  // the writing thread sees it: it checks ready_ under the lock
     writing_ = true;
     try {
       while (written_ < text_.size() && ready_[written_]) {
-        std::string w = std::move(text_[written_]);
+        const std::size_t w = written_;
+        std::string t = std::move(text_[w]);
+        std::vector<model::CollisionResult> points =
+            also_ ? std::move(points_[w]) : std::vector<model::CollisionResult>{};
         g.unlock();
-        out_.write(w);
+        out_.write(t);
+        if (also_) also_(w * engine::kChunkPoints, points);
         g.lock();
-        pool_.push_back(std::move(w));
+        pool_.push_back(std::move(t));
         ++written_;
       }
     } catch (...) {
@@ -167,13 +164,16 @@ class SliceWriter {
 
  private:
   Output& out_;
+  const engine::BlockSink& also_;
   std::mutex lock_;
-  std::vector<std::string> pool_;  // free buffers, kept from block to block
-  std::vector<std::string> text_;  // per slice of the block: formatted, not yet written
+  std::vector<std::string> pool_;  // free buffers
+  std::vector<std::string> text_;  // per chunk: formatted, not yet written (empty once written)
+  std::vector<std::vector<model::CollisionResult>> points_;  // per chunk, for `also`
   std::vector<char> ready_;
   std::size_t written_ = 0;
   bool writing_ = false;
 };
+}  // namespace
 
 engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& head, bool csv, Output& out,
                                   const engine::BlockSink& also) {
@@ -183,23 +183,16 @@ engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& h
   else
     write_head(text, head), text += ",\n  \"points\": [";
   out.write(text);
-  const unsigned threads = engine::worker_count(q.options.threads, q.velocities.size());
-  // A point is ~140 bytes of CSV and ~730 of JSON without events (a reserve of about the slice,
-  // not a doubling series); a slice of kSliceBytes is written in one call.
-  const std::size_t point_bytes = csv ? 160 : q.options.keep_events ? 2000 : 800;
-  const std::size_t per = std::max<std::size_t>(1, kSliceBytes / point_bytes);
-  SliceWriter writer(out);
-  auto on_block = [&](std::size_t first, std::span<const model::CollisionResult> block) {
-    const std::size_t slices = (block.size() + per - 1) / per;
-    writer.start_block(slices);
-    engine::parallel_for(slices, threads, [&](std::size_t s) {
-      std::string text = writer.take(per * point_bytes);
-      format_points(text, q, csv, first, block, s * per, std::min(block.size(), (s + 1) * per));
-      writer.finished(s, std::move(text));
-    });
-    if (also) also(first, block);
+  // A point is ~140 bytes of CSV and ~730 of JSON without events: a reserve of about the
+  // chunk's text, not a doubling series.
+  const std::size_t reserve = engine::kChunkPoints * (csv ? 160 : q.options.keep_events ? 2000 : 800);
+  ChunkWriter writer(engine::chunk_count(q.velocities.size()), out, also);
+  auto on_chunk = [&](std::size_t k, std::size_t first, std::span<const model::CollisionResult> chunk) {
+    std::string t = writer.take(reserve);
+    format_points(t, q, csv, first, chunk, 0, chunk.size());
+    writer.finished(k, std::move(t), chunk);
   };
-  const engine::SweepSummary s = engine::sweep_blocks(q.law, q.scene, q.velocities, q.solver, q.options, on_block);
+  const engine::SweepSummary s = engine::sweep_chunks(q.law, q.scene, q.velocities, q.solver, q.options, on_chunk);
   if (!csv) {
     text.clear();
     close_array(text, q.velocities.size());

@@ -139,12 +139,12 @@ TEST_CASE("a non-finite number in a sweep's head abandons the -o file; m_eff may
   CHECK(d.empty());
 }
 
-TEST_CASE("a sweep of several blocks streams the same CSV on 1 and 3 threads", "[output]") {
+TEST_CASE("a sweep of many chunks streams the same CSV on 1 and 3 threads", "[output]") {
   model::LawParams p;
   p.k1 = 1e3, p.kp = 5e3, p.kc = 2e3, p.phi_f = 0.05, p.a12 = 1e-3;  // cases/sweep-sticking.json: captures at low v
   model::Scene s;
   s.pair.m_eff = 4.2e-6, s.pair.r_eff = 5e-4;
-  std::vector<double> v(2 * 3 * engine::kBlockPerThread + 17);  // three blocks on 3 threads
+  std::vector<double> v(3 * engine::kChunksAhead * engine::kChunkPoints + 17);  // chunks in any order
   for (std::size_t i = 0; i < v.size(); ++i) v[i] = 1e-3 * std::pow(1e4, double(i) / double(v.size() - 1));
   std::string text[2];
   for (int t : {0, 1}) {

@@ -76,7 +76,7 @@ def test_ctrl_c_stops_a_long_sweep(lc, sigint_raises_stop):
     sigint_raises_stop(0.3)
     start = time.monotonic()
     with pytest.raises(Stop):
-        lc.sweep(case, threads=1, **solver)  # one thread: blocks of 4096 points, the poll points
+        lc.sweep(case, threads=1, **solver)  # one thread: the poll runs as each chunk of 256 points ends
     assert time.monotonic() - start < 3.0
 
 
