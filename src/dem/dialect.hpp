@@ -27,6 +27,11 @@ const std::vector<std::string>& code_names();
 const char* code_name(Code c);
 bool velocity_verlet(Code c);  // false: leapfrog (Yade, Woo)
 
+// The constant pull-off force f0 (LIGGGHTS `pullOffForce`, Aspherix) and the non-contact range
+// δc of eq. (8) (Aspherix only): the codes whose routine has them (docs/dialects.md).
+constexpr bool has_f0(Code c) { return c == Code::liggghts_luding || c == Code::aspherix; }
+constexpr bool has_delta_c(Code c) { return c == Code::aspherix; }
+
 // One contact as the code sees it (per pair, after the code's own mixing rules).
 struct Params {
   Code code = Code::mercurydpm;

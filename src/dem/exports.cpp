@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "damping.hpp"
+#include "model/time_step.hpp"
 
 namespace luding::dem {
 
@@ -18,11 +19,12 @@ std::string num(double x) {
   return b;
 }
 
-double time_step(const ExportInput& in) { return in.dt > 0.0 ? in.dt : M_PI * std::sqrt(in.m_eff / in.kp) / 50.0; }
+// dt, or MercuryDPM's t_c/50 on kp (model::fixed_step, as the replays and Verlet).
+double time_step(const ExportInput& in) { return model::fixed_step(in.dt, 50.0, in.m_eff, in.kp); }
 
 // Time-step advice common to every export: t_c on kp and how many steps the contact gets.
 std::string advice(const ExportInput& in, const std::string& c, const std::string& code_note) {
-  const double tc = M_PI * std::sqrt(in.m_eff / in.kp);
+  const double tc = model::contact_period(in.m_eff, in.kp);
   return c + " units: SI (m, kg, s, N). dt = " + num(time_step(in)) + " s = t_c/" + num(tc / time_step(in)) +
          " with t_c = pi sqrt(m*/kp) = " + num(tc) + " s for this pair (m* = " + num(in.m_eff) + " kg).\n" + c + " " +
          code_note + "\n" + c +

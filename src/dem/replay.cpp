@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "model/time_step.hpp"
 #include "routines.hpp"
 
 namespace luding::dem {
@@ -118,7 +119,7 @@ void check(const ReplaySetup& s) {
 
 double effective_mass(const ReplaySetup& s) { return s.m2 == 0.0 ? s.m1 : s.m1 * s.m2 / (s.m1 + s.m2); }
 
-double contact_period(const ReplaySetup& s, double k) { return M_PI * std::sqrt(effective_mass(s) / k); }
+double contact_period(const ReplaySetup& s, double k) { return model::contact_period(effective_mass(s), k); }
 
 namespace {
 template <Code C>

@@ -5,11 +5,12 @@
 #include <limits>
 #include <stdexcept>
 
+#include "dem/law.hpp"
+#include "model/time_step.hpp"
+
 namespace luding::fit {
 
 namespace {
-bool has_f0(dem::Code c) { return c == dem::Code::liggghts_luding || c == dem::Code::aspherix; }
-
 Datum make_datum(const char* target, int index, double value, double sigma, const char* x_name, double x) {
   return {target, index, value, sigma, x_name, x};
 }
@@ -33,22 +34,11 @@ double refine_minimum(const dem::Params& law, const dem::State& s, double a, dou
 }
 }  // namespace
 
-dem::Params with_law(dem::Params code, const model::LawParams& p) {
-  code.k1 = p.k1;
-  code.kp = p.kp;
-  code.kc = p.kc;
-  code.phi_f = p.phi_f;
-  code.gamma_n = p.gamma_n;
-  code.f0 = has_f0(code.code) ? p.f0 : 0.0;
-  code.delta_c = code.code == dem::Code::aspherix ? p.delta_c : 0.0;
-  return code;
-}
-
 dem::ReplaySetup dem_setup(const DemForward& f, const model::LawParams& p, double velocity) {
   dem::ReplaySetup s = f.setup;
-  s.law = with_law(f.setup.law, p);
+  s.law = dem::with_law(f.setup.law, p);
   s.v0 = velocity;
-  if (!std::isnan(f.steps_per_period)) s.dt = M_PI * std::sqrt(dem::effective_mass(s) / p.kp) / f.steps_per_period;
+  if (!std::isnan(f.steps_per_period)) s.dt = model::fixed_step(0.0, f.steps_per_period, dem::effective_mass(s), p.kp);
   return s;
 }
 
@@ -114,7 +104,9 @@ DemPullOffTarget::DemPullOffTarget(int index, engine::Preload preload, double va
       preload_(preload),
       law_(law) {}
 
-double DemPullOffTarget::model(const model::LawParams& p) const { return dem_pull_off(with_law(law_, p), preload_); }
+double DemPullOffTarget::model(const model::LawParams& p) const {
+  return dem_pull_off(dem::with_law(law_, p), preload_);
+}
 
 std::string DemPullOffTarget::method(const model::LawParams&) const {
   return std::string("dem:") + dem::code_name(law_.code) + " quasi-static";

@@ -12,7 +12,8 @@ namespace luding::fit {
 
 // The replay of one collision target: the code, the bodies and the time step. The law
 // parameters of `setup.law` other than those of LawParams (code, a12 as the code forms it,
-// reset, limitForce) are kept; k1, kp, kc, φf, γn, f0, δc follow the fitted LawParams.
+// reset, limitForce) are kept; k1, kp, kc, φf, γn, f0, δc follow the fitted LawParams
+// (dem::with_law).
 struct DemForward {
   dem::ReplaySetup setup;
   int phases = 1;                 // 1: `phase: given`
@@ -57,8 +58,5 @@ class DemPullOffTarget : public Residual {
   engine::Preload preload_;
   dem::Params law_;
 };
-
-// The code's law with the law parameters of p (k1, kp, kc, φf, γn, f0 where the code has it, δc).
-dem::Params with_law(dem::Params code, const model::LawParams& p);
 
 }  // namespace luding::fit

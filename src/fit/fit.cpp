@@ -1,6 +1,7 @@
 #include "fit.hpp"
 
 #include "fit/material.hpp"
+#include "model/time_step.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -61,7 +62,7 @@ FitResult fit(const Problem& given, const FitOptions& o) {
   r.warnings.insert(r.warnings.end(), more.begin(), more.end());
   r.delta_star = model::delta_star(r.law);
   if (std::isfinite(p.m_eff)) {
-    r.contact_time_kp = M_PI * std::sqrt(p.m_eff / r.law.kp);
+    r.contact_time_kp = model::contact_period(p.m_eff, r.law.kp);
     r.dem_time_step = r.contact_time_kp / 50.0;
   }
   const auto sane = sanity_warnings(p, r.law, r.dem_time_step);

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dem/law.hpp"
 #include "error.hpp"
-#include "fit/dem_targets.hpp"
 #include "json_read.hpp"
 #include "model/damping.hpp"
 #include "model/parameter_table.hpp"
@@ -14,24 +14,8 @@
 namespace luding::io {
 
 namespace {
-// The law's parameters in a dem/ input: dem::Params and dem::ExportInput name them as LawParams
-// does (absolute k1, kp, kc [N/m], φf, f0 [N], γ_n [N s/m]); the rest is per struct.
-template <class In>
-In with_law(const model::LawParams& law) {
-  In in;
-  in.k1 = law.k1;
-  in.kp = law.kp;
-  in.kc = law.kc;
-  in.phi_f = law.phi_f;
-  in.f0 = law.f0;
-  in.gamma_n = law.gamma_n;
-  return in;
-}
-
 // "contact." + the manual name of a row (model/parameter_table.hpp).
 std::string contact_key(const model::ParameterRow& r) { return std::string("contact.") + r.name; }
-
-bool has_f0(dem::Code c) { return c == dem::Code::liggghts_luding || c == dem::Code::aspherix; }
 
 dem::Code parse_code(const json& j, const std::string& path) {
   const std::string p = join_path(path, "code");
@@ -79,7 +63,7 @@ void parse_code_options(const json& j, const std::string& path, DemSection& d) {
                   : dem::Reset::fixed_k2;
   }
   if (j.contains("limit_force")) {
-    if (!has_f0(d.code))
+    if (!dem::has_f0(d.code))
       throw InputError(join_path(path, "limit_force"), std::string("only for liggghts-luding and aspherix (") +
                                                            dem::code_name(d.code) + " has no limitForce)");
     d.limit_force = *optional_switch(j, "limit_force", path);
@@ -111,7 +95,7 @@ void check_dem(const Case& c) {
   if (c.law.viscous.on)
     throw InputError(contact_key(model::row("mu_f")),
                      std::string("Legendre (viscous) damping is not replayed by dem; give ") + model::row("e").name);
-  if (c.law.f0 != 0.0 && !has_f0(c.dem.code))
+  if (c.law.f0 != 0.0 && !dem::has_f0(c.dem.code))
     throw InputError(
         contact_key(model::row("f0")),
         code + " has no pull-off force f0 (got " + std::to_string(c.law.f0) + "); use liggghts-luding or aspherix");
@@ -125,7 +109,7 @@ void check_dem(const Case& c) {
 dem::Params dem_params(const Case& c) {
   dem::Params p;
   p.code = c.dem.code;
-  p = fit::with_law(p, c.law);  // the law's values, f0 and δc only where the code has them
+  p = dem::with_law(p, c.law);  // the law's values, f0 and δc only where the code has them
   p.limit_force = c.dem.limit_force;
   p.reset = c.dem.reset;
   const bool wall = c.bodies.size() == 2 && c.bodies[1].wall;
@@ -151,7 +135,7 @@ dem::ReplaySetup replay_setup(const Case& c, double v0) {
 }
 
 dem::ExportInput export_input(const Case& c, const std::string& target) {
-  dem::ExportInput in = with_law<dem::ExportInput>(c.law);
+  dem::ExportInput in = dem::with_law(dem::ExportInput{}, c.law);  // f0 as given: the target refuses it
   in.target = target;
   // e of eq. (10) for this pair (exact inverse when γ_n was given directly).
   in.restitution = model::restitution_from_gamma(c.law.gamma_n, c.pair.m_eff, c.law.k1);

@@ -5,17 +5,17 @@
 #include <cstdio>
 
 #include "dem.hpp"
+#include "dem/law.hpp"
 #include "engine/collide.hpp"
 #include "engine/pull_off.hpp"
 #include "error.hpp"
 #include "fit/dem_targets.hpp"
+#include "model/time_step.hpp"
 
 namespace luding::io {
 
 namespace {
 constexpr double kMinStepsPerContact = 10.0;  // below: e depends visibly on the step phase
-
-bool has_f0(dem::Code c) { return c == dem::Code::liggghts_luding || c == dem::Code::aspherix; }
 
 fit::DemForward forward_of(const Case& c) {
   fit::DemForward f;
@@ -88,7 +88,7 @@ void restitution_rows(const Target& t, const fit::FitResult& r, const fit::DemFo
 
 nlohmann::json pull_off_rows(const Target& t, const fit::FitResult& r) {
   nlohmann::json rows = nlohmann::json::array();
-  const dem::Params code = fit::with_law(dem_params(t.c), r.law);
+  const dem::Params code = dem::with_law(dem_params(t.c), r.law);
   for (const auto& d : t.pull_off) {
     const double replay = fit::dem_pull_off(code, preload_of(d)), law = engine::pull_off(r.law, preload_of(d));
     rows.push_back({{"measured", d.value}, {"routine", replay}, {"continuum", law}, {"difference", replay - law}});
@@ -105,10 +105,10 @@ void use_dem_forward_model(const Target& t, fit::Problem& p) {
                      "not fitted through a DEM replay (case.dem): remove case.dem or the "
                      "contact_time data");
   for (const auto& f : t.free)
-    if (f.symbol == "f0" && !has_f0(t.c.dem.code))
+    if (f.symbol == "f0" && !dem::has_f0(t.c.dem.code))
       throw InputError("free.f0", std::string(dem::code_name(t.c.dem.code)) + " has no pull-off force f0");
   const fit::DemForward f = forward_of(t.c);
-  p.f0_available = has_f0(t.c.dem.code);
+  p.f0_available = dem::has_f0(t.c.dem.code);
   p.threads = 0;  // a replay datum costs ~75 µs (16 phases): the residuals on every core (fit/workers.hpp)
   p.residuals.clear();
   for (std::size_t i = 0; i < t.restitution.size(); ++i) {
@@ -136,7 +136,7 @@ std::vector<std::string> add_dem_fit(const Target& t, const fit::FitResult& r, n
                              dt, c.max_bias, c.max_bias_sigma));
   j["dem"] = {{"code", code},
               {"dt", dt},
-              {"steps_per_period", M_PI * std::sqrt(t.c.pair.m_eff / r.law.kp) / dt},
+              {"steps_per_period", model::contact_period(t.c.pair.m_eff, r.law.kp) / dt},
               {"phase", t.c.dem.average ? "average" : "given"},
               {"phases", f.phases},
               {"restitution", c.rows},

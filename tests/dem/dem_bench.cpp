@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   for (std::size_t c = 0; c < code_names().size(); ++c) {
     if (!only.empty() && only != code_names()[c]) continue;
     Scene s = make_scene("b", static_cast<Code>(c), 1e4, 5, 0.5, 0.05, 0, 0.8, 1.0, 1.0, 0);
-    s.setup.dt = M_PI * std::sqrt(effective_mass(s.setup) / s.setup.law.kp) / 50;
+    s.setup.dt = contact_period(s.setup, s.setup.law.kp) / 50;
     const std::clock_t t0 = std::clock();
     double sum = 0;
     long steps = 0;

@@ -18,7 +18,7 @@ constexpr double kV0 = 2.0;  // above the sticking window, beyond δ*
 
 Scene scene(dem::Code code, double n, double v) {
   Scene s = make_scene("table", code, 1e3, 5, 2.0, 0.05, 0, 0.9, v, 1.0, 0);
-  s.setup.dt = M_PI * std::sqrt(dem::effective_mass(s.setup) / s.setup.law.kp) / n;
+  s.setup.dt = dem::contact_period(s.setup, s.setup.law.kp) / n;
   return s;
 }
 

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "dem/law.hpp"
 #include "engine/collide.hpp"
 #include "fit/dem_targets.hpp"
 
@@ -27,7 +28,7 @@ dem::Params code_params(dem::Code c, const model::LawParams& p) {
   dem::Params d;
   d.code = c;
   d.a12 = p.a12;
-  return fit::with_law(d, p);
+  return dem::with_law(d, p);
 }
 }  // namespace
 
