@@ -1,5 +1,5 @@
 #pragma once
-// Shared scenes of the analytic and integrate tests: the model.md §5 parameter table (k1 = 100, kp/k1 = 5,
+// Shared scenes of the tests (and of tools/bench/micro.cpp): the model.md §5 parameter table (k1 = 100, kp/k1 = 5,
 // kc = 100, φf = 0.05, a12 = 0.5: with m* = 1, ω1 = 10, δ* = 0.03125, v* = 0.3125,
 // v_s1 = 0.15625, v_r2 = 0.3608) and a head-on scene at approach speed v0.
 #include "model/collision.hpp"

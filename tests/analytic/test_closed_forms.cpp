@@ -5,24 +5,13 @@
 
 #include "analytic/closed_forms.hpp"
 #include "model/damping.hpp"
+#include "section5.hpp"
 
 using namespace luding;
 using namespace luding::analytic::closed;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
-
-namespace {
-// model.md §5 parameters (δ* = 0.03125), m* = 1: ω1 = 10, v* = 0.3125.
-model::LawParams table() {
-  model::LawParams p;
-  p.k1 = 100;
-  p.kp = 500;
-  p.kc = 100;
-  p.phi_f = 0.05;
-  p.a12 = 0.5;
-  return p;
-}
-}  // namespace
+using luding::testing::table;  // model.md §5 (tests/section5.hpp)
 
 TEST_CASE("scales of section 4", "[closed_forms]") {
   const model::LawParams p = table();

@@ -5,16 +5,15 @@
 #include <vector>
 
 #include "dem/dialect.hpp"
+#include "dem/law.hpp"
+#include "section5.hpp"
 
 inline luding::dem::Params table(luding::dem::Code code, double kc = 100) {
+  const luding::model::LawParams law = luding::testing::table(kc);
   luding::dem::Params p;
   p.code = code;
-  p.k1 = 100;
-  p.kp = 500;
-  p.kc = kc;
-  p.phi_f = 0.05;
-  p.a12 = 0.5;
-  return p;
+  p.a12 = law.a12;
+  return luding::dem::with_law(p, law);
 }
 
 // Calls the routine at `steps` equal steps from a to b (a excluded); returns the last result.

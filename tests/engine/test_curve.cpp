@@ -4,21 +4,14 @@
 
 #include "engine/curve.hpp"
 #include "model/law.hpp"
+#include "section5.hpp"
 
 using namespace luding;
 using Catch::Matchers::WithinAbs;
+using luding::testing::table;  // model.md §5 (tests/section5.hpp)
 using model::Branch;
 
 namespace {
-model::LawParams table_params() {
-  model::LawParams p;
-  p.k1 = 100;
-  p.kp = 500;
-  p.kc = 100;
-  p.phi_f = 0.05;
-  p.a12 = 0.5;
-  return p;
-}
 struct Expect {
   double overlap, force;
   Branch branch;
@@ -41,7 +34,7 @@ double law_along(const model::LawParams& p, const std::vector<double>& path, std
 }  // namespace
 
 TEST_CASE("curve vertices reproduce model.md section 5", "[curve]") {
-  const model::LawParams p = table_params();
+  const model::LawParams p = table();
   const auto c = engine::quasi_static_curve(p, {0, 0.02, 0.005, 0.04, 0});
   const Expect expected[] = {
       {0.0, 0.0, Branch::loading},
@@ -68,7 +61,7 @@ TEST_CASE("curve vertices reproduce model.md section 5", "[curve]") {
 }
 
 TEST_CASE("linear interpolation between vertices is the law", "[curve]") {
-  const model::LawParams p = table_params();
+  const model::LawParams p = table();
   const std::vector<double> path{0, 0.02, 0.005, 0.04, 0};
   const auto c = engine::quasi_static_curve(p, path, 7);
   // Table rows of §5 that lie between vertices: 0.016 → 0.576, 0.01 (reload) → 0.747877538267963,
@@ -94,7 +87,7 @@ TEST_CASE("linear interpolation between vertices is the law", "[curve]") {
 }
 
 TEST_CASE("kc = 0: the dent is force free and reloading starts at the dent", "[curve]") {
-  model::LawParams p = table_params();
+  model::LawParams p = table();
   p.kc = 0;
   const auto c = engine::quasi_static_curve(p, {0, 0.02, 0.005, 0.02});
   const double d0 = model::unloading_line(p, 0.02).delta0;
@@ -112,7 +105,7 @@ TEST_CASE("kc = 0: the dent is force free and reloading starts at the dent", "[c
 }
 
 TEST_CASE("f0 and the non-contact ramp add to the curve", "[curve]") {
-  model::LawParams p = table_params();
+  model::LawParams p = table();
   p.kc = 0;
   p.f0 = -0.2;
   p.delta_c = 0.01;
@@ -127,7 +120,7 @@ TEST_CASE("f0 and the non-contact ramp add to the curve", "[curve]") {
 }
 
 TEST_CASE("no range: the force jumps from f0 to 0 at contact, two vertices", "[curve]") {
-  model::LawParams p = table_params();
+  model::LawParams p = table();
   p.f0 = -0.2;
   const auto c = engine::quasi_static_curve(p, {0.01, -0.01});
   std::size_t at_zero = 0;

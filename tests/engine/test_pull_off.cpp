@@ -7,21 +7,14 @@
 #include "engine/curve.hpp"
 #include "engine/pull_off.hpp"
 #include "model/law.hpp"
+#include "section5.hpp"
 
 using namespace luding;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
+using luding::testing::table;  // model.md §5 (tests/section5.hpp)
 
 namespace {
-model::LawParams params() {
-  model::LawParams p;
-  p.k1 = 100;
-  p.kp = 500;
-  p.kc = 100;
-  p.phi_f = 0.05;
-  p.a12 = 0.5;
-  return p;
-}
 double curve_minimum(const model::LawParams& p, double dpre) {
   const auto c = engine::quasi_static_curve(p, {0, dpre, 0});
   double m = 0;
@@ -32,7 +25,7 @@ double curve_minimum(const model::LawParams& p, double dpre) {
 
 TEST_CASE("pull-off after a preload overlap matches the curve", "[pull_off]") {
   for (double f0 : {0.0, -0.3}) {
-    model::LawParams p = params();
+    model::LawParams p = table();
     p.f0 = f0;
     for (double d : {0.005, 0.02, 0.03125, 0.05}) {
       INFO("f0 = " << f0 << " dpre = " << d);
@@ -40,11 +33,11 @@ TEST_CASE("pull-off after a preload overlap matches the curve", "[pull_off]") {
     }
   }
   // §5: after loading to δ* the pull-off is −kc δmin* = −100/48.
-  CHECK_THAT(engine::pull_off(params(), {NAN, 0.03125}), WithinRel(-100.0 / 48.0, 1e-13));
+  CHECK_THAT(engine::pull_off(table(), {NAN, 0.03125}), WithinRel(-100.0 / 48.0, 1e-13));
 }
 
 TEST_CASE("preload force inverts the loading line and the kp line", "[pull_off]") {
-  model::LawParams p = params();
+  model::LawParams p = table();
   p.f0 = -0.5;
   // Below δ*: k1 δ + f0 = P.
   CHECK_THAT(engine::preload_overlap(p, {1.5, NAN}), WithinRel(0.02, 1e-14));
@@ -56,7 +49,7 @@ TEST_CASE("preload force inverts the loading line and the kp line", "[pull_off]"
 }
 
 TEST_CASE("no adhesion: pull-off is f0 (or 0)", "[pull_off]") {
-  model::LawParams p = params();
+  model::LawParams p = table();
   p.kc = 0;
   CHECK(engine::pull_off(p, {NAN, 0.02}) == 0.0);
   p.f0 = -0.2;

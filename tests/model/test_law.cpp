@@ -3,22 +3,14 @@
 #include <catch2/catch.hpp>
 
 #include "model/law.hpp"
+#include "section5.hpp"
 
 using namespace luding::model;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
+using luding::testing::table;  // model.md §5 (tests/section5.hpp)
 
 namespace {
-// §5: k1 = 100, kp = 500, kc = 100, φf = 0.05, R_i = R_j = 0.5 → a12 = 0.5.
-LawParams table_params() {
-  LawParams p;
-  p.k1 = 100;
-  p.kp = 500;
-  p.kc = 100;
-  p.phi_f = 0.05;
-  p.a12 = 0.5;
-  return p;
-}
 struct Row {
   double delta, force;
   Branch branch;
@@ -27,7 +19,7 @@ struct Row {
 }  // namespace
 
 TEST_CASE("plastic limit overlap and its line, eq. (2)-(4)", "[law]") {
-  const LawParams p = table_params();
+  const LawParams p = table();
   CHECK_THAT(delta_star(p), WithinRel(0.03125, 1e-15));
   const Line l = unloading_line(p, delta_star(p));
   CHECK_THAT(l.k2, WithinRel(500.0, 1e-15));
@@ -39,7 +31,7 @@ TEST_CASE("plastic limit overlap and its line, eq. (2)-(4)", "[law]") {
 }
 
 TEST_CASE("model.md section 5 table, kp_line + consistent", "[law]") {
-  const LawParams p = table_params();
+  const LawParams p = table();
   // Path 0 → 0.02 → 0.005 → 0.04 → 0, evaluated at the table's overlaps in path order.
   const Row rows[] = {
       {0.01, 1.0, Branch::loading},
@@ -73,7 +65,7 @@ TEST_CASE("model.md section 5 table, kp_line + consistent", "[law]") {
 }
 
 TEST_CASE("model.md section 5 beyond delta*, k1_unbounded", "[law]") {
-  LawParams p = table_params();
+  LawParams p = table();
   p.conv.above_plastic_limit = AbovePlasticLimit::k1_unbounded;
   History h;
   for (double d : {0.02, 0.005, 0.03, 0.035}) h = hysteretic_force(p, h, d).next;
@@ -87,7 +79,7 @@ TEST_CASE("model.md section 5 beyond delta*, k1_unbounded", "[law]") {
 
 TEST_CASE("f_hys is continuous at every switch", "[law]") {
   for (auto conv : {AbovePlasticLimit::kp_line, AbovePlasticLimit::k1_unbounded}) {
-    LawParams p = table_params();
+    LawParams p = table();
     p.conv.above_plastic_limit = conv;
     for (double dmax : {0.01, 0.02, 0.03125, 0.04}) {
       History h;
@@ -112,7 +104,7 @@ TEST_CASE("f_hys is continuous at every switch", "[law]") {
 
 TEST_CASE("consistent reset solves its defining equation", "[law]") {
   for (auto conv : {AbovePlasticLimit::kp_line, AbovePlasticLimit::k1_unbounded}) {
-    LawParams p = table_params();
+    LawParams p = table();
     p.conv.above_plastic_limit = conv;
     for (double d : {1e-6, 0.001, 0.01, 0.02, 0.03, 0.05}) {
       // kp_line: the adhesive branch exists only below δmin* = 1/48.
@@ -127,7 +119,7 @@ TEST_CASE("consistent reset solves its defining equation", "[law]") {
 }
 
 TEST_CASE("fixed_k2 reset solves its defining equation with the current k2", "[law]") {
-  LawParams p = table_params();
+  LawParams p = table();
   p.conv.adhesive_reset = AdhesiveReset::fixed_k2;
   const Line cur = unloading_line(p, 0.02);
   const double d = 0.005;
@@ -143,7 +135,7 @@ TEST_CASE("fixed_k2 reset solves its defining equation with the current k2", "[l
 }
 
 TEST_CASE("reset none keeps delta_max", "[law]") {
-  LawParams p = table_params();
+  LawParams p = table();
   p.conv.adhesive_reset = AdhesiveReset::none;
   const HysteresisResult r = hysteretic_force(p, History{0.02}, 0.005);
   CHECK(r.branch == Branch::adhesive);
@@ -151,7 +143,7 @@ TEST_CASE("reset none keeps delta_max", "[law]") {
 }
 
 TEST_CASE("kc = 0: the force-free dent tracks delta on unloading", "[law]") {
-  LawParams p = table_params();
+  LawParams p = table();
   p.kc = 0;
   History h = hysteretic_force(p, History{}, 0.02).next;
   const double d0 = unloading_line(p, 0.02).delta0;
@@ -162,7 +154,7 @@ TEST_CASE("kc = 0: the force-free dent tracks delta on unloading", "[law]") {
 }
 
 TEST_CASE("open contact clears the history; non-contact force, eq. (8)", "[law]") {
-  LawParams p = table_params();
+  LawParams p = table();
   p.f0 = -0.3;
   p.delta_c = 0.01;
   const HysteresisResult r = hysteretic_force(p, History{0.02}, -1e-3);
@@ -177,7 +169,7 @@ TEST_CASE("open contact clears the history; non-contact force, eq. (8)", "[law]"
 }
 
 TEST_CASE("total force: damping acts at every positive overlap; limitForce", "[law]") {
-  LawParams p = table_params();
+  LawParams p = table();
   CHECK_THAT(total_normal_force(p, -0.5, 0.005, -2.0, 0.1), WithinAbs(-0.7, 1e-15));
   p.kc = 0;
   p.conv.limit_force = true;

@@ -11,19 +11,12 @@
 #include "model/energy.hpp"
 #include "model/law.hpp"
 #include "model/switching.hpp"
+#include "section5.hpp"
 
 using namespace luding::model;
+using luding::testing::table;  // model.md §5 (tests/section5.hpp)
 
 namespace {
-LawParams params() {
-  LawParams p;
-  p.k1 = 100;
-  p.kp = 500;
-  p.kc = 100;
-  p.phi_f = 0.05;
-  p.a12 = 0.5;
-  return p;
-}
 const Branch kBranches[] = {Branch::loading,     Branch::unloading, Branch::adhesive, Branch::plastic_limit,
                             Branch::non_contact, Branch::free,      Branch::separated};
 
@@ -34,7 +27,7 @@ std::vector<LawParams> variants() {
   for (auto a1 : {AbovePlasticLimit::kp_line, AbovePlasticLimit::k1_unbounded})
     for (auto a2 : {AdhesiveReset::consistent, AdhesiveReset::none})
       for (int force = 0; force < 4; ++force) {
-        LawParams p = params();
+        LawParams p = table();
         p.conv.above_plastic_limit = a1;
         p.conv.adhesive_reset = a2;
         if (force >= 1) p.kc = 0.0;
@@ -96,7 +89,7 @@ TEST_CASE("event_of on the transitions of a head-on collision", "[rules]") {
 }
 
 TEST_CASE("level of a level switch is the zero of its switching function", "[rules]") {
-  LawParams p = params();
+  LawParams p = table();
   p.f0 = -0.1;
   p.delta_c = 0.01;
   for (const History h : {History{0.02}, History{0.04}}) {
@@ -127,7 +120,7 @@ TEST_CASE("level tolerance admits round-off only", "[rules]") {
 }
 
 TEST_CASE("non-contact range, clipping and the outside branch", "[rules]") {
-  LawParams p = params();
+  LawParams p = table();
   CHECK_FALSE(has_non_contact(p));
   p.delta_c = 0.01;
   CHECK_FALSE(has_non_contact(p));  // no f0: eq. (8) vanishes
@@ -148,7 +141,7 @@ TEST_CASE("non-contact range, clipping and the outside branch", "[rules]") {
 }
 
 TEST_CASE("law_violation names the first broken parameter", "[rules]") {
-  CHECK(law_violation(params()) == nullptr);
+  CHECK(law_violation(table()) == nullptr);
   struct Bad {
     double LawParams::*field;
     double value;
@@ -167,7 +160,7 @@ TEST_CASE("law_violation names the first broken parameter", "[rules]") {
                      {&LawParams::gamma_n, -1.0, "gamma_n"},
                      {&LawParams::gamma_n, NAN, "gamma_n"}};
   for (const Bad& b : bad) {
-    LawParams p = params();
+    LawParams p = table();
     p.*b.field = b.value;
     const char* why = law_violation(p);
     INFO(b.name << " = " << b.value);
@@ -183,7 +176,7 @@ TEST_CASE("law_violation names the first broken parameter", "[rules]") {
 }
 
 TEST_CASE("conservative potential is the work of f0 and of the eq. (8) ramp", "[rules]") {
-  LawParams p = params();
+  LawParams p = table();
   p.f0 = -0.2;
   CHECK(conservative_potential(p, 0.01) == -0.2 * 0.01);  // no range: f0 δ from δ = 0
   p.delta_c = 0.05;

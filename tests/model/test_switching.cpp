@@ -4,20 +4,13 @@
 
 #include "model/law.hpp"
 #include "model/switching.hpp"
+#include "section5.hpp"
 
 using namespace luding::model;
 using Catch::Matchers::WithinAbs;
+using luding::testing::table;  // model.md §5 (tests/section5.hpp)
 
 namespace {
-LawParams params() {
-  LawParams p;
-  p.k1 = 100;
-  p.kp = 500;
-  p.kc = 100;
-  p.phi_f = 0.05;
-  p.a12 = 0.5;
-  return p;
-}
 bool armed(const Guards& gs, Switch s, int dir, Branch next) {
   for (int i = 0; i < gs.count; ++i)
     if (gs.list[i].kind == s && gs.list[i].direction == dir && gs.list[i].next == next) return true;
@@ -26,7 +19,7 @@ bool armed(const Guards& gs, Switch s, int dir, Branch next) {
 }  // namespace
 
 TEST_CASE("switching functions vanish where the law changes branch", "[switching]") {
-  const LawParams p = params();
+  const LawParams p = table();
   const History h{0.02};
   const Line l = unloading_line(p, h.delta_max);
   const double dmin = delta_min(p, l);
@@ -39,7 +32,7 @@ TEST_CASE("switching functions vanish where the law changes branch", "[switching
 }
 
 TEST_CASE("guard table of every branch", "[switching]") {
-  LawParams p = params();
+  LawParams p = table();
   const History h{0.02};
   CHECK(armed(guards(p, h, Branch::loading), Switch::turning, -1, Branch::unloading));
   CHECK(armed(guards(p, h, Branch::loading), Switch::plastic_limit, +1, Branch::plastic_limit));
@@ -59,7 +52,7 @@ TEST_CASE("guard table of every branch", "[switching]") {
 }
 
 TEST_CASE("branch forces reproduce the law", "[switching]") {
-  const LawParams p = params();
+  const LawParams p = table();
   const History h{0.02};
   const Line l = unloading_line(p, 0.02);
   for (double d : {0.016, 0.015, 0.012}) {
@@ -74,7 +67,7 @@ TEST_CASE("branch forces reproduce the law", "[switching]") {
 }
 
 TEST_CASE("commit: adhesive turn resets onto the line, contact clears", "[switching]") {
-  const LawParams p = params();
+  const LawParams p = table();
   const History h{0.02};
   const Guard turn{Switch::turning, +1, Branch::unloading};
   const History n = commit(p, h, Branch::adhesive, turn, 0.005);
@@ -88,12 +81,7 @@ TEST_CASE("commit: adhesive turn resets onto the line, contact clears", "[switch
 #include "model/trap.hpp"
 
 TEST_CASE("trap: undamped orbit inside the line, escape when it reaches an end", "[trap]") {
-  LawParams p;
-  p.k1 = 100;
-  p.kp = 500;
-  p.kc = 100;
-  p.phi_f = 0.05;
-  p.a12 = 0.5;
+  const LawParams p = table();
   const History h{0.02};
   const Line l = unloading_line(p, 0.02);
   // At rest at δ0 on the line: trapped with a zero orbit.

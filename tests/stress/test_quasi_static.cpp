@@ -10,22 +10,13 @@
 
 #include "engine/curve.hpp"
 #include "model/law.hpp"
+#include "section5.hpp"
 
 using namespace luding;
+using luding::testing::table;  // model.md §5 (tests/section5.hpp)
 
 namespace {
 constexpr int kCycles = 100000;
-
-// model.md §5: k1 = 100, kp = 500, kc = 100, φf = 0.05, a12 = 0.5 → δ* = 0.03125.
-model::LawParams table() {
-  model::LawParams p;
-  p.k1 = 100;
-  p.kp = 500;
-  p.kc = 100;
-  p.phi_f = 0.05;
-  p.a12 = 0.5;
-  return p;
-}
 
 // Path 0 → hi, then kCycles × (lo → hi).
 std::vector<double> cycles(double hi, double lo) {

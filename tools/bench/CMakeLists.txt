@@ -9,6 +9,7 @@ target_link_libraries(bench_work_precision PRIVATE luding_bench_common luding_wa
 
 add_executable(bench_micro EXCLUDE_FROM_ALL micro.cpp)  # built by tools/work_precision.sh
 target_link_libraries(bench_micro PRIVATE luding_bench_common benchmark::benchmark luding_warnings)
+target_include_directories(bench_micro PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # section5.hpp: the §5 law
 
 if(BUILD_TESTING)
   add_test(NAME bench/work_precision_quick

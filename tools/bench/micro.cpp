@@ -15,6 +15,7 @@
 #include "measure.hpp"
 #include "model/law.hpp"
 #include "model/switching.hpp"
+#include "section5.hpp"
 #include "timing.hpp"
 
 namespace lb = luding::bench;
@@ -33,34 +34,32 @@ const lb::Case& case_named(const char* name) {
   return cases.front();
 }
 
-// model.md §5 parameters (k1 = 100, kp = 500, kc = 100, φf = 0.05, a12 = 0.5): δ* = 0.03125.
-model::LawParams table() {
-  model::LawParams p;
-  p.k1 = 100, p.kp = 500, p.kc = 100, p.phi_f = 0.05, p.a12 = 0.5;
-  return p;
-}
-
-// Unloading line after δmax = 0.02 (k2 = 356, δ0 = 0.01438): δ sweeps the line and the adhesive branch.
-void BM_HystereticForce(benchmark::State& st) {
-  const model::LawParams p = table();
-  const model::History h{0.02};
+// model.md §5 parameters (tests/section5.hpp: δ* = 0.03125) on the unloading line after
+// δmax = 0.02 (k2 = 356, δ0 = 0.01438): δ sweeps the line and the adhesive branch from 0.016 to
+// 0.005 in steps of 1e-7, then again.
+struct UnloadingSweep {
+  model::LawParams p = luding::testing::table();
+  model::History h{0.02};
   double d = 0.016;
+  void advance() { d = d > 0.005 ? d - 1e-7 : 0.016; }
+};
+
+void BM_HystereticForce(benchmark::State& st) {
+  UnloadingSweep u;
   for (auto _ : st) {
-    const model::HysteresisResult r = model::hysteretic_force(p, h, d);
+    const model::HysteresisResult r = model::hysteretic_force(u.p, u.h, u.d);
     benchmark::DoNotOptimize(r);
-    d = d > 0.005 ? d - 1e-7 : 0.016;
+    u.advance();
   }
 }
 BENCHMARK(BM_HystereticForce)->ComputeStatistics("min", min_of);
 
 // One switching function on the unloading branch (what one event test evaluates).
 void BM_SwitchValue(benchmark::State& st) {
-  const model::LawParams p = table();
-  const model::History h{0.02};
-  double d = 0.016;
+  UnloadingSweep u;
   for (auto _ : st) {
-    benchmark::DoNotOptimize(model::switch_value(p, h, model::Switch::adhesion, d, -0.1, 0.0));
-    d = d > 0.005 ? d - 1e-7 : 0.016;
+    benchmark::DoNotOptimize(model::switch_value(u.p, u.h, model::Switch::adhesion, u.d, -0.1, 0.0));
+    u.advance();
   }
 }
 BENCHMARK(BM_SwitchValue)->ComputeStatistics("min", min_of);
@@ -68,15 +67,13 @@ BENCHMARK(BM_SwitchValue)->ComputeStatistics("min", min_of);
 // The armed guards of the unloading branch and all their switching values: the per-step event
 // test of the GSL loop.
 void BM_GuardsAndValues(benchmark::State& st) {
-  const model::LawParams p = table();
-  const model::History h{0.02};
-  double d = 0.016;
+  UnloadingSweep u;
   for (auto _ : st) {
-    const model::Guards g = model::guards(p, h, model::Branch::unloading);
+    const model::Guards g = model::guards(u.p, u.h, model::Branch::unloading);
     double s = 0.0;
-    for (int i = 0; i < g.count; ++i) s += model::switch_value(p, h, g.list[i].kind, d, -0.1, 0.0);
+    for (int i = 0; i < g.count; ++i) s += model::switch_value(u.p, u.h, g.list[i].kind, u.d, -0.1, 0.0);
     benchmark::DoNotOptimize(s);
-    d = d > 0.005 ? d - 1e-7 : 0.016;
+    u.advance();
   }
 }
 BENCHMARK(BM_GuardsAndValues)->ComputeStatistics("min", min_of);
@@ -93,7 +90,7 @@ BENCHMARK_CAPTURE(BM_Collide, verlet_tc_over_50, lb::verlet_config(50), "adhesiv
 
 // 1e5 load–unload cycles 0.005 ↔ 0.02 (unloading into the adhesive branch and reloading).
 void BM_QuasiStaticCurve(benchmark::State& st) {
-  const model::LawParams p = table();
+  const model::LawParams p = luding::testing::table();
   std::vector<double> path{0.0};
   for (int i = 0; i < 100000; ++i) path.push_back(0.02), path.push_back(0.005);
   for (auto _ : st) benchmark::DoNotOptimize(engine::quasi_static_curve(p, path).vertices.size());
@@ -120,22 +117,18 @@ void BM_Sweep(benchmark::State& st, engine::SolverConfig cfg, int n) {
   // contention (also on a machine without an idle core, where the wall rate cannot scale).
   st.counters["cpu_us_per_collision"] = 1e6 * (lb::process_cpu_seconds() - cpu0) / double(std::max(collisions, 1L));
 }
-BENCHMARK_CAPTURE(BM_Sweep, exact, lb::exact_config(), 20000)
-    ->Arg(1)
-    ->Arg(2)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime()
-    ->Unit(benchmark::kMillisecond)
-    ->ComputeStatistics("min", min_of)
-    ->ComputeStatistics("max", max_of);
-BENCHMARK_CAPTURE(BM_Sweep, rk8pd_1e - 10, lb::gsl_config("rk8pd", 1e-10, 1e-14), 2000)
-    ->Arg(1)
-    ->Arg(2)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime()
-    ->Unit(benchmark::kMillisecond)
-    ->ComputeStatistics("min", min_of)
-    ->ComputeStatistics("max", max_of);
+// 1 and 2 threads, wall time and the CPU of the process, the fastest and slowest repetition.
+void sweep_settings(benchmark::internal::Benchmark* b) {
+  b->Arg(1)
+      ->Arg(2)
+      ->UseRealTime()
+      ->MeasureProcessCPUTime()
+      ->Unit(benchmark::kMillisecond)
+      ->ComputeStatistics("min", min_of)
+      ->ComputeStatistics("max", max_of);
+}
+BENCHMARK_CAPTURE(BM_Sweep, exact, lb::exact_config(), 20000)->Apply(sweep_settings);
+BENCHMARK_CAPTURE(BM_Sweep, rk8pd_1e - 10, lb::gsl_config("rk8pd", 1e-10, 1e-14), 2000)->Apply(sweep_settings);
 
 }  // namespace
 
