@@ -1,9 +1,9 @@
 // Replay results → JSON (docs/cli.md "dem"): the collide fields from the replay, the `dem`
 // block, the exact solver's answer as `continuum`, and the difference.
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
+#include "csv_row.hpp"
 #include "dem.hpp"
 #include "echo.hpp"
 #include "engine/collide.hpp"
@@ -90,20 +90,19 @@ std::string dem_sweep_text(const Case& c, bool csv, bool plot) {
   if (plot) throw std::invalid_argument("sweep with dem: --plot is not available");
   json j = result_header("sweep", c);
   j["points"] = json::array();
-  std::ostringstream rows;
-  rows.precision(17);
-  rows << "velocity,restitution,stuck,contact_time,max_overlap,max_force,exit_velocity,restitution_min,restitution_"
-          "max\n";
+  std::string rows =
+      "velocity,restitution,stuck,contact_time,max_overlap,max_force,exit_velocity,restitution_min,restitution_max\n";
+  CsvRow row(rows);
   for (double v : c.sweep_velocities) {
     dem::PhaseSummary ps;
     json p = dem_point_json(c, v, &ps);
     p["velocity"] = v;
-    rows << v << ',' << ps.mean << ',' << (ps.first.stuck ? 1 : 0) << ','
-         << (ps.first.stuck ? NAN : ps.first.contact_time) << ',' << ps.first.max_overlap << ',' << ps.first.max_force
-         << ',' << ps.mean * v << ',' << ps.min << ',' << ps.max << '\n';
+    row << v << ps.mean << (ps.first.stuck ? "1" : "0") << (ps.first.stuck ? NAN : ps.first.contact_time)
+        << ps.first.max_overlap << ps.first.max_force << ps.mean * v << ps.min << ps.max;
+    row.end();
     j["points"].push_back(p);
   }
-  return csv ? rows.str() : result_text(j);
+  return csv ? rows : result_text(j);
 }
 
 json dem_curve_json(const Case& c) {

@@ -1,9 +1,8 @@
 #include "results.hpp"
 
 #include <cmath>
-#include <sstream>
-
 #include "columns.hpp"
+#include "csv_row.hpp"
 #include "model/parameter_table.hpp"
 
 namespace luding::io {
@@ -28,17 +27,6 @@ json curve_json(const engine::Curve& c) {
     for (const auto& v : c.points) out["points"].push_back(vertex_json(v, false));
   }
   return out;
-}
-
-std::string curve_csv(const engine::Curve& c) {
-  std::ostringstream s;
-  s.precision(17);
-  s << csv_header(kCurveColumns);
-  const auto& rows = c.points.empty() ? c.vertices : c.points;
-  for (const auto& v : rows)
-    s << v.overlap << ',' << v.force << ',' << v.f_hys << ',' << model::branch_name(v.branch) << ','
-      << (c.points.empty() ? engine::vertex_kind_name(v.kind) : "point") << '\n';
-  return s.str();
 }
 
 json derived_json(const model::LawParams& p, const model::Pair& pair) {
@@ -91,20 +79,20 @@ json collision_json(const model::CollisionResult& r, bool with_events) {
 }
 
 std::string trajectory_csv(const model::CollisionResult& r) {
-  std::ostringstream s;
-  s.precision(17);
   // Oblique runs carry a tangential part per sample (model::TangentialSample); head-on none.
   const bool oblique = !r.tangential_trajectory.empty() && r.tangential_trajectory.size() == r.trajectory.size();
-  s << (oblique ? csv_header(kTrajectoryColumns, kTangentialTrajectoryColumns) : csv_header(kTrajectoryColumns));
+  std::string s =
+      oblique ? csv_header(kTrajectoryColumns, kTangentialTrajectoryColumns) : csv_header(kTrajectoryColumns);
+  CsvRow row(s);
   for (std::size_t i = 0; i < r.trajectory.size(); ++i) {
     const auto& x = r.trajectory[i];
-    s << x.t << ',' << x.overlap << ',' << x.rate << ',' << x.force << ',' << model::branch_name(x.branch);
+    row << x.t << x.overlap << x.rate << x.force << model::branch_name(x.branch);
     if (oblique) {
       const auto& u = r.tangential_trajectory[i];
-      s << ',' << u.displacement << ',' << u.velocity << ',' << u.force;
+      row << u.displacement << u.velocity << u.force;
     }
-    s << '\n';
+    row.end();
   }
-  return s.str();
+  return s;
 }
 }  // namespace luding::io

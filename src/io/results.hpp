@@ -13,7 +13,6 @@ namespace luding::io {
 
 nlohmann::json number_or_null(double x);
 nlohmann::json curve_json(const engine::Curve& c);
-std::string curve_csv(const engine::Curve& c);
 
 nlohmann::json derived_json(const model::LawParams& p, const model::Pair& pair);
 nlohmann::json collision_json(const model::CollisionResult& r, bool with_events);

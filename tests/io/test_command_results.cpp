@@ -1,6 +1,7 @@
 // The command results io/ builds for the CLI and the Python module (io/command_results.hpp,
 // io/dem.hpp, io/export.hpp): each agrees with an independent engine call or with its other form.
 #include <catch2/catch.hpp>
+#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -53,11 +54,17 @@ TEST_CASE("dem_sweep_text: the CSV rows are the JSON points", "[io][results][dem
   for (; std::getline(csv, line); ++i) {
     REQUIRE(i < j.at("points").size());
     std::istringstream row(line);
-    double v, e;
-    char comma;
-    row >> v >> comma >> e;
-    CHECK(v == j.at("points")[i].at("velocity").get<double>());  // 17 digits: the same double
-    CHECK(e == j.at("points")[i].at("restitution").get<double>());
+    std::string v, e;
+    std::getline(row, v, ',');
+    std::getline(row, e, ',');
+    // The shortest text of the same double (io::csv_number), as the streamed sweep CSV.
+    const double jv = j.at("points")[i].at("velocity").get<double>();
+    const double je = j.at("points")[i].at("restitution").get<double>();
+    CHECK(std::strtod(v.c_str(), nullptr) == jv);
+    CHECK(std::strtod(e.c_str(), nullptr) == je);
+    char b[64];
+    CHECK(v == std::string(b, std::to_chars(b, b + sizeof b, jv).ptr));
+    CHECK(e == std::string(b, std::to_chars(b, b + sizeof b, je).ptr));
   }
   CHECK(i == c.sweep_velocities.size());
   CHECK_THROWS_WITH(io::dem_sweep_text(c, false, true), Catch::Matchers::Contains("--plot is not available"));
