@@ -135,7 +135,7 @@ dem::ReplaySetup replay_setup(const Case& c, double v0) {
 }
 
 dem::ExportInput export_input(const Case& c, const std::string& target) {
-  dem::ExportInput in = dem::with_law(dem::ExportInput{}, c.law);  // f0 as given: the target refuses it
+  dem::ExportInput in = dem::with_law(dem::ExportInput{}, c.law);  // f0 as given: the target says what it does
   in.target = target;
   // e of eq. (10) for this pair (exact inverse when γ_n was given directly).
   in.restitution = model::restitution_from_gamma(c.law.gamma_n, c.pair.m_eff, c.law.k1);
