@@ -129,6 +129,7 @@ std::vector<double> parse_velocity_list(const json& j, const std::string& path) 
     if (j.size() > kMaxPoints)
       throw InputError(path, "too many velocities (" + std::to_string(j.size()) + " > 1000000)");
     std::vector<double> v;
+    v.reserve(j.size());
     for (std::size_t i = 0; i < j.size(); ++i)
       v.push_back(limits::velocity(join_path(path, i), as_number(j[i], join_path(path, i))));
     return v;
@@ -146,6 +147,7 @@ std::vector<double> parse_velocity_list(const json& j, const std::string& path) 
   if (n != std::floor(n)) throw InputError(join_path(path, "count"), "must be an integer, got " + show(j.at("count")));
   const bool log = optional_choice(j, "spacing", path, {"log", "linear"}).value_or("log") == "log";
   std::vector<double> v;
+  v.reserve(std::size_t(n));  // up to 8 MB: grown by doubling, each step a fresh mapping to fault in and copy
   for (int i = 0; i < int(n); ++i) {
     const double s = i / (n - 1.0);
     v.push_back(log ? a * std::pow(b / a, s) : a + (b - a) * s);
