@@ -1,6 +1,6 @@
 # engine/: what the commands compute from the model — collision dispatch, curve walker, sweep,
 # pull-off — over the exact solver (analytic/) and the numerical engines (integrate/).
-add_library(luding_engine STATIC collide.cpp curve.cpp methods.cpp pull_off.cpp sweep.cpp)
+add_library(luding_engine STATIC collide.cpp curve.cpp methods.cpp placement.cpp pull_off.cpp sweep.cpp)
 target_include_directories(luding_engine PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(luding_engine PUBLIC luding_model luding_analytic luding_integrate PRIVATE luding_warnings)
 find_package(Threads REQUIRED)

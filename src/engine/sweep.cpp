@@ -1,11 +1,14 @@
 #include "sweep.hpp"
 
+#include "placement.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <numeric>
 #include <stdexcept>
@@ -26,12 +29,21 @@ unsigned worker_count(unsigned threads, std::size_t n) {
 namespace {
 // threads − 1 helpers running worker; when one cannot be created (EAGAIN: out of threads or
 // address space) the others are stopped and joined, and the failure is an error, never terminate.
+// Each helper starts on another CPU than the caller (engine/placement.hpp).
 template <class Worker, class Stop>
 std::vector<std::thread> start_pool(unsigned helpers, Worker& worker, Stop stop) {
   std::vector<std::thread> pool;
   pool.reserve(helpers);
+  const auto place = std::make_shared<const Placement>();  // the CPUs, and the one the caller is on
   try {
-    for (unsigned t = 0; t < helpers; ++t) pool.emplace_back(worker);
+    for (unsigned t = 0; t < helpers; ++t) {
+      auto placed = std::make_shared<std::atomic<bool>>(false);  // outlives this function: the helper reads it
+      pool.emplace_back([&worker, place, placed] {
+        place->settle(*placed);
+        worker();
+      });
+      place->start_elsewhere(pool.back(), t, *placed);
+    }
   } catch (const std::system_error& e) {
     stop();
     for (auto& t : pool) t.join();
