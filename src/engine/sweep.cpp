@@ -124,22 +124,27 @@ std::vector<std::pair<double, double>> sticking_windows(const model::LawParams& 
                                                         const std::vector<double>& velocities,
                                                         const std::vector<char>& stuck, const SolverConfig& c,
                                                         const SweepOptions& o, std::atomic<long>& count) {
-  std::vector<std::size_t> order(velocities.size());
-  std::iota(order.begin(), order.end(), 0);
-  // Serial work limits the 2-core speed-up: a sweep given in increasing order is not sorted again.
-  if (!std::is_sorted(velocities.begin(), velocities.end()))
+  // Serial work limits the 2-core speed-up: a sweep given in increasing order (the usual case)
+  // is scanned as it is, without an index array (zeroing and faulting 8 bytes per point).
+  const std::size_t n = velocities.size();
+  std::vector<std::size_t> order;
+  if (!std::is_sorted(velocities.begin(), velocities.end())) {
+    order.resize(n);
+    std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](auto a, auto b) { return velocities[a] < velocities[b]; });
-  std::vector<std::size_t> edges;  // index k into order: transition between order[k] and order[k+1]
-  for (std::size_t k = 0; k + 1 < order.size(); ++k)
-    if (stuck[order[k]] != stuck[order[k + 1]]) edges.push_back(k);
+  }
+  const auto rank = [&](std::size_t k) { return order.empty() ? k : order[k]; };  // k-th slowest point
+  std::vector<std::size_t> edges;  // rank k: a transition between ranks k and k + 1
+  for (std::size_t k = 0; k + 1 < n; ++k)
+    if (stuck[rank(k)] != stuck[rank(k + 1)]) edges.push_back(k);
   std::vector<double> at(edges.size());
   parallel_for(edges.size(), o.threads, [&](std::size_t e) {
-    const std::size_t a = order[edges[e]], b = order[edges[e] + 1];
+    const std::size_t a = rank(edges[e]), b = rank(edges[e] + 1);
     at[e] = locate_transition(p, base, c, velocities[a], velocities[b], stuck[a] != 0, o.window_rel_tol, count);
   });
   std::vector<std::pair<double, double>> windows;
-  bool open = !order.empty() && stuck[order.front()];
-  double start = open ? velocities[order.front()] : 0.0;
+  bool open = n > 0 && stuck[rank(0)];
+  double start = open ? velocities[rank(0)] : 0.0;
   for (std::size_t e = 0; e < edges.size(); ++e) {
     if (open)
       windows.emplace_back(start, at[e]);
@@ -147,7 +152,7 @@ std::vector<std::pair<double, double>> sticking_windows(const model::LawParams& 
       start = at[e];
     open = !open;
   }
-  if (open) windows.emplace_back(start, velocities[order.back()]);
+  if (open) windows.emplace_back(start, velocities[rank(n - 1)]);
   return windows;
 }
 }  // namespace
@@ -208,6 +213,7 @@ SweepSummary sweep_chunks(const model::LawParams& p, const model::Scene& base, c
   ChunkBoard board(chunk_count(n));
   std::mutex lock;  // the progress callback and the busiest worker's seconds
   double collision_seconds = 0.0;
+  std::size_t reported = 0;  // points last given to o.progress
   auto worker = [&] {
     std::vector<model::CollisionResult> buffer(std::min(kChunkPoints, n));  // this worker's, reused
     double seconds = 0.0;
@@ -222,7 +228,7 @@ SweepSummary sweep_chunks(const model::LawParams& p, const model::Scene& base, c
         const std::size_t done = board.handed_back(k, n);
         if (done && o.progress) {
           std::lock_guard<std::mutex> g(lock);
-          o.progress(done, n);
+          if (done > reported) o.progress(reported = done, n);  // two workers may get here out of order
         }
       } catch (...) {
         board.stop(std::current_exception());
