@@ -43,7 +43,7 @@ class Output {
   Output() = default;
   void write_all(std::string_view text);
   static constexpr std::size_t kFlushAt = 1 << 20;   // small pieces are gathered up to this size
-  static constexpr std::size_t kDirectAt = 1 << 15;  // pieces this large are written as they are
+  static constexpr std::size_t kDirectAt = 1 << 13;  // pieces this large are written as they are
   int fd_ = -1;
   std::string* memory_ = nullptr;
   bool owns_fd_ = false;
