@@ -45,7 +45,7 @@ json collide(const json& c, const SolverKeywords& k, bool trajectory, model::Col
 }
 
 json sweep(const json& c, const SolverKeywords& k, unsigned threads, bool events, const Poll& poll) {
-  const io::Case cs = read_case(c, io::Needs{.mass = true, .sweep = true}, k);
+  const io::Case cs = read_case(c, io::Needs{.mass = true, .sweep = true, .threads = threads}, k);
   engine::SweepOptions so;
   so.threads = threads;
   so.keep_events = events;

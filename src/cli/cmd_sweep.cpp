@@ -20,7 +20,7 @@ CLI::App* setup_sweep(CLI::App& app, SweepOptions& o) {
 
 int run_sweep(const SweepOptions& o) {
   return guarded([&] {
-    io::Case c = io::load_case(o.case_file, io::Needs{.mass = true, .sweep = true});
+    io::Case c = io::load_case(o.case_file, io::Needs{.mass = true, .sweep = true, .threads = o.threads});
     apply(o.solver, c);
     engine::SweepOptions so;
     so.threads = o.threads;

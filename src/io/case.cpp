@@ -7,6 +7,7 @@
 
 #include "contact.hpp"
 #include "dem.hpp"
+#include "engine/sweep.hpp"
 #include "error.hpp"
 #include "json_read.hpp"
 #include "limits.hpp"
@@ -76,6 +77,9 @@ void override_solver(Case& c, const std::optional<std::string>& method, const st
 
 namespace {
 constexpr std::size_t kMaxPoints = 1000000;  // path / sweep length guard (huge arrays)
+// A velocity range this long is generated in parallel: below, the fill (~50 ns a point) is
+// shorter than starting a thread on another CPU (~0.1-0.2 ms).
+constexpr std::size_t kParallelFill = 20000;
 
 std::vector<double> parse_path(const json& j, const std::string& path) {
   if (!j.is_array() || j.empty()) throw InputError(path, "must be a non-empty array of overlaps, got " + show(j));
@@ -123,7 +127,7 @@ void check_derived(const Case& c, const Needs& needs, const std::string& path) {
 }
 }  // namespace
 
-std::vector<double> parse_velocity_list(const json& j, const std::string& path) {
+std::vector<double> parse_velocity_list(const json& j, const std::string& path, unsigned threads) {
   if (j.is_array()) {
     if (j.empty()) throw InputError(path, "must be a non-empty array of velocities, got " + show(j));
     if (j.size() > kMaxPoints)
@@ -146,12 +150,17 @@ std::vector<double> parse_velocity_list(const json& j, const std::string& path) 
   const double n = check_bound(join_path(path, "count"), Bound::closed(2, double(kMaxPoints)), need("count"));
   if (n != std::floor(n)) throw InputError(join_path(path, "count"), "must be an integer, got " + show(j.at("count")));
   const bool log = optional_choice(j, "spacing", path, {"log", "linear"}).value_or("log") == "log";
-  std::vector<double> v;
-  v.reserve(std::size_t(n));  // up to 8 MB: grown by doubling, each step a fresh mapping to fault in and copy
-  for (int i = 0; i < int(n); ++i) {
-    const double s = i / (n - 1.0);
-    v.push_back(log ? a * std::pow(b / a, s) : a + (b - a) * s);
-  }
+  // One pow per point (~50 ns): 20 ms of serial work before a 4e5-point sweep starts, so a long
+  // range is filled on the sweep's threads (each point as before: the same doubles).
+  std::vector<double> v(static_cast<std::size_t>(n));
+  const auto point = [&](std::size_t i) {
+    const double s = double(i) / (n - 1.0);
+    v[i] = log ? a * std::pow(b / a, s) : a + (b - a) * s;
+  };
+  if (v.size() < kParallelFill)
+    for (std::size_t i = 0; i < v.size(); ++i) point(i);
+  else
+    engine::parallel_for(v.size(), threads, point);
   v.back() = b;
   return v;
 }
@@ -206,7 +215,7 @@ Case parse_case(const json& j, const Needs& needs, const std::string& path) {
     const json& s = require_object(j, "sweep", path);
     reject_unknown_keys(s, join_path(path, "sweep"), {"velocities"});
     if (!s.contains("velocities")) throw InputError(join_path(path, "sweep.velocities"), "missing");
-    c.sweep_velocities = parse_velocity_list(s.at("velocities"), join_path(path, "sweep.velocities"));
+    c.sweep_velocities = parse_velocity_list(s.at("velocities"), join_path(path, "sweep.velocities"), needs.threads);
   }
   c.solver = parse_solver(j.contains("solver") ? j.at("solver") : json(), join_path(path, "solver"));
   if (j.contains("dem")) c.dem = parse_dem(j.at("dem"), join_path(path, "dem"));

@@ -28,6 +28,8 @@ struct Needs {
   bool impact = false;  // collide
   bool path = false;    // curve
   bool sweep = false;   // sweep
+  // Threads a long velocity range is generated on (0: every core): the sweep's own --threads.
+  unsigned threads = 0;
 };
 
 struct Case {
@@ -51,7 +53,7 @@ Case load_case(const std::string& file, const Needs& needs);
 // Pieces reused by the fit (TARGET.json embeds a case).
 model::Conventions parse_conventions(const nlohmann::json& j, const std::string& path);
 engine::SolverConfig parse_solver(const nlohmann::json& j, const std::string& path);
-std::vector<double> parse_velocity_list(const nlohmann::json& j, const std::string& path);
+std::vector<double> parse_velocity_list(const nlohmann::json& j, const std::string& path, unsigned threads = 1);
 
 // Command-line overrides of the solver (--method, --rel-tol, --abs-tol); validated like the file.
 void override_solver(engine::SolverConfig& s, const std::optional<std::string>& method,
