@@ -80,6 +80,20 @@ TEST_CASE("sweep ranges include both ends", "[case]") {
   CHECK(l[1] == 1.5);
 }
 
+TEST_CASE("a long sweep range is the same list on any number of threads", "[case]") {
+  // 5e4 points: generated in parallel (above the io threshold); each is a · (b/a)^(i/(n−1)).
+  const json range = json::parse(R"({"from": 0.001, "to": 10, "count": 50000})");
+  const auto one = io::parse_velocity_list(range, "v", 1), two = io::parse_velocity_list(range, "v", 2);
+  REQUIRE(one.size() == 50000);
+  CHECK(one == two);
+  CHECK(one == io::parse_velocity_list(range, "v", 3));
+  bool formula = true;
+  for (std::size_t i = 0; i + 1 < one.size(); ++i)
+    formula = formula && one[i] == 0.001 * std::pow(10 / 0.001, double(i) / 49999.0);
+  CHECK(formula);
+  CHECK(one.back() == 10);
+}
+
 TEST_CASE("malformed corpus: every file names its key", "[case][malformed]") {
   std::ifstream manifest(std::string(LUDINGCAL_MALFORMED_DIR) + "/expected.tsv");
   std::string line;
