@@ -12,6 +12,7 @@
 #     tests/fuzz/corpus/<target>/ (read only; new inputs go to build-asan/fuzz/corpus/<target>/,
 #     crashes to build-asan/fuzz/artifacts/). Any crash fails the script; the input to add to
 #     tests/fuzz/regressions/<target>/ is named.
+#  4. The threaded sweep's tests under ThreadSanitizer (a GCC build of test_engine and test_io).
 # Environment: LUDINGCAL_FUZZ_SECONDS (per target, default 30: time cap / 4, and the exploring time),
 # LUDINGCAL_FUZZ_EXPLORE, LUDINGCAL_FUZZ_SEED, LUDINGCAL_HARDENING_JOBS.
 set -euo pipefail
@@ -101,6 +102,23 @@ for target in case law target; do
   fi
   stage_done "fuzz_$target"
 done
+
+# -- 4. the threaded sweep under ThreadSanitizer ---------------------------------------------------
+# The sweep pipeline (engine::sweep_chunks, io's in-order ChunkWriter, worker placement) and
+# parallel_for: a GCC build of the two test programs that drive them with -fsanitize=thread (~2.5
+# min on 2 cores), their threaded tests run; any report fails (halt_on_error).
+tsan=build-tsan
+log "ThreadSanitizer build in $tsan"
+cmake -S . -B "$tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g0" \
+      -DCMAKE_CXX_FLAGS="-fsanitize=thread" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" >/dev/null
+cmake --build "$tsan" -j"$jobs" --target test_engine test_io >/dev/null
+export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
+tsan_run() {  # test program, Catch tag
+  "$tsan/tests/$1" "$2" >"$tsan/tsan.log" 2>&1 || { failed+=("tsan $1"); tail -n 40 "$tsan/tsan.log" >&2; }
+}
+tsan_run engine/test_engine "[sweep]"
+tsan_run io/test_io "[output]"
+stage_done "threads (tsan)"
 
 echo "== hardening summary" >&2
 printf '   %s\n' "${fuzz_lines[@]}" >&2
