@@ -160,3 +160,27 @@ TEST_CASE("a sweep of many chunks streams the same CSV on 1 and 3 threads", "[ou
   CHECK(text[0] == expected);
   CHECK(text[1] == expected);
 }
+
+TEST_CASE("a streamed sweep shows `also` every point once, in order, on 3 threads", "[output]") {
+  model::LawParams p;
+  p.k1 = 1e3, p.kp = 5e3, p.kc = 2e3, p.phi_f = 0.05, p.a12 = 1e-3;  // cases/sweep-sticking.json
+  model::Scene s;
+  s.pair.m_eff = 4.2e-6, s.pair.r_eff = 5e-4;
+  std::vector<double> v(2 * engine::kChunksAhead * engine::kChunkPoints + 5);
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = 1e-3 * std::pow(1e4, double(i) / double(v.size() - 1));
+  const engine::SweepResult whole = engine::sweep(p, s, v, engine::SolverConfig{});
+  engine::SweepOptions o;
+  o.threads = 3;
+  std::string text;
+  io::Output out = io::Output::in_memory(text);
+  std::size_t next = 0;
+  bool same = true;
+  io::stream_sweep({p, s, v, engine::SolverConfig{}, o}, {}, true, out, [&](std::size_t first, auto block) {
+    same = same && first == next;  // one call at a time: the writer calls it in order
+    for (std::size_t i = 0; i < block.size(); ++i)
+      same = same && block[i].restitution == whole.points[first + i].restitution;
+    next = first + block.size();
+  });
+  CHECK(same);
+  CHECK(next == v.size());
+}
