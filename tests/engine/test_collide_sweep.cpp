@@ -9,6 +9,7 @@
 
 #include "engine/collide.hpp"
 #include "engine/sweep.hpp"
+#include "section5.hpp"
 
 using namespace luding;
 using Catch::Matchers::WithinRel;
@@ -20,12 +21,8 @@ struct Setup {
 };
 Setup sticky() {
   Setup x;
-  x.p.k1 = 1000;
-  x.p.kp = 5000;
-  x.p.kc = 2000;
-  x.p.phi_f = 0.05;
-  x.p.a12 = 1e-3;
-  x.s.pair = {4.18879020478639e-6, 5e-4};
+  x.p = testing::sticking_law();  // tests/section5.hpp: cases/sweep-sticking.json
+  x.s.pair = testing::sticking_pair();
   x.s.approach_speed = 0.5;
   return x;
 }

@@ -11,29 +11,17 @@
 #include <vector>
 
 #include "engine/sweep.hpp"
+#include "section5.hpp"
 
 using namespace luding;
 
 namespace {
-// cases/sweep-sticking.json: kc/k1 = 2, so a sticking window opens inside 1 mm/s .. 10 m/s.
-struct Sticky {
-  model::LawParams p;
+struct Sticky {  // tests/section5.hpp: cases/sweep-sticking.json
+  model::LawParams p = testing::sticking_law();
   model::Scene s;
-  Sticky() {
-    p.k1 = 1000;
-    p.kp = 5000;
-    p.kc = 2000;
-    p.phi_f = 0.05;
-    p.a12 = 1e-3;
-    s.pair = {4.18879020478639e-6, 5e-4};
-  }
+  Sticky() { s.pair = testing::sticking_pair(); }
 };
-
-std::vector<double> log_range(double a, double b, std::size_t n) {
-  std::vector<double> v(n);
-  for (std::size_t i = 0; i < n; ++i) v[i] = a * std::pow(b / a, double(i) / double(n - 1));
-  return v;
-}
+using testing::log_range;
 }  // namespace
 
 TEST_CASE("sweep_chunks hands over every chunk once, at most kChunksAhead ahead, and keeps no points", "[sweep]") {

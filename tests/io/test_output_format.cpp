@@ -15,6 +15,7 @@
 #include "io/number_format.hpp"
 #include "io/result_stream.hpp"
 #include "io/results.hpp"
+#include "section5.hpp"
 
 using namespace luding;
 using nlohmann::json;
@@ -112,10 +113,9 @@ TEST_CASE("a streamed collision is collision_json's dump(2), byte for byte", "[o
 }
 
 TEST_CASE("streamed collisions of every engine parse to collision_json", "[output]") {
-  model::LawParams p;
-  p.k1 = 1e3, p.kp = 5e3, p.kc = 2e3, p.phi_f = 0.05, p.a12 = 1e-3;  // cases/sweep-sticking.json
+  const model::LawParams p = testing::sticking_law();  // cases/sweep-sticking.json: captures at low v
   model::Scene s;
-  s.pair.m_eff = 4.2e-6, s.pair.r_eff = 5e-4;
+  s.pair = testing::sticking_pair();
   for (const char* method : {"exact", "rk8pd", "verlet"}) {
     for (double v : {1e-3, 0.1, 3.0}) {
       s.approach_speed = v;
@@ -155,10 +155,9 @@ std::string general_point(const model::CollisionResult& r, double v, bool first)
 
 TEST_CASE("a sweep point from fixed pieces is write_collision's text, byte for byte", "[output]") {
   std::vector<model::CollisionResult> shapes{every_block(false), every_block(true)};
-  model::LawParams p;
-  p.k1 = 1e3, p.kp = 5e3, p.kc = 2e3, p.phi_f = 0.05, p.a12 = 1e-3;  // cases/sweep-sticking.json
+  const model::LawParams p = testing::sticking_law();  // cases/sweep-sticking.json: captures at low v
   model::Scene s;
-  s.pair.m_eff = 4.2e-6, s.pair.r_eff = 5e-4;
+  s.pair = testing::sticking_pair();
   for (const char* method : {"exact", "rk8pd", "verlet"})  // verlet: the energy note
     for (double v : {1e-3, 0.1, 3.0}) {                    // 1e-3 sticks (a capture)
       s.approach_speed = v;

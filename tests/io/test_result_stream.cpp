@@ -9,6 +9,7 @@
 #include "io/json_stream.hpp"
 #include "io/output.hpp"
 #include "io/result_stream.hpp"
+#include "section5.hpp"
 
 using namespace luding;
 namespace fs = std::filesystem;
@@ -113,10 +114,9 @@ TEST_CASE("a non-finite curve vertex abandons the -o file: no target, no tempora
 
 TEST_CASE("a non-finite number in a sweep's head abandons the -o file; m_eff may be null", "[output]") {
   ScratchDir d;
-  model::LawParams p;
-  p.k1 = 1e3, p.kp = 5e3, p.kc = 2e3, p.phi_f = 0.05, p.a12 = 1e-3;
+  const model::LawParams p = testing::sticking_law();  // cases/sweep-sticking.json: captures at low v
   model::Scene s;
-  s.pair.m_eff = 4.2e-6, s.pair.r_eff = 5e-4;
+  s.pair = testing::sticking_pair();
   const std::vector<double> v = {0.1, 1.0};
   const engine::SolverConfig solver;
   const std::string target = (d.path / "sweep.json").string();
@@ -140,12 +140,11 @@ TEST_CASE("a non-finite number in a sweep's head abandons the -o file; m_eff may
 }
 
 TEST_CASE("a sweep of many chunks streams the same CSV on 1 and 3 threads", "[output]") {
-  model::LawParams p;
-  p.k1 = 1e3, p.kp = 5e3, p.kc = 2e3, p.phi_f = 0.05, p.a12 = 1e-3;  // cases/sweep-sticking.json: captures at low v
+  const model::LawParams p = testing::sticking_law();  // cases/sweep-sticking.json: captures at low v
   model::Scene s;
-  s.pair.m_eff = 4.2e-6, s.pair.r_eff = 5e-4;
-  std::vector<double> v(3 * engine::kChunksAhead * engine::kChunkPoints + 17);  // chunks in any order
-  for (std::size_t i = 0; i < v.size(); ++i) v[i] = 1e-3 * std::pow(1e4, double(i) / double(v.size() - 1));
+  s.pair = testing::sticking_pair();
+  const std::vector<double> v =
+      testing::log_range(1e-3, 10, 3 * engine::kChunksAhead * engine::kChunkPoints + 17);  // chunks in any order
   std::string text[2];
   for (int t : {0, 1}) {
     engine::SweepOptions o;
@@ -162,12 +161,10 @@ TEST_CASE("a sweep of many chunks streams the same CSV on 1 and 3 threads", "[ou
 }
 
 TEST_CASE("a streamed sweep shows `also` every point once, in order, on 3 threads", "[output]") {
-  model::LawParams p;
-  p.k1 = 1e3, p.kp = 5e3, p.kc = 2e3, p.phi_f = 0.05, p.a12 = 1e-3;  // cases/sweep-sticking.json
+  const model::LawParams p = testing::sticking_law();  // cases/sweep-sticking.json: captures at low v
   model::Scene s;
-  s.pair.m_eff = 4.2e-6, s.pair.r_eff = 5e-4;
-  std::vector<double> v(2 * engine::kChunksAhead * engine::kChunkPoints + 5);
-  for (std::size_t i = 0; i < v.size(); ++i) v[i] = 1e-3 * std::pow(1e4, double(i) / double(v.size() - 1));
+  s.pair = testing::sticking_pair();
+  const std::vector<double> v = testing::log_range(1e-3, 10, 2 * engine::kChunksAhead * engine::kChunkPoints + 5);
   const engine::SweepResult whole = engine::sweep(p, s, v, engine::SolverConfig{});
   engine::SweepOptions o;
   o.threads = 3;
