@@ -14,6 +14,7 @@
 #include "io/fit_result.hpp"
 #include "io/plot.hpp"
 #include "io/target.hpp"
+#include "io/target_checks.hpp"
 
 namespace luding::cli {
 
@@ -63,7 +64,6 @@ void report(const fit::FitResult& r) {
                stderr_is_terminal() ? "\r\033[K" : "", r.converged ? "converged" : "NOT converged", r.evaluations,
                r.objective, r.optimizer.seconds);
   std::cerr << io::fit_table(r);
-  for (const auto& w : r.warnings) std::cerr << "fit: warning: " << w << "\n";
 }
 }  // namespace
 
@@ -75,6 +75,7 @@ int run_fit(const FitCommandOptions& o) {
     if (o.algorithm) t.optimizer.algorithm = *o.algorithm;
     if (o.max_evaluations) t.optimizer.max_evaluations = *o.max_evaluations;
     if (o.seed) t.optimizer.seed = *o.seed;
+    io::check_export_capabilities(t, o.export_code);  // before fitting: what the export can hold
     fit::FitOptions fo = io::fit_options(t.optimizer);
     fit::Problem problem = io::build_problem(t);
     const long budget =
@@ -85,8 +86,9 @@ int run_fit(const FitCommandOptions& o) {
     const fit::FitResult r = fit::fit(problem, fo);
     if (!o.out.quiet) report(r);
     nlohmann::json j = io::fit_json(t, r, r.optimizer.max_evaluations, fo.optimizer.seed);
-    for (const auto& w : io::add_dem_fit(t, r, j))
-      if (!o.out.quiet) std::cerr << "fit: warning: " << w << "\n";
+    io::add_dem_fit(t, r, j);
+    if (!o.out.quiet)  // every warning once, merged per kind (the input checks, the fit, case.dem)
+      for (const auto& w : j["warnings"]) std::cerr << "fit: warning: " << w.get<std::string>() << "\n";
     if (o.export_code) j["export"] = io::fitted_export(t.c, r.law, *o.export_code);
     if (!o.out.plot.empty()) {
       if (io::gnuplot_available())

@@ -86,18 +86,60 @@ std::string poor_fit_diagnosis(const Evaluator& e, const Point& pt, double reduc
          num(std::sqrt(reduced_chi2)) + " (or the data contradict each other); check the stated sigmas";
 }
 
-std::string bound_advice(Param q, bool at_lower, double lo, double hi) {
-  const std::string s = param_symbol(q);
-  if (q == Param::kc && at_lower && lo == 0.0)
+namespace {
+
+// What the data ask for, in physical words, when k1 sits on a bound: the factor from Hertz, and
+// never a bound further from the material prior k_H (docs/fit.md "Warnings").
+std::string k1_bound_advice(const BoundContext& b) {
+  const double f = b.value / b.k_hertz;
+  const std::string how = f < 1.0 ? "softer than Hertz by a factor " + num(1.0 / f, 3) + " or more"
+                                  : "stiffer than Hertz by a factor " + num(f, 3) + " or more";
+  const bool away = b.at_lower ? b.value <= b.k_hertz : b.value >= b.k_hertz;  // widening leaves k_H
+  std::string s = "the data ask for a contact " + how + " (k1/k_H = " + num(f, 3) + ", k_H = " + num(b.k_hertz, 4) +
+                  " N/m by eq. 1)";
+  if (!away)
+    return s + "; the bound lies between the fit and Hertz: move it towards k_H (" +
+           std::string(b.at_lower ? "lower" : "upper") + " bound " + num(b.k_hertz, 4) + ")";
+  return s + "; a bound further from the material is no remedy: check youngsModulus/poissonsRatio, the radius and "
+             "the velocities, or read the mechanism the fitted law uses instead (the other warnings)";
+}
+
+std::string physical_words(const BoundContext& b) {
+  const Param q = b.param;
+  if (q == Param::kp)
+    return b.at_lower ? "the data ask for no plastic dissipation (kp -> k1: an elastic contact)"
+                      : "the data ask for more plastic dissipation than kp/k1 = " + num(b.value / b.k1, 3);
+  if (q == Param::phi_f)
+    return b.at_lower ? "the data ask for plastic flow from the smallest overlaps (phi_f -> 0: every impact goes "
+                        "beyond delta*, where e is set by kp/k1 alone)"
+                      : "the data ask for no plastic limit (phi_f -> 1: delta* beyond every overlap)";
+  if (q == Param::kc) return "the data ask for an adhesion stiffness above kc/k1 = " + num(b.value / b.k1, 3);
+  if (q == Param::e) return "the data ask for more damping than e = " + num(b.value, 3) + " gives";
+  if (q == Param::gamma_n) return "the data ask for more damping than gamma_n = " + num(b.value, 3) + " N s/m gives";
+  if (q == Param::f0) return "the data ask for a constant pull-off stronger than f0 = " + num(b.value, 3) + " N";
+  return "the data ask for " + std::string(param_symbol(q)) + " beyond the bound";
+}
+
+}  // namespace
+
+std::string bound_advice(const BoundContext& b) {
+  const std::string s = param_symbol(b.param);
+  const double lo = b.lo, hi = b.hi;
+  if (b.param == Param::kc && b.at_lower && lo == 0.0)
     return "the data need no adhesion stiffness: fix kc = 0 (drop it from free)";
-  if (q == Param::f0 && !at_lower && hi == 0.0)
+  if (b.param == Param::f0 && !b.at_lower && hi == 0.0)
     return "the data need no constant pull-off: fix f0 = 0 (drop it from free)";
-  if (q == Param::e && !at_lower && hi == 1.0) return "the data need no damping: drop e from free (e = 1)";
-  if (q == Param::gamma_n && at_lower && lo == 0.0) return "the data need no damping: drop gamma_n from free";
-  const double wider = at_lower ? (lo > 0.0 ? lo / 10.0 : lo * 10.0) : (hi > 0.0 ? hi * 10.0 : hi / 10.0);
-  return "widen free." + s + " (" + (at_lower ? "lower" : "upper") + " bound to " + num(wider) +
-         ") if the bound is not physical; if it is, the data ask for more than the law allows: check their sign and "
-         "units";
+  if (b.param == Param::e && !b.at_lower && hi == 1.0) return "the data need no damping: drop e from free (e = 1)";
+  if (b.param == Param::gamma_n && b.at_lower && lo == 0.0) return "the data need no damping: drop gamma_n from free";
+  if (b.param == Param::k1 && std::isfinite(b.k_hertz)) return k1_bound_advice(b);
+  const std::string words = physical_words(b);
+  // A physical limit (e = 0.05 of the table, phi_f = 1) cannot be widened.
+  if ((b.param == Param::phi_f && !b.at_lower && hi >= 1.0) || (b.param == Param::e && b.at_lower))
+    return words + "; the bound is the parameter's domain: the data ask for more than the law allows";
+  const double wider = b.at_lower ? (lo > 0.0 ? lo / 10.0 : lo * 10.0) : (hi > 0.0 ? hi * 10.0 : hi / 10.0);
+  return words + "; if that is physical, widen free." + s + " (" + (b.at_lower ? "lower" : "upper") + " bound to " +
+         num(wider) + (b.derived ? ", the bound was derived: docs/fit.md \"Bounds\"" : "") +
+         "); if not, the data ask for more than the law allows: check their sign and units";
 }
 
 }  // namespace luding::fit

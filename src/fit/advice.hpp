@@ -1,6 +1,7 @@
 #pragma once
 // What a poor fit means (docs/fit.md "Warnings"): residuals with a pattern along the abscissa
 // (the law cannot follow the data's shape) or without one (the sigmas look too small).
+#include <cmath>
 #include <string>
 
 #include "fit/problem.hpp"
@@ -11,7 +12,18 @@ namespace luding::fit {
 // mean a systematic misfit; the text names the data and the change that would help.
 std::string poor_fit_diagnosis(const Evaluator& e, const Point& pt, double reduced_chi2);
 
-// The change that helps a parameter sitting on bound `at_lower` (fix it, widen, free another).
-std::string bound_advice(Param q, bool at_lower, double lo, double hi);
+// A fitted parameter on one of its bounds.
+struct BoundContext {
+  Param param = Param::k1;
+  bool at_lower = true;
+  double lo = NAN, hi = NAN, value = NAN;
+  double k1 = NAN;        // the fitted k1 (ratios kp/k1, kc/k1)
+  double k_hertz = NAN;   // eq. (1) for the bodies (NaN: no material): k1 is judged against it
+  bool derived = false;   // the bound came from the bodies and the data, not the user
+};
+
+// What the data ask for in physical words, and the change that helps (fix it, widen it — never
+// further from the material's k_H —, or check the units).
+std::string bound_advice(const BoundContext& b);
 
 }  // namespace luding::fit

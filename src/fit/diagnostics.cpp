@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "fit/advice.hpp"
+#include "fit/material.hpp"
 #include "fit/text.hpp"
 #include "model/params.hpp"
 
@@ -143,14 +144,16 @@ void correlation_warnings(const std::vector<Param>& params, const Uncertainty& u
 
 void bound_warnings(const Evaluator& e, const std::vector<double>& u, std::vector<std::string>& w) {
   const auto x = e.physical(u);
+  const double k1 = e.law(u).k1, k_hertz = hertz_k1(e.problem());
   for (std::size_t i = 0; i < u.size(); ++i) {
+    if (!(u[i] < 1e-6 || u[i] > 1.0 - 1e-6)) continue;
     const Coordinate& c = e.coordinates()[i];
-    const std::string sym = param_symbol(c.param());
-    if (u[i] < 1e-6 || u[i] > 1.0 - 1e-6)
-      w.push_back("on bound: " + sym + " = " + num(x[i], 8) + " is at its " + (u[i] < 0.5 ? "lower" : "upper") +
-                  " bound (free." + sym + " = [" + num(c.lo(), 6) + ", " + num(c.hi(), 6) +
-                  "]); its interval is a profile (one-sided at the bound); " +
-                  bound_advice(c.param(), u[i] < 0.5, c.lo(), c.hi()));
+    const std::string sym = param_symbol(c.param()), origin = e.problem().free[i].origin;
+    const bool lower = u[i] < 0.5;
+    w.push_back("on bound: " + sym + " = " + num(x[i], 8) + " is at its " + (lower ? "lower" : "upper") +
+                " bound (free." + sym + " = [" + num(c.lo(), 6) + ", " + num(c.hi(), 6) + "]" +
+                (origin == "given" ? "" : ", " + origin) + "); its interval is a profile (one-sided at the bound); " +
+                bound_advice({c.param(), lower, c.lo(), c.hi(), x[i], k1, k_hertz, origin == "derived"}));
   }
 }
 

@@ -95,14 +95,17 @@ std::pair<double, double> default_box(const Problem& p, Param q, double k_lo, do
 Problem resolve_bounds(Problem p) {
   auto k1 = std::find_if(p.free.begin(), p.free.end(), [](const FreeParameter& f) { return f.param == Param::k1; });
   const bool hertz = !std::isnan(p.material.k1_hertz_factor);
-  if (k1 != p.free.end() && (std::isnan(k1->lo) || hertz)) std::tie(k1->lo, k1->hi) = k1_box(p);
+  if (k1 != p.free.end() && (std::isnan(k1->lo) || hertz)) {
+    std::tie(k1->lo, k1->hi) = k1_box(p);
+    k1->origin = hertz ? "hertz_factor" : "derived";
+  }
   bool need = false;
   for (const auto& f : p.free) need |= f.param != Param::k1 && std::isnan(f.lo);
   if (need) {
     const auto [k_lo, k_hi] = k1 != p.free.end() ? std::pair{k1->lo, k1->hi} : std::pair{p.base.k1, p.base.k1};
     if (!(k_lo > 0.0)) no_scale(Param::kp, "k1 gives no stiffness scale");
     for (auto& f : p.free)
-      if (std::isnan(f.lo)) std::tie(f.lo, f.hi) = default_box(p, f.param, k_lo, k_hi);
+      if (std::isnan(f.lo)) std::tie(f.lo, f.hi) = default_box(p, f.param, k_lo, k_hi), f.origin = "derived";
   }
   if (!std::isnan(p.material.k1_hertz_prior)) {
     const double kh = hertz_k1(p);
@@ -147,11 +150,19 @@ std::vector<std::string> sanity_warnings(const Problem& p, const model::LawParam
                 " N/m unusable in a DEM run; lower the upper bound of free.kp (or free.k1) or bound k1 with "
                 "{\"hertz_factor\": 10}");
   const double kh = hertz_k1(p);
-  if (std::isfinite(kh) && std::fabs(std::log(law.k1 / kh)) > std::log(kHertzFar))
+  // Inclusive: k1 exactly on a hertz_factor 10 bound is as far as the data can pull it (the
+  // 1e-9 absorbs the rounding of k_H/10).
+  if (std::isfinite(kh) && std::fabs(std::log(law.k1 / kh)) >= std::log(kHertzFar) * (1.0 - 1e-9))
     w.push_back("far from Hertz: k1 = " + num(law.k1) + " N/m is " + num(law.k1 / kh) + " times the Hertz-equivalent " +
                 num(kh) + " N/m of the given material (eq. 1 at v = " +
                 num(std::isfinite(p.material.hertz_velocity) ? p.material.hertz_velocity : largest(p, "velocity")) +
-                " m/s); check youngsModulus/poissonsRatio, or bound k1 with free.k1 = {\"hertz_factor\": 10}");
+                " m/s); " +
+                (std::isnan(p.material.k1_hertz_factor)
+                     ? std::string("check youngsModulus/poissonsRatio, or bound k1 with free.k1 = {\"hertz_factor\": 10}")
+                     : std::string("the data pull k1 that far from the material (free.k1.hertz_factor = ") +
+                           num(p.material.k1_hertz_factor) +
+                           "): check youngsModulus/poissonsRatio and the radius; the on-bound warning says what the "
+                           "data ask for"));
   return w;
 }
 

@@ -53,6 +53,9 @@ struct FreeParameter {
   double lo = NAN, hi = NAN;
   double start = NAN;          // NaN: the base value if inside the bounds, else the centre
   std::optional<Scale> scale;  // empty: default_scale()
+  // How the bounds came about (fit/material.cpp): "given" by the user, "derived" from the bodies
+  // and the data, "hertz_factor" around k_H. The on-bound advice depends on it (fit/advice.cpp).
+  const char* origin = "given";
 };
 
 // log when 0 < lo and hi/lo ≥ 10, shifted_log when lo = 0 and hi > 0, linear otherwise.

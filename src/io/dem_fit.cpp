@@ -9,6 +9,7 @@
 #include "engine/collide.hpp"
 #include "engine/pull_off.hpp"
 #include "error.hpp"
+#include "warning_merge.hpp"
 #include "fit/dem_targets.hpp"
 #include "model/time_step.hpp"
 
@@ -142,6 +143,7 @@ std::vector<std::string> add_dem_fit(const Target& t, const fit::FitResult& r, n
               {"restitution", c.rows},
               {"pull_off", pull_off_rows(t, r)},
               {"pull_off_model", "routine"}};
+  c.warnings = merge_warnings(c.warnings);  // one line per kind, listing the velocities (docs/fit.md)
   for (const auto& w : c.warnings) j["warnings"].push_back(w);
   return c.warnings;
 }

@@ -8,8 +8,10 @@
 #include "echo.hpp"
 #include "fit/damping.hpp"
 #include "fit/manual.hpp"
+#include "fit/mechanism.hpp"
 #include "fit/text.hpp"
 #include "results.hpp"
+#include "warning_merge.hpp"
 
 namespace luding::io {
 
@@ -201,6 +203,24 @@ std::string fit_table(const fit::FitResult& r) {
   return s.str();
 }
 
+// Every warning of the fit, one line per kind (io/warning_merge.hpp): the input checks first,
+// then the fit's, then the mechanism of the slowest impact (fit/mechanism.hpp).
+std::vector<std::string> all_warnings(const Target& t, const fit::FitResult& r) {
+  std::vector<std::string> w = t.input_warnings;
+  w.insert(w.end(), r.warnings.begin(), r.warnings.end());
+  if (!t.restitution.empty() && !t.c.dem.on && std::isfinite(t.c.pair.m_eff)) {
+    const auto slowest = std::min_element(t.restitution.begin(), t.restitution.end(),
+                                          [](const auto& a, const auto& b) { return a.velocity < b.velocity; });
+    try {
+      const std::string m = fit::mechanism_warning(fit::loss_split(r.law, t.c.pair, t.c.solver, slowest->velocity));
+      if (!m.empty()) w.push_back(m);
+    } catch (const std::exception&) {
+      // a diagnostic only: a collision the engine cannot solve has no mechanism to report
+    }
+  }
+  return merge_warnings(w);
+}
+
 json fit_json(const Target& t, const fit::FitResult& r, long max_evaluations, unsigned seed) {
   json j = result_header("fit", fitted_case(t, r));
   json free = json::array();
@@ -218,7 +238,7 @@ json fit_json(const Target& t, const fit::FitResult& r, long max_evaluations, un
                 {"uncertainty", uncertainty_json(r)},
                 {"intervals", intervals_json(r)},
                 {"profile_evaluations", r.profiles.evaluations},
-                {"warnings", r.warnings},
+                {"warnings", all_warnings(t, r)},
                 {"derived", derived_fit_json(t, r)},
                 {"optimizer", optimizer_json(r, max_evaluations, seed)},
                 {"methods", r.methods},

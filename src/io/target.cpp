@@ -10,6 +10,7 @@
 #include "model/parameter_table.hpp"
 #include "model/stiffness.hpp"
 #include "parameters.hpp"
+#include "target_checks.hpp"
 
 namespace luding::io {
 
@@ -302,6 +303,8 @@ Target parse_target(const json& j) {
   if (std::find(placeholders.begin(), placeholders.end(), "kp") != placeholders.end()) t.kp_ratio = NAN;
   material(contact, t);
   parse_metadata(j, t);
+  t.input_warnings = check_units(t);  // exit 2 for data no parameter set reaches (docs/fit.md)
+  check_dem_capabilities(t);
   t.c.resolved["fit"] = {{"placeholders", placeholders}};
   return t;
 }

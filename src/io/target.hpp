@@ -60,6 +60,7 @@ struct Target {
   double characteristic_velocity = NAN;  // case.contact.characteristicVelocity (NaN: not given)
   nlohmann::json truth;                  // true parameters of synthetic data (null if absent)
   nlohmann::json synthetic;              // how `ludingcal synth` made the data (null if absent)
+  std::vector<std::string> input_warnings;  // unit checks (io/target_checks.hpp), first in `warnings`
 };
 
 // Throws InputError naming the JSON path (exit 2).

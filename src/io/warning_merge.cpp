@@ -1,0 +1,96 @@
+#include "warning_merge.hpp"
+
+#include <cctype>
+#include <cstdlib>
+#include <map>
+
+namespace luding::io {
+
+namespace {
+
+// A warning split into text pieces and the numbers between them: text[0] num[0] text[1] ...
+struct Split {
+  std::vector<std::string> text;
+  std::vector<std::string> nums;
+  std::string key;  // the texts joined by '#': equal keys merge
+};
+
+bool digit(char c) { return c >= '0' && c <= '9'; }
+
+// A number starts at a digit (or '-' / '.' before one) that does not continue a word
+// ("restart_3", "chi^2" and "m^3" stay text).
+bool number_start(const std::string& s, std::size_t i) {
+  const char c = s[i];
+  const bool lead = digit(c) || ((c == '-' || c == '.') && i + 1 < s.size() && digit(s[i + 1]));
+  if (!lead || i == 0) return lead;
+  const char p = s[i - 1];
+  return !(std::isalnum(static_cast<unsigned char>(p)) || p == '_' || p == '^' || p == '.' || p == '-');
+}
+
+Split split(const std::string& s) {
+  Split out;
+  std::string piece;
+  for (std::size_t i = 0; i < s.size();) {
+    if (number_start(s, i)) {
+      char* end = nullptr;
+      std::strtod(s.c_str() + i, &end);
+      const std::size_t n = static_cast<std::size_t>(end - (s.c_str() + i));
+      if (n > 0) {
+        out.text.push_back(piece);
+        out.key += piece + "#";
+        piece.clear();
+        out.nums.push_back(s.substr(i, n));
+        i += n;
+        continue;
+      }
+    }
+    piece += s[i++];
+  }
+  out.text.push_back(piece);
+  out.key += piece;
+  return out;
+}
+
+std::string merged(const std::vector<Split>& g) {
+  std::string out = g[0].text[0];
+  bool listed = false;
+  for (std::size_t k = 0; k < g[0].nums.size(); ++k) {
+    std::vector<std::string> values;
+    double lo = 0, hi = 0;
+    std::string lo_s, hi_s;
+    for (const auto& s : g) {
+      if (values.empty() || values.back() != s.nums[k]) values.push_back(s.nums[k]);
+      const double x = std::strtod(s.nums[k].c_str(), nullptr);
+      if (lo_s.empty() || x < lo) lo = x, lo_s = s.nums[k];
+      if (hi_s.empty() || x > hi) hi = x, hi_s = s.nums[k];
+    }
+    if (values.size() == 1 || lo_s == hi_s) {
+      out += g[0].nums[k];
+    } else if (!listed) {  // the datum: every value, in order
+      listed = true;
+      for (std::size_t i = 0; i < g.size(); ++i) out += (i ? ", " : "") + g[i].nums[k];
+    } else {
+      out += lo_s + " to " + hi_s;
+    }
+    out += g[0].text[k + 1];
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> merge_warnings(const std::vector<std::string>& w) {
+  std::vector<std::vector<Split>> groups;
+  std::map<std::string, std::size_t> index;
+  for (const auto& s : w) {
+    Split sp = split(s);
+    auto [it, fresh] = index.emplace(sp.key, groups.size());
+    if (fresh) groups.emplace_back();
+    groups[it->second].push_back(std::move(sp));
+  }
+  std::vector<std::string> out;
+  for (const auto& g : groups) out.push_back(merged(g));  // a group of one is the warning itself
+  return out;
+}
+
+}  // namespace luding::io
