@@ -190,15 +190,39 @@ Case fitted_case(const Target& t, const fit::FitResult& r) {
   return c;
 }
 
+namespace {
+// The unit of a symbol's value: kp and kc are absolute (N/m) though their manual names are ratios.
+std::string symbol_unit(fit::Param q) {
+  const auto& row = q.spec();
+  if (row.given == model::Given::ratio_to_k1) return "N/m";
+  return std::string(row.unit) == "-" ? "" : row.unit;
+}
+
+// "[2.906e+05, 3.297e+05] (profile, lower at bound)": the 1σ interval `intervals` reports.
+std::string interval_text(const fit::Interval& v) {
+  if (v.kind == "undetermined" || !std::isfinite(v.lo) || !std::isfinite(v.hi)) return "undetermined";
+  std::string s = "[" + fmt(v.lo) + ", " + fmt(v.hi) + "] (" + v.kind;
+  if (v.lo_at_bound || v.hi_at_bound)
+    s += v.lo_at_bound && v.hi_at_bound ? ", both ends at bounds" : v.lo_at_bound ? ", lower at bound" : ", upper at bound";
+  return s + ")";
+}
+}  // namespace
+
 std::string fit_table(const fit::FitResult& r) {
   std::ostringstream s;
-  s.precision(6);
-  s << "fit: parameter   value          std            manual name\n";
+  s << "fit: " << std::left << std::setw(11) << "parameter" << std::setw(19) << "value" << std::setw(50)
+    << "1 sigma interval (kind, as in intervals)" << "manual name = value\n";
   for (std::size_t i = 0; i < r.params.size(); ++i) {
-    const double sd = i < r.uncertainty.std.size() ? r.uncertainty.std[i] : NAN;
-    s << "fit: " << std::left << std::setw(11) << fit::param_symbol(r.params[i]) << std::setw(15) << r.values[i]
-      << std::setw(15) << (std::isnan(sd) ? std::string("n/a") : "± " + fmt(sd)) << r.params[i].spec().name
-      << (r.params[i].spec().given == model::Given::ratio_to_k1 ? " (as ratio to k1)" : "") << "\n";
+    const fit::Param q = r.params[i];
+    const std::string unit = symbol_unit(q);
+    const bool ratio = q.spec().given == model::Given::ratio_to_k1;
+    const std::string iv = i < r.profiles.intervals.size() ? interval_text(r.profiles.intervals[i]) : "n/a";
+    // The manual's value: kp/k1 and kc/k1 as ratios, the others as fitted.
+    const std::string manual = std::string(q.spec().name) + " = " +
+                               (ratio ? fmt(r.values[i] / r.law.k1) + " (" + fit::param_symbol(q) + "/k1)"
+                                      : fmt(r.values[i]) + (unit.empty() ? "" : " " + unit));
+    s << "fit: " << std::left << std::setw(11) << fit::param_symbol(q) << std::setw(19)
+      << (fmt(r.values[i]) + (unit.empty() ? "" : " " + unit)) << std::setw(50) << iv << manual << "\n";
   }
   return s.str();
 }

@@ -70,3 +70,19 @@ if(TARGET ludingcal)
             grep -q 'steps per contact at v = 0.1 m/s (fewer than 10)' fit_dem_coarse_result.json && \
             grep -q 'spreads by' fit_dem_coarse_result.json")
 endif()
+
+# Input checks (docs/fit.md "Input checks"): unit slips are warnings naming the key and the likely
+# unit (exit 0); an export that cannot hold the free parameters is refused before fitting (exit 2,
+# naming free.kp, no output file). The errors of the checks are in the malformed corpus.
+if(TARGET ludingcal)
+  add_test(NAME fit/cli/unit_slips COMMAND sh -c
+           "${LUDINGCAL} fit ${CMAKE_CURRENT_SOURCE_DIR}/data/unit-slips.json -o fit_cli_units.json 2> fit_cli_units.err && \
+            grep -q 'density = 2.5 kg/m^3 is below 100 kg/m^3: g/cm^3 typed as kg/m^3?' fit_cli_units.err && \
+            grep -q 'radius = 0.5 m is above 0.05 m: mm typed as m?' fit_cli_units.err && \
+            grep -q 'targets.restitution\\[1, 2\\].velocity (500 m/s, ...) above 100 m/s: mm/s typed as m/s?' fit_cli_units.err && \
+            grep -q 'units: case.bodies' fit_cli_units.json && test $(grep -c 'warning: units' fit_cli_units.err) -eq 3")
+  add_test(NAME fit/cli/export_lammps_refused COMMAND sh -c
+           "${LUDINGCAL} fit ${CASES}/fit-noisy.json --export lammps -q -o fit_cli_lammps.json 2> fit_cli_lammps.err; \
+            test $? -eq 2 && grep -q 'free.kp: --export lammps: LAMMPS pair_style granular has no Luding' fit_cli_lammps.err && \
+            test ! -e fit_cli_lammps.json")
+endif()
