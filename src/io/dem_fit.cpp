@@ -98,6 +98,8 @@ nlohmann::json pull_off_rows(const Target& t, const fit::FitResult& r) {
 }
 }  // namespace
 
+fit::DemForward dem_forward(const Case& c) { return forward_of(c); }
+
 void use_dem_forward_model(const Target& t, fit::Problem& p) {
   if (!t.c.dem.on) return;
   check_dem(t.c);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "fit/dem_targets.hpp"
 #include "fit/fit.hpp"
 #include "io/target.hpp"
 
@@ -15,6 +16,9 @@ namespace luding::io {
 // routine (pull_off). contact_time targets and a free f0 for a code without f0 are refused
 // (InputError). No-op without case.dem.
 void use_dem_forward_model(const Target& t, fit::Problem& p);
+
+// The replay of case.dem (v0 per datum, law per evaluation): what the fit and its plot run.
+fit::DemForward dem_forward(const Case& c);
 
 // Adds "dem": {…, "restitution": [...], "pull_off": [...]} to a fit result and appends the
 // dt warnings to j["warnings"]; returns those warnings (for the stderr summary).

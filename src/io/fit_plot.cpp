@@ -7,6 +7,7 @@
 
 #include "engine/collide.hpp"
 #include "engine/pull_off.hpp"
+#include "io/dem_fit.hpp"
 #include "plot.hpp"
 
 namespace luding::io {
@@ -46,6 +47,27 @@ Series collision_curve(const Target& t, const fit::FitResult& r, double lo, doub
   return s;
 }
 
+// The dt-aware model (case.dem): the code's replay at the fitted parameters, phase mean with its
+// min–max band over the start phases (docs/fit.md "dt-aware fit") — what the fit matched.
+std::vector<Series> replay_curves(const Target& t, const fit::FitResult& r, double lo, double hi) {
+  const fit::DemForward f = dem_forward(t.c);
+  const std::string code = dem::code_name(t.c.dem.code);
+  Series band{code + " replay: min-max over " + std::to_string(f.phases) + " phases",
+              "filledcurves fs transparent solid 0.25 noborder lc rgb '#1f77b4'", {}};
+  Series mean{"fitted model: " + code + " replay at its dt (phase mean)", kModelStyle, {}};
+  for (double v : spaced(lo, hi, 120, true)) {
+    try {
+      const dem::PhaseSummary ps = dem::replay_phases(fit::dem_setup(f, r.law, v), f.phases);
+      band.rows.push_back({v, ps.min, ps.max});
+      mean.rows.push_back({v, ps.mean});
+    } catch (const std::exception&) {
+      band.rows.push_back({});  // a replay that hits a limit: leave a gap
+      mean.rows.push_back({});
+    }
+  }
+  return {band, mean};
+}
+
 template <class D>
 Plot velocity_panel(const Target& t, const fit::FitResult& r, const std::vector<D>& data, bool time) {
   Plot p{time ? "Contact time vs impact velocity" : "Restitution vs impact velocity (head-on)",
@@ -64,7 +86,18 @@ Plot velocity_panel(const Target& t, const fit::FitResult& r, const std::vector<
     lo = std::min(lo, x.velocity);
     hi = std::max(hi, x.velocity);
   }
-  p.series = {collision_curve(t, r, lo / 1.5, hi * 1.5, time), d};
+  Series continuum = collision_curve(t, r, lo / 1.5, hi * 1.5, time);
+  if (time || !t.c.dem.on) {
+    p.series = {continuum, d};
+    return p;
+  }
+  // dt-aware: the replay is the fitted model; the continuum law with the same parameters is
+  // dashed, for comparison (their difference is the dt bias of the result's "dem" block).
+  continuum.title = "continuum law, same parameters (comparison)";
+  continuum.style = "lines lw 1.5 dt 2 lc rgb '#555555'";
+  p.series = replay_curves(t, r, lo / 1.5, hi * 1.5);
+  p.series.push_back(continuum);
+  p.series.push_back(d);
   return p;
 }
 
@@ -110,7 +143,8 @@ std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
   return buf;
 }
 
-// "k1 = 4542 ± 60 N/m" (linearised) or "kp = 4.1e+04 +3e+03/−2e+03 N/m (profile)": the 1σ interval.
+// "k1 = 4542 ± 60 N/m (linearised)" or "kp = 4.1e+04 +3e+03/−2e+03 N/m (profile)": the 1σ interval
+// of `intervals`, labelled with its kind.
 std::string parameter_line(fit::Param p, double x, const fit::Interval& iv) {
   const auto& row = p.spec();
   const std::string si = row.given == model::Given::ratio_to_k1 ? "N/m" : std::string(row.unit) == "-" ? "" : row.unit;
@@ -119,7 +153,7 @@ std::string parameter_line(fit::Param p, double x, const fit::Interval& iv) {
   const double f = pre.factor;
   std::string s = std::string(p == fit::Param::phi_f ? "φf" : fit::param_symbol(p)) + " = " + format("%.4g", x / f);
   if (iv.kind == "undetermined" || !std::isfinite(iv.lo) || !std::isfinite(iv.hi)) return s + unit + " (undetermined)";
-  if (iv.kind == "linearised") return s + " ± " + format("%.2g", 0.5 * (iv.hi - iv.lo) / f) + unit;
+  if (iv.kind == "linearised") return s + " ± " + format("%.2g", 0.5 * (iv.hi - iv.lo) / f) + unit + " (linearised)";
   return s + format(" +%.2g/−%.2g", (iv.hi - x) / f, (x - iv.lo) / f) + unit + " (profile)";
 }
 

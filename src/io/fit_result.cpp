@@ -222,7 +222,7 @@ std::string fit_table(const fit::FitResult& r) {
                                (ratio ? fmt(r.values[i] / r.law.k1) + " (" + fit::param_symbol(q) + "/k1)"
                                       : fmt(r.values[i]) + (unit.empty() ? "" : " " + unit));
     s << "fit: " << std::left << std::setw(11) << fit::param_symbol(q) << std::setw(19)
-      << (fmt(r.values[i]) + (unit.empty() ? "" : " " + unit)) << std::setw(50) << iv << manual << "\n";
+      << (fmt(r.values[i]) + (unit.empty() ? "" : " " + unit)) << std::setw(50) << (iv + " ") << manual << "\n";
   }
   return s.str();
 }
