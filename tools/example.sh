@@ -8,7 +8,7 @@ mkdir -p out
 build/ludingcal curve cases/curve-section5.json --plot out/hysteresis.png -o out/curve.json
 build/ludingcal collide cases/collide-adhesive.json --plot out/collision.png -o out/collide.json
 build/ludingcal sweep cases/sweep-sticking.json --plot out/sweep.png -o out/sweep.json
-build/ludingcal fit cases/fit-noisy.json --plot out/fit.png -o out/fit.json
+build/ludingcal fit cases/fit-example.json --plot out/fit.png -o out/fit.json
 # The fitted parameters as LIGGGHTS input lines, and a LIGGGHTS replay at its time step
 # against the exact continuum answer (docs/dialects.md).
 build/ludingcal export out/fit.json --to liggghts-luding -o out/fit.liggghts

@@ -9,8 +9,10 @@ says so in a warning when both are free): phi_f is taken as known here, as k1 is
     PYTHONPATH=build/python python3 python/examples/fit_from_csv.py \
         [python/examples/restitution.csv] [--plot fit_e_of_v.png] [--code yade]
 
-The bundled CSV is synthetic (cases/fit-noisy.json, truth kp/k1 = 5, kc/k1 = 0.5, phi_f = 0.1),
-so the fit should land within its uncertainties of kp = 5000 N/m and kc = 500 N/m.
+The bundled CSV is synthetic (cases/fit-example.json: 2 mm polystyrene-like beads, truth kp/k1 = 5,
+kc/k1 = 0.5, phi_f = 0.007, k1 the Hertz-equivalent stiffness of the material), so the fit should
+land within its uncertainties of kp = 5 k1 and kc = 0.5 k1. Each parameter is printed with the
+1-sigma interval the result's "intervals" reports, and its kind (linearised or profile).
 """
 import argparse
 import csv
@@ -24,11 +26,14 @@ import ludingcal
 
 HERE = pathlib.Path(__file__).resolve().parent
 
-# The particles of the measurement: two 1 mm spheres of density 2000 kg/m^3; k1 (from the elastic
-# modulus or a force-displacement test) and phi_f taken as known (the synthetic data's truth).
-PAIR = [{"radius": 1e-3, "density": 2000}, {"radius": 1e-3, "density": 2000}]
-K1 = 1000.0   # N/m, elasticStiffness
-PHI_F = 0.1   # coefficientPlasticityDepth
+# The particles of the measurement: two 2 mm polystyrene-like beads (R = 1 mm, 1050 kg/m^3,
+# Y = 3.4 GPa, nu = 0.35). k1 comes from the material: eq. (1), the linear spring that reaches the
+# Hertz overlap at V = 1 m/s (the case key characteristicVelocity); phi_f is taken as known (the
+# synthetic data's truth).
+BEAD = {"radius": 1e-3, "density": 1050, "youngsModulus": 3.4e9, "poissonsRatio": 0.35}
+PAIR = [dict(BEAD), dict(BEAD)]
+V_HERTZ = 1.0   # m/s, characteristicVelocity: k1 by eq. (1)
+PHI_F = 0.007   # coefficientPlasticityDepth
 
 
 def read_measurements(path):
@@ -40,13 +45,24 @@ def read_measurements(path):
 def target_document(v, e, sigma):
     """The TARGET document `ludingcal fit` reads (docs/cli.md), built from the arrays."""
     return {
-        "case": {"bodies": PAIR, "contact": {"elasticStiffness": K1, "coefficientPlasticityDepth": PHI_F,
+        "case": {"bodies": PAIR, "contact": {"characteristicVelocity": V_HERTZ, "coefficientPlasticityDepth": PHI_F,
                                              "contact_distance_factor": 1.0}},
-        "free": {"kp": [1.01 * K1, 100 * K1], "kc": [0.0, 10 * K1]},
+        "free": {"kp": "auto", "kc": "auto"},  # bounds from k1: kp/k1 in (1.01, 100], kc/k1 up to 10
         "targets": {"restitution": [{"velocity": float(a), "value": float(b), "sigma": float(s)}
                                     for a, b, s in zip(v, e, sigma)]},
         "optimizer": {"seed": 1},
     }
+
+
+def interval_line(name, value, iv, k1):
+    """'kp = 4.98e+05 N/m, 1 sigma [4.88e+05, 5.09e+05] (linearised); kp/k1 = 4.98': the interval of
+    result["intervals"] (the one the CLI table and the plot print), with its kind."""
+    if iv["lower"] is None or iv["upper"] is None:
+        span = "undetermined"
+    else:
+        ends = ", ".join(f"{x:.4g}" for x in (iv["lower"], iv["upper"]))
+        span = f"1 sigma [{ends}] ({iv['interval_kind']}{', at a bound' if iv['lower_at_bound'] or iv['upper_at_bound'] else ''})"
+    return f"{name:3s} = {value:.5g} N/m, {span}; {name}/k1 = {value / k1:.4g}"
 
 
 def fitted_case(target, result):
@@ -85,11 +101,11 @@ def main():
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", ludingcal.FitWarning)
         result = ludingcal.fit(target)
-    p, sd = result["parameters"], result["uncertainty"]["std"]
+    p, k1 = result["parameters"], result["parameters"]["k1"]
     print(f"fit {'converged' if result['converged'] else 'did NOT converge'}: chi2 = {result['objective']:.3g} "
-          f"for {len(v)} points")
+          f"for {len(v)} points; k1 = {k1:.5g} N/m from the material (eq. 1)")
     for name in target["free"]:
-        print(f"  {name:6s} = {p[name]:.5g} +- {sd[name] if sd[name] is not None else float('nan'):.2g}")
+        print("  " + interval_line(name, p[name], result["intervals"][name], k1))
     for w in caught:
         print(f"  warning: {w.message}")
 

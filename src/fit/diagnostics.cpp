@@ -180,8 +180,8 @@ void poor_fit_warning(const Evaluator& e, const std::vector<double>& u, const Un
 // the parameters down; worse minima mean the landscape is multimodal.
 void start_warnings(const Evaluator& e, const std::vector<double>& u, const OptimizerSummary& s, const Uncertainty& unc,
                     std::vector<std::string>& w) {
-  std::string worse;
-  int n_worse = 0;
+  std::string worse, equal;
+  int n_worse = 0, n_equal = 0;
   for (const auto& m : s.minima) {
     // Apart: by more than 1e-3 of the box and more than 3 standard errors in some coordinate.
     bool apart = false;
@@ -194,16 +194,17 @@ void start_warnings(const Evaluator& e, const std::vector<double>& u, const Opti
     std::string at;
     for (std::size_t i = 0; i < xm.size(); ++i)
       at += (i ? ", " : "") + std::string(param_symbol(e.coordinates()[i].param())) + " = " + num(xm[i], 6);
-    if (m.objective - s.objective < 1.0) {
-      w.push_back("starts disagree: the local search from " + m.origin + " ends at an equally good fit (objective " +
-                  num(m.objective, 6) + ") at different parameters (" + at +
-                  "): the data do not pin them down; fix one parameter or add "
-                  "contact_time targets or pull_off at another preload");
-    } else {
-      ++n_worse;
-      worse += (worse.empty() ? "" : "; ") + m.origin + ": objective " + num(m.objective, 6) + " at " + at;
-    }
+    std::string& list = m.objective - s.objective < 1.0 ? equal : worse;
+    ++(m.objective - s.objective < 1.0 ? n_equal : n_worse);
+    list += (list.empty() ? "" : "; ") + m.origin + ": objective " + num(m.objective, 6) + " at " + at;
   }
+  // One line per kind, listing the searches (docs/fit.md "Warnings").
+  if (n_equal > 0)
+    w.push_back("starts disagree: " + std::to_string(n_equal) + " local search" + (n_equal > 1 ? "es end" : " ends") +
+                " at an equally good fit (objective within 1 of " + num(s.objective, 6) +
+                ") at different parameters: " + equal +
+                "; the data do not pin them down; fix one parameter or add contact_time targets or pull_off at "
+                "another preload");
   if (n_worse > 0)
     w.push_back("local minima: " + std::to_string(n_worse) + " of " + std::to_string(s.minima.size()) +
                 " local searches ended in worse minima than the best (objective " + num(s.objective, 6) +

@@ -14,6 +14,7 @@
 #include "io/case.hpp"
 #include "io/error.hpp"
 #include "io/target.hpp"
+#include "model/stiffness.hpp"
 
 using namespace luding;
 using Catch::Matchers::Contains;
@@ -306,4 +307,30 @@ TEST_CASE("fit/advice: no free-f0 advice for a DEM code without f0", "[fit][dem]
   CHECK(advised_f0(spec));
   spec["case"]["dem"] = json::parse(R"({"code": "yade", "steps_per_period": 50})");
   CHECK_FALSE(advised_f0(spec));
+}
+
+TEST_CASE("the shipped example (tools/example.sh): material-derived k1, no warning, truth within 2 sigma",
+          "[fit_cli]") {
+  // Regenerate: ludingcal synth cases/fit-example.synth.json -o cases/fit-example.json.
+  const json spec = io::read_json_file(case_file("fit-example.synth.json"));
+  json expected = io::synthesize(spec), actual = io::read_json_file(case_file("fit-example.json"));
+  expected["synthetic"].erase("generator");
+  actual["synthetic"].erase("generator");
+  CHECK(actual == expected);
+  const io::Target t = io::load_target(case_file("fit-example.json"));
+  const fit::FitResult r = fit::fit(io::build_problem(t), io::fit_options(t.optimizer));
+  const json j = io::fit_json(t, r, r.optimizer.max_evaluations, 1);
+  // k1 of the truth is eq. (1) at V = 1 m/s for the beads (characteristicVelocity): k_H itself.
+  const double k_v1 = model::k1_from_characteristic_velocity(t.y_eff, t.c.pair.r_eff, t.c.pair.m_eff, 1.0);
+  CHECK(std::fabs(j["truth"]["values"]["k1"].get<double>() / k_v1 - 1.0) < 1e-12);
+  for (const auto& w : j["warnings"])  // a search note may appear; nothing about the parameters
+    CHECK_THAT(w.get<std::string>(), !Contains("implausible") && !Contains("far from Hertz") &&
+                                         !Contains("on bound") && !Contains("tiny time step") && !Contains("units"));
+  for (const auto& [name, truth] : j["truth"]["values"].items()) {
+    if (!j["intervals"].contains(name)) continue;
+    const json& iv = j["intervals"][name];
+    INFO(name);
+    CHECK(truth.get<double>() >= iv["lower_2sigma"].get<double>());
+    CHECK(truth.get<double>() <= iv["upper_2sigma"].get<double>());
+  }
 }

@@ -1,6 +1,7 @@
 """The example's calibration recovers the truth of its synthetic data: kp and kc within three
-standard deviations of the values cases/fit-noisy.json states (its "truth", from which
-`ludingcal synth` made the CSV's restitution data)."""
+standard deviations of the values cases/fit-example.json states (its "truth", from which
+`ludingcal synth` made the CSV's restitution data), with no warning at all: the example's own
+parameters are physically sane (k1 from the material, overlaps of a few per cent of R*)."""
 import importlib.util
 import warnings
 
@@ -19,7 +20,7 @@ def example():
 def test_csv_is_the_synthetic_data_of_the_case():
     ex = example()
     v, e, sigma = ex.read_measurements(EXAMPLE.parent / "restitution.csv")
-    data = load(SOURCE / "cases" / "fit-noisy.json")["targets"]["restitution"]
+    data = load(SOURCE / "cases" / "fit-example.json")["targets"]["restitution"]
     assert v.tolist() == [d["velocity"] for d in data]
     assert e.tolist() == [d["value"] for d in data]
     assert sigma.tolist() == [d["sigma"] for d in data]
@@ -27,20 +28,20 @@ def test_csv_is_the_synthetic_data_of_the_case():
 
 def test_example_fit_recovers_the_truth(lc):
     ex = example()
-    truth = load(SOURCE / "cases" / "fit-noisy.json")["truth"]
-    assert (ex.K1, ex.PHI_F) == (truth["k1"], truth["phi_f"])  # the fixed parameters are the truth
+    truth = load(SOURCE / "cases" / "fit-example.json")["truth"]
+    assert ex.PHI_F == truth["phi_f"]  # the fixed parameters are the truth: phi_f, and k1 by eq. (1)
     target = ex.target_document(*ex.read_measurements(EXAMPLE.parent / "restitution.csv"))
     with warnings.catch_warnings():
-        warnings.simplefilter("error", lc.FitWarning)  # a well-posed fit: no warning but one:
-        # the example's truth (k1 = 1000 N/m on 1 mm beads) is soft enough for the physical-sanity
-        # warning on overlap / R* (docs/fit.md "Sanity"); it says so, it does not hide the fit.
-        warnings.filterwarnings("ignore", message="implausible overlap", category=lc.FitWarning)
+        warnings.simplefilter("error", lc.FitWarning)  # a well-posed, physically sane fit: no warning
         result = lc.fit(target)
     assert result["converged"]
+    assert abs(result["parameters"]["k1"] - truth["k1"]) < 1e-9 * truth["k1"]
     for name in ("kp", "kc"):
-        value, sd = result["parameters"][name], result["uncertainty"]["std"][name]
-        assert sd is not None and sd < 0.2 * value, name
+        value, iv = result["parameters"][name], result["intervals"][name]
+        sd = 0.5 * (iv["upper"] - iv["lower"])  # the 1 sigma the example prints (linearised here)
+        assert iv["interval_kind"] == "linearised" and sd < 0.2 * value, name
         assert abs(value - truth[name]) < 3 * sd, (name, value, sd, truth[name])
+        assert f"({iv['interval_kind']})" in ex.interval_line(name, value, iv, result["parameters"]["k1"])
     # the model curve of the plot is the fitted contact
     case = ex.fitted_case(target, result)
     e = lc.restitution(case, [d["velocity"] for d in target["targets"]["restitution"]])
