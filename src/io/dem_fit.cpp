@@ -56,7 +56,9 @@ void restitution_rows(const Target& t, const fit::FitResult& r, const fit::DemFo
     const dem::PhaseSummary ps = dem::replay_phases(s, f.phases);
     scene.approach_speed = d.velocity;
     const model::CollisionResult cont = engine::collide(r.law, scene, solver);
-    const double steps = ps.first.stuck ? NAN : ps.first.contact_time / s.dt;
+    // The replay sums dt once per step with an active contact: the count is an integer (the sum's
+    // round-off made it 72.99999999999994).
+    const double steps = ps.first.stuck ? NAN : std::round(ps.first.contact_time / s.dt);
     const double bias = ps.mean - cont.restitution;
     out.rows.push_back({{"velocity", d.velocity},
                         {"measured", d.value},
@@ -68,7 +70,7 @@ void restitution_rows(const Target& t, const fit::FitResult& r, const fit::DemFo
                         {"continuum", cont.restitution},
                         {"continuum_stuck", cont.stuck},
                         {"dt_bias", bias},
-                        {"steps_per_contact", std::isnan(steps) ? nlohmann::json() : nlohmann::json(steps)}});
+                        {"steps_per_contact", std::isnan(steps) ? nlohmann::json() : nlohmann::json(std::lround(steps))}});
     if (std::fabs(bias) / d.sigma > out.max_bias_sigma) out.max_bias_sigma = std::fabs(bias) / d.sigma;
     out.max_bias = std::max(out.max_bias, std::fabs(bias));
     if (steps < kMinStepsPerContact)

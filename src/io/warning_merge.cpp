@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cstdlib>
+#include <algorithm>
 #include <map>
 
 namespace luding::io {
@@ -51,26 +52,44 @@ Split split(const std::string& s) {
   return out;
 }
 
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+bool differs(const std::vector<Split>& g, std::size_t k) {
+  for (const auto& s : g)
+    if (s.nums[k] != g[0].nums[k]) return true;
+  return false;
+}
+
+// The number that names the datum: a velocity ("v = ") or an index ("[") that differs, else the
+// first number that differs.
+std::size_t datum_position(const std::vector<Split>& g) {
+  std::size_t first = g[0].nums.size();
+  for (std::size_t k = 0; k < g[0].nums.size(); ++k) {
+    if (!differs(g, k)) continue;
+    if (ends_with(g[0].text[k], "v = ") || ends_with(g[0].text[k], "[")) return k;
+    first = std::min(first, k);
+  }
+  return first;
+}
+
 std::string merged(const std::vector<Split>& g) {
   std::string out = g[0].text[0];
-  bool listed = false;
+  const std::size_t listed = datum_position(g);
   for (std::size_t k = 0; k < g[0].nums.size(); ++k) {
-    std::vector<std::string> values;
-    double lo = 0, hi = 0;
-    std::string lo_s, hi_s;
-    for (const auto& s : g) {
-      if (values.empty() || values.back() != s.nums[k]) values.push_back(s.nums[k]);
-      const double x = std::strtod(s.nums[k].c_str(), nullptr);
-      if (lo_s.empty() || x < lo) lo = x, lo_s = s.nums[k];
-      if (hi_s.empty() || x > hi) hi = x, hi_s = s.nums[k];
-    }
-    if (values.size() == 1 || lo_s == hi_s) {
-      out += g[0].nums[k];
-    } else if (!listed) {  // the datum: every value, in order
-      listed = true;
+    if (k == listed) {  // the datum: every value, in order
       for (std::size_t i = 0; i < g.size(); ++i) out += (i ? ", " : "") + g[i].nums[k];
-    } else {
-      out += lo_s + " to " + hi_s;
+    } else if (!differs(g, k)) {
+      out += g[0].nums[k];
+    } else {  // another quantity that differs: its range
+      std::size_t lo = 0, hi = 0;
+      for (std::size_t i = 1; i < g.size(); ++i) {
+        const double x = std::strtod(g[i].nums[k].c_str(), nullptr);
+        if (x < std::strtod(g[lo].nums[k].c_str(), nullptr)) lo = i;
+        if (x > std::strtod(g[hi].nums[k].c_str(), nullptr)) hi = i;
+      }
+      out += g[lo].nums[k] + " to " + g[hi].nums[k];
     }
     out += g[0].text[k + 1];
   }

@@ -67,7 +67,7 @@ if(TARGET ludingcal)
   add_test(NAME fit/cli/dem_coarse_dt_warns COMMAND sh -c
            "${LUDINGCAL} synth ${CMAKE_CURRENT_SOURCE_DIR}/data/dem_coarse_dt.synth.json -o fit_dem_coarse.json && \
             ${LUDINGCAL} fit fit_dem_coarse.json -q -o fit_dem_coarse_result.json && \
-            grep -q 'steps per contact at v = 0.1 m/s (fewer than 10)' fit_dem_coarse_result.json && \
+            grep -q 'steps per contact at v = 0.1, 0.3 m/s (fewer than 10)' fit_dem_coarse_result.json && \
             grep -q 'spreads by' fit_dem_coarse_result.json")
 endif()
 

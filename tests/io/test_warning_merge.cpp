@@ -31,3 +31,10 @@ TEST_CASE("warnings: words with digits are text, different texts never merge", "
   CHECK(m[4] == "units: m^3 of 1e-05, -2e+03");
   CHECK(merge_warnings({}).empty());
 }
+
+TEST_CASE("warnings: the velocity names the datum even when another number differs first", "[io][warnings]") {
+  const auto m = merge_warnings({"code at this dt: 6 steps per contact at v = 0.1 m/s (fewer than 10)",
+                                 "code at this dt: 7 steps per contact at v = 0.3 m/s (fewer than 10)"});
+  REQUIRE(m.size() == 1);
+  CHECK(m[0] == "code at this dt: 6 to 7 steps per contact at v = 0.1, 0.3 m/s (fewer than 10)");
+}
