@@ -86,3 +86,17 @@ if(TARGET ludingcal)
             test $? -eq 2 && grep -q 'free.kp: --export lammps: LAMMPS pair_style granular has no Luding' fit_cli_lammps.err && \
             test ! -e fit_cli_lammps.json")
 endif()
+
+# The glass-bead walk-through of docs/fit.md (continuum): k1 ends on k_H/10 and the advice says so
+# in physical words without suggesting a bound further from Hertz; "far from Hertz" fires at exactly
+# 1/10; the mechanism line names the dashpot on the free branch; one line per kind of warning.
+if(TARGET ludingcal)
+  add_test(NAME fit/cli/glass_story_diagnostics COMMAND sh -c
+           "${LUDINGCAL} fit ${CMAKE_CURRENT_SOURCE_DIR}/data/glass-story.json -o fit_cli_story.json 2> fit_cli_story.err && \
+            grep -q 'softer than Hertz by a factor 10 or more' fit_cli_story.err && \
+            ! grep -q 'widen free.k1' fit_cli_story.err && grep -q 'far from Hertz: k1' fit_cli_story.err && \
+            grep -q 'comes from the dashpot pulling on the free branch, not from adhesion' fit_cli_story.err && \
+            grep -q 'manual name = value' fit_cli_story.err && grep -q '(kp/k1)' fit_cli_story.err && \
+            grep -q '(profile' fit_cli_story.err && \
+            test $(grep -c 'warning: local minima' fit_cli_story.err) -le 1")
+endif()
