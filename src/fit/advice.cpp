@@ -100,8 +100,9 @@ std::string k1_bound_advice(const BoundContext& b) {
   if (!away)
     return s + "; the bound lies between the fit and Hertz: move it towards k_H (" +
            std::string(b.at_lower ? "lower" : "upper") + " bound " + num(b.k_hertz, 4) + ")";
-  return s + "; a bound further from the material is no remedy: check youngsModulus/poissonsRatio, the radius and "
-             "the velocities, or read the mechanism the fitted law uses instead (the other warnings)";
+  return s +
+         "; a bound further from the material is no remedy: check youngsModulus/poissonsRatio, the radius and "
+         "the velocities, or read the mechanism the fitted law uses instead (the other warnings)";
 }
 
 std::string physical_words(const BoundContext& b) {

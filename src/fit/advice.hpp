@@ -17,9 +17,9 @@ struct BoundContext {
   Param param = Param::k1;
   bool at_lower = true;
   double lo = NAN, hi = NAN, value = NAN;
-  double k1 = NAN;        // the fitted k1 (ratios kp/k1, kc/k1)
-  double k_hertz = NAN;   // eq. (1) for the bodies (NaN: no material): k1 is judged against it
-  bool derived = false;   // the bound came from the bodies and the data, not the user
+  double k1 = NAN;       // the fitted k1 (ratios kp/k1, kc/k1)
+  double k_hertz = NAN;  // eq. (1) for the bodies (NaN: no material): k1 is judged against it
+  bool derived = false;  // the bound came from the bodies and the data, not the user
 };
 
 // What the data ask for in physical words, and the change that helps (fix it, widen it — never

@@ -153,16 +153,16 @@ std::vector<std::string> sanity_warnings(const Problem& p, const model::LawParam
   // Inclusive: k1 exactly on a hertz_factor 10 bound is as far as the data can pull it (the
   // 1e-9 absorbs the rounding of k_H/10).
   if (std::isfinite(kh) && std::fabs(std::log(law.k1 / kh)) >= std::log(kHertzFar) * (1.0 - 1e-9))
-    w.push_back("far from Hertz: k1 = " + num(law.k1) + " N/m is " + num(law.k1 / kh) + " times the Hertz-equivalent " +
-                num(kh) + " N/m of the given material (eq. 1 at v = " +
-                num(std::isfinite(p.material.hertz_velocity) ? p.material.hertz_velocity : largest(p, "velocity")) +
-                " m/s); " +
-                (std::isnan(p.material.k1_hertz_factor)
-                     ? std::string("check youngsModulus/poissonsRatio, or bound k1 with free.k1 = {\"hertz_factor\": 10}")
-                     : std::string("the data pull k1 that far from the material (free.k1.hertz_factor = ") +
-                           num(p.material.k1_hertz_factor) +
-                           "): check youngsModulus/poissonsRatio and the radius; the on-bound warning says what the "
-                           "data ask for"));
+    w.push_back(
+        "far from Hertz: k1 = " + num(law.k1) + " N/m is " + num(law.k1 / kh) + " times the Hertz-equivalent " +
+        num(kh) + " N/m of the given material (eq. 1 at v = " +
+        num(std::isfinite(p.material.hertz_velocity) ? p.material.hertz_velocity : largest(p, "velocity")) + " m/s); " +
+        (std::isnan(p.material.k1_hertz_factor)
+             ? std::string("check youngsModulus/poissonsRatio, or bound k1 with free.k1 = {\"hertz_factor\": 10}")
+             : std::string("the data pull k1 that far from the material (free.k1.hertz_factor = ") +
+                   num(p.material.k1_hertz_factor) +
+                   "): check youngsModulus/poissonsRatio and the radius; the on-bound warning says what the "
+                   "data ask for"));
   return w;
 }
 

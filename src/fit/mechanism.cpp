@@ -51,9 +51,9 @@ std::string mechanism_warning(const LossSplit& s) {
          ") the dissipation at low speed comes from the dashpot pulling on the free branch, not from adhesion: "
          "while the bead leaves its " +
          num(s.dent * 1e9, 3) + " nm dent (branch free: no elastic force) the dashpot pulls with up to " +
-         num(-s.peak_pull * 1e3, 3) + " mN and takes " + pc(s.dashpot_free) + " of the lost energy, adhesion (kc = " +
-         num(s.kc) + " N/m, f0 = " + num(s.f0) + " N) " + pc(s.adhesion) + "; plastic work " + pc(s.plastic) +
-         ", the dashpot elsewhere " + pc(s.viscous - s.dashpot_free) +
+         num(-s.peak_pull * 1e3, 3) + " mN and takes " + pc(s.dashpot_free) +
+         " of the lost energy, adhesion (kc = " + num(s.kc) + " N/m, f0 = " + num(s.f0) + " N) " + pc(s.adhesion) +
+         "; plastic work " + pc(s.plastic) + ", the dashpot elsewhere " + pc(s.viscous - s.dashpot_free) +
          ". This is the law's damping acting in the force-free dent (eq. 7), which the DEM codes share; if the "
          "low-speed drop of e is adhesion in the experiment, pull_off data at low preload or a free kc test it";
 }

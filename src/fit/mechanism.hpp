@@ -12,11 +12,11 @@ namespace luding::fit {
 
 struct LossSplit {
   double velocity = NAN, restitution = NAN;
-  double impact = NAN, lost = NAN;   // ½ m* v0², impact − rebound [J]
-  double dashpot_free = 0.0;         // ∫ γ δ'² dt on branch free [J]
-  double adhesion = 0.0;             // work against the attractive f_hys + f0 while separating [J]
-  double peak_pull = 0.0;            // most negative dashpot force on branch free [N]
-  double dent = NAN;                 // δ0 after the compression [m]
+  double impact = NAN, lost = NAN;      // ½ m* v0², impact − rebound [J]
+  double dashpot_free = 0.0;            // ∫ γ δ'² dt on branch free [J]
+  double adhesion = 0.0;                // work against the attractive f_hys + f0 while separating [J]
+  double peak_pull = 0.0;               // most negative dashpot force on branch free [N]
+  double dent = NAN;                    // δ0 after the compression [m]
   double plastic = NAN, viscous = NAN;  // the collision's energy balance [J] (model.md §7)
   double f0 = 0.0, kc = 0.0;
 };

@@ -53,7 +53,8 @@ std::vector<Series> replay_curves(const Target& t, const fit::FitResult& r, doub
   const fit::DemForward f = dem_forward(t.c);
   const std::string code = dem::code_name(t.c.dem.code);
   Series band{code + " replay: min-max over " + std::to_string(f.phases) + " phases",
-              "filledcurves fs transparent solid 0.25 noborder lc rgb '#1f77b4'", {}};
+              "filledcurves fs transparent solid 0.25 noborder lc rgb '#1f77b4'",
+              {}};
   Series mean{"fitted model: " + code + " replay at its dt (phase mean)", kModelStyle, {}};
   for (double v : spaced(lo, hi, 120, true)) {
     try {

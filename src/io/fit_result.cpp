@@ -203,7 +203,9 @@ std::string interval_text(const fit::Interval& v) {
   if (v.kind == "undetermined" || !std::isfinite(v.lo) || !std::isfinite(v.hi)) return "undetermined";
   std::string s = "[" + fmt(v.lo) + ", " + fmt(v.hi) + "] (" + v.kind;
   if (v.lo_at_bound || v.hi_at_bound)
-    s += v.lo_at_bound && v.hi_at_bound ? ", both ends at bounds" : v.lo_at_bound ? ", lower at bound" : ", upper at bound";
+    s += v.lo_at_bound && v.hi_at_bound ? ", both ends at bounds"
+         : v.lo_at_bound                ? ", lower at bound"
+                                        : ", upper at bound";
   return s + ")";
 }
 }  // namespace
@@ -211,7 +213,8 @@ std::string interval_text(const fit::Interval& v) {
 std::string fit_table(const fit::FitResult& r) {
   std::ostringstream s;
   s << "fit: " << std::left << std::setw(11) << "parameter" << std::setw(19) << "value" << std::setw(50)
-    << "1 sigma interval (kind, as in intervals)" << "manual name = value\n";
+    << "1 sigma interval (kind, as in intervals)"
+    << "manual name = value\n";
   for (std::size_t i = 0; i < r.params.size(); ++i) {
     const fit::Param q = r.params[i];
     const std::string unit = symbol_unit(q);

@@ -13,9 +13,7 @@ namespace {
 
 using fit::num;
 
-std::string body_path(std::size_t i, const char* key) {
-  return "case.bodies[" + std::to_string(i) + "]." + key;
-}
+std::string body_path(std::size_t i, const char* key) { return "case.bodies[" + std::to_string(i) + "]." + key; }
 
 // Density and radius of each sphere: SI expected; the likely slip named.
 void body_warnings(const Target& t, std::vector<std::string>& w) {

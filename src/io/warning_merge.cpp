@@ -1,8 +1,8 @@
 #include "warning_merge.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
-#include <algorithm>
 #include <map>
 
 namespace luding::io {

@@ -14,14 +14,19 @@ TEST_CASE("warnings: the same check at several data is one line listing them", "
   const auto m = merge_warnings(w);
   REQUIRE(m.size() == 2);
   // First differing number: every value in order; later ones: their range; equal ones once.
-  CHECK(m[0] == "yade at v = 0.05, 0.1, 5 m/s: e spreads by 0.0324 to 0.232 over the start phases, more than "
-                "sigma = 0.02");
+  CHECK(m[0] ==
+        "yade at v = 0.05, 0.1, 5 m/s: e spreads by 0.0324 to 0.232 over the start phases, more than "
+        "sigma = 0.02");
   CHECK(m[1] == w[1]);  // a group of one is the warning itself
 }
 
 TEST_CASE("warnings: words with digits are text, different texts never merge", "[io][warnings]") {
-  const std::vector<std::string> w{"local search restart_3 ended at 1.5", "local search restart_4 ended at 2.5",
-                                   "on bound: kc = 0", "on bound: f0 = 0", "units: m^3 of 1e-05", "units: m^3 of -2e+03"};
+  const std::vector<std::string> w{"local search restart_3 ended at 1.5",
+                                   "local search restart_4 ended at 2.5",
+                                   "on bound: kc = 0",
+                                   "on bound: f0 = 0",
+                                   "units: m^3 of 1e-05",
+                                   "units: m^3 of -2e+03"};
   const auto m = merge_warnings(w);
   REQUIRE(m.size() == 5);
   CHECK(m[0] == w[0]);
