@@ -123,7 +123,10 @@ TEST_CASE("a parameter on its bound gets a one-sided profile interval", "[materi
   CHECK(iv.kind == "profile");
   CHECK(iv.reason == "bound");
   CHECK(iv.hi_at_bound);
-  // s = χ²/dof = 0.25: 1σ where 300 x² = s, 2σ where 300 x² = 4 s
-  CHECK_THAT(-iv.lo, WithinRel(std::sqrt(0.25 / 300.0), 1e-3));
-  CHECK_THAT(-iv.lo_2sigma, WithinRel(std::sqrt(1.0 / 300.0), 1e-3));
+  // χ²/dof = 0.25 < 1: the intervals are scaled up only (docs/fit.md "Uncertainty"), so s = 1:
+  // 1σ where 300 x² = 1, 2σ where 300 x² = 4. (This test expected s = 0.25, the convention before
+  // "scaled up only"; it did not run under ctest while test_parameters.cpp had a test named with
+  // an unbalanced "]", which made catch_discover_tests join every later test_fit test into one.)
+  CHECK_THAT(-iv.lo, WithinRel(std::sqrt(1.0 / 300.0), 1e-3));
+  CHECK_THAT(-iv.lo_2sigma, WithinRel(std::sqrt(4.0 / 300.0), 1e-3));
 }

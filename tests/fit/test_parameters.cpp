@@ -48,7 +48,7 @@ TEST_CASE("the fittable parameters are exactly the table's Free::yes rows, by sy
   CHECK(param_symbol(*param_from_symbol("coefficientPlasticityDepth")) == std::string("phi_f"));
 }
 
-TEST_CASE("the table's fit scale: e is linear on (0.05, 1] whatever its span", "[parameters]") {
+TEST_CASE("the table's fit scale: e is linear on 0.05 < e <= 1 whatever its span", "[parameters]") {
   CHECK(default_scale(Param::e, 0.1, 1.0) == Scale::linear);  // by the bounds it would be log
   CHECK(default_scale(Param::k1, 0.1, 1.0) == Scale::log);
   CHECK(default_scale(Param::kc, 0.0, 1.0) == Scale::shifted_log);
