@@ -130,14 +130,16 @@ void check_dem_capabilities(const Target& t) {
 
 void check_export_capabilities(const Target& t, const std::optional<std::string>& code) {
   if (code != "lammps") return;
-  // dem/exports.cpp: LAMMPS granular has no hysteretic-linear normal model; only kp = k1,
-  // kc = 0, f0 = 0 export.
+  // dem/exports.cpp: LAMMPS granular has no hysteretic-linear normal model and exports only the
+  // elastic limit kp = k1, kc = 0, f0 = 0, which a Luding contact (kp > k1, model.md §2) never is:
+  // refused before the fit rather than after it, naming the first free parameter LAMMPS lacks.
+  std::string key = "--export";
   for (const char* s : {"kp", "kc", "phi_f", "f0"})
-    if (is_free(t, s))
-      throw InputError(std::string("free.") + s,
-                       "--export lammps: LAMMPS pair_style granular has no Luding (hysteretic-linear) normal "
-                       "model, only the elastic limit kp = k1, kc = 0, f0 = 0 exports; fit k1 and e only "
-                       "(an elastic, damped contact), or export to liggghts-luding");
+    if (key == "--export" && is_free(t, s)) key = std::string("free.") + s;
+  throw InputError(key, std::string(key == "--export" ? "lammps" : "--export lammps") +
+                            ": LAMMPS pair_style granular has no Luding (hysteretic-linear) normal model, it takes "
+                            "only the elastic limit kp = k1, kc = 0, f0 = 0, and a Luding contact has kp > k1: no "
+                            "fitted set can be exported to it; export to liggghts-luding or mercurydpm");
 }
 
 }  // namespace luding::io

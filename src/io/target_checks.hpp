@@ -24,7 +24,8 @@ std::vector<std::string> check_units(const Target& t);
 // without f0). Throws InputError naming free.<symbol>.
 void check_dem_capabilities(const Target& t);
 
-// --export CODE before fitting: LAMMPS exports the elastic limit only. Throws InputError.
+// --export CODE before fitting: LAMMPS takes only the elastic limit kp = k1, which no Luding
+// contact is: always refused (InputError naming the first free plastic/adhesive parameter).
 void check_export_capabilities(const Target& t, const std::optional<std::string>& code);
 
 // The peak force of the fastest impact on a linear spring of the Hertz-equivalent k_H (eq. 1):

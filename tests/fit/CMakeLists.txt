@@ -100,3 +100,9 @@ if(TARGET ludingcal)
             grep -q '(profile' fit_cli_story.err && \
             test $(grep -c 'warning: local minima' fit_cli_story.err) -le 1")
 endif()
+if(TARGET ludingcal)
+  # --export lammps without a free plastic or adhesive parameter: still refused before the fit (kp > k1).
+  add_test(NAME fit/cli/export_lammps_refused_elastic COMMAND sh -c
+           "${LUDINGCAL} fit ${CMAKE_CURRENT_SOURCE_DIR}/data/lammps-e-only.json --export lammps -q -o fit_cli_lammps2.json 2> fit_cli_lammps2.err; \
+            test $? -eq 2 && grep -q -- '--export: lammps: LAMMPS pair_style granular' fit_cli_lammps2.err && test ! -e fit_cli_lammps2.json")
+endif()
