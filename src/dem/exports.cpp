@@ -22,13 +22,64 @@ std::string num(double x) {
 // dt, or MercuryDPM's t_c/50 on kp (model::fixed_step, as the replays and Verlet).
 double time_step(const ExportInput& in) { return model::fixed_step(in.dt, 50.0, in.m_eff, in.kp); }
 
+// The dt the source assumed (docs/dialects.md "Time step"): the fit's replay step, the continuum
+// limit of a fit without `dem`, or nothing for a plain case.
+std::string assumed_line(const ExportInput& in) {
+  using A = ExportInput::Assumed;
+  if (in.assumed == A::replay)
+    return "the fit assumed dt = " + num(in.assumed_dt) + " s (" + in.assumed_code + " replay)" +
+           (in.assumed_dt == time_step(in) && in.assumed_code == in.target ? ": this export uses the same step."
+                                                                           : "; the shift in e is below.");
+  if (in.assumed == A::continuum) return "the fit assumed the continuum law (dt -> 0); the shift in e is below.";
+  return "";
+}
+
+// The code's own stability criterion for dt. Every code integrates with a central-difference
+// scheme (velocity Verlet or leapfrog), stable for omega dt < 2 on the stiffest spring kp, i.e.
+// dt < 2 sqrt(m*/kp) = (2/pi) t_c; the codes' own checks, where they have one, are stated beside
+// (LIGGGHTS' and Aspherix's compare dt with Rayleigh/Hertz times only: the advice line says so).
+std::string stability_line(const ExportInput& in) {
+  const double limit = 2.0 * std::sqrt(in.m_eff / in.kp), dt = time_step(in);
+  std::string own;
+  if (in.target == "mercurydpm")
+    own = "MercuryDPM's criterion computeTimeStep(mHarm) = t_c/50 on kp = " +
+          num(mercury_time_step(in.kp, mercury_dissipation(in.restitution, 2.0 * in.m_eff, in.k1), 2.0 * in.m_eff)) +
+          " s; ";
+  else if (in.target == "woo")
+    own = "Woo's DynDt would set 0.9 sqrt(2 m/k2) = " +
+          num(0.9 * std::sqrt(2.0 * (4.0 * M_PI / 3.0 * std::pow(in.radius, 3) * in.density) / in.kp)) +
+          " s (m of body 1, k2 = kp); ";
+  else if (in.target == "yade")
+    own = "Yade has no criterion that sees LudingMat; ";
+  return own + "stable (central differences on kp) for dt < 2 sqrt(m*/kp) = " + num(limit) + " s: dt = " +
+         num(dt / limit) + " of it" + (dt < limit ? "." : ": UNSTABLE, lower dt.");
+}
+
 // Time-step advice common to every export: t_c on kp and how many steps the contact gets.
 std::string advice(const ExportInput& in, const std::string& c, const std::string& code_note) {
   const double tc = model::contact_period(in.m_eff, in.kp);
+  std::string notes;
+  const std::string fit = assumed_line(in);
+  if (!fit.empty()) notes += c + " " + fit + "\n";
+  for (const std::string& n : in.notes) notes += c + " " + n + "\n";
   return c + " units: SI (m, kg, s, N). dt = " + num(time_step(in)) + " s = t_c/" + num(tc / time_step(in)) +
          " with t_c = pi sqrt(m*/kp) = " + num(tc) + " s for this pair (m* = " + num(in.m_eff) + " kg).\n" + c + " " +
-         code_note + "\n" + c +
+         code_note + "\n" + c + " " + stability_line(in) + "\n" + notes + c +
          " The fixed step changes e and the sticking threshold: replay with `ludingcal collide` and a `dem` section.\n";
+}
+
+// The wall (body 2 of the pair) of LIGGGHTS / Aspherix: `primitive` must come before the model
+// settings (LIGGGHTS 3.8.0: "Unknown argument or wrong keyword order: 'primitive'" otherwise).
+std::string liggghts_wall(const ExportInput& in, const std::string& model, const std::string& settings) {
+  if (!in.wall) return "";
+  const std::string head = "fix wall all wall/gran model " + model + " tangential history ";
+  return "# Wall (body 2 of the fitted pair): the plane z = 0 with the fitted law. Its material is atom type 1\n"
+         "# of the peratomtypepair matrices, so type-1 particles also meet each other with this law.\n"
+         "# To move the plane, change the 0.0 after zplane (xplane/yplane for another axis).\n" +
+         head + "primitive type 1 zplane 0.0" + settings + "\n" +
+         "# Alternative, an STL surface of type 1 instead of the plane:\n"
+         "# fix cad all mesh/surface file wall.stl type 1\n# " +
+         head + "mesh n_meshes 1 meshes cad" + settings + "\n";
 }
 
 std::string liggghts_common(const ExportInput& in) {
@@ -48,7 +99,9 @@ std::string liggghts_luding(const ExportInput& in) {
          "pair_style gran model luding tangential history limitForce " + (in.limit_force ? "on" : "off") +
          " tangential_damping on\npair_coeff * *\n" +
          "neigh_modify delay 0 contact_distance_factor 1.01   # so that surfacesClose clears delta_max\n" +
-         "timestep " + num(time_step(in)) + "\n";
+         "timestep " + num(time_step(in)) + "\n" +
+         liggghts_wall(in, "luding", std::string(" limitForce ") + (in.limit_force ? "on" : "off") +
+                                         " tangential_damping on");
 }
 
 std::string liggghts_hysteresis(const ExportInput& in, bool v304) {
@@ -71,7 +124,8 @@ std::string liggghts_hysteresis(const ExportInput& in, bool v304) {
          "fix m7 all property/global coefficientAdhesionStiffness peratomtypepair 1 " + num(in.kc / in.k1) + "\n" +
          "fix m8 all property/global coefficientPlasticityDepth peratomtypepair 1 " + num(in.phi_f) + "\n" + pair +
          "pair_style gran model hooke/hysteresis tangential history\npair_coeff * *\n" +
-         "neigh_modify delay 0 contact_distance_factor 1.01\ntimestep " + num(time_step(in)) + "\n";
+         "neigh_modify delay 0 contact_distance_factor 1.01\ntimestep " + num(time_step(in)) + "\n" +
+         liggghts_wall(in, "hooke/hysteresis", "");
 }
 
 std::string aspherix(const ExportInput& in) {
@@ -85,7 +139,9 @@ std::string aspherix(const ExportInput& in) {
          " &\n  coefficientMaxElasticStiffness " + num(in.kp / in.k1) + " coefficientAdhesionStiffness " +
          num(in.kc / in.k1) + " &\n  coefficientPlasticityDepth " + num(in.phi_f) + " pullOffForce " + num(in.f0) +
          "\n" + "particle_contact_model normal luding tangential history settings tangential_damping on viscous off\n" +
-         "simulation_timestep " + num(time_step(in)) + "\n";
+         "simulation_timestep " + num(time_step(in)) + "\n" +
+         (in.wall ? "# [inferred: Aspherix kept LIGGGHTS' wall/gran; check its manual for the wall command]\n" : "") +
+         liggghts_wall(in, "luding", " tangential_damping on");
 }
 
 std::string mercury(const ExportInput& in) {
@@ -101,7 +157,13 @@ std::string mercury(const ExportInput& in) {
          ";  // 2/(1/m1 + 1/m2) = 2 m*\n" + "s->setRestitutionCoefficient(" + num(in.restitution) +
          ", mHarm);  // gamma_n = " + num(mercury_dissipation(in.restitution, mass, in.k1)) + " N s/m\n" +
          "s->setSlidingFrictionCoefficient(" + num(in.mu) + ");\n" + "setTimeStep(" + num(time_step(in)) + ");\n" +
-         (in.f0 != 0.0 ? "// MercuryDPM has no f0: the pull-off force is not exported\n" : "");
+         (in.f0 != 0.0 ? "// MercuryDPM has no f0: the pull-off force is not exported\n" : "") +
+         (in.wall ? "// Wall (body 2 of the fitted pair), #include \"Walls/InfiniteWall.h\": the plane z = 0 with\n"
+                    "// the species s, particles on its z > 0 side (outward normal -z). To move it to z = Z:\n"
+                    "// w.set(Vec3D(0, 0, -1), Vec3D(0, 0, Z)).\n"
+                    "InfiniteWall w;\nw.setSpecies(s);\nw.set(Vec3D(0, 0, -1), Vec3D(0, 0, 0));\n"
+                    "wallHandler.copyAndAddObject(w);\n"
+                  : "");
 }
 
 std::string yade(const ExportInput& in) {
@@ -121,7 +183,11 @@ std::string yade(const ExportInput& in) {
          "                  [Law2_ScGeom_LudingPhys_Basic()]),\n"
          "  NewtonIntegrator(damping=0.0, gravity=(0, 0, 0))]   # the default damping is 0.2\n"
          "O.dt = " +
-         num(time_step(in)) + "\n";
+         num(time_step(in)) + "\n" +
+         (in.wall ? "# Wall (body 2): the plane z = 0 with the material (no plasticity, no adhesion, see above).\n"
+                    "# To move it, change the first argument (the position along axis 2 = z).\n"
+                    "wallId = O.bodies.append(utils.wall(0.0, axis=2, sense=0, material=mat))\n"
+                  : "");
 }
 
 std::string woo(const ExportInput& in) {
@@ -140,7 +206,11 @@ std::string woo(const ExportInput& in) {
          "S = woo.master.scene = Scene(fields=[DemField(par=[])], dtSafety=0.9,\n"
          "      engines=DemField.minimalEngines(model=woo.models.ContactModelSelector(name='luding'), dynDtPeriod=0))\n"
          "S.dt = " +
-         num(time_step(in)) + "\n";
+         num(time_step(in)) + "\n" +
+         (in.wall ? "# Wall (body 2): the plane z = 0 with the material m (not run here: Woo is not installed).\n"
+                    "# To move it, change the position (0, 0, 0); sense=1: particles on its z > 0 side.\n"
+                    "S.dem.par.add(Wall.make((0, 0, 0), axis=2, sense=1, mat=m))\n"
+                  : "");
 }
 
 std::string lammps(const ExportInput& in) {
@@ -152,9 +222,16 @@ std::string lammps(const ExportInput& in) {
   return "# ludingcal export: LAMMPS pair_style granular, elastic limit only (hooke + coeff_restitution = eq. 10)\n" +
          advice(in, "#", "fix nve/sphere (velocity Verlet).") + "pair_style granular\npair_coeff * * hooke " +
          num(in.k1) + " " + num(in.restitution) + " tangential linear_history " + num(2.0 / 7.0 * in.k1) + " 1.0 " +
-         num(in.mu) + " damping coeff_restitution\ntimestep " + num(time_step(in)) + "\n";
+         num(in.mu) + " damping coeff_restitution\ntimestep " + num(time_step(in)) + "\n" +
+         (in.wall ? "# Wall (body 2): the plane z = 0 (not run here: LAMMPS is not installed); move it: zplane Z NULL\n"
+                    "fix wall all wall/gran granular hooke " +
+                        num(in.k1) + " " + num(in.restitution) + " tangential linear_history " +
+                        num(2.0 / 7.0 * in.k1) + " 1.0 " + num(in.mu) + " damping coeff_restitution zplane 0.0 NULL\n"
+                  : "");
 }
 }  // namespace
+
+const char* comment_marker(const std::string& target) { return target == "mercurydpm" ? "//" : "#"; }
 
 const std::vector<std::string>& export_targets() {
   static const std::vector<std::string> t = [] {

@@ -23,7 +23,18 @@ struct ExportInput {
   Reset reset = Reset::consistent;  // aspherix (not an input of the code: stated in a comment)
   double v_char = 1.0;              // hooke/hysteresis characteristicVelocity [m/s]
   double poisson = 0.45;            // hooke/hysteresis poissonsRatio
+  // What the source assumed about the time step (docs/dialects.md "Time step"): a plain case
+  // (none), a fit of the continuum law (dt -> 0), or a fit through `assumed_code`'s replay at
+  // `assumed_dt`.
+  enum class Assumed { none, continuum, replay };
+  Assumed assumed = Assumed::none;
+  double assumed_dt = 0.0;
+  std::string assumed_code;
+  std::vector<std::string> notes;  // further comment lines (the replayed shift in e), after the advice
 };
+
+// The comment marker of a target's input ("//" for MercuryDPM's C++, else "#").
+const char* comment_marker(const std::string& target);
 
 // Every accepted `--to` value.
 const std::vector<std::string>& export_targets();

@@ -47,6 +47,24 @@ std::vector<Frame> frames(const std::string& dump) {
   return out;
 }
 
+// Frames of a one-atom dump (id z vz): x1, v1 hold z, vz.
+std::vector<Frame> frames1(const std::string& dump) {
+  std::vector<Frame> out;
+  std::istringstream in(dump);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line == "ITEM: TIMESTEP") {
+      Frame f{};
+      in >> f.step;
+      out.push_back(f);
+    } else if (line.rfind("ITEM: ATOMS", 0) == 0 && !out.empty()) {
+      int id;
+      in >> id >> out.back().x1 >> out.back().v1;
+    }
+  }
+  return out;
+}
+
 void check_scene(const Scene& s) {
   INFO(s.name);
   const ReplayResult whole = replay(s.setup);
@@ -81,4 +99,53 @@ TEST_CASE("real liggghts: model luding and hooke/hysteresis two-sphere runs matc
       make_scene("hooke/hysteresis, k1 via youngsModulus", Code::liggghts_hysteresis, 1e4, 5, 0.5, 0.05, 0, 0.8, 1.0,
                  6.4e-7, 0)};
   for (const Scene& s : scenes) check_scene(s);
+}
+
+namespace {
+// A sphere falling along -z onto the export's wall, the plane z = 0 (replay x = -z); `mesh`: the
+// export's commented STL alternative in place of the primitive, with a square of two facets.
+std::string wall_driver(const Scene& s, long steps, bool mesh) {
+  const ReplaySetup& p = s.setup;
+  std::string text = export_text(s.in);
+  if (mesh) {
+    const std::size_t a = text.find("fix wall all wall/gran"), b = text.find('\n', a);
+    text.erase(a, b + 1 - a);
+    for (const char* line : {"# fix cad", "# fix wall"}) text.replace(text.find(line), 2, "");
+  }
+  return "units si\natom_style granular\natom_modify map array\nboundary f f f\nnewton off\n"
+         "communicate single vel yes\nregion box block -0.01 0.01 -0.01 0.01 -0.01 0.01 units box\n"
+         "create_box 1 box\nneighbor 0.0005 bin\n" +
+         text + "create_atoms 1 single 0 0 " + num(p.r1 + p.start_gap) + " units box\nset atom 1 diameter " +
+         num(2 * p.r1) + " density 2500 vz " + num(-p.v0) +
+         "\nfix integr all nve/sphere\ndump d all custom 10 out.dump id z vz\n"
+         "dump_modify d format \"%d %.17g %.17g\"\nrun " +
+         std::to_string(steps) + "\n";
+}
+
+const char* kSquare =
+    "solid s\nfacet normal 0 0 1\nouter loop\nvertex -0.009 -0.009 0\nvertex 0.009 -0.009 0\nvertex 0.009 0.009 0\n"
+    "endloop\nendfacet\nfacet normal 0 0 1\nouter loop\nvertex -0.009 -0.009 0\nvertex 0.009 0.009 0\n"
+    "vertex -0.009 0.009 0\nendloop\nendfacet\nendsolid s\n";
+}  // namespace
+
+TEST_CASE("real liggghts: the export's wall (primitive and mesh) matches the sphere-wall replay", "[dem][real]") {
+  REAL_RUNS_NEED_BINARY("liggghts");
+  const Scene s = make_scene("luding sphere-wall", Code::liggghts_luding, 1e4, 5, 0.5, 0.05, 0, 0.8, 1.0, 6.4e-7,
+                             1e-7, true, true);
+  const ReplayResult whole = replay(s.setup);
+  const long steps = whole.steps + 5;
+  for (const bool mesh : {false, true}) {
+    INFO((mesh ? "mesh/surface" : "primitive zplane"));
+    real_runs::Scratch dir("liggghts-wall");
+    real_runs::write(dir.file("wall.stl"), kSquare);
+    REQUIRE(real_runs::run_script(dir, "in.wall", wall_driver(s, steps, mesh),
+                                  "liggghts -in in.wall -echo none -log none") == 0);
+    const std::vector<Frame> fr = frames1(real_runs::read(dir.file("out.dump")));
+    REQUIRE(fr.size() == std::size_t(steps / 10 + 1));
+    double worst = 0.0;
+    for (const Frame& f : fr) worst = std::fmax(worst, std::fabs(replay_steps(s.setup, f.step).v1 + f.v1));
+    INFO("largest velocity difference " << worst << " m/s over " << fr.size() << " frames");
+    CHECK(worst <= 1e-12);
+    CHECK(-fr.back().v1 / s.setup.v0 == Approx(-whole.restitution).epsilon(1e-12));
+  }
 }

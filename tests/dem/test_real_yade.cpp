@@ -12,20 +12,25 @@ using namespace luding::dem;
 namespace {
 using real_runs::num;
 
-// One scene: reset, the export, the bodies, then `chunks` runs of `every` steps, each printed.
+// One scene: reset, the export (with its wall at z = 0 for a sphere-wall scene), the bodies, then `chunks` runs of `every` steps, each printed.
 std::string block(const Scene& s, int id, long chunks, long every) {
   const ReplaySetup& p = s.setup;
   const double x2 = p.x1 + p.r1 + (p.m2 == 0.0 ? 0.0 : p.r2) + p.start_gap;
   const double share1 = p.m2 == 0.0 ? 1.0 : p.m2 / (p.m1 + p.m2);
-  std::string b = "O.reset()\n" + export_text(s.in) + "a = O.bodies.append(sphere((" + num(p.x1) + ",0,0), " +
-                  num(p.r1) + ", material=mat))\n";
-  b += p.m2 == 0.0 ? "b = O.bodies.append(wall(" + num(x2) + ", axis=0, material=mat))\n"
-                   : "b = O.bodies.append(sphere((" + num(x2) + ",0,0), " + num(p.r2) + ", material=mat))\n";
-  b += "O.bodies[a].state.vel = (" + num(p.v0 * share1) + ",0,0)\n";
-  if (p.m2 != 0.0) b += "O.bodies[b].state.vel = (" + num(-p.v0 * (1.0 - share1)) + ",0,0)\n";
+  std::string b = "O.reset()\n" + export_text(s.in);
+  if (p.m2 == 0.0) {  // the export's wall, the plane z = 0: the sphere falls onto it along -z (replay x = -z)
+    b += "a = O.bodies.append(sphere((0,0," + num(x2 - p.x1) + "), " + num(p.r1) + ", material=mat))\nb = wallId\n";
+    b += "O.bodies[a].state.vel = (0,0," + num(-p.v0) + ")\n";
+  } else {
+    b += "a = O.bodies.append(sphere((" + num(p.x1) + ",0,0), " + num(p.r1) + ", material=mat))\n";
+    b += "b = O.bodies.append(sphere((" + num(x2) + ",0,0), " + num(p.r2) + ", material=mat))\n";
+    b += "O.bodies[a].state.vel = (" + num(p.v0 * share1) + ",0,0)\n";
+    b += "O.bodies[b].state.vel = (" + num(-p.v0 * (1.0 - share1)) + ",0,0)\n";
+  }
+  const std::string v = p.m2 == 0.0 ? "repr(-O.bodies[a].state.vel[2]), repr(-O.bodies[b].state.vel[2])"
+                                     : "repr(O.bodies[a].state.vel[0]), repr(O.bodies[b].state.vel[0])";
   b += "for i in range(" + std::to_string(chunks) + "):\n    O.run(" + std::to_string(every) +
-       ", True)\n    print('V', " + std::to_string(id) +
-       ", O.iter, repr(O.bodies[a].state.vel[0]), repr(O.bodies[b].state.vel[0]))\n";
+       ", True)\n    print('V', " + std::to_string(id) + ", O.iter, " + v + ")\n";
   return b;
 }
 }  // namespace
