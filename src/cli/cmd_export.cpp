@@ -1,5 +1,7 @@
 #include "cmd_export.hpp"
 
+#include <iostream>
+
 #include "dem/exports.hpp"
 #include "io/export.hpp"
 
@@ -9,6 +11,8 @@ CLI::App* setup_export(CLI::App& app, ExportOptions& o) {
   CLI::App* cmd = app.add_subcommand("export", "Ready-to-paste input for a DEM code from a CASE.json or a fit result");
   cmd->add_option("file", o.file, "CASE.json or a `fit` result")->required()->check(CLI::ExistingFile);
   cmd->add_option("--to", o.to, "Target code")->required()->check(CLI::IsMember(dem::export_targets()));
+  cmd->add_option("--dt", o.dt,
+                  "Time step [s]; needed when it is not the fit's (the shift in e is then replayed and stated)");
   add_output_options(*cmd, o.out, false);
   cmd->footer(
       "Codes: mercurydpm liggghts-luding liggghts-hysteresis liggghts-hysteresis-3.0.4 aspherix yade woo lammps "
@@ -18,8 +22,12 @@ CLI::App* setup_export(CLI::App& app, ExportOptions& o) {
 
 int run_export(const ExportOptions& o) {
   return guarded([&] {
-    const io::Case c = io::load_export_source(o.file);
-    emit(o.out, io::export_case(c, o.to));
+    const io::ExportSource s = io::read_export_source(o.file);
+    std::vector<std::string> shift;
+    const std::string text = io::export_at(s, o.to, o.dt, &shift);
+    if (!o.out.quiet)
+      for (const std::string& line : shift) std::cerr << "export: " << line << "\n";
+    emit(o.out, text);
   });
 }
 

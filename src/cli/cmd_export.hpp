@@ -2,6 +2,7 @@
 // `ludingcal export FILE --to CODE`: ready-to-paste input for a DEM code (docs/dialects.md
 // "Exports") from a CASE.json or a fit result.
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 
 #include "common.hpp"
@@ -11,6 +12,7 @@ namespace luding::cli {
 struct ExportOptions {
   std::string file;
   std::string to;
+  std::optional<double> dt;  // --dt [s]: export (and replay) at this step
   OutputOptions out;
 };
 

@@ -87,7 +87,11 @@ int run_fit(const FitCommandOptions& o) {
     nlohmann::json j = io::fit_json(t, r, r.optimizer.max_evaluations, fo.optimizer.seed);
     for (const auto& w : io::add_dem_fit(t, r, j))
       if (!o.out.quiet) std::cerr << "fit: warning: " << w << "\n";
-    if (o.export_code) j["export"] = io::fitted_export(t.c, r.law, *o.export_code);
+    if (o.export_code) {
+      std::vector<double> v;
+      for (const auto& d : t.restitution) v.push_back(d.velocity);
+      j["export"] = io::fitted_export(t.c, r.law, *o.export_code, v);
+    }
     if (!o.out.plot.empty()) {
       if (io::gnuplot_available())
         io::plot_fit(t, r, o.out.plot);

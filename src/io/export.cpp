@@ -5,6 +5,7 @@
 #include "error.hpp"
 #include "json_read.hpp"
 #include "model/parameter_table.hpp"
+#include "model/time_step.hpp"
 
 namespace luding::io {
 
@@ -54,10 +55,13 @@ Case export_source(const nlohmann::json& j, const std::string& origin) {
 
 std::string export_case(const Case& c, const std::string& target) { return dem::export_text(export_input(c, target)); }
 
-json fitted_export(const Case& c, const model::LawParams& fitted, const std::string& code) {
-  Case f = c;
-  f.law = fitted;
-  return {{"code", code}, {"text", export_case(f, code)}};
+json fitted_export(const Case& c, const model::LawParams& fitted, const std::string& code,
+                   const std::vector<double>& velocities) {
+  ExportSource s{c, true, velocities, std::vector<double>(velocities.size(), NAN)};
+  s.c.law = fitted;
+  const std::optional<double> dt =
+      c.dem.on ? std::nullopt : std::optional<double>(model::fixed_step(0.0, 50.0, c.pair.m_eff, fitted.kp));
+  return {{"code", code}, {"text", export_at(s, code, dt)}};
 }
 
 }  // namespace luding::io

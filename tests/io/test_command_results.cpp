@@ -11,6 +11,8 @@
 #include "engine/collide.hpp"
 #include "io/command_results.hpp"
 #include "io/dem.hpp"
+#include "io/export.hpp"
+#include "model/time_step.hpp"
 #include "io/error.hpp"
 #include "io/export.hpp"
 
@@ -79,6 +81,10 @@ TEST_CASE("fitted_export is the export of the case with the fitted law", "[io][r
   f.law = fitted;
   const json j = io::fitted_export(c, fitted, "yade");
   CHECK(j.at("code") == "yade");
-  CHECK(j.at("text").get<std::string>() == io::export_case(f, "yade"));
+  // The export of a fit result of the continuum law (no dem), at t_c/50 on the fitted kp.
+  const io::ExportSource s{f, true, {}, {}};
+  CHECK(j.at("text").get<std::string>() ==
+        io::export_at(s, "yade", model::fixed_step(0.0, 50.0, c.pair.m_eff, fitted.kp)));
+  CHECK(j.at("text").get<std::string>().find("the fit assumed the continuum law") != std::string::npos);
   CHECK(j.at("text").get<std::string>() != io::export_case(c, "yade"));  // the fitted k1 is written
 }
