@@ -16,6 +16,7 @@ void setup_all(CLI::App& app, Commands& c) {
   c.check_cmd = setup_check(app, c.check);
   c.params_cmd = setup_params(app);
   c.export_cmd = setup_export(app, c.export_);
+  c.verify_cmd = setup_verify(app, c.verify);
 }
 
 std::string unknown_command(const CLI::App& app, int argc, const char* const* argv) {
@@ -42,6 +43,7 @@ int run_selected(const Commands& c) {
   if (c.check_cmd->parsed()) return run_check(c.check);
   if (c.params_cmd->parsed()) return run_params();
   if (c.export_cmd->parsed()) return run_export(c.export_);
+  if (c.verify_cmd->parsed()) return run_verify(c.verify);
   return 2;
 }
 

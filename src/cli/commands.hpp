@@ -9,6 +9,7 @@
 #include "cmd_fit.hpp"
 #include "cmd_sweep.hpp"
 #include "cmd_synth.hpp"
+#include "cmd_verify.hpp"
 
 namespace luding::cli {
 
@@ -20,6 +21,7 @@ struct Commands {
   FitCommandOptions fit;
   SynthOptions synth;
   ExportOptions export_;
+  VerifyCmdOptions verify;
   CLI::App* curve_cmd = nullptr;
   CLI::App* collide_cmd = nullptr;
   CLI::App* sweep_cmd = nullptr;
@@ -28,6 +30,7 @@ struct Commands {
   CLI::App* check_cmd = nullptr;
   CLI::App* params_cmd = nullptr;
   CLI::App* export_cmd = nullptr;
+  CLI::App* verify_cmd = nullptr;
 };
 
 void setup_all(CLI::App& app, Commands& c);

@@ -1,0 +1,260 @@
+// `ludingcal verify` (docs/verify.md): scenes from the fit result, the replay of every phase, the
+// scripts around the export text, the real runs (verify_process.cpp) and the comparison.
+#include "verify.hpp"
+
+#include <stdlib.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "dem.hpp"
+#include "error.hpp"
+#include "export.hpp"
+#include "json_read.hpp"
+#include "model/time_step.hpp"
+#include "verify_process.hpp"
+#include "verify_scripts.hpp"
+
+namespace luding::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+// The scripts' directory: --keep DIR (created, kept) or a temporary one removed at scope exit.
+struct Directory {
+  fs::path path;
+  bool remove = false;
+  explicit Directory(const std::string& keep) {
+    if (!keep.empty()) {
+      std::error_code ec;
+      fs::create_directories(keep, ec);
+      if (!fs::is_directory(keep)) throw InputError("--keep", "cannot create the directory \"" + keep + "\"");
+      path = fs::absolute(keep);
+      return;
+    }
+    std::string t = (fs::temp_directory_path() / "ludingcal-verify-XXXXXX").string();
+    if (!::mkdtemp(t.data())) throw std::runtime_error("verify: cannot create a temporary directory");
+    path = t;
+    remove = true;
+  }
+  ~Directory() {
+    std::error_code ec;
+    if (remove) fs::remove_all(path, ec);
+  }
+};
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream b;
+  b << in.rdbuf();
+  return b.str();
+}
+
+// One script: a velocity of the pair, its phases and their replays.
+struct Point {
+  double velocity = 0.0, data = NAN;
+  std::vector<Phase> phases;
+  std::vector<double> replay, real;
+  long steps = 0;
+  std::string script, log, output;  // output: the file the code writes its end state to ("": the log)
+};
+
+Case replay_case(const Case& c, const std::string& code, double dt) {
+  Case d = c;
+  const auto& names = dem::code_names();
+  d.dem.on = true;
+  d.dem.code = static_cast<dem::Code>(std::find(names.begin(), names.end(), code) - names.begin());
+  d.dem.dt = dt;
+  d.dem.steps_per_period = 0.0;
+  check_dem(d);
+  return d;
+}
+
+// The phases of one velocity, as dem::replay_phases forms their start gaps, each replayed.
+Point make_point(const Case& d, double v, double data, int phases) {
+  Point p{v, data, {}, {}, {}, 0, "", "", ""};
+  for (int k = 0; k < phases; ++k) {
+    dem::ReplaySetup s = replay_setup(d, v);
+    s.start_gap = s.start_gap + (double(k) / phases) * s.v0 * s.dt;
+    s.x1 = -s.r1 - 0.5 * s.start_gap;
+    const dem::ReplayResult r = dem::replay(s);
+    p.replay.push_back(r.restitution);
+    p.steps = std::max(p.steps, r.steps);
+    p.phases.push_back(Phase{s, d.bodies[0].density, d.bodies[1].wall ? 0.0 : d.bodies[1].density});
+  }
+  p.steps += 10;  // every separated pair flies apart for 10 more steps
+  return p;
+}
+
+std::string executable_for(const VerifyOptions& o) {
+  const std::string name = !o.executable.empty() ? o.executable : o.code == "yade" ? "yade" : "liggghts";
+  const std::string exe = find_executable(name);
+  if (exe.empty())
+    throw InputError(o.executable.empty() ? "--code" : "--executable",
+                     "\"" + name + "\" is not installed (not an executable file" +
+                         (name.find('/') == std::string::npos ? " on PATH" : "") + "): apt-get install " +
+                         (o.code == "yade" ? "yade" : "liggghts") + ", or give --executable PATH");
+  return exe;
+}
+
+void check_options(const VerifyOptions& o) {
+  const auto& c = verify_codes();
+  if (std::find(c.begin(), c.end(), o.code) == c.end())
+    throw InputError("--code", "must be one of liggghts-luding, liggghts-hysteresis, yade, got \"" + o.code + "\"");
+  if (o.phases < 1 || o.phases > 4096) throw InputError("--phases", "must be in [1, 4096], got " + std::to_string(o.phases));
+  if (o.parallel < 1) throw InputError("--jobs", "must be >= 1, got " + std::to_string(o.parallel));
+  if (!(o.time_limit > 0.0)) throw InputError("--time-limit", "must be > 0 [s]");
+}
+
+double relative(double real, double replay) {
+  if (real == replay) return 0.0;
+  return std::fabs(real - replay) / std::fabs(replay);  // inf when the replay sticks and the code does not
+}
+
+json band(const std::vector<double>& e) {
+  double sum = 0.0;
+  for (double x : e) sum += x;
+  return {{"mean", sum / double(e.size())},
+          {"min", *std::min_element(e.begin(), e.end())},
+          {"max", *std::max_element(e.begin(), e.end())}};
+}
+
+// Runs the scripts; throws with the log's tail when a run failed or its output is unreadable.
+std::vector<JobResult> run_points(std::vector<Point>& pts, RealCode rc, const std::string& exe, const fs::path& dir,
+                                  const VerifyOptions& o) {
+  std::vector<Job> jobs;
+  for (const Point& p : pts) jobs.push_back({real_command(rc, exe, p.script), dir.string(), p.log});
+  const std::vector<JobResult> res = run_jobs(jobs, o.parallel, o.time_limit);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const std::string log = read_text(dir / pts[i].log);
+    const std::string tail = log.substr(log.size() > 600 ? log.size() - 600 : 0);
+    if (!res[i].error.empty()) throw std::runtime_error("verify: " + pts[i].script + ": " + res[i].error);
+    if (res[i].timed_out)
+      throw std::runtime_error("verify: " + pts[i].script + " exceeded the time limit of " +
+                               std::to_string(o.time_limit) + " s (--time-limit)");
+    if (res[i].exit_code != 0)
+      throw std::runtime_error("verify: " + pts[i].script + " exited with " + std::to_string(res[i].exit_code) +
+                               "; the end of its log " + pts[i].log + ":\n" + tail);
+    const std::string out = pts[i].output.empty() ? log : read_text(dir / pts[i].output);
+    try {
+      pts[i].real = real_restitution(rc, out, pts[i].phases);
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error("verify: " + pts[i].script + ": " + e.what() + "; the end of its log:\n" + tail);
+    }
+  }
+  return res;
+}
+
+json result_json(const std::vector<Point>& pts, const std::vector<JobResult>& res, const std::string& pair,
+                 const VerifyOptions& o, bool& passed) {
+  json points = json::array(), runs = json::array(), scripts = json::array();
+  passed = true;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Point& p = pts[i];
+    double worst = 0.0;
+    for (std::size_t k = 0; k < p.phases.size(); ++k) {
+      const double r = relative(p.real[k], p.replay[k]);
+      worst = std::max(worst, r);
+      runs.push_back({{"pair", pair}, {"velocity", p.velocity}, {"phase", k},
+                      {"start_gap", p.phases[k].setup.start_gap}, {"replay", p.replay[k]}, {"real", p.real[k]},
+                      {"relative_difference", std::isfinite(r) ? json(r) : json("inf")}, {"script", p.script}});
+    }
+    passed = passed && worst <= o.tolerance;
+    const json rp = band(p.replay), rl = band(p.real);
+    points.push_back({{"pair", pair}, {"velocity", p.velocity}, {"data", std::isfinite(p.data) ? json(p.data) : json()},
+                      {"replay", rp}, {"real", rl},
+                      {"difference", rl.at("mean").get<double>() - rp.at("mean").get<double>()},
+                      {"largest_relative_difference", std::isfinite(worst) ? json(worst) : json("inf")},
+                      {"steps", p.steps}});
+    scripts.push_back({{"file", p.script}, {"log", p.log}, {"seconds", res[i].seconds},
+                       {"cpu_seconds", res[i].cpu_seconds}, {"exit_code", res[i].exit_code}});
+  }
+  return {{"points", points}, {"runs", runs}, {"scripts", scripts}};
+}
+}  // namespace
+
+const std::vector<std::string>& verify_codes() {
+  static const std::vector<std::string> c{"liggghts-luding", "liggghts-hysteresis", "yade"};
+  return c;
+}
+
+json verify(const std::string& file, const VerifyOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  check_options(o);
+  const ExportSource s = read_export_source(file);
+  if (s.velocities.empty())
+    throw InputError("residuals", "no head-on restitution datum in " + file + " (a fit result, or a case with impact)");
+  const double dt = export_step(s, o.dt);  // the fit's dt unless --dt (docs/dialects.md "Time step")
+  const std::string text = export_at(s, o.code, o.dt);
+  // dt = 0: a plain case without dem, exported at t_c/50 on kp (model::fixed_step, as the export).
+  const Case d = replay_case(s.c, o.code, dt > 0.0 ? dt : model::fixed_step(0.0, 50.0, s.c.pair.m_eff, s.c.law.kp));
+  const std::string exe = executable_for(o);
+  const RealCode rc = o.code == "yade" ? RealCode::yade : RealCode::liggghts;
+  const std::string pair = d.bodies[1].wall ? "sphere-wall" : "sphere-sphere";
+  std::vector<Point> pts;
+  const Directory dir(o.keep);
+  for (std::size_t i = 0; i < s.velocities.size(); ++i) {
+    Point p = make_point(d, s.velocities[i], s.measured[i], o.phases);
+    const std::string tag = pair + "-v" + std::to_string(i + 1);
+    const Script sc = real_script(rc, text, p.phases, p.steps, tag);
+    p.script = tag + (rc == RealCode::yade ? ".py" : ".in");
+    p.log = tag + ".log";
+    p.output = sc.output;
+    std::ofstream(dir.path / p.script) << sc.text;
+    pts.push_back(std::move(p));
+  }
+  const std::vector<JobResult> res = run_points(pts, rc, exe, dir.path, o);
+  bool passed = true;
+  json j = result_json(pts, res, pair, o, passed);
+  double sum = 0.0;
+  for (const JobResult& r : res) sum += r.seconds;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  json out = {{"ludingcal", {{"version", LUDINGCAL_VERSION}, {"command", "verify"}}},
+              {"source", file}, {"code", o.code}, {"executable", exe}, {"dt", dem_dt(d)}, {"phases", o.phases},
+              {"tolerance", o.tolerance}, {"export", text}};
+  out["points"] = std::move(j["points"]);
+  out["runs"] = std::move(j["runs"]);
+  out["scripts"] = std::move(j["scripts"]);
+  out["directory"] = o.keep.empty() ? json() : json(dir.path.string());
+  out["timing"] = {{"seconds", wall}, {"run_seconds_sum", sum}, {"parallel", o.parallel}, {"cores", cores},
+                   {"ratio_to_runs_per_core", wall / (sum / cores)}};
+  out["passed"] = passed;
+  return out;
+}
+
+std::string verify_table(const json& r) {
+  auto f = [](const char* fmt, double x) {
+    char b[40];
+    std::snprintf(b, sizeof b, fmt, x);
+    return std::string(b);
+  };
+  std::string t = "verify " + r.at("code").get<std::string>() + " (" + r.at("executable").get<std::string>() +
+                  ", dt = " + f("%.6g", r.at("dt").get<double>()) + " s, " + std::to_string(r.at("phases").get<int>()) +
+                  " phases)\n| pair | v [m/s] | data | replay mean [min, max] | real mean [min, max] | real - replay | worst rel. |\n|---|---|---|---|---|---|---|\n";
+  for (const json& p : r.at("points")) {
+    const json &a = p.at("replay"), &b = p.at("real");
+    const json& w = p.at("largest_relative_difference");
+    t += "| " + p.at("pair").get<std::string>() + " | " + f("%.6g", p.at("velocity").get<double>()) + " | " +
+         (p.at("data").is_null() ? std::string("-") : f("%.4f", p.at("data").get<double>())) + " | " +
+         f("%.8f", a.at("mean").get<double>()) + " [" + f("%.6f", a.at("min").get<double>()) + ", " +
+         f("%.6f", a.at("max").get<double>()) + "] | " + f("%.8f", b.at("mean").get<double>()) + " [" +
+         f("%.6f", b.at("min").get<double>()) + ", " + f("%.6f", b.at("max").get<double>()) + "] | " +
+         f("%.1e", p.at("difference").get<double>()) + " | " +
+         (w.is_string() ? std::string("inf") : f("%.1e", w.get<double>())) + " |\n";
+  }
+  const json& tm = r.at("timing");
+  return t + std::to_string(r.at("runs").size()) + " runs in " + std::to_string(r.at("scripts").size()) +
+         " scripts: " + (r.at("passed").get<bool>() ? "all" : "NOT all") + " within " +
+         f("%.0e", r.at("tolerance").get<double>()) + " of the replay; " + f("%.2f", tm.at("seconds").get<double>()) +
+         " s (runs' own " + f("%.2f", tm.at("run_seconds_sum").get<double>()) + " s, " +
+         std::to_string(tm.at("parallel").get<int>()) + " at a time)\n";
+}
+
+}  // namespace luding::io
