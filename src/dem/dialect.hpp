@@ -43,6 +43,10 @@ struct Params {
   double gamma_n = 0.0;                 // normal dashpot [N s/m]
   bool limit_force = false;             // liggghts-luding / aspherix `limitForce`
   Reset reset = Reset::consistent;      // aspherix only
+  // LIGGGHTS wall/gran (luding, hooke/hysteresis): a sphere that just touches the wall, δ = 0, is
+  // in contact (its dashpot acts), unlike a sphere pair (r < R_i + R_j); seen in LIGGGHTS 3.8.0,
+  // docs/dialects.md "Other quirks".
+  bool touch_is_contact = false;
 };
 
 // History slots of all dialects (each code uses a subset). `active`: the contact exists.

@@ -75,8 +75,11 @@ inline Force assemble(const Params& p, const Hys& h, double delta_dot, double f0
   return out;
 }
 
+// δ > 0, or δ = 0 against a LIGGGHTS wall (Params::touch_is_contact).
+inline bool touching(const Params& p, double delta) { return delta > 0.0 || (p.touch_is_contact && delta == 0.0); }
+
 inline Force liggghts_luding(const Params& p, const State& s, double delta, double delta_dot) {
-  if (!(delta > 0.0)) return {};
+  if (!touching(p, delta)) return {};
   Force out = assemble(p, core(p, s.delta_max, delta, LigReset::singh), delta_dot, p.f0);
   // :191, limitForce (default on): no attraction when kc = 0 and f0 = 0.
   if (p.limit_force && out.force < 0.0 && p.kc == 0.0 && p.f0 == 0.0) out.force = 0.0;
@@ -84,7 +87,7 @@ inline Force liggghts_luding(const Params& p, const State& s, double delta, doub
 }
 
 inline Force liggghts_hysteresis(const Params& p, const State& s, double delta, double delta_dot) {
-  if (!(delta > 0.0)) return {};  // no f0, limitForce accepted but ignored (:140)
+  if (!touching(p, delta)) return {};  // no f0, limitForce accepted but ignored (:140)
   return assemble(p, core(p, s.delta_max, delta, LigReset::consistent), delta_dot, 0.0);
 }
 

@@ -116,6 +116,10 @@ dem::Params dem_params(const Case& c) {
   p.a12 = c.law.a12;                                   // 2R*; against a wall 2R (LIGGGHTS reff = radi, MercuryDPM)
   if (wall && p.code == dem::Code::yade) p.a12 = 0.0;  // LudingPM.cpp:62-69: a = 0 for a non-sphere
   if (wall && p.code == dem::Code::woo) p.a12 = c.bodies[0].radius;  // Wall.cpp:82: lens (r, r), a12 = r
+  // LIGGGHTS 3.8.0 wall/gran takes a sphere that just touches the wall (δ = 0) as a contact (seen
+  // with the real binary: `ludingcal verify`, docs/dialects.md); checked for these two models.
+  p.touch_is_contact =
+      wall && (p.code == dem::Code::liggghts_luding || p.code == dem::Code::liggghts_hysteresis);
   return p;
 }
 

@@ -57,6 +57,7 @@ inline Scene make_scene(const std::string& name, luding::dem::Code code, double 
   p.law.kc = kc_k1 * p.law.k1;
   p.law.phi_f = phi;
   p.law.a12 = !wall ? 2.0 * r_eff : code == Code::yade ? 0.0 : code == Code::woo ? r : 2.0 * r;
+  p.law.touch_is_contact = wall && (code == Code::liggghts_luding || code == Code::liggghts_hysteresis);
   p.law.f0 = f0;
   p.law.limit_force = limit;
   p.law.gamma_n = liggghts_gamma(e, m_eff, p.law.k1);

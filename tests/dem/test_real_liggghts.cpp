@@ -130,12 +130,16 @@ const char* kSquare =
 
 TEST_CASE("real liggghts: the export's wall (primitive and mesh) matches the sphere-wall replay", "[dem][real]") {
   REAL_RUNS_NEED_BINARY("liggghts");
-  const Scene s = make_scene("luding sphere-wall", Code::liggghts_luding, 1e4, 5, 0.5, 0.05, 0, 0.8, 1.0, 6.4e-7,
-                             1e-7, true, true);
-  const ReplayResult whole = replay(s.setup);
-  const long steps = whole.steps + 5;
+  // Gap 0: the sphere starts touching the wall, where LIGGGHTS' wall (unlike a sphere pair) is in
+  // contact and applies its dashpot in the run setup (Params::touch_is_contact); without that rule
+  // the replay's e was 2e-3 off (found by `ludingcal verify`).
+  for (const double gap : {1e-7, 0.0})
   for (const bool mesh : {false, true}) {
-    INFO((mesh ? "mesh/surface" : "primitive zplane"));
+    const Scene s = make_scene("luding sphere-wall", Code::liggghts_luding, 1e4, 5, 0.5, 0.05, 0, 0.8, 1.0, 6.4e-7,
+                               gap, true, true);
+    const ReplayResult whole = replay(s.setup);
+    const long steps = whole.steps + 5;
+    INFO((mesh ? "mesh/surface" : "primitive zplane") << ", start gap " << gap);
     real_runs::Scratch dir("liggghts-wall");
     real_runs::write(dir.file("wall.stl"), kSquare);
     REQUIRE(real_runs::run_script(dir, "in.wall", wall_driver(s, steps, mesh),

@@ -3,3 +3,8 @@ add_executable(test_io ${IO_TESTS})
 target_link_libraries(test_io PRIVATE luding_io luding_test_main luding_warnings)
 target_compile_definitions(test_io PRIVATE LUDINGCAL_MALFORMED_DIR="${CMAKE_CURRENT_SOURCE_DIR}/malformed")
 catch_discover_tests(test_io TEST_PREFIX "io/")
+# `ludingcal verify` in the real LIGGGHTS and Yade on the bundled fits (tests/io/verify, ~40 s);
+# skipped (77) without the binaries.
+add_test(NAME io/verify_real_codes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/verify/verify.sh $<TARGET_FILE:ludingcal>
+         ${CMAKE_CURRENT_SOURCE_DIR}/verify)
+set_tests_properties(io/verify_real_codes PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
