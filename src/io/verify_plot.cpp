@@ -19,6 +19,7 @@ void plot_verify(const nlohmann::json& r, const std::string& file) {
     real.rows.push_back({run.at("velocity").get<double>(), run.at("real").get<double>()});
   Plot p{"ludingcal verify: the export in the real code", "approach velocity v_0 [m/s]", "restitution e", true, false,
          {}, {}, "", ""};
+  p.extra = {"set key inside bottom left box opaque"};  // one panel: the key inside, no empty margin
   p.series = {replay, real};
   if (!data.rows.empty()) p.series.insert(p.series.begin(), data);
   render({p}, file, r.at("source").get<std::string>());

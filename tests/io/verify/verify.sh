@@ -30,7 +30,7 @@ check "$tmp/wl.json" liggghts-luding 3 3
 "$bin" export "$dir/fit-wall.json" --to liggghts-luding -q > "$tmp/export.txt"
 python3 -c "import sys; t=open(sys.argv[1]).read(); s=open(sys.argv[2]).read(); sys.exit(0 if t in s else 1)" \
   "$tmp/export.txt" "$tmp/keep/sphere-wall-v1.in" || { echo "FAIL: the script does not hold the export text"; fail=1; }
-"$bin" verify "$dir/fit-pair.json" --code liggghts-luding --phases 3 -q -o "$tmp/pl.json" || { echo "FAIL liggghts pair: exit $?"; fail=1; }
+"$bin" verify "$dir/fit-pair.json" --code liggghts-luding --phases 3 -q --plot "$tmp/pl.svg" -o "$tmp/pl.json" && grep -q "<svg" "$tmp/pl.svg" || { echo "FAIL liggghts pair (or its plot): exit $?"; fail=1; }
 check "$tmp/pl.json" liggghts-luding 3 3
 "$bin" verify "$dir/fit-pair.json" --code liggghts-hysteresis --phases 2 -q -o "$tmp/ph.json" || { echo "FAIL hysteresis pair: exit $?"; fail=1; }
 check "$tmp/ph.json" liggghts-hysteresis 3 2
