@@ -4,6 +4,7 @@
 
 #include "dem/exports.hpp"
 #include "io/export.hpp"
+#include "io/pairs.hpp"
 
 namespace luding::cli {
 
@@ -22,6 +23,11 @@ CLI::App* setup_export(CLI::App& app, ExportOptions& o) {
 
 int run_export(const ExportOptions& o) {
   return guarded([&] {
+    const nlohmann::json doc = io::read_json_file(o.file);
+    if (io::is_pairs_result(doc)) {  // several pairs: N × N matrices (docs/dialects.md "Several materials")
+      emit(o.out, io::export_pairs(doc, o.to, o.dt));
+      return;
+    }
     const io::ExportSource s = io::read_export_source(o.file);
     std::vector<std::string> shift;
     const std::string text = io::export_at(s, o.to, o.dt, &shift);

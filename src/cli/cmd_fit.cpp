@@ -13,6 +13,8 @@
 #include "io/fit_problem.hpp"
 #include "io/fit_result.hpp"
 #include "io/plot.hpp"
+#include "io/error.hpp"
+#include "io/pairs.hpp"
 #include "io/target.hpp"
 
 namespace luding::cli {
@@ -67,10 +69,9 @@ void report(const fit::FitResult& r) {
 }
 }  // namespace
 
-int run_fit(const FitCommandOptions& o) {
-  return guarded([&] {
-    check_output_options(o.out);
-    io::Target t = io::load_target(o.target_file);
+// One single-pair fit of `t` with the command's overrides: its result document (plots and the
+// export when asked; a `pairs` TARGET passes `single = false` and does those over all pairs).
+static nlohmann::json fit_target(io::Target t, const FitCommandOptions& o, bool single) {
     apply(o.solver, t.c);
     if (o.algorithm) t.optimizer.algorithm = *o.algorithm;
     if (o.max_evaluations) t.optimizer.max_evaluations = *o.max_evaluations;
@@ -87,16 +88,48 @@ int run_fit(const FitCommandOptions& o) {
     nlohmann::json j = io::fit_json(t, r, r.optimizer.max_evaluations, fo.optimizer.seed);
     for (const auto& w : io::add_dem_fit(t, r, j))
       if (!o.out.quiet) std::cerr << "fit: warning: " << w << "\n";
-    if (o.export_code) {
+    if (o.export_code && single) {
       std::vector<double> v;
       for (const auto& d : t.restitution) v.push_back(d.velocity);
       j["export"] = io::fitted_export(t.c, r.law, *o.export_code, v);
     }
-    if (!o.out.plot.empty()) {
+    if (!o.out.plot.empty() && single) {
       if (io::gnuplot_available())
         io::plot_fit(t, r, o.out.plot);
       else
         std::cerr << "ludingcal: --plot skipped: gnuplot not found (apt-get install gnuplot-nox)\n";
+    }
+    return j;
+}
+
+int run_fit(const FitCommandOptions& o) {
+  return guarded([&] {
+    check_output_options(o.out);
+    const nlohmann::json doc = io::read_json_file(o.target_file);
+    if (!io::has_pairs(doc)) {
+      emit(o.out, dump(fit_target(io::load_target(o.target_file), o, true)));
+      return;
+    }
+    // Several pairs (docs/fit.md "Several materials"): each pair's single-pair fit, one block each.
+    if (!o.out.plot.empty()) throw io::InputError("--plot", "not drawn for a TARGET with pairs (fit one pair to plot it)");
+    std::vector<io::PairBlock> blocks;
+    for (const io::PairTarget& p : io::split_pairs(doc)) {
+      if (!o.out.quiet) std::cerr << "fit: pair \"" << p.name << "\" (types " << p.i << ", " << p.j << ")\n";
+      io::Target t;
+      try {
+        t = io::parse_target(p.target);
+      } catch (const io::InputError& e) {
+        throw io::InputError("pairs[" + std::to_string(p.index) + "]." + e.path(), e.message());
+      }
+      blocks.push_back({p, fit_target(std::move(t), o, false)});
+    }
+    nlohmann::json j = io::pairs_result(blocks);
+    if (o.export_code) {
+      try {  // after the fits: a refused export (a continuum pair, another dt) must not lose them
+        j["export"] = {{"code", *o.export_code}, {"text", io::export_pairs(j, *o.export_code, {})}};
+      } catch (const std::exception& e) {
+        std::cerr << "fit: warning: --export " << *o.export_code << " not written: " << e.what() << "\n";
+      }
     }
     emit(o.out, dump(j));
   });

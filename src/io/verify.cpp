@@ -16,6 +16,7 @@
 #include "dem.hpp"
 #include "error.hpp"
 #include "export.hpp"
+#include "pairs.hpp"
 #include "json_read.hpp"
 #include "model/time_step.hpp"
 #include "verify_process.hpp"
@@ -63,6 +64,7 @@ struct Point {
   std::vector<double> replay, real;
   long steps = 0;
   std::string script, log, output;  // output: the file the code writes its end state to ("": the log)
+  std::string pair;                 // the pair's name
 };
 
 Case replay_case(const Case& c, const std::string& code, double dt) {
@@ -78,7 +80,7 @@ Case replay_case(const Case& c, const std::string& code, double dt) {
 
 // The phases of one velocity, as dem::replay_phases forms their start gaps, each replayed.
 Point make_point(const Case& d, double v, double data, int phases) {
-  Point p{v, data, {}, {}, {}, 0, "", "", ""};
+  Point p{v, data, {}, {}, {}, 0, "", "", "", ""};
   for (int k = 0; k < phases; ++k) {
     dem::ReplaySetup s = replay_setup(d, v);
     s.start_gap = s.start_gap + (double(k) / phases) * s.v0 * s.dt;
@@ -151,12 +153,13 @@ std::vector<JobResult> run_points(std::vector<Point>& pts, RealCode rc, const st
   return res;
 }
 
-json result_json(const std::vector<Point>& pts, const std::vector<JobResult>& res, const std::string& pair,
-                 const VerifyOptions& o, bool& passed) {
+json result_json(const std::vector<Point>& pts, const std::vector<JobResult>& res, const VerifyOptions& o,
+                 bool& passed) {
   json points = json::array(), runs = json::array(), scripts = json::array();
   passed = true;
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const Point& p = pts[i];
+    const std::string& pair = p.pair;
     double worst = 0.0;
     for (std::size_t k = 0; k < p.phases.size(); ++k) {
       const double r = relative(p.real[k], p.replay[k]);
@@ -184,40 +187,86 @@ const std::vector<std::string>& verify_codes() {
   return c;
 }
 
-json verify(const std::string& file, const VerifyOptions& o) {
-  const auto t0 = std::chrono::steady_clock::now();
-  check_options(o);
-  const ExportSource s = read_export_source(file);
-  if (s.velocities.empty())
-    throw InputError("residuals", "no head-on restitution datum in " + file + " (a fit result, or a case with impact)");
-  const double dt = export_step(s, o.dt);  // the fit's dt unless --dt (docs/dialects.md "Time step")
-  const std::string text = export_at(s, o.code, o.dt);
+namespace {
+// One fitted pair of the source: its name, atom types and what the export step rule needs.
+struct PairSource {
+  std::string name;
+  int i = 1, j = 1;
+  ExportSource s;
+};
+
+// The pairs of the source and the one export text all their scripts paste: a `pairs` result's
+// N × N export, or the single pair's export.
+std::vector<PairSource> sources_of(const std::string& file, const VerifyOptions& o, std::string& text, int& types) {
+  const json doc = read_json_file(file);
+  std::vector<PairSource> out;
+  if (is_pairs_result(doc)) {
+    text = export_pairs(doc, o.code, o.dt);
+    for (std::size_t k = 0; k < doc.at("pairs").size(); ++k) {
+      const json& b = doc.at("pairs").at(k);
+      out.push_back({b.value("name", "pair" + std::to_string(k + 1)), b.at("types")[0].get<int>(),
+                     b.at("types")[1].get<int>(), export_source_of(b, join_path("pairs", k))});
+      types = std::max({types, out.back().i, out.back().j});
+    }
+  } else {
+    ExportSource s = read_export_source(file);
+    text = export_at(s, o.code, o.dt);
+    out.push_back({s.c.bodies[1].wall ? "sphere-wall" : "sphere-sphere", 1, 1, std::move(s)});
+  }
+  for (const PairSource& p : out)
+    if (p.s.velocities.empty())
+      throw InputError("residuals", "no head-on restitution datum for " + p.name + " in " + file +
+                                        " (a fit result, or a case with impact)");
+  return out;
+}
+
+// The scripts of one pair (one per velocity), written into dir.
+void add_points(const PairSource& src, const std::string& text, int types, RealCode rc, const VerifyOptions& o,
+                const fs::path& dir, std::vector<Point>& pts, double& dt_used) {
+  const double dt = export_step(src.s, o.dt);  // the fit's dt unless --dt (docs/dialects.md "Time step")
   // dt = 0: a plain case without dem, exported at t_c/50 on kp (model::fixed_step, as the export).
-  const Case d = replay_case(s.c, o.code, dt > 0.0 ? dt : model::fixed_step(0.0, 50.0, s.c.pair.m_eff, s.c.law.kp));
-  const std::string exe = executable_for(o);
-  const RealCode rc = o.code == "yade" ? RealCode::yade : RealCode::liggghts;
-  const std::string pair = d.bodies[1].wall ? "sphere-wall" : "sphere-sphere";
-  std::vector<Point> pts;
-  const Directory dir(o.keep);
-  for (std::size_t i = 0; i < s.velocities.size(); ++i) {
-    Point p = make_point(d, s.velocities[i], s.measured[i], o.phases);
-    const std::string tag = pair + "-v" + std::to_string(i + 1);
-    const Script sc = real_script(rc, text, p.phases, p.steps, tag);
+  const Case d = replay_case(src.s.c, o.code,
+                             dt > 0.0 ? dt : model::fixed_step(0.0, 50.0, src.s.c.pair.m_eff, src.s.c.law.kp));
+  dt_used = dem_dt(d);
+  for (std::size_t i = 0; i < src.s.velocities.size(); ++i) {
+    Point p = make_point(d, src.s.velocities[i], src.s.measured[i], o.phases);
+    p.pair = src.name;
+    for (Phase& ph : p.phases) {
+      ph.type1 = src.i;
+      ph.type2 = src.j;
+    }
+    const std::string tag = src.name + "-v" + std::to_string(i + 1);
+    const Script sc = real_script(rc, text, p.phases, p.steps, tag, types);
     p.script = tag + (rc == RealCode::yade ? ".py" : ".in");
     p.log = tag + ".log";
     p.output = sc.output;
-    std::ofstream(dir.path / p.script) << sc.text;
+    std::ofstream(dir / p.script) << sc.text;
     pts.push_back(std::move(p));
   }
+}
+}  // namespace
+
+json verify(const std::string& file, const VerifyOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  check_options(o);
+  std::string text;
+  int types = 1;
+  const std::vector<PairSource> sources = sources_of(file, o, text, types);
+  const std::string exe = executable_for(o);
+  const RealCode rc = o.code == "yade" ? RealCode::yade : RealCode::liggghts;
+  std::vector<Point> pts;
+  const Directory dir(o.keep);
+  double dt = 0.0;
+  for (const PairSource& src : sources) add_points(src, text, types, rc, o, dir.path, pts, dt);
   const std::vector<JobResult> res = run_points(pts, rc, exe, dir.path, o);
   bool passed = true;
-  json j = result_json(pts, res, pair, o, passed);
+  json j = result_json(pts, res, o, passed);
   double sum = 0.0;
   for (const JobResult& r : res) sum += r.seconds;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   json out = {{"ludingcal", {{"version", LUDINGCAL_VERSION}, {"command", "verify"}}},
-              {"source", file}, {"code", o.code}, {"executable", exe}, {"dt", dem_dt(d)}, {"phases", o.phases},
+              {"source", file}, {"code", o.code}, {"executable", exe}, {"dt", dt}, {"phases", o.phases},
               {"tolerance", o.tolerance}, {"export", text}};
   out["points"] = std::move(j["points"]);
   out["runs"] = std::move(j["runs"]);

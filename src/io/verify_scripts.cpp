@@ -46,7 +46,8 @@ Layout layout(const std::vector<Phase>& ph, long steps) {
   return {8.0 * r + 2.0 * travel, 4.0 * r + gap + travel, 0.25 * r};
 }
 
-std::string liggghts(const std::string& text, const std::vector<Phase>& ph, long steps, const std::string& dump) {
+std::string liggghts(const std::string& text, const std::vector<Phase>& ph, long steps, const std::string& dump,
+                     int types) {
   const Layout l = layout(ph, steps);
   const bool w = wall(ph.front());
   const double span = l.pitch * double(ph.size());
@@ -57,20 +58,23 @@ std::string liggghts(const std::string& text, const std::vector<Phase>& ph, long
   s += w ? "region box block " + num(-l.pitch) + " " + num(span) + " " + num(-l.pitch) + " " + num(l.pitch) + " " +
                num(-l.pitch) + " " + num(l.reach + l.pitch) + " units box\n"
          : "region box block " + num(-l.reach - l.pitch) + " " + num(l.reach + l.pitch) + " " + num(-l.pitch) + " " +
-               num(span) + " " + num(-l.pitch) + " " + num(l.pitch) + " units box\n";
-  s += "create_box 1 box\nneighbor " + num(l.skin) + " bin\n" + text;
+               num(span) + " " + num(-l.pitch) + " " + num(2.0 * l.pitch) + " units box\n";
+  s += "create_box " + std::to_string(types) + " box\nneighbor " + num(l.skin) + " bin\n" + text;
+  const std::string lift = num(l.pitch);  // sphere pairs: one pitch above any wall of the export at z = 0
   int id = 0;
   for (std::size_t k = 0; k < ph.size(); ++k) {
     const Start st = start_of(ph[k].setup);
     const double y = l.pitch * double(k);
     if (w) {
-      s += "create_atoms 1 single " + num(y) + " 0 " + num(st.x1) + " units box\n";
+      s += "create_atoms " + std::to_string(ph[k].type1) + " single " + num(y) + " 0 " + num(st.x1) + " units box\n";
       s += "set atom " + std::to_string(++id) + " diameter " + num(2 * ph[k].setup.r1) + " density " +
            num(ph[k].density1) + " vz " + num(st.v1) + "\n";
       continue;
     }
-    s += "create_atoms 1 single " + num(st.x1) + " " + num(y) + " 0 units box\n";
-    s += "create_atoms 1 single " + num(st.x2) + " " + num(y) + " 0 units box\n";
+    s += "create_atoms " + std::to_string(ph[k].type1) + " single " + num(st.x1) + " " + num(y) + " " + lift +
+         " units box\n";
+    s += "create_atoms " + std::to_string(ph[k].type2) + " single " + num(st.x2) + " " + num(y) + " " + lift +
+         " units box\n";
     s += "set atom " + std::to_string(++id) + " diameter " + num(2 * ph[k].setup.r1) + " density " +
          num(ph[k].density1) + " vx " + num(st.v1) + "\n";
     s += "set atom " + std::to_string(++id) + " diameter " + num(2 * ph[k].setup.r2) + " density " +
@@ -137,9 +141,10 @@ std::map<int, std::vector<double>> last_frame(const std::string& dump) {
 }  // namespace
 
 Script real_script(RealCode code, const std::string& export_text, const std::vector<Phase>& phases, long steps,
-                   const std::string& tag) {
+                   const std::string& tag, int types) {
   if (phases.empty()) throw std::invalid_argument("verify: a script needs at least one phase");
-  if (code == RealCode::liggghts) return {liggghts(export_text, phases, steps, tag + ".dump"), tag + ".dump"};
+  if (code == RealCode::liggghts)
+    return {liggghts(export_text, phases, steps, tag + ".dump", types), tag + ".dump"};
   return {yade(export_text, phases, steps), ""};
 }
 

@@ -15,6 +15,7 @@ enum class RealCode { liggghts, yade };
 struct Phase {
   dem::ReplaySetup setup;
   double density1 = 0.0, density2 = 0.0;  // [kg/m³] (density2 unused for a wall)
+  int type1 = 1, type2 = 1;               // LIGGGHTS atom types (a wall's type is in the export's wall line)
 };
 
 struct Script {
@@ -23,9 +24,10 @@ struct Script {
 };
 
 // The script that runs `phases` (same v0, dt, bodies; start gaps differ) for `steps` steps around
-// `export_text`; `tag` names its output files. A wall is the export's plane z = 0.
+// `export_text`; `tag` names its output files; `types`: LIGGGHTS' create_box count. A wall is the
+// export's plane z = 0; sphere pairs move along x at a height that never reaches it.
 Script real_script(RealCode code, const std::string& export_text, const std::vector<Phase>& phases, long steps,
-                   const std::string& tag);
+                   const std::string& tag, int types = 1);
 
 // The command line that runs `file` with `executable`.
 std::vector<std::string> real_command(RealCode code, const std::string& executable, const std::string& file);

@@ -1,0 +1,37 @@
+#pragma once
+// Several materials (issue 20 item 2, docs/fit.md "Several materials"): a TARGET with `pairs`, each
+// a pair of atom types with its own case, free parameters and data. A layer above the single-pair
+// fit: each pair is fitted by it, alone; `shared` (one value across pairs) is refused (exit 2),
+// not done. The result holds one block per pair; the export writes N × N matrices.
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace luding::io {
+
+bool has_pairs(const nlohmann::json& target);
+
+struct PairTarget {
+  std::size_t index = 0;  // position in `pairs`
+  std::string name;
+  int i = 1, j = 1;           // `types` (1-based); j is the wall's type when body 2 is a wall
+  nlohmann::json target;      // the single-pair TARGET: {description, case, free, targets, optimizer}
+};
+// Validates `pairs` (InputError naming pairs[k].key): names unique, types [i, j] >= 1 and each
+// unordered pair once, one radius/density/wall per type across pairs; `shared` is refused.
+std::vector<PairTarget> split_pairs(const nlohmann::json& target);
+
+struct PairBlock {
+  PairTarget pair;
+  nlohmann::json result;  // the single-pair fit result
+};
+// {"ludingcal": {version, command: "fit"}, "pairs": [{"name", "types", ...the pair's result}]}.
+nlohmann::json pairs_result(const std::vector<PairBlock>& blocks);
+
+bool is_pairs_result(const nlohmann::json& document);
+// The export of every pair of a `pairs` result (dem/exports_multi.hpp); InputError("pairs") naming
+// a pair of types without data, and the dt rule of export_step for each pair.
+std::string export_pairs(const nlohmann::json& result, const std::string& target, std::optional<double> dt);
+
+}  // namespace luding::io

@@ -1,0 +1,86 @@
+// Several pairs (io/pairs.cpp, dem/exports_multi.cpp): the TARGET's `pairs` checks, the N × N
+// matrices in LIGGGHTS' row-major layout, a pair of types without data refused naming it.
+#include <catch2/catch.hpp>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "io/error.hpp"
+#include "io/pairs.hpp"
+
+using namespace luding;
+using nlohmann::json;
+
+namespace {
+json read(const std::string& name) {
+  std::ifstream in(std::string(LUDINGCAL_VERIFY_DIR) + "/" + name);
+  return json::parse(in);
+}
+
+std::string path_of(const json& target) {
+  try {
+    io::split_pairs(target);
+  } catch (const io::InputError& e) {
+    return e.path();
+  }
+  return "";
+}
+
+// The numbers after "peratomtypepair N" on the line of `name`.
+std::vector<double> row(const std::string& text, const std::string& name) {
+  std::istringstream in(text.substr(text.find(name + " peratomtypepair ") + name.size() + 17));
+  int n;
+  in >> n;
+  std::vector<double> v(std::size_t(n * n));
+  for (double& x : v) in >> x;
+  return v;
+}
+}  // namespace
+
+TEST_CASE("pairs TARGET: names, types and bodies are checked, shared is refused", "[io][pairs]") {
+  const json t = read("fit-pairs.target.json");
+  const auto pairs = io::split_pairs(t);
+  REQUIRE(pairs.size() == 2);
+  CHECK(pairs[1].name == "bead-wall");
+  CHECK(pairs[1].i == 1);
+  CHECK(pairs[1].j == 2);
+  CHECK(pairs[1].target.at("case") == t.at("pairs")[1].at("case"));
+  json bad = t;
+  bad["shared"] = json::array({"phi_f"});
+  CHECK(path_of(bad) == "shared");
+  bad = t;
+  bad["pairs"][1]["name"] = "bead-bead";
+  CHECK(path_of(bad) == "pairs[1].name");
+  bad = t;
+  bad["pairs"][1]["types"] = {1, 1};
+  CHECK(path_of(bad) == "pairs[1].types");
+  bad = t;
+  bad["pairs"][1]["types"] = {2, 1};  // type 1 a wall here, a bead in pair 0; and body 1 a bead of type 2
+  CHECK(path_of(bad).rfind("pairs[1].case.bodies", 0) == 0);
+  bad = t;
+  bad["pairs"][0]["types"] = {0, 1};
+  CHECK(path_of(bad) == "pairs[0].types[0]");
+}
+
+TEST_CASE("pairs export: symmetric N x N matrices, each pair own values, a missing pair named", "[io][pairs]") {
+  const json r = read("fit-pairs.json");
+  const std::string text = io::export_pairs(r, "liggghts-luding", std::nullopt);
+  const double k11 = r.at("pairs")[0].at("parameters").at("k1"), k12 = r.at("pairs")[1].at("parameters").at("k1");
+  REQUIRE(k11 != k12);
+  const std::vector<double> k = row(text, "LoadingStiffness");
+  REQUIRE(k.size() == 4);
+  CHECK(k[0] == k11);  // (1, 1)
+  CHECK(k[1] == k12);  // (1, 2)
+  CHECK(k[2] == k12);  // (2, 1)
+  CHECK(row(text, "coefficientRestitution")[0] == 0.85);
+  CHECK(text.find("primitive type 2 zplane 0.0 limitForce on") != std::string::npos);
+  json missing = r;
+  missing["pairs"].erase(0);  // only bead-wall: the beads never meet each other in the data
+  try {
+    io::export_pairs(missing, "liggghts-luding", std::nullopt);
+    FAIL("exported without the bead-bead pair");
+  } catch (const io::InputError& e) {
+    CHECK(std::string(e.what()).find("types [1, 1]") != std::string::npos);
+  }
+  CHECK_THROWS_WITH(io::export_pairs(r, "yade", std::nullopt), Catch::Matchers::Contains("2ab/(a+b)"));
+}
