@@ -278,32 +278,4 @@ json verify(const std::string& file, const VerifyOptions& o) {
   return out;
 }
 
-std::string verify_table(const json& r) {
-  auto f = [](const char* fmt, double x) {
-    char b[40];
-    std::snprintf(b, sizeof b, fmt, x);
-    return std::string(b);
-  };
-  std::string t = "verify " + r.at("code").get<std::string>() + " (" + r.at("executable").get<std::string>() +
-                  ", dt = " + f("%.6g", r.at("dt").get<double>()) + " s, " + std::to_string(r.at("phases").get<int>()) +
-                  " phases)\n| pair | v [m/s] | data | replay mean [min, max] | real mean [min, max] | real - replay | worst rel. |\n|---|---|---|---|---|---|---|\n";
-  for (const json& p : r.at("points")) {
-    const json &a = p.at("replay"), &b = p.at("real");
-    const json& w = p.at("largest_relative_difference");
-    t += "| " + p.at("pair").get<std::string>() + " | " + f("%.6g", p.at("velocity").get<double>()) + " | " +
-         (p.at("data").is_null() ? std::string("-") : f("%.4f", p.at("data").get<double>())) + " | " +
-         f("%.8f", a.at("mean").get<double>()) + " [" + f("%.6f", a.at("min").get<double>()) + ", " +
-         f("%.6f", a.at("max").get<double>()) + "] | " + f("%.8f", b.at("mean").get<double>()) + " [" +
-         f("%.6f", b.at("min").get<double>()) + ", " + f("%.6f", b.at("max").get<double>()) + "] | " +
-         f("%.1e", p.at("difference").get<double>()) + " | " +
-         (w.is_string() ? std::string("inf") : f("%.1e", w.get<double>())) + " |\n";
-  }
-  const json& tm = r.at("timing");
-  return t + std::to_string(r.at("runs").size()) + " runs in " + std::to_string(r.at("scripts").size()) +
-         " scripts: " + (r.at("passed").get<bool>() ? "all" : "NOT all") + " within " +
-         f("%.0e", r.at("tolerance").get<double>()) + " of the replay; " + f("%.2f", tm.at("seconds").get<double>()) +
-         " s (runs' own " + f("%.2f", tm.at("run_seconds_sum").get<double>()) + " s, " +
-         std::to_string(tm.at("parallel").get<int>()) + " at a time)\n";
-}
-
 }  // namespace luding::io

@@ -61,6 +61,28 @@ std::string find_executable(const std::string& name) {
   return "";
 }
 
+namespace {
+// Starts job `index`; its pid, or 0 with the reason in `error`.
+pid_t start_job(const Job& j, std::string& error) {
+  const std::string exe = find_executable(j.argv.empty() ? "" : j.argv[0]);
+  if (exe.empty()) {
+    error = "no executable \"" + (j.argv.empty() ? std::string() : j.argv[0]) + "\"";
+    return 0;
+  }
+  std::vector<char*> argv;
+  for (const std::string& a : j.argv) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) exec_child(j, argv, exe);
+  if (pid < 0) {
+    error = std::string("fork failed: ") + std::strerror(errno);
+    return 0;
+  }
+  ::setpgid(pid, pid);  // also here: no race with a kill before the child's own setpgid
+  return pid;
+}
+}  // namespace
+
 std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, int parallel, double time_limit) {
   std::vector<JobResult> out(jobs.size());
   std::map<pid_t, Running> running;
@@ -68,24 +90,10 @@ std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, int parallel, doub
   if (parallel < 1) parallel = 1;
   while (next < jobs.size() || !running.empty()) {
     while (next < jobs.size() && int(running.size()) < parallel) {
-      const Job& j = jobs[next];
-      const std::string exe = find_executable(j.argv.empty() ? "" : j.argv[0]);
-      if (exe.empty()) {
-        out[next++].error = "no executable \"" + (j.argv.empty() ? std::string() : j.argv[0]) + "\"";
-        continue;
-      }
-      std::vector<char*> argv;
-      for (const std::string& a : j.argv) argv.push_back(const_cast<char*>(a.c_str()));
-      argv.push_back(nullptr);
       const Clock::time_point start = Clock::now();
-      const pid_t pid = ::fork();
-      if (pid == 0) exec_child(j, argv, exe);
-      if (pid < 0) {
-        out[next++].error = std::string("fork failed: ") + std::strerror(errno);
-        continue;
-      }
-      ::setpgid(pid, pid);  // also here: no race with a kill before the child's own setpgid
-      running[pid] = Running{next++, start};
+      const pid_t pid = start_job(jobs[next], out[next].error);
+      if (pid > 0) running[pid] = Running{next, start};
+      ++next;
     }
     int status = 0;
     struct rusage ru{};
