@@ -9,11 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "io/verify_process.hpp"
+
 namespace real_runs {
 
-inline bool on_path(const std::string& exe) {
-  return std::system(("command -v " + exe + " >/dev/null 2>&1").c_str()) == 0;
-}
+// The process runner of `ludingcal verify` (io/verify_process.hpp): one way of starting the codes.
+inline bool on_path(const std::string& exe) { return !luding::io::find_executable(exe).empty(); }
 
 // Skips the running test case (with a message) when the binary `exe` is not on PATH.
 #define REAL_RUNS_NEED_BINARY(exe)                                    \
@@ -55,9 +56,10 @@ inline std::string read(const std::string& path) {
   return b.str();
 }
 
-// Runs `cmd` in `dir`; returns its exit status (output goes to dir/run.log).
+// Runs `cmd` (through sh) in `dir`, at most 10 minutes; returns its exit status (output goes to
+// dir/run.log; -1 when it was killed at the limit or could not start).
 inline int run(const Scratch& s, const std::string& cmd) {
-  return std::system(("cd '" + s.dir.string() + "' && " + cmd + " > run.log 2>&1").c_str());
+  return luding::io::run_jobs({luding::io::Job{{"sh", "-c", cmd}, s.dir.string(), "run.log"}}, 1, 600.0)[0].exit_code;
 }
 
 // Writes `script` to dir/`name` and runs `cmd` on it in dir; returns its exit status.
