@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "dem/exports.hpp"
+#include "io/error.hpp"
 #include "io/export.hpp"
 #include "io/pairs.hpp"
 
@@ -23,7 +24,12 @@ CLI::App* setup_export(CLI::App& app, ExportOptions& o) {
 
 int run_export(const ExportOptions& o) {
   return guarded([&] {
-    const nlohmann::json doc = io::read_json_file(o.file);
+    nlohmann::json doc;
+    try {  // the messages of read_export_source: " (in FILE)" after the reason
+      doc = io::read_json_file(o.file);
+    } catch (const io::InputError& e) {
+      throw io::InputError(e.path(), e.message() + " (in " + o.file + ")");
+    }
     if (io::is_pairs_result(doc)) {  // several pairs: N × N matrices (docs/dialects.md "Several materials")
       emit(o.out, io::export_pairs(doc, o.to, o.dt));
       return;

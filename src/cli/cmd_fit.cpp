@@ -105,7 +105,12 @@ static nlohmann::json fit_target(io::Target t, const FitCommandOptions& o, bool 
 int run_fit(const FitCommandOptions& o) {
   return guarded([&] {
     check_output_options(o.out);
-    const nlohmann::json doc = io::read_json_file(o.target_file);
+    nlohmann::json doc;
+    try {  // the messages of load_target: " (in FILE)" after the reason
+      doc = io::read_json_file(o.target_file);
+    } catch (const io::InputError& e) {
+      throw io::InputError(e.path(), e.message() + " (in " + o.target_file + ")");
+    }
     if (!io::has_pairs(doc)) {
       emit(o.out, dump(fit_target(io::load_target(o.target_file), o, true)));
       return;
