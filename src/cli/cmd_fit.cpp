@@ -89,8 +89,7 @@ static nlohmann::json fit_target(io::Target t, const FitCommandOptions& o, bool 
     nlohmann::json j = io::fit_json(t, r, r.optimizer.max_evaluations, fo.optimizer.seed);
     io::add_dem_fit(t, r, j);
     if (!o.out.quiet)  // every warning once, merged per kind (the input checks, the fit, case.dem)
-      for (const auto& w : j["warnings"]) std::cerr << "fit: warning: " << w.get<std::string>() << "
-";
+      for (const auto& w : j["warnings"]) std::cerr << "fit: warning: " << w.get<std::string>() << "\n";
     if (o.export_code && single) {
       std::vector<double> v;
       for (const auto& d : t.restitution) v.push_back(d.velocity);
