@@ -11,6 +11,6 @@ build/ludingcal sweep cases/sweep-sticking.json --plot out/sweep.png -o out/swee
 build/ludingcal fit cases/fit-example.json --plot out/fit.png -o out/fit.json
 # The fitted parameters as LIGGGHTS input lines, and a LIGGGHTS replay at its time step
 # against the exact continuum answer (docs/dialects.md).
-build/ludingcal export out/fit.json --to liggghts-luding --dt 1e-6 -o out/fit.liggghts  # a continuum fit: the step is yours
+build/ludingcal export out/fit.json --to liggghts-luding -o out/fit.liggghts  # a continuum fit: at t_c/50 unless --dt
 build/ludingcal collide cases/collide-dem-liggghts.json -o out/collide-dem.json
 echo "wrote out/{curve,collide,sweep,fit,collide-dem}.json, out/fit.liggghts and out/{hysteresis,collision,sweep,fit}.png" >&2

@@ -60,7 +60,7 @@ json fitted_export(const Case& c, const model::LawParams& fitted, const std::str
   ExportSource s{c, true, velocities, std::vector<double>(velocities.size(), NAN)};
   s.c.law = fitted;
   const std::optional<double> dt =
-      c.dem.on ? std::nullopt : std::optional<double>(model::fixed_step(0.0, 50.0, c.pair.m_eff, fitted.kp));
+      c.dem.on ? std::nullopt : std::optional<double>(model::fixed_step(0.0, kContinuumStepsPerPeriod, c.pair.m_eff, fitted.kp));
   return {{"code", code}, {"text", export_at(s, code, dt)}};
 }
 

@@ -26,6 +26,10 @@ nlohmann::json fitted_export(const Case& c, const model::LawParams& fitted, cons
 
 // A source with what the time-step rule needs (docs/dialects.md "Time step"): whether it is a fit
 // and the head-on restitution data it was fitted to (a case: its impact velocity, no datum).
+// The steps per contact period t_c = pi sqrt(m*/kp) of the export of a continuum fit without --dt
+// (the DEM rule of thumb t_c/50, docs/dialects.md "Time step").
+inline constexpr double kContinuumStepsPerPeriod = 50.0;
+
 struct ExportSource {
   Case c;  // the fitted law in the embedded case (its `dem` is what the fit assumed)
   bool fit = false;
@@ -35,9 +39,10 @@ ExportSource read_export_source(const std::string& file);
 ExportSource export_source_of(const nlohmann::json& document, const std::string& origin);
 
 // The step an export or verify runs at: `dt` when given, else the fit's `dem` step (a case's
-// dem step, or MercuryDPM's t_c/50 for a case without dem: 0 here). InputError("--dt") for a fit of
-// the continuum law without `dt` (the fit assumed dt -> 0: any fixed step shifts e), for a
-// non-positive `dt`, and for one at or above the stability limit 2 sqrt(m*/kp).
+// dem step, or MercuryDPM's t_c/50 for a case without dem: 0 here). A fit of the continuum law
+// without `dt` takes t_c/kContinuumStepsPerPeriod (the fit assumed dt -> 0: any fixed step shifts
+// e, and export_at states by how much). InputError("--dt") for a non-positive `dt` and for one at
+// or above the stability limit 2 sqrt(m*/kp).
 double export_step(const ExportSource& s, std::optional<double> dt);
 
 // The export at export_step(s, dt). When the step or the code is not the one the source assumed,

@@ -10,6 +10,7 @@
 #include "error.hpp"
 #include "export.hpp"
 #include "json_read.hpp"
+#include "model/time_step.hpp"
 
 namespace luding::io {
 
@@ -115,10 +116,9 @@ double export_step(const ExportSource& s, std::optional<double> dt) {
                                    fmt("%g", limit) + " s of every code's integrator");
     return *dt;
   }
-  if (s.fit && !s.c.dem.on)
-    throw InputError("--dt", "missing: the fit assumed the continuum law (dt -> 0, no dem section) and every fixed "
-                             "step shifts e; give --dt DT (the shift is replayed and stated), or fit with a dem "
-                             "section (docs/fit.md \"dt-aware fit\")");
+  // A continuum fit assumed dt -> 0: the export takes t_c/50 (the step `fit --export` takes), and
+  // export_at states the replayed shift in e at that step (docs/dialects.md "Time step").
+  if (s.fit && !s.c.dem.on) return model::fixed_step(0.0, kContinuumStepsPerPeriod, s.c.pair.m_eff, s.c.law.kp);
   return s.c.dem.on ? dem_dt(s.c) : 0.0;
 }
 

@@ -56,7 +56,7 @@ add_test(NAME cli/head_on_collide_csv_has_no_tangential_columns COMMAND sh -c
          "${LUDINGCAL} collide ${CASES}/collide-adhesive.json -q --csv | head -1 | grep -qx 't \\[s\\],overlap \\[m\\],rate \\[m/s\\],force \\[N\\],branch'")
 add_test(NAME cli/oblique_sweep_csv_has_tangential_columns COMMAND sh -c
          "${LUDINGCAL} sweep ${CMAKE_CURRENT_SOURCE_DIR}/oblique/sweep-oblique.json -q --csv > oblique_sweep.csv && head -1 oblique_sweep.csv | grep -q ',exit_velocity \\[m/s\\],restitution_tangential,spin_out_i \\[rad/s\\],spin_out_j \\[rad/s\\]$' && awk -F, 'NF != 11 { exit 1 }' oblique_sweep.csv && test $(wc -l < oblique_sweep.csv) -eq 8")
-# issue 20 item 4: the export of a continuum fit needs --dt (exit 2 naming it); with --dt the
-# replayed shift in e is stated in the text and on stderr.
-add_test(NAME cli/export_continuum_fit_needs_dt COMMAND sh -c
-         "${LUDINGCAL} fit ${CASES}/fit-noisy.json -q -o dt_fit.json && ${LUDINGCAL} export dt_fit.json --to yade 2>&1 >/dev/null | grep -q '^ludingcal: error: --dt: missing'; s=$?; ${LUDINGCAL} export dt_fit.json --to yade >/dev/null 2>&1; r=$?; ${LUDINGCAL} export dt_fit.json --to yade --dt 1e-6 2>dt_err.txt | grep -q '^#   v = 0.02 m/s: e '; t=$?; grep -q '^export: shift in e at dt = 1e-06 s' dt_err.txt; test $s -eq 0 -a $r -eq 2 -a $t -eq 0 -a $? -eq 0")
+# issue 20 item 4: the export of a continuum fit without --dt is written at t_c/50 and says so
+# (the shift in e at that step is replayed and stated); with --dt, at that step, the shift stated.
+add_test(NAME cli/export_continuum_fit_states_its_step COMMAND sh -c
+         "${LUDINGCAL} fit ${CASES}/fit-noisy.json -q -o dt_fit.json && ${LUDINGCAL} export dt_fit.json --to yade 2>dt_err0.txt | grep -q '^# units: SI (m, kg, s, N). dt = .* s = t_c/50 with'; s=$?; grep -q '^export: shift in e at dt = ' dt_err0.txt; r=$?; ${LUDINGCAL} export dt_fit.json --to yade --dt 1e-6 2>dt_err.txt | grep -q '^#   v = 0.02 m/s: e '; t=$?; grep -q '^export: shift in e at dt = 1e-06 s' dt_err.txt; test $s -eq 0 -a $r -eq 0 -a $t -eq 0 -a $? -eq 0")

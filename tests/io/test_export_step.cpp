@@ -39,17 +39,15 @@ double largest_shift(const std::vector<std::string>& lines) {
 }
 }  // namespace
 
-TEST_CASE("export of a continuum fit: refused without --dt, the shift shrinks with dt", "[io][export]") {
+TEST_CASE("export of a continuum fit: t_c/50 without --dt, the shift shrinks with dt", "[io][export]") {
   const io::ExportSource s = fit_source(false);
-  try {
-    io::export_at(s, "liggghts-luding", std::nullopt);
-    FAIL("a continuum fit was exported without --dt");
-  } catch (const io::InputError& e) {
-    CHECK(e.path() == "--dt");
-  }
+  const double tc = model::contact_period(s.c.pair.m_eff, s.c.law.kp);
+  CHECK(io::export_step(s, std::nullopt) == tc / io::kContinuumStepsPerPeriod);  // the step fit --export takes
+  std::vector<std::string> at50;
+  io::export_at(s, "liggghts-luding", std::nullopt, &at50);
+  CHECK(!at50.empty());  // the shift at t_c/50 against the continuum law is stated
   CHECK_THROWS_AS(io::export_at(s, "yade", 0.0), io::InputError);
   CHECK_THROWS_AS(io::export_at(s, "yade", 1.0), io::InputError);  // above 2 sqrt(m*/kp)
-  const double tc = model::contact_period(s.c.pair.m_eff, s.c.law.kp);
   std::vector<std::string> coarse, fine;
   const std::string text = io::export_at(s, "liggghts-luding", tc / 10, &coarse);
   io::export_at(s, "liggghts-luding", tc / 400, &fine);
