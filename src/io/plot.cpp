@@ -3,6 +3,9 @@
 #include "error.hpp"
 #include "output.hpp"
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 #include <algorithm>
 #include <cerrno>
@@ -30,6 +33,12 @@ Prefix si_prefix(double largest) {
 }
 
 namespace {
+// The names gnuplot sees: fixed basenames inside the private directory it runs in (cwd), so
+// no name or text of the user (file, directory, $TMPDIR) ever reaches the script or a shell.
+constexpr const char* kScript = "plot.gp";
+constexpr const char* kFigure = "figure";
+constexpr const char* kErrors = "err.txt";
+
 bool supported(const std::string& file) {
   const std::string ext = fs::path(file).extension().string();
   return ext == ".svg" || ext == ".png";
@@ -43,11 +52,13 @@ std::string terminal(const std::string& file, std::size_t panels) {
   throw std::runtime_error("--plot: file must end in .svg or .png, got " + file);
 }
 
+// A single-quoted gnuplot string: '' is its only escape and a line break ends the command, so
+// every control byte becomes a space (no text can start a new gnuplot command).
 std::string quoted(const std::string& s) {
   std::string out = "'";
   for (char c : s) {
     if (c == '\'') out += '\'';
-    out += c;
+    out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? ' ' : c;
   }
   out += '\'';
   return out;
@@ -69,8 +80,8 @@ std::string title_string(const std::string& s) {
     word.clear();
   };
   for (char c : s) {
-    if (c == ' ' || c == '\n')
-      flush();
+    if (c == ' ' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      flush();  // a line break or any control byte: a word boundary, never a raw byte in the script
     else if (c == '`')
       word += '\'';  // backquotes would be command substitution in gnuplot
     else if (c == '"' || c == '\\')
@@ -116,22 +127,22 @@ void write_panel(std::ofstream& gp, const Plot& p, const fs::path& dir, std::siz
   for (const auto& e : p.extra) gp << e << "\n";
   gp << "plot ";
   for (std::size_t s = 0; s < p.series.size(); ++s) {
-    const fs::path data = dir / ("p" + std::to_string(index) + "_" + std::to_string(s) + ".dat");
-    std::ofstream d = create(data, entries);
+    const std::string data = "p" + std::to_string(index) + "_" + std::to_string(s) + ".dat";  // a name we made
+    std::ofstream d = create(dir / data, entries);
     d.precision(17);
     for (const auto& row : p.series[s].rows) {
       for (std::size_t c = 0; c < row.size(); ++c) d << row[c] / (c == 0 ? fx : fy) << ' ';  // x y [yerr]
       d << '\n';
     }
-    gp << (s ? ", " : "") << quoted(data.string()) << " with " << p.series[s].style << " title "
+    gp << (s ? ", " : "") << quoted(data) << " with " << p.series[s].style << " title "
        << quoted(p.series[s].title) << " noenhanced";
   }
   gp << "\nunset label\nunset arrow\n";
 }
 void write_script(const std::vector<Plot>& panels, const std::string& term, const std::string& title,
-                  const std::string& output, const fs::path& dir, std::vector<CleanupEntry>& entries) {
-  std::ofstream gp = create(dir / "plot.gp", entries);
-  gp << term << "\nset output " << quoted(output) << "\nset grid\nset key outside right top\n";
+                  const fs::path& dir, std::vector<CleanupEntry>& entries) {
+  std::ofstream gp = create(dir / kScript, entries);
+  gp << term << "\nset output " << quoted(kFigure) << "\nset grid\nset key outside right top\n";
   const bool multiplot = panels.size() > 1 || !title.empty();  // the multiplot title heads the figure
   if (multiplot)
     gp << "set multiplot layout " << panels.size() << ",1"
@@ -141,47 +152,75 @@ void write_script(const std::vector<Plot>& panels, const std::string& term, cons
   gp << "unset output\n";
   if (!gp.flush()) throw std::runtime_error("cannot write the gnuplot script in " + dir.string());
 }
+
+
+// The private directory (mkdtemp, 0700) and every file in it, removed on every path: destructor
+// (exceptions included) and signal handler (registered entries).
+class ScratchDir {
+ public:
+  ScratchDir() : dir_(make_temp_dir((fs::temp_directory_path() / "ludingcal-plot-XXXXXX").string())) {
+    for (const char* f : {kFigure, kErrors}) entries.emplace_back(path(f), false);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    fs::remove_all(dir_.path, ec);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  std::string path(const char* name) const { return (fs::path(dir_.path) / name).string(); }
+  const std::string& dir() const { return dir_.path; }
+  std::vector<CleanupEntry> entries;
+
+ private:
+  TempDir dir_;
+};
+
+// gnuplot plot.gp, run inside `dir` with stdout and stderr into err.txt: no shell, no user text
+// in argv. Returns the wait status; throws when gnuplot cannot be started.
+int run_gnuplot(const std::string& dir) {
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addchdir_np(&fa, dir.c_str());
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 1, kErrors, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  char* argv[] = {const_cast<char*>("gnuplot"), const_cast<char*>(kScript), nullptr};
+  pid_t pid = -1;
+  const int err = posix_spawnp(&pid, "gnuplot", &fa, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (err != 0) throw std::runtime_error(std::string("--plot needs gnuplot (apt-get install gnuplot-nox): ") + std::strerror(err));
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) throw std::runtime_error(std::string("waiting for gnuplot: ") + std::strerror(errno));
+  return status;
+}
+
+std::string slurp(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
 }  // namespace
 
-// Data and script go to a private directory (mkdtemp, mode 0700), never to a predictable name in
-// /tmp; gnuplot renders into a temporary made with O_EXCL (mkstemp) next to the target, which is
-// renamed onto it on success. Everything temporary is removed on every path, signals included.
 void check_plot_file(const std::string& file) {
   if (!supported(file)) throw std::invalid_argument("--plot: file must end in .svg or .png, got " + file);
 }
 
+// Data and script go to a private directory; gnuplot renders there under a fixed name, and the
+// figure is then written to the target through Output (io/output.hpp: atomic, fsync'ed), so the
+// target is untouched on every failure and nothing temporary survives.
 void render(const std::vector<Plot>& panels, const std::string& file, const std::string& title) {
   const std::string term = terminal(file, panels.size());
   if (check_target(file, "--plot")) throw InputError("--plot", "\"" + file + "\" is a device; give a file name");
   if (!gnuplot_available()) throw std::runtime_error("--plot needs gnuplot (apt-get install gnuplot-nox)");
-  TempDir dir = make_temp_dir((fs::temp_directory_path() / "ludingcal-plot-XXXXXX").string());
-  std::vector<CleanupEntry> entries;
-  const fs::path target(file);
-  TempFile tmp = make_temp_file((target.parent_path() / ("." + target.filename().string() + ".XXXXXX")).string());
-  ::close(tmp.fd);  // gnuplot opens it by name (it exists: nobody else can create it meanwhile)
-  auto clean = [&] {
-    std::error_code ec;
-    if (!tmp.path.empty()) fs::remove(tmp.path, ec);
-    fs::remove_all(dir.path, ec);
-  };
-  try {
-    write_script(panels, term, title, tmp.path, dir.path, entries);
-    entries.emplace_back((fs::path(dir.path) / "err.txt").string(), false);
-    const std::string err = (fs::path(dir.path) / "err.txt").string();
-    const int rc = std::system(("gnuplot " + quoted(dir.path + "/plot.gp") + " 2>" + quoted(err)).c_str());
-    std::error_code ec;
-    if (rc != 0 || fs::file_size(tmp.path, ec) == 0) {
-      std::ifstream in(err);
-      throw std::runtime_error("gnuplot failed: " + std::string(std::istreambuf_iterator<char>(in), {}));
-    }
-    if (::rename(tmp.path.c_str(), file.c_str()) != 0)
-      throw std::runtime_error("cannot create " + file + ": " + std::strerror(errno));
-  } catch (...) {
-    clean();
-    throw;
-  }
-  tmp.path.clear();
-  clean();
+  ScratchDir scratch;
+  write_script(panels, term, title, scratch.dir(), scratch.entries);
+  const int status = run_gnuplot(scratch.dir());
+  const std::string figure = slurp(scratch.path(kFigure));
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || figure.empty())
+    throw std::runtime_error("gnuplot failed: " + slurp(scratch.path(kErrors)));
+  Output out(file, "--plot");
+  out.write(figure);
+  out.commit();
 }
 
 }  // namespace luding::io

@@ -1,6 +1,8 @@
 #pragma once
-// Plots through gnuplot (Debian's gnuplot-nox): data and script go to a temporary directory,
-// gnuplot renders into a temporary file that is renamed onto the target (.svg or .png).
+// Plots through gnuplot (Debian's gnuplot-nox): data and script go to a private directory
+// (mkdtemp) in which gnuplot runs without a shell and renders under a fixed name; the script
+// names only those files (never the user's file, directory or $TMPDIR), and the figure is then
+// written onto the target through Output (atomic). Text in the script has no control bytes.
 #include <string>
 #include <vector>
 

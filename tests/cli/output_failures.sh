@@ -57,6 +57,20 @@ if command -v gnuplot >/dev/null; then
   rm "$tmp"/t/ludingcal-plot-*; empty_dir "plot scratch" "$tmp/t"
   grep -q '<svg' "$tmp/p.svg" || { echo "FAIL plot not written"; fail=1; }
   rm -rf "$tmp"/t "$tmp"/victim_dir "$tmp"/p.svg "$tmp"/p.json
+  # Issue 21: a newline in the plot's file or directory name (or in $TMPDIR) is never gnuplot
+  # text: the script names only files the tool made, and gnuplot runs without a shell.
+  mkdir "$tmp/t" "$tmp/inj" "$tmp/inj/"$'d\nsystem("touch PWNED2")\n'
+  out=$(cd "$tmp/inj" && TMPDIR=$tmp/t "$bin" curve "$curve" --plot $'p\nsystem("touch PWNED")\n#.svg' -o r.json 2>&1)
+  check "plot name with a newline" 0 "" $? "$out"
+  out=$(cd "$tmp/inj" && TMPDIR=$tmp/t "$bin" curve "$curve" --plot $'d\nsystem("touch PWNED2")\n/x.svg' 2>&1 >/dev/null)
+  check "plot directory with a newline" 0 "" $? "$out"
+  if find "$tmp" -name 'PWNED*' | grep -q .; then echo "FAIL gnuplot ran system()"; fail=1; fi
+  grep -q '<svg' "$tmp/inj/"$'d\nsystem("touch PWNED2")\n/x.svg' || { echo "FAIL plot in the odd directory not written"; fail=1; }
+  # Every failed --plot leaves no scratch directory (here: the target's directory is missing).
+  out=$(TMPDIR=$tmp/t "$bin" curve "$curve" --plot "$tmp/nodir/x.svg" -o "$tmp/inj/no.json" 2>&1)
+  check "plot into a missing directory" 1 "No such file" $? "$out"
+  empty_dir "failed plot scratch" "$tmp/t"
+  rm -rf "$tmp"/t "$tmp"/inj
 fi
 
 # SIGINT during a long streamed write: the temporary goes, the exit status says SIGINT.
