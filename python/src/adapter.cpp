@@ -96,7 +96,8 @@ json params() {
 
 std::vector<double> restitution(const json& c, const std::vector<double>& velocities, const SolverKeywords& k,
                                 unsigned threads) {
-  const io::Case cs = read_case(c, io::Needs{.mass = true}, k);
+  const io::Case cs = read_case(c, io::Needs{.mass = true}, k);  // the case is checked, even for no velocities
+  if (velocities.empty()) return {};
   const std::vector<double> v = io::parse_velocity_list(json(velocities), "velocities");  // the sweep's checks
   std::vector<double> e(v.size());
   engine::parallel_for(v.size(), threads, [&](std::size_t i) {

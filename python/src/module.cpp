@@ -12,6 +12,12 @@
 #include "io/error.hpp"
 
 #include <cmath>
+#include <limits>
+
+#include "engine/sweep.hpp"
+#include "io/command_results.hpp"
+#include "io/target.hpp"
+#include "io/text.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -24,11 +30,25 @@ namespace {
 using Opt = std::optional<std::string>;
 using OptD = std::optional<double>;
 
-unsigned thread_count(const std::optional<long>& threads) {
-  if (!threads) return 0;  // all cores, as the CLI's default
-  if (*threads < 1)
-    throw std::invalid_argument("threads: must be >= 1 (or None: all cores), got " + std::to_string(*threads));
-  return unsigned(*threads);
+// An integer keyword read as the CLI reads its option: a Python int (or NumPy integer, not a bool)
+// in [lo, hi], else InputError naming the keyword; 2**32 + 1 is refused like 300, never wrapped.
+std::optional<long long> integer_keyword(py::handle h, const char* name, long long lo, long long hi,
+                                         const char* none = "") {
+  if (h.is_none()) return std::nullopt;
+  const std::string range = "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]" + none;
+  if (PyBool_Check(h.ptr()) || !PyIndex_Check(h.ptr()))
+    throw io::InputError(name, range + ", got a " + io::printable(Py_TYPE(h.ptr())->tp_name, 80));
+  const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(h.ptr()));
+  if (!index) throw py::error_already_set();
+  int overflow = 0;
+  const long long v = PyLong_AsLongLongAndOverflow(index.ptr(), &overflow);
+  if (overflow == 0 && !(v == -1 && PyErr_Occurred()) && v >= lo && v <= hi) return v;
+  PyErr_Clear();
+  throw io::InputError(name, range + ", got " + io::printable(py::str(index), 40));
+}
+
+unsigned thread_count(py::handle threads) {  // 0: all cores, as the CLI's default
+  return unsigned(integer_keyword(threads, "threads", 1, engine::kMaxThreads, " (or None: all cores)").value_or(0));
 }
 
 // Result document as a dict, with its dense columns under "arrays".
@@ -38,7 +58,8 @@ py::dict with_arrays(const nlohmann::json& doc, py::dict arrays) {
   return d;
 }
 
-py::dict curve(py::handle c, int points) {
+py::dict curve(py::handle c, py::handle points_arg) {
+  const int points = int(integer_keyword(points_arg, "points", 0, io::kMaxCurveDensity).value_or(0));
   const Document d = document(c);
   engine::Curve out;
   const nlohmann::json doc = d.guard([&] { return python::curve(d.json, points, &out); });
@@ -54,7 +75,7 @@ py::dict collide(py::handle c, Opt method, OptD rel_tol, OptD abs_tol, bool traj
   return with_arrays(doc, collision_arrays(out));
 }
 
-py::dict sweep(py::handle c, std::optional<long> threads, bool events, Opt method, OptD rel_tol, OptD abs_tol) {
+py::dict sweep(py::handle c, py::handle threads, bool events, Opt method, OptD rel_tol, OptD abs_tol) {
   const Document d = document(c);
   const SolverKeywords k{method, rel_tol, abs_tol};
   const unsigned n = thread_count(threads);
@@ -64,29 +85,36 @@ py::dict sweep(py::handle c, std::optional<long> threads, bool events, Opt metho
   return with_arrays(doc, sweep_arrays(doc));
 }
 
-py::dict fit(py::handle target, Opt method, OptD rel_tol, OptD abs_tol, Opt algorithm,
-             std::optional<long> max_evaluations, std::optional<unsigned> seed) {
+py::dict fit(py::handle target, Opt method, OptD rel_tol, OptD abs_tol, Opt algorithm, py::handle max_evaluations,
+             py::handle seed) {
+  const auto evaluations = integer_keyword(max_evaluations, "max_evaluations", io::kMinEvaluations, io::kMaxEvaluations);
+  const auto s = integer_keyword(seed, "seed", 0, 0xFFFFFFFFll);
   const Document d = document(target);
-  const FitKeywords k{{method, rel_tol, abs_tol}, algorithm, max_evaluations, seed};
+  const FitKeywords k{{method, rel_tol, abs_tol},
+                      algorithm,
+                      evaluations ? std::optional<long>(long(*evaluations)) : std::nullopt,
+                      s ? std::optional<unsigned>(unsigned(*s)) : std::nullopt};
   Interrupt stop;
   return to_python(stop.run([&] { return d.guard([&] { return python::fit(d.json, k, [&] { stop.poll(); }); }); }));
 }
 
-py::dict synth(py::handle spec, std::optional<bool> noise, std::optional<unsigned long long> seed) {
+py::dict synth(py::handle spec, std::optional<bool> noise, py::handle seed_arg) {
+  const auto s = integer_keyword(seed_arg, "seed", 0, std::numeric_limits<long long>::max());
+  const std::optional<unsigned long long> seed = s ? std::optional<unsigned long long>(*s) : std::nullopt;
   const Document d = document(spec);
   return to_python(d.guard([&] { return python::synth(d.json, noise, seed); }));
 }
 
 py::array_t<double> restitution(py::handle c, py::array_t<double, py::array::c_style | py::array::forcecast> v,
-                                std::optional<long> threads, Opt method, OptD rel_tol, OptD abs_tol) {
+                                py::handle threads, Opt method, OptD rel_tol, OptD abs_tol) {
   const Document d = document(c);
   if (v.ndim() != 1)
     throw std::invalid_argument("velocities: must be one-dimensional, got " + std::to_string(v.ndim()) + " dimensions");
   std::vector<double> in(v.data(), v.data() + v.size());
   for (std::size_t i = 0; i < in.size(); ++i)  // JSON cannot hold them, so io/ would show them as null
     if (!std::isfinite(in[i]))
-      throw io::InputError("velocities[" + std::to_string(i) + "]", "must be finite, got " + std::to_string(in[i]));
-  if (in.empty()) return py::array_t<double>(0);
+      throw io::InputError("velocities[" + std::to_string(i) + "]",
+                           std::string("must be finite, got ") + (in[i] != in[i] ? "nan" : in[i] > 0 ? "inf" : "-inf"));
   const SolverKeywords k{method, rel_tol, abs_tol};
   const unsigned n = thread_count(threads);
   Interrupt stop;  // released GIL; restitution has no progress hook, it returns in ~µs per velocity

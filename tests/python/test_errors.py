@@ -109,7 +109,7 @@ def test_non_string_keys_and_cycles_are_refused(lc):
     loop.append(loop)
     case = load(ADHESIVE)
     case["description"] = loop
-    with pytest.raises(lc.InputError, match=r"^description(\[0\])+: nested deeper than 64 levels"):
+    with pytest.raises(lc.InputError, match=r"^description(\[0\])+: nesting deeper than 32 levels"):
         lc.collide(case)
 
 
@@ -133,11 +133,11 @@ def test_a_document_must_be_a_dict_or_a_file(lc):
 
 
 def test_keyword_ranges_are_the_cli_ranges(lc):
-    with pytest.raises(ValueError, match="threads: must be >= 1"):
+    with pytest.raises(ValueError, match=r"threads: must be an integer in \[1, 256\]"):
         lc.sweep(load(SOURCE / "cases" / "sweep-sticking.json"), threads=0)
-    with pytest.raises(ValueError, match=r"points: must be in \[0, 100000\]"):
+    with pytest.raises(ValueError, match=r"points: must be an integer in \[0, 100000\]"):
         lc.curve(load(SOURCE / "cases" / "curve-section5.json"), points=-1)
-    with pytest.raises(ValueError, match=r"max_evaluations: must be in \[10, 100000000\]"):
+    with pytest.raises(ValueError, match=r"max_evaluations: must be an integer in \[10, 100000000\]"):
         lc.fit(load(SOURCE / "cases" / "fit-noisy.json"), max_evaluations=5)
 
 
@@ -164,3 +164,74 @@ def test_export_is_the_cli_export_or_refused_clearly(cli, lc, tmp_path):
     r = cli.run("export", ADHESIVE, "--to", "yade")
     assert r.returncode == 0, r.stderr
     assert lc.export(load(ADHESIVE), "yade") == r.stdout
+
+
+# Issue 21: the conversion reads every object once, with strong references, before anything
+# runs; its limits are the CLI's; every refusal is an InputError naming the path.
+class _Mutator:
+    """A value whose tolist() empties and refills the dict being converted (a use-after-free
+    of the borrowed keys and values before)."""
+
+    def __init__(self, owner):
+        self.owner = owner
+
+    def tolist(self):
+        self.owner.clear()
+        self.owner.update({"x" * i: i for i in range(64)})
+        return 0.5
+
+
+def test_a_value_that_mutates_its_dict_during_conversion_is_read_safely(lc):
+    doc = {"a": 1.0, "b": None, "c": [1, 2]}
+    doc["b"] = _Mutator(doc)
+    assert lc._core._echo(doc) == {"a": 1.0, "b": 0.5, "c": [1, 2]}
+    items = [1.0, None, 3.0]
+    items[1] = _Mutator({})
+    items_owner = {"v": items}
+    items[1].owner = items_owner
+    assert lc._core._echo(items_owner) == {"v": [1.0, 0.5, 3.0]}
+
+
+def test_huge_keys_and_values_beyond_a_double_are_input_errors(lc):
+    big = {"a": [{"k" * (4 << 20): 1}]}
+    assert list(lc._core._echo(big)["a"][0]) == ["k" * (4 << 20)]
+    case = load(ADHESIVE)
+    case["contact"]["k" * (4 << 20)] = 1
+    with pytest.raises(lc.InputError, match=r"^contact\.k+\.\.\.: unknown key"):
+        lc.collide(case)
+    for where, value in (("impact", 10**400), ("contact", -(10**400))):
+        case = load(ADHESIVE)
+        key = "velocity" if where == "impact" else "pullOffForce"
+        case[where][key] = value
+        with pytest.raises(lc.InputError, match=rf"^{where}\.{key}: must be finite, got an integer (above|below)"):
+            lc.collide(case)
+    assert lc._core._echo({"n": 2**64 + 1}) == {"n": float(2**64 + 1)}  # as a file reads it
+
+
+def test_lone_surrogates_and_longdouble_are_refused_with_their_path(lc):
+    with pytest.raises(lc.InputError, match=r"^description: a string is not valid Unicode"):
+        lc._core._echo({"description": "\ud800"})
+    with pytest.raises(lc.InputError, match=r"^contact: a key is not valid Unicode"):
+        lc._core._echo({"contact": {"\udc00": 1}})
+    with pytest.raises(lc.InputError, match=r"^impact\.velocity: a numpy\.\w+ .*convert it with float"):
+        lc._core._echo({"impact": {"velocity": np.longdouble(0.5)}})
+
+
+def test_result_keys_holding_nul_are_kept_whole(lc):
+    assert lc._core._echo({"a\0b": 1, "a": 2}) == {"a\0b": 1, "a": 2}
+
+
+def test_integer_keywords_are_refused_out_of_range_never_wrapped(lc):
+    sweep = load(SOURCE / "cases" / "sweep-sticking.json")
+    for threads in (2**32 + 1, 2**32, 300, 2**70, True, 1.5):
+        with pytest.raises(lc.InputError, match=r"^threads: must be an integer in \[1, 256\]"):
+            lc.sweep(sweep, threads=threads)
+    assert lc.sweep(sweep, threads=np.int64(1))["points"]  # a NumPy integer is an integer
+    with pytest.raises(lc.InputError, match=r"^seed: must be an integer in \[0, 4294967295\]"):
+        lc.fit(load(SOURCE / "cases" / "fit-noisy.json"), seed=2**32)
+
+
+def test_restitution_checks_the_case_even_without_velocities(lc):
+    with pytest.raises(lc.InputError, match=r"^bodies: "):
+        lc.restitution({"bodies": 1}, [])
+    assert lc.restitution(load(ADHESIVE), []).size == 0
