@@ -7,6 +7,7 @@
 #include "common.hpp"
 #include "io/error.hpp"
 #include "io/reference.hpp"
+#include "io/text.hpp"
 
 namespace luding::cli {
 
@@ -27,8 +28,16 @@ int run_check(const CheckOptions& o) {
   const int guard = guarded([&] {
     if (!fs::is_directory(o.dir)) throw io::InputError("", "check: no directory " + o.dir);
     std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(o.dir))
-      if (e.path().extension() == ".json") files.push_back(e.path());
+    for (const auto& e : fs::directory_iterator(o.dir)) {
+      if (e.path().extension() != ".json") continue;
+      std::error_code ec;  // a FIFO or device would block or never end: listed, not opened
+      if (!e.is_regular_file(ec)) {
+        std::cerr << "ludingcal: note: skipped " << io::printable(e.path().filename().string())
+                  << " (not a regular file)\n";
+        continue;
+      }
+      files.push_back(e.path());
+    }
     std::sort(files.begin(), files.end());
     std::size_t failed = 0;
     for (const auto& f : files) {

@@ -1,7 +1,6 @@
 #include "cmd_params.hpp"
 
-#include <iostream>
-
+#include "common.hpp"
 #include "io/parameters.hpp"
 
 namespace luding::cli {
@@ -10,9 +9,8 @@ CLI::App* setup_params(CLI::App& app) {
   return app.add_subcommand("params", "Print the contact parameter table (names, symbols, units, restrictions)");
 }
 
-int run_params() {
-  std::cout << io::parameters_markdown();
-  return 0;
+int run_params() {  // through Output: a full or closed stdout is exit 1, never a silent 0
+  return guarded([] { emit(OutputOptions{}, io::parameters_markdown()); });
 }
 
 }  // namespace luding::cli

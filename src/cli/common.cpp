@@ -29,7 +29,11 @@ void add_output_options(CLI::App& app, OutputOptions& o, bool with_csv, bool wit
 }
 
 void check_output_options(const OutputOptions& o) {
-  if (!o.plot.empty()) io::check_plot_file(o.plot);
+  if (o.plot.empty()) return;
+  io::check_plot_file(o.plot);
+  // One file for both would be overwritten by whichever comes second (links resolved).
+  if (!o.output.empty() && io::same_file(o.output, o.plot))
+    throw io::InputError("--plot", "\"" + o.plot + "\" is the file -o writes too (\"" + o.output + "\"); give two files");
 }
 
 void add_solver_options(CLI::App& app, SolverOverrides& o) {
@@ -48,6 +52,7 @@ bool stderr_is_terminal() {
 std::string dump(const nlohmann::json& j) { return io::result_text(j); }  // no NaN / inf as null
 
 io::Output open_output(const OutputOptions& o) {
+  check_output_options(o);
   return o.output.empty() ? io::Output::standard_output() : io::Output(o.output);
 }
 

@@ -1,6 +1,7 @@
 #include "cleanup.hpp"
 
 #include <fcntl.h>
+#include <sys/random.h>
 #include <unistd.h>
 #include <atomic>
 #include <cerrno>
@@ -122,6 +123,40 @@ TempDir make_temp_dir(const std::string& pattern) {
     throw;
   }
   return t;
+}
+
+namespace {
+// XXXXXX → six random letters or digits (getrandom: no seed, no state shared between threads).
+void randomise(std::string& name) {
+  static constexpr char kChars[] = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
+  unsigned char bytes[6] = {};
+  if (::getrandom(bytes, sizeof bytes, 0) != static_cast<ssize_t>(sizeof bytes))
+    throw std::runtime_error(std::string("getrandom: ") + std::strerror(errno));
+  for (std::size_t i = 0; i < 6; ++i) name[name.size() - 6 + i] = kChars[bytes[i] % 62];
+}
+}  // namespace
+
+TempFile link_temp_file(int fd, const std::string& pattern) {
+  const std::string proc = "/proc/self/fd/" + std::to_string(fd);
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    BlockedSignals blocked;
+    TempFile t;
+    t.path = pattern;
+    randomise(t.path);
+    if (::linkat(AT_FDCWD, proc.c_str(), AT_FDCWD, t.path.c_str(), AT_SYMLINK_FOLLOW) != 0) {
+      if (errno == EEXIST) continue;
+      throw std::runtime_error("cannot create " + t.path + ": " + std::strerror(errno));
+    }
+    try {
+      t.entry = CleanupEntry(t.path, false);
+    } catch (...) {
+      ::unlink(t.path.c_str());
+      throw;
+    }
+    t.fd = fd;
+    return t;
+  }
+  throw std::runtime_error("cannot find a free temporary name for " + pattern);
 }
 
 }  // namespace luding::io

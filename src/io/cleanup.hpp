@@ -42,4 +42,9 @@ struct TempDir {
 };
 TempDir make_temp_dir(const std::string& pattern);
 
+// Gives the anonymous file `fd` (opened with O_TMPFILE) a name from `pattern` (XXXXXX replaced by
+// random characters, retried while the name exists), registered for removal before the signals
+// are unblocked. Returns the name; throws std::runtime_error when linkat fails.
+TempFile link_temp_file(int fd, const std::string& pattern);
+
 }  // namespace luding::io

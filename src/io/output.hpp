@@ -1,10 +1,14 @@
 #pragma once
 // Where a result goes (docs/cli.md "Outputs, limits and failures"). A regular file is replaced atomically: the text
-// is streamed into a temporary created with O_EXCL under an unpredictable name (mkstemp) in the
-// target's directory, renamed onto the target by commit(), removed otherwise (also on SIGINT /
-// SIGTERM, io/cleanup.hpp). A character device (/dev/null, a terminal) is written in place, never
-// replaced; any other existing non-regular target (directory, FIFO, socket, block device) is
-// refused. Every write and close error throws, so lost output is never reported as success.
+// is streamed into an anonymous file (O_TMPFILE) in the target's directory, so nothing is visible
+// until it is complete (a SIGKILL leaves nothing); commit() fsyncs it, links it under an
+// unpredictable name and renames that onto the target, then fsyncs the directory. Where the
+// filesystem has no O_TMPFILE the temporary is a named one (mkstemp, O_EXCL), removed on every
+// failure and on SIGINT / SIGTERM / SIGHUP (io/cleanup.hpp). A name that stands for a descriptor
+// (/dev/stdout → /proc/self/fd/1, /dev/fd/N) is written through to that descriptor, and a
+// character device (/dev/null, a terminal) in place, never replaced; any other existing
+// non-regular target (directory, FIFO, socket, block device) is refused. Every write, fsync and
+// close error throws, so lost output is never reported as success.
 #include <string>
 #include <string_view>
 
@@ -35,7 +39,7 @@ class Output {
     buffer_.append(text);
   }
   void flush();   // hands the buffer to the kernel; throws on error
-  void commit();  // flush, close (errors checked), rename onto the target
+  void commit();  // flush, fsync, close (errors checked), link / rename onto the target, fsync the directory
 
   const std::string& name() const { return name_; }
 
@@ -47,9 +51,12 @@ class Output {
   int fd_ = -1;
   std::string* memory_ = nullptr;
   bool owns_fd_ = false;
+  bool in_place_ = false;   // a device or a descriptor: written through, never fsynced or renamed
+  bool anonymous_ = false;  // O_TMPFILE: linked under temp_pattern_ at commit
   std::string name_;    // for messages: the target or "stdout"
   std::string target_;  // renamed onto at commit (temporary files only)
-  std::string temp_;
+  std::string temp_;    // the named temporary (mkstemp, or the anonymous file once linked)
+  std::string temp_pattern_;
   CleanupEntry entry_;
   std::string buffer_;
 };
@@ -59,7 +66,18 @@ void write_atomic(const std::string& file, const std::string& text);
 
 // Refuses (InputError naming `option`) an empty name and existing targets that are neither
 // regular files, symbolic links (replaced, never followed) nor character devices (written in
-// place). Returns true for a character device.
+// place). Returns true for a target written in place: a character device or a descriptor.
 bool check_target(const std::string& file, const std::string& option);
+
+// The descriptor a name stands for, following its symbolic links: 1 for /dev/stdout (→
+// /proc/self/fd/1), N for /dev/fd/N or /proc/self/fd/N; -1 for any other name.
+int named_descriptor(const std::string& file);
+
+// Whether two output names are one file once links are resolved (`-o x.svg --plot ./x.svg`).
+bool same_file(const std::string& a, const std::string& b);
+
+// The pattern of a temporary next to `target`: ".NAME.XXXXXX", or ".ludingcal.XXXXXX" when that
+// would pass the 255-byte limit of a file name (names of 248-255 bytes).
+std::string temp_pattern(const std::string& target);
 
 }  // namespace luding::io

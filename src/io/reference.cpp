@@ -47,6 +47,23 @@ json pick(const json& result, const json& fields) {
   return out;
 }
 
+// The replay's options, checked like the command's own options (exit 2 naming the key): an
+// object; for curve only `points`, an integer in [0, kMaxCurveDensity] as `--points`.
+json replay_options(const json& ref, const std::string& where, const std::string& command) {
+  const json options = ref.value("options", json::object());
+  const std::string path = where + ".options";
+  if (!options.is_object()) throw InputError(path, "must be an object, got " + show(options));
+  reject_unknown_keys(options, path, command == "curve" ? std::vector<std::string>{"points"} : std::vector<std::string>{});
+  if (options.contains("points")) {
+    const json& p = options.at("points");
+    const bool ok = p.is_number_integer() && p.get<double>() >= 0 && p.get<double>() <= kMaxCurveDensity;
+    if (!ok)
+      throw InputError(path + ".points",
+                       "must be an integer in [0, " + std::to_string(kMaxCurveDensity) + "], got " + show(p));
+  }
+  return options;
+}
+
 }  // namespace
 
 std::vector<Mismatch> check_reference_file(const fs::path& file, bool regenerate) {
@@ -68,8 +85,9 @@ std::vector<Mismatch> check_reference_file(const fs::path& file, bool regenerate
   }
   if (!replays().count(command)) throw InputError(file.string() + ".command", "cannot replay \"" + command + "\"");
   const ReplayEntry& entry = replays().at(command);
+  const json options = replay_options(ref, where, command);
   Case c = load_case((file.parent_path() / case_file).string(), entry.needs);
-  const json result = entry.run(c, ref.value("options", json::object()));
+  const json result = entry.run(c, options);
   const json actual = pick(result, ref.at("fields"));
   if (regenerate) {
     ref["expected"] = actual;

@@ -56,3 +56,6 @@ add_test(NAME cli/head_on_collide_csv_has_no_tangential_columns COMMAND sh -c
          "${LUDINGCAL} collide ${CASES}/collide-adhesive.json -q --csv | head -1 | grep -qx 't \\[s\\],overlap \\[m\\],rate \\[m/s\\],force \\[N\\],branch'")
 add_test(NAME cli/oblique_sweep_csv_has_tangential_columns COMMAND sh -c
          "${LUDINGCAL} sweep ${CMAKE_CURRENT_SOURCE_DIR}/oblique/sweep-oblique.json -q --csv > oblique_sweep.csv && head -1 oblique_sweep.csv | grep -q ',exit_velocity \\[m/s\\],restitution_tangential,spin_out_i \\[rad/s\\],spin_out_j \\[rad/s\\]$' && awk -F, 'NF != 11 { exit 1 }' oblique_sweep.csv && test $(wc -l < oblique_sweep.csv) -eq 8")
+# Issue 21 output classes: -o and --plot one file, descriptors written through, stdout of every
+# command, 248-255-byte names, a FIFO in a check directory, check's replay options.
+add_test(NAME cli/outputs_issue21 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outputs_issue21.sh ${LUDINGCAL} ${PROJECT_SOURCE_DIR})

@@ -73,17 +73,25 @@ if command -v gnuplot >/dev/null; then
   rm -rf "$tmp"/t "$tmp"/inj
 fi
 
-# SIGINT during a long streamed write: the temporary goes, the exit status says SIGINT.
+# SIGINT during a long streamed write: the temporary goes, the exit status says SIGINT. The
+# temporary is anonymous (O_TMPFILE) where the filesystem has it, so there is nothing to wait
+# for: the signal comes after a fixed 1 s of a ~10 s sweep (rk8pd).
 # (set -m: a background job of a script would otherwise start with SIGINT ignored, and an ignored
 # SIGINT stays ignored, as for nohup.)
 sed 's/"count": 41/"count": 1000000/' "$sweep" > "$tmp/long.json"
 mkdir "$tmp/sig"
 set -m
-"$bin" sweep "$tmp/long.json" --csv -q --threads 1 -o "$tmp/sig/out.csv" & pid=$!
+"$bin" sweep "$tmp/long.json" --csv -q --threads 1 --method rk8pd -o "$tmp/sig/out.csv" & pid=$!
 set +m
-for _ in $(seq 200); do ls -A "$tmp/sig" | grep -q . && break; sleep 0.05; done
-sleep 0.3; kill -INT $pid; wait $pid; rc=$?
-rm -f "$tmp/long.json"
+sleep 1; kill -INT $pid; wait $pid; rc=$?
 check "SIGINT during a write" 130 "" $rc ""
 empty_dir "SIGINT temporary" "$tmp/sig"
+# Issue 21: SIGKILL cannot be handled; with O_TMPFILE it leaves nothing all the same.
+if python3 -c 'import os,sys; os.close(os.open(sys.argv[1], os.O_TMPFILE | os.O_WRONLY, 0o600))' "$tmp/sig" 2>/dev/null; then
+  "$bin" sweep "$tmp/long.json" --csv -q --threads 1 --method rk8pd -o "$tmp/sig/out.csv" & pid=$!
+  sleep 1; kill -KILL $pid; wait $pid; rc=$?
+  check "SIGKILL during a write" 137 "" $rc ""
+  empty_dir "SIGKILL leaves no temporary" "$tmp/sig"
+fi
+rm -f "$tmp/long.json"
 exit $fail

@@ -1,5 +1,6 @@
 // io::Output (io/output.hpp): atomic replacement through an O_EXCL temporary, device nodes in
 // place, refused targets, write errors, and temporaries removed by SIGTERM (io/cleanup.hpp).
+#include <fcntl.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -44,7 +45,7 @@ TEST_CASE("commit replaces the target; without commit the target and the directo
   {
     io::Output out(target.string());
     out.write("new");
-    CHECK(d.entries() == 2);  // the target and one hidden temporary
+    CHECK(d.entries() <= 2);  // the target, and a hidden temporary unless it is anonymous (O_TMPFILE)
   }
   CHECK(read(target) == "old");
   CHECK(d.entries() == 1);
@@ -134,4 +135,66 @@ TEST_CASE("threads above the cap are refused; a thread that cannot start is an e
   REQUIRE(WIFEXITED(status));  // std::terminate would be SIGABRT
   CHECK((WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 3));
   if (WEXITSTATUS(status) == 3) WARN("RLIMIT_AS did not stop a thread here: the failure path was not exercised");
+}
+
+// Issue 21: the temporary is anonymous where the filesystem has O_TMPFILE, so a SIGKILL leaves
+// nothing; a name of 248-255 bytes still has a temporary; a name for a descriptor is written
+// through; -o and --plot are compared after links are resolved.
+TEST_CASE("the temporary is anonymous (O_TMPFILE) where the filesystem has it", "[output]") {
+  ScratchDir d;
+  const int probe = ::open(d.path.c_str(), O_TMPFILE | O_WRONLY, 0600);
+  if (probe < 0) return;  // a filesystem without O_TMPFILE: the named temporary above is the path
+  ::close(probe);
+  io::Output out((d.path / "r.json").string());
+  out.write(std::string(3u << 20, 'x'));
+  CHECK(d.entries() == 0);  // nothing visible until complete
+  out.commit();
+  CHECK(d.entries() == 1);
+  CHECK(fs::file_size(d.path / "r.json") == (3u << 20));
+}
+
+TEST_CASE("output names of 248 to 255 bytes have a temporary name within 255 bytes", "[output]") {
+  ScratchDir d;
+  for (std::size_t n : {1u, 200u, 247u, 248u, 251u, 255u}) {
+    const std::string name(n, 'n');
+    const std::string pattern = fs::path(io::temp_pattern((d.path / name).string())).filename().string();
+    CHECK(pattern.size() <= 255);
+    CHECK(pattern.substr(pattern.size() - 6) == "XXXXXX");
+    io::write_atomic((d.path / name).string(), "text");
+    CHECK(read(d.path / name) == "text");
+  }
+  CHECK(d.entries() == 6);
+}
+
+TEST_CASE("a name that stands for a descriptor is written through to it", "[output]") {
+  ScratchDir d;
+  CHECK(io::named_descriptor("/dev/fd/7") == 7);
+  CHECK(io::named_descriptor("/proc/self/fd/2") == 2);
+  CHECK(io::named_descriptor("/proc/" + std::to_string(::getpid()) + "/fd/12") == 12);
+  CHECK(io::named_descriptor((d.path / "x.json").string()) == -1);
+  CHECK(io::named_descriptor("/proc/self/fd/") == -1);
+  fs::create_symlink("/proc/self/fd/1", d.path / "out");
+  fs::create_symlink("out", d.path / "out2");  // a chain of links, the last relative
+  CHECK(io::named_descriptor((d.path / "out2").string()) == 1);
+  int fds[2];
+  REQUIRE(::pipe(fds) == 0);
+  io::Output out("/dev/fd/" + std::to_string(fds[1]));
+  out.write("through the pipe");
+  out.commit();
+  ::close(fds[1]);
+  char buf[64] = {};
+  CHECK(std::string(buf, std::size_t(::read(fds[0], buf, sizeof buf))) == "through the pipe");
+  ::close(fds[0]);
+  CHECK(fs::is_symlink(d.path / "out"));  // never replaced
+}
+
+TEST_CASE("same_file compares output names after resolving links", "[output]") {
+  ScratchDir d;
+  const std::string a = (d.path / "x.svg").string();
+  CHECK(io::same_file(a, (d.path / "." / "x.svg").string()));  // neither exists yet
+  fs::create_symlink("x.svg", d.path / "l.svg");               // a dangling link to it
+  CHECK(io::same_file((d.path / "l.svg").string(), a));
+  write(a, "x");
+  CHECK(io::same_file((d.path / "l.svg").string(), a));
+  CHECK_FALSE(io::same_file(a, (d.path / "y.svg").string()));
 }

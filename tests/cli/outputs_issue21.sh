@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# Issue 21 output classes (docs/cli.md "Outputs, limits and failures"): one file named by both -o
+# and --plot, names that stand for a descriptor, stdout of every command, long names, a FIFO in a
+# check directory, check's replay options.   usage: outputs_issue21.sh LUDINGCAL SOURCE_DIR
+set -u
+bin=$1; src=$2
+curve=$src/cases/curve-section5.json
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+fail=0
+check() {  # check NAME WANT_RC WANT_SUBSTRING RC OUTPUT
+  if [[ $4 -ne $2 || "$5" != *"$3"* ]]; then echo "FAIL $1: exit $4 (want $2), output: ${5:0:300}"; fail=1; else echo "ok   $1"; fi
+}
+
+# -o and --plot naming one file (links resolved): exit 2 before anything is computed, no file.
+cd "$tmp"
+out=$("$bin" curve "$curve" -o x.svg --plot x.svg 2>&1); check "-o x.svg --plot x.svg" 2 "is the file -o writes too" $? "$out"
+out=$("$bin" curve "$curve" -o x.svg --plot ./x.svg 2>&1); check "-o x.svg --plot ./x.svg" 2 "is the file -o writes too" $? "$out"
+ln -s x.svg l.svg
+out=$("$bin" curve "$curve" -o l.svg --plot x.svg 2>&1); check "-o link --plot its target" 2 "is the file -o writes too" $? "$out"
+out=$("$bin" collide "$src/cases/collide-adhesive.json" -o l.svg --plot x.svg 2>&1); check "collide: the same" 2 "is the file -o writes too" $? "$out"
+[[ -e x.svg ]] && { echo "FAIL a refused run wrote x.svg"; fail=1; }
+rm -f l.svg
+
+# A name for a descriptor is written through: the text reaches the pipe, the link stays a link;
+# into a file opened for appending by the shell, what was there stays.
+out=$("$bin" curve "$curve" -o /dev/stdout 2>&1 | head -c 200); check "-o /dev/stdout into a pipe" 0 '"configuration"' $? "$out"
+[[ -L /dev/stdout ]] || { echo "FAIL /dev/stdout is no longer a link"; fail=1; }
+echo previous > app.json
+"$bin" curve "$curve" -o /dev/stdout >> app.json; rc=$?
+check "-o /dev/stdout appending" 0 "" $rc ""
+[[ "$(head -1 app.json)" == previous ]] && grep -q '"vertices"' app.json || { echo "FAIL append through /dev/stdout"; fail=1; }
+out=$("$bin" curve "$curve" -o /proc/self/fd/1 2>&1 | grep -c vertices); check "-o /proc/self/fd/1" 0 "1" $? "$out"
+
+# Every command checks its stdout.
+if [[ -w /dev/full ]]; then
+  out=$("$bin" params 2>&1 >/dev/full); check "params into /dev/full" 1 "No space left" $? "$out"
+  out=$("$bin" check "$src/reference" 2>&1 >/dev/full); check "check into /dev/full" 1 "cannot write" $? "$out"
+fi
+out=$("$bin" params 2>&1 >&-); check "params into a closed stdout" 1 "cannot write stdout" $? "$out"
+
+# Output names of 248-255 bytes (the temporary's name must stay within 255).
+for n in 248 250 255; do
+  name=$(printf 'n%.0s' $(seq $((n - 5)))).json
+  out=$("$bin" curve "$curve" -o "$name" 2>&1); check "a $n-byte output name" 0 "" $? "$out"
+  [[ -s "$name" ]] || { echo "FAIL $n-byte name not written"; fail=1; }
+  rm -f "$name"
+done
+if ls -A | grep -v '^app.json$' | grep -q .; then echo "FAIL left $(ls -A)"; fail=1; fi
+
+# check: a FIFO among the reference files is skipped with a note, never opened (it would block).
+mkdir ref cases; cp "$src/reference/curve-f0.json" ref/; cp "$src/cases/curve-f0.json" cases/
+mkfifo ref/fifo.json
+out=$(timeout 20 "$bin" check ref 2>&1); check "check with a FIFO" 0 "skipped fifo.json (not a regular file)" $? "$out"
+rm ref/fifo.json
+# check's replay options: an object; for curve only points, an integer in [0, 100000].
+with_options() {  # with_options JSON: ref/curve-f0.json with "options" replaced
+  python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); r["options"]=json.loads(sys.argv[2]); json.dump(r, open(sys.argv[1], "w"))' ref/curve-f0.json "$1"
+}
+for bad in '-1' '2.5' '1e30' '100001' '"3"' 'true'; do
+  with_options "{\"points\": $bad}"
+  out=$("$bin" check ref 2>&1); check "check options.points $bad" 2 "curve-f0.json.options.points: must be an integer in [0, 100000]" $? "$out"
+done
+for bad in '[]' '3' '"x"' 'null'; do
+  with_options "$bad"
+  out=$("$bin" check ref 2>&1); check "check options $bad" 2 "curve-f0.json.options: must be an object" $? "$out"
+done
+with_options '{"point": 3}'
+out=$("$bin" check ref 2>&1); check "check options unknown key" 2 "options.point: unknown key" $? "$out"
+exit $fail
