@@ -5,6 +5,7 @@
 
 #include "engine/collide.hpp"
 #include "engine/sweep.hpp"
+#include "io/budget.hpp"
 #include "io/case.hpp"
 #include "io/command_results.hpp"
 #include "io/dem.hpp"
@@ -66,8 +67,14 @@ json fit(const json& target, const FitKeywords& k, const Poll& poll) {
   }
   if (k.seed) t.optimizer.seed = *k.seed;
   fit::FitOptions fo = io::fit_options(t.optimizer);
+  fit::Problem problem = io::build_problem(t);
+  const bool given = fo.optimizer.max_evaluations > 0;  // the CLI's check (docs/cli.md "Work budget")
+  io::budget::check_fit(t, given ? fo.optimizer.max_evaluations
+                                 : fit::default_budget(problem.free.size(), t.restitution.size() + t.contact_time.size(),
+                                                       t.pull_off.size()),
+                        given);
   if (poll) fo.optimizer.progress = [&](const fit::Progress&) { poll(); };
-  const fit::FitResult r = fit::fit(io::build_problem(t), fo);
+  const fit::FitResult r = fit::fit(problem, fo);
   json j = io::fit_json(t, r, r.optimizer.max_evaluations, fo.optimizer.seed);  // the budget used, as the CLI
   io::add_dem_fit(t, r, j);  // case.dem: the dt-aware block and its warnings, as `ludingcal fit`
   return j;
@@ -99,6 +106,7 @@ std::vector<double> restitution(const json& c, const std::vector<double>& veloci
   const io::Case cs = read_case(c, io::Needs{.mass = true}, k);  // the case is checked, even for no velocities
   if (velocities.empty()) return {};
   const std::vector<double> v = io::parse_velocity_list(json(velocities), "velocities");  // the sweep's checks
+  io::budget::check_case(cs, v);  // dem / verlet work over these velocities (docs/cli.md "Work budget")
   std::vector<double> e(v.size());
   engine::parallel_for(v.size(), threads, [&](std::size_t i) {
     model::Scene s = cs.scene;

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "dem/exports.hpp"
+#include "io/budget.hpp"
 #include "io/dem.hpp"
 #include "io/dem_fit.hpp"
 #include "io/export.hpp"
@@ -81,6 +82,7 @@ int run_fit(const FitCommandOptions& o) {
         fo.optimizer.max_evaluations > 0
             ? fo.optimizer.max_evaluations
             : fit::default_budget(problem.free.size(), t.restitution.size() + t.contact_time.size(), t.pull_off.size());
+    io::budget::check_fit(t, budget, fo.optimizer.max_evaluations > 0);  // docs/cli.md "Work budget"
     fo.optimizer.progress = progress_printer(o.out, budget);
     const fit::FitResult r = fit::fit(problem, fo);
     if (!o.out.quiet) report(r);

@@ -74,6 +74,9 @@ int guarded(const std::function<void()>& body) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "ludingcal: error: " << io::printable_message(e.what()) << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {  // with the reserve of main.cpp freed, this much still fits
+    std::cerr << "ludingcal: failed: out of memory (a result or input too large for the memory available)\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "ludingcal: failed: " << io::printable_message(e.what()) << "\n";
     return 1;

@@ -10,6 +10,7 @@
 #include "engine/sweep.hpp"
 #include "error.hpp"
 #include "json_read.hpp"
+#include "budget.hpp"
 #include "limits.hpp"
 #include "model/switching.hpp"
 #include "parameters.hpp"
@@ -73,6 +74,11 @@ void override_solver(Case& c, const std::optional<std::string>& method, const st
                      const std::optional<double>& abs_tol) {
   override_solver(c.solver, method, rel_tol, abs_tol);
   limits::check_solver(c, "");
+  // The work budget of the fixed-step engines (dem, verlet) at the run's velocities: the sweep's,
+  // else the impact's (a fit's embedded case has neither: io::budget::check_fit).
+  const std::vector<double> at_impact{c.scene.approach_speed};
+  const auto& v = !c.sweep_velocities.empty() ? c.sweep_velocities : at_impact;
+  if (v.front() > 0.0) budget::check_case(c, v);
 }
 
 namespace {

@@ -24,12 +24,17 @@ struct Slot {
 Slot slots[kSlots];
 constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
 
-// Only async-signal-safe calls: unlink, rmdir, raise (the action was reset by SA_RESETHAND).
-extern "C" void remove_and_reraise(int sig) {
-  const int saved = errno;
+// Only async-signal-safe calls: unlink, rmdir (files first, then their directories).
+void remove_registered() {
   for (int pass = 0; pass < 2; ++pass)
     for (auto& s : slots)
       if (s.state.load() == kActive && s.directory == (pass == 1)) pass == 0 ? ::unlink(s.path) : ::rmdir(s.path);
+}
+
+// Only async-signal-safe calls: unlink, rmdir, raise (the action was reset by SA_RESETHAND).
+extern "C" void remove_and_reraise(int sig) {
+  const int saved = errno;
+  remove_registered();
   errno = saved;
   ::raise(sig);
 }
@@ -48,6 +53,13 @@ class BlockedSignals {  // the handled signals, blocked in this thread for its l
   sigset_t old_;
 };
 }  // namespace
+
+void emergency_exit(const char* message, int status) {
+  remove_registered();
+  const ssize_t ignored = ::write(2, message, std::strlen(message));
+  (void)ignored;
+  ::_exit(status);
+}
 
 void install_output_guards() {
   for (int fd = 0; fd <= 2; ++fd)

@@ -11,6 +11,11 @@ namespace luding::io {
 // stdout must fail to write, not have the result file opened in its place).
 void install_output_guards();
 
+// The last resort when memory runs out where an exception cannot go (a destructor that allocates
+// during unwinding): removes every registered temporary, writes `message` to stderr and ends
+// the process with exit status `status` (async-signal-safe calls only).
+[[noreturn]] void emergency_exit(const char* message, int status);
+
 // Registered paths are removed by the handler; unregister once the path is renamed or removed.
 // Throws std::runtime_error when the fixed table (64 entries, async-signal-safe) is full.
 class CleanupEntry {

@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <cstring>
 
@@ -196,5 +197,19 @@ char* csv_number(char* out, double x) {
 }
 
 char* integer_text(char* out, long x) { return std::to_chars(out, out + kNumberChars, x).ptr; }
+
+std::string number_text(double x) {
+  if (std::isnan(x)) return "nan";  // the sign of a NaN means nothing to a reader
+  char buf[kNumberChars];
+  return std::string(buf, csv_number(buf, x));
+}
+
+std::string short_number(double x) {
+  if (!std::isfinite(x)) return number_text(x);
+  if (std::fabs(x) < 1e6 && x == std::round(x)) return number_text(x);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
 
 }  // namespace luding::io

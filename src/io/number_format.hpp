@@ -3,6 +3,7 @@
 // writes: JSON as nlohmann_json prints it (so a streamed result is byte-for-byte the DOM's dump),
 // and CSV as plain shortest text.
 #include <cstddef>
+#include <string>
 
 namespace luding::io {
 
@@ -19,5 +20,11 @@ char* csv_number(char* out, double x);
 
 // Decimal integer.
 char* integer_text(char* out, long x);
+
+// For messages: the shortest text that reads back as x ("0.1", "-0", "1e+300", "nan", "inf"; never
+// "-nan", never std::to_string's "-0.000000" or its 300-digit integers).
+std::string number_text(double x);
+// A count or estimate for messages, three significant digits: "4096", "1.57e+06", "4.1e+10".
+std::string short_number(double x);
 
 }  // namespace luding::io

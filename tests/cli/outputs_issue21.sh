@@ -66,4 +66,19 @@ for bad in '[]' '3' '"x"' 'null'; do
 done
 with_options '{"point": 3}'
 out=$("$bin" check ref 2>&1); check "check options unknown key" 2 "options.point: unknown key" $? "$out"
+
+# Out of memory is exit 1 with a message, never a signal, and leaves no file (not under ASan,
+# whose shadow memory does not fit a small address space).
+if [[ -z "${ASAN_OPTIONS:-}" ]]; then
+  awk 'BEGIN{printf "{\"bodies\":[{\"radius\":0.5},{\"radius\":0.5}],\"contact\":{\"k1\":100,\"kp\":500,\"phi_f\":0.05},\"path\":[0"; for(i=0;i<20;i++) printf ",%s", (i%2?"0":"0.02"); print "]}"}' > long.json
+  mkdir oom
+  out=$(ulimit -v 100000; "$bin" curve long.json --points 60000 -o oom/r.json 2>&1); check "out of memory in curve" 1 "out of memory" $? "$out"
+  # A dem curve of 5e6 routine calls (issue 21: SIGABRT from a destructor that allocated while
+  # unwinding): exit 0, 1 or 2 (streamed or refused), never a signal.
+  python3 -c 'import json,sys; c=json.load(open(sys.argv[1])); c["dem"]={"code":"liggghts-luding","path_step":1.1e-8,"dt":1e-6}; json.dump(c,open("demcurve.json","w"))' "$src/cases/curve-section5.json"
+  (ulimit -v 300000; "$bin" curve demcurve.json -o oom/d.json >/dev/null 2>&1); rc=$?
+  [[ $rc -le 2 ]] || { echo "FAIL dem curve out of memory: exit $rc"; fail=1; }
+  [[ $rc -eq 0 ]] || ! ls -A oom | grep -q . || { echo "FAIL out of memory left $(ls -A oom)"; fail=1; }
+  rm -rf oom long.json demcurve.json
+fi
 exit $fail

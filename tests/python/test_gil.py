@@ -85,7 +85,8 @@ def test_ctrl_c_stops_a_long_fit(lc, sigint_raises_stop):
     sigint_raises_stop(0.3)
     start = time.monotonic()
     with pytest.raises(Stop):
-        lc.fit(target, max_evaluations=100000000, method="rk8pd", rel_tol=1e-12)
+        # 6e6 evaluations x 15 data: inside the work budget of 1e8 collisions, minutes of work
+        lc.fit(target, max_evaluations=6000000, method="rk8pd", rel_tol=1e-12)
     assert time.monotonic() - start < 3.0
 
 

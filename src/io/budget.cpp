@@ -1,0 +1,122 @@
+#include "budget.hpp"
+
+#include <cmath>
+
+#include "dem.hpp"
+#include "echo.hpp"
+#include "engine/collide.hpp"
+#include "error.hpp"
+#include "model/time_step.hpp"
+#include "number_format.hpp"
+#include "target.hpp"
+
+namespace luding::io::budget {
+
+namespace {
+constexpr double kStuckPeriods = 100;  // dem::ReplaySetup::stuck_periods: a replay that sticks runs this long
+
+struct Stepper {
+  double dt = 0.0;        // [s]
+  double approach = 0.0;  // gap before contact [m] (DEM start_gap)
+  double phases = 1.0;
+};
+
+// The fixed-step engine of the case, or dt = 0 when it has none (exact, GSL).
+Stepper stepper(const Case& c) {
+  if (c.dem.on) return {dem_dt(c), c.dem.start_gap, c.dem.average ? double(c.dem.phases) : 1.0};
+  if (c.solver.method == "verlet") return {verlet_dt(c), 0.0, 1.0};
+  return {};
+}
+
+// Contact duration at v: the exact (or GSL) continuum answer; a pair that sticks runs to the
+// replay's stuck limit. The bound kStuckPeriods t_c(k1) when the continuum cannot say.
+double contact_duration(const Case& c, double v) {
+  const double bound = kStuckPeriods * model::contact_period(c.pair.m_eff, c.law.k1);
+  try {
+    model::Scene s = c.scene;
+    s.approach_speed = v;
+    engine::SolverConfig sc;  // auto: exact where the scene allows it
+    const model::CollisionResult r = engine::collide(c.law, s, sc);
+    return r.stuck || !std::isfinite(r.contact_time) ? bound : r.contact_time;
+  } catch (const std::exception&) {
+    return bound;
+  }
+}
+
+double sum_steps(const Case& c, const Stepper& st, const std::vector<double>& velocities, bool refined) {
+  const double bound = kStuckPeriods * model::contact_period(c.pair.m_eff, c.law.k1);
+  double steps = 0.0;
+  for (double v : velocities)
+    steps += (st.approach / v + (refined ? contact_duration(c, v) : bound)) / st.dt;
+  return steps * st.phases;
+}
+
+// The keys the user wrote that set the fixed-step work, for the message.
+std::string keys_of(const Case& c, std::size_t velocities) {
+  std::string k;
+  if (c.dem.on) {
+    k = c.dem.dt > 0.0 ? "dem.dt" : "dem.steps_per_period";
+    if (c.dem.average) k += ", dem.phases";
+    if (c.dem.start_gap > 0.0) k += ", dem.start_gap";
+  } else {
+    k = c.solver.dt > 0.0 ? "solver.dt" : "solver.steps_per_period";
+  }
+  return velocities > 1 ? k + ", sweep.velocities" : k;
+}
+
+[[noreturn]] void refuse(const std::string& path, const std::string& what, double estimate, double limit,
+                         const char* unit, const std::string& advice) {
+  throw InputError(path, "estimated work " + short_number(estimate) + " " + unit + " (" + what +
+                             ") exceeds the limit of " + short_number(limit) + " " + unit +
+                             " (docs/cli.md \"Work budget\"); " + advice);
+}
+}  // namespace
+
+double fixed_steps(const Case& c, const std::vector<double>& velocities) {
+  const Stepper st = stepper(c);
+  if (!(st.dt > 0.0) || velocities.empty()) return 0.0;
+  const double bound = sum_steps(c, st, velocities, false);
+  return bound <= kMaxSteps ? bound : sum_steps(c, st, velocities, true);
+}
+
+void check_case(const Case& c, const std::vector<double>& velocities) {
+  const double steps = fixed_steps(c, velocities);
+  if (!(steps > kMaxSteps) && std::isfinite(steps) && !std::isnan(steps)) return;
+  const Stepper st = stepper(c);
+  const std::string keys = keys_of(c, velocities.size());
+  const std::string what = short_number(st.phases) + (st.phases == 1 ? " phase" : " phases") + " × " +
+                           short_number(double(velocities.size())) +
+                           (velocities.size() == 1 ? " velocity" : " velocities") + " × " +
+                           short_number(steps / st.phases / double(velocities.size())) + " steps of dt = " +
+                           short_number(st.dt) + " s" + (velocities.size() > 1 ? " on average" : "") +
+                           "; set by " + keys;
+  refuse(c.dem.on ? "dem" : "solver", what, steps, kMaxSteps, "steps",
+         c.dem.on ? "a larger dem.dt (fewer dem.steps_per_period), fewer dem.phases or fewer velocities"
+                  : "a larger solver.dt (fewer solver.steps_per_period), or the exact solver");
+}
+
+void check_fit(const Target& t, long evaluations, bool given) {
+  const double data = double(t.restitution.size() + t.contact_time.size());
+  const std::string evals = given ? "optimizer.max_evaluations (or --max-evaluations)" : "the default budget";
+  const double collisions = double(evaluations) * data;
+  if (collisions > kMaxCollisions)
+    refuse("optimizer.max_evaluations",
+           short_number(double(evaluations)) + " evaluations of " + evals + " × " + short_number(data) +
+               " restitution and contact-time data",
+           collisions, kMaxCollisions, "collisions", "fewer optimizer.max_evaluations or fewer data");
+  if (!t.c.dem.on) return;
+  // Steps per replay: one contact period on kp at steps_per_period (the shortest a contact
+  // lasts); with a fixed dem.dt, t_c on the case's k1 when it is known (not free).
+  const double tc_k1 = model::contact_period(t.c.pair.m_eff, t.c.law.k1);
+  const double per_replay = t.c.dem.dt > 0.0 ? (std::isfinite(tc_k1) ? tc_k1 / t.c.dem.dt : 0.0)
+                                             : t.c.dem.steps_per_period;
+  const double phases = t.c.dem.average ? double(t.c.dem.phases) : 1.0;
+  const double steps = collisions * phases * per_replay;
+  if (steps > kMaxSteps)
+    refuse("dem", short_number(double(evaluations)) + " evaluations of " + evals + " × " + short_number(data) +
+                      " data × " + short_number(phases) + " dem.phases × at least " + short_number(per_replay) +
+                      " steps per replay (" + (t.c.dem.dt > 0.0 ? "dem.dt" : "dem.steps_per_period") + ")",
+           steps, kMaxSteps, "steps", "a larger dem.dt (fewer dem.steps_per_period), fewer dem.phases or evaluations");
+}
+
+}  // namespace luding::io::budget

@@ -1,0 +1,95 @@
+// io/budget.hpp (issue 21, docs/cli.md "Work budget"): the fixed-step work of a case is estimated
+// before it runs, never below what the replay really takes, and refused above the limit with
+// the keys that set it; a fit's evaluations × data likewise.
+#include <catch2/catch.hpp>
+#include <string>
+
+#include "dem/replay.hpp"
+#include "io/budget.hpp"
+#include "io/case.hpp"
+#include "io/dem.hpp"
+#include "io/error.hpp"
+#include "io/target.hpp"
+
+using namespace luding;
+using Catch::Matchers::Contains;
+using nlohmann::json;
+
+namespace {
+// The LIGGGHTS case of cases/collide-dem-liggghts.json with its `dem` section replaced.
+io::Case dem_case(const json& dem) {
+  json j = json::parse(R"({"bodies": [{"radius": 0.001, "density": 2500}, {"radius": 0.001, "density": 2500}],
+    "contact": {"elasticStiffness": 1000, "coefficientMaxElasticStiffness": 5, "coefficientAdhesionStiffness": 2.0,
+                "coefficientPlasticityDepth": 0.05, "coefficientRestitution": 0.9},
+    "impact": {"velocity": 2.0}})");
+  j["dem"] = dem;
+  return io::parse_case(j, io::Needs{.mass = true, .impact = true});
+}
+
+std::string refusal(const io::Case& c, const std::vector<double>& v) {
+  try {
+    io::budget::check_case(c, v);
+  } catch (const io::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("the estimate of a replay is never below the steps it takes", "[budget]") {
+  for (const char* code : {"liggghts-luding", "mercurydpm", "yade"}) {
+    const io::Case c = dem_case({{"code", code}, {"steps_per_period", 2000}, {"start_gap", 1e-4}});
+    const dem::ReplayResult r = dem::replay(io::replay_setup(c, 2.0));
+    const double estimate = io::budget::fixed_steps(c, {2.0});
+    CHECK(estimate >= double(r.steps));
+    CHECK(estimate < 1e3 * double(r.steps));  // a bound, not a guess of another order
+    CHECK(refusal(c, {2.0}).empty());
+  }
+  const io::Case exact = io::parse_case(
+      json::parse(R"({"bodies": [{"radius": 0.001, "density": 2500}, {"radius": 0.001, "density": 2500}],
+        "contact": {"k1": 1000, "kp": 5000, "kc": 0, "phi_f": 0.05}, "impact": {"velocity": 1}})"),
+      io::Needs{.mass = true, .impact = true});
+  CHECK(io::budget::fixed_steps(exact, {1.0, 2.0}) == 0.0);  // exact / GSL: bounded by the input limits
+}
+
+TEST_CASE("phases x steps above the limit is refused with the keys and a short estimate", "[budget]") {
+  // 4096 phases (~7 min before issue 21) and a 1e8 steps_per_period replay.
+  const io::Case many = dem_case({{"code", "liggghts-luding"}, {"steps_per_period", 1e5}, {"phase", "average"},
+                                  {"phases", 4096}});
+  const std::string why = refusal(many, {2.0});
+  CHECK_THAT(why, Contains("dem: estimated work") && Contains("4096 phases × 1 velocity") &&
+                      Contains("dem.steps_per_period, dem.phases") && Contains("exceeds the limit of 2e+08 steps"));
+  CHECK(why.find("000000000") == std::string::npos);  // short numbers, not 300 digits
+  // One replay whose approach alone is 5e8 steps (start_gap / (v dt), dt ≈ 1e-12 s).
+  const io::Case far = dem_case({{"code", "liggghts-luding"}, {"steps_per_period", 1e8}, {"start_gap", 1e-3}});
+  CHECK_THAT(refusal(far, {2.0}), Contains("1 phase × 1 velocity") && Contains("dem.start_gap"));
+  // A sweep multiplies by its velocities.
+  const io::Case sweep = dem_case({{"code", "liggghts-luding"}, {"steps_per_period", 1e4}, {"phase", "average"},
+                                   {"phases", 64}});
+  CHECK(refusal(sweep, {2.0}).empty());
+  CHECK_THAT(refusal(sweep, std::vector<double>(400, 2.0)), Contains("400 velocities") && Contains("sweep.velocities"));
+}
+
+TEST_CASE("a Verlet step far below the contact time is refused before it runs", "[budget]") {
+  json j = json::parse(R"({"bodies": [{"radius": 0.001, "density": 2500}, {"radius": 0.001, "density": 2500}],
+    "contact": {"k1": 1000, "kp": 5000, "kc": 0, "phi_f": 0.05}, "impact": {"velocity": 1},
+    "solver": {"method": "verlet", "dt": 1e-13}})");
+  const io::Case c = io::parse_case(j, io::Needs{.mass = true, .impact = true});
+  CHECK_THAT(refusal(c, {1.0}), Contains("solver: estimated work") && Contains("set by solver.dt"));
+  io::Case fine = c;
+  fine.solver.dt = 1e-7;
+  CHECK(refusal(fine, {1.0}).empty());
+}
+
+TEST_CASE("a fit's evaluations x data above the limit is refused naming the budget", "[budget]") {
+  io::Target t;
+  t.restitution.resize(1000);
+  CHECK_NOTHROW(io::budget::check_fit(t, 100000, true));  // 1e8 collisions: at the limit
+  CHECK_THROWS_WITH(io::budget::check_fit(t, 200000, true),
+                    Contains("optimizer.max_evaluations: estimated work 2e+08 collisions") &&
+                        Contains("optimizer.max_evaluations (or --max-evaluations)"));
+  t.c = dem_case({{"code", "liggghts-luding"}, {"steps_per_period", 1e5}, {"phase", "average"}, {"phases", 64}});
+  t.restitution.resize(12);
+  CHECK_THROWS_WITH(io::budget::check_fit(t, 4000, false),
+                    Contains("dem: estimated work") && Contains("the default budget") && Contains("64 dem.phases"));
+}
