@@ -26,7 +26,7 @@ CLI::App* setup_check(CLI::App& app, CheckOptions& o) {
 int run_check(const CheckOptions& o) {
   int rc = 0;
   const int guard = guarded([&] {
-    if (!fs::is_directory(o.dir)) throw io::InputError("", "check: no directory " + o.dir);
+    if (!fs::is_directory(o.dir)) throw io::InputError("", "check: no directory " + io::printable(o.dir));
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(o.dir)) {
       if (e.path().extension() != ".json") continue;
@@ -50,7 +50,7 @@ int run_check(const CheckOptions& o) {
                   << mismatches[i].actual << "\n";
     }
     std::cout << json{{"checked", files.size()}, {"failed", failed}, {"regenerated", o.regenerate}}.dump() << "\n";
-    if (files.empty()) throw std::runtime_error("check: no reference files in " + o.dir);
+    if (files.empty()) throw std::runtime_error("check: no reference files in " + io::printable(o.dir));
     rc = failed ? 1 : 0;
   });
   return guard ? guard : rc;

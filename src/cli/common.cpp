@@ -14,7 +14,7 @@ namespace {
 // Refused before anything is computed (exit 2), not after.
 std::string plot_name_error(const std::string& s) {
   const auto ends = [&](const char* x) { return s.size() > 4 && s.compare(s.size() - 4, 4, x) == 0; };
-  return ends(".svg") || ends(".png") ? "" : "must end in .svg or .png, got \"" + s + "\"";
+  return ends(".svg") || ends(".png") ? "" : "must end in .svg or .png, got \"" + io::printable(s) + "\"";
 }
 }  // namespace
 
@@ -33,7 +33,8 @@ void check_output_options(const OutputOptions& o) {
   io::check_plot_file(o.plot);
   // One file for both would be overwritten by whichever comes second (links resolved).
   if (!o.output.empty() && io::same_file(o.output, o.plot))
-    throw io::InputError("--plot", "\"" + o.plot + "\" is the file -o writes too (\"" + o.output + "\"); give two files");
+    throw io::InputError("--plot", "\"" + io::printable(o.plot) + "\" is the file -o writes too (\"" +
+                                       io::printable(o.output) + "\"); give two files");
 }
 
 void add_solver_options(CLI::App& app, SolverOverrides& o) {

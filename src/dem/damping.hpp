@@ -64,8 +64,11 @@ inline double hysteresis_young(double k1, double r_eff, double m_eff, double v_c
 // Woo FrictMat.cpp:39 / L6Geom.cpp:61-66: k̂2 = E A/(l1 + l2), A = π min(r1, r2)², so the `young`
 // giving k̂2 = kp is kp (l1 + l2)/(π min(l)²) (a wall has lens (r, r)).
 inline double woo_young(double kp, double l1, double l2) {
-  const double r = std::fmin(l1, l2);
-  return kp * (l1 + l2) / (M_PI * r * r);
+  // In long double (64-bit significand on x86-64): one rounding to double at the end, so the
+  // value is within an ulp of kp (l1 + l2)/(π r²), and r² of r = 1e-12 does not lose range.
+  const long double r = std::fmin(l1, l2);
+  return static_cast<double>(static_cast<long double>(kp) * (static_cast<long double>(l1) + l2) /
+                             (3.141592653589793238462643383279502884L * r * r));
 }
 
 }  // namespace luding::dem

@@ -125,7 +125,12 @@ std::string yade(const ExportInput& in) {
 }
 
 std::string woo(const ExportInput& in) {
-  const double l2 = in.wall ? in.radius : in.r_eff * in.radius / (in.radius - in.r_eff);
+  // l2 is body 2's radius: r* r/(r − r*) cancels when r2 ≫ r (3.3 % off at 1e-9/1e6, inf at 1e-12/1e6).
+  const double l2 = in.wall ? in.radius : !std::isnan(in.radius_other) ? in.radius_other
+                                                                       : in.r_eff * in.radius / (in.radius - in.r_eff);
+  if (!std::isfinite(woo_young(in.kp, in.radius, l2)))
+    throw std::invalid_argument("woo: young = kp (l1 + l2)/(pi r^2) is not a finite double for kp = " + num(in.kp) +
+                                " N/m and radii " + num(in.radius) + ", " + num(l2) + " m; Woo cannot hold this pair");
   return "# ludingcal export: Woo LudingMat (src/dem/Luding.cpp); ratios are to kp\n" +
          advice(in, "#",
                 "DynDt would use the current k2 with 0.9 of the stability limit: dynDtPeriod=0 and S.dt by hand.") +

@@ -1,6 +1,7 @@
 #pragma once
 // Ready-to-paste input for each DEM code (docs/dialects.md "Exports"): the code's own parameter
 // names, its ratio/absolute conventions, its damping input and its time-step advice. Pure text.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@ struct ExportInput {
   double mu = 0.0;           // Coulomb friction
   double density = 0.0;      // [kg/m³] (body 1)
   double radius = 0.0;       // body 1 [m]
+  double radius_other = NAN;  // body 2 [m] (NaN: unknown or a wall): Woo's l2, never r* r/(r − r*)
   bool wall = false;         // body 2 is a wall
   double m_eff = 0.0, r_eff = 0.0;
   double dt = 0.0;                  // [s]; 0: the export proposes t_c/50 on kp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -111,9 +112,12 @@ void check(const ReplaySetup& s) {
   if (!ok) throw std::invalid_argument("dem replay: needs k1 > 0, kp > k1, masses > 0, v0 > 0, dt > 0, start_gap >= 0");
   const double approach = s.start_gap / (s.v0 * s.dt);
   const double contact = s.stuck_periods * contact_period(s, s.law.k1) / s.dt;
-  if (!(approach + contact < kMaxSteps))
-    throw std::invalid_argument("dem replay: " + std::to_string(approach + contact) +
+  if (!(approach + contact < kMaxSteps)) {
+    char n[32];
+    std::snprintf(n, sizeof n, "%.3g", approach + contact);  // a short count (never 300 digits or -nan)
+    throw std::invalid_argument(std::string("dem replay: ") + (n[0] == '-' && n[1] == 'n' ? n + 1 : n) +
                                 " steps needed (start_gap/(v0 dt) + 100 t_c/dt) exceeds 1e9; raise dt");
+  }
 }
 }  // namespace
 

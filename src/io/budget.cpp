@@ -1,5 +1,6 @@
 #include "budget.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "dem.hpp"
@@ -13,7 +14,8 @@
 namespace luding::io::budget {
 
 namespace {
-constexpr double kStuckPeriods = 100;  // dem::ReplaySetup::stuck_periods: a replay that sticks runs this long
+constexpr double kStuckPeriods = 100;      // dem::ReplaySetup::stuck_periods
+constexpr double kMaxReplaySteps = 1e9;    // dem/replay.cpp kMaxSteps: one replay's own bound  // dem::ReplaySetup::stuck_periods: a replay that sticks runs this long
 
 struct Stepper {
   double dt = 0.0;        // [s]
@@ -80,6 +82,18 @@ double fixed_steps(const Case& c, const std::vector<double>& velocities) {
 }
 
 void check_case(const Case& c, const std::vector<double>& velocities) {
+  const Stepper one = stepper(c);
+  if (c.dem.on && one.dt > 0.0 && !velocities.empty()) {
+    // dem::replay refuses a replay that could run 1e9 steps before it is declared stuck; the
+    // same bound here names the keys (the slowest velocity has the longest approach).
+    const double v = *std::min_element(velocities.begin(), velocities.end());
+    const double most = (one.approach / v + kStuckPeriods * model::contact_period(c.pair.m_eff, c.law.k1)) / one.dt;
+    if (!(most < kMaxReplaySteps))
+      throw InputError("dem", "a replay at v = " + number_text(v) + " m/s may run " + short_number(most) +
+                                  " steps (start_gap/(v dt) + 100 t_c/dt on k1, until it counts as stuck), more than the " +
+                                  short_number(kMaxReplaySteps) + " of one replay; set by " + keys_of(c, 1) +
+                                  "; give a larger dem.dt (fewer dem.steps_per_period)");
+  }
   const double steps = fixed_steps(c, velocities);
   if (!(steps > kMaxSteps) && std::isfinite(steps) && !std::isnan(steps)) return;
   const Stepper st = stepper(c);

@@ -12,6 +12,7 @@
 #include "json_read.hpp"
 #include "budget.hpp"
 #include "limits.hpp"
+#include "number_format.hpp"
 #include "model/switching.hpp"
 #include "parameters.hpp"
 
@@ -119,7 +120,7 @@ void tangential_inertia(const std::vector<Body>& b, model::Scene& s) {
 void check_derived(const Case& c, const Needs& needs, const std::string& path) {
   auto need = [&](const char* what, double x, const std::string& key) {
     if (!(std::isfinite(x) && x > 0.0 && std::isnormal(x)))
-      throw InputError(join_path(path, key), std::string("derived ") + what + " = " + std::to_string(x) +
+      throw InputError(join_path(path, key), std::string("derived ") + what + " = " + number_text(x) +
                                                  " is out of the representable range; check the magnitudes");
   };
   need("R*", c.pair.r_eff, "bodies");
@@ -247,7 +248,7 @@ Case load_case(const std::string& file, const Needs& needs) {
   try {
     return parse_case(read_json_file(file), needs);
   } catch (const InputError& e) {
-    throw InputError(e.path(), e.message() + " (in " + file + ")");
+    throw InputError(e.path(), e.message() + " (in " + printable(file) + ")");
   }
 }
 

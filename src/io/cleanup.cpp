@@ -1,4 +1,5 @@
 #include "cleanup.hpp"
+#include "text.hpp"
 
 #include <fcntl.h>
 #include <sys/random.h>
@@ -111,7 +112,7 @@ TempFile make_temp_file(const std::string& pattern) {
   TempFile t;
   t.path = pattern;
   t.fd = ::mkostemp(t.path.data(), O_CLOEXEC);  // O_CREAT | O_EXCL, mode 0600: never follows a link
-  if (t.fd < 0) throw std::runtime_error("cannot create a temporary file " + pattern + ": " + std::strerror(errno));
+  if (t.fd < 0) throw std::runtime_error("cannot create a temporary file " + printable(pattern) + ": " + std::strerror(errno));
   try {
     t.entry = CleanupEntry(t.path, false);
   } catch (...) {
@@ -127,7 +128,7 @@ TempDir make_temp_dir(const std::string& pattern) {
   TempDir t;
   t.path = pattern;
   if (!::mkdtemp(t.path.data()))  // mode 0700, created, never an existing directory
-    throw std::runtime_error("cannot create a temporary directory " + pattern + ": " + std::strerror(errno));
+    throw std::runtime_error("cannot create a temporary directory " + printable(pattern) + ": " + std::strerror(errno));
   try {
     t.entry = CleanupEntry(t.path, true);
   } catch (...) {
@@ -157,7 +158,7 @@ TempFile link_temp_file(int fd, const std::string& pattern) {
     randomise(t.path);
     if (::linkat(AT_FDCWD, proc.c_str(), AT_FDCWD, t.path.c_str(), AT_SYMLINK_FOLLOW) != 0) {
       if (errno == EEXIST) continue;
-      throw std::runtime_error("cannot create " + t.path + ": " + std::strerror(errno));
+      throw std::runtime_error("cannot create " + printable(t.path) + ": " + std::strerror(errno));
     }
     try {
       t.entry = CleanupEntry(t.path, false);

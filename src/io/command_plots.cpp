@@ -4,6 +4,7 @@
 #include <map>
 
 #include "branch_style.hpp"
+#include "number_format.hpp"
 #include "plot.hpp"
 
 namespace luding::io {
@@ -76,7 +77,7 @@ void plot_sweep(const std::vector<double>& v, const std::vector<double>& e,
   for (auto i : order) line.rows.push_back({v[i], e[i]});
   p.series.push_back(line);
   for (const auto& w : windows)
-    p.extra.push_back("set object rect from " + std::to_string(w.first) + ", graph 0 to " + std::to_string(w.second) +
+    p.extra.push_back("set object rect from " + number_text(w.first) + ", graph 0 to " + number_text(w.second) +
                       ", graph 1 fc rgb '#d62728' fs transparent solid 0.15 noborder behind");
   p.extra.push_back("set yrange [0:1.05]");
   render({p}, file, title);

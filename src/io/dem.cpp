@@ -9,6 +9,7 @@
 #include "model/damping.hpp"
 #include "model/parameter_table.hpp"
 #include "model/time_step.hpp"
+#include "number_format.hpp"
 #include "parameters.hpp"
 
 namespace luding::io {
@@ -98,12 +99,12 @@ void check_dem(const Case& c) {
   if (c.law.f0 != 0.0 && !dem::has_f0(c.dem.code))
     throw InputError(
         contact_key(model::row("f0")),
-        code + " has no pull-off force f0 (got " + std::to_string(c.law.f0) + "); use liggghts-luding or aspherix");
+        code + " has no pull-off force f0 (got " + number_text(c.law.f0) + "); use liggghts-luding or aspherix");
   if (c.scene.angle_deg != 0.0)
-    throw InputError("impact.angle_deg", "dem replays are head-on only, got " + std::to_string(c.scene.angle_deg));
+    throw InputError("impact.angle_deg", "dem replays are head-on only, got " + number_text(c.scene.angle_deg));
   if (c.dem.code == dem::Code::mercurydpm && c.law.phi_f > 1.0)
     throw InputError(contact_key(model::row("phi_f")),
-                     "MercuryDPM setPlasticParameters needs phi_f <= 1, got " + std::to_string(c.law.phi_f));
+                     "MercuryDPM setPlasticParameters needs phi_f <= 1, got " + number_text(c.law.phi_f));
 }
 
 dem::Params dem_params(const Case& c) {
@@ -134,15 +135,34 @@ dem::ReplaySetup replay_setup(const Case& c, double v0) {
   return s;
 }
 
+namespace {
+// e as the case (or the fit result, through export.cpp) gave it, bit for bit, while the law's γn
+// is still the one eq. (10) made of it; else e of eq. (10) from γn (γn given, or a refitted k1).
+// Issue 21: e = 0.1 came out as 0.09999999999999998 after the round trip through γn.
+double export_restitution(const Case& c) {
+  const auto& row = model::row("e");
+  const json* contact = c.resolved.contains("input") && c.resolved.at("input").contains("contact")
+                            ? &c.resolved.at("input").at("contact")
+                            : nullptr;
+  for (const char* key : {row.name, row.symbol}) {
+    if (!contact || !contact->is_object() || !contact->contains(key) || !contact->at(key).is_number()) continue;
+    const double e = contact->at(key).get<double>();
+    const double gamma = e < 1.0 ? model::gamma_from_restitution(e, c.pair.m_eff, c.law.k1) : 0.0;
+    if (gamma == c.law.gamma_n) return e;
+  }
+  return model::restitution_from_gamma(c.law.gamma_n, c.pair.m_eff, c.law.k1);
+}
+}  // namespace
+
 dem::ExportInput export_input(const Case& c, const std::string& target) {
   dem::ExportInput in = dem::with_law(dem::ExportInput{}, c.law);  // f0 as given: the target says what it does
   in.target = target;
-  // e of eq. (10) for this pair (exact inverse when γ_n was given directly).
-  in.restitution = model::restitution_from_gamma(c.law.gamma_n, c.pair.m_eff, c.law.k1);
+  in.restitution = export_restitution(c);
   in.mu = c.scene.tangential.mu;
   in.density = c.bodies[0].density;
   in.radius = c.bodies[0].radius;
   in.wall = c.bodies[1].wall;
+  in.radius_other = in.wall ? NAN : c.bodies[1].radius;
   in.m_eff = c.pair.m_eff;
   in.r_eff = c.pair.r_eff;
   if (c.dem.on) {

@@ -15,7 +15,7 @@ json fitted_case(const json& result, const std::string& file) {
   if (result.contains("configuration") && result.at("configuration").contains("input"))
     input = &result.at("configuration").at("input");
   if (!input || !result.contains("manual") || !result.at("manual").is_object())
-    throw InputError("configuration.input", "not found in fit result " + file + " (re-run `ludingcal fit`)");
+    throw InputError("configuration.input", "not found in fit result " + printable(file) + " (re-run `ludingcal fit`)");
   json c = *input;
   json& contact = c["contact"];
   for (const model::ParameterRow* r :
@@ -42,7 +42,7 @@ Case load_export_source(const std::string& file) {
   try {
     return export_source(j, file);
   } catch (const InputError& e) {
-    throw InputError(e.path(), e.message() + " (in " + file + ")");
+    throw InputError(e.path(), e.message() + " (in " + printable(file) + ")");
   }
 }
 

@@ -55,7 +55,10 @@ JsonStream& JsonStream::key(std::string_view k) {
   element();
   if (open_ > 0) key_[open_ - 1] = k;
   char buf[64];
-  if (k.size() + 4 <= sizeof buf) {  // "key": in one append (keys are identifiers: nothing to escape)
+  const auto plain = [](char c) { return c != '"' && c != '\\' && static_cast<unsigned char>(c) >= 0x20; };
+  // "key": in one append when there is nothing to escape (identifiers); any other key (a NUL, a
+  // quote) is escaped in full, never cut or written raw (issue 21).
+  if (k.size() + 4 <= sizeof buf && std::all_of(k.begin(), k.end(), plain)) {
     buf[0] = '"';
     std::memcpy(buf + 1, k.data(), k.size());
     std::memcpy(buf + 1 + k.size(), "\": ", 3);

@@ -12,12 +12,13 @@
 #include <stdexcept>
 
 #include "error.hpp"
+#include "text.hpp"
 
 namespace luding::io {
 
 namespace {
 std::runtime_error system_error(const std::string& what, const std::string& name) {
-  return std::runtime_error(what + " " + name + ": " + std::strerror(errno));
+  return std::runtime_error(what + " " + printable(name) + ": " + std::strerror(errno));  // argv, escaped
 }
 
 const char* kind_of(mode_t m) {
@@ -129,7 +130,7 @@ bool check_target(const std::string& file, const std::string& option) {
   }
   if (S_ISCHR(st.st_mode)) return true;
   throw InputError(option,
-                   "\"" + file + "\" is " + kind_of(st.st_mode) + "; give a regular file or a character device");
+                   "\"" + printable(file) + "\" is " + kind_of(st.st_mode) + "; give a regular file or a character device");
 }
 
 Output Output::standard_output() {

@@ -2,6 +2,7 @@
 
 #include "error.hpp"
 #include "output.hpp"
+#include "text.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -49,7 +50,7 @@ std::string terminal(const std::string& file, std::size_t panels) {
   const std::string size = std::to_string(900) + "," + std::to_string(560 * panels);
   if (ext == ".svg") return "set terminal svg size " + size + " dynamic enhanced font 'Helvetica,13'";
   if (ext == ".png") return "set terminal pngcairo size " + size + " enhanced font 'Helvetica,11'";
-  throw std::runtime_error("--plot: file must end in .svg or .png, got " + file);
+  throw std::runtime_error("--plot: file must end in .svg or .png, got " + printable(file));
 }
 
 // A single-quoted gnuplot string: '' is its only escape and a line break ends the command, so
@@ -97,7 +98,7 @@ std::string title_string(const std::string& s) {
 std::ofstream create(const fs::path& file, std::vector<CleanupEntry>& entries) {
   entries.emplace_back(file.string(), false);
   std::ofstream out(file);
-  if (!out) throw std::runtime_error("cannot write " + file.string());
+  if (!out) throw std::runtime_error("cannot write " + printable(file.string()));
   return out;
 }
 
@@ -202,7 +203,7 @@ std::string slurp(const std::string& file) {
 }  // namespace
 
 void check_plot_file(const std::string& file) {
-  if (!supported(file)) throw std::invalid_argument("--plot: file must end in .svg or .png, got " + file);
+  if (!supported(file)) throw std::invalid_argument("--plot: file must end in .svg or .png, got " + printable(file));
 }
 
 // Data and script go to a private directory; gnuplot renders there under a fixed name, and the
@@ -210,7 +211,7 @@ void check_plot_file(const std::string& file) {
 // target is untouched on every failure and nothing temporary survives.
 void render(const std::vector<Plot>& panels, const std::string& file, const std::string& title) {
   const std::string term = terminal(file, panels.size());
-  if (check_target(file, "--plot")) throw InputError("--plot", "\"" + file + "\" is a device; give a file name");
+  if (check_target(file, "--plot")) throw InputError("--plot", "\"" + printable(file) + "\" is a device; give a file name");
   if (!gnuplot_available()) throw std::runtime_error("--plot needs gnuplot (apt-get install gnuplot-nox)");
   ScratchDir scratch;
   write_script(panels, term, title, scratch.dir(), scratch.entries);

@@ -22,7 +22,8 @@ const Bound kPositive = Bound::open_closed(0, kInf);
 double centre(const FreeBound& f) {
   if (!std::isnan(f.start)) return f.start;
   if (std::isnan(f.lo)) return f.symbol == "f0" ? 0.0 : f.symbol == "phi_f" ? 0.05 : 1.0;  // any valid value
-  return f.lo > 0.0 ? std::sqrt(f.lo * f.hi) : 0.5 * (f.lo + f.hi);
+  // √lo √hi, not √(lo hi): [1e200, 1e300] would overflow to inf; halves likewise for the mean.
+  return f.lo > 0.0 ? std::sqrt(f.lo) * std::sqrt(f.hi) : 0.5 * f.lo + 0.5 * f.hi;
 }
 
 // Domain of each symbol (model.md §2): the bounds must stay inside it.
@@ -219,6 +220,22 @@ json complete_contact(json contact, const std::vector<FreeBound>& free, std::vec
   return contact;
 }
 
+// parse_case of the completed case; a refusal of a placeholder names the key the user wrote
+// (free.SYMBOL, whose bounds gave it), never case.contact.SYMBOL, which the user did not write.
+Case case_with_placeholders(const json& c, const Needs& needs, const std::vector<std::string>& placeholders,
+                            const std::vector<FreeBound>& free) {
+  try {
+    return parse_case(c, needs, "case");
+  } catch (const InputError& e) {
+    for (const auto& f : free)
+      if (std::find(placeholders.begin(), placeholders.end(), f.symbol) != placeholders.end() &&
+          e.path() == "case.contact." + (f.symbol == "kp" ? std::string(model::row("kp").name) : f.symbol))
+        throw InputError("free." + f.symbol, "the start the fit takes from these bounds (case.contact does not give " +
+                                                 f.symbol + ") is refused: " + e.message());
+    throw;
+  }
+}
+
 double number_at(const json& contact, const char* key) {
   return contact.is_object() && contact.contains(key) && contact.at(key).is_number() ? contact.at(key).get<double>()
                                                                                      : NAN;
@@ -292,7 +309,7 @@ Target parse_target(const json& j) {
   std::vector<std::string> placeholders;
   if (c.contains("contact")) c["contact"] = complete_contact(c.at("contact"), t.free, placeholders);
   const bool collisions = !t.restitution.empty() || !t.contact_time.empty();
-  t.c = parse_case(c, Needs{.mass = collisions}, "case");
+  t.c = case_with_placeholders(c, Needs{.mass = collisions}, placeholders, t.free);
   for (const auto& s : placeholders) t.c.law.*(parameter(s).field) = NAN;
   const json& contact = c.at("contact");
   t.kp_ratio = number_at(contact, model::row("kp").name);
@@ -310,7 +327,7 @@ Target load_target(const std::string& file) {
   try {
     return parse_target(read_json_file(file));
   } catch (const InputError& e) {
-    throw InputError(e.path(), e.message() + " (in " + file + ")");
+    throw InputError(e.path(), e.message() + " (in " + printable(file) + ")");
   }
 }
 

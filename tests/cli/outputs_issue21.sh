@@ -47,6 +47,22 @@ for n in 248 250 255; do
 done
 if ls -A | grep -v '^app.json$' | grep -q .; then echo "FAIL left $(ls -A)"; fail=1; fi
 
+# Messages: argv bytes are escaped when echoed (0xFF, newlines, terminal escapes), numbers are
+# shortest text (never std::to_string's -0.000000 or 300 digits).
+raw() { LC_ALL=C grep -c $'[\x01-\x08\x0b-\x1f\x7f\xff]' <<< "$1"; }
+for args in "col"$'\xff\nide\e[31m' ; do
+  out=$("$bin" "$args" 2>&1); check "unknown command escaped" 2 'col\xff\nide\u001b[31m' $? "$out"
+  [[ $(raw "$out") -eq 0 && $(wc -l <<< "$out") -eq 2 ]] || { echo "FAIL raw bytes in: $out"; fail=1; }
+done
+out=$("$bin" curve $'/none\n\e[2J.json' 2>&1); check "missing case file escaped" 2 '/none\n\u001b[2J.json' $? "$out"
+[[ $(raw "$out") -eq 0 ]] || { echo "FAIL raw bytes in: $out"; fail=1; }
+out=$("$bin" curve "$curve" -o $'/nodir\n\e]0;x\a/x.json' 2>&1); check "-o name escaped" 1 '/nodir\n\u001b]0;x\u0007/' $? "$out"
+[[ $(raw "$out") -eq 0 ]] || { echo "FAIL raw bytes in: $out"; fail=1; }
+out=$("$bin" check $'/no\ndir\xff' 2>&1); check "check directory escaped" 2 'no directory /no\ndir\xff' $? "$out"
+python3 -c 'import json,sys; c=json.load(open(sys.argv[1])); c["impact"]["angle_deg"]=1e-300; json.dump(c,open("angle.json","w"))' "$src/cases/collide-dem-liggghts.json"
+out=$("$bin" collide angle.json 2>&1); check "dem angle shortest" 2 "head-on only, got 1e-300" $? "$out"
+rm -f angle.json
+
 # check: a FIFO among the reference files is skipped with a note, never opened (it would block).
 mkdir ref cases; cp "$src/reference/curve-f0.json" ref/; cp "$src/cases/curve-f0.json" cases/
 mkfifo ref/fifo.json

@@ -60,9 +60,14 @@ TEST_CASE("phases x steps above the limit is refused with the keys and a short e
   CHECK_THAT(why, Contains("dem: estimated work") && Contains("4096 phases × 1 velocity") &&
                       Contains("dem.steps_per_period, dem.phases") && Contains("exceeds the limit of 2e+08 steps"));
   CHECK(why.find("000000000") == std::string::npos);  // short numbers, not 300 digits
-  // One replay whose approach alone is 5e8 steps (start_gap / (v dt), dt ≈ 1e-12 s).
-  const io::Case far = dem_case({{"code", "liggghts-luding"}, {"steps_per_period", 1e8}, {"start_gap", 1e-3}});
+  // One replay whose approach alone is 2.5e8 steps (start_gap / (v dt), dt ≈ 1e-9 s): within
+  // the replay's own 1e9, above the command's 2e8.
+  const io::Case far = dem_case({{"code", "liggghts-luding"}, {"steps_per_period", 1e5}, {"start_gap", 0.5}});
   CHECK_THAT(refusal(far, {2.0}), Contains("1 phase × 1 velocity") && Contains("dem.start_gap"));
+  // Beyond the 1e9 steps of one replay (dem/replay.cpp): named with the keys, a short number.
+  const io::Case stuck = dem_case({{"code", "liggghts-luding"}, {"steps_per_period", 1e8}});
+  CHECK_THAT(refusal(stuck, {2.0}),
+             Contains("dem: a replay at v = 2 m/s may run 2.24e+10 steps") && Contains("dem.steps_per_period"));
   // A sweep multiplies by its velocities.
   const io::Case sweep = dem_case({{"code", "liggghts-luding"}, {"steps_per_period", 1e4}, {"phase", "average"},
                                    {"phases", 64}});

@@ -142,6 +142,20 @@ TEST_CASE("JsonStream nests, re-indents dumped blocks and writes empty container
   CHECK(text == dom.dump(2));
 }
 
+TEST_CASE("JsonStream keys with a NUL, a quote or a control byte are escaped whole, never cut", "[output]") {
+  // Issue 21: result keys holding NUL were truncated and could merge with another key.
+  const std::string nul("a\0b", 3);
+  std::string text;
+  io::JsonStream js(text);
+  js.begin_object().key(nul).integer(1).key("a").integer(2).key("q\"x\n").integer(3).end_object();
+  const json back = json::parse(text);
+  CHECK(back.size() == 3);
+  CHECK(back.at(nul) == 1);
+  CHECK(back.at("a") == 2);
+  CHECK(back.at("q\"x\n") == 3);
+  CHECK(text.find(std::string(1, '\0')) == std::string::npos);  // \u0000, never a raw NUL byte
+}
+
 namespace {
 // What format_points wrote before the fixed-piece writer: the separator, then write_collision at
 // level 2 (the point is an element of the top object's "points").
