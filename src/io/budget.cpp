@@ -66,6 +66,18 @@ std::string keys_of(const Case& c, std::size_t velocities) {
   return velocities > 1 ? k + ", sweep.velocities" : k;
 }
 
+// k1 where the fit starts: the case's, else the free k1's start or the centre of its bounds
+// (as io/target.cpp places it); NaN when the bounds are derived later.
+double start_k1(const Target& t) {
+  if (std::isfinite(t.c.law.k1)) return t.c.law.k1;
+  for (const auto& f : t.free)
+    if (f.symbol == "k1") {
+      if (std::isfinite(f.start)) return f.start;
+      if (f.lo > 0.0 && std::isfinite(f.hi)) return std::sqrt(f.lo) * std::sqrt(f.hi);
+    }
+  return NAN;
+}
+
 [[noreturn]] void refuse(const std::string& path, const std::string& what, double estimate, double limit,
                          const char* unit, const std::string& advice) {
   throw InputError(path, "estimated work " + short_number(estimate) + " " + unit + " (" + what +
@@ -120,16 +132,17 @@ void check_fit(const Target& t, long evaluations, bool given) {
            collisions, kMaxCollisions, "collisions", "fewer optimizer.max_evaluations or fewer data");
   if (!t.c.dem.on) return;
   // Steps per replay: one contact period on kp at steps_per_period (the shortest a contact
-  // lasts); with a fixed dem.dt, t_c on the case's k1 when it is known (not free).
-  const double tc_k1 = model::contact_period(t.c.pair.m_eff, t.c.law.k1);
-  const double per_replay = t.c.dem.dt > 0.0 ? (std::isfinite(tc_k1) ? tc_k1 / t.c.dem.dt : 0.0)
+  // lasts); with a fixed dem.dt, t_c on k1 at the fit's start (the case's k1, or the start of a
+  // free k1: its start value or the centre of its bounds), at least one step.
+  const double per_replay = t.c.dem.dt > 0.0 ? std::max(1.0, model::contact_period(t.c.pair.m_eff, start_k1(t)) /
+                                                                  t.c.dem.dt)
                                              : t.c.dem.steps_per_period;
   const double phases = t.c.dem.average ? double(t.c.dem.phases) : 1.0;
   const double steps = collisions * phases * per_replay;
   if (steps > kMaxSteps)
     refuse("dem", short_number(double(evaluations)) + " evaluations of " + evals + " × " + short_number(data) +
-                      " data × " + short_number(phases) + " dem.phases × at least " + short_number(per_replay) +
-                      " steps per replay (" + (t.c.dem.dt > 0.0 ? "dem.dt" : "dem.steps_per_period") + ")",
+                      " data × " + short_number(phases) + " dem.phases × " + short_number(per_replay) + " steps per replay (" +
+                      (t.c.dem.dt > 0.0 ? "t_c on k1 at the start / dem.dt" : "one period, dem.steps_per_period") + ")",
            steps, kMaxSteps, "steps", "a larger dem.dt (fewer dem.steps_per_period), fewer dem.phases or evaluations");
 }
 

@@ -11,6 +11,7 @@
 #include "checks.hpp"
 #include "engine/curve.hpp"
 #include "invariants.hpp"
+#include "io/budget.hpp"
 #include "io/case.hpp"
 #include "io/error.hpp"
 #include "io/json_read.hpp"
@@ -64,6 +65,20 @@ void check_curve(const io::Case& c) {
   require(curve.vertices.front().overlap == path.front(), "first vertex is not the first path point");
 }
 
+// The work budget (io/budget.hpp, issue 21) of a validated case at its impact: a finite,
+// non-negative estimate, and a refusal only as InputError (exit 2), never another exception.
+void check_budget(const io::Case& c, const io::Needs& n) {
+  if (!n.impact || !(c.scene.approach_speed > 0.0) || !(c.dem.on || c.solver.method == "verlet")) return;
+  try {
+    const double steps = io::budget::fixed_steps(c, {c.scene.approach_speed});
+    require(steps >= 0.0, "budget: estimate " + num(steps) + " steps");
+    io::budget::check_case(c, {c.scene.approach_speed});
+  } catch (const io::InputError&) {
+  } catch (const std::exception& e) {
+    fail(kTarget, std::string("budget threw a non-InputError exception: ") + e.what());
+  }
+}
+
 const io::Needs kNeeds[] = {{},
                             {.mass = true},
                             {.mass = true, .impact = true},
@@ -94,6 +109,7 @@ void check_case_input(const std::uint8_t* data, std::size_t size) {
       fail(kTarget, "parse_case threw a non-std exception");
     }
     check_case(kTarget, c, n);
+    check_budget(c, n);
     if (curve_done) continue;
     curve_done = true;
     try {
