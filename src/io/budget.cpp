@@ -45,12 +45,21 @@ double contact_duration(const Case& c, double v) {
   }
 }
 
+// Σ over the velocities of (approach + contact)/dt, × phases. Refined: the contact times of at
+// most kSamples velocities spread over the sorted list (≤ ~10 ms of exact or GSL collisions),
+// each standing for its share of the list; the approach term is summed exactly.
+constexpr std::size_t kSamples = 1024;
 double sum_steps(const Case& c, const Stepper& st, const std::vector<double>& velocities, bool refined) {
   const double bound = kStuckPeriods * model::contact_period(c.pair.m_eff, c.law.k1);
   double steps = 0.0;
-  for (double v : velocities)
-    steps += (st.approach / v + (refined ? contact_duration(c, v) : bound)) / st.dt;
-  return steps * st.phases;
+  for (double v : velocities) steps += st.approach / v / st.dt;
+  if (!refined) return (steps + double(velocities.size()) * bound / st.dt) * st.phases;
+  std::vector<double> sorted = velocities;
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t n = std::min(kSamples, sorted.size());
+  double contact = 0.0;
+  for (std::size_t k = 0; k < n; ++k) contact += contact_duration(c, sorted[(2 * k + 1) * sorted.size() / (2 * n)]);
+  return (steps + contact * double(sorted.size()) / double(n) / st.dt) * st.phases;
 }
 
 // The keys the user wrote that set the fixed-step work, for the message.

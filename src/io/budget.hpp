@@ -27,8 +27,8 @@ inline constexpr double kMaxCollisions = 1e8;
 // The fixed-step work of one run of the case at each velocity: DEM phases × steps per replay
 // (approach start_gap/(v dt) + the contact), or Verlet steps per collision; 0 for the exact and
 // GSL solvers. The contact is first bounded by the replay's own stuck limit (100 t_c on k1); only
-// when that bound passes the limit is each velocity's contact time taken from the exact solver
-// (~1 µs per velocity, at most 1e-3 of the work it checks).
+// when that bound passes the limit are contact times taken from the exact (or GSL) solver, at up
+// to 1024 velocities of the sorted list, each standing for its share (≤ ~10 ms).
 double fixed_steps(const Case& c, const std::vector<double>& velocities);
 
 // Refuses a case whose fixed-step work over `velocities` passes kMaxSteps: InputError naming the
