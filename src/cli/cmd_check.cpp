@@ -7,6 +7,7 @@
 #include "common.hpp"
 #include "io/error.hpp"
 #include "io/reference.hpp"
+#include "io/text.hpp"
 
 namespace luding::cli {
 
@@ -25,10 +26,18 @@ CLI::App* setup_check(CLI::App& app, CheckOptions& o) {
 int run_check(const CheckOptions& o) {
   int rc = 0;
   const int guard = guarded([&] {
-    if (!fs::is_directory(o.dir)) throw io::InputError("", "check: no directory " + o.dir);
+    if (!fs::is_directory(o.dir)) throw io::InputError("", "check: no directory " + io::printable(o.dir));
     std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(o.dir))
-      if (e.path().extension() == ".json") files.push_back(e.path());
+    for (const auto& e : fs::directory_iterator(o.dir)) {
+      if (e.path().extension() != ".json") continue;
+      std::error_code ec;  // a FIFO or device would block or never end: listed, not opened
+      if (!e.is_regular_file(ec)) {
+        std::cerr << "ludingcal: note: skipped " << io::printable(e.path().filename().string())
+                  << " (not a regular file)\n";
+        continue;
+      }
+      files.push_back(e.path());
+    }
     std::sort(files.begin(), files.end());
     std::size_t failed = 0;
     for (const auto& f : files) {
@@ -41,7 +50,7 @@ int run_check(const CheckOptions& o) {
                   << mismatches[i].actual << "\n";
     }
     std::cout << json{{"checked", files.size()}, {"failed", failed}, {"regenerated", o.regenerate}}.dump() << "\n";
-    if (files.empty()) throw std::runtime_error("check: no reference files in " + o.dir);
+    if (files.empty()) throw std::runtime_error("check: no reference files in " + io::printable(o.dir));
     rc = failed ? 1 : 0;
   });
   return guard ? guard : rc;

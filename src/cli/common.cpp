@@ -14,7 +14,7 @@ namespace {
 // Refused before anything is computed (exit 2), not after.
 std::string plot_name_error(const std::string& s) {
   const auto ends = [&](const char* x) { return s.size() > 4 && s.compare(s.size() - 4, 4, x) == 0; };
-  return ends(".svg") || ends(".png") ? "" : "must end in .svg or .png, got \"" + s + "\"";
+  return ends(".svg") || ends(".png") ? "" : "must end in .svg or .png, got \"" + io::printable(s) + "\"";
 }
 }  // namespace
 
@@ -29,7 +29,12 @@ void add_output_options(CLI::App& app, OutputOptions& o, bool with_csv, bool wit
 }
 
 void check_output_options(const OutputOptions& o) {
-  if (!o.plot.empty()) io::check_plot_file(o.plot);
+  if (o.plot.empty()) return;
+  io::check_plot_file(o.plot);
+  // One file for both would be overwritten by whichever comes second (links resolved).
+  if (!o.output.empty() && io::same_file(o.output, o.plot))
+    throw io::InputError("--plot", "\"" + io::printable(o.plot) + "\" is the file -o writes too (\"" +
+                                       io::printable(o.output) + "\"); give two files");
 }
 
 void add_solver_options(CLI::App& app, SolverOverrides& o) {
@@ -48,6 +53,7 @@ bool stderr_is_terminal() {
 std::string dump(const nlohmann::json& j) { return io::result_text(j); }  // no NaN / inf as null
 
 io::Output open_output(const OutputOptions& o) {
+  check_output_options(o);
   return o.output.empty() ? io::Output::standard_output() : io::Output(o.output);
 }
 
@@ -69,6 +75,9 @@ int guarded(const std::function<void()>& body) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "ludingcal: error: " << io::printable_message(e.what()) << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {  // with the reserve of main.cpp freed, this much still fits
+    std::cerr << "ludingcal: failed: out of memory (a result or input too large for the memory available)\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "ludingcal: failed: " << io::printable_message(e.what()) << "\n";
     return 1;

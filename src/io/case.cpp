@@ -10,7 +10,9 @@
 #include "engine/sweep.hpp"
 #include "error.hpp"
 #include "json_read.hpp"
+#include "budget.hpp"
 #include "limits.hpp"
+#include "number_format.hpp"
 #include "model/switching.hpp"
 #include "parameters.hpp"
 
@@ -73,6 +75,11 @@ void override_solver(Case& c, const std::optional<std::string>& method, const st
                      const std::optional<double>& abs_tol) {
   override_solver(c.solver, method, rel_tol, abs_tol);
   limits::check_solver(c, "");
+  // The work budget of the fixed-step engines (dem, verlet) at the run's velocities: the sweep's,
+  // else the impact's (a fit's embedded case has neither: io::budget::check_fit).
+  const std::vector<double> at_impact{c.scene.approach_speed};
+  const auto& v = !c.sweep_velocities.empty() ? c.sweep_velocities : at_impact;
+  if (v.front() > 0.0) budget::check_case(c, v);
 }
 
 namespace {
@@ -113,7 +120,7 @@ void tangential_inertia(const std::vector<Body>& b, model::Scene& s) {
 void check_derived(const Case& c, const Needs& needs, const std::string& path) {
   auto need = [&](const char* what, double x, const std::string& key) {
     if (!(std::isfinite(x) && x > 0.0 && std::isnormal(x)))
-      throw InputError(join_path(path, key), std::string("derived ") + what + " = " + std::to_string(x) +
+      throw InputError(join_path(path, key), std::string("derived ") + what + " = " + number_text(x) +
                                                  " is out of the representable range; check the magnitudes");
   };
   need("R*", c.pair.r_eff, "bodies");
@@ -241,7 +248,7 @@ Case load_case(const std::string& file, const Needs& needs) {
   try {
     return parse_case(read_json_file(file), needs);
   } catch (const InputError& e) {
-    throw InputError(e.path(), e.message() + " (in " + file + ")");
+    throw InputError(e.path(), e.message() + " (in " + printable(file) + ")");
   }
 }
 

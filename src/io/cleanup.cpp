@@ -1,6 +1,8 @@
 #include "cleanup.hpp"
+#include "text.hpp"
 
 #include <fcntl.h>
+#include <sys/random.h>
 #include <unistd.h>
 #include <atomic>
 #include <cerrno>
@@ -23,12 +25,17 @@ struct Slot {
 Slot slots[kSlots];
 constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
 
-// Only async-signal-safe calls: unlink, rmdir, raise (the action was reset by SA_RESETHAND).
-extern "C" void remove_and_reraise(int sig) {
-  const int saved = errno;
+// Only async-signal-safe calls: unlink, rmdir (files first, then their directories).
+void remove_registered() {
   for (int pass = 0; pass < 2; ++pass)
     for (auto& s : slots)
       if (s.state.load() == kActive && s.directory == (pass == 1)) pass == 0 ? ::unlink(s.path) : ::rmdir(s.path);
+}
+
+// Only async-signal-safe calls: unlink, rmdir, raise (the action was reset by SA_RESETHAND).
+extern "C" void remove_and_reraise(int sig) {
+  const int saved = errno;
+  remove_registered();
   errno = saved;
   ::raise(sig);
 }
@@ -47,6 +54,13 @@ class BlockedSignals {  // the handled signals, blocked in this thread for its l
   sigset_t old_;
 };
 }  // namespace
+
+void emergency_exit(const char* message, int status) {
+  remove_registered();
+  const ssize_t ignored = ::write(2, message, std::strlen(message));
+  (void)ignored;
+  ::_exit(status);
+}
 
 void install_output_guards() {
   for (int fd = 0; fd <= 2; ++fd)
@@ -98,7 +112,7 @@ TempFile make_temp_file(const std::string& pattern) {
   TempFile t;
   t.path = pattern;
   t.fd = ::mkostemp(t.path.data(), O_CLOEXEC);  // O_CREAT | O_EXCL, mode 0600: never follows a link
-  if (t.fd < 0) throw std::runtime_error("cannot create a temporary file " + pattern + ": " + std::strerror(errno));
+  if (t.fd < 0) throw std::runtime_error("cannot create a temporary file " + printable(pattern) + ": " + std::strerror(errno));
   try {
     t.entry = CleanupEntry(t.path, false);
   } catch (...) {
@@ -114,7 +128,7 @@ TempDir make_temp_dir(const std::string& pattern) {
   TempDir t;
   t.path = pattern;
   if (!::mkdtemp(t.path.data()))  // mode 0700, created, never an existing directory
-    throw std::runtime_error("cannot create a temporary directory " + pattern + ": " + std::strerror(errno));
+    throw std::runtime_error("cannot create a temporary directory " + printable(pattern) + ": " + std::strerror(errno));
   try {
     t.entry = CleanupEntry(t.path, true);
   } catch (...) {
@@ -122,6 +136,40 @@ TempDir make_temp_dir(const std::string& pattern) {
     throw;
   }
   return t;
+}
+
+namespace {
+// XXXXXX → six random letters or digits (getrandom: no seed, no state shared between threads).
+void randomise(std::string& name) {
+  static constexpr char kChars[] = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
+  unsigned char bytes[6] = {};
+  if (::getrandom(bytes, sizeof bytes, 0) != static_cast<ssize_t>(sizeof bytes))
+    throw std::runtime_error(std::string("getrandom: ") + std::strerror(errno));
+  for (std::size_t i = 0; i < 6; ++i) name[name.size() - 6 + i] = kChars[bytes[i] % 62];
+}
+}  // namespace
+
+TempFile link_temp_file(int fd, const std::string& pattern) {
+  const std::string proc = "/proc/self/fd/" + std::to_string(fd);
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    BlockedSignals blocked;
+    TempFile t;
+    t.path = pattern;
+    randomise(t.path);
+    if (::linkat(AT_FDCWD, proc.c_str(), AT_FDCWD, t.path.c_str(), AT_SYMLINK_FOLLOW) != 0) {
+      if (errno == EEXIST) continue;
+      throw std::runtime_error("cannot create " + printable(t.path) + ": " + std::strerror(errno));
+    }
+    try {
+      t.entry = CleanupEntry(t.path, false);
+    } catch (...) {
+      ::unlink(t.path.c_str());
+      throw;
+    }
+    t.fd = fd;
+    return t;
+  }
+  throw std::runtime_error("cannot find a free temporary name for " + pattern);
 }
 
 }  // namespace luding::io

@@ -60,3 +60,6 @@ add_test(NAME cli/oblique_sweep_csv_has_tangential_columns COMMAND sh -c
 # (the shift in e at that step is replayed and stated); with --dt, at that step, the shift stated.
 add_test(NAME cli/export_continuum_fit_states_its_step COMMAND sh -c
          "${LUDINGCAL} fit ${CASES}/fit-noisy.json -q -o dt_fit.json && ${LUDINGCAL} export dt_fit.json --to yade 2>dt_err0.txt | grep -q '^# units: SI (m, kg, s, N). dt = .* s = t_c/50 with'; s=$?; grep -q '^export: shift in e at dt = ' dt_err0.txt; r=$?; ${LUDINGCAL} export dt_fit.json --to yade --dt 1e-6 2>dt_err.txt | grep -q '^#   v = 0.02 m/s: e '; t=$?; grep -q '^export: shift in e at dt = 1e-06 s' dt_err.txt; test $s -eq 0 -a $r -eq 0 -a $t -eq 0 -a $? -eq 0")
+# Issue 21 output classes: -o and --plot one file, descriptors written through, stdout of every
+# command, 248-255-byte names, a FIFO in a check directory, check's replay options.
+add_test(NAME cli/outputs_issue21 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outputs_issue21.sh ${LUDINGCAL} ${PROJECT_SOURCE_DIR})
