@@ -1,7 +1,7 @@
 # fit/: calibration by weighted least squares (docs/fit.md); the only module using NLopt and Eigen.
 # The core (parameters … fit) depends on model/ only; targets.cpp and dem_targets.cpp are the
 # forward models on engine/ collisions and dem/ replays.
-set(fit_sources parameters.cpp problem.cpp manual.cpp material.cpp advice.cpp profile.cpp nlopt_stage.cpp optimizer.cpp
+set(fit_sources parameters.cpp problem.cpp manual.cpp material.cpp advice.cpp profile.cpp nlopt_stage.cpp optimizer.cpp multifidelity.cpp
                 uncertainty.cpp diagnostics.cpp fit.cpp synth.cpp workers.cpp targets.cpp dem_targets.cpp)
 add_library(luding_fit STATIC ${fit_sources})
 find_package(Threads REQUIRED)

@@ -1,6 +1,7 @@
 #include "fit.hpp"
 
 #include "fit/material.hpp"
+#include "fit/multifidelity.hpp"
 #include "model/time_step.hpp"
 
 #include <algorithm>
@@ -25,6 +26,54 @@ void check_kp_feasible(const Evaluator& e) {
   }
 }
 
+// The search: for a replay fit (Problem::continuum) the continuum law's global search first,
+// its basins polished in the replay beside the replay's own global stage (fit/multifidelity.hpp).
+OptimizerSummary search(Evaluator& e, const FitOptions& o) {
+  if (e.problem().continuum.empty()) return minimize(e, o.optimizer);
+  const ContinuumBasins c = continuum_basins(e.problem(), o.optimizer);
+  OptimizerSummary s = minimize(e, replay_options(e, o.optimizer, c));
+  s.basins = basin_report(e, s, c);
+  // Two continuum searches agreed on the basin whose replay polish is the best: the minimum is
+  // confirmed as in a continuum fit (Optimizer step 8).
+  const auto best = std::min_element(s.basins.begin(), s.basins.end(),
+                                     [](const Basin& a, const Basin& b) { return a.objective < b.objective; });
+  if (!s.converged && c.agreed && best != s.basins.end() && best->origin == "continuum_1" &&
+      s.not_converged.rfind("chi^2", 0) == 0 && best->objective <= s.objective + 0.01 + 1e-6 * s.objective)
+    s.converged = true, s.not_converged.clear();
+  if (!c.error.empty()) s.basins.push_back({"continuum search failed: " + c.error, {}, NAN, NAN});
+  return s;
+}
+
+// A profile step found a lower χ² than the optimum: the polish restarts from there (up to
+// `rounds` times), with the local stages only; still lower after that: not converged.
+void polish_from_profiles(Evaluator& e, FitResult& r, const FitOptions& o, int rounds = 3) {
+  for (int k = 0; k < rounds && !r.profiles.lower_u.empty(); ++k) {
+    OptimizerOptions po = o.optimizer;
+    po.skip_global = true;
+    po.basins = {{"profile_" + std::to_string(k + 1), r.profiles.lower_u, r.profiles.lower_objective}};
+    po.restarts = po.agree_restarts = 0;
+    po.global_rounds = 1;
+    po.extend_factor = 1.0;
+    if (!e.problem().continuum.empty()) po.confirm_tolerance = 0.01;
+    po.max_evaluations = std::max<long>(200, r.optimizer.max_evaluations / 4);
+    const OptimizerSummary s = minimize(e, po);
+    r.optimizer.evaluations += s.evaluations;
+    r.optimizer.stages.insert(r.optimizer.stages.end(), s.stages.begin(), s.stages.end());
+    r.optimizer.minima.insert(r.optimizer.minima.end(), s.minima.begin(), s.minima.end());
+    r.optimizer.u_best = e.best_u();
+    r.optimizer.objective = e.best_objective();
+    r.optimizer.converged = s.converged, r.optimizer.not_converged = s.not_converged, r.optimizer.status = s.status;
+    r.uncertainty = analyse(e, e.best_u(), o.uncertainty);
+    r.profiles = intervals(e, e.best_u(), r.uncertainty, o.profile);
+  }
+  if (!r.profiles.lower_u.empty()) {
+    r.optimizer.converged = false;
+    r.optimizer.not_converged = "a profile excursion found chi^2 = " + std::to_string(r.profiles.lower_objective) +
+                                " below the reported " + std::to_string(r.optimizer.objective) +
+                                " after " + std::to_string(rounds) + " re-polishes";
+  }
+}
+
 }  // namespace
 
 FitResult fit(const Problem& given, const FitOptions& o) {
@@ -33,12 +82,17 @@ FitResult fit(const Problem& given, const FitOptions& o) {
   check_kp_feasible(e);
   FitResult r;
   r.warnings = reachability_warnings(e.problem());
-  r.optimizer = minimize(e, o.optimizer);
+  r.optimizer = search(e, o);
   if (r.optimizer.u_best.empty())
     throw std::runtime_error(
         "fit: no evaluated parameter set had a finite objective (kp > k1 held nowhere, "
         "or chi^2 overflowed: a sigma too small for the residuals)");
-  const std::vector<double>& u = r.optimizer.u_best;
+  r.uncertainty = analyse(e, r.optimizer.u_best, o.uncertainty);
+  FitOptions fo = o;  // a replay's profiles within ~1 s nominal CPU, like its search (fit/multifidelity.hpp)
+  if (!p.continuum.empty()) fo.profile.max_evaluations = std::min(o.profile.max_evaluations, replay_budget(e, 0.8));
+  r.profiles = intervals(e, r.optimizer.u_best, r.uncertainty, fo.profile);
+  polish_from_profiles(e, r, fo);
+  const std::vector<double> u = r.optimizer.u_best;
   for (const auto& c : e.coordinates()) {
     r.params.push_back(c.param());
     r.bounds.push_back({c.lo(), c.hi()});
@@ -56,10 +110,10 @@ FitResult fit(const Problem& given, const FitOptions& o) {
     const std::string& m = r.residuals.back().method;
     if (!m.empty() && std::find(r.methods.begin(), r.methods.end(), m) == r.methods.end()) r.methods.push_back(m);
   }
-  r.uncertainty = analyse(e, u, o.uncertainty);
-  r.profiles = intervals(e, u, r.uncertainty, o.profile);
   const auto more = fit_warnings(e, u, r.optimizer, r.uncertainty, r.optimizer.max_evaluations);
-  r.warnings.insert(r.warnings.end(), more.begin(), more.end());
+  for (const auto& w : more)  // the optimizer's own reason replaces the generic one (docs/fit.md step 8)
+    if (r.optimizer.not_converged.empty() || w.rfind("not converged:", 0) != 0) r.warnings.push_back(w);
+  if (!r.optimizer.not_converged.empty()) r.warnings.push_back("not converged: " + r.optimizer.not_converged);
   r.delta_star = model::delta_star(r.law);
   if (std::isfinite(p.m_eff)) {
     r.contact_time_kp = model::contact_period(p.m_eff, r.law.kp);

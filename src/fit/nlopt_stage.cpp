@@ -128,4 +128,41 @@ StageReport run_stage(Evaluator& e, const Stage& stage, std::vector<double> u, l
   return r;
 }
 
+// Good global points far apart (∞-norm > 0.1 in the unit cube) from each other and from `taken`.
+std::vector<std::vector<double>> distinct_candidates(std::vector<std::pair<double, std::vector<double>>> pts,
+                                                     std::vector<std::vector<double>> taken, std::size_t want) {
+  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::vector<double>> out;
+  for (const auto& pt : pts) {  // no structured binding: clang 14 cannot capture one in a lambda
+    const double f = pt.first;
+    const std::vector<double>& u = pt.second;
+    if (out.size() >= want) break;
+    const bool far = std::all_of(taken.begin(), taken.end(), [&](const auto& v) {
+      double d = 0.0;
+      for (std::size_t i = 0; i < u.size(); ++i) d = std::max(d, std::fabs(u[i] - v[i]));
+      return d > 0.1;
+    });
+    if (far && std::isfinite(f)) {
+      out.push_back(u);
+      taken.push_back(u);
+    }
+  }
+  return out;
+}
+
+// Halton point `index` (bases 2, 3, 5, ...): deterministic, low-discrepancy restart points.
+std::vector<double> halton(std::size_t dim, unsigned long index) {
+  static constexpr unsigned bases[] = {2, 3, 5, 7, 11, 13, 17, 19};
+  std::vector<double> u(dim);
+  for (std::size_t d = 0; d < dim; ++d) {
+    double f = 1.0, r = 0.0;
+    for (unsigned long i = index; i > 0; i /= bases[d % 8]) {
+      f /= bases[d % 8];
+      r += f * static_cast<double>(i % bases[d % 8]);
+    }
+    u[d] = r;
+  }
+  return u;
+}
+
 }  // namespace luding::fit::detail

@@ -42,4 +42,11 @@ struct Trampoline {
 StageReport run_stage(Evaluator& e, const Stage& stage, std::vector<double> u, long budget, double xtol,
                       const OptimizerOptions& o, Trampoline& t);
 
+// Good global points far apart (∞-norm > 0.1 in the unit cube) from each other and from `taken`.
+std::vector<std::vector<double>> distinct_candidates(std::vector<std::pair<double, std::vector<double>>> pts,
+                                                     std::vector<std::vector<double>> taken, std::size_t want);
+
+// Halton point `index` (bases 2, 3, 5, ...): deterministic, low-discrepancy restart points.
+std::vector<double> halton(std::size_t dim, unsigned long index);
+
 }  // namespace luding::fit::detail

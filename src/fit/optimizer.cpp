@@ -20,49 +20,14 @@ long default_budget(std::size_t n, std::size_t collision_data, std::size_t other
 
 namespace {
 
+using detail::distinct_candidates;
+using detail::halton;
 using detail::Stage;
 
 struct Start {
   std::string origin;
   std::vector<double> u;
 };
-
-// Good global points far apart (∞-norm > 0.1 in the unit cube) from each other and from `taken`.
-std::vector<std::vector<double>> distinct_candidates(std::vector<std::pair<double, std::vector<double>>> pts,
-                                                     std::vector<std::vector<double>> taken, std::size_t want) {
-  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<std::vector<double>> out;
-  for (const auto& pt : pts) {  // no structured binding: clang 14 cannot capture one in a lambda
-    const double f = pt.first;
-    const std::vector<double>& u = pt.second;
-    if (out.size() >= want) break;
-    const bool far = std::all_of(taken.begin(), taken.end(), [&](const auto& v) {
-      double d = 0.0;
-      for (std::size_t i = 0; i < u.size(); ++i) d = std::max(d, std::fabs(u[i] - v[i]));
-      return d > 0.1;
-    });
-    if (far && std::isfinite(f)) {
-      out.push_back(u);
-      taken.push_back(u);
-    }
-  }
-  return out;
-}
-
-// Halton point `index` (bases 2, 3, 5, ...): deterministic, low-discrepancy restart points.
-std::vector<double> halton(std::size_t dim, unsigned long index) {
-  static constexpr unsigned bases[] = {2, 3, 5, 7, 11, 13, 17, 19};
-  std::vector<double> u(dim);
-  for (std::size_t d = 0; d < dim; ++d) {
-    double f = 1.0, r = 0.0;
-    for (unsigned long i = index; i > 0; i /= bases[d % 8]) {
-      f /= bases[d % 8];
-      r += f * static_cast<double>(i % bases[d % 8]);
-    }
-    u[d] = r;
-  }
-  return u;
-}
 
 bool met_tolerance(const std::string& s) {
   return s == "xtol_reached" || s == "ftol_reached" || s == "success" || s == "roundoff_limited";
@@ -83,12 +48,13 @@ class Driver {
   OptimizerSummary run() {
     t0_ = std::chrono::steady_clock::now();
     std::vector<std::pair<double, std::vector<double>>> global_points;
-    if (!pipe_.global.empty()) global_stage(global_points);
+    if (!pipe_.global.empty() && !o_.skip_global) global_stage(global_points, o_.seed);
     if (!pipe_.local.empty()) {
       const long reserve = o_.repolish ? std::lround(o_.repolish_share * remaining()) : 0;
       local_starts(starts(global_points), reserve);
       restarts(reserve, o_.restarts);
       agreement_restarts(reserve);
+      global_rounds(reserve);
       if (extend()) {  // χ² restarts as long as the extended budget lasts, then agreement ones
         restarts(reserve, std::numeric_limits<int>::max());
         agreement_restarts(reserve);
@@ -123,9 +89,7 @@ class Driver {
   // extend_cpu_seconds: a dt-aware DEM fit (~1 ms per evaluation) is not tripled.
   bool extend() {
     if (o_.max_evaluations > 0 || o_.extend_factor <= 1.0 || (!poor() && agreed())) return false;
-    double per_eval = 0.0;
-    for (const auto& r : e_.problem().residuals) per_eval += r->nominal_seconds();
-    if (double(budget_) * (o_.extend_factor - 1.0) * per_eval > o_.extend_cpu_seconds) return false;
+    if (double(budget_) * (o_.extend_factor - 1.0) * nominal_per_eval() > o_.extend_cpu_seconds) return false;
     budget_ = std::lround(o_.extend_factor * double(budget_));
     s_.extended = true;
     return true;
@@ -156,26 +120,61 @@ class Driver {
   }
 
   StageReport stage(const Stage& st, const std::vector<double>& u, long budget, double xtol,
-                    const std::string& origin) {
+                    const std::string& origin, unsigned seed = 0) {
     t_.seconds_left = o_.max_seconds > 0.0 ? std::max(1e-3, o_.max_seconds - elapsed()) : 0.0;
     stage_name_ =
         std::string(st.global ? "global " : "local ") + st.nlopt_name + (origin.empty() ? "" : " from " + origin);
-    StageReport r = detail::run_stage(e_, st, u, budget, xtol, o_, t_);
+    OptimizerOptions o = o_;
+    if (seed != 0) o.seed = seed;
+    StageReport r = detail::run_stage(e_, st, u, budget, xtol, o, t_);
     r.origin = origin;
     s_.stages.push_back(r);
     return r;
   }
 
-  void global_stage(std::vector<std::pair<double, std::vector<double>>>& points) {
+  void global_stage(std::vector<std::pair<double, std::vector<double>>>& points, unsigned seed,
+                    const std::string& origin = "") {
     t_.record = &points;
     const long budget = pipe_.local.empty() ? remaining() : std::lround(o_.global_fraction * remaining());
-    stage(pipe_.global[0], e_.start(), budget, 0.0, "");
+    stage(pipe_.global[0], e_.start(), budget, 0.0, origin, seed);
     t_.record = nullptr;
+    ++s_.global_rounds;
+  }
+
+  // Independent global rounds (default budget only): while χ² is implausible or no two minima
+  // agree, a global stage with another seed and a local chain from its own best point, each round
+  // with the initial budget, if that costs at most extend_cpu_seconds by the cost model. A strong
+  // attractor can catch every chain of one global stage (the glass beads of docs/fit.md: 33
+  // chains of seed 1 ended at χ² = 183.9 where seeds 2 and 3 find 30.3).
+  void global_rounds(long reserve) {
+    if (pipe_.global.empty() || o_.skip_global || o_.max_evaluations > 0) return;
+    const long round = budget_;
+    for (int k = 1; k < o_.global_rounds && (poor() || !agreed()); ++k) {
+      if (double(round) * nominal_per_eval() > o_.extend_cpu_seconds) return;
+      budget_ += round;
+      std::vector<std::pair<double, std::vector<double>>> points;
+      const std::string origin = "round_" + std::to_string(k + 1);
+      global_stage(points, o_.seed + 7919u * unsigned(k), origin);
+      const auto best = std::min_element(points.begin(), points.end(),
+                                         [](const auto& a, const auto& b) { return a.first < b.first; });
+      if (best != points.end()) chain({origin, best->second}, remaining() - reserve);
+    }
+  }
+
+  double nominal_per_eval() const {
+    double per_eval = 0.0;
+    for (const auto& r : e_.problem().residuals) per_eval += r->nominal_seconds();
+    return per_eval;
   }
 
   // The global best, the given start, then distinct good points of the global stage.
   std::vector<Start> starts(const std::vector<std::pair<double, std::vector<double>>>& points) const {
     std::vector<Start> out;
+    if (!o_.basins.empty()) {  // multi-fidelity: the cheap model's basins, then this model's global best
+      for (const auto& b : o_.basins) out.push_back({b.origin, b.u});
+      if (!pipe_.global.empty() && !o_.skip_global && e_.has_best()) out.push_back({"global_best", e_.best_u()});
+      return out;
+    }
     if (!pipe_.global.empty() && e_.has_best()) out.push_back({"global_best", e_.best_u()});
     out.push_back({"start", e_.start()});
     std::vector<std::vector<double>> taken;
@@ -192,7 +191,8 @@ class Driver {
   void chain(const Start& from, long budget) {
     const long stop_at = (budget_ - remaining()) + budget;
     std::vector<double> u = from.u;
-    for (std::size_t a = 0; a < pipe_.local.size(); ++a) {
+    const bool basin = std::any_of(o_.basins.begin(), o_.basins.end(), [&](const auto& b) { return b.origin == from.origin; });
+    for (std::size_t a = basin ? pipe_.local.size() - 1 : 0; a < pipe_.local.size(); ++a) {
       const long left = stop_at - (budget_ - remaining());
       if (left <= 0) break;
       const double xtol = a + 1 == pipe_.local.size() ? o_.xtol : o_.polish_xtol;
@@ -203,7 +203,8 @@ class Driver {
 
   void local_starts(const std::vector<Start>& starts, long reserve) {
     for (std::size_t i = 0; i < starts.size() && remaining() > reserve; ++i) {
-      const double share = i == 0 && starts.size() > 1 ? o_.primary_share : 1.0 / double(starts.size() - i);
+      const bool primary = i == 0 && starts.size() > 1 && o_.basins.empty();
+      const double share = primary ? o_.primary_share : 1.0 / double(starts.size() - i);
       chain(starts[i], std::lround(share * double(remaining() - reserve)));
     }
   }
@@ -261,7 +262,7 @@ class Driver {
       s_.u_best = e_.best_u();
       s_.objective = e_.best_objective();
     }
-    const double tol = 1e-9 * (1.0 + std::fabs(s_.objective));
+    const double tol = 1e-9 * (1.0 + std::fabs(s_.objective)) + o_.confirm_tolerance;
     const StageReport *confirmed = nullptr, *lowest = nullptr;
     for (const auto& st : s_.stages) {
       if (st.role != "local") continue;
@@ -271,6 +272,14 @@ class Driver {
     const StageReport* pick = confirmed ? confirmed : lowest ? lowest : s_.stages.empty() ? nullptr : &s_.stages.back();
     if (pick) s_.status = pick->status;
     s_.converged = confirmed != nullptr;
+    if (!s_.converged)
+      s_.not_converged = "no local stage met its tolerance at the best point (status " + s_.status + ")";
+    else if (poor() && !s_.agreed) {  // a lone implausible minimum: the global one may lie elsewhere
+      s_.converged = false;
+      s_.not_converged = "chi^2 = " + std::to_string(s_.objective) +
+                         " is implausibly high for its degrees of freedom and no two independent local searches "
+                         "ended there: the global minimum may lie elsewhere";
+    }
   }
 
   Evaluator& e_;

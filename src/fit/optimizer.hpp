@@ -2,6 +2,7 @@
 // Minimisation of an Evaluator's objective with NLopt (docs/fit.md "Optimizer"): an optional
 // global stage on the unit cube, then local polishes from several starts. Never prints;
 // progress goes through OptimizerOptions::progress.
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -14,6 +15,12 @@ struct Progress {
   std::string stage;     // e.g. "global GN_DIRECT_L", "local LN_SBPLX from start"
   long evaluations = 0;  // objective calls so far (all stages)
   double best = 0.0;     // best feasible objective so far
+};
+
+struct LocalMinimum {
+  std::string origin;
+  std::vector<double> u;  // unit cube
+  double objective = 0.0;
 };
 
 struct OptimizerOptions {
@@ -37,6 +44,16 @@ struct OptimizerOptions {
   int restarts = 10;                              // more local searches while the best χ² is implausibly high
   bool repolish = true;                           // then Nelder–Mead + the last local stage from the best point
   double repolish_share = 0.15;                   // of the budget left after the global stage, kept for it
+  int global_rounds = 3;                          // default budget: up to this many independent global stages
+                                                  // (other seeds) while χ² is implausible or no two minima agree,
+                                                  // if each costs at most extend_cpu_seconds (nominal)
+  double confirm_tolerance = 0.0;                 // Δχ² within which a stage that met its tolerance confirms the
+                                                  // best point (besides 1e-9 relative; a replay: 0.01, its e(v)
+                                                  // has steps of ~1e-4 between start phases)
+  bool skip_global = false;                       // local stages only (a re-polish from `basins`)
+  // Starts from a cheaper model of the same problem (the continuum law for a DEM replay fit,
+  // fit.cpp): polished by the last local stage first; the global best and `start` follow.
+  std::vector<LocalMinimum> basins;
   std::function<void(const Progress&)> progress;  // optional
 };
 
@@ -58,10 +75,13 @@ struct StageReport {
   std::vector<double> u;   // where it ended (unit cube)
 };
 
-struct LocalMinimum {
-  std::string origin;
-  std::vector<double> u;  // unit cube
-  double objective = 0.0;
+// One basin of a multi-fidelity fit (docs/fit.md "dt-aware fit"): where the continuum search
+// ended and what the replay polish from there reached.
+struct Basin {
+  std::string origin;                // "continuum_1", ... or "replay_global"
+  std::vector<double> values;        // physical, where the replay polish ended
+  double continuum_objective = NAN;  // χ² of the continuum law at its minimum (NaN: replay's own)
+  double objective = NAN;            // χ² of the replay after the polish
 };
 
 struct OptimizerSummary {
@@ -75,7 +95,12 @@ struct OptimizerSummary {
   bool extended = false;     // the default budget was extended (extend_factor)
   bool agreed = false;       // two independent local searches ended at the best objective
   bool timed_out = false;    // max_seconds reached
-  bool converged = false;    // the best start's last stage met its tolerance
+  bool converged = false;    // a local stage met its tolerance at the best point, and (when χ² is
+                             // implausible) two independent searches ended there, and no basin or
+                             // profile excursion found a lower χ² (fit.cpp)
+  std::string not_converged;  // why converged is false ("" when it is true)
+  int global_rounds = 0;      // independent global stages run
+  std::vector<Basin> basins;  // multi-fidelity fits: every basin polished (fit.cpp)
   std::string status;        // that stage's status
   double seconds = 0.0;
 };

@@ -63,6 +63,9 @@ struct Problem {
   model::LawParams base;            // every parameter that is not fitted
   std::vector<FreeParameter> free;  // fitted parameters, in this order
   std::vector<ResidualPtr> residuals;
+  // A DEM replay fit (io/dem_fit.cpp): the same data predicted by the continuum law, searched
+  // first (fit/multifidelity.hpp); empty otherwise.
+  std::vector<ResidualPtr> continuum;
   // Recomputes quantities derived from fitted ones (γ_n from coefficientRestitution and k1,
   // eq. 10); called after the free values are set. Optional.
   std::function<void(model::LawParams&)> derive;

@@ -15,7 +15,17 @@ struct Context {
   double chi0 = 0.0;  // objective at the optimum
   double s = 1.0;     // Δχ² of 1σ
   long evals = 0, budget = 0;
+  std::vector<double> lower_u;  // the best point below chi0 seen (a profile excursion found it)
+  double lower = 0.0;           // its objective (chi0 − tolerance until one is found)
 };
+
+// Every profile evaluation: a feasible point below the optimum is kept (fit.cpp restarts the
+// polish from it, docs/fit.md "Intervals").
+double probe(Context& c, const std::vector<double>& w) {
+  const Point pt = c.e.evaluate(w);
+  if (pt.violation == 0.0 && pt.objective < c.lower) c.lower = pt.objective, c.lower_u = w;
+  return pt.objective;
+}
 
 struct Inner {
   Context* c;
@@ -37,7 +47,7 @@ double inner_objective(const std::vector<double>& x, std::vector<double>&, void*
   if (in->error) return HUGE_VAL;
   try {
     ++in->c->evals;
-    const double f = in->c->e.evaluate(full(*in, x)).objective;
+    const double f = probe(*in->c, full(*in, x));
     return std::isfinite(f) ? f : HUGE_VAL;
   } catch (...) {  // never across NLopt's C callback: stored, stopped, rethrown below
     in->error = std::current_exception();
@@ -53,7 +63,7 @@ double profile_at(Context& c, std::size_t i, double t, std::vector<double>& w) {
   const auto n = static_cast<unsigned>(w.size());
   if (n == 1) {
     ++c.evals;
-    return c.e.evaluate(w).objective - c.chi0;
+    return probe(c, w) - c.chi0;
   }
   Inner in{&c, i, w, nullptr, nullptr};
   nlopt::opt opt(nlopt::LN_BOBYQA, n - 1);
@@ -77,7 +87,7 @@ double profile_at(Context& c, std::size_t i, double t, std::vector<double>& w) {
   if (in.error) std::rethrow_exception(in.error);
   for (double& v : x) v = std::clamp(v, 0.0, 1.0);
   w = full(in, x);
-  return c.e.evaluate(w).objective - c.chi0;
+  return probe(c, w) - c.chi0;
 }
 
 // The u_i on side dir (±1) where P = delta: expand from `from` (P < delta there) by doubling
@@ -128,7 +138,7 @@ std::string reason(Context& c, const Uncertainty& unc, std::size_t i, const Prof
             k * dir * unc.covariance[j][i] / std::fabs(co[j].dx_du(c.u0[j])) / (su * std::fabs(co[i].dx_du(c.u0[i])));
       if (std::any_of(w.begin(), w.end(), [](double x) { return x < 0.0 || x > 1.0; })) return "bound";
       ++c.evals;
-      const double ratio = (c.e.evaluate(w).objective - c.chi0) / (k * k * c.s);
+      const double ratio = (probe(c, w) - c.chi0) / (k * k * c.s);
       if (!(ratio < tol && ratio > 1.0 / tol)) return "non-linear";
     }
   return "";
@@ -158,7 +168,9 @@ Interval profile(Context& c, std::size_t i, const Uncertainty& unc, const std::s
 }  // namespace
 
 Profiles intervals(const Evaluator& e, const std::vector<double>& u, const Uncertainty& unc, const ProfileOptions& o) {
-  Context c{e, u, e.evaluate(u).objective, unc.scaled ? std::max(unc.reduced_chi2, 1e-6) : 1.0, 0, o.max_evaluations};
+  const double chi0 = e.evaluate(u).objective;
+  Context c{e, u, chi0, unc.scaled ? std::max(unc.reduced_chi2, 1e-6) : 1.0, 0, o.max_evaluations, {},
+            chi0 - 1e-6 - 1e-9 * std::fabs(chi0)};
   Profiles out;
   const auto x = e.physical(u);
   for (std::size_t i = 0; i < u.size(); ++i) {
@@ -172,6 +184,7 @@ Profiles intervals(const Evaluator& e, const std::vector<double>& u, const Uncer
     out.intervals.push_back(profile(c, i, unc, why));
   }
   out.evaluations = c.evals;
+  if (!c.lower_u.empty()) out.lower_u = c.lower_u, out.lower_objective = c.lower;
   return out;
 }
 

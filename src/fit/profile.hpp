@@ -27,6 +27,10 @@ struct ProfileOptions {
 struct Profiles {
   std::vector<Interval> intervals;  // in the Evaluator's parameter order, physical units
   long evaluations = 0;
+  // A profile step found a lower objective than the optimum it started from (by more than
+  // 1e-6 + 1e-9 χ²): the best such point (unit cube) and its objective; empty when none.
+  std::vector<double> lower_u;
+  double lower_objective = NAN;
 };
 
 // Throws EvaluationError when a residual throws.

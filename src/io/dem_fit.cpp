@@ -110,6 +110,7 @@ void use_dem_forward_model(const Target& t, fit::Problem& p) {
   const fit::DemForward f = forward_of(t.c);
   p.f0_available = dem::has_f0(t.c.dem.code);
   p.threads = 0;  // a replay datum costs ~75 µs (16 phases): the residuals on every core (fit/workers.hpp)
+  p.continuum = std::move(p.residuals);  // the continuum law: the global search (fit/multifidelity.hpp)
   p.residuals.clear();
   for (std::size_t i = 0; i < t.restitution.size(); ++i) {
     const auto& d = t.restitution[i];

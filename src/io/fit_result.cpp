@@ -144,7 +144,19 @@ json optimizer_json(const fit::FitResult& r, long max_evaluations, unsigned seed
                       {"status", st.status},
                       {"objective", st.objective}});
   for (const auto& m : s.minima) minima.push_back({{"origin", m.origin}, {"objective", m.objective}});
+  json basins = json::array();  // a multi-fidelity (dt-aware) fit: every basin polished, docs/fit.md
+  for (const auto& b : s.basins) {
+    json at = json::object();
+    for (std::size_t i = 0; i < b.values.size() && i < r.params.size(); ++i) at[fit::param_symbol(r.params[i])] = b.values[i];
+    basins.push_back({{"origin", b.origin},
+                      {"parameters", at},
+                      {"continuum_objective", std::isfinite(b.continuum_objective) ? json(b.continuum_objective) : json()},
+                      {"objective", std::isfinite(b.objective) ? json(b.objective) : json()}});
+  }
   return {{"algorithm", s.algorithm},
+          {"not_converged", s.not_converged.empty() ? json() : json(s.not_converged)},
+          {"global_rounds", s.global_rounds},
+          {"basins", basins},
           {"status", s.status},
           {"converged", s.converged},
           {"agreed", s.agreed},

@@ -241,8 +241,8 @@ TEST_CASE("2 sigma coverage on the engine, worked examples re-synthesised with o
 TEST_CASE("recovery study: fits that ended in a wrong basin reach chi^2 at or below the truth's", "[fit_cli]") {
   // Truths 10 and 28 of tools/bench/fit_study.py (its spec(seed), six free parameters, 12 + 4 + 4
   // noisy data). With the 9000-evaluation default budget alone they ended at χ² = 5262 and 36.3
-  // (χ² at the truth: 18.9 and 11.7, docs/fit.md "Recovery study"); the budget extension goes on
-  // until the χ² is plausible and two minima agree. χ² at the truth = Σ ((exact − measured)/σ)²,
+  // (χ² at the truth: 18.9 and 11.7, docs/fit.md "Recovery study"); independent global rounds
+  // (other seeds) and the budget extension go on until the χ² is plausible and two minima agree. χ² at the truth = Σ ((exact − measured)/σ)²,
   // exact from the same SPEC with the noise off.
   const char* contact[] = {
       R"({"elasticStiffness": 1863.6853829961333, "coefficientMaxElasticStiffness": 3.988509034014778,
@@ -274,8 +274,8 @@ TEST_CASE("recovery study: fits that ended in a wrong basin reach chi^2 at or be
     const io::Target t = io::parse_target(noisy);
     const fit::FitResult r = fit::fit(io::build_problem(t), io::fit_options(t.optimizer));
     INFO("truth " << seeds[k] << ": chi2 " << r.objective << " at the fit, " << chi2_truth << " at the truth");
-    CHECK(r.optimizer.extended);
-    CHECK(r.optimizer.max_evaluations == 27000);  // 3 × 250 n² for n = 6
+    CHECK((r.optimizer.extended || r.optimizer.global_rounds > 1));
+    CHECK(r.optimizer.max_evaluations % 9000 == 0);  // rounds and extension in units of 250 n², n = 6
     CHECK(r.objective <= chi2_truth);
     CHECK(max_truth_error(t, r) <= 0.1);
   }
