@@ -47,7 +47,11 @@ OptimizerSummary search(Evaluator& e, const FitOptions& o) {
 // A profile step found a lower χ² than the optimum: the polish restarts from there (up to
 // `rounds` times), with the local stages only; still lower after that: not converged.
 void polish_from_profiles(Evaluator& e, FitResult& r, const FitOptions& o, int rounds = 3) {
-  for (int k = 0; k < rounds && !r.profiles.lower_u.empty(); ++k) {
+  int k = 0;
+  for (; k < rounds && !r.profiles.lower_u.empty(); ++k) {
+    const long given = o.optimizer.max_evaluations;  // an explicit budget is a hard limit
+    const long left = given > 0 ? given - r.optimizer.evaluations : std::max<long>(200, r.optimizer.max_evaluations / 4);
+    if (left < 20) break;
     OptimizerOptions po = o.optimizer;
     po.skip_global = true;
     po.basins = {{"profile_" + std::to_string(k + 1), r.profiles.lower_u, r.profiles.lower_objective}};
@@ -55,7 +59,7 @@ void polish_from_profiles(Evaluator& e, FitResult& r, const FitOptions& o, int r
     po.global_rounds = 1;
     po.extend_factor = 1.0;
     if (!e.problem().continuum.empty()) po.confirm_tolerance = 0.01;
-    po.max_evaluations = std::max<long>(200, r.optimizer.max_evaluations / 4);
+    po.max_evaluations = left;
     const OptimizerSummary s = minimize(e, po);
     r.optimizer.evaluations += s.evaluations;
     r.optimizer.stages.insert(r.optimizer.stages.end(), s.stages.begin(), s.stages.end());
@@ -70,8 +74,21 @@ void polish_from_profiles(Evaluator& e, FitResult& r, const FitOptions& o, int r
     r.optimizer.converged = false;
     r.optimizer.not_converged = "a profile excursion found chi^2 = " + std::to_string(r.profiles.lower_objective) +
                                 " below the reported " + std::to_string(r.optimizer.objective) +
-                                " after " + std::to_string(rounds) + " re-polishes";
+                                " after " + std::to_string(k) + " re-polishes (budget or rounds used up)";
   }
+}
+
+// The start point (the case's parameters where given, else the box centre) must evaluate: a
+// forward model that fails there is an input error naming the datum (exit 2). Elsewhere in the
+// search a failure is an infeasible point (Evaluator::tolerate_failures).
+void check_start(Evaluator& e) {
+  try {
+    e.evaluate(e.start());
+  } catch (const EvaluationError& ex) {
+    throw std::invalid_argument(std::string(ex.what()) + " (at the start point of the fit: check this datum and the "
+                                "parameters the case gives)");
+  }
+  e.tolerate_failures(true);
 }
 
 }  // namespace
@@ -82,7 +99,12 @@ FitResult fit(const Problem& given, const FitOptions& o) {
   check_kp_feasible(e);
   FitResult r;
   r.warnings = reachability_warnings(e.problem());
+  check_start(e);
   r.optimizer = search(e, o);
+  if (e.failures() > 0)
+    r.warnings.push_back("engine limit: " + std::to_string(e.failures()) + " of " + std::to_string(e.evaluations()) +
+                         " evaluations failed in the forward model and were treated as infeasible points (first: " +
+                         e.first_failure() + "); the fitted point is not one of them");
   if (r.optimizer.u_best.empty())
     throw std::runtime_error(
         "fit: no evaluated parameter set had a finite objective (kp > k1 held nowhere, "

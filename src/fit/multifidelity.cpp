@@ -33,6 +33,7 @@ ContinuumBasins continuum_basins(const Problem& p, const OptimizerOptions& o, st
   if (o.progress) oc.progress = [&](const Progress& pr) { o.progress({"continuum " + pr.stage, pr.evaluations, pr.best}); };
   try {
     Evaluator e(continuum_problem(p));
+    e.tolerate_failures(true);  // an engine limit at a corner is an infeasible point, as in the replay search
     const OptimizerSummary s = minimize(e, oc);
     out.evaluations = s.evaluations;
     out.agreed = s.agreed;

@@ -53,8 +53,10 @@ Evaluator::Evaluator(Problem p) : problem_(std::move(p)) {
 }
 
 // The model value of every residual, in order; a residual's exception becomes an EvaluationError
-// naming its datum (the first in target order, whichever thread ran it).
-std::vector<double> Evaluator::models(const model::LawParams& law, const std::vector<double>& u) const {
+// naming its datum (the first in target order, whichever thread ran it) — or, when failures are
+// tolerated, NaN for that datum and the message in `failure`.
+std::vector<double> Evaluator::models(const model::LawParams& law, const std::vector<double>& u,
+                                      std::string& failure) const {
   const auto& res = problem_.residuals;
   std::vector<double> m(res.size(), NAN);
   std::vector<std::exception_ptr> error(res.size());
@@ -81,7 +83,9 @@ std::vector<double> Evaluator::models(const model::LawParams& law, const std::ve
     } catch (...) {
       msg << "unknown error";
     }
-    throw EvaluationError(msg.str());
+    if (!tolerate_) throw EvaluationError(msg.str());
+    if (failure.empty()) failure = msg.str();
+    m[i] = NAN;
   }
   return m;
 }
@@ -133,7 +137,7 @@ Point Evaluator::evaluate(const std::vector<double>& u) const {
   Point pt;
   pt.violation = assemble(u, law);
   pt.chi2 = 0.0;
-  const std::vector<double> all = models(law, u);
+  const std::vector<double> all = models(law, u, pt.failure);
   for (std::size_t i = 0; i < all.size(); ++i) {
     const Datum& d = problem_.residuals[i]->datum();
     const double m = all[i];
@@ -144,6 +148,9 @@ Point Evaluator::evaluate(const std::vector<double>& u) const {
   }
   // kp ≤ k1 is evaluated at the repaired kp = k1 (1 + 1e-6) plus a penalty that grows linearly
   // with the violation, so the objective is continuous across the constraint and points back.
+  // A datum whose forward model failed (an engine limit at a corner of the box, docs/fit.md
+  // "Optimizer"): an infeasible point, penalised as a unit violation, never the best.
+  if (!pt.failure.empty()) pt.violation += 1.0;
   pt.objective = pt.chi2 + 100.0 * (1.0 + pt.chi2) * pt.violation;
   return pt;
 }
@@ -151,6 +158,7 @@ Point Evaluator::evaluate(const std::vector<double>& u) const {
 double Evaluator::objective(const std::vector<double>& u, bool accept_tie) {
   const Point pt = evaluate(u);
   ++evaluations_;
+  if (!pt.failure.empty() && failures_++ == 0) first_failure_ = pt.failure;
   if (pt.violation == 0.0 && (pt.objective < best_f_ || (accept_tie && pt.objective == best_f_))) {
     best_f_ = pt.objective;
     best_u_ = u;

@@ -87,6 +87,7 @@ struct Point {
   double violation = 0.0;        // > 0: infeasible (kp ≤ k1)
   std::vector<double> model;     // model values (NaN: undefined)
   std::vector<double> weighted;  // (model − measured)/σ, missing_penalty when undefined
+  std::string failure;           // a residual threw (tolerated failures only): its message
 };
 
 // Evaluates a problem in unit-cube coordinates u; counts objective calls and keeps the best
@@ -112,6 +113,11 @@ class Evaluator {
   const std::vector<double>& best_u() const { return best_u_; }
   double best_objective() const { return best_f_; }
   void set_observer(std::function<void(long evaluations, double best)> f) { observer_ = std::move(f); }
+  // Off (default): a residual's exception is an EvaluationError. On (the search, fit.cpp): the
+  // point is infeasible (its datum undefined, penalised as a unit violation) and counted.
+  void tolerate_failures(bool on) { tolerate_ = on; }
+  long failures() const { return failures_; }  // counted evaluations with a failed datum
+  const std::string& first_failure() const { return first_failure_; }
 
  private:
   Problem problem_;
@@ -120,8 +126,11 @@ class Evaluator {
   std::vector<double> best_u_;
   double best_f_ = std::numeric_limits<double>::infinity();
   std::function<void(long, double)> observer_;
+  bool tolerate_ = false;
+  long failures_ = 0;
+  std::string first_failure_;
   std::shared_ptr<WorkerPool> pool_;  // Problem::threads != 1: the residuals in parallel
-  std::vector<double> models(const model::LawParams& law, const std::vector<double>& u) const;
+  std::vector<double> models(const model::LawParams& law, const std::vector<double>& u, std::string& failure) const;
   double assemble(const std::vector<double>& u, model::LawParams& law) const;  // kp ≤ k1 violation
 };
 

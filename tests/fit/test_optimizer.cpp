@@ -12,11 +12,14 @@ namespace {
 // A residual that fails for stiff contacts (an engine hitting a real limit, say).
 class Throwing : public Residual {
  public:
-  Throwing() : Residual({"restitution", 7, 0.5, 0.01, "velocity", 1.0}) {}
+  explicit Throwing(double above = 1000) : Residual({"restitution", 7, 0.5, 0.01, "velocity", 1.0}), above_(above) {}
   double model(const luding::model::LawParams& p) const override {
-    if (p.k1 > 1000) throw std::runtime_error("time limit reached");
+    if (p.k1 > above_) throw std::runtime_error("time limit reached");
     return 0.5;
   }
+
+ private:
+  double above_;
 };
 }  // namespace
 
@@ -29,6 +32,19 @@ TEST_CASE("an exception in the objective stops NLopt and is rethrown with the da
   CHECK(e.evaluations() < 100);  // stopped at once, not after the budget
   CHECK_THROWS_WITH(fit(p, FitOptions{}),
                     Contains("targets.restitution[7] at k1 = ") && Contains("time limit reached"));
+}
+
+TEST_CASE("an engine limit away from the start is an infeasible point, not a failed fit", "[optimizer]") {
+  // Issue 18: a corner of the search (k1 = 1.8e13) hit `max_events` and aborted the whole fit.
+  // Here the forward model fails for k1 > 3e4 (the start, the box centre, is k1 = 3162 N/m).
+  auto p = synthetic::problem(synthetic::moderate(), false);
+  p.residuals.push_back(std::make_shared<Throwing>(3e4));
+  const FitResult r = fit(p, FitOptions{});
+  CHECK(std::isfinite(r.objective));
+  CHECK(r.law.k1 <= 3e4);
+  bool warned = false;
+  for (const auto& w : r.warnings) warned |= w.rfind("engine limit:", 0) == 0 && w.find("time limit reached") != std::string::npos;
+  CHECK(warned);
 }
 
 TEST_CASE("the evaluation budget holds for every pipeline", "[optimizer]") {
