@@ -1,6 +1,6 @@
 # Fit core on closed-form forward models, and the engine- and replay-backed targets.
 set(fit_tests test_parameters.cpp test_fit_closed_form.cpp test_identifiability.cpp test_optimizer.cpp
-              test_study.cpp test_synth.cpp test_material.cpp test_workers.cpp test_targets.cpp test_dem_targets.cpp)
+              test_study.cpp test_synth.cpp test_material.cpp test_workers.cpp test_targets.cpp test_dem_targets.cpp test_dem_trap.cpp)
 add_executable(test_fit ${fit_tests})
 target_link_libraries(test_fit PRIVATE luding_fit luding_model luding_test_main luding_warnings)
 catch_discover_tests(test_fit TEST_PREFIX "fit/")
