@@ -26,6 +26,10 @@ void check_kp_feasible(const Evaluator& e) {
   }
 }
 
+}  // namespace
+
+namespace {
+
 // The search: for a replay fit (Problem::continuum) the continuum law's global search first,
 // its basins polished in the replay beside the replay's own global stage (fit/multifidelity.hpp).
 OptimizerSummary search(Evaluator& e, const FitOptions& o) {
@@ -78,6 +82,55 @@ void polish_from_profiles(Evaluator& e, FitResult& r, const FitOptions& o, int r
   }
 }
 
+FreeParameter* free_of(Problem& p, Param q) {
+  for (auto& f : p.free)
+    if (f.param == q) return &f;
+  return nullptr;
+}
+
+std::string num(double x) {
+  std::ostringstream s;
+  s.precision(4);
+  s << x;
+  return s.str();
+}
+
+// Bounded replay work (docs/fit.md "dt-aware fit"): before the search, bounds that allow more
+// than max_steps steps per contact are narrowed — at a fixed dt k1 ≥ m* (π/(max_steps dt))² (the
+// contact is at most π √(m*/k1) long), with dt = π √(m*/kp)/N the ratio kp/k1 ≤ (2 max_steps/N − 1)²
+// (repaired and penalised like kp ≤ k1) — and each narrowing is stated; a box with no admissible
+// k1 is refused naming free.k1.
+std::vector<std::string> bound_replay_work(Problem& p) {
+  const ReplayWork& w = p.replay_work;
+  std::vector<std::string> notes;
+  if (!(w.m_eff > 0.0)) return notes;
+  FreeParameter *k1 = free_of(p, Param::k1), *kp = free_of(p, Param::kp);
+  if (!std::isnan(w.dt) && k1) {
+    const double k_min = w.m_eff * std::pow(M_PI / (w.max_steps * w.dt), 2);
+    if (k1->hi <= k_min)
+      throw std::invalid_argument("free.k1: every k1 up to " + num(k1->hi) + " N/m needs more than " +
+                                  num(w.max_steps) + " replay steps per contact at dem.dt = " + num(w.dt) +
+                                  " s (k1 >= " + num(k_min) + " N/m needed): raise dem.dt or the bounds of k1");
+    if (k1->lo < k_min) {
+      notes.push_back("bounded work: free.k1 lower bound raised from " + num(k1->lo) + " to " + num(k_min) +
+                      " N/m, below it a replay needs more than " + num(w.max_steps) + " steps per contact at dem.dt = " +
+                      num(w.dt) + " s");
+      k1->lo = k_min;
+    }
+  }
+  if (!std::isnan(w.steps_per_period)) {
+    const double ratio = std::pow(2.0 * w.max_steps / w.steps_per_period - 1.0, 2);
+    const double k1_lo = k1 ? k1->lo : p.base.k1, kp_hi = kp ? kp->hi : p.base.kp;
+    if (kp_hi > ratio * k1_lo) {
+      p.max_kp_ratio = ratio;
+      notes.push_back("bounded work: kp/k1 is limited to " + num(ratio) + " (the bounds allow " + num(kp_hi / k1_lo) +
+                      "): above it a replay at dem.steps_per_period = " + num(w.steps_per_period) + " needs more than " +
+                      num(w.max_steps) + " steps per contact");
+    }
+  }
+  return notes;
+}
+
 // The start point (the case's parameters where given, else the box centre) must evaluate: a
 // forward model that fails there is an input error naming the datum (exit 2). Elsewhere in the
 // search a failure is an infeasible point (Evaluator::tolerate_failures).
@@ -94,11 +147,13 @@ void check_start(Evaluator& e) {
 }  // namespace
 
 FitResult fit(const Problem& given, const FitOptions& o) {
-  const Problem p = resolve_bounds(given);
+  Problem p = resolve_bounds(given);
+  const std::vector<std::string> work = bound_replay_work(p);
   Evaluator e(p);
   check_kp_feasible(e);
   FitResult r;
   r.warnings = reachability_warnings(e.problem());
+  r.warnings.insert(r.warnings.end(), work.begin(), work.end());
   check_start(e);
   r.optimizer = search(e, o);
   if (e.failures() > 0)
@@ -110,8 +165,11 @@ FitResult fit(const Problem& given, const FitOptions& o) {
         "fit: no evaluated parameter set had a finite objective (kp > k1 held nowhere, "
         "or chi^2 overflowed: a sigma too small for the residuals)");
   r.uncertainty = analyse(e, r.optimizer.u_best, o.uncertainty);
-  FitOptions fo = o;  // a replay's profiles within ~1 s nominal CPU, like its search (fit/multifidelity.hpp)
-  if (!p.continuum.empty()) fo.profile.max_evaluations = std::min(o.profile.max_evaluations, replay_budget(e, 0.8));
+  FitOptions fo = o;  // profiles within 2 s nominal CPU, a replay's 0.8 s, like its search (fit/multifidelity.hpp)
+  double per_eval = 0.0;
+  for (const auto& res : p.residuals) per_eval += res->nominal_seconds();
+  const double seconds = p.continuum.empty() ? 2.0 : 0.8;
+  fo.profile.max_evaluations = std::min<long>(o.profile.max_evaluations, std::max(20.0, seconds / per_eval));
   r.profiles = intervals(e, r.optimizer.u_best, r.uncertainty, fo.profile);
   polish_from_profiles(e, r, fo);
   const std::vector<double> u = r.optimizer.u_best;

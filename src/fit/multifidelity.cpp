@@ -53,7 +53,7 @@ ContinuumBasins continuum_basins(const Problem& p, const OptimizerOptions& o, st
   return out;
 }
 
-long replay_budget(const Evaluator& e, double seconds) {
+long replay_budget(const Evaluator& e, double seconds, long floor, double scale) {
   double per_eval = 0.0;
   std::size_t collisions = 0;
   for (const auto& r : e.problem().residuals) {
@@ -61,14 +61,23 @@ long replay_budget(const Evaluator& e, double seconds) {
     collisions += r->datum().abscissa_name == "velocity";
   }
   const long by_default = default_budget(e.size(), collisions, e.problem().residuals.size() - collisions);
+  per_eval *= scale;
   if (!(per_eval > 0.0)) return by_default;
-  return std::clamp<long>(std::lround(seconds / per_eval), std::min<long>(300, by_default), by_default);
+  return std::clamp<long>(std::lround(seconds / per_eval), std::min<long>(floor, by_default), by_default);
 }
 
 OptimizerOptions replay_options(const Evaluator& e, const OptimizerOptions& o, const ContinuumBasins& c) {
   OptimizerOptions r = o;
   r.basins = c.basins;
-  if (r.max_evaluations == 0) r.max_evaluations = replay_budget(e);
+  // The nominal 5 µs per replay phase is for ~50 steps; scaled by the steps per contact at the
+  // continuum's best basin (bounded by ReplayWork::max_steps, fit.cpp).
+  double scale = 1.0;
+  const ReplayWork& w = e.problem().replay_work;
+  if (!c.basins.empty() && w.m_eff > 0.0) {
+    const model::LawParams law = e.law(c.basins.front().u);
+    scale = std::max(1.0, std::min(w.steps(law.k1, law.kp), w.max_steps) / 50.0);
+  }
+  if (r.max_evaluations == 0) r.max_evaluations = replay_budget(e, 1.5, 300, scale);
   if (!c.basins.empty()) {
     r.global_fraction = 0.25;  // the replay's own global stage: a check beside the basins
     r.restarts = 0;            // the continuum search did the global work

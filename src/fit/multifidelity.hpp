@@ -28,9 +28,9 @@ ContinuumBasins continuum_basins(const Problem& p, const OptimizerOptions& o, st
 // model (replay_budget).
 OptimizerOptions replay_options(const Evaluator& e, const OptimizerOptions& o, const ContinuumBasins& c);
 
-// Default replay budget: what costs `seconds` nominal CPU (Residual::nominal_seconds), in
-// [300, default_budget].
-long replay_budget(const Evaluator& e, double seconds = 1.5);
+// What costs `seconds` nominal CPU (Residual::nominal_seconds, times `scale`), in
+// [min(floor, default_budget), default_budget].
+long replay_budget(const Evaluator& e, double seconds = 1.5, long floor = 300, double scale = 1.0);
 
 // One entry per replay chain from a basin or from the replay's global best.
 std::vector<Basin> basin_report(const Evaluator& e, const OptimizerSummary& s, const ContinuumBasins& c);

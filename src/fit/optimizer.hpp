@@ -59,7 +59,7 @@ struct OptimizerOptions {
 
 // Default budget: 250 n² (4000 for n = 4, 9000 for n = 6), at least 4000, capped so that a run
 // costs ≤ 1 s at a nominal 3 µs per collision datum and 1 µs per other datum (deterministic: a
-// cost model, not a clock).
+// cost model, not a clock), but at least min(1000, what costs 10 s) and 10.
 long default_budget(std::size_t free_parameters, std::size_t collision_data, std::size_t other_data);
 
 // The pipeline "auto" stands for (chosen by the robustness study in docs/fit.md).

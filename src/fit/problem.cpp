@@ -1,6 +1,7 @@
 #include "problem.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <functional>
 #include <sstream>
@@ -44,6 +45,11 @@ std::string describe(const Evaluator& e, const std::vector<double>& u) {
   return s.str();
 }
 }  // namespace
+
+double ReplayWork::steps(double k1, double kp) const {
+  const double contact = 0.5 * M_PI * (std::sqrt(m_eff / k1) + std::sqrt(m_eff / kp));
+  return contact / (std::isnan(dt) ? M_PI * std::sqrt(m_eff / kp) / steps_per_period : dt);
+}
 
 Evaluator::Evaluator(Problem p) : problem_(std::move(p)) {
   validate(problem_);
@@ -111,10 +117,15 @@ std::vector<double> Evaluator::physical(const std::vector<double>& u) const {
 
 // The free values set, kp repaired (returns the violation), fixed forms derived, and a free e
 // turned into γ_n with the (repaired, fitted) k1 by eq. (10) (fit/damping.hpp).
-double Evaluator::assemble(const std::vector<double>& u, model::LawParams& law) const {
+double Evaluator::assemble(const std::vector<double>& u, model::LawParams& law, double* kp_le_k1) const {
   law = problem_.base;
   for (std::size_t i = 0; i < coords_.size(); ++i) set(law, coords_[i].param(), coords_[i].to_physical(u[i]));
-  const double violation = repair_kp(law);
+  double violation = repair_kp(law);
+  if (kp_le_k1) *kp_le_k1 = violation;
+  if (law.kp > problem_.max_kp_ratio * law.k1) {  // bounded replay work (fit.cpp): the same repair
+    violation += std::log(law.kp / (problem_.max_kp_ratio * law.k1));
+    law.kp = problem_.max_kp_ratio * law.k1;
+  }
   if (problem_.derive) problem_.derive(law);
   for (std::size_t i = 0; i < coords_.size(); ++i)
     if (coords_[i].param() == Param::e) set_restitution(law, coords_[i].to_physical(u[i]), problem_.m_eff);
@@ -129,7 +140,9 @@ model::LawParams Evaluator::law(const std::vector<double>& u) const {
 
 double Evaluator::evaluate_law_violation(const std::vector<double>& u) const {
   model::LawParams law;
-  return assemble(u, law);
+  double kp_le_k1 = 0.0;
+  assemble(u, law, &kp_le_k1);
+  return kp_le_k1;
 }
 
 Point Evaluator::evaluate(const std::vector<double>& u) const {

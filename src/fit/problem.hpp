@@ -59,6 +59,16 @@ struct Material {
   double k1_hertz_prior = NAN;   // free.k1.hertz_prior: ln k1 ~ N(ln k_H, ln f)
 };
 
+// The work of a DEM replay datum (docs/fit.md "dt-aware fit", bounded work): a replay's steps per
+// contact are at most (π/2 √(m*/k1) + π/2 √(m*/kp)) / dt; a fixed dt or dt = π √(m*/kp)/N.
+struct ReplayWork {
+  double dt = NAN;                // fixed dt [s] (NaN: dt follows kp)
+  double steps_per_period = NAN;  // N of dt = π √(m*/kp)/N (NaN: dt fixed)
+  double m_eff = NAN;             // m* [kg]; NaN: no replay
+  double max_steps = 1e3;         // per contact: bounds that allow more are narrowed (fit.cpp)
+  double steps(double k1, double kp) const;  // the bound above
+};
+
 struct Problem {
   model::LawParams base;            // every parameter that is not fitted
   std::vector<FreeParameter> free;  // fitted parameters, in this order
@@ -73,6 +83,8 @@ struct Problem {
   Material material;         // bodies and Hertz settings: default bounds, prior, sanity (fit/material.hpp)
   unsigned threads = 1;      // residuals of one objective call on this many threads (0: one per core)
   bool f0_available = true;  // false: the forward model has no f0 (a DEM code without it): never advised
+  ReplayWork replay_work;    // a DEM replay fit: its work per contact (set by io/dem_fit.cpp)
+  double max_kp_ratio = INFINITY;  // kp/k1 above it is repaired to it and penalised, like kp ≤ k1
 };
 
 // A residual threw: names the datum and the parameters (the original message follows).
@@ -104,7 +116,7 @@ class Evaluator {
   std::vector<double> physical(const std::vector<double>& u) const;
   model::LawParams law(const std::vector<double>& u) const;           // derived, kp repaired
   Point evaluate(const std::vector<double>& u) const;                 // not counted
-  double evaluate_law_violation(const std::vector<double>& u) const;  // kp ≤ k1 measure, 0 if ok
+  double evaluate_law_violation(const std::vector<double>& u) const;  // kp ≤ k1 measure alone, 0 if ok
 
   // Counted; tracks the best (a tie replaces it only with accept_tie).
   double objective(const std::vector<double>& u, bool accept_tie = false);
@@ -131,7 +143,8 @@ class Evaluator {
   std::string first_failure_;
   std::shared_ptr<WorkerPool> pool_;  // Problem::threads != 1: the residuals in parallel
   std::vector<double> models(const model::LawParams& law, const std::vector<double>& u, std::string& failure) const;
-  double assemble(const std::vector<double>& u, model::LawParams& law) const;  // kp ≤ k1 violation
+  // The violation (kp ≤ k1, kp/k1 above max_kp_ratio); kp_le_k1: the kp ≤ k1 part alone.
+  double assemble(const std::vector<double>& u, model::LawParams& law, double* kp_le_k1 = nullptr) const;
 };
 
 }  // namespace luding::fit

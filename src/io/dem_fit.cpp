@@ -109,6 +109,9 @@ void use_dem_forward_model(const Target& t, fit::Problem& p) {
       throw InputError("free.f0", std::string(dem::code_name(t.c.dem.code)) + " has no pull-off force f0");
   const fit::DemForward f = forward_of(t.c);
   p.f0_available = dem::has_f0(t.c.dem.code);
+  p.replay_work.dt = f.steps_per_period > 0.0 ? NAN : f.setup.dt;
+  p.replay_work.steps_per_period = f.steps_per_period;
+  p.replay_work.m_eff = dem::effective_mass(f.setup);
   p.threads = 0;  // a replay datum costs ~75 µs (16 phases): the residuals on every core (fit/workers.hpp)
   p.continuum = std::move(p.residuals);  // the continuum law: the global search (fit/multifidelity.hpp)
   p.residuals.clear();

@@ -47,6 +47,17 @@ TEST_CASE("an engine limit away from the start is an infeasible point, not a fai
   CHECK(warned);
 }
 
+TEST_CASE("the default budget is bounded in time for any data size", "[optimizer]") {
+  CHECK(default_budget(4, 12, 4) == 4000);  // 250 n^2 at least 4000: 40 us per evaluation, 0.16 s
+  CHECK(default_budget(6, 12, 8) == 9000);
+  // 1e5 restitution data (3 us each nominal): 0.3 s per evaluation; before, the floor of 1000
+  // evaluations made that 300 s. Now what costs 10 s nominal.
+  const long big = default_budget(6, 100000, 0);
+  CHECK(big == 33);
+  CHECK(double(big) * 0.3 <= 10.0);
+  CHECK(default_budget(6, 3000, 0) == 1000);  // 9 ms per evaluation: 1000 cost 9 s, still allowed
+}
+
 TEST_CASE("the evaluation budget holds for every pipeline", "[optimizer]") {
   const auto p = synthetic::problem(synthetic::sticking_window(), false);
   for (const char* alg : {"auto", "direct_l+sbplx+bobyqa", "crs2+bobyqa", "mlsl_lds+bobyqa", "isres+neldermead",
