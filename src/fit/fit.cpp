@@ -37,13 +37,6 @@ OptimizerSummary search(Evaluator& e, const FitOptions& o) {
   const ContinuumBasins c = continuum_basins(e.problem(), o.optimizer);
   OptimizerSummary s = minimize(e, replay_options(e, o.optimizer, c));
   s.basins = basin_report(e, s, c);
-  // Two continuum searches agreed on the basin whose replay polish is the best: the minimum is
-  // confirmed as in a continuum fit (Optimizer step 8).
-  const auto best = std::min_element(s.basins.begin(), s.basins.end(),
-                                     [](const Basin& a, const Basin& b) { return a.objective < b.objective; });
-  if (!s.converged && c.agreed && best != s.basins.end() && best->origin == "continuum_1" &&
-      s.not_converged.rfind("chi^2", 0) == 0 && best->objective <= s.objective + 0.01 + 1e-6 * s.objective)
-    s.converged = true, s.not_converged.clear();
   if (!c.error.empty()) s.basins.push_back({"continuum search failed: " + c.error, {}, NAN, NAN});
   return s;
 }

@@ -36,7 +36,7 @@ ContinuumBasins continuum_basins(const Problem& p, const OptimizerOptions& o, st
     e.tolerate_failures(true);  // an engine limit at a corner is an infeasible point, as in the replay search
     const OptimizerSummary s = minimize(e, oc);
     out.evaluations = s.evaluations;
-    out.agreed = s.agreed;
+    out.agreed = s.rounds_agreed;
     std::vector<LocalMinimum> minima = s.minima;
     if (!s.u_best.empty()) minima.push_back({"best", s.u_best, s.objective});
     std::stable_sort(minima.begin(), minima.end(), [](const auto& a, const auto& b) { return a.objective < b.objective; });

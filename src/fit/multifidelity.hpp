@@ -11,7 +11,7 @@ namespace luding::fit {
 
 struct ContinuumBasins {
   std::vector<LocalMinimum> basins;  // distinct minima of the continuum search, best first
-  bool agreed = false;               // two independent continuum searches ended at the best
+  bool agreed = false;               // two independent continuum global rounds ended at the best
   long evaluations = 0;
   std::string error;  // the continuum search failed (its message); the replay then searches alone
 };

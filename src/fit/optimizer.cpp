@@ -99,12 +99,24 @@ class Driver {
   }
 
   // χ² far above its degrees of freedom: the search missed the basin.
+  int dof() const { return std::max(1, int(e_.problem().residuals.size()) - int(e_.size())); }
   bool poor() const {
-    const double dof = std::max<double>(1.0, double(e_.problem().residuals.size()) - double(e_.size()));
-    return !e_.has_best() || e_.best_objective() > dof + 4.0 * std::sqrt(2.0 * dof) + 1.0;
+    const double n = dof();
+    return !e_.has_best() || e_.best_objective() > n + 4.0 * std::sqrt(2.0 * n) + 1.0;
   }
 
   // Two local searches from different starts ended at the best objective (Δχ² ≤ 0.01 + 1e-6 χ²).
+  // Two independent global rounds (the first stage's chain from its best, "global_best", and the
+  // "round_k" chains) ended at the best objective: with an implausible χ² only that confirms it
+  // (chains from one global stage share its attractor: docs/fit.md Optimizer step 9).
+  bool rounds_agreed() const {
+    const double tol = 0.01 + 1e-6 * std::fabs(e_.best_objective());
+    return std::count_if(s_.minima.begin(), s_.minima.end(), [&](const LocalMinimum& m) {
+             return (m.origin == "global_best" || m.origin.rfind("round_", 0) == 0) &&
+                    m.objective <= e_.best_objective() + tol;
+           }) >= 2;
+  }
+
   bool agreed() const {
     const double tol = 0.01 + 1e-6 * std::fabs(e_.best_objective());
     return std::count_if(s_.minima.begin(), s_.minima.end(),
@@ -152,7 +164,7 @@ class Driver {
   void global_rounds(long reserve) {
     if (pipe_.global.empty() || o_.skip_global || o_.max_evaluations > 0) return;
     const long round = budget_;
-    for (int k = 1; k < o_.global_rounds && (poor() || !agreed()); ++k) {
+    for (int k = 1; k < o_.global_rounds && (poor() ? !rounds_agreed() : !agreed()); ++k) {
       if (double(round) * nominal_per_eval() > o_.extend_cpu_seconds) return;
       budget_ += round;
       std::vector<std::pair<double, std::vector<double>>> points;
@@ -261,6 +273,7 @@ class Driver {
     s_.evaluations = e_.evaluations() - start_evals_;
     s_.max_evaluations = budget_;
     s_.agreed = agreed();
+    s_.rounds_agreed = rounds_agreed();
     if (e_.has_best()) {
       s_.u_best = e_.best_u();
       s_.objective = e_.best_objective();
@@ -277,11 +290,13 @@ class Driver {
     s_.converged = confirmed != nullptr;
     if (!s_.converged)
       s_.not_converged = "no local stage met its tolerance at the best point (status " + s_.status + ")";
-    else if (poor() && !s_.agreed) {  // a lone implausible minimum: the global one may lie elsewhere
+    else if (poor()) {  // an implausible minimum: no search can tell a missed basin from bad data
       s_.converged = false;
-      s_.not_converged = "chi^2 = " + std::to_string(s_.objective) +
-                         " is implausibly high for its degrees of freedom and no two independent local searches "
-                         "ended there: the global minimum may lie elsewhere";
+      s_.not_converged = "chi^2 = " + std::to_string(s_.objective) + " is implausibly high for " +
+                         std::to_string(dof()) + " degrees of freedom (" + std::to_string(s_.global_rounds) +
+                         " independent global searches" + (s_.rounds_agreed ? ", two of them ended there" : "") +
+                         "): either the global minimum lies elsewhere or the data or sigmas do not fit the law "
+                         "(see the poor fit warning)";
     }
   }
 

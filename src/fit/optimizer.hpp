@@ -44,7 +44,7 @@ struct OptimizerOptions {
   int restarts = 10;                              // more local searches while the best χ² is implausibly high
   bool repolish = true;                           // then Nelder–Mead + the last local stage from the best point
   double repolish_share = 0.15;                   // of the budget left after the global stage, kept for it
-  int global_rounds = 3;                          // default budget: up to this many independent global stages
+  int global_rounds = 5;                          // default budget: up to this many independent global stages
                                                   // (other seeds) while χ² is implausible or no two minima agree,
                                                   // if each costs at most extend_cpu_seconds (nominal)
   double confirm_tolerance = 0.0;                 // Δχ² within which a stage that met its tolerance confirms the
@@ -94,6 +94,7 @@ struct OptimizerSummary {
   long max_evaluations = 0;  // the budget used (default_budget() resolved, extension included)
   bool extended = false;     // the default budget was extended (extend_factor)
   bool agreed = false;       // two independent local searches ended at the best objective
+  bool rounds_agreed = false;  // two independent global rounds (seeds) ended there
   bool timed_out = false;    // max_seconds reached
   bool converged = false;    // a local stage met its tolerance at the best point, and (when χ² is
                              // implausible) two independent searches ended there, and no basin or
