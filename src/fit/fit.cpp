@@ -80,6 +80,7 @@ FreeParameter* free_of(Problem& p, Param q) {
     if (f.param == q) return &f;
   return nullptr;
 }
+const FreeParameter* free_of(const Problem& p, Param q) { return free_of(const_cast<Problem&>(p), q); }
 
 std::string num(double x) {
   std::ostringstream s;
@@ -137,10 +138,23 @@ void check_start(Evaluator& e) {
   e.tolerate_failures(true);
 }
 
+// Derived ("auto") kc bounds span up to 10¹³ N/m above 0; the shifted-log map's default shift
+// 10⁻³·hi then puts every kc below ~10⁷ N/m within 10⁻⁶ of u = 0, out of the search's reach (the
+// global-minimum study, docs/fit.md: 39 of 50 auto-bounded fits missed the truth; with kc in
+// [0, 1e5] they reach it). The shift becomes 10⁻³ of k1's lower bound: kc/k1 ≥ 10⁻³ resolved.
+void shift_derived_kc(const Problem& given, Problem& p) {
+  const FreeParameter* k1 = free_of(p, Param::k1);
+  const double k_lo = k1 ? k1->lo : p.base.k1;
+  for (std::size_t i = 0; i < p.free.size(); ++i)
+    if (p.free[i].param == Param::kc && std::isnan(given.free[i].lo) && std::isnan(p.free[i].shift) && k_lo > 0.0)
+      p.free[i].shift = 1e-3 * k_lo;
+}
+
 }  // namespace
 
 FitResult fit(const Problem& given, const FitOptions& o) {
   Problem p = resolve_bounds(given);
+  shift_derived_kc(given, p);
   const std::vector<std::string> work = bound_replay_work(p);
   Evaluator e(p);
   check_kp_feasible(e);

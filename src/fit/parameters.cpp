@@ -97,7 +97,7 @@ void validate_bounds(const FreeParameter& f) {
 Coordinate::Coordinate(const FreeParameter& f)
     : param_(f.param), scale_(f.scale.value_or(default_scale(f.param, f.lo, f.hi))), lo_(f.lo), hi_(f.hi) {
   validate_bounds(f);
-  if (scale_ == Scale::shifted_log) shift_ = shift_fraction * hi_;
+  if (scale_ == Scale::shifted_log) shift_ = f.shift > 0.0 && f.shift < hi_ ? f.shift : shift_fraction * hi_;
   g_lo_ = g(lo_);
   g_hi_ = g(hi_);
 }

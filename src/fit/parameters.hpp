@@ -53,6 +53,7 @@ struct FreeParameter {
   double lo = NAN, hi = NAN;
   double start = NAN;          // NaN: the base value if inside the bounds, else the centre
   std::optional<Scale> scale;  // empty: default_scale()
+  double shift = NAN;          // shifted_log's s (NaN: Coordinate::shift_fraction · hi)
 };
 
 // log when 0 < lo and hi/lo ≥ 10, shifted_log when lo = 0 and hi > 0, linear otherwise.
