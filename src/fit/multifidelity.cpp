@@ -77,7 +77,7 @@ OptimizerOptions replay_options(const Evaluator& e, const OptimizerOptions& o, c
     const model::LawParams law = e.law(c.basins.front().u);
     scale = std::max(1.0, std::min(w.steps(law.k1, law.kp), w.max_steps) / 50.0);
   }
-  if (r.max_evaluations == 0) r.max_evaluations = replay_budget(e, 1.5, 300, scale);
+  if (r.max_evaluations == 0) r.max_evaluations = replay_budget(e, 1.5, 1000, scale);
   if (!c.basins.empty()) {
     r.global_fraction = 0.25;  // the replay's own global stage: a check beside the basins
     r.restarts = 0;            // the continuum search did the global work

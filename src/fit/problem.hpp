@@ -65,7 +65,7 @@ struct ReplayWork {
   double dt = NAN;                // fixed dt [s] (NaN: dt follows kp)
   double steps_per_period = NAN;  // N of dt = π √(m*/kp)/N (NaN: dt fixed)
   double m_eff = NAN;             // m* [kg]; NaN: no replay
-  double max_steps = 1e3;         // per contact: bounds that allow more are narrowed (fit.cpp)
+  double max_steps = 300;         // per contact: bounds that allow more are narrowed (fit.cpp)
   double steps(double k1, double kp) const;  // the bound above
 };
 

@@ -54,19 +54,19 @@ TEST_CASE("glass beads, continuum law: independent global rounds leave the elast
   CHECK(r.converged == r.optimizer.not_converged.empty());
 }
 
-TEST_CASE("bounded replay work: k1 bounds that need more than 1e3 steps per contact are narrowed or refused",
+TEST_CASE("bounded replay work: k1 bounds that need more than 300 steps per contact are narrowed or refused",
           "[fit_cli]") {
-  // cases/fit-dem-liggghts.json at dem.dt = 1e-7 s: m* = 5.24e-6 kg, so k1 >= m* (pi/(1e3 dt))^2
-  // = 5.17e3 N/m keeps a contact (at most pi sqrt(m*/k1)) within 1e3 steps.
+  // cases/fit-dem-liggghts.json at dem.dt = 1e-7 s: m* = 5.236e-6 kg, so k1 >= m* (pi/(300 dt))^2
+  // = 5.742e4 N/m keeps a contact (at most pi sqrt(m*/k1)) within 300 steps.
   json t = io::read_json_file(std::string(LUDINGCAL_CASES_DIR) + "/fit-dem-liggghts.json");
   t["case"]["dem"]["dt"] = 1e-7;
   t["optimizer"]["max_evaluations"] = 30;  // the narrowing is decided before the search
   const fit::FitResult r = run(t);
   bool stated = false;
-  for (const auto& w : r.warnings) stated |= w.rfind("bounded work: free.k1 lower bound raised from 100 to 51", 0) == 0;
+  for (const auto& w : r.warnings) stated |= w.rfind("bounded work: free.k1 lower bound raised from 100 to 5.74", 0) == 0;
   CHECK(stated);
-  CHECK(r.bounds[0].first == Approx(5.17e3).epsilon(2e-3));  // k1 is the first free parameter
+  CHECK(r.bounds[0].first == Approx(5.742e4).epsilon(2e-3));  // k1 is the first free parameter
   t["free"]["k1"] = json::array({100, 1000});
   t["free"]["kp"] = json::array({101, 5000});
-  CHECK_THROWS_WITH(run(t), Catch::Matchers::Contains("free.k1: every k1 up to 1000 N/m needs more than 1000"));
+  CHECK_THROWS_WITH(run(t), Catch::Matchers::Contains("free.k1: every k1 up to 1000 N/m needs more than 300"));
 }
