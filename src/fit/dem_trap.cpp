@@ -35,11 +35,15 @@ bool never_separates(const dem::ReplaySetup& s, const dem::ReplayResult& r) {
 }
 
 dem::ReplayResult replay_until_trapped(const dem::ReplaySetup& s, double short_periods) {
-  if (short_periods >= s.stuck_periods) return dem::replay(s);
-  dem::ReplaySetup quick = s;
-  quick.stuck_periods = short_periods;
-  const dem::ReplayResult r = dem::replay(quick);
-  if (!r.stuck || never_separates(s, r)) return r;  // separated: the same steps as the full replay
+  // At short_periods, then at 4× that (a damped orbit through the adhesive branch settles onto
+  // its line within a few periods), then the full replay: at most 1.25× its cost.
+  for (double periods : {short_periods, 4.0 * short_periods}) {
+    if (periods >= s.stuck_periods) break;
+    dem::ReplaySetup quick = s;
+    quick.stuck_periods = periods;
+    const dem::ReplayResult r = dem::replay(quick);
+    if (!r.stuck || never_separates(s, r)) return r;  // separated: the same steps as the full replay
+  }
   return dem::replay(s);
 }
 
