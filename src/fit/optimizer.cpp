@@ -9,18 +9,6 @@
 
 namespace luding::fit {
 
-std::string auto_algorithm() { return "crs2+neldermead+bobyqa"; }
-
-long default_budget(std::size_t n, std::size_t collision_data, std::size_t other_data) {
-  const double per_eval = 3e-6 * double(collision_data) + 1e-6 * double(other_data);  // [s]
-  const long by_size = std::max<long>(4000, 250 * static_cast<long>(n * n));
-  if (!(per_eval > 0.0)) return by_size;
-  // 1 s nominal, but at least 1000 evaluations unless those cost more than 10 s nominal: bounded
-  // in time for any data size (1e5 restitution data: 33 evaluations, not 1000 = 300 s).
-  const auto within = [&](double seconds) { return static_cast<long>(seconds / per_eval); };
-  return std::max<long>(10, std::max(std::min<long>(1000, within(10.0)), std::min(by_size, within(1.0))));
-}
-
 namespace {
 
 using detail::distinct_candidates;
