@@ -53,6 +53,7 @@ struct FreeParameter {
   double lo = NAN, hi = NAN;
   double start = NAN;          // NaN: the base value if inside the bounds, else the centre
   std::optional<Scale> scale;  // empty: default_scale()
+  double shift = NAN;          // shifted_log's s (NaN: Coordinate::shift_fraction · hi)
   // How the bounds came about (fit/material.cpp): "given" by the user, "derived" from the bodies
   // and the data, "hertz_factor" around k_H. The on-bound advice depends on it (fit/advice.cpp).
   const char* origin = "given";

@@ -1,6 +1,7 @@
 #include "problem.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <functional>
 #include <sstream>
@@ -45,6 +46,11 @@ std::string describe(const Evaluator& e, const std::vector<double>& u) {
 }
 }  // namespace
 
+double ReplayWork::steps(double k1, double kp) const {
+  const double contact = 0.5 * M_PI * (std::sqrt(m_eff / k1) + std::sqrt(m_eff / kp));
+  return contact / (std::isnan(dt) ? M_PI * std::sqrt(m_eff / kp) / steps_per_period : dt);
+}
+
 Evaluator::Evaluator(Problem p) : problem_(std::move(p)) {
   validate(problem_);
   for (const auto& f : problem_.free) coords_.emplace_back(f);
@@ -53,8 +59,10 @@ Evaluator::Evaluator(Problem p) : problem_(std::move(p)) {
 }
 
 // The model value of every residual, in order; a residual's exception becomes an EvaluationError
-// naming its datum (the first in target order, whichever thread ran it).
-std::vector<double> Evaluator::models(const model::LawParams& law, const std::vector<double>& u) const {
+// naming its datum (the first in target order, whichever thread ran it) — or, when failures are
+// tolerated, NaN for that datum and the message in `failure`.
+std::vector<double> Evaluator::models(const model::LawParams& law, const std::vector<double>& u,
+                                      std::string& failure) const {
   const auto& res = problem_.residuals;
   std::vector<double> m(res.size(), NAN);
   std::vector<std::exception_ptr> error(res.size());
@@ -81,7 +89,9 @@ std::vector<double> Evaluator::models(const model::LawParams& law, const std::ve
     } catch (...) {
       msg << "unknown error";
     }
-    throw EvaluationError(msg.str());
+    if (!tolerate_) throw EvaluationError(msg.str());
+    if (failure.empty()) failure = msg.str();
+    m[i] = NAN;
   }
   return m;
 }
@@ -107,10 +117,15 @@ std::vector<double> Evaluator::physical(const std::vector<double>& u) const {
 
 // The free values set, kp repaired (returns the violation), fixed forms derived, and a free e
 // turned into γ_n with the (repaired, fitted) k1 by eq. (10) (fit/damping.hpp).
-double Evaluator::assemble(const std::vector<double>& u, model::LawParams& law) const {
+double Evaluator::assemble(const std::vector<double>& u, model::LawParams& law, double* kp_le_k1) const {
   law = problem_.base;
   for (std::size_t i = 0; i < coords_.size(); ++i) set(law, coords_[i].param(), coords_[i].to_physical(u[i]));
-  const double violation = repair_kp(law);
+  double violation = repair_kp(law);
+  if (kp_le_k1) *kp_le_k1 = violation;
+  if (law.kp > problem_.max_kp_ratio * law.k1) {  // bounded replay work (fit.cpp): the same repair
+    violation += std::log(law.kp / (problem_.max_kp_ratio * law.k1));
+    law.kp = problem_.max_kp_ratio * law.k1;
+  }
   if (problem_.derive) problem_.derive(law);
   for (std::size_t i = 0; i < coords_.size(); ++i)
     if (coords_[i].param() == Param::e) set_restitution(law, coords_[i].to_physical(u[i]), problem_.m_eff);
@@ -125,7 +140,9 @@ model::LawParams Evaluator::law(const std::vector<double>& u) const {
 
 double Evaluator::evaluate_law_violation(const std::vector<double>& u) const {
   model::LawParams law;
-  return assemble(u, law);
+  double kp_le_k1 = 0.0;
+  assemble(u, law, &kp_le_k1);
+  return kp_le_k1;
 }
 
 Point Evaluator::evaluate(const std::vector<double>& u) const {
@@ -133,7 +150,7 @@ Point Evaluator::evaluate(const std::vector<double>& u) const {
   Point pt;
   pt.violation = assemble(u, law);
   pt.chi2 = 0.0;
-  const std::vector<double> all = models(law, u);
+  const std::vector<double> all = models(law, u, pt.failure);
   for (std::size_t i = 0; i < all.size(); ++i) {
     const Datum& d = problem_.residuals[i]->datum();
     const double m = all[i];
@@ -144,6 +161,9 @@ Point Evaluator::evaluate(const std::vector<double>& u) const {
   }
   // kp ≤ k1 is evaluated at the repaired kp = k1 (1 + 1e-6) plus a penalty that grows linearly
   // with the violation, so the objective is continuous across the constraint and points back.
+  // A datum whose forward model failed (an engine limit at a corner of the box, docs/fit.md
+  // "Optimizer"): an infeasible point, penalised as a unit violation, never the best.
+  if (!pt.failure.empty()) pt.violation += 1.0;
   pt.objective = pt.chi2 + 100.0 * (1.0 + pt.chi2) * pt.violation;
   return pt;
 }
@@ -151,6 +171,7 @@ Point Evaluator::evaluate(const std::vector<double>& u) const {
 double Evaluator::objective(const std::vector<double>& u, bool accept_tie) {
   const Point pt = evaluate(u);
   ++evaluations_;
+  if (!pt.failure.empty() && failures_++ == 0) first_failure_ = pt.failure;
   if (pt.violation == 0.0 && (pt.objective < best_f_ || (accept_tie && pt.objective == best_f_))) {
     best_f_ = pt.objective;
     best_u_ = u;

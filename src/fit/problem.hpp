@@ -59,10 +59,23 @@ struct Material {
   double k1_hertz_prior = NAN;   // free.k1.hertz_prior: ln k1 ~ N(ln k_H, ln f)
 };
 
+// The work of a DEM replay datum (docs/fit.md "dt-aware fit", bounded work): a replay's steps per
+// contact are at most (π/2 √(m*/k1) + π/2 √(m*/kp)) / dt; a fixed dt or dt = π √(m*/kp)/N.
+struct ReplayWork {
+  double dt = NAN;                // fixed dt [s] (NaN: dt follows kp)
+  double steps_per_period = NAN;  // N of dt = π √(m*/kp)/N (NaN: dt fixed)
+  double m_eff = NAN;             // m* [kg]; NaN: no replay
+  double max_steps = 300;         // per contact: bounds that allow more are narrowed (fit.cpp)
+  double steps(double k1, double kp) const;  // the bound above
+};
+
 struct Problem {
   model::LawParams base;            // every parameter that is not fitted
   std::vector<FreeParameter> free;  // fitted parameters, in this order
   std::vector<ResidualPtr> residuals;
+  // A DEM replay fit (io/dem_fit.cpp): the same data predicted by the continuum law, searched
+  // first (fit/multifidelity.hpp); empty otherwise.
+  std::vector<ResidualPtr> continuum;
   // Recomputes quantities derived from fitted ones (γ_n from coefficientRestitution and k1,
   // eq. 10); called after the free values are set. Optional.
   std::function<void(model::LawParams&)> derive;
@@ -70,6 +83,8 @@ struct Problem {
   Material material;         // bodies and Hertz settings: default bounds, prior, sanity (fit/material.hpp)
   unsigned threads = 1;      // residuals of one objective call on this many threads (0: one per core)
   bool f0_available = true;  // false: the forward model has no f0 (a DEM code without it): never advised
+  ReplayWork replay_work;    // a DEM replay fit: its work per contact (set by io/dem_fit.cpp)
+  double max_kp_ratio = INFINITY;  // kp/k1 above it is repaired to it and penalised, like kp ≤ k1
 };
 
 // A residual threw: names the datum and the parameters (the original message follows).
@@ -84,6 +99,7 @@ struct Point {
   double violation = 0.0;        // > 0: infeasible (kp ≤ k1)
   std::vector<double> model;     // model values (NaN: undefined)
   std::vector<double> weighted;  // (model − measured)/σ, missing_penalty when undefined
+  std::string failure;           // a residual threw (tolerated failures only): its message
 };
 
 // Evaluates a problem in unit-cube coordinates u; counts objective calls and keeps the best
@@ -100,7 +116,7 @@ class Evaluator {
   std::vector<double> physical(const std::vector<double>& u) const;
   model::LawParams law(const std::vector<double>& u) const;           // derived, kp repaired
   Point evaluate(const std::vector<double>& u) const;                 // not counted
-  double evaluate_law_violation(const std::vector<double>& u) const;  // kp ≤ k1 measure, 0 if ok
+  double evaluate_law_violation(const std::vector<double>& u) const;  // kp ≤ k1 measure alone, 0 if ok
 
   // Counted; tracks the best (a tie replaces it only with accept_tie).
   double objective(const std::vector<double>& u, bool accept_tie = false);
@@ -109,6 +125,11 @@ class Evaluator {
   const std::vector<double>& best_u() const { return best_u_; }
   double best_objective() const { return best_f_; }
   void set_observer(std::function<void(long evaluations, double best)> f) { observer_ = std::move(f); }
+  // Off (default): a residual's exception is an EvaluationError. On (the search, fit.cpp): the
+  // point is infeasible (its datum undefined, penalised as a unit violation) and counted.
+  void tolerate_failures(bool on) { tolerate_ = on; }
+  long failures() const { return failures_; }  // counted evaluations with a failed datum
+  const std::string& first_failure() const { return first_failure_; }
 
  private:
   Problem problem_;
@@ -117,9 +138,13 @@ class Evaluator {
   std::vector<double> best_u_;
   double best_f_ = std::numeric_limits<double>::infinity();
   std::function<void(long, double)> observer_;
+  bool tolerate_ = false;
+  long failures_ = 0;
+  std::string first_failure_;
   std::shared_ptr<WorkerPool> pool_;  // Problem::threads != 1: the residuals in parallel
-  std::vector<double> models(const model::LawParams& law, const std::vector<double>& u) const;
-  double assemble(const std::vector<double>& u, model::LawParams& law) const;  // kp ≤ k1 violation
+  std::vector<double> models(const model::LawParams& law, const std::vector<double>& u, std::string& failure) const;
+  // The violation (kp ≤ k1, kp/k1 above max_kp_ratio); kp_le_k1: the kp ≤ k1 part alone.
+  double assemble(const std::vector<double>& u, model::LawParams& law, double* kp_le_k1 = nullptr) const;
 };
 
 }  // namespace luding::fit
