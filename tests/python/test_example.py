@@ -5,6 +5,8 @@ parameters are physically sane (k1 from the material, overlaps of a few per cent
 import importlib.util
 import warnings
 
+import pytest
+
 from conftest import SOURCE, load
 
 EXAMPLE = SOURCE / "python" / "examples" / "fit_from_csv.py"
@@ -45,4 +47,6 @@ def test_example_fit_recovers_the_truth(lc):
     # the model curve of the plot is the fitted contact
     case = ex.fitted_case(target, result)
     e = lc.restitution(case, [d["velocity"] for d in target["targets"]["restitution"]])
-    assert [r["model"] for r in result["residuals"]] == e.tolist()
+    # the case gives kp and kc as ratios to k1 (the manual's names), which round the fitted kp, kc by
+    # up to an ulp: the curve agrees with the fit's own model to round-off, not bit for bit
+    assert [r["model"] for r in result["residuals"]] == pytest.approx(e.tolist(), rel=1e-12, abs=1e-14)
