@@ -50,7 +50,6 @@ json sweep(const json& c, const SolverKeywords& k, unsigned threads, bool events
   so.threads = threads;
   so.keep_events = events;
   if (poll) so.progress = [&](std::size_t, std::size_t) { poll(); };        // as chunks of points finish
-  if (cs.dem.on) return json::parse(io::dem_sweep_text(cs, false, false));  // as `ludingcal sweep`
   return io::sweep_result(cs, so);
 }
 
@@ -97,6 +96,7 @@ json params() {
 std::vector<double> restitution(const json& c, const std::vector<double>& velocities, const SolverKeywords& k,
                                 unsigned threads) {
   const io::Case cs = read_case(c, io::Needs{.mass = true}, k);
+  io::check_dem(cs);  // with dem: the replay, through engine::collide (method dem:<code>)
   const std::vector<double> v = io::parse_velocity_list(json(velocities), "velocities");  // the sweep's checks
   std::vector<double> e(v.size());
   engine::parallel_for(v.size(), threads, [&](std::size_t i) {

@@ -23,8 +23,7 @@ int run_collide(const CollideOptions& o) {
     apply(o.solver, c);
     c.solver.record_trajectory = !o.out.plot.empty() || o.out.csv;
     model::CollisionResult r;
-    const nlohmann::json j = c.dem.on ? io::dem_collide_result(c)  // docs/dialects.md "Replay"
-                                      : io::collide_result(c, &r);
+    const nlohmann::json j = io::collide_result(c, &r);  // with dem: the replay (docs/dialects.md)
     if (!o.out.plot.empty()) io::plot_collision(r, c.description, o.out.plot);
     emit(o.out, o.out.csv ? io::trajectory_csv(r) : dump(j));
   });

@@ -21,7 +21,7 @@ int run_curve(const CurveOptions& o) {
     io::Output out = open_output(o.out);
     const engine::Curve curve = io::checked_curve(c, o.points);
     if (!o.out.plot.empty()) io::plot_curve(curve, c.description, o.out.plot);
-    io::stream_curve(curve, io::curve_head(c), o.out.csv, out);
+    io::stream_curve(curve, io::curve_head(c), o.out.csv, out, c.dem.on ? &c : nullptr);
     out.commit();
   });
 }

@@ -1,5 +1,7 @@
 #include "cmd_sweep.hpp"
 
+#include <stdexcept>
+
 #include "io/command_plots.hpp"
 #include "io/command_results.hpp"
 #include "io/dem.hpp"
@@ -29,8 +31,8 @@ int run_sweep(const SweepOptions& o) {
     so.progress = [&](std::size_t done, std::size_t total) {
       progress(o.out, "sweep: collisions", done, total, shown);
     };
-    if (c.dem.on)  // docs/dialects.md "Replay"
-      return emit(o.out, io::dem_sweep_text(c, o.out.csv, !o.out.plot.empty()));
+    if (c.dem.on && !o.out.plot.empty())  // docs/dialects.md "How to replay"
+      throw std::invalid_argument("sweep with dem: --plot is not available");
     // Streamed into the output as computed; a file appears (rename) only after the plot.
     io::Output out = open_output(o.out);
     std::vector<double> e;  // e(v) for the plot
@@ -40,7 +42,8 @@ int run_sweep(const SweepOptions& o) {
         for (const auto& r : block) e.push_back(r.restitution);
       };
     const engine::SweepSummary s =
-        io::stream_sweep({c.law, c.scene, c.sweep_velocities, c.solver, so}, io::sweep_head(c), o.out.csv, out, keep);
+        io::stream_sweep({c.law, c.scene, c.sweep_velocities, c.solver, so, c.dem.on ? &c : nullptr}, io::sweep_head(c),
+                         o.out.csv, out, keep);
     if (!o.out.plot.empty()) io::plot_sweep(c.sweep_velocities, e, s.sticking_windows, c.description, o.out.plot);
     out.commit();
   });

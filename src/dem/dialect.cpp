@@ -46,4 +46,13 @@ double plastic_overlap(const Params& p, const State& s) {
   }
 }
 
+double line_stiffness(const Params& p, const State& s) {
+  if (!s.active) return p.k1;
+  if (p.code == Code::yade) return s.k2 > 0.0 ? s.k2 : p.k1;  // LudingPM.cpp: f = k2 (δ − DeltNull)
+  const double ds = delta_star(p), h = s.delta_max;
+  const double ramp = p.k1 + (p.kp - p.k1) * h / ds;
+  if (p.code == Code::mercurydpm) return ramp;  // uncapped, as in plastic_overlap
+  return h >= ds ? p.kp : ramp;
+}
+
 }  // namespace luding::dem

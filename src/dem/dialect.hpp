@@ -74,4 +74,9 @@ Force contact_force(const Params& p, const State& s, double delta, double delta_
 // 0 for a history without contact.
 double plastic_overlap(const Params& p, const State& s);
 
+// k2 of the code's un/reloading line for history s (with plastic_overlap, the line
+// f_hys = k2 (δ − δ0) a capture rests or orbits on): the k2 ramp as the code forms it, kp on
+// its kp line, Yade's lagged phys.k2; k1 for a history without contact.
+double line_stiffness(const Params& p, const State& s);
+
 }  // namespace luding::dem

@@ -1,7 +1,8 @@
 #pragma once
-// Fixed-step two-body replay of a DEM code (docs/dialects.md "Replay"): the code's force routine
-// (dialect.hpp) inside its integrator — velocity Verlet (LIGGGHTS, Aspherix, MercuryDPM) or
-// leapfrog (Yade, Woo) — with its dashpot velocity, its reported velocity and its t = 0 rule.
+// Fixed-step two-body replay of a DEM code (docs/dialects.md "Replay"): its setup, exactly n
+// steps (replay_steps, for comparisons with real runs) and the shapes of its results. The step
+// itself is dem/runner.hpp; a replay until exit or capture is the engine's method `dem:<code>`
+// (engine/replay.hpp), which closes the house ledger (model/ledger.hpp) like every engine.
 #include "dialect.hpp"
 
 namespace luding::dem {
@@ -14,7 +15,9 @@ struct ReplaySetup {
   double start_gap = 0.0;      // surface gap at t = 0 [m]
   double dt = 0.0;             // [s]
   double x1 = 0.0;             // position of body 1 at t = 0 (body 2 follows from the gap)
-  double stuck_periods = 100;  // not separated after this many t_c = π √(m*/k1): stuck
+  // Neither separated nor captured this many t_c = π √(m*/k1) after the first contact: an
+  // error (std::runtime_error), not a capture — capture is decided by the ledger's rule.
+  double max_periods = 100;
 };
 
 // Positions and *reported* velocities (full-step for VV, mid-step for leapfrog) of both bodies.
@@ -24,6 +27,8 @@ struct Kinematics {
   State state;
 };
 
+// One replay as the fit's forward model reads it (engine::replay_result, from the engine's
+// CollisionResult).
 struct ReplayResult {
   double restitution = 0.0;  // separation speed / v0 (0 when stuck)
   bool stuck = false;
@@ -36,7 +41,6 @@ struct ReplayResult {
   // reset of δmax (which moves the line to the separating bodies) is not counted.
   double residual_overlap = 0.0;
   long steps = 0;
-  Kinematics end;
 };
 
 double effective_mass(const ReplaySetup& s);
@@ -47,15 +51,15 @@ double contact_period(const ReplaySetup& s, double k);
 // Exactly n steps (what a code prints after `run n`), for comparisons with real runs.
 Kinematics replay_steps(const ReplaySetup& s, long n);
 
-// Until separation (or `stuck`). Throws std::invalid_argument for a setup that cannot run.
-ReplayResult replay(const ReplaySetup& s);
+// Throws std::invalid_argument for a setup that cannot run (or would need more than 1e9 steps).
+void check_setup(const ReplaySetup& s);
 
-// `phase: average`: start offsets (k/phases) v0 dt, k = 0 … phases − 1, added to start_gap.
+// `phase: average`: start offsets (k/phases) v0 dt, k = 0 … phases − 1, added to start_gap
+// (engine::replay_phases).
 struct PhaseSummary {
   double mean = 0.0, min = 0.0, max = 0.0;
   ReplayResult first;  // the k = 0 replay (start_gap as given)
   int stuck = 0;       // phases that stuck
 };
-PhaseSummary replay_phases(const ReplaySetup& s, int phases);
 
 }  // namespace luding::dem

@@ -5,16 +5,19 @@
 
 #include "analytic/collide.hpp"
 #include "integrate/collide.hpp"
+#include "replay.hpp"
 
 namespace luding::engine {
 
 std::string resolve_method(const model::LawParams& p, const model::Scene& s, const SolverConfig& c) {
+  if (c.dem.on) return std::string("dem:") + dem::code_name(c.dem.setup.law.code);
   if (c.method != "auto") return c.method;
   // Where the exact solver cannot go (oblique impacts, local Stokes number): the default stepper.
   return analytic::supports(p, s) ? "exact" : integrate::kDefaultStepper;
 }
 
 model::CollisionResult collide(const model::LawParams& p, const model::Scene& s, const SolverConfig& c) {
+  if (c.dem.on) return collide_dem(p, s, c.dem);
   const std::string m = resolve_method(p, s, c);
   if (m == "exact") {
     analytic::ExactOptions o;

@@ -2,14 +2,28 @@
 // One two-body collision by the engine the case asks for (docs/architecture.md):
 // `exact` (analytic/), `verlet` (integrate/, DEM baseline) or a GSL stepper (integrate/);
 // `auto` takes the exact solver where the scene allows it and the default GSL stepper otherwise.
+// With SolverConfig::dem on, the method is `dem:<code>`: the code's fixed-step replay (dem/,
+// engine/replay.hpp), whatever `method` says (that stays the continuum's method).
 #include <string>
 #include <vector>
 
+#include "dem/replay.hpp"
 #include "integrate/collide.hpp"
 #include "model/collision.hpp"
 #include "model/params.hpp"
 
 namespace luding::engine {
+
+// The method `dem:<code>` (a case's `dem` section, docs/dialects.md): the code's side of the
+// replay. The law (dem::with_law) and v0 come from each collision's LawParams and Scene.
+struct DemConfig {
+  bool on = false;
+  // code, a12 as the code forms it, limitForce, reset; bodies (m2 = 0: a wall); start gap.
+  dem::ReplaySetup setup;
+  double dt = 0.0;                // [s]; 0: from steps_per_period
+  double steps_per_period = 0.0;  // dt = π √(m*/kp)/N on each collision's kp (model::fixed_step)
+  int phases = 1;                 // start phases averaged (`phase: average`); 1: as given
+};
 
 struct SolverConfig {
   std::string method = "auto";                 // auto | exact | verlet | a GSL stepper name
@@ -18,12 +32,14 @@ struct SolverConfig {
   double dt = 0.0;                                              // verlet: fixed step [s] (0: use steps_per_period)
   double steps_per_period = integrate::kDefaultStepsPerPeriod;  // verlet: dt = π √(m*/kp) / N
   bool record_trajectory = false;
+  DemConfig dem;  // on: the method is dem:<code>
 };
 
 // Every accepted value of SolverConfig::method.
 const std::vector<std::string>& known_methods();
 
-// The method `auto` resolves to for this scene ("exact" or the default GSL stepper).
+// The method `auto` resolves to for this scene ("exact" or the default GSL stepper); with dem
+// on, "dem:<code>".
 std::string resolve_method(const model::LawParams& p, const model::Scene& s, const SolverConfig& c);
 
 // Throws std::invalid_argument for an unknown method or a scene the chosen method cannot solve,

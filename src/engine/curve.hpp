@@ -3,7 +3,10 @@
 // The walker stops at every switching level of the branch it moves on (model/switching.hpp,
 // the same table the dynamic engines use) and at every path turning point, so linear
 // interpolation between consecutive vertices is the exact curve.
+#include <functional>
 #include <vector>
+
+#include "dem/dialect.hpp"
 
 #include "model/branch.hpp"
 #include "model/params.hpp"
@@ -29,5 +32,17 @@ struct Curve {
 
 // points_per_interval > 1 adds that many evenly spaced points per vertex interval.
 Curve quasi_static_curve(const model::LawParams& p, const std::vector<double>& path, int points_per_interval = 0);
+
+// The fixed-step path of a DEM code (docs/dialects.md "How to replay", `curve` with
+// dem.path_step): the code's routine once per step along each leg of the path, at δ' = 0, with
+// the history committed after every call as the code does. Each leg [a, b] takes
+// n = max(1, round(|b − a|/step)) equal steps. Points go to `sink` in order; none is kept.
+struct DemPoint {
+  double overlap = 0.0, force = 0.0, delta_max = 0.0;
+};
+inline constexpr double kMaxDemCurveCalls = 1e7;
+double dem_curve_calls(const std::vector<double>& path, double step);
+void dem_curve(const dem::Params& p, const std::vector<double>& path, double step,
+               const std::function<void(const DemPoint&)>& sink);
 
 }  // namespace luding::engine

@@ -248,7 +248,7 @@ SweepSummary sweep_chunks(const model::LawParams& p, const model::Scene& base, c
   s.seconds = collision_seconds;
   std::atomic<long> count{long(n)};  // the grid, plus every bisection step
   const auto t1 = Clock::now();
-  s.sticking_windows = sticking_windows(p, base, velocities, stuck, c, o, count);
+  if (o.windows) s.sticking_windows = sticking_windows(p, base, velocities, stuck, c, o, count);
   s.seconds += since(t1);
   s.collisions = count;
   return s;

@@ -24,6 +24,7 @@ struct SweepOptions {
   unsigned threads = 0;          // 0: all cores (at most kMaxThreads)
   double window_rel_tol = 1e-9;  // sticking-window bounds, relative
   bool keep_events = false;
+  bool windows = true;  // locate the sticking windows (a sweep with dem reports none)
   // As chunks finish in order: points done so far; serialized, on any thread.
   std::function<void(std::size_t done, std::size_t total)> progress;
 };

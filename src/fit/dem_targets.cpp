@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "dem/law.hpp"
+#include "engine/replay.hpp"
 #include "model/time_step.hpp"
 
 namespace luding::fit {
@@ -46,7 +47,7 @@ DemRestitutionTarget::DemRestitutionTarget(int index, double velocity, double va
     : Residual(make_datum("restitution", index, value, sigma, "velocity", velocity)), forward_(std::move(forward)) {}
 
 dem::PhaseSummary DemRestitutionTarget::summary(const model::LawParams& p) const {
-  return dem::replay_phases(dem_setup(forward_, p, datum().abscissa), forward_.phases);
+  return engine::replay_phases(dem_setup(forward_, p, datum().abscissa), forward_.phases);
 }
 
 std::string DemRestitutionTarget::method(const model::LawParams&) const {

@@ -218,7 +218,12 @@ Case parse_case(const json& j, const Needs& needs, const std::string& path) {
     c.sweep_velocities = parse_velocity_list(s.at("velocities"), join_path(path, "sweep.velocities"), needs.threads);
   }
   c.solver = parse_solver(j.contains("solver") ? j.at("solver") : json(), join_path(path, "solver"));
-  if (j.contains("dem")) c.dem = parse_dem(j.at("dem"), join_path(path, "dem"));
+  if (j.contains("dem")) {
+    c.dem = parse_dem(j.at("dem"), join_path(path, "dem"));
+    resolve_limit_force(c, conv, j.at("dem"), path);
+    // The engine's method dem:<code> (every caller of engine::collide gets the replay).
+    if (needs.mass) c.solver.dem = dem_config(c);
+  }
   check_derived(c, needs, path);
   limits::check_case(c, path);
   if (model::has_non_contact(c.law))

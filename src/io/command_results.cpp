@@ -14,6 +14,7 @@ namespace luding::io {
 using nlohmann::json;
 
 json collide_result(const Case& c, model::CollisionResult* out) {
+  if (c.dem.on) return dem_collide_result(c);  // docs/dialects.md "How to replay"
   const model::CollisionResult r = engine::collide(c.law, c.scene, c.solver);
   json j = result_header("collide", c);
   json body = collision_json(r, true);
@@ -39,12 +40,20 @@ engine::Curve checked_curve(const Case& c, int points) {
 json curve_head(const Case& c) {
   json j = result_header("curve", c);
   j["derived"] = derived_json(c.law, c.pair);
-  if (c.dem.on) j.update(dem_curve_json(c));  // docs/dialects.md "Quasi-static replay"
+  if (c.dem.on) {  // docs/dialects.md "How to replay": the points follow (stream_curve)
+    check_dem(c);
+    dem_curve_calls(c);
+    j.update(dem_curve_head(c));
+  }
   return j;
 }
 
 json sweep_head(const Case& c) {
   json j = result_header("sweep", c);
+  if (c.dem.on) {  // a sweep with dem: the header, then the points (docs/dialects.md)
+    check_dem(c);
+    return j;
+  }
   j["derived"] = derived_json(c.law, c.pair);
   return j;
 }
@@ -53,7 +62,7 @@ json curve_result(const Case& c, int points, engine::Curve* curve_out) {
   const engine::Curve curve = checked_curve(c, points);
   std::string text;
   Output memory = Output::in_memory(text);
-  stream_curve(curve, curve_head(c), false, memory);
+  stream_curve(curve, curve_head(c), false, memory, c.dem.on ? &c : nullptr);
   memory.commit();
   if (curve_out) *curve_out = curve;
   return json::parse(text);
@@ -69,7 +78,8 @@ json sweep_result(const Case& c, const engine::SweepOptions& so, engine::SweepRe
     keep = [&](std::size_t, auto block) { out->points.insert(out->points.end(), block.begin(), block.end()); };
   }
   const engine::SweepSummary s =
-      stream_sweep({c.law, c.scene, c.sweep_velocities, c.solver, so}, sweep_head(c), false, memory, keep);
+      stream_sweep({c.law, c.scene, c.sweep_velocities, c.solver, so, c.dem.on ? &c : nullptr}, sweep_head(c), false,
+                   memory, keep);
   memory.commit();
   if (out) static_cast<engine::SweepSummary&>(*out) = s;
   return json::parse(text);

@@ -106,6 +106,41 @@ void check_dem(const Case& c) {
                      "MercuryDPM setPlasticParameters needs phi_f <= 1, got " + std::to_string(c.law.phi_f));
 }
 
+void resolve_limit_force(Case& c, const json& conventions, const json& dem, const std::string& path) {
+  if (!c.dem.on || !conventions.is_object() || !conventions.contains("limit_force")) return;
+  const std::string conv_key = join_path(path, "conventions.limit_force");
+  const bool clip = c.law.conv.limit_force;
+  const std::string code = dem::code_name(c.dem.code);
+  if (!dem::has_f0(c.dem.code)) {  // the codes with limitForce are those with f0 (docs/dialects.md)
+    if (clip)
+      throw InputError(conv_key, "true, but dem.code " + code +
+                                     " has no limitForce: the replay cannot clip (remove one of the two keys)");
+    return;
+  }
+  if (dem.contains("limit_force") && c.dem.limit_force != clip)
+    throw InputError(join_path(path, "dem.limit_force"),
+                     std::string(c.dem.limit_force ? "true" : "false") + " conflicts with conventions.limit_force: " +
+                         (clip ? "true" : "false") + " (one physical switch: give it once)");
+  c.dem.limit_force = clip;  // the one switch: the continuum's and the replay's
+}
+
+engine::DemConfig dem_config(const Case& c) {
+  engine::DemConfig d;
+  d.on = c.dem.on;
+  if (!d.on) return d;
+  d.setup = replay_setup(c, 0.0);  // v0 and dt per collision (engine::dem_setup)
+  d.dt = c.dem.dt;
+  d.steps_per_period = c.dem.steps_per_period;
+  d.phases = c.dem.average ? c.dem.phases : 1;
+  return d;
+}
+
+engine::SolverConfig continuum(const engine::SolverConfig& s) {
+  engine::SolverConfig out = s;
+  out.dem = {};
+  return out;
+}
+
 dem::Params dem_params(const Case& c) {
   dem::Params p;
   p.code = c.dem.code;

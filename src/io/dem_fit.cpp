@@ -7,6 +7,7 @@
 #include "dem.hpp"
 #include "dem/law.hpp"
 #include "engine/collide.hpp"
+#include "engine/replay.hpp"
 #include "engine/pull_off.hpp"
 #include "error.hpp"
 #include "fit/dem_targets.hpp"
@@ -47,12 +48,12 @@ struct Collected {
 void restitution_rows(const Target& t, const fit::FitResult& r, const fit::DemForward& f, Collected& out) {
   model::Scene scene;
   scene.pair = t.c.pair;
-  engine::SolverConfig solver = t.c.solver;
+  engine::SolverConfig solver = continuum(t.c.solver);  // the continuum: the case without dem
   solver.record_trajectory = false;
   const std::string code = dem::code_name(t.c.dem.code);
   for (const auto& d : t.restitution) {
     const dem::ReplaySetup s = fit::dem_setup(f, r.law, d.velocity);
-    const dem::PhaseSummary ps = dem::replay_phases(s, f.phases);
+    const dem::PhaseSummary ps = engine::replay_phases(s, f.phases);
     scene.approach_speed = d.velocity;
     const model::CollisionResult cont = engine::collide(r.law, scene, solver);
     const double steps = ps.first.stuck ? NAN : ps.first.contact_time / s.dt;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "case.hpp"
 #include "columns.hpp"
 #include "engine/curve.hpp"
 #include "engine/sweep.hpp"
@@ -33,6 +34,9 @@ struct SweepRequest {
   const std::vector<double>& velocities;
   const engine::SolverConfig& solver;
   engine::SweepOptions options;
+  // A sweep with dem (solver.dem on, docs/dialects.md): each point is written as dem_point_json
+  // (its CSV: kDemSweepCsvHeader), no sticking windows and no timing follow.
+  const Case* dem = nullptr;
 };
 
 // Runs the sweep block by block and streams it: JSON (`head` holds the members that come before
@@ -44,8 +48,10 @@ engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& h
                                   const engine::BlockSink& also = {});
 
 // A curve: JSON (head + "points" when dense + "vertices") or CSV (dense points, else vertices);
-// a non-finite number ends it with abandon_non_finite.
-void stream_curve(const engine::Curve& c, const nlohmann::json& head, bool csv, Output& out);
+// a non-finite number ends it with abandon_non_finite. `dem` (a case with dem.path_step): its
+// code's fixed-step path (engine::dem_curve) is streamed as "points" after the head, in JSON only.
+void stream_curve(const engine::Curve& c, const nlohmann::json& head, bool csv, Output& out,
+                  const Case* dem = nullptr);
 
 // The CSV line of one sweep point: velocity,restitution,stuck,contact_time,max_overlap,max_force,
 // residual_overlap,exit_velocity. A non-finite number throws NonFiniteNumber naming its column,

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "dem.hpp"
 #include "number_format.hpp"
 #include "result_stream.hpp"
 
@@ -97,6 +98,15 @@ void format_points(std::string& t, const SweepRequest& q, bool csv, std::size_t 
   for (std::size_t i = from; i < to; ++i) {
     const std::size_t k = first + i;
     try {
+      if (q.dem) {
+        if (csv) {
+          append_dem_sweep_csv(t, q.velocities[k], block[i]);
+        } else {
+          element_prefix(t, k);
+          js.value(dem_point_json(*q.dem, block[i], q.velocities[k]));
+        }
+        continue;
+      }
       if (csv) {
         append_sweep_csv(t, q.velocities[k], block[i], !q.scene.head_on());
         continue;
@@ -178,7 +188,9 @@ class ChunkWriter {
 engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& head, bool csv, Output& out,
                                   const engine::BlockSink& also) {
   std::string text;
-  if (csv)
+  if (csv && q.dem)
+    text = kDemSweepCsvHeader;
+  else if (csv)
     text = q.scene.head_on() ? kSweepCsvHeader : kSweepObliqueCsvHeader;
   else
     write_head(text, head), text += ",\n  \"points\": [";
@@ -187,22 +199,48 @@ engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& h
   // chunk's text, not a doubling series.
   const std::size_t reserve = engine::kChunkPoints * (csv ? 160 : q.options.keep_events ? 2000 : 800);
   ChunkWriter writer(engine::chunk_count(q.velocities.size()), out, also);
+  engine::SweepOptions options = q.options;
+  if (q.dem) options.windows = false;
   auto on_chunk = [&](std::size_t k, std::size_t first, std::span<const model::CollisionResult> chunk) {
     std::string t = writer.take(reserve);
     format_points(t, q, csv, first, chunk, 0, chunk.size());
     writer.finished(k, std::move(t), chunk);
   };
-  const engine::SweepSummary s = engine::sweep_chunks(q.law, q.scene, q.velocities, q.solver, q.options, on_chunk);
+  const engine::SweepSummary s = engine::sweep_chunks(q.law, q.scene, q.velocities, q.solver, options, on_chunk);
   if (!csv) {
     text.clear();
     close_array(text, q.velocities.size());
-    write_tail(text, s);
+    if (q.dem)
+      text += "\n}\n";
+    else
+      write_tail(text, s);
     out.write(text);
   }
   return s;
 }
 
-void stream_curve(const engine::Curve& c, const nlohmann::json& head, bool csv, Output& out) {
+namespace {
+// The code's routine along the path, one point per call (memory: the text of ~1 MB).
+void write_dem_points(std::string& text, const Case& c, Output& out) {
+  text += ",\n  \"points\": [";
+  JsonStream js(text, 2);
+  std::size_t i = 0;
+  engine::dem_curve(dem_params(c), c.path, c.dem.path_step, [&](const engine::DemPoint& p) {
+    element_prefix(text, i);
+    try {
+      js.begin_object().member("delta_max", p.delta_max).member("force", p.force).member("overlap", p.overlap);
+      js.end_object();
+    } catch (const NonFiniteNumber& e) {
+      abandon_non_finite(element_path("points", i, e.what()));
+    }
+    ++i;
+    if (text.size() > (1u << 20)) out.write(text), text.clear();
+  });
+  close_array(text, i);
+}
+}  // namespace
+
+void stream_curve(const engine::Curve& c, const nlohmann::json& head, bool csv, Output& out, const Case* dem) {
   std::string text;
   if (csv) {
     text = csv_header(kCurveColumns);
@@ -227,6 +265,7 @@ void stream_curve(const engine::Curve& c, const nlohmann::json& head, bool csv, 
     return;
   }
   write_head(text, head);
+  if (dem) write_dem_points(text, *dem, out);
   if (!c.points.empty()) write_vertices(text, "points", c.points, false, out);
   write_vertices(text, "vertices", c.vertices, true, out);
   text += "\n}\n";

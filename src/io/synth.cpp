@@ -76,7 +76,8 @@ struct Generator {
     reject_unknown_keys(o, path, {"velocities", "sigma"});
     const Sigma sg = parse_sigma(o, path, false);
     for (double v : positive_list(o, "velocities", path)) {
-      const model::CollisionResult r = c.dem.on ? dem_collide(v) : collide(v);
+      model::CollisionResult r = collide(v);  // with case.dem: the replay (engine method dem:<code>)
+      if (c.dem.on) r.stuck = r.phases.stuck == r.phases.count;  // stuck only when every phase sticks
       const double value = fit::synthetic_value(r.restitution, sg.absolute, noise, r.stuck, normals);
       targets["restitution"].push_back({{"velocity", v}, {"value", value}, {"sigma", sg.absolute}});
     }
@@ -97,14 +98,6 @@ struct Generator {
                                        {"sigma", s}});
       }
     }
-  }
-  // case.dem: the replay's e (phase-averaged as the case says; stuck only when every phase sticks).
-  model::CollisionResult dem_collide(double v) {
-    const dem::PhaseSummary ps = dem::replay_phases(replay_setup(c, v), c.dem.average ? c.dem.phases : 1);
-    model::CollisionResult r;
-    r.restitution = ps.mean;
-    r.stuck = ps.stuck == (c.dem.average ? c.dem.phases : 1);
-    return r;
   }
   void contact_time(const json& o, const std::string& path) {
     if (c.dem.on)

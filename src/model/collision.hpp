@@ -64,6 +64,14 @@ struct TangentialSample {
   double displacement, velocity, force;
 };
 
+// A fixed-step DEM replay averaged over start phases (engine method `dem:<code>`, `dem.phase`
+// "average", docs/dialects.md): the number of phases, how many of them stuck, and the range of
+// their restitution; count = 0 for every other engine.
+struct PhaseSpread {
+  int count = 0, stuck = 0;
+  double min = NAN, max = NAN;
+};
+
 struct CollisionResult {
   double restitution = 0.0;  // |v_n out| / |v_n in|, 0 when stuck
   bool stuck = false;
@@ -79,6 +87,7 @@ struct CollisionResult {
   double orbit_low = NAN, orbit_high = NAN, rest_overlap = NAN;
   std::vector<Event> events;
   Energy energy;
+  PhaseSpread phases;  // DEM replays only
   SolverStats solver;
   std::vector<Sample> trajectory;  // filled only when asked for (plots)
   // Oblique runs only: one per trajectory sample (empty head-on, so a head-on run pays nothing).

@@ -7,6 +7,7 @@
 #include <ctime>
 #include <string>
 #include "scenes.hpp"
+#include "engine/replay.hpp"
 using namespace luding::dem;
 int main(int argc, char** argv) {
   const int n = argc > 1 ? std::atoi(argv[1]) : 20000;
@@ -20,7 +21,7 @@ int main(int argc, char** argv) {
     long steps = 0;
     for (int i = 0; i < n; ++i) {
       s.setup.start_gap = 1e-9 * (i % 16);
-      const ReplayResult r = replay(s.setup);
+      const ReplayResult r = luding::engine::replay_result(s.setup);
       sum += r.restitution;
       steps += r.steps;
     }

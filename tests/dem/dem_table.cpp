@@ -10,6 +10,7 @@
 #include "engine/collide.hpp"
 #include "model/damping.hpp"
 #include "scenes.hpp"
+#include "engine/replay.hpp"
 
 using namespace luding;
 
@@ -75,8 +76,8 @@ int main() {
   for (std::size_t c = 0; c < dem::code_names().size(); ++c) {
     for (double n : {10.0, 20.0, 50.0, 200.0}) {
       const auto code = static_cast<dem::Code>(c);
-      const dem::PhaseSummary ps = dem::replay_phases(scene(code, n, kV0).setup, 16);
-      const auto w = window([&](double v) { return dem::replay(scene(code, n, v).setup).stuck; });
+      const dem::PhaseSummary ps = luding::engine::replay_phases(scene(code, n, kV0).setup, 16);
+      const auto w = window([&](double v) { return luding::engine::replay_result(scene(code, n, v).setup).stuck; });
       std::printf("| %s | %g | %.4f [%.4f, %.4f] | [%.4g, %.4g] |\n", dem::code_name(code), n, ps.mean, ps.min, ps.max,
                   w.first, w.second);
     }

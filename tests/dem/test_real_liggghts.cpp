@@ -6,6 +6,7 @@
 
 #include "real_runs.hpp"
 #include "scenes.hpp"
+#include "engine/replay.hpp"
 
 using namespace luding::dem;
 
@@ -49,7 +50,7 @@ std::vector<Frame> frames(const std::string& dump) {
 
 void check_scene(const Scene& s) {
   INFO(s.name);
-  const ReplayResult whole = replay(s.setup);
+  const ReplayResult whole = luding::engine::replay_result(s.setup);
   const long steps = whole.steps + 5;
   real_runs::Scratch dir("liggghts");
   REQUIRE(real_runs::run_script(dir, "in.scene", driver(s, steps, 10), "liggghts -in in.scene -echo none -log none") ==

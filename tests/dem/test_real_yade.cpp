@@ -6,6 +6,7 @@
 
 #include "real_runs.hpp"
 #include "scenes.hpp"
+#include "engine/replay.hpp"
 
 using namespace luding::dem;
 
@@ -42,7 +43,7 @@ TEST_CASE("real yade: LudingMat two-sphere and sphere-wall runs match the leapfr
   std::vector<long> chunks;
   std::string script = "import math\n";
   for (std::size_t i = 0; i < std::size(scenes); ++i) {
-    chunks.push_back(replay(scenes[i].setup).steps / every + 2);
+    chunks.push_back(luding::engine::replay_result(scenes[i].setup).steps / every + 2);
     script += block(scenes[i], int(i), chunks.back(), every);
   }
   real_runs::Scratch dir("yade");

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "scenes.hpp"
+#include "engine/replay.hpp"
 
 using namespace luding::dem;
 
@@ -12,7 +13,7 @@ TEST_CASE("residual overlap: (1 - k1/k2) delta_max of the replay's own peak (no 
   for (Code c : {Code::mercurydpm, Code::liggghts_luding, Code::liggghts_hysteresis, Code::liggghts_hysteresis_304,
                  Code::aspherix, Code::woo}) {
     const Scene s = make_scene("r", c, 1e4, 5, 0.0, 0.5, 0, 0.8, 1.0, 1e-7, 0);
-    const ReplayResult r = replay(s.setup);
+    const ReplayResult r = luding::engine::replay_result(s.setup);
     const double ds = delta_star(s.setup.law);
     REQUIRE(r.max_overlap < ds);
     const double k1 = s.setup.law.k1, k2 = k1 + (s.setup.law.kp - k1) * r.max_overlap / ds;
@@ -24,7 +25,7 @@ TEST_CASE("residual overlap: (1 - k1/k2) delta_max of the replay's own peak (no 
 TEST_CASE("residual overlap: Yade reports its DeltNull; beyond delta* the kp line's (1 - k1/kp) delta*",
           "[dem][replay]") {
   const Scene y = make_scene("y", Code::yade, 1e4, 5, 0.0, 0.5, 0, 0.8, 1.0, 1e-7, 0);
-  const ReplayResult ry = replay(y.setup);
+  const ReplayResult ry = luding::engine::replay_result(y.setup);
   // DeltNull = min((1 − k1/k2) DeltMax, φf a12) with k2 from the step before the peak (one-step lag):
   // within the few-step lag of the peak, eq. (3) to 1e-4.
   const double ds = delta_star(y.setup.law), k1 = y.setup.law.k1;
@@ -32,7 +33,7 @@ TEST_CASE("residual overlap: Yade reports its DeltNull; beyond delta* the kp lin
   CHECK(ry.residual_overlap == Approx((1.0 - k1 / k2) * ry.max_overlap).epsilon(1e-4));
   // φf small: δmax > δ*, the LIGGGHTS line kp (δ − δ*) + k1 δ* is zero at (1 − k1/kp) δ*.
   const Scene l = make_scene("l", Code::liggghts_luding, 1e4, 5, 0.0, 0.001, 0, 0.8, 1.0, 1e-7, 0);
-  const ReplayResult rl = replay(l.setup);
+  const ReplayResult rl = luding::engine::replay_result(l.setup);
   const double dl = delta_star(l.setup.law);
   REQUIRE(rl.max_overlap > dl);
   CHECK(rl.residual_overlap == Approx((1.0 - 1.0 / 5.0) * dl).epsilon(1e-12));

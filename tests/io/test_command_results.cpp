@@ -70,6 +70,65 @@ TEST_CASE("dem_sweep_text: the CSV rows are the JSON points", "[io][results][dem
   CHECK_THROWS_WITH(io::dem_sweep_text(c, false, true), Catch::Matchers::Contains("--plot is not available"));
 }
 
+TEST_CASE("a case with dem reaches the replay through every door", "[io][results][dem]") {
+  // issue 19: `check` and the Python module called engine::collide with the case's solver and
+  // got the continuum (e = 0.725666 for cases/collide-dem-liggghts.json instead of 0.725175).
+  json in = base();
+  in["impact"] = {{"velocity", 2.5}};
+  in["dem"] = {{"code", "liggghts-luding"}, {"steps_per_period", 20}, {"phase", "average"}, {"phases", 4}};
+  const io::Case c = io::parse_case(in, io::Needs{.mass = true, .impact = true, .sweep = true});
+  REQUIRE(c.solver.dem.on);
+  const model::CollisionResult door = engine::collide(c.law, c.scene, c.solver);
+  CHECK(std::string(door.solver.method) == "dem:liggghts-luding");
+  const json collide = io::collide_result(c);  // what `collide` and `check` pin
+  CHECK(collide.at("restitution").get<double>() == door.restitution);
+  CHECK(collide.at("solver").at("method") == "dem:liggghts-luding");
+  CHECK(collide.at("dem").at("phases") == 4);
+  const model::CollisionResult cont = engine::collide(c.law, c.scene, io::continuum(c.solver));
+  CHECK(collide.at("continuum").at("restitution").get<double>() == cont.restitution);
+  CHECK(cont.restitution != door.restitution);
+  // The sweep: streamed through the engine's pipeline, on 1 and 3 threads alike.
+  engine::SweepOptions one, three;
+  one.threads = 1;
+  three.threads = 3;
+  const json a = io::sweep_result(c, one), b = io::sweep_result(c, three);
+  CHECK(a == b);
+  REQUIRE(a.at("points").size() == c.sweep_velocities.size());
+  CHECK_FALSE(a.contains("sticking_windows"));
+  model::Scene s = c.scene;
+  s.approach_speed = c.sweep_velocities[2];
+  CHECK(a.at("points")[2].at("restitution").get<double>() == engine::collide(c.law, s, c.solver).restitution);
+}
+
+TEST_CASE("dem: one limitForce switch; a start gap of whole steps gets both outcomes", "[io][results][dem]") {
+  json in = base();
+  in["impact"] = {{"velocity", 0.05}};
+  in["contact"]["coefficientAdhesionStiffness"] = 0.0;
+  in["dem"] = {{"code", "liggghts-luding"}, {"dt", 1e-6}};
+  in["conventions"] = {{"limit_force", false}};
+  const io::Needs n{.mass = true, .impact = true};
+  CHECK_FALSE(io::parse_case(in, n).dem.limit_force);  // conventions.limit_force is the replay's too
+  in["dem"]["limit_force"] = true;
+  CHECK_THROWS_WITH(io::parse_case(in, n), Catch::Matchers::Contains("dem.limit_force") &&
+                                               Catch::Matchers::Contains("conventions.limit_force"));
+  in["dem"] = {{"code", "yade"}, {"dt", 1e-6}};
+  in["conventions"]["limit_force"] = true;
+  CHECK_THROWS_WITH(io::parse_case(in, n), Catch::Matchers::Contains("conventions.limit_force") &&
+                                               Catch::Matchers::Contains("dem.code yade"));
+  // 2e-5 m at 0.05 m/s and dt = 1e-6 s: 400 whole steps (the issue's example).
+  in["conventions"]["limit_force"] = false;
+  in["dem"] = {{"code", "liggghts-luding"}, {"dt", 1e-6}, {"start_gap", 2e-5}};
+  const json j = io::collide_result(io::parse_case(in, n));
+  REQUIRE(j.contains("notes"));
+  const std::string note = j.at("notes").back();
+  CHECK_THAT(note, Catch::Matchers::Contains("400 whole steps") && Catch::Matchers::Contains("on step 401"));
+  in["dem"]["start_gap"] = 2.1e-5;  // 420 steps: still whole
+  CHECK(io::collide_result(io::parse_case(in, n)).contains("notes"));
+  in["dem"]["start_gap"] = 2.1025e-5;  // 420.5 steps
+  const json off = io::collide_result(io::parse_case(in, n));
+  for (const auto& t : off.value("notes", json::array())) CHECK(t.get<std::string>().find("whole steps") == std::string::npos);
+}
+
 TEST_CASE("fitted_export is the export of the case with the fitted law", "[io][results][export]") {
   const io::Case c = io::parse_case(base(), io::Needs{.mass = true});
   model::LawParams fitted = c.law;

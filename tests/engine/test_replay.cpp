@@ -1,0 +1,139 @@
+// The engine method dem:<code> (engine/replay.hpp): a DEM code's replay closed by the house
+// ledger — events, the energy balance of the fixed-step scheme, capture from the motion.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "dem/law.hpp"
+#include "engine/collide.hpp"
+#include "engine/replay.hpp"
+#include "model/time_step.hpp"
+
+using namespace luding;
+
+namespace {
+// Two 1 mm glass-like spheres (ρ = 2500 kg/m³), k1 = 1e3 N/m, kp = 5 k1, φf = 0.05, the code's
+// own damping γ [N s/m]; N steps per contact period on kp.
+dem::ReplaySetup pair_setup(dem::Code code, double kc, double gamma, double v0, double n = 50) {
+  dem::ReplaySetup s;
+  const double r = 1e-3, m = 4.0 / 3.0 * M_PI * r * r * r * 2500.0;
+  s.m1 = s.m2 = m;
+  s.r1 = s.r2 = r;
+  s.v0 = v0;
+  s.law.code = code;
+  s.law.k1 = 1e3;
+  s.law.kp = 5e3;
+  s.law.kc = kc;
+  s.law.phi_f = 0.05;
+  s.law.a12 = r;  // 2R* of two equal spheres
+  s.law.gamma_n = gamma;
+  s.dt = model::contact_period(dem::effective_mass(s), s.law.kp) / n;
+  return s;
+}
+
+double balance(const model::CollisionResult& r) { return engine::dem_unbalanced_energy(r) / r.energy.impact; }
+}  // namespace
+
+TEST_CASE("dem replay: an exit closes the ledger, impact = rebound + plastic + viscous", "[engine][replay]") {
+  for (dem::Code code : {dem::Code::mercurydpm, dem::Code::liggghts_luding, dem::Code::yade, dem::Code::aspherix}) {
+    CAPTURE(dem::code_name(code));
+    const model::CollisionResult r = engine::replay(pair_setup(code, 2e3, 4e-3, 2.0));
+    REQUIRE_FALSE(r.stuck);
+    CHECK(std::string(r.solver.method) == std::string("dem:") + dem::code_name(code));
+    // The trapezoid over the routine calls is the scheme's own kinetic-energy change: the
+    // balance holds to round-off (VV and leapfrog), not to the O(dt²) of the step.
+    CHECK(std::fabs(balance(r)) < 1e-12);
+    CHECK(r.energy.rebound == Approx(0.5 * r.energy.impact * 2.0 * r.restitution * r.restitution).epsilon(1e-12));
+    CHECK(r.energy.plastic > 0.0);  // the hysteresis loop
+    CHECK(r.energy.viscous > 0.0);  // the dashpot
+    REQUIRE(r.events.size() >= 3);
+    CHECK(r.events.front().kind == model::EventKind::contact_start);
+    CHECK(r.events.back().kind == model::EventKind::separation);
+    CHECK(r.solver.events == long(r.events.size()));
+  }
+}
+
+TEST_CASE("dem replay: undamped and elastic, the work is the hysteresis loop alone", "[engine][replay]") {
+  const model::CollisionResult r = engine::replay(pair_setup(dem::Code::liggghts_hysteresis, 0.0, 0.0, 2.0));
+  REQUIRE_FALSE(r.stuck);
+  CHECK(r.energy.viscous == Approx(0.0).margin(1e-12 * r.energy.impact));
+  CHECK(r.energy.plastic == Approx(r.energy.impact - r.energy.rebound).epsilon(1e-10));
+}
+
+TEST_CASE("dem replay: a pair that turns back inwards is captured there, not after 100 t_c", "[engine][replay]") {
+  // kc = 2 k1, e ≈ 0.9, v0 = 0.6 m/s: inside the sticking window of docs/dialects.md.
+  // liggghts-hysteresis (consistent reset, which only dissipates): the turn decides.
+  const dem::ReplaySetup s = pair_setup(dem::Code::liggghts_hysteresis, 2e3, 4.85e-3, 0.6);
+  const model::CollisionResult r = engine::replay(s);
+  REQUIRE(r.stuck);
+  CHECK(r.restitution == 0.0);
+  CHECK(std::isnan(r.contact_time));
+  const double tc = dem::contact_period(s, s.law.k1);
+  CHECK(r.solver.steps * s.dt < 5 * tc);
+  CHECK(r.events.back().kind == model::EventKind::stuck);
+  // It rests where its line's force vanishes, inside the contact, with the stored energy left.
+  REQUIRE(std::isfinite(r.rest_overlap));
+  CHECK(r.rest_overlap > 0.0);
+  CHECK(r.rest_overlap < r.max_overlap);
+  CHECK(r.energy.left >= 0.0);
+  // Velocity Verlet's kinetic energy at a full step lacks dt² F²/(8 m*) of its shadow energy
+  // while a force F acts (zero at an exit): exactly what the balance leaves at the capture.
+  const double f = r.events.back().force, m = dem::effective_mass(s);
+  CHECK(engine::dem_unbalanced_energy(r) == Approx(-s.dt * s.dt * f * f / (8 * m)).margin(1e-12 * r.energy.impact));
+  // Woo never resets: its pair sticks at 2 m/s too (docs/dialects.md), and its ledger balances.
+  const model::CollisionResult w = engine::replay(pair_setup(dem::Code::woo, 2e3, 4.85e-3, 2.0));
+  REQUIRE(w.stuck);
+  CHECK(std::fabs(balance(w)) < 1e-12);  // leapfrog: the kicks are the trapezoid, with its two ends
+}
+
+TEST_CASE("dem replay: the force-free dent stops a damped pair where the scheme's decay says", "[engine][replay]") {
+  // kc = 0, no f0, heavy damping: MercuryDPM's dashpot acts in the dent (f_hys = 0).
+  const dem::ReplaySetup s = pair_setup(dem::Code::mercurydpm, 0.0, 8e-2, 2.0);
+  const model::CollisionResult r = engine::replay(s);
+  REQUIRE(r.stuck);
+  REQUIRE(std::isfinite(r.rest_overlap));
+  CHECK(r.rest_overlap > 0.0);
+  CHECK(r.rest_overlap < r.residual_overlap);  // inside the dent δ < δ0
+  CHECK(r.energy.left == 0.0);
+  // Checked against the replay run on: the same code with the capture stopped is the rest point.
+  dem::Kinematics k = dem::replay_steps(s, 20000);
+  const double far = s.r1 + s.r2 - (k.x2 - k.x1);
+  CHECK(far == Approx(r.rest_overlap).epsilon(1e-9));
+}
+
+TEST_CASE("dem replay: phases average e over the step grid and keep the spread", "[engine][replay]") {
+  const dem::ReplaySetup s = pair_setup(dem::Code::liggghts_luding, 2e3, 4e-3, 2.0, 12);
+  const model::CollisionResult avg = engine::replay_phases_result(s, 16);
+  CHECK(avg.phases.count == 16);
+  CHECK(avg.phases.min <= avg.restitution);
+  CHECK(avg.restitution <= avg.phases.max);
+  CHECK(avg.phases.max - avg.phases.min > 1e-4);
+  CHECK(avg.exit_velocity == avg.restitution * s.v0);
+  CHECK(avg.restitution == engine::replay_phases(s, 16).mean);
+}
+
+TEST_CASE("engine::collide with dem on is the replay (method dem:<code>)", "[engine][replay]") {
+  model::LawParams p;
+  p.k1 = 1e3;
+  p.kp = 5e3;
+  p.kc = 2e3;
+  p.phi_f = 0.05;
+  p.a12 = 1e-3;
+  p.gamma_n = 4e-3;
+  engine::SolverConfig c;
+  c.dem.on = true;
+  c.dem.setup = pair_setup(dem::Code::yade, 0.0, 0.0, 1.0);
+  c.dem.steps_per_period = 20;
+  model::Scene s;
+  s.pair.m_eff = dem::effective_mass(c.dem.setup);
+  s.approach_speed = 2.0;
+  CHECK(engine::resolve_method(p, s, c) == "dem:yade");
+  const model::CollisionResult r = engine::collide(p, s, c);
+  CHECK(std::string(r.solver.method) == "dem:yade");
+  dem::ReplaySetup by_hand = c.dem.setup;
+  by_hand.law = dem::with_law(by_hand.law, p);
+  by_hand.v0 = 2.0;
+  by_hand.dt = model::contact_period(s.pair.m_eff, p.kp) / 20;
+  CHECK(r.restitution == engine::replay(by_hand).restitution);
+  c.dem.on = false;
+  CHECK(std::string(engine::collide(p, s, c).solver.method) == "exact");
+}
