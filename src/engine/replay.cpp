@@ -41,88 +41,49 @@ double f0_potential(const dem::Params& p, double d) {
   return 0.5 * p.f0 * (d + p.delta_c) * (d + p.delta_c) / p.delta_c;
 }
 
-template <Code C>
-class Replay {
- public:
-  explicit Replay(const dem::ReplaySetup& s)
-      : s_(s), r_(s), ledger_(1.0, method_name(C)), m_(dem::effective_mass(s)) {
-    ledger_.observe(0.0, 0.0);  // the replay's maxima start at 0
-    level_ = C == Code::aspherix && s.law.f0 != 0.0 ? -s.law.delta_c : 0.0;
-    limit_ = static_cast<long>(std::ceil(s.max_periods * dem::contact_period(s, s.law.k1) / s.dt));
-    // Yade and Woo have no force at t = 0: the work starts here. Yade's first kick (with the call
-    // at t = 0, δ' = v0) acts over the half step before it too: from δ(0) − v0 dt.
-    d_eval_ = r_.overlap() - (C == Code::yade ? s.v0 * s.dt : 0.0);
-    f_eval_ = r_.force();
-    fh_eval_ = r_.f_hys();
-    u0_start_ = f0_potential(s.law, d_eval_);
-    b_ = r_.branch();
-  }
-  model::CollisionResult run();
-
- private:
-  void account();                      // trapezoidal work since the last routine call
-  void events(Branch from);            // the branch change of this step's routine call
-  bool decide(double d, double rate);  // exit or capture closes the ledger
-  void capture_on_line(double d, double rate);
-  bool on_line(double d, double rate) const;
-  void capture(double d, const model::Kept& kept, const model::Ending& end, double tail_p, double tail_v);
-  double t_eval() const { return double(C == Code::yade ? steps_ - 1 : steps_) * s_.dt; }
-  model::Work work() const;
-
-  const dem::ReplaySetup& s_;
-  dem::Runner<C> r_;
-  model::Ledger ledger_;
-  double m_, level_ = 0.0;
-  long limit_ = 0, steps_ = 0, touched_ = -1;
-  double contact_time_ = 0.0;
-  double d_eval_, f_eval_, fh_eval_, u0_start_;
-  double w_hys_ = 0.0, w_rest_ = 0.0;  // ∫ f_hys dδ, ∫ (F − f_hys) dδ over the routine calls
-  double half_last_ = 0.0;             // half the last interval between routine calls
-  double prev_d_ = 0.0, prev_rate_ = 0.0;
-  Branch b_;
-  // Singh's reset with a fixed k2 (MercuryDPM, LIGGGHTS luding, Yade, Aspherix fixed_k2) moves the
-  // line under a pair that reaches −kc δ: a loop through it can give energy back (with k1 ≪ kp a
-  // pair that turned back inwards left later with e up to 16 in the fit of
+// What a replay needs besides the step: constants of the run (the hot loop keeps its state in
+// locals, so that the code's Runner stays in registers: a member Runner cost +75 % instructions).
+struct Run0 {
+  const dem::ReplaySetup& s;
+  double m, level, q;
+  long limit;
+  // Singh's reset with a fixed k2 (MercuryDPM, LIGGGHTS luding, Yade, Aspherix fixed_k2) moves
+  // the line under a pair that reaches −kc δ: a loop through it can give energy back (with
+  // k1 ≪ kp a pair that turned back inwards left later with e up to 16 in the fit of
   // cases/fit-dem-liggghts.json). For these codes a turn is a capture only when on_line proves
   // the oscillation stays off the reset; a pair still chattering through it after max_periods
-  // contact periods is stuck (the one time limit kept; capture has no rest point, "rest_overlap"
-  // is null), which is what these codes do for ever in practice.
-  bool singh_ = C == Code::mercurydpm || C == Code::liggghts_luding || C == Code::yade ||
-                (C == Code::aspherix && s_.law.reset == dem::Reset::fixed_k2);
+  // contact periods is stuck (the one time limit kept; that capture has no rest point,
+  // "rest_overlap" is null), which is what these codes do for ever in practice.
+  bool singh;
 };
 
-template <Code C>
-void Replay<C>::account() {
-  const double d = r_.evaluated_at(), f = r_.force(), fh = r_.f_hys();
-  // The trapezoid of (δ, F) over the routine calls is the scheme's own kinetic-energy change
-  // (VV exactly up to dt² (F_end² − F_0²)/8m*; leapfrog up to its end terms).
-  const double dd = 0.5 * (d - d_eval_);
-  half_last_ = dd;
-  w_hys_ += dd * (fh + fh_eval_);
-  w_rest_ += dd * ((f - fh) + (f_eval_ - fh_eval_));
-  d_eval_ = d;
-  f_eval_ = f;
-  fh_eval_ = fh;
-}
+// The trapezoidal work over the routine calls: ∫ f_hys dδ and ∫ (F − f_hys) dδ. It is the
+// scheme's own kinetic-energy change (VV up to dt² (F_end² − F_0²)/8m*; leapfrog up to its ends).
+struct Tally {
+  double d, f, fh;  // the last routine call accounted
+  double hys = 0.0, total = 0.0, half_last = 0.0;
+  void add(double d1, double f1, double fh1) {
+    const double dd = 0.5 * (d1 - d);
+    half_last = dd;
+    hys += dd * (fh1 + fh);
+    total += dd * (f1 + f);
+    d = d1, f = f1, fh = fh1;
+  }
+};
 
-// The work up to now. Leapfrog kicks with F_n over (δ_{n−1}, δ_{n+1}) / 2 each side: Yade has
-// given the last call's force the half after it (its kick precedes the drift), Woo not yet the
-// half before it (its kick follows the call); VV is the trapezoid itself. Less the potential of f0.
+// The work up to overlap d. Leapfrog kicks with F_n over (δ_{n−1}, δ_{n+1}) / 2 each side: Yade
+// has given the last call's force the half after it (its kick precedes the drift), Woo not yet
+// the half before it (its kick follows the call); VV is the trapezoid itself. Less f0's potential.
 template <Code C>
-model::Work Replay<C>::work() const {
-  double hys = w_hys_, rest = w_rest_;
+model::Work work(const Run0& k, const Tally& t, double d, double u0_start) {
   double half = 0.0;
-  if constexpr (C == Code::yade) half = 0.5 * (r_.overlap() - d_eval_);
-  if constexpr (C == Code::woo) half = -half_last_;
-  hys += half * fh_eval_;
-  rest += half * (f_eval_ - fh_eval_);
-  return {hys, rest - (f0_potential(s_.law, r_.overlap()) - u0_start_), 0.0};
+  if constexpr (C == Code::yade) half = 0.5 * (d - t.d);
+  if constexpr (C == Code::woo) half = -t.half_last;
+  const double hys = t.hys + half * t.fh, total = t.total + half * t.f;
+  return {hys, total - hys - (f0_potential(k.s.law, d) - u0_start), 0.0};
 }
 
-template <Code C>
-void Replay<C>::events(Branch from) {
-  const Branch to = r_.branch();
-  if (to == from) return;
+inline model::Event event_of(Branch from, Branch to, double t, double overlap, double force) {
   const bool was = model::in_contact(from), is = model::in_contact(to);
   EventKind k = EventKind::branch_change;
   if (!was && is) k = EventKind::contact_start;
@@ -130,116 +91,151 @@ void Replay<C>::events(Branch from) {
   else if (from == Branch::loading && to == Branch::unloading) k = EventKind::peak;
   else if (from == Branch::separated && to == Branch::non_contact) k = EventKind::enter_range;
   else if (from == Branch::non_contact && to == Branch::separated) k = EventKind::leave_range;
-  ledger_.event({t_eval(), k, to, r_.evaluated_at(), r_.force()});
+  return {t, k, to, overlap, force};
 }
 
+// The code's line after the turn (f_hys = k2 (δ − δ0), dem::line_stiffness / plastic_overlap).
+struct CodeLine {
+  double k2, d0, eq;  // δeq = δ0 − f0/k2: F = 0 on the line
+  inline CodeLine(const dem::Params& p, const dem::State& st)
+      : k2(dem::line_stiffness(p, st)), d0(dem::plastic_overlap(p, st)), eq(d0 - p.f0 / k2) {}
+  double stored(double x) const { return 0.5 * k2 * (x - d0) * (x - d0); }
+};
+
+// After a turn with Singh's reset: captured only if the oscillation about δeq cannot reach the
+// line's bottom (−kc δ, where the reset starts; δ0 when kc = 0) — model::trap_on_line on the
+// code's own line; the top (reloading) is dissipative. The margin is the scheme's discrete
+// energy error, c = max(1e-12, (ω dt)²), as integrate/verlet.cpp widens its tolerance:
+// δeq − A > bottom + c (δ0 + A), A² = (δ − δeq)² + m* δ'²/k2, without a root (no call in the loop).
+inline bool on_line(const Run0& k, const dem::State& st, double d, double rate) {
+  if (!st.active) return false;
+  const CodeLine l(k.s.law, st);
+  const double a2 = (d - l.eq) * (d - l.eq) + k.m * rate * rate / l.k2;
+  const double bottom = k.s.law.kc > 0.0 ? l.k2 * l.d0 / (l.k2 + k.s.law.kc) : l.d0;
+  const double c = std::fmax(1e-12, l.k2 / k.m * k.s.dt * k.s.dt);
+  const double room = l.eq - bottom - c * l.d0;  // must exceed (1 + c) A
+  return room > 0.0 && room * room > (1.0 + c) * (1.0 + c) * a2;
+}
+
+// Events a replay lists (a chattering capture through Singh's reset can switch branches
+// thousands of times before max_periods): the first kListedEvents, in a local array so that the
+// step loop makes no call (a call spills every double of the step: +30 % instructions).
+// solver.events counts them all.
+inline constexpr int kListedEvents = 64;
+
+enum class End { exit, turn, dent, limit };
+
 template <Code C>
-model::CollisionResult Replay<C>::run() {
-  prev_d_ = r_.overlap();
-  prev_rate_ = r_.rate();
+model::CollisionResult run(const dem::ReplaySetup& s) {
+  dem::Runner<C> r(s);
+  const double m = dem::effective_mass(s);
+  const Run0 k{s, m, C == Code::aspherix && s.law.f0 != 0.0 ? -s.law.delta_c : 0.0, 1.0 - s.law.gamma_n * s.dt / m,
+               static_cast<long>(std::ceil(s.max_periods * dem::contact_period(s, s.law.k1) / s.dt)),
+               C == Code::mercurydpm || C == Code::liggghts_luding || C == Code::yade ||
+                   (C == Code::aspherix && s.law.reset == dem::Reset::fixed_k2)};
+  // Yade and Woo have no force at t = 0: the work starts here. Yade's first kick (with the call
+  // at t = 0, δ' = v0) acts over the half step before it too: from δ(0) − v0 dt.
+  Tally t{r.overlap() - (C == Code::yade ? s.v0 * s.dt : 0.0), r.force(), r.f_hys()};
+  const double u0_start = f0_potential(s.law, t.d);
+  model::Ledger ledger(1.0, method_name(C));
+  double max_d = 0.0, max_f = 0.0, contact_time = 0.0;  // the replay's maxima start at 0
+  double prev_rate = r.rate(), d = r.overlap(), rate = prev_rate, rest = NAN;
+  long steps = 0, touched = -1, deadline = 0;
+  Branch b = r.branch();
+  model::Event listed[kListedEvents];
+  long events = 0;
+  End end;
   while (true) {
-    r_.step();
-    ++steps_;
-    if (r_.active()) contact_time_ += s_.dt;
-    const double d = r_.overlap(), rate = r_.rate();
-    ledger_.observe(d, r_.force());
-    account();
-    const Branch from = b_;
-    b_ = r_.branch();
-    if (b_ != from) events(from);
-    if (touched_ < 0 && d > 0.0) touched_ = steps_;
-    if (touched_ >= 0 && decide(d, rate)) break;
-    if (touched_ >= 0 && steps_ - touched_ > limit_ && singh_) {  // see Replay::singh_
-      capture(d, {0.5 * m_ * rate * rate, 0.0, f0_potential(s_.law, d)}, {}, 0.0, 0.0);
-      break;
+    r.step();
+    ++steps;
+    if (r.active()) contact_time += s.dt;
+    d = r.overlap(), rate = r.rate();
+    max_d = std::max(max_d, d);
+    max_f = std::max(max_f, r.force());
+    t.add(r.evaluated_at(), r.force(), r.f_hys());
+    if (r.branch() != b) {
+      const double te = double(C == Code::yade ? steps - 1 : steps) * s.dt;
+      if (events < kListedEvents) listed[events] = event_of(b, r.branch(), te, r.evaluated_at(), r.force());
+      ++events;
+      b = r.branch();
     }
-    if (touched_ >= 0 && steps_ - touched_ > limit_)
-      throw std::runtime_error("dem replay: neither separated nor captured " + std::to_string(s_.max_periods) +
-                               " contact periods after the first contact (" + std::to_string(steps_) + " steps)");
-    prev_d_ = d;
-    prev_rate_ = rate;
+    if (touched < 0 && d > 0.0) touched = steps, deadline = steps + k.limit;
+    if (touched >= 0) {
+      if (d <= k.level && rate < 0.0) {  // apart and separating: no force again
+        end = End::exit;
+        break;
+      }
+      // Turned back inwards inside the range: no branch gives the energy back to leave.
+      if (prev_rate < 0.0 && rate > 0.0 && (!k.singh || on_line(k, r.state(), d, rate))) {
+        end = End::turn;
+        break;
+      }
+      // The force-free dent with the dashpot alone (f_hys = 0, no f0, no clip: F = γ δ' < 0):
+      // each step multiplies the drift velocity by q = 1 − γ dt/m* (VV and leapfrog alike), so
+      // the pair still moves Δ q/(1 − q) after a step of Δ: it rests inside if that leaves δ > 0.
+      if (b == Branch::free && r.f_hys() == 0.0 && s.law.f0 == 0.0 && r.force() < 0.0 && rate < 0.0 && k.q > 0.0 &&
+          k.q < 1.0) {
+        // The last drift: VV and Woo call the routine after it, Yade before it.
+        const double last = C == Code::yade ? d - t.d : 2.0 * t.half_last;
+        rest = d + last * k.q / (1.0 - k.q);
+        if (rest > 1e-12 * d) {
+          end = End::dent;
+          break;
+        }
+      }
+      if (steps > deadline) {
+        end = End::limit;
+        break;
+      }
+    }
+    prev_rate = rate;
   }
-  ledger_.residual(dem::plastic_overlap(s_.law, r_.peak()));
-  model::CollisionResult out = ledger_.take();
-  out.solver.steps = steps_;
-  out.solver.rhs_evaluations = steps_;
-  out.solver.events = static_cast<long>(out.events.size());
+  if (end == End::limit && !k.singh)
+    throw std::runtime_error("dem replay: neither separated nor captured " + std::to_string(s.max_periods) +
+                             " contact periods after the first contact (" + std::to_string(steps) + " steps)");
+  for (long i = 0; i < std::min(events, long(kListedEvents)); ++i) ledger.event(listed[i]);
+  ledger.observe(max_d, max_f);
+  const model::Work w = work<C>(k, t, d, u0_start);
+  const double impact = 0.5 * m * s.v0 * s.v0, ke = 0.5 * m * rate * rate;
+  const double te = double(C == Code::yade ? steps - 1 : steps) * s.dt;
+  auto stuck = [&](const model::Kept& kept, const model::Ending& e, double tail_p, double tail_v) {
+    ledger.capture(impact, {w.plastic + tail_p, w.viscous + tail_v, 0.0}, kept, e);
+    ledger.event({te, EventKind::stuck, b, d, r.force()});
+  };
+  if (end == End::exit) {
+    const double exit = -rate;
+    // Yade calls its routine before the drift: the drift out of contact has no call of its own.
+    if (model::in_contact(b)) ledger.event({double(steps) * s.dt, EventKind::separation, Branch::separated, d, 0.0});
+    ledger.exit(exit / s.v0, exit, contact_time, impact, 0.5 * m * exit * exit, w);
+  } else if (end == End::turn) {
+    // On the code's line: damped, rest at δeq; undamped, the orbit around δeq with the pair's energy.
+    const dem::State st = r.state();  // copies: the Runner's address never escapes (registers)
+    const CodeLine l(s.law, st);
+    if (s.law.gamma_n > 0.0) {
+      const double tail_p = l.stored(l.eq) - l.stored(d);  // the line's work to rest; the rest is damped
+      const double tail_v = ke - tail_p + f0_potential(s.law, d) - f0_potential(s.law, l.eq);
+      stuck({0.0, l.stored(l.eq), f0_potential(s.law, l.eq)}, {false, NAN, NAN, l.eq}, tail_p, tail_v);
+    } else {
+      const double amp = std::sqrt((d - l.eq) * (d - l.eq) + m * rate * rate / l.k2);
+      stuck({ke, l.stored(d), f0_potential(s.law, d)}, {true, l.eq - amp, l.eq + amp, NAN}, 0.0, 0.0);
+    }
+  } else if (end == End::dent) {
+    stuck({}, {false, NAN, NAN, rest}, 0.0, ke);  // the dashpot takes the kinetic energy
+  } else {
+    stuck({ke, 0.0, f0_potential(s.law, d)}, {}, 0.0, 0.0);
+  }
+  const dem::State peak = r.peak();
+  ledger.residual(dem::plastic_overlap(s.law, peak));
+  model::CollisionResult out = ledger.take();
+  out.solver.steps = steps;
+  out.solver.rhs_evaluations = steps;
+  out.solver.events = events + static_cast<long>(out.events.size()) - std::min(events, long(kListedEvents));
   return out;
 }
 
 template <Code C>
-bool Replay<C>::decide(double d, double rate) {
-  if (d <= level_ && rate < 0.0) {  // apart and separating: no force again
-    const double exit = -rate;
-    // Yade calls its routine before the drift: the drift out of contact has no call of its own.
-    if (model::in_contact(b_)) ledger_.event({double(steps_) * s_.dt, EventKind::separation, Branch::separated, d, 0.0});
-    ledger_.exit(exit / s_.v0, exit, contact_time_, 0.5 * m_ * s_.v0 * s_.v0, 0.5 * m_ * exit * exit, work());
-    return true;
-  }
-  if (prev_rate_ < 0.0 && rate > 0.0 && (!singh_ || on_line(d, rate))) {  // turned back inwards: no way out
-    capture_on_line(d, rate);
-    return true;
-  }
-  // The force-free dent with the dashpot alone (f_hys = 0, no f0, no clip: F = γ δ' < 0): every
-  // step multiplies the drift velocity by q = 1 − γ dt/m* (VV and leapfrog alike), so the pair
-  // still moves Δ q/(1 − q) after a step of Δ, and rests inside if that leaves δ > 0.
-  const double q = 1.0 - s_.law.gamma_n * s_.dt / m_;
-  if (b_ == Branch::free && r_.f_hys() == 0.0 && s_.law.f0 == 0.0 && r_.force() < 0.0 && rate < 0.0 && q > 0.0 &&
-      q < 1.0) {
-    const double rest = d + (d - prev_d_) * q / (1.0 - q);
-    if (rest > 1e-12 * d) {
-      capture(d, {}, {false, NAN, NAN, rest}, 0.0, 0.5 * m_ * rate * rate);
-      return true;
-    }
-  }
-  return false;
-}
-
-// After a turn with Singh's reset: captured only if the oscillation about δeq cannot reach the
-// line's bottom (−kc δ, where the reset starts; δ0 when kc = 0) — model::trap_on_line on the
-// code's own line; the top (reloading) is dissipative. The margin is the scheme's discrete energy
-// error, O((ω dt)²), as integrate/verlet.cpp widens the tolerance.
-template <Code C>
-bool Replay<C>::on_line(double d, double rate) const {
-  const dem::State& st = r_.state();
-  if (!st.active) return false;
-  const double k2 = dem::line_stiffness(s_.law, st), d0 = dem::plastic_overlap(s_.law, st);
-  const double eq = d0 - s_.law.f0 / k2;
-  const double amp = std::sqrt((d - eq) * (d - eq) + m_ * rate * rate / k2);
-  const double bottom = s_.law.kc > 0.0 ? k2 * d0 / (k2 + s_.law.kc) : d0;
-  const double w_dt = std::sqrt(k2 / m_) * s_.dt;
-  return eq - amp > bottom + std::fmax(1e-12, w_dt * w_dt) * (d0 + amp);
-}
-
-// The code's line (f_hys = k2 (δ − δ0), dem::line_stiffness / plastic_overlap) after the turn:
-// damped, rest at δeq = δ0 − f0/k2; undamped, the orbit around δeq with the pair's energy.
-template <Code C>
-void Replay<C>::capture_on_line(double d, double rate) {
-  const dem::State& st = r_.state();
-  const double k2 = dem::line_stiffness(s_.law, st), d0 = dem::plastic_overlap(s_.law, st);
-  const double eq = d0 - s_.law.f0 / k2;
-  auto stored = [&](double x) { return 0.5 * k2 * (x - d0) * (x - d0); };
-  const double ke = 0.5 * m_ * rate * rate;
-  if (s_.law.gamma_n > 0.0) {
-    const double tail_p = stored(eq) - stored(d);  // the line's work to rest; the rest is damped
-    const double tail_v = ke - tail_p + f0_potential(s_.law, d) - f0_potential(s_.law, eq);
-    capture(d, {0.0, stored(eq), f0_potential(s_.law, eq)}, {false, NAN, NAN, eq}, tail_p, tail_v);
-    return;
-  }
-  const double amp = std::sqrt((d - eq) * (d - eq) + m_ * rate * rate / k2);
-  capture(d, {ke, stored(d), f0_potential(s_.law, d)}, {true, eq - amp, eq + amp, NAN}, 0.0, 0.0);
-}
-
-template <Code C>
-void Replay<C>::capture(double d, const model::Kept& kept, const model::Ending& end, double tail_p, double tail_v) {
-  const model::Work w = work();
-  ledger_.capture(0.5 * m_ * s_.v0 * s_.v0, {w.plastic + tail_p, w.viscous + tail_v, 0.0}, kept, end);
-  ledger_.event({t_eval(), EventKind::stuck, b_, d, r_.force()});
-}
-
-template <Code C>
 struct Run {
-  static model::CollisionResult run(const dem::ReplaySetup& s) { return Replay<C>(s).run(); }
+  static model::CollisionResult run(const dem::ReplaySetup& s) { return luding::engine::run<C>(s); }
 };
 }  // namespace
 
