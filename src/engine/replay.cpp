@@ -117,13 +117,41 @@ inline bool on_line(const Run0& k, const dem::State& st, double d, double rate) 
   return room > 0.0 && room * room > (1.0 + c) * (1.0 + c) * a2;
 }
 
-// Events a replay lists (a chattering capture through Singh's reset can switch branches
-// thousands of times before max_periods): the first kListedEvents, in a local array so that the
-// step loop makes no call (a call spills every double of the step: +30 % instructions).
-// solver.events counts them all.
-inline constexpr int kListedEvents = 64;
-
 enum class End { exit, turn, dent, limit };
+
+// The state of a replay's step loop between two things to look at.
+struct Loop {
+  Tally t;
+  double max_d = 0.0, max_f = 0.0, contact_time = 0.0;  // the replay's maxima start at 0
+  double prev_rate, d, rate;
+  long steps = 0, touched = -1, deadline = 0;
+  Branch b;
+};
+
+// Steps until something is to be looked at: a branch change, or after the first contact an
+// exit, a turn, a step in the dent, the time limit. Out of line, with the loop's state in
+// locals: the step's doubles stay in registers (the caller's calls would spill them).
+template <Code C>
+[[gnu::noinline]] void advance(dem::Runner<C>& r, Loop& io, const Run0& k) {
+  Loop L = io;
+  const double dt = k.s.dt;
+  while (true) {
+    r.step();
+    ++L.steps;
+    if (r.active()) L.contact_time += dt;
+    L.d = r.overlap(), L.rate = r.rate();
+    L.max_d = std::max(L.max_d, L.d);
+    L.max_f = std::max(L.max_f, r.force());
+    L.t.add(r.evaluated_at(), r.force(), r.f_hys());
+    if (L.touched < 0 && L.d > 0.0) L.touched = L.steps, L.deadline = L.steps + k.limit;
+    if (r.branch() != L.b) break;
+    if (L.touched >= 0 && ((L.d <= k.level && L.rate < 0.0) || (L.prev_rate < 0.0 && L.rate > 0.0) ||
+                           (L.b == Branch::free && L.rate < 0.0) || L.steps > L.deadline))
+      break;
+    L.prev_rate = L.rate;
+  }
+  io = L;
+}
 
 template <Code C>
 model::CollisionResult run(const dem::ReplaySetup& s) {
@@ -135,65 +163,60 @@ model::CollisionResult run(const dem::ReplaySetup& s) {
                    (C == Code::aspherix && s.law.reset == dem::Reset::fixed_k2)};
   // Yade and Woo have no force at t = 0: the work starts here. Yade's first kick (with the call
   // at t = 0, δ' = v0) acts over the half step before it too: from δ(0) − v0 dt.
-  Tally t{r.overlap() - (C == Code::yade ? s.v0 * s.dt : 0.0), r.force(), r.f_hys()};
-  const double u0_start = f0_potential(s.law, t.d);
+  Loop L{{r.overlap() - (C == Code::yade ? s.v0 * s.dt : 0.0), r.force(), r.f_hys()}};
+  L.prev_rate = L.rate = r.rate();
+  L.d = r.overlap();
+  L.b = r.branch();
+  const double u0_start = f0_potential(s.law, L.t.d);
   model::Ledger ledger(1.0, method_name(C));
-  double max_d = 0.0, max_f = 0.0, contact_time = 0.0;  // the replay's maxima start at 0
-  double prev_rate = r.rate(), d = r.overlap(), rate = prev_rate, rest = NAN;
-  long steps = 0, touched = -1, deadline = 0;
-  Branch b = r.branch();
-  model::Event listed[kListedEvents];
-  long events = 0;
+  double rest = NAN;
   End end;
   while (true) {
-    r.step();
-    ++steps;
-    if (r.active()) contact_time += s.dt;
-    d = r.overlap(), rate = r.rate();
-    max_d = std::max(max_d, d);
-    max_f = std::max(max_f, r.force());
-    t.add(r.evaluated_at(), r.force(), r.f_hys());
-    if (r.branch() != b) {
-      const double te = double(C == Code::yade ? steps - 1 : steps) * s.dt;
-      if (events < kListedEvents) listed[events] = event_of(b, r.branch(), te, r.evaluated_at(), r.force());
-      ++events;
-      b = r.branch();
+    advance(r, L, k);
+    const double d = L.d, rate = L.rate;
+    if (r.branch() != L.b) {
+      const double te = double(C == Code::yade ? L.steps - 1 : L.steps) * s.dt;
+      ledger.event(event_of(L.b, r.branch(), te, r.evaluated_at(), r.force()));
+      L.b = r.branch();
     }
-    if (touched < 0 && d > 0.0) touched = steps, deadline = steps + k.limit;
-    if (touched >= 0) {
+    if (L.touched >= 0) {
       if (d <= k.level && rate < 0.0) {  // apart and separating: no force again
         end = End::exit;
         break;
       }
       // Turned back inwards inside the range: no branch gives the energy back to leave.
-      if (prev_rate < 0.0 && rate > 0.0 && (!k.singh || on_line(k, r.state(), d, rate))) {
+      if (L.prev_rate < 0.0 && rate > 0.0 && (!k.singh || on_line(k, r.state(), d, rate))) {
         end = End::turn;
         break;
       }
       // The force-free dent with the dashpot alone (f_hys = 0, no f0, no clip: F = γ δ' < 0):
       // each step multiplies the drift velocity by q = 1 − γ dt/m* (VV and leapfrog alike), so
       // the pair still moves Δ q/(1 − q) after a step of Δ: it rests inside if that leaves δ > 0.
-      if (b == Branch::free && r.f_hys() == 0.0 && s.law.f0 == 0.0 && r.force() < 0.0 && rate < 0.0 && k.q > 0.0 &&
-          k.q < 1.0) {
+      if (L.b == Branch::free && r.f_hys() == 0.0 && s.law.f0 == 0.0 && r.force() < 0.0 && rate < 0.0 &&
+          k.q > 0.0 && k.q < 1.0) {
         // The last drift: VV and Woo call the routine after it, Yade before it.
-        const double last = C == Code::yade ? d - t.d : 2.0 * t.half_last;
+        const double last = C == Code::yade ? d - L.t.d : 2.0 * L.t.half_last;
         rest = d + last * k.q / (1.0 - k.q);
         if (rest > 1e-12 * d) {
           end = End::dent;
           break;
         }
       }
-      if (steps > deadline) {
+      if (L.steps > L.deadline) {
+        if (!k.singh)
+          throw std::runtime_error("dem replay: neither separated nor captured " + std::to_string(s.max_periods) +
+                                   " contact periods after the first contact (" + std::to_string(L.steps) +
+                                   " steps)");
         end = End::limit;
         break;
       }
     }
-    prev_rate = rate;
+    L.prev_rate = rate;
   }
-  if (end == End::limit && !k.singh)
-    throw std::runtime_error("dem replay: neither separated nor captured " + std::to_string(s.max_periods) +
-                             " contact periods after the first contact (" + std::to_string(steps) + " steps)");
-  for (long i = 0; i < std::min(events, long(kListedEvents)); ++i) ledger.event(listed[i]);
+  const double d = L.d, rate = L.rate, max_d = L.max_d, max_f = L.max_f, contact_time = L.contact_time;
+  const long steps = L.steps;
+  const Tally& t = L.t;
+  const Branch b = L.b;
   ledger.observe(max_d, max_f);
   const model::Work w = work<C>(k, t, d, u0_start);
   const double impact = 0.5 * m * s.v0 * s.v0, ke = 0.5 * m * rate * rate;
@@ -229,7 +252,7 @@ model::CollisionResult run(const dem::ReplaySetup& s) {
   model::CollisionResult out = ledger.take();
   out.solver.steps = steps;
   out.solver.rhs_evaluations = steps;
-  out.solver.events = events + static_cast<long>(out.events.size()) - std::min(events, long(kListedEvents));
+  out.solver.events = static_cast<long>(out.events.size());
   return out;
 }
 
