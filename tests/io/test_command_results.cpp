@@ -129,6 +129,31 @@ TEST_CASE("dem: one limitForce switch; a start gap of whole steps gets both outc
   for (const auto& t : off.value("notes", json::array())) CHECK(t.get<std::string>().find("whole steps") == std::string::npos);
 }
 
+TEST_CASE("curve with dem: one streamed point per routine call, the limit checked first", "[io][results][dem]") {
+  json in = base();
+  in.erase("sweep");
+  in["path"] = {0.0, 1e-4, 2e-5, 6e-5};
+  in["dem"] = {{"code", "mercurydpm"}, {"dt", 1e-6}, {"path_step", 1e-6}};
+  const io::Case c = io::parse_case(in, io::Needs{.path = true});
+  const json j = io::curve_result(c, 0);
+  const json& pts = j.at("points");
+  REQUIRE(pts.size() == 100 + 80 + 40);  // round(|b − a| / path_step) calls per leg
+  // The code's routine along the path by hand, history committed per call (δ' = 0).
+  dem::State st;
+  const dem::Params p = io::dem_params(c);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const double d = pts[i].at("overlap").get<double>();
+    const dem::Force f = dem::contact_force(p, st, d, 0.0);
+    st = f.next;
+    CHECK(pts[i].at("force").get<double>() == f.force);
+    CHECK(pts[i].at("delta_max").get<double>() == st.delta_max);
+  }
+  CHECK(pts[99].at("overlap").get<double>() == 1e-4);
+  in["dem"]["path_step"] = 1e-12;  // 1.4e8 calls: refused before anything is written
+  CHECK_THROWS_WITH(io::curve_result(io::parse_case(in, io::Needs{.path = true}), 0),
+                    Catch::Matchers::Contains("more than 1e7 routine calls"));
+}
+
 TEST_CASE("fitted_export is the export of the case with the fitted law", "[io][results][export]") {
   const io::Case c = io::parse_case(base(), io::Needs{.mass = true});
   model::LawParams fitted = c.law;
