@@ -39,6 +39,9 @@ dem::ReplaySetup replay_setup(const Case& c, double v0);  // v0: the approach sp
 // `collide` with dem: the replay's collision (events included) + "dem" block + "continuum" (the
 // case's method without dem) + "difference"; a start gap on a whole number of steps adds a note.
 nlohmann::json dem_collision_json(const Case& c);
+// A start gap within round-off of a whole number k of steps v0 dt (law: for dt on kp): the note
+// with e for the first contact detected on step k and on step k + 1; "" otherwise.
+std::string whole_step_note(const Case& c, const model::LawParams& law, double v);
 // The whole `collide` result with dem (header + dem_collision_json); a trajectory (--csv,
 // --plot) is refused: the replay records none.
 nlohmann::json dem_collide_result(const Case& c);

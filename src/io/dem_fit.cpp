@@ -128,6 +128,8 @@ std::vector<std::string> add_dem_fit(const Target& t, const fit::FitResult& r, n
   const fit::DemForward f = forward_of(t.c);
   Collected c;
   restitution_rows(t, r, f, c);
+  for (const auto& d : t.restitution)  // issue 19: a start gap of whole steps (docs/cli.md "dem")
+    if (const std::string n = whole_step_note(t.c, r.law, d.velocity); !n.empty()) c.warnings.push_back(n);
   const double dt = fit::dem_setup(f, r.law, 1.0).dt;
   const std::string code = dem::code_name(t.c.dem.code);
   if (c.max_bias_sigma > 1.0)

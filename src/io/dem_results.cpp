@@ -2,6 +2,7 @@
 // dem:<code>) as every collision is written, the `dem` block, the case's own method without dem
 // as `continuum`, and the difference.
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "csv_row.hpp"
@@ -60,24 +61,32 @@ namespace {
 // A start gap within round-off of k whole steps v0 dt puts the first contact on a step where the
 // codes' position round-off decides (docs/dialects.md): both outcomes, k and k + 1 steps.
 void whole_step_note(const Case& c, json& j) {
-  const double dt = dem_dt(c), v = c.scene.approach_speed, g = c.dem.start_gap;
+  const std::string note = whole_step_note(c, c.law, c.scene.approach_speed);
+  if (!note.empty()) j["notes"].push_back(note);
+}
+}  // namespace
+
+std::string whole_step_note(const Case& c, const model::LawParams& law, double v) {
+  if (!c.solver.dem.on) return "";
+  model::Scene sc = c.scene;
+  sc.approach_speed = v;
+  const double dt = engine::dem_setup(law, sc, c.solver.dem).dt, g = c.dem.start_gap;
   const double k = std::round(g / (v * dt));
-  if (!(k >= 1.0) || std::fabs(g - k * v * dt) > 64.0 * 2.2e-16 * g) return;
+  if (!(k >= 1.0) || std::fabs(g - k * v * dt) > 64.0 * 2.2e-16 * g) return "";
   double e[2];
   for (int i = 0; i < 2; ++i) {
-    Case ci = c;
-    ci.solver.dem.setup.start_gap = (k + (i ? 1e-6 : -1e-6)) * v * dt;  // just before / after the step
-    e[i] = engine::collide(c.law, c.scene, ci.solver).restitution;
+    engine::SolverConfig si = c.solver;
+    si.dem.setup.start_gap = (k + (i ? 1e-6 : -1e-6)) * v * dt;  // just before / after the step
+    e[i] = engine::collide(law, sc, si).restitution;
   }
   char buf[400];
   std::snprintf(buf, sizeof buf,
-                "dem.start_gap = %g m is %.0f whole steps v0 dt to round-off: the first contact falls on a step where "
-                "the code's position round-off decides; e = %.9g if the contact is detected on step %.0f, %.9g on "
-                "step %.0f (docs/dialects.md)",
-                g, k, e[0], k, e[1], k + 1);
-  j["notes"].push_back(buf);
+                "dem.start_gap = %g m is %.0f whole steps v0 dt at v0 = %g m/s to round-off: the first contact falls "
+                "on a step where the code's position round-off decides; e = %.9g if the contact is detected on step "
+                "%.0f, %.9g on step %.0f (docs/dialects.md)",
+                g, k, v, e[0], k, e[1], k + 1);
+  return buf;
 }
-}  // namespace
 
 json dem_collision_json(const Case& c) {
   check_dem(c);

@@ -2,6 +2,7 @@
 // io/dem.hpp, io/export.hpp): each agrees with an independent engine call or with its other form.
 #include <catch2/catch.hpp>
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -122,6 +123,21 @@ TEST_CASE("dem: one limitForce switch; a start gap of whole steps gets both outc
   REQUIRE(j.contains("notes"));
   const std::string note = j.at("notes").back();
   CHECK_THAT(note, Catch::Matchers::Contains("400 whole steps") && Catch::Matchers::Contains("on step 401"));
+  // The two outcomes are the limits of the replay as the gap approaches 400 steps from below
+  // (contact on step 400) and from above (on step 401): e moves smoothly with the phase
+  // elsewhere, and jumps here.
+  const io::Case cg = io::parse_case(in, n);
+  auto e_at = [&](double steps) {
+    engine::SolverConfig si = cg.solver;
+    si.dem.setup.start_gap = steps * 0.05 * 1e-6;
+    return engine::collide(cg.law, cg.scene, si).restitution;
+  };
+  double e400 = 0.0, e401 = 0.0;
+  REQUIRE(std::sscanf(note.c_str() + note.find("e = "), "e = %lf if the contact is detected on step 400, %lf", &e400,
+                      &e401) == 2);
+  CHECK(e400 == Approx(e_at(400 - 1e-3)).margin(1e-5));
+  CHECK(e401 == Approx(e_at(400 + 1e-3)).margin(1e-5));
+  CHECK(std::fabs(e400 - e401) > 1e-4);
   in["dem"]["start_gap"] = 2.1e-5;  // 420 steps: still whole
   CHECK(io::collide_result(io::parse_case(in, n)).contains("notes"));
   in["dem"]["start_gap"] = 2.1025e-5;  // 420.5 steps
