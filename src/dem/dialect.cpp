@@ -5,14 +5,13 @@
 namespace luding::dem {
 
 const std::vector<std::string>& code_names() {
-  static const std::vector<std::string> names{
-      "mercurydpm", "liggghts-luding", "liggghts-hysteresis", "liggghts-hysteresis-3.0.4", "aspherix", "yade", "woo"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const CodeTraits& t : kCodes) n.push_back(t.name);
+    return n;
+  }();
   return names;
 }
-
-const char* code_name(Code c) { return code_names()[static_cast<std::size_t>(c)].c_str(); }
-
-bool velocity_verlet(Code c) { return c != Code::yade && c != Code::woo; }
 
 Force contact_force(const Params& p, const State& s, double delta, double delta_dot) {
   switch (p.code) {

@@ -2,6 +2,7 @@
 // DEM-code dialects of the Luding normal law (docs/dialects.md): each code's force routine as its
 // source reads, in the shape of model::hysteretic_force — pure, returns {force, branch, next
 // state}; the caller commits the state. <cmath> and model/ only.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -22,15 +23,48 @@ enum class Code {
 // Aspherix's normal reset is not public: both readings (docs/dialects.md "Aspherix").
 enum class Reset { consistent, fixed_k2 };
 
+// limitForce is on unless the input says otherwise (LIGGGHTS normal_model_luding.h:77-78; the
+// Aspherix manual): the one default of the switch (dem.limit_force, the routine's, the export's).
+inline constexpr bool kLimitForceDefault = true;
+
+// What a code's contact with a fixed wall takes as 2R* (a12): 2R (LIGGGHTS reff = radi,
+// MercuryDPM), R (Woo Wall.cpp:82, lens (r, r)), 0 (Yade LudingPM.cpp:62-69: a = 0 for a
+// non-sphere).
+enum class WallReach { two_r, r, zero };
+
+// One row per DEM code (docs/dialects.md), in the order of Code: its `dem.code` name, its
+// integrator, which law fields its routine has — the constant pull-off force f0 (LIGGGHTS
+// `pullOffForce`, Aspherix), the non-contact range δc of eq. (8) (Aspherix), `limitForce` —, its
+// wall rule and the largest φf its input accepts. The routine is detail::<code> (routines.hpp),
+// the export text dem/exports.cpp.
+struct CodeTraits {
+  Code code;
+  const char* name;
+  bool velocity_verlet;  // false: leapfrog (reports v(t − dt/2))
+  bool f0, delta_c, limit_force;
+  WallReach wall;
+  double phi_f_max;  // MercuryDPM setPlasticParameters needs φf ≤ 1
+};
+inline constexpr CodeTraits kCodes[] = {
+    {Code::mercurydpm, "mercurydpm", true, false, false, false, WallReach::two_r, 1.0},
+    {Code::liggghts_luding, "liggghts-luding", true, true, false, true, WallReach::two_r, INFINITY},
+    {Code::liggghts_hysteresis, "liggghts-hysteresis", true, false, false, false, WallReach::two_r, INFINITY},
+    {Code::liggghts_hysteresis_304, "liggghts-hysteresis-3.0.4", true, false, false, false, WallReach::two_r, INFINITY},
+    {Code::aspherix, "aspherix", true, true, true, true, WallReach::two_r, INFINITY},
+    {Code::yade, "yade", false, false, false, false, WallReach::zero, INFINITY},
+    {Code::woo, "woo", false, false, false, false, WallReach::r, INFINITY},
+};
+constexpr const CodeTraits& traits(Code c) { return kCodes[static_cast<int>(c)]; }
+static_assert(traits(Code::woo).code == Code::woo && traits(Code::mercurydpm).code == Code::mercurydpm,
+              "kCodes is in the order of Code");
+
 // The accepted `dem.code` names, in the order of Code.
 const std::vector<std::string>& code_names();
-const char* code_name(Code c);
-bool velocity_verlet(Code c);  // false: leapfrog (Yade, Woo)
-
-// The constant pull-off force f0 (LIGGGHTS `pullOffForce`, Aspherix) and the non-contact range
-// δc of eq. (8) (Aspherix only): the codes whose routine has them (docs/dialects.md).
-constexpr bool has_f0(Code c) { return c == Code::liggghts_luding || c == Code::aspherix; }
-constexpr bool has_delta_c(Code c) { return c == Code::aspherix; }
+constexpr const char* code_name(Code c) { return traits(c).name; }
+constexpr bool velocity_verlet(Code c) { return traits(c).velocity_verlet; }
+constexpr bool has_f0(Code c) { return traits(c).f0; }
+constexpr bool has_delta_c(Code c) { return traits(c).delta_c; }
+constexpr bool has_limit_force(Code c) { return traits(c).limit_force; }
 
 // One contact as the code sees it (per pair, after the code's own mixing rules).
 struct Params {
@@ -41,7 +75,7 @@ struct Params {
   double f0 = 0.0;                      // [N], <= 0 (liggghts-luding, aspherix)
   double delta_c = 0.0;                 // aspherix non-contact range (cdf − 1)(R_i + R_j) [m]
   double gamma_n = 0.0;                 // normal dashpot [N s/m]
-  bool limit_force = false;             // liggghts-luding / aspherix `limitForce`
+  bool limit_force = kLimitForceDefault;  // liggghts-luding / aspherix `limitForce`
   Reset reset = Reset::consistent;      // aspherix only
 };
 

@@ -19,7 +19,7 @@ struct ExportInput {
   bool wall = false;         // body 2 is a wall
   double m_eff = 0.0, r_eff = 0.0;
   double dt = 0.0;                  // [s]; 0: the export proposes t_c/50 on kp
-  bool limit_force = true;          // liggghts-luding / aspherix
+  bool limit_force = kLimitForceDefault;  // liggghts-luding / aspherix
   Reset reset = Reset::consistent;  // aspherix (not an input of the code: stated in a comment)
   double v_char = 1.0;              // hooke/hysteresis characteristicVelocity [m/s]
   double poisson = 0.45;            // hooke/hysteresis poissonsRatio

@@ -63,7 +63,7 @@ void parse_code_options(const json& j, const std::string& path, DemSection& d) {
                   : dem::Reset::fixed_k2;
   }
   if (j.contains("limit_force")) {
-    if (!dem::has_f0(d.code))
+    if (!dem::has_limit_force(d.code))
       throw InputError(join_path(path, "limit_force"), std::string("only for liggghts-luding and aspherix (") +
                                                            dem::code_name(d.code) + " has no limitForce)");
     d.limit_force = *optional_switch(j, "limit_force", path);
@@ -101,7 +101,7 @@ void check_dem(const Case& c) {
         code + " has no pull-off force f0 (got " + std::to_string(c.law.f0) + "); use liggghts-luding or aspherix");
   if (c.scene.angle_deg != 0.0)
     throw InputError("impact.angle_deg", "dem replays are head-on only, got " + std::to_string(c.scene.angle_deg));
-  if (c.dem.code == dem::Code::mercurydpm && c.law.phi_f > 1.0)
+  if (c.law.phi_f > dem::traits(c.dem.code).phi_f_max)
     throw InputError(contact_key(model::row("phi_f")),
                      "MercuryDPM setPlasticParameters needs phi_f <= 1, got " + std::to_string(c.law.phi_f));
 }
@@ -111,7 +111,7 @@ void resolve_limit_force(Case& c, const json& conventions, const json& dem, cons
   const std::string conv_key = join_path(path, "conventions.limit_force");
   const bool clip = c.law.conv.limit_force;
   const std::string code = dem::code_name(c.dem.code);
-  if (!dem::has_f0(c.dem.code)) {  // the codes with limitForce are those with f0 (docs/dialects.md)
+  if (!dem::has_limit_force(c.dem.code)) {
     if (clip)
       throw InputError(conv_key, "true, but dem.code " + code +
                                      " has no limitForce: the replay cannot clip (remove one of the two keys)");
@@ -148,9 +148,9 @@ dem::Params dem_params(const Case& c) {
   p.limit_force = c.dem.limit_force;
   p.reset = c.dem.reset;
   const bool wall = c.bodies.size() == 2 && c.bodies[1].wall;
-  p.a12 = c.law.a12;                                   // 2R*; against a wall 2R (LIGGGHTS reff = radi, MercuryDPM)
-  if (wall && p.code == dem::Code::yade) p.a12 = 0.0;  // LudingPM.cpp:62-69: a = 0 for a non-sphere
-  if (wall && p.code == dem::Code::woo) p.a12 = c.bodies[0].radius;  // Wall.cpp:82: lens (r, r), a12 = r
+  p.a12 = c.law.a12;  // 2R*; against a wall as the code forms it (dem::WallReach)
+  if (wall && dem::traits(p.code).wall == dem::WallReach::zero) p.a12 = 0.0;
+  if (wall && dem::traits(p.code).wall == dem::WallReach::r) p.a12 = c.bodies[0].radius;
   return p;
 }
 

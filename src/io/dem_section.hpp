@@ -15,7 +15,7 @@ struct DemSection {
   int phases = 16;
   double path_step = 0.0;                     // curve [m]; 0: not given
   dem::Reset reset = dem::Reset::consistent;  // aspherix: documented default (docs/dialects.md)
-  bool limit_force = true;                    // liggghts-luding / aspherix: the codes' default (on)
+  bool limit_force = dem::kLimitForceDefault;  // liggghts-luding / aspherix: the codes' default
 };
 
 }  // namespace luding::io
