@@ -8,6 +8,7 @@
 
 #include "model/collision.hpp"
 #include "model/params.hpp"
+#include "model/time_step.hpp"
 
 namespace luding::integrate {
 
@@ -17,7 +18,7 @@ namespace luding::integrate {
 inline constexpr const char* kDefaultStepper = "rk8pd";
 inline constexpr double kDefaultRelTol = 1e-10;
 inline constexpr double kDefaultAbsTol = 1e-14;
-inline constexpr double kDefaultStepsPerPeriod = 50.0;
+inline constexpr double kDefaultStepsPerPeriod = model::kMercuryStepsPerPeriod;
 
 struct GslOptions {
   std::string stepper = kDefaultStepper;  // any name of gsl_steppers()

@@ -113,7 +113,7 @@ json parse_contact(const json& c, const std::string& path, const Geometry& g, mo
         join_path(path, row("mu_r").name),
         "rolling resistance is not implemented (no rolling model in any engine); only 0 is accepted, got " +
             show(c.at(row("mu_r").name)));
-  tan.k_t = two_sevenths ? 2.0 / 7.0 * law.k1 : law.k1;  // eq. (12)
+  tan.k_t = two_sevenths ? model::two_sevenths(law.k1) : law.k1;  // eq. (12)
   const bool tdamp = optional_switch(c, "tangential_damping", path).value_or(true);
   tan.gamma_t = tdamp ? law.gamma_n : 0.0;
   echo.update(json{{"k1", law.k1},

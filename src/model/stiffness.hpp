@@ -5,6 +5,10 @@
 namespace luding::model {
 
 // Y* = [(1 − ν_i²)/Y_i + (1 − ν_j²)/Y_j]^−1; a rigid partner passes compliance 0.
+// The tangential spring of a rolling-consistent contact, k_t = 2/7 k1 (conventions
+// `tangential_stiffness: two_sevenths`; the exports' tangential stiffness).
+inline constexpr double two_sevenths(double k1) { return 2.0 / 7.0 * k1; }
+
 inline double compliance(double youngs, double poisson) { return (1.0 - poisson * poisson) / youngs; }
 inline double effective_modulus(double compliance_i, double compliance_j) {
   return 1.0 / (compliance_i + compliance_j);
