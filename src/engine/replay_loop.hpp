@@ -1,0 +1,140 @@
+#pragma once
+// The pieces of the replay's loop (engine/replay.cpp, internal): the work tally, the events, the
+// code's line a capture rests or orbits on, and the out-of-line step loop.
+#include <algorithm>
+#include <cmath>
+
+#include "dem/runner.hpp"
+#include "model/collision.hpp"
+#include "model/ledger.hpp"
+
+namespace luding::engine::detail {
+
+using dem::Code;
+using model::Branch;
+using model::EventKind;
+
+// Potential of the conservative force besides f_hys (f_cons = dU/dδ): f0 in contact
+// (liggghts-luding, aspherix) and Aspherix's ramp f0 (1 + δ/δc) on −δc < δ ≤ 0; dem::with_law
+// gives the other codes f0 = δc = 0.
+inline double f0_potential(const dem::Params& p, double d) {
+  if (p.f0 == 0.0) return 0.0;
+  const bool ramp = p.delta_c > 0.0;
+  if (d > 0.0) return (ramp ? 0.5 * p.f0 * p.delta_c : 0.0) + p.f0 * d;
+  if (!ramp || d <= -p.delta_c) return 0.0;
+  return 0.5 * p.f0 * (d + p.delta_c) * (d + p.delta_c) / p.delta_c;
+}
+
+// What a replay needs besides the step: constants of the run (the hot loop keeps its state in
+// locals, so that the code's Runner stays in registers: a member Runner cost +75 % instructions).
+struct Run0 {
+  const dem::ReplaySetup& s;
+  double m, level, q;
+  long limit;
+  // Singh's reset with a fixed k2 (MercuryDPM, LIGGGHTS luding, Yade, Aspherix fixed_k2) moves
+  // the line under a pair that reaches −kc δ: a loop through it can give energy back (with
+  // k1 ≪ kp a pair that turned back inwards left later with e up to 16 in the fit of
+  // cases/fit-dem-liggghts.json). For these codes a turn is a capture only when on_line proves
+  // the oscillation stays off the reset; a pair still chattering through it after max_periods
+  // contact periods is stuck (the one time limit kept; that capture has no rest point,
+  // "rest_overlap" is null), which is what these codes do for ever in practice.
+  bool singh;
+};
+
+// The trapezoidal work over the routine calls: ∫ f_hys dδ and ∫ (F − f_hys) dδ. It is the
+// scheme's own kinetic-energy change (VV up to dt² (F_end² − F_0²)/8m*; leapfrog up to its ends).
+struct Tally {
+  double d = 0.0, f = 0.0, fh = 0.0;  // the last routine call accounted
+  double hys = 0.0, total = 0.0, half_last = 0.0;
+  void add(double d1, double f1, double fh1) {
+    const double dd = 0.5 * (d1 - d);
+    half_last = dd;
+    hys += dd * (fh1 + fh);
+    total += dd * (f1 + f);
+    d = d1, f = f1, fh = fh1;
+  }
+};
+
+// The work up to overlap d. Leapfrog kicks with F_n over (δ_{n−1}, δ_{n+1}) / 2 each side: Yade
+// has given the last call's force the half after it (its kick precedes the drift), Woo not yet
+// the half before it (its kick follows the call); VV is the trapezoid itself. Less f0's potential.
+template <Code C>
+model::Work work(const Run0& k, const Tally& t, double d, double u0_start) {
+  double half = 0.0;
+  if constexpr (C == Code::yade) half = 0.5 * (d - t.d);
+  if constexpr (C == Code::woo) half = -t.half_last;
+  const double hys = t.hys + half * t.fh, total = t.total + half * t.f;
+  return {hys, total - hys - (f0_potential(k.s.law, d) - u0_start), 0.0};
+}
+
+inline model::Event event_of(Branch from, Branch to, double t, double overlap, double force) {
+  const bool was = model::in_contact(from), is = model::in_contact(to);
+  EventKind k = EventKind::branch_change;
+  if (!was && is) k = EventKind::contact_start;
+  else if (was && !is) k = EventKind::separation;
+  else if (from == Branch::loading && to == Branch::unloading) k = EventKind::peak;
+  else if (from == Branch::separated && to == Branch::non_contact) k = EventKind::enter_range;
+  else if (from == Branch::non_contact && to == Branch::separated) k = EventKind::leave_range;
+  return {t, k, to, overlap, force};
+}
+
+// The code's line after the turn (f_hys = k2 (δ − δ0), dem::line_stiffness / plastic_overlap).
+struct CodeLine {
+  double k2, d0, eq;  // δeq = δ0 − f0/k2: F = 0 on the line
+  inline CodeLine(const dem::Params& p, const dem::State& st)
+      : k2(dem::line_stiffness(p, st)), d0(dem::plastic_overlap(p, st)), eq(d0 - p.f0 / k2) {}
+  double stored(double x) const { return 0.5 * k2 * (x - d0) * (x - d0); }
+};
+
+// After a turn with Singh's reset: captured only if the oscillation about δeq cannot reach the
+// line's bottom (−kc δ, where the reset starts; δ0 when kc = 0) — model::trap_on_line on the
+// code's own line; the top (reloading) is dissipative. The margin is the scheme's discrete
+// energy error, c = max(1e-12, (ω dt)²), as integrate/verlet.cpp widens its tolerance:
+// δeq − A > bottom + c (δ0 + A), A² = (δ − δeq)² + m* δ'²/k2, without a root (no call in the loop).
+inline bool on_line(const Run0& k, const dem::State& st, double d, double rate) {
+  if (!st.active) return false;
+  const CodeLine l(k.s.law, st);
+  const double a2 = (d - l.eq) * (d - l.eq) + k.m * rate * rate / l.k2;
+  const double bottom = k.s.law.kc > 0.0 ? l.k2 * l.d0 / (l.k2 + k.s.law.kc) : l.d0;
+  const double c = std::fmax(1e-12, l.k2 / k.m * k.s.dt * k.s.dt);
+  const double room = l.eq - bottom - c * l.d0;  // must exceed (1 + c) A
+  return room > 0.0 && room * room > (1.0 + c) * (1.0 + c) * a2;
+}
+
+enum class End { exit, turn, dent, limit };
+
+// The state of a replay's step loop between two things to look at.
+struct Loop {
+  Tally t;
+  double max_d = 0.0, max_f = 0.0, contact_time = 0.0;  // the replay's maxima start at 0
+  double prev_rate = 0.0, d = 0.0, rate = 0.0;
+  long steps = 0, touched = -1, deadline = 0;
+  Branch b = Branch::separated;
+};
+
+// Steps until something is to be looked at: a branch change, or after the first contact an
+// exit, a turn, a step in the dent, the time limit. Out of line, with the loop's state in
+// locals: the step's doubles stay in registers (the caller's calls would spill them).
+template <Code C>
+[[gnu::noinline]] void advance(dem::Runner<C>& r, Loop& io, const Run0& k) {
+  Loop L = io;
+  const double dt = k.s.dt;
+  while (true) {
+    r.step();
+    ++L.steps;
+    if (r.active()) L.contact_time += dt;
+    L.d = r.overlap(), L.rate = r.rate();
+    L.max_d = std::max(L.max_d, L.d);
+    L.max_f = std::max(L.max_f, r.force());
+    L.t.add(r.evaluated_at(), r.force(), r.f_hys());
+    if (L.touched < 0 && L.d > 0.0) L.touched = L.steps, L.deadline = L.steps + k.limit;
+    if (r.branch() != L.b) break;
+    if (L.touched >= 0 && ((L.d <= k.level && L.rate < 0.0) || (L.prev_rate < 0.0 && L.rate > 0.0) ||
+                           (L.b == Branch::free && L.rate < 0.0) || L.steps > L.deadline))
+      break;
+    L.prev_rate = L.rate;
+  }
+  io = L;
+}
+
+}  // namespace luding::engine::detail
