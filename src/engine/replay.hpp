@@ -6,8 +6,10 @@
 // Capture is decided from the motion, never by a time-out (as analytic/capture.cpp): a pair
 // that turns back inwards inside the interaction range after separating has not the energy to
 // leave (no branch of the law gives energy back), and a pair coasting through the force-free
-// dent is stopped by the dashpot where the scheme's geometric decay says. A replay that neither
-// separates nor is captured within ReplaySetup::max_periods contact periods is an error.
+// dent is stopped by the dashpot where the scheme's geometric decay says. The codes with Singh's
+// fixed-k2 reset are the exception (their loop can give energy back, engine/replay_loop.hpp
+// Run0::singh): a turn counts only off the reset, and a pair still chattering through it after
+// ReplaySetup::max_periods contact periods is stuck. For the other codes that limit is an error.
 #include "collide.hpp"
 #include "dem/replay.hpp"
 #include "model/collision.hpp"

@@ -39,7 +39,7 @@ TEST_CASE("replay: a pair inside the sticking window is stuck", "[dem][replay]")
   // cases/collide-sticking.json: kc = 2 k1, undamped, v0 = 0.5 m/s inside the sticking window.
   // MercuryDPM (Singh's fixed-k2 reset): the undamped orbit touches the reset point every
   // period, so no line proves it captured: stuck by the one time limit kept for these codes
-  // (engine/replay.cpp, Replay::singh_), 100 contact periods after the first contact.
+  // (engine/replay_loop.hpp, Run0::singh), 100 contact periods after the first contact.
   const Scene s = make_scene("stuck", Code::mercurydpm, 1e3, 5, 2.0, 0.05, 0, 1.0, 0.5, 1e-6, 0);
   const ReplayResult r = luding::engine::replay_result(s.setup);
   CHECK(r.stuck);
