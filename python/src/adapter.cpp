@@ -51,7 +51,6 @@ json sweep(const json& c, const SolverKeywords& k, unsigned threads, bool events
   so.threads = threads;
   so.keep_events = events;
   if (poll) so.progress = [&](std::size_t, std::size_t) { poll(); };        // as chunks of points finish
-  if (cs.dem.on) return json::parse(io::dem_sweep_text(cs, false, false));  // as `ludingcal sweep`
   return io::sweep_result(cs, so);
 }
 
@@ -104,6 +103,7 @@ json params() {
 std::vector<double> restitution(const json& c, const std::vector<double>& velocities, const SolverKeywords& k,
                                 unsigned threads) {
   const io::Case cs = read_case(c, io::Needs{.mass = true}, k);  // the case is checked, even for no velocities
+  io::check_dem(cs);  // with dem: the replay, through engine::collide (method dem:<code>)
   if (velocities.empty()) return {};
   const std::vector<double> v = io::parse_velocity_list(json(velocities), "velocities");  // the sweep's checks
   io::budget::check_case(cs, v);  // dem / verlet work over these velocities (docs/cli.md "Work budget")

@@ -5,14 +5,13 @@
 namespace luding::dem {
 
 const std::vector<std::string>& code_names() {
-  static const std::vector<std::string> names{
-      "mercurydpm", "liggghts-luding", "liggghts-hysteresis", "liggghts-hysteresis-3.0.4", "aspherix", "yade", "woo"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const CodeTraits& t : kCodes) n.push_back(t.name);
+    return n;
+  }();
   return names;
 }
-
-const char* code_name(Code c) { return code_names()[static_cast<std::size_t>(c)].c_str(); }
-
-bool velocity_verlet(Code c) { return c != Code::yade && c != Code::woo; }
 
 Force contact_force(const Params& p, const State& s, double delta, double delta_dot) {
   switch (p.code) {
@@ -44,6 +43,15 @@ double plastic_overlap(const Params& p, const State& s) {
     default:  // 3.0.4 and Woo: (1 − k1/k2) δmax
       return (1.0 - p.k1 / ramp) * h;
   }
+}
+
+double line_stiffness(const Params& p, const State& s) {
+  if (!s.active) return p.k1;
+  if (p.code == Code::yade) return s.k2 > 0.0 ? s.k2 : p.k1;  // LudingPM.cpp: f = k2 (δ − DeltNull)
+  const double ds = delta_star(p), h = s.delta_max;
+  const double ramp = p.k1 + (p.kp - p.k1) * h / ds;
+  if (p.code == Code::mercurydpm) return ramp;  // uncapped, as in plastic_overlap
+  return h >= ds ? p.kp : ramp;
 }
 
 }  // namespace luding::dem

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "dem/law.hpp"
-#include "fit/dem_trap.hpp"
+#include "engine/replay.hpp"
 #include "model/time_step.hpp"
 
 namespace luding::fit {
@@ -47,8 +47,7 @@ DemRestitutionTarget::DemRestitutionTarget(int index, double velocity, double va
     : Residual(make_datum("restitution", index, value, sigma, "velocity", velocity)), forward_(std::move(forward)) {}
 
 dem::PhaseSummary DemRestitutionTarget::summary(const model::LawParams& p) const {
-  // Captured replays stop after 5 periods instead of 100 (fit/dem_trap.hpp): the same summary.
-  return replay_phases_until_trapped(dem_setup(forward_, p, datum().abscissa), forward_.phases);
+  return engine::replay_phases(dem_setup(forward_, p, datum().abscissa), forward_.phases);
 }
 
 std::string DemRestitutionTarget::method(const model::LawParams&) const {

@@ -7,6 +7,7 @@
 #include "dem.hpp"
 #include "dem/law.hpp"
 #include "engine/collide.hpp"
+#include "engine/replay.hpp"
 #include "engine/pull_off.hpp"
 #include "error.hpp"
 #include "warning_merge.hpp"
@@ -48,12 +49,12 @@ struct Collected {
 void restitution_rows(const Target& t, const fit::FitResult& r, const fit::DemForward& f, Collected& out) {
   model::Scene scene;
   scene.pair = t.c.pair;
-  engine::SolverConfig solver = t.c.solver;
+  engine::SolverConfig solver = continuum(t.c.solver);  // the continuum: the case without dem
   solver.record_trajectory = false;
   const std::string code = dem::code_name(t.c.dem.code);
   for (const auto& d : t.restitution) {
     const dem::ReplaySetup s = fit::dem_setup(f, r.law, d.velocity);
-    const dem::PhaseSummary ps = dem::replay_phases(s, f.phases);
+    const dem::PhaseSummary ps = engine::replay_phases(s, f.phases);
     scene.approach_speed = d.velocity;
     const model::CollisionResult cont = engine::collide(r.law, scene, solver);
     // The replay sums dt once per step with an active contact: the count is an integer (the sum's
@@ -136,6 +137,8 @@ std::vector<std::string> add_dem_fit(const Target& t, const fit::FitResult& r, n
   const fit::DemForward f = forward_of(t.c);
   Collected c;
   restitution_rows(t, r, f, c);
+  for (const auto& d : t.restitution)  // issue 19: a start gap of whole steps (docs/cli.md "dem")
+    if (const std::string n = whole_step_note(t.c, r.law, d.velocity); !n.empty()) c.warnings.push_back(n);
   const double dt = fit::dem_setup(f, r.law, 1.0).dt;
   const std::string code = dem::code_name(t.c.dem.code);
   if (c.max_bias_sigma > 1.0)

@@ -2,6 +2,7 @@
 // io/dem.hpp, io/export.hpp): each agrees with an independent engine call or with its other form.
 #include <catch2/catch.hpp>
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -70,6 +71,105 @@ TEST_CASE("dem_sweep_text: the CSV rows are the JSON points", "[io][results][dem
   }
   CHECK(i == c.sweep_velocities.size());
   CHECK_THROWS_WITH(io::dem_sweep_text(c, false, true), Catch::Matchers::Contains("--plot is not available"));
+}
+
+TEST_CASE("a case with dem reaches the replay through every door", "[io][results][dem]") {
+  // issue 19: `check` and the Python module called engine::collide with the case's solver and
+  // got the continuum (e = 0.725666 for cases/collide-dem-liggghts.json instead of 0.725175).
+  json in = base();
+  in["impact"] = {{"velocity", 2.5}};
+  in["dem"] = {{"code", "liggghts-luding"}, {"steps_per_period", 20}, {"phase", "average"}, {"phases", 4}};
+  const io::Case c = io::parse_case(in, io::Needs{.mass = true, .impact = true, .sweep = true});
+  REQUIRE(c.solver.dem.on);
+  const model::CollisionResult door = engine::collide(c.law, c.scene, c.solver);
+  CHECK(std::string(door.solver.method) == "dem:liggghts-luding");
+  const json collide = io::collide_result(c);  // what `collide` and `check` pin
+  CHECK(collide.at("restitution").get<double>() == door.restitution);
+  CHECK(collide.at("solver").at("method") == "dem:liggghts-luding");
+  CHECK(collide.at("dem").at("phases") == 4);
+  const model::CollisionResult cont = engine::collide(c.law, c.scene, io::continuum(c.solver));
+  CHECK(collide.at("continuum").at("restitution").get<double>() == cont.restitution);
+  CHECK(cont.restitution != door.restitution);
+  // The sweep: streamed through the engine's pipeline, on 1 and 3 threads alike.
+  engine::SweepOptions one, three;
+  one.threads = 1;
+  three.threads = 3;
+  const json a = io::sweep_result(c, one), b = io::sweep_result(c, three);
+  CHECK(a == b);
+  REQUIRE(a.at("points").size() == c.sweep_velocities.size());
+  CHECK_FALSE(a.contains("sticking_windows"));
+  model::Scene s = c.scene;
+  s.approach_speed = c.sweep_velocities[2];
+  CHECK(a.at("points")[2].at("restitution").get<double>() == engine::collide(c.law, s, c.solver).restitution);
+}
+
+TEST_CASE("dem: one limitForce switch; a start gap of whole steps gets both outcomes", "[io][results][dem]") {
+  json in = base();
+  in["impact"] = {{"velocity", 0.05}};
+  in["contact"]["coefficientAdhesionStiffness"] = 0.0;
+  in["dem"] = {{"code", "liggghts-luding"}, {"dt", 1e-6}};
+  in["conventions"] = {{"limit_force", false}};
+  const io::Needs n{.mass = true, .impact = true};
+  CHECK_FALSE(io::parse_case(in, n).dem.limit_force);  // conventions.limit_force is the replay's too
+  in["dem"]["limit_force"] = true;
+  CHECK_THROWS_WITH(io::parse_case(in, n), Catch::Matchers::Contains("dem.limit_force") &&
+                                               Catch::Matchers::Contains("conventions.limit_force"));
+  in["dem"] = {{"code", "yade"}, {"dt", 1e-6}};
+  in["conventions"]["limit_force"] = true;
+  CHECK_THROWS_WITH(io::parse_case(in, n), Catch::Matchers::Contains("conventions.limit_force") &&
+                                               Catch::Matchers::Contains("dem.code yade"));
+  // 2e-5 m at 0.05 m/s and dt = 1e-6 s: 400 whole steps (the issue's example).
+  in["conventions"]["limit_force"] = false;
+  in["dem"] = {{"code", "liggghts-luding"}, {"dt", 1e-6}, {"start_gap", 2e-5}};
+  const json j = io::collide_result(io::parse_case(in, n));
+  REQUIRE(j.contains("notes"));
+  const std::string note = j.at("notes").back();
+  CHECK_THAT(note, Catch::Matchers::Contains("400 whole steps") && Catch::Matchers::Contains("on step 401"));
+  // The two outcomes are the limits of the replay as the gap approaches 400 steps from below
+  // (contact on step 400) and from above (on step 401): e moves smoothly with the phase
+  // elsewhere, and jumps here.
+  const io::Case cg = io::parse_case(in, n);
+  auto e_at = [&](double steps) {
+    engine::SolverConfig si = cg.solver;
+    si.dem.setup.start_gap = steps * 0.05 * 1e-6;
+    return engine::collide(cg.law, cg.scene, si).restitution;
+  };
+  double e400 = 0.0, e401 = 0.0;
+  REQUIRE(std::sscanf(note.c_str() + note.find("e = "), "e = %lf if the contact is detected on step 400, %lf", &e400,
+                      &e401) == 2);
+  CHECK(e400 == Approx(e_at(400 - 1e-3)).margin(1e-5));
+  CHECK(e401 == Approx(e_at(400 + 1e-3)).margin(1e-5));
+  CHECK(std::fabs(e400 - e401) > 1e-4);
+  in["dem"]["start_gap"] = 2.1e-5;  // 420 steps: still whole
+  CHECK(io::collide_result(io::parse_case(in, n)).contains("notes"));
+  in["dem"]["start_gap"] = 2.1025e-5;  // 420.5 steps
+  const json off = io::collide_result(io::parse_case(in, n));
+  for (const auto& t : off.value("notes", json::array())) CHECK(t.get<std::string>().find("whole steps") == std::string::npos);
+}
+
+TEST_CASE("curve with dem: one streamed point per routine call, the limit checked first", "[io][results][dem]") {
+  json in = base();
+  in.erase("sweep");
+  in["path"] = {0.0, 1e-4, 2e-5, 6e-5};
+  in["dem"] = {{"code", "mercurydpm"}, {"dt", 1e-6}, {"path_step", 1e-6}};
+  const io::Case c = io::parse_case(in, io::Needs{.path = true});
+  const json j = io::curve_result(c, 0);
+  const json& pts = j.at("points");
+  REQUIRE(pts.size() == 100 + 80 + 40);  // round(|b − a| / path_step) calls per leg
+  // The code's routine along the path by hand, history committed per call (δ' = 0).
+  dem::State st;
+  const dem::Params p = io::dem_params(c);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const double d = pts[i].at("overlap").get<double>();
+    const dem::Force f = dem::contact_force(p, st, d, 0.0);
+    st = f.next;
+    CHECK(pts[i].at("force").get<double>() == f.force);
+    CHECK(pts[i].at("delta_max").get<double>() == st.delta_max);
+  }
+  CHECK(pts[99].at("overlap").get<double>() == 1e-4);
+  in["dem"]["path_step"] = 1e-12;  // 1.4e8 calls: refused before anything is written
+  CHECK_THROWS_WITH(io::curve_result(io::parse_case(in, io::Needs{.path = true}), 0),
+                    Catch::Matchers::Contains("more than 1e7 routine calls"));
 }
 
 TEST_CASE("fitted_export is the export of the case with the fitted law", "[io][results][export]") {
