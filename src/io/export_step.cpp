@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "dem.hpp"
+#include "engine/replay.hpp"
 #include "dem/exports.hpp"
 #include "engine/collide.hpp"
 #include "error.hpp"
@@ -42,7 +43,7 @@ int phases_of(const Case& c) { return c.dem.on && c.dem.average ? c.dem.phases :
 
 // e at v as the source assumed it: its dem replay (mean over its phases) or the continuum law.
 double assumed_e(const Case& c, double v) {
-  if (c.dem.on) return dem::replay_phases(replay_setup(c, v), c.dem.average ? c.dem.phases : 1).mean;
+  if (c.dem.on) return engine::replay_phases(replay_setup(c, v), c.dem.average ? c.dem.phases : 1).mean;
   model::Scene scene = c.scene;
   scene.approach_speed = v;
   return engine::collide(c.law, scene, c.solver).restitution;
@@ -74,7 +75,7 @@ std::vector<std::string> shift_lines(const ExportSource& s, const std::string& t
   try {
     check_dem(d);
     for (double v : s.velocities) {
-      const double a = assumed_e(s.c, v), b = dem::replay_phases(replay_setup(d, v), d.dem.phases).mean;
+      const double a = assumed_e(s.c, v), b = engine::replay_phases(replay_setup(d, v), d.dem.phases).mean;
       out.push_back("  v = " + fmt("%.6g", v) + " m/s: e " + fmt("%.6f", a) + " -> " + fmt("%.6f", b) + " (" +
                     fmt("%+.3e", b - a) + ")");
     }

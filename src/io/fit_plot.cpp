@@ -1,4 +1,5 @@
 #include "fit_plot.hpp"
+#include "engine/replay.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -58,7 +59,7 @@ std::vector<Series> replay_curves(const Target& t, const fit::FitResult& r, doub
   Series mean{"fitted model: " + code + " replay at its dt (phase mean)", kModelStyle, {}};
   for (double v : spaced(lo, hi, 120, true)) {
     try {
-      const dem::PhaseSummary ps = dem::replay_phases(fit::dem_setup(f, r.law, v), f.phases);
+      const dem::PhaseSummary ps = engine::replay_phases(fit::dem_setup(f, r.law, v), f.phases);
       band.rows.push_back({v, ps.min, ps.max});
       mean.rows.push_back({v, ps.mean});
     } catch (const std::exception&) {

@@ -1,6 +1,7 @@
 // `ludingcal verify` (docs/verify.md): scenes from the fit result, the replay of every phase, the
 // scripts around the export text, the real runs (verify_process.cpp) and the comparison.
 #include "verify.hpp"
+#include "engine/replay.hpp"
 
 #include <stdlib.h>
 
@@ -85,7 +86,7 @@ Point make_point(const Case& d, double v, double data, int phases) {
     dem::ReplaySetup s = replay_setup(d, v);
     s.start_gap = s.start_gap + (double(k) / phases) * s.v0 * s.dt;
     s.x1 = -s.r1 - 0.5 * s.start_gap;
-    const dem::ReplayResult r = dem::replay(s);
+    const dem::ReplayResult r = engine::replay_result(s);
     p.replay.push_back(r.restitution);
     p.steps = std::max(p.steps, r.steps);
     p.phases.push_back(Phase{s, d.bodies[0].density, d.bodies[1].wall ? 0.0 : d.bodies[1].density});

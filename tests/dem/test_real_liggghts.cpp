@@ -138,7 +138,7 @@ TEST_CASE("real liggghts: the export's wall (primitive and mesh) matches the sph
   for (const bool mesh : {false, true}) {
     const Scene s = make_scene("luding sphere-wall", Code::liggghts_luding, 1e4, 5, 0.5, 0.05, 0, 0.8, 1.0, 6.4e-7,
                                gap, true, true);
-    const ReplayResult whole = replay(s.setup);
+    const ReplayResult whole = luding::engine::replay_result(s.setup);
     const long steps = whole.steps + 5;
     INFO((mesh ? "mesh/surface" : "primitive zplane") << ", start gap " << gap);
     real_runs::Scratch dir("liggghts-wall");

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <string>
 
+#include "engine/replay.hpp"
 #include "dem/replay.hpp"
 #include "io/budget.hpp"
 #include "io/case.hpp"
@@ -39,7 +40,7 @@ std::string refusal(const io::Case& c, const std::vector<double>& v) {
 TEST_CASE("the estimate of a replay is never below the steps it takes", "[budget]") {
   for (const char* code : {"liggghts-luding", "mercurydpm", "yade"}) {
     const io::Case c = dem_case({{"code", code}, {"steps_per_period", 2000}, {"start_gap", 1e-4}});
-    const dem::ReplayResult r = dem::replay(io::replay_setup(c, 2.0));
+    const dem::ReplayResult r = engine::replay_result(io::replay_setup(c, 2.0));
     const double estimate = io::budget::fixed_steps(c, {2.0});
     CHECK(estimate >= double(r.steps));
     CHECK(estimate < 1e3 * double(r.steps));  // a bound, not a guess of another order
