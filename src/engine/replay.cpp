@@ -51,6 +51,11 @@ bool look(const dem::Runner<C>& r, Loop& L, const Run0& k, model::Ledger& ledger
     rest = d + last * k.q / (1.0 - k.q);
     if (rest > 1e-12 * d) return end = End::dent, true;
   }
+  // Every check_every steps a Singh pair that has not turned is tested on its line all the same.
+  if (k.singh && L.steps >= L.check) {
+    L.check += k.check_every;
+    if (on_line(k, r.state(), d, rate)) return end = End::turn, true;
+  }
   if (L.steps <= L.deadline) return false;
   if (!k.singh)
     throw std::runtime_error("dem replay: neither separated nor captured " + std::to_string(s.max_periods) +
@@ -102,7 +107,8 @@ model::CollisionResult run(const dem::ReplaySetup& s) {
   const Run0 k{s, m, C == Code::aspherix && s.law.f0 != 0.0 ? -s.law.delta_c : 0.0, 1.0 - s.law.gamma_n * s.dt / m,
                static_cast<long>(std::ceil(s.max_periods * dem::contact_period(s, s.law.k1) / s.dt)),
                C == Code::mercurydpm || C == Code::liggghts_luding || C == Code::yade ||
-                   (C == Code::aspherix && s.law.reset == dem::Reset::fixed_k2)};
+                   (C == Code::aspherix && s.law.reset == dem::Reset::fixed_k2),
+               std::max(1L, static_cast<long>(std::ceil(5.0 * dem::contact_period(s, s.law.k1) / s.dt)))};
   // Yade and Woo have no force at t = 0: the work starts here. Yade's first kick (with the call
   // at t = 0, δ' = v0) acts over the half step before it too: from δ(0) − v0 dt.
   Loop L;

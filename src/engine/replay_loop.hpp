@@ -39,6 +39,9 @@ struct Run0 {
   // contact periods is stuck (the one time limit kept; that capture has no rest point,
   // "rest_overlap" is null), which is what these codes do for ever in practice.
   bool singh;
+  // Steps between two capture tests of a Singh code's pair that does not turn (5 contact periods
+  // on k1: an overdamped pair creeps to rest on its line from one side and never turns).
+  long check_every = 0;
 };
 
 // The trapezoidal work over the routine calls: ∫ f_hys dδ and ∫ (F − f_hys) dδ. It is the
@@ -88,17 +91,21 @@ struct CodeLine {
 
 // After a turn with Singh's reset: captured only if the oscillation about δeq cannot reach the
 // line's bottom (−kc δ, where the reset starts; δ0 when kc = 0) — model::trap_on_line on the
-// code's own line; the top (reloading) is dissipative. The margin is the scheme's discrete
-// energy error, c = max(1e-12, (ω dt)²), as integrate/verlet.cpp widens its tolerance:
-// δeq − A > bottom + c (δ0 + A), A² = (δ − δeq)² + m* δ'²/k2, without a root (no call in the loop).
+// code's own line; the top (reloading) is dissipative. The reach is the discrete oscillator's
+// invariant A² = (δ − δeq)² + δ'²/(ω² (1 − ω² dt²/4)), which velocity Verlet conserves on a line
+// (a dashpot only shrinks it), widened by 1 % for the leapfrog codes' mid-step velocities and the
+// round-off: δeq − A > bottom, without a root (no call in the loop). ω dt > √2 (the discrete orbit
+// far from the oscillator's) is never a capture. (The 1 % bound was checked against the full
+// 100-period replay on seeded setups of every code: tests/engine/test_replay.cpp.)
 inline bool on_line(const Run0& k, const dem::State& st, double d, double rate) {
   if (!st.active) return false;
   const CodeLine l(k.s.law, st);
-  const double a2 = (d - l.eq) * (d - l.eq) + k.m * rate * rate / l.k2;
+  const double w2 = l.k2 / k.m, shrink = 1.0 - 0.25 * w2 * k.s.dt * k.s.dt;
+  if (!(shrink > 0.5)) return false;
+  const double a2 = (d - l.eq) * (d - l.eq) + rate * rate / (w2 * shrink);
   const double bottom = k.s.law.kc > 0.0 ? l.k2 * l.d0 / (l.k2 + k.s.law.kc) : l.d0;
-  const double c = std::fmax(1e-12, l.k2 / k.m * k.s.dt * k.s.dt);
-  const double room = l.eq - bottom - c * l.d0;  // must exceed (1 + c) A
-  return room > 0.0 && room * room > (1.0 + c) * (1.0 + c) * a2;
+  const double amp = 1.01 * std::sqrt(a2) + 1e-9 * d;
+  return l.eq - amp > bottom;
 }
 
 enum class End { exit, turn, dent, limit };
@@ -108,7 +115,7 @@ struct Loop {
   Tally t;
   double max_d = 0.0, max_f = 0.0, contact_time = 0.0;  // the replay's maxima start at 0
   double prev_rate = 0.0, d = 0.0, rate = 0.0;
-  long steps = 0, touched = -1, deadline = 0;
+  long steps = 0, touched = -1, deadline = 0, check = 0;
   Branch b = Branch::separated;
 };
 
@@ -127,10 +134,11 @@ template <Code C>
     L.max_d = std::max(L.max_d, L.d);
     L.max_f = std::max(L.max_f, r.force());
     L.t.add(r.evaluated_at(), r.force(), r.f_hys());
-    if (L.touched < 0 && L.d > 0.0) L.touched = L.steps, L.deadline = L.steps + k.limit;
+    if (L.touched < 0 && L.d > 0.0) L.touched = L.steps, L.deadline = L.steps + k.limit, L.check = L.steps + k.check_every;
     if (r.branch() != L.b) break;
     if (L.touched >= 0 && ((L.d <= k.level && L.rate < 0.0) || (L.prev_rate < 0.0 && L.rate > 0.0) ||
-                           (L.b == Branch::free && L.rate < 0.0) || L.steps > L.deadline))
+                           (L.b == Branch::free && L.rate < 0.0) || L.steps > L.deadline ||
+                           (k.singh && L.steps >= L.check)))
       break;
     L.prev_rate = L.rate;
   }

@@ -1,3 +1,4 @@
+#include "dem.hpp"
 #include "fit_plot.hpp"
 #include "engine/replay.hpp"
 
@@ -38,7 +39,7 @@ Series collision_curve(const Target& t, const fit::FitResult& r, double lo, doub
   for (double v : spaced(lo, hi, 240, true)) {
     scene.approach_speed = v;
     try {
-      const model::CollisionResult c = engine::collide(r.law, scene, t.c.solver);
+      const model::CollisionResult c = engine::collide(r.law, scene, continuum(t.c.solver));
       const double y = time ? c.contact_time : c.restitution;
       s.rows.push_back(std::isfinite(y) ? std::vector<double>{v, y} : std::vector<double>{});
     } catch (const std::exception&) {

@@ -1,3 +1,4 @@
+#include "dem.hpp"
 #include "fit_problem.hpp"
 
 #include "fit/targets.hpp"
@@ -35,7 +36,7 @@ fit::Problem build_problem(const Target& t) {
   for (std::size_t i = 0; i < t.restitution.size(); ++i) {
     const auto& d = t.restitution[i];
     p.residuals.push_back(
-        std::make_shared<fit::RestitutionTarget>(int(i), d.velocity, d.value, d.sigma, pair, t.c.solver));
+        std::make_shared<fit::RestitutionTarget>(int(i), d.velocity, d.value, d.sigma, pair, continuum(t.c.solver)));
   }
   for (std::size_t i = 0; i < t.pull_off.size(); ++i) {
     const auto& d = t.pull_off[i];
@@ -47,7 +48,7 @@ fit::Problem build_problem(const Target& t) {
   for (std::size_t i = 0; i < t.contact_time.size(); ++i) {
     const auto& d = t.contact_time[i];
     p.residuals.push_back(
-        std::make_shared<fit::ContactTimeTarget>(int(i), d.velocity, d.value, d.sigma, pair, t.c.solver));
+        std::make_shared<fit::ContactTimeTarget>(int(i), d.velocity, d.value, d.sigma, pair, continuum(t.c.solver)));
   }
   std::vector<fit::Param> fitted;
   for (const auto& f : p.free) fitted.push_back(f.param);

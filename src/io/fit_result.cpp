@@ -1,3 +1,4 @@
+#include "dem.hpp"
 #include "fit_result.hpp"
 
 #include <algorithm>
@@ -251,7 +252,7 @@ std::vector<std::string> all_warnings(const Target& t, const fit::FitResult& r) 
     const auto slowest = std::min_element(t.restitution.begin(), t.restitution.end(),
                                           [](const auto& a, const auto& b) { return a.velocity < b.velocity; });
     try {
-      const std::string m = fit::mechanism_warning(fit::loss_split(r.law, t.c.pair, t.c.solver, slowest->velocity));
+      const std::string m = fit::mechanism_warning(fit::loss_split(r.law, t.c.pair, continuum(t.c.solver), slowest->velocity));
       if (!m.empty()) w.push_back(m);
     } catch (const std::exception&) {
       // a diagnostic only: a collision the engine cannot solve has no mechanism to report

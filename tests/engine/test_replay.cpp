@@ -2,6 +2,8 @@
 // ledger — events, the energy balance of the fixed-step scheme, capture from the motion.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
+#include <stdexcept>
 
 #include "dem/law.hpp"
 #include "engine/collide.hpp"
@@ -136,4 +138,54 @@ TEST_CASE("engine::collide with dem on is the replay (method dem:<code>)", "[eng
   CHECK(r.restitution == engine::replay(by_hand).restitution);
   c.dem.on = false;
   CHECK(std::string(engine::collide(p, s, c).solver.method) == "exact");
+}
+
+TEST_CASE("dem replay: a pair called captured is still in contact after 100 t_c of plain steps", "[engine][replay]") {
+  // The capture test on the code's line (engine/replay_loop.hpp on_line, at turns and every 5 t_c)
+  // against the code's own steps run on (dem::replay_steps): on seeded random setups of every
+  // code — many sticking, damped and undamped, coarse and fine steps — no pair the engine calls
+  // stuck leaves the interaction range within 100 contact periods after its first contact.
+  const double r = 0.001, mass = 4.0 * M_PI / 3.0 * r * r * r * 2500.0;
+  std::mt19937_64 rng(18);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const auto logu = [&](double lo, double hi) { return lo * std::pow(hi / lo, u(rng)); };
+  int stuck = 0;
+  for (int c = 0; c < 7; ++c)
+    for (int k = 0; k < 40; ++k) {
+      model::LawParams p;
+      p.k1 = logu(300, 3e4);
+      p.kp = p.k1 * logu(1.5, 8);
+      p.kc = p.k1 * logu(0.2, 3);
+      p.phi_f = logu(0.02, 0.3);
+      p.a12 = r;
+      const double e = 0.6 + 0.35 * u(rng), le = std::log(e);
+      p.gamma_n = k % 5 == 0 ? 0.0 : 2.0 * std::sqrt(0.5 * mass * p.k1) * std::fabs(le) / std::sqrt(M_PI * M_PI + le * le);
+      dem::Params d;
+      d.code = static_cast<dem::Code>(c);
+      d.a12 = r;
+      if (dem::has_f0(d.code)) p.f0 = -logu(1e-5, 1e-3);
+      dem::ReplaySetup s;
+      s.law = dem::with_law(d, p);
+      s.m1 = s.m2 = mass;
+      s.r1 = s.r2 = r;
+      s.x1 = -r;
+      s.v0 = logu(1e-4, 0.05);
+      s.dt = model::fixed_step(0.0, 8.0 + 50.0 * u(rng), 0.5 * mass, p.kp);
+      model::CollisionResult res;
+      try {
+        res = engine::replay(s);
+      } catch (const std::runtime_error&) {
+        continue;  // the non-Singh codes' limit is an error, not a capture
+      }
+      if (!res.stuck) continue;
+      ++stuck;
+      const double tc = dem::contact_period(s, s.law.k1);
+      const long n = static_cast<long>(s.start_gap / (s.v0 * s.dt) + 101.0 * tc / s.dt) + 1;
+      const dem::Kinematics end = dem::replay_steps(s, n);
+      INFO("code " << dem::code_name(d.code) << " k1 " << p.k1 << " kp " << p.kp << " kc " << p.kc << " v0 " << s.v0
+                   << " dt " << s.dt);
+      CHECK(end.x2 - end.x1 < s.r1 + s.r2);  // still overlapping: it never separated
+    }
+  INFO(stuck << " captured replays");
+  CHECK(stuck >= 20);  // the sample exercises capture (29 of the 280 setups)
 }
