@@ -30,13 +30,22 @@ Stepper stepper(const Case& c) {
   return {};
 }
 
-// Contact duration at v: the exact (or GSL) continuum answer; a pair that sticks runs to the
-// replay's stuck limit. The bound kStuckPeriods t_c(k1) when the continuum cannot say.
-double contact_duration(const Case& c, double v) {
+// Contact duration at v. A dem replay: its own steps at v (one phase, less the approach), since it
+// stops where it is captured (engine/replay.hpp), which the continuum cannot tell; a fixed-step
+// Verlet: the exact (or GSL) continuum answer, where a pair that sticks runs to the stuck limit.
+// The bound kStuckPeriods t_c(k1) when neither can say.
+double contact_duration(const Case& c, double v, bool replay) {
   const double bound = kStuckPeriods * model::contact_period(c.pair.m_eff, c.law.k1);
   try {
     model::Scene s = c.scene;
     s.approach_speed = v;
+    if (replay) {
+      engine::SolverConfig one = c.solver;
+      one.dem.phases = 1;
+      const model::CollisionResult r = engine::collide(c.law, s, one);
+      const double dt = dem_dt(c), steps = double(r.solver.steps) - c.dem.start_gap / v / dt;
+      return std::clamp(steps * dt, 0.0, bound);
+    }
     engine::SolverConfig sc;  // auto: exact where the scene allows it
     const model::CollisionResult r = engine::collide(c.law, s, sc);
     return r.stuck || !std::isfinite(r.contact_time) ? bound : r.contact_time;
@@ -49,6 +58,7 @@ double contact_duration(const Case& c, double v) {
 // most kSamples velocities spread over the sorted list (≤ ~10 ms of exact or GSL collisions),
 // each standing for its share of the list; the approach term is summed exactly.
 constexpr std::size_t kSamples = 1024;
+constexpr double kSampleSteps = 2e7;
 double sum_steps(const Case& c, const Stepper& st, const std::vector<double>& velocities, bool refined) {
   const double bound = kStuckPeriods * model::contact_period(c.pair.m_eff, c.law.k1);
   double steps = 0.0;
@@ -58,7 +68,11 @@ double sum_steps(const Case& c, const Stepper& st, const std::vector<double>& ve
   std::sort(sorted.begin(), sorted.end());
   const std::size_t n = std::min(kSamples, sorted.size());
   double contact = 0.0;
-  for (std::size_t k = 0; k < n; ++k) contact += contact_duration(c, sorted[(2 * k + 1) * sorted.size() / (2 * n)]);
+  // The samples replayed only while their worst case (every one stuck to the limit) stays below
+  // kSampleSteps (~0.4 s): else the continuum's contact times, as for Verlet.
+  const bool replay = c.dem.on && double(n) * bound / st.dt <= kSampleSteps;
+  for (std::size_t k = 0; k < n; ++k)
+    contact += contact_duration(c, sorted[(2 * k + 1) * sorted.size() / (2 * n)], replay);
   return (steps + contact * double(sorted.size()) / double(n) / st.dt) * st.phases;
 }
 

@@ -2,7 +2,9 @@
 // before it runs, never below what the replay really takes, and refused above the limit with
 // the keys that set it; a fit's evaluations × data likewise.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include "engine/replay.hpp"
 #include "dem/replay.hpp"
@@ -98,4 +100,21 @@ TEST_CASE("a fit's evaluations x data above the limit is refused naming the budg
   t.restitution.resize(12);
   CHECK_THROWS_WITH(io::budget::check_fit(t, 4000, false),
                     Contains("dem: estimated work") && Contains("the default budget") && Contains("64 dem.phases"));
+}
+
+TEST_CASE("a long dem sweep is estimated by its replays' own steps, not refused by the stuck bound", "[budget]") {
+  // 1e5 log-spaced velocities over [0.01, 3] m/s at t_c/50: the bound "every sticking pair runs
+  // 100 t_c" gives 2.8e8 steps (above the 2e8 limit), but the replay stops where it is captured
+  // (engine/replay.hpp), and the whole sweep takes 0.4 s. The refined estimate replays 1024 of
+  // the velocities: it must be within a factor 2 of the steps all the replays take.
+  const io::Case c = dem_case({{"code", "liggghts-luding"}, {"steps_per_period", 50}});
+  std::vector<double> v(100000);
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = 0.01 * std::pow(300.0, double(i) / double(v.size() - 1));
+  double taken = 0.0;
+  for (std::size_t i = 0; i < v.size(); ++i) taken += double(engine::replay_result(io::replay_setup(c, v[i])).steps);
+  const double estimate = io::budget::fixed_steps(c, v);
+  INFO("estimate " << estimate << " steps, the replays took " << taken);
+  CHECK(estimate > 0.5 * taken);
+  CHECK(estimate < 2.0 * taken);
+  CHECK(refusal(c, v).empty());
 }
