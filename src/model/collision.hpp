@@ -7,6 +7,7 @@
 
 #include "branch.hpp"
 #include "event.hpp"
+#include "oblique.hpp"
 #include "params.hpp"
 
 namespace luding::model {
@@ -21,8 +22,17 @@ struct Tangential {
   double lever_j = 0.0;  // R_j / I_j (0 for a wall)
 };
 
+// One body of the pair for rigid_body kinematics (model/oblique.hpp); a wall has infinite mass,
+// radius and inertia and never moves.
+struct RigidBody {
+  double mass = INFINITY, radius = INFINITY, inertia = INFINITY;
+  bool wall() const { return std::isinf(mass); }
+};
+
 struct Scene {
   Pair pair;
+  Kinematics kinematics = Kinematics::fixed_normal;
+  RigidBody body_i, body_j;  // filled for every case; read by rigid_body engines only
   double approach_speed = 0.0;  // v0 > 0: relative normal approach speed far from contact [m/s]
   double angle_deg = 0.0;       // impact angle from the normal; 0 = head-on
   Tangential tangential;
@@ -82,6 +92,12 @@ struct CollisionResult {
   double exit_velocity = 0.0;                 // relative normal speed after leaving the range, 0 when stuck
   double restitution_tangential = NAN;        // −u_out/u_in at the contact point (NaN: head-on)
   double spin_out_i = NAN, spin_out_j = NAN;  // rebound angular velocities [rad/s]
+  // Oblique runs: the centres' rebound angle in the first-contact frame (model::frame_outcome),
+  // and e_n, e_t, rebound angle in the frame of the normal at separation, with the angle the
+  // normal turned through (0 for fixed_normal). NaN head-on and when stuck.
+  double rebound_angle_deg = NAN;
+  FrameOutcome separation;
+  double normal_turn_deg = NAN;
   // Capture: an undamped orbit [orbit_low, orbit_high] on a k2 line, or rest at rest_overlap.
   bool orbit = false;
   double orbit_low = NAN, orbit_high = NAN, rest_overlap = NAN;
