@@ -23,7 +23,8 @@ model::Conventions parse_conventions(const json& j, const std::string& path) {
   if (j.is_null()) return c;
   expect_object(j, path);
   reject_unknown_keys(j, path,
-                      {"above_plastic_limit", "adhesive_reset", "limit_force", "stokes", "tangential_stiffness"});
+                      {"above_plastic_limit", "adhesive_reset", "kinematics", "limit_force", "stokes",
+                       "tangential_stiffness"});
   if (auto a = optional_choice(j, "above_plastic_limit", path, {"kp_line", "k1_unbounded"}))
     c.above_plastic_limit =
         *a == "kp_line" ? model::AbovePlasticLimit::kp_line : model::AbovePlasticLimit::k1_unbounded;
@@ -115,6 +116,20 @@ void tangential_inertia(const std::vector<Body>& b, model::Scene& s) {
   const double rr = s.tangential.lever_i * b[0].radius + (b[1].wall ? 0.0 : s.tangential.lever_j * b[1].radius);
   s.tangential.m_t = 1.0 / (1.0 / s.pair.m_eff + rr);
 }
+// The bodies of rigid_body kinematics (model::RigidBody): solid spheres, I = 2/5 m R²; a wall is
+// the default infinite body. Filled for every case (fixed_normal engines do not read them).
+void rigid_bodies(const std::vector<Body>& b, model::Scene& s) {
+  auto body = [](const Body& x) {
+    model::RigidBody r;
+    if (x.wall) return r;
+    r.mass = x.mass();
+    r.radius = x.radius;
+    r.inertia = 0.4 * r.mass * x.radius * x.radius;
+    return r;
+  };
+  s.body_i = body(b[0]);
+  s.body_j = body(b[1]);
+}
 // Every derived quantity must be a finite, positive double (the table's limits ensure it; this
 // is the last line of defence, found necessary by fuzzing).
 void check_derived(const Case& c, const Needs& needs, const std::string& path) {
@@ -205,6 +220,9 @@ Case parse_case(const json& j, const Needs& needs, const std::string& path) {
   const bool two_sevenths =
       optional_choice(conv.is_object() ? conv : json::object(), "tangential_stiffness", cp, {"k1", "two_sevenths"})
           .value_or("k1") == "two_sevenths";
+  if (optional_choice(conv.is_object() ? conv : json::object(), "kinematics", cp, {"fixed_normal", "rigid_body"})
+          .value_or("fixed_normal") == "rigid_body")
+    c.scene.kinematics = model::Kinematics::rigid_body;
   const json& contact = require_object(j, "contact", path);
   c.resolved["contact"] =
       parse_contact(contact, join_path(path, "contact"), g, c.law, c.scene.tangential, conventions, two_sevenths);
@@ -214,6 +232,7 @@ Case parse_case(const json& j, const Needs& needs, const std::string& path) {
     parse_impact(j.at("impact"), join_path(path, "impact"), c.scene);
   }
   if (needs.mass) tangential_inertia(c.bodies, c.scene);
+  rigid_bodies(c.bodies, c.scene);
   if (needs.path || j.contains("path")) {
     if (!j.contains("path")) throw InputError(join_path(path, "path"), "missing (required here)");
     c.path = parse_path(j.at("path"), join_path(path, "path"));
