@@ -2,7 +2,10 @@
 
 #include <pybind11/numpy.h>
 
+#include <algorithm>
 #include <cmath>
+
+#include "io/result_fields.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -59,12 +62,22 @@ py::dict sweep_arrays(const nlohmann::json& doc) {
     return a;
   };
   py::dict d;
-  for (const char* key : {"velocity", "restitution"}) d[key] = number(key);
-  py::array_t<bool> stuck(py::ssize_t(p.size()));
-  for (std::size_t i = 0; i < p.size(); ++i) stuck.mutable_data()[i] = p[i].at("stuck").get<bool>();
-  d["stuck"] = stuck;
-  for (const char* key : {"contact_time", "max_overlap", "max_force", "residual_overlap", "exit_velocity"})
-    d[key] = number(key);
+  d["velocity"] = number("velocity");
+  // The sweep's cells of the field table (io/result_fields.hpp), in the CSV's column order.
+  for (std::size_t c = 0; c < std::size(io::kSweepCsvCells); ++c) {
+    if (c == 1) {  // the stuck column sits before contact_time
+      py::array_t<bool> stuck(py::ssize_t(p.size()));
+      for (std::size_t i = 0; i < p.size(); ++i) stuck.mutable_data()[i] = p[i].at("stuck").get<bool>();
+      d["stuck"] = stuck;
+    }
+    d[io::kSweepCsvCells[c].name] = number(io::kSweepCsvCells[c].name);
+  }
+  // Oblique points (every point separated) carry the table's oblique rows too.
+  const bool oblique = !p.empty() && std::all_of(p.begin(), p.end(), [](const auto& x) { return x.contains("spin_out"); });
+  if (oblique) d["restitution_tangential"] = number("restitution_tangential");
+  if (oblique)
+    for (const io::ResultField& f : io::kResultFields)
+      if (f.when == io::FieldWhen::oblique && f.group == io::FieldGroup::none) d[f.key] = number(f.key);
   return d;
 }
 

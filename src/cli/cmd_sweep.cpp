@@ -31,20 +31,32 @@ int run_sweep(const SweepOptions& o) {
     so.progress = [&](std::size_t done, std::size_t total) {
       progress(o.out, "sweep: collisions", done, total, shown);
     };
+    if (c.dem.on && !c.sweep_angles.angles_deg.empty())
+      throw std::invalid_argument("sweep.angles with dem: not available yet (the angle sweep runs the continuum engines)");
     if (c.dem.on && !o.out.plot.empty())  // docs/dialects.md "How to replay"
       throw std::invalid_argument("sweep with dem: --plot is not available");
     // Streamed into the output as computed; a file appears (rename) only after the plot.
     io::Output out = open_output(o.out);
     std::vector<double> e;  // e(v) for the plot
+    std::vector<io::AnglePoint> angle_points;  // an angle sweep's plot
+    const bool angles = !c.sweep_angles.angles_deg.empty();
+    so.angles_deg = c.sweep_angles.angles_deg;
     engine::BlockSink keep;
     if (!o.out.plot.empty())
       keep = [&](std::size_t, auto block) {
-        for (const auto& r : block) e.push_back(r.restitution);
+        for (const auto& r : block) {
+          if (angles)
+            angle_points.push_back({r.restitution, r.restitution_tangential, r.rebound_angle_deg});
+          else
+            e.push_back(r.restitution);
+        }
       };
     const engine::SweepSummary s =
         io::stream_sweep({c.law, c.scene, c.sweep_velocities, c.solver, so, c.dem.on ? &c : nullptr}, io::sweep_head(c),
                          o.out.csv, out, keep);
-    if (!o.out.plot.empty()) io::plot_sweep(c.sweep_velocities, e, s.sticking_windows, c.description, o.out.plot);
+    if (!o.out.plot.empty() && angles)
+      io::plot_angle_sweep(c.sweep_angles.angles_deg, angle_points, c.description, o.out.plot);
+    else if (!o.out.plot.empty()) io::plot_sweep(c.sweep_velocities, e, s.sticking_windows, c.description, o.out.plot);
     out.commit();
   });
 }

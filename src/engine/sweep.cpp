@@ -94,8 +94,10 @@ void parallel_for(std::size_t n, unsigned threads, const std::function<void(std:
 }
 
 namespace {
-model::CollisionResult run(const model::LawParams& p, model::Scene s, double v, const SolverConfig& c, bool events) {
+model::CollisionResult run(const model::LawParams& p, model::Scene s, double v, const SolverConfig& c, bool events,
+                           double angle_deg = NAN) {
   s.approach_speed = v;
+  if (!std::isnan(angle_deg)) s.angle_deg = angle_deg;  // an angle sweep's point
   model::CollisionResult r = collide(p, s, c);
   if (!events) r.events.clear(), r.events.shrink_to_fit();
   return r;
@@ -221,7 +223,9 @@ SweepSummary sweep_chunks(const model::LawParams& p, const model::Scene& base, c
       try {
         const std::size_t first = k * kChunkPoints, m = std::min(kChunkPoints, n - first);
         const auto t0 = Clock::now();
-        for (std::size_t i = 0; i < m; ++i) buffer[i] = run(p, base, velocities[first + i], c, o.keep_events);
+        for (std::size_t i = 0; i < m; ++i)
+          buffer[i] = run(p, base, velocities[first + i], c, o.keep_events,
+                          o.angles_deg.empty() ? NAN : o.angles_deg[first + i]);
         seconds += since(t0);
         for (std::size_t i = 0; i < m; ++i) stuck[first + i] = buffer[i].stuck;
         on_chunk(k, first, std::span<const model::CollisionResult>(buffer.data(), m));
@@ -248,7 +252,7 @@ SweepSummary sweep_chunks(const model::LawParams& p, const model::Scene& base, c
   s.seconds = collision_seconds;
   std::atomic<long> count{long(n)};  // the grid, plus every bisection step
   const auto t1 = Clock::now();
-  if (o.windows) s.sticking_windows = sticking_windows(p, base, velocities, stuck, c, o, count);
+  if (o.windows && o.angles_deg.empty()) s.sticking_windows = sticking_windows(p, base, velocities, stuck, c, o, count);
   s.seconds += since(t1);
   s.collisions = count;
   return s;

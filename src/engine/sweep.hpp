@@ -25,6 +25,9 @@ struct SweepOptions {
   double window_rel_tol = 1e-9;  // sticking-window bounds, relative
   bool keep_events = false;
   bool windows = true;  // locate the sticking windows (a sweep with dem reports none)
+  // A sweep over the impact angle (io's sweep.angles): point i runs at angle angles_deg[i] and
+  // normal speed velocities[i]; empty: every point at the base scene's angle. No windows then.
+  std::vector<double> angles_deg;
   // As chunks finish in order: points done so far; serialized, on any thread.
   std::function<void(std::size_t done, std::size_t total)> progress;
 };

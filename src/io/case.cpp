@@ -15,6 +15,7 @@
 #include "number_format.hpp"
 #include "model/switching.hpp"
 #include "parameters.hpp"
+#include "sweep_angles.hpp"
 
 namespace luding::io {
 
@@ -239,9 +240,18 @@ Case parse_case(const json& j, const Needs& needs, const std::string& path) {
   }
   if (needs.sweep || j.contains("sweep")) {
     const json& s = require_object(j, "sweep", path);
-    reject_unknown_keys(s, join_path(path, "sweep"), {"velocities"});
-    if (!s.contains("velocities")) throw InputError(join_path(path, "sweep.velocities"), "missing");
-    c.sweep_velocities = parse_velocity_list(s.at("velocities"), join_path(path, "sweep.velocities"), needs.threads);
+    reject_unknown_keys(s, join_path(path, "sweep"), {"velocities", "angles", "speed"});
+    if (s.contains("angles")) {  // over the impact angle at one speed (io/sweep_angles.hpp)
+      if (s.contains("velocities"))
+        throw InputError(join_path(path, "sweep.velocities"), "a sweep runs over velocities or over angles, not both");
+      c.sweep_angles = parse_angle_sweep(s, join_path(path, "sweep"));
+      c.sweep_velocities = c.sweep_angles.normal_speeds();
+    } else {
+      if (s.contains("speed")) throw InputError(join_path(path, "sweep.speed"), "only with sweep.angles");
+      if (!s.contains("velocities")) throw InputError(join_path(path, "sweep.velocities"), "missing");
+      c.sweep_velocities =
+          parse_velocity_list(s.at("velocities"), join_path(path, "sweep.velocities"), needs.threads);
+    }
   }
   c.solver = parse_solver(j.contains("solver") ? j.at("solver") : json(), join_path(path, "solver"));
   if (j.contains("dem")) {

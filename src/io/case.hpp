@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dem_section.hpp"
+#include "sweep_angles.hpp"
 #include "engine/collide.hpp"
 #include "model/collision.hpp"
 #include "model/params.hpp"
@@ -39,7 +40,8 @@ struct Case {
   model::Pair pair;
   model::Scene scene;  // pair, impact and tangential model (when mass is known)
   std::vector<double> path;
-  std::vector<double> sweep_velocities;
+  std::vector<double> sweep_velocities;  // with sweep.angles: the normal speeds |v| cos θ
+  AngleSweep sweep_angles;                // sweep.angles (empty: a velocity sweep)
   engine::SolverConfig solver;
   DemSection dem;                  // `dem` (docs/cli.md "dem"): replay a DEM code at its time step
   nlohmann::json resolved;         // what the parser resolved beyond the law (input, switches); see io/echo.hpp

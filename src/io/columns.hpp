@@ -4,6 +4,8 @@
 #include <span>
 #include <string>
 
+#include "result_fields.hpp"
+
 namespace luding::io {
 
 struct Column {
@@ -21,14 +23,22 @@ inline constexpr Column kTrajectoryColumns[] = {
 // elongation ξ of eq. 12, the contact-point velocity u, the tangential force F_t).
 inline constexpr Column kTangentialTrajectoryColumns[] = {
     {"tangential_displacement", "m"}, {"tangential_velocity", "m/s"}, {"tangential_force", "N"}};
-// `sweep --csv`: one row per velocity; contact_time is empty when the pair sticks.
-inline constexpr Column kSweepColumns[] = {{"velocity", "m/s"},       {"restitution", ""},     {"stuck", ""},
-                                           {"contact_time", "s"},     {"max_overlap", "m"},    {"max_force", "N"},
-                                           {"residual_overlap", "m"}, {"exit_velocity", "m/s"}};
+// `sweep --csv`: one row per velocity; contact_time is empty when the pair sticks. The result's
+// cells and their units come from the field table (io/result_fields.hpp).
+constexpr Column column_of(const CsvCell& c) { return {c.name, c.unit}; }
+inline constexpr Column kSweepColumns[] = {{"velocity", "m/s"},
+                                           column_of(kSweepCsvCells[0]),
+                                           {"stuck", ""},
+                                           column_of(kSweepCsvCells[1]),
+                                           column_of(kSweepCsvCells[2]),
+                                           column_of(kSweepCsvCells[3]),
+                                           column_of(kSweepCsvCells[4]),
+                                           column_of(kSweepCsvCells[5])};
 
 // Oblique impacts: appended to kSweepColumns (empty when the pair sticks).
-inline constexpr Column kTangentialSweepColumns[] = {
-    {"restitution_tangential", ""}, {"spin_out_i", "rad/s"}, {"spin_out_j", "rad/s"}};
+inline constexpr Column kTangentialSweepColumns[] = {column_of(kTangentialSweepCsvCells[0]),
+                                                     column_of(kTangentialSweepCsvCells[1]),
+                                                     column_of(kTangentialSweepCsvCells[2])};
 
 // "overlap [m],force [N],...,branch\n"; `more` (may be empty) continues the row.
 inline std::string csv_header(std::span<const Column> columns, std::span<const Column> more = {}) {

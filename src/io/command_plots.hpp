@@ -1,6 +1,7 @@
 #pragma once
 // The plots of `collide`, `curve` and `sweep` (gnuplot through io/plot): each branch in its own
 // colour.
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,5 +19,13 @@ void plot_curve(const engine::Curve& curve, const std::string& title, const std:
 void plot_sweep(const std::vector<double>& v, const std::vector<double>& e,
                 const std::vector<std::pair<double, double>>& windows, const std::string& title,
                 const std::string& file);
+
+// An angle sweep (sweep.angles, io/angle_plot.cpp): e_t and e_n, and the rebound angle, against
+// the impact angle (the Maw–Barber–Fawcett presentation); NaN (a capture) leaves a gap.
+struct AnglePoint {
+  double restitution = NAN, restitution_tangential = NAN, rebound_angle_deg = NAN;
+};
+void plot_angle_sweep(const std::vector<double>& angle_deg, const std::vector<AnglePoint>& points,
+                      const std::string& title, const std::string& file);
 
 }  // namespace luding::io

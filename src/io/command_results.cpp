@@ -68,7 +68,9 @@ json curve_result(const Case& c, int points, engine::Curve* curve_out) {
   return json::parse(text);
 }
 
-json sweep_result(const Case& c, const engine::SweepOptions& so, engine::SweepResult* out) {
+json sweep_result(const Case& c, const engine::SweepOptions& options, engine::SweepResult* out) {
+  engine::SweepOptions so = options;
+  if (!c.sweep_angles.angles_deg.empty()) so.angles_deg = c.sweep_angles.angles_deg;  // sweep.angles
   std::string text;
   Output memory = Output::in_memory(text);
   engine::BlockSink keep;

@@ -82,7 +82,8 @@ void check_damping(const Case& c, const std::string& path) {
     throw InputError(p, "damping ratio gamma_n / (2 sqrt(m* k1)) = " + number(zeta) +
                             " exceeds 1/sqrt(eps) = " + number(max_damping_ratio()) + " (docs/cli.md \"Limits\")");
   const model::Tangential& t = c.scene.tangential;
-  if (c.scene.head_on() || !(t.gamma_t > 0.0)) return;
+  const bool oblique = !c.scene.head_on() || !c.sweep_angles.angles_deg.empty();  // an angle sweep too
+  if (!oblique || !(t.gamma_t > 0.0)) return;
   const double zeta_t = t.gamma_t / (2.0 * std::sqrt(t.m_t * t.k_t));
   if (zeta_t > kMaxTangentialDampingRatio)
     throw InputError(p, "oblique impact: tangential damping ratio gamma_t / (2 sqrt(m_t k_t)) = " + number(zeta_t) +

@@ -27,6 +27,8 @@ const std::map<std::string, ReplayEntry>& replays() {
             for (const char* k :
                  {"velocity", "restitution", "stuck", "contact_time", "max_overlap", "residual_overlap"})
               keep[k] = p[k];
+            if (p.contains("angle_deg"))  // sweep.angles: the oblique outcome of each angle too
+              for (const char* k : {"angle_deg", "restitution_tangential", "rebound_angle_deg"}) keep[k] = p.value(k, json());
             p = keep;
           }
           return j;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "number_format.hpp"
+#include "result_fields.hpp"
 #include "results.hpp"
 
 namespace luding::io {
@@ -27,61 +28,103 @@ void write_events(JsonStream& js, const std::vector<model::Event>& events) {
 
 }  // namespace
 
-void write_collision(JsonStream& js, const model::CollisionResult& r, bool with_events, const double* velocity) {
-  js.begin_object();
-  if (r.stuck) {
-    js.key("capture").begin_object();
-    if (r.orbit)
-      js.member("kind", "orbit").member("overlap_high", r.orbit_high).member("overlap_low", r.orbit_low);
+namespace {
+// write_collision's visitor of the field table (io/result_fields.hpp), keys in table order.
+struct StreamWriter {
+  JsonStream& js;
+  const model::CollisionResult& r;
+  const double* velocity;
+  const double* angle;
+  void number(const ResultField& f, double x) {
+    if (field_null(f, r, x))
+      js.member_or_null(f.key, x);
     else
-      js.member("kind", "rest").member("rest_overlap", r.rest_overlap);
-    js.end_object();
+      js.member(f.key, x);
   }
-  if (r.stuck)
-    js.member_or_null("contact_time", r.contact_time);  // undefined for a capture
-  else
-    js.member("contact_time", r.contact_time);
-  write_energy(js, r.energy, r.solver.method);
-  if (with_events) write_events(js, r.events);
-  js.member("exit_velocity", r.exit_velocity).member("max_force", r.max_force).member("max_overlap", r.max_overlap);
-  js.member("residual_overlap", r.residual_overlap).member("restitution", r.restitution);
-  js.member_or_null("restitution_tangential", r.restitution_tangential);  // null when head-on
-  js.key("solver").begin_object().member("events", r.solver.events).member("method", r.solver.method);
-  js.member("rhs_evaluations", r.solver.rhs_evaluations).member("steps", r.solver.steps).end_object();
-  if (std::isfinite(r.spin_out_i))
-    js.key("spin_out").begin_array().number(r.spin_out_i).number(r.spin_out_j).end_array();
-  js.member("stuck", r.stuck);
-  if (velocity) js.member("velocity", *velocity);
+  void group(const ResultField& f) {
+    switch (f.group) {
+      case FieldGroup::capture:
+        js.key(f.key).begin_object();
+        if (r.orbit)
+          js.member("kind", "orbit").member("overlap_high", r.orbit_high).member("overlap_low", r.orbit_low);
+        else
+          js.member("kind", "rest").member("rest_overlap", r.rest_overlap);
+        js.end_object();
+        break;
+      case FieldGroup::energy: write_energy(js, r.energy, r.solver.method); break;
+      case FieldGroup::events: write_events(js, r.events); break;
+      case FieldGroup::separation:
+        js.key(f.key).begin_object();
+        for (const ResultField& s : kSeparationFields) number(s, s.get(r));
+        js.end_object();
+        break;
+      case FieldGroup::solver:
+        js.key(f.key).begin_object().member("events", r.solver.events).member("method", r.solver.method);
+        js.member("rhs_evaluations", r.solver.rhs_evaluations).member("steps", r.solver.steps).end_object();
+        break;
+      case FieldGroup::spin_out: js.key(f.key).begin_array().number(r.spin_out_i).number(r.spin_out_j).end_array(); break;
+      case FieldGroup::stuck: js.member(f.key, r.stuck); break;
+      case FieldGroup::velocity: js.member(f.key, *velocity); break;
+      case FieldGroup::angle: js.member(f.key, *angle); break;
+      case FieldGroup::none: break;
+    }
+  }
+};
+}  // namespace
+
+void write_collision(JsonStream& js, const model::CollisionResult& r, bool with_events, const double* velocity,
+                     const double* angle) {
+  js.begin_object();
+  visit_result(r, {with_events, velocity != nullptr, angle != nullptr}, StreamWriter{js, r, velocity, angle});
   js.end_object();
 }
 
 void append_sweep_csv(std::string& out, double velocity, const model::CollisionResult& r, bool oblique) {
   char buf[11 * (kNumberChars + 1)];
   char* p = buf;
-  const double cells[] = {velocity,    r.restitution,      r.contact_time, r.max_overlap,
-                          r.max_force, r.residual_overlap, r.exit_velocity};
-  for (std::size_t i = 0; i < std::size(cells); ++i) {
-    const double x = cells[i];
-    if (i == 2) *p++ = r.stuck ? '1' : '0', *p++ = ',';  // the stuck column sits between them
+  if (!std::isfinite(velocity)) throw NonFiniteNumber(kSweepColumns[0].name);
+  p = csv_number(p, velocity);
+  for (std::size_t i = 0; i < std::size(kSweepCsvCells); ++i) {  // the field table's cells
+    *p++ = ',';
+    if (i == 1) *p++ = r.stuck ? '1' : '0', *p++ = ',';  // the stuck column sits before contact_time
+    const double x = kSweepCsvCells[i].get(r);
     if (std::isfinite(x))
       p = csv_number(p, x);
-    else if (!(i == 2 && r.stuck))
-      throw NonFiniteNumber(kSweepColumns[i < 2 ? i : i + 1].name);
+    else if (!(i == 1 && r.stuck))
+      throw NonFiniteNumber(kSweepCsvCells[i].name);
     // else: the contact_time of a capture is undefined, an empty cell
-    if (i + 1 < std::size(cells)) *p++ = ',';
   }
-  if (oblique) {  // kTangentialSweepColumns: undefined only for a capture (an empty cell)
-    const double more[] = {r.restitution_tangential, r.spin_out_i, r.spin_out_j};
-    for (std::size_t j = 0; j < std::size(more); ++j) {
+  if (oblique) {  // kTangentialSweepCsvCells: undefined only for a capture (an empty cell)
+    for (const CsvCell& c : kTangentialSweepCsvCells) {
       *p++ = ',';
-      if (std::isfinite(more[j]))
-        p = csv_number(p, more[j]);
+      const double x = c.get(r);
+      if (std::isfinite(x))
+        p = csv_number(p, x);
       else if (!r.stuck)
-        throw NonFiniteNumber(kTangentialSweepColumns[j].name);
+        throw NonFiniteNumber(c.name);
     }
   }
   *p++ = '\n';
   out.append(buf, p);
+}
+
+std::string angle_sweep_csv_header() {
+  static constexpr Column angle[] = {{"angle_deg", result_field("angle_deg").unit}};
+  static constexpr Column rebound[] = {{"rebound_angle_deg", result_field("rebound_angle_deg").unit}};
+  std::string h = csv_header(angle, kSweepColumns), t = csv_header(kTangentialSweepColumns);
+  h.back() = ',', t.back() = ',';
+  return h + t + csv_header(rebound);
+}
+
+void append_angle_sweep_csv(std::string& out, double angle, double velocity, const model::CollisionResult& r) {
+  char b[kNumberChars];
+  if (!std::isfinite(angle)) throw NonFiniteNumber("angle_deg");
+  out.append(b, csv_number(b, angle));
+  out += ',';
+  append_sweep_csv(out, velocity, r, true);
+  out.back() = ',';  // the row goes on with the rebound angle (empty when undefined)
+  if (std::isfinite(r.rebound_angle_deg)) out.append(b, csv_number(b, r.rebound_angle_deg));
+  out += '\n';
 }
 
 void abandon_non_finite(const std::string& where) {

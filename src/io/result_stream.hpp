@@ -20,7 +20,8 @@ namespace luding::io {
 // One collision as collision_json (+ "velocity" when given), keys sorted. A non-finite number
 // throws NonFiniteNumber, except in the nullable contact_time (a capture) and
 // restitution_tangential (head-on), written as null.
-void write_collision(JsonStream& js, const model::CollisionResult& r, bool with_events, const double* velocity);
+void write_collision(JsonStream& js, const model::CollisionResult& r, bool with_events, const double* velocity,
+                     const double* angle = nullptr);
 
 // The same text for a point of a sweep's "points" (its separator first: "\n    {" for the first
 // point, ",\n    {" after), without events, in one append from fixed pieces: a sweep's JSON is
@@ -62,6 +63,9 @@ void append_sweep_csv(std::string& out, double velocity, const model::CollisionR
 // Throws std::logic_error (exit 1): a non-finite number at `where` ("points[7].max_force") was
 // about to be written. The Output is then destroyed without commit: an -o temporary is removed.
 [[noreturn]] void abandon_non_finite(const std::string& where);
+// A point of an angle sweep (sweep.angles): angle_deg, the oblique row, rebound_angle_deg.
+void append_angle_sweep_csv(std::string& out, double angle, double velocity, const model::CollisionResult& r);
+std::string angle_sweep_csv_header();  // angle_deg [deg], the oblique sweep's columns, rebound_angle_deg [deg]
 inline const std::string kSweepCsvHeader = csv_header(kSweepColumns);  // with units (io/columns.hpp)
 inline const std::string kSweepObliqueCsvHeader = csv_header(kSweepColumns, kTangentialSweepColumns);
 

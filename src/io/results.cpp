@@ -3,6 +3,7 @@
 #include <cmath>
 #include "columns.hpp"
 #include "csv_row.hpp"
+#include "result_fields.hpp"
 #include "model/parameter_table.hpp"
 
 namespace luding::io {
@@ -39,42 +40,56 @@ json derived_json(const model::LawParams& p, const model::Pair& pair) {
   return j;
 }
 
-json collision_json(const model::CollisionResult& r, bool with_events) {
-  json j{{"restitution", r.restitution},
-         {"stuck", r.stuck},
-         {"contact_time", number_or_null(r.contact_time)},
-         {"max_overlap", r.max_overlap},
-         {"max_force", r.max_force},
-         {"residual_overlap", r.residual_overlap},
-         {"exit_velocity", r.exit_velocity},
-         {"restitution_tangential", number_or_null(r.restitution_tangential)},
-         {"energy",
-          {{"impact", r.energy.impact},
-           {"rebound", r.energy.rebound},
-           {"plastic", r.energy.plastic},
-           {"viscous", r.energy.viscous},
-           {"friction", r.energy.friction},
-           {"left", r.energy.left}}},
-         {"solver",
-          {{"method", r.solver.method},
-           {"steps", r.solver.steps},
-           {"rhs_evaluations", r.solver.rhs_evaluations},
-           {"events", r.solver.events}}}};
-  if (std::string_view(r.solver.method) == "verlet") j["energy"]["note"] = kVerletEnergyNote;
-  if (std::isfinite(r.spin_out_i)) j["spin_out"] = {number_or_null(r.spin_out_i), number_or_null(r.spin_out_j)};
-  if (r.stuck) {
-    j["capture"] = r.orbit ? json{{"kind", "orbit"}, {"overlap_low", r.orbit_low}, {"overlap_high", r.orbit_high}}
+namespace {
+// collision_json's visitor of the field table (io/result_fields.hpp).
+struct DomWriter {
+  const model::CollisionResult& r;
+  json& j;
+  void number(const ResultField& f, double x) { j[f.key] = number_or_null(x); }
+  void group(const ResultField& f) {
+    switch (f.group) {
+      case FieldGroup::capture:
+        j[f.key] = r.orbit ? json{{"kind", "orbit"}, {"overlap_low", r.orbit_low}, {"overlap_high", r.orbit_high}}
                            : json{{"kind", "rest"}, {"rest_overlap", number_or_null(r.rest_overlap)}};
+        break;
+      case FieldGroup::energy:
+        j[f.key] = {{"impact", r.energy.impact},     {"rebound", r.energy.rebound},
+                    {"plastic", r.energy.plastic},   {"viscous", r.energy.viscous},
+                    {"friction", r.energy.friction}, {"left", r.energy.left}};
+        if (std::string_view(r.solver.method) == "verlet") j[f.key]["note"] = kVerletEnergyNote;
+        break;
+      case FieldGroup::events:
+        j[f.key] = json::array();
+        for (const auto& e : r.events)
+          j[f.key].push_back({{"t", e.t},
+                              {"kind", model::event_name(e.kind)},
+                              {"branch", model::branch_name(e.branch)},
+                              {"overlap", e.overlap},
+                              {"force", e.force}});
+        break;
+      case FieldGroup::separation:
+        j[f.key] = json::object();
+        for (const ResultField& s : kSeparationFields) j[f.key][s.key] = number_or_null(s.get(r));
+        break;
+      case FieldGroup::solver:
+        j[f.key] = {{"method", r.solver.method},
+                    {"steps", r.solver.steps},
+                    {"rhs_evaluations", r.solver.rhs_evaluations},
+                    {"events", r.solver.events}};
+        break;
+      case FieldGroup::spin_out: j[f.key] = {number_or_null(r.spin_out_i), number_or_null(r.spin_out_j)}; break;
+      case FieldGroup::stuck: j[f.key] = r.stuck; break;
+      case FieldGroup::velocity:
+      case FieldGroup::angle:
+      case FieldGroup::none: break;
+    }
   }
-  if (with_events) {
-    j["events"] = json::array();
-    for (const auto& e : r.events)
-      j["events"].push_back({{"t", e.t},
-                             {"kind", model::event_name(e.kind)},
-                             {"branch", model::branch_name(e.branch)},
-                             {"overlap", e.overlap},
-                             {"force", e.force}});
-  }
+};
+}  // namespace
+
+json collision_json(const model::CollisionResult& r, bool with_events) {
+  json j = json::object();
+  visit_result(r, {with_events, false, false}, DomWriter{r, j});
   return j;
 }
 

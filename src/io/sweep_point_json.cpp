@@ -7,6 +7,7 @@
 
 #include "number_format.hpp"
 #include "result_stream.hpp"
+#include "result_fields.hpp"
 #include "results.hpp"
 
 namespace luding::io {
@@ -35,14 +36,16 @@ constexpr bool plain_name(std::string_view s) {
          });
 }
 
-// The numbers a point needs finite (contact_time and restitution_tangential may be null).
+// The numbers a point needs finite: the field table's rows that may not be null, and the groups'.
 bool numbers_finite(const model::CollisionResult& r, double velocity) {
   const model::Energy& e = r.energy;
-  bool ok = std::isfinite(velocity) && std::isfinite(r.exit_velocity) && std::isfinite(r.max_force) &&
-            std::isfinite(r.max_overlap) && std::isfinite(r.residual_overlap) && std::isfinite(r.restitution) &&
-            std::isfinite(e.friction) && std::isfinite(e.impact) && std::isfinite(e.left) && std::isfinite(e.plastic) &&
-            std::isfinite(e.rebound) && std::isfinite(e.viscous);
-  if (!r.stuck) ok = ok && std::isfinite(r.contact_time);
+  bool ok = std::isfinite(velocity) && std::isfinite(e.friction) && std::isfinite(e.impact) &&
+            std::isfinite(e.left) && std::isfinite(e.plastic) && std::isfinite(e.rebound) && std::isfinite(e.viscous);
+  for (const ResultField& f : kResultFields)
+    if (f.group == FieldGroup::none && field_present(f, r, {false, true, false})) {
+      const double x = f.get(r);
+      ok = ok && (std::isfinite(x) || field_null(f, r, x));
+    }
   if (r.stuck)
     ok = ok && (r.orbit ? std::isfinite(r.orbit_high) && std::isfinite(r.orbit_low) : std::isfinite(r.rest_overlap));
   if (std::isfinite(r.spin_out_i)) ok = ok && std::isfinite(r.spin_out_j);
@@ -63,7 +66,7 @@ char* capture(char* p, const model::CollisionResult& r) {
     p = put(p, LUDING_M4 "kind\": \"rest\"," LUDING_M4 "rest_overlap\": ");
     p = json_number(p, r.rest_overlap);
   }
-  return put(p, "\n      },");
+  return put(p, "\n      }");
 }
 
 char* energy(char* p, const model::Energy& e, bool verlet) {
@@ -75,15 +78,62 @@ char* energy(char* p, const model::Energy& e, bool verlet) {
   p = put(p, "," LUDING_M4 "plastic\": ");
   p = put(json_number(p, e.plastic), "," LUDING_M4 "rebound\": ");
   p = put(json_number(p, e.rebound), "," LUDING_M4 "viscous\": ");
-  return put(json_number(p, e.viscous), "\n      },");
+  return put(json_number(p, e.viscous), "\n      }");
 }
 
 char* solver(char* p, const model::SolverStats& s) {
   p = put(integer_text(put(p, LUDING_M3 "solver\": {" LUDING_M4 "events\": "), s.events), "," LUDING_M4 "method\": \"");
   p = put(put(p, std::string_view(s.method)), "\"," LUDING_M4 "rhs_evaluations\": ");
   p = put(integer_text(p, s.rhs_evaluations), "," LUDING_M4 "steps\": ");
-  return put(integer_text(p, s.steps), "\n      },");
+  return put(integer_text(p, s.steps), "\n      }");
 }
+
+// The visitor of the field table (io/result_fields.hpp): each member after a separator.
+struct PointWriter {
+  const model::CollisionResult& r;
+  double velocity;
+  char* p;
+  bool first = true;
+  char* key(const char* k) {
+    p = put(p, first ? std::string_view(LUDING_M3) : std::string_view("," LUDING_M3));
+    first = false;
+    return put(put(p, std::string_view(k)), "\": ");
+  }
+  void number(const ResultField& f, double x) { p = number_or_null(key(f.key), x); }
+  void group(const ResultField& f) {
+    switch (f.group) {
+      case FieldGroup::capture: p = capture(key_only(), r); break;
+      case FieldGroup::energy: p = energy(key_only(), r.energy, std::string_view(r.solver.method) == "verlet"); break;
+      case FieldGroup::separation:
+        p = put(key(f.key), "{");
+        for (std::size_t i = 0; i < std::size(kSeparationFields); ++i) {
+          const ResultField& s = kSeparationFields[i];
+          p = put(put(put(p, i == 0 ? std::string_view(LUDING_M4) : std::string_view("," LUDING_M4)),
+                      std::string_view(s.key)),
+                  "\": ");
+          p = number_or_null(p, s.get(r));
+        }
+        p = put(p, "\n      }");
+        break;
+      case FieldGroup::solver: p = solver(key_only(), r.solver); break;
+      case FieldGroup::spin_out:
+        p = put(json_number(put(key(f.key), "[\n        "), r.spin_out_i), ",\n        ");
+        p = put(json_number(p, r.spin_out_j), "\n      ]");
+        break;
+      case FieldGroup::stuck: p = put(key(f.key), r.stuck ? std::string_view("true") : std::string_view("false")); break;
+      case FieldGroup::velocity: p = json_number(key(f.key), velocity); break;
+      case FieldGroup::events:
+      case FieldGroup::angle:
+      case FieldGroup::none: break;
+    }
+  }
+  // The group writers put their own key: only the separator here.
+  char* key_only() {
+    p = first ? p : put(p, ",");
+    first = false;
+    return p;
+  }
+};
 }  // namespace
 
 // write_collision's text of a point without events at level 2 of "points", in one append; false
@@ -92,23 +142,9 @@ char* solver(char* p, const model::SolverStats& s) {
 bool append_sweep_point_json(std::string& out, const model::CollisionResult& r, double velocity, bool first) {
   if (!numbers_finite(r, velocity) || !plain_name(r.solver.method)) return false;
   char buf[kPointChars];
-  char* p = first ? put(buf, "\n    {") : put(buf, ",\n    {");
-  if (r.stuck) p = capture(p, r);
-  p = put(number_or_null(put(p, LUDING_M3 "contact_time\": "), r.contact_time), ",");
-  p = energy(p, r.energy, std::string_view(r.solver.method) == "verlet");
-  p = put(json_number(put(p, LUDING_M3 "exit_velocity\": "), r.exit_velocity), ",");
-  p = put(json_number(put(p, LUDING_M3 "max_force\": "), r.max_force), ",");
-  p = put(json_number(put(p, LUDING_M3 "max_overlap\": "), r.max_overlap), ",");
-  p = put(json_number(put(p, LUDING_M3 "residual_overlap\": "), r.residual_overlap), ",");
-  p = put(json_number(put(p, LUDING_M3 "restitution\": "), r.restitution), ",");
-  p = put(number_or_null(put(p, LUDING_M3 "restitution_tangential\": "), r.restitution_tangential), ",");
-  p = solver(p, r.solver);
-  if (std::isfinite(r.spin_out_i)) {
-    p = put(json_number(put(p, LUDING_M3 "spin_out\": [\n        "), r.spin_out_i), ",\n        ");
-    p = put(json_number(p, r.spin_out_j), "\n      ],");
-  }
-  p = put(put(p, LUDING_M3 "stuck\": "), r.stuck ? std::string_view("true") : std::string_view("false"));
-  p = put(json_number(put(p, "," LUDING_M3 "velocity\": "), velocity), "\n    }");
+  PointWriter w{r, velocity, first ? put(buf, "\n    {") : put(buf, ",\n    {")};
+  visit_result(r, {false, true, false}, w);
+  char* p = put(w.p, "\n    }");
   out.append(buf, p);
   return true;
 }

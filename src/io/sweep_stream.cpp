@@ -107,6 +107,15 @@ void format_points(std::string& t, const SweepRequest& q, bool csv, std::size_t 
         }
         continue;
       }
+      if (!q.options.angles_deg.empty()) {  // sweep.angles: every point with its angle, the general writer
+        if (csv) {
+          append_angle_sweep_csv(t, q.options.angles_deg[k], q.velocities[k], block[i]);
+        } else {
+          element_prefix(t, k);
+          write_collision(js, block[i], q.options.keep_events, &q.velocities[k], &q.options.angles_deg[k]);
+        }
+        continue;
+      }
       if (csv) {
         append_sweep_csv(t, q.velocities[k], block[i], !q.scene.head_on());
         continue;
@@ -190,6 +199,8 @@ engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& h
   std::string text;
   if (csv && q.dem)
     text = kDemSweepCsvHeader;
+  else if (csv && !q.options.angles_deg.empty())
+    text = angle_sweep_csv_header();
   else if (csv)
     text = q.scene.head_on() ? kSweepCsvHeader : kSweepObliqueCsvHeader;
   else
