@@ -6,7 +6,9 @@
 // are in key order, the order of every JSON writer (nlohmann's sorted objects). A group row
 // (energy, solver, ...) is a nested value each writer lays out itself.
 #include <cmath>
+#include <iterator>
 #include <string_view>
+#include <utility>
 
 #include "model/collision.hpp"
 
@@ -130,15 +132,24 @@ inline constexpr CsvCell kTangentialSweepCsvCells[] = {
     {"spin_out_j", result_field("spin_out").unit, [](const R& r) { return r.spin_out_j; }}};
 
 // Visits the rows written for r in key order: v.number(row, value) for a scalar, v.group(row).
+// Unrolled at compile time over the table (each row a constant: its accessor inlined, its key's
+// length known), so a writer that visits costs what the hand-written sequence cost.
+template <std::size_t I, class V>
+void visit_row(const R& r, FieldContext x, V& v) {
+  constexpr const ResultField& f = kResultFields[I];
+  if (!field_present(f, r, x)) return;
+  if constexpr (f.group == FieldGroup::none)
+    v.number(f, f.get(r));
+  else
+    v.group(f);
+}
+template <class V, std::size_t... I>
+void visit_rows(const R& r, FieldContext x, V& v, std::index_sequence<I...>) {
+  (visit_row<I>(r, x, v), ...);
+}
 template <class V>
 void visit_result(const R& r, FieldContext x, V&& v) {
-  for (const ResultField& f : kResultFields) {
-    if (!field_present(f, r, x)) continue;
-    if (f.group == FieldGroup::none)
-      v.number(f, f.get(r));
-    else
-      v.group(f);
-  }
+  visit_rows(r, x, v, std::make_index_sequence<std::size(kResultFields)>{});
 }
 
 }  // namespace luding::io

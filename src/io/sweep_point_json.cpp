@@ -41,11 +41,13 @@ bool numbers_finite(const model::CollisionResult& r, double velocity) {
   const model::Energy& e = r.energy;
   bool ok = std::isfinite(velocity) && std::isfinite(e.friction) && std::isfinite(e.impact) &&
             std::isfinite(e.left) && std::isfinite(e.plastic) && std::isfinite(e.rebound) && std::isfinite(e.viscous);
-  for (const ResultField& f : kResultFields)
-    if (f.group == FieldGroup::none && field_present(f, r, {false, true, false})) {
-      const double x = f.get(r);
-      ok = ok && (std::isfinite(x) || field_null(f, r, x));
-    }
+  struct Check {  // the scalar rows written for a sweep point
+    const model::CollisionResult& r;
+    bool& ok;
+    void number(const ResultField& f, double x) { ok = ok && (std::isfinite(x) || field_null(f, r, x)); }
+    void group(const ResultField&) {}
+  };
+  visit_result(r, {false, true, false}, Check{r, ok});
   if (r.stuck)
     ok = ok && (r.orbit ? std::isfinite(r.orbit_high) && std::isfinite(r.orbit_low) : std::isfinite(r.rest_overlap));
   if (std::isfinite(r.spin_out_i)) ok = ok && std::isfinite(r.spin_out_j);
@@ -93,14 +95,15 @@ struct PointWriter {
   const model::CollisionResult& r;
   double velocity;
   char* p;
-  bool first = true;
-  char* key(const char* k) {
-    p = put(p, first ? std::string_view(LUDING_M3) : std::string_view("," LUDING_M3));
-    first = false;
-    return put(put(p, std::string_view(k)), "\": ");
+  // Every member starts with its separator; the point's first one becomes its '{'.
+  [[gnu::always_inline]] char* key(const char* k) {
+    return put(put(put(p, "," LUDING_M3), std::string_view(k)), "\": ");
   }
-  void number(const ResultField& f, double x) { p = number_or_null(key(f.key), x); }
-  void group(const ResultField& f) {
+  // Inlined into each row of visit_result (a constant there): the switch and the key's length fold
+  // to the one piece of that row, as the hand-written sequence was (measured: +8 % instructions
+  // per sweep point when the switch was called).
+  [[gnu::always_inline]] void number(const ResultField& f, double x) { p = number_or_null(key(f.key), x); }
+  [[gnu::always_inline]] void group(const ResultField& f) {
     switch (f.group) {
       case FieldGroup::capture: p = capture(key_only(), r); break;
       case FieldGroup::energy: p = energy(key_only(), r.energy, std::string_view(r.solver.method) == "verlet"); break;
@@ -128,11 +131,7 @@ struct PointWriter {
     }
   }
   // The group writers put their own key: only the separator here.
-  char* key_only() {
-    p = first ? p : put(p, ",");
-    first = false;
-    return p;
-  }
+  char* key_only() { return put(p, ","); }
 };
 }  // namespace
 
@@ -142,8 +141,10 @@ struct PointWriter {
 bool append_sweep_point_json(std::string& out, const model::CollisionResult& r, double velocity, bool first) {
   if (!numbers_finite(r, velocity) || !plain_name(r.solver.method)) return false;
   char buf[kPointChars];
-  PointWriter w{r, velocity, first ? put(buf, "\n    {") : put(buf, ",\n    {")};
+  char* open = first ? put(buf, "\n    ") : put(buf, ",\n    ");
+  PointWriter w{r, velocity, open};
   visit_result(r, {false, true, false}, w);
+  *open = '{';  // the first member's separator (there is always one: contact_time)
   char* p = put(w.p, "\n    }");
   out.append(buf, p);
   return true;
