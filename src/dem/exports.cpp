@@ -68,11 +68,18 @@ std::string advice(const ExportInput& in, const std::string& c, const std::strin
          " The fixed step changes e and the sticking threshold: replay with `ludingcal collide` and a `dem` section.\n";
 }
 
+// LIGGGHTS' tangential model name (dem.tangential) and its rolling model (dem.rolling_friction).
+std::string tangential_name(const ExportInput& in) {
+  const RollingModel r = in.oblique.rolling;
+  return std::string(in.oblique.model == TangentialModel::tan_luding ? "tan_luding" : "history") +
+         (r == RollingModel::epsd2 ? " rolling_friction epsd2" : r == RollingModel::cdt ? " rolling_friction cdt" : "");
+}
+
 // The wall (body 2 of the pair) of LIGGGHTS / Aspherix: `primitive` must come before the model
 // settings (LIGGGHTS 3.8.0: "Unknown argument or wrong keyword order: 'primitive'" otherwise).
 std::string liggghts_wall(const ExportInput& in, const std::string& model, const std::string& settings) {
   if (!in.wall) return "";
-  const std::string head = "fix wall all wall/gran model " + model + " tangential history ";
+  const std::string head = "fix wall all wall/gran model " + model + " tangential " + tangential_name(in) + " ";
   return "# Wall (body 2 of the fitted pair): the plane z = 0 with the fitted law. Its material is atom type 1\n"
          "# of the peratomtypepair matrices, so type-1 particles also meet each other with this law.\n"
          "# To move the plane, change the 0.0 after zplane (xplane/yplane for another axis).\n" +
@@ -83,8 +90,17 @@ std::string liggghts_wall(const ExportInput& in, const std::string& model, const
 }
 
 std::string liggghts_common(const ExportInput& in) {
-  return "fix m1 all property/global coefficientRestitution peratomtypepair 1 " + num(in.restitution) + "\n" +
-         "fix m2 all property/global coefficientFriction peratomtypepair 1 " + num(in.mu) + "\n";
+  std::string out = "fix m1 all property/global coefficientRestitution peratomtypepair 1 " + num(in.restitution) +
+                    "\n" + "fix m2 all property/global coefficientFriction peratomtypepair 1 " + num(in.mu) + "\n";
+  if (in.oblique.rolling != RollingModel::none)
+    out += "fix r1 all property/global coefficientRollingFriction peratomtypepair 1 " + num(in.oblique.mu_r) + "\n";
+  if (in.oblique.model == TangentialModel::tan_luding)  // tangential_model_luding_tn.h:95-102, ratios
+    out += "fix t1 all property/global coeffFrictionStiffness peratomtypepair 1 " + num(in.oblique.stiffness_ratio) +
+           "   # k_t/k1\nfix t2 all property/global FrictionViscosity peratomtypepair 1 " +
+           num(in.oblique.viscosity_ratio) +
+           "   # gamma_t/gamma_n\nfix t3 all property/global FluidViscosity peratomtypepair 1 " +
+           num(in.oblique.dynamic_ratio) + "   # mu_d/mu_s (a ratio despite its name)\n";
+  return out;
 }
 
 std::string liggghts_luding(const ExportInput& in) {
@@ -96,7 +112,8 @@ std::string liggghts_luding(const ExportInput& in) {
          "fix m5 all property/global coefficientAdhesionStiffness peratomtypepair 1 " + num(in.kc / in.k1) + "\n" +
          "fix m6 all property/global coefficientPlasticityDepth peratomtypepair 1 " + num(in.phi_f) + "\n" +
          "fix m7 all property/global pullOffForce peratomtypepair 1 " + num(in.f0) + "\n" +
-         "pair_style gran model luding tangential history limitForce " + (in.limit_force ? "on" : "off") +
+         "pair_style gran model luding tangential " + tangential_name(in) + " limitForce " +
+         (in.limit_force ? "on" : "off") +
          " tangential_damping on\npair_coeff * *\n" +
          "neigh_modify delay 0 contact_distance_factor 1.01   # so that surfacesClose clears delta_max\n" +
          "timestep " + num(time_step(in)) + "\n" +
@@ -123,7 +140,7 @@ std::string liggghts_hysteresis(const ExportInput& in, bool v304) {
          "fix m6 all property/global coefficientMaxElasticStiffness peratomtypepair 1 " + num(in.kp / in.k1) + "\n" +
          "fix m7 all property/global coefficientAdhesionStiffness peratomtypepair 1 " + num(in.kc / in.k1) + "\n" +
          "fix m8 all property/global coefficientPlasticityDepth peratomtypepair 1 " + num(in.phi_f) + "\n" + pair +
-         "pair_style gran model hooke/hysteresis tangential history\npair_coeff * *\n" +
+         "pair_style gran model hooke/hysteresis tangential " + tangential_name(in) + "\npair_coeff * *\n" +
          "neigh_modify delay 0 contact_distance_factor 1.01\ntimestep " + num(time_step(in)) + "\n" +
          liggghts_wall(in, "hooke/hysteresis", "");
 }
@@ -144,6 +161,15 @@ std::string aspherix(const ExportInput& in) {
          liggghts_wall(in, "luding", " tangential_damping on");
 }
 
+// SlidingFrictionInteraction.cc:117-160: without setSlidingStiffness (default 0) the friction is
+// the dissipation alone, 0 unless set: the replay's k_t and γ_t (dem::resolve_tangential).
+std::string mercury_sliding(const ExportInput& in) {
+  if (in.mu == 0.0) return "";
+  const TangentialLaw t = resolve_tangential(Code::mercurydpm, in.oblique, in.mu, in.k1, in.gamma_n);
+  return "s->setSlidingStiffness(" + num(t.kt) + ");  // k_t" + (in.oblique.two_sevenths ? " = 2/7 k1" : " = k1") +
+         "\ns->setSlidingDissipation(" + num(t.gamma_t) + ");  // gamma_t\n";
+}
+
 std::string mercury(const ExportInput& in) {
   const double mass = 2.0 * in.m_eff;  // harmonic-mean mass 2/(1/m1 + 1/m2)
   return "// ludingcal export: MercuryDPM LinearPlasticViscoelasticSlidingFrictionSpecies\n" +
@@ -156,7 +182,8 @@ std::string mercury(const ExportInput& in) {
          ", " + num(in.phi_f) + ");  // k1, kp, kc, phi_f (absolute)\n" + "const Mdouble mHarm = " + num(mass) +
          ";  // 2/(1/m1 + 1/m2) = 2 m*\n" + "s->setRestitutionCoefficient(" + num(in.restitution) +
          ", mHarm);  // gamma_n = " + num(mercury_dissipation(in.restitution, mass, in.k1)) + " N s/m\n" +
-         "s->setSlidingFrictionCoefficient(" + num(in.mu) + ");\n" + "setTimeStep(" + num(time_step(in)) + ");\n" +
+         "s->setSlidingFrictionCoefficient(" + num(in.mu) + ");\n" + mercury_sliding(in) + "setTimeStep(" +
+         num(time_step(in)) + ");\n" +
          (in.f0 != 0.0 ? "// MercuryDPM has no f0: the pull-off force is not exported\n" : "") +
          (in.wall ? "// Wall (body 2 of the fitted pair), #include \"Walls/InfiniteWall.h\": the plane z = 0 with\n"
                     "// the species s, particles on its z > 0 side (outward normal -z). To move it to z = Z:\n"

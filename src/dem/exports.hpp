@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dialect.hpp"
+#include "oblique.hpp"
 
 namespace luding::dem {
 
@@ -15,6 +16,7 @@ struct ExportInput {
   double restitution = 1.0;  // e of eq. (10) for this pair (derived from γ_n when γ_n is given)
   double gamma_n = 0.0;      // [N s/m]
   double mu = 0.0;           // Coulomb friction
+  ObliqueLaw oblique;        // tangential model and tan_luding ratios; MercuryDPM's k_t choice
   double density = 0.0;      // [kg/m³] (body 1)
   double radius = 0.0;       // body 1 [m]
   double radius_other = NAN;  // body 2 [m] (NaN: unknown or a wall): Woo's l2, never r* r/(r − r*)

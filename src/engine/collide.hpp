@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "dem/oblique.hpp"
 #include "dem/replay.hpp"
 #include "integrate/collide.hpp"
 #include "model/collision.hpp"
@@ -23,6 +24,7 @@ struct DemConfig {
   double dt = 0.0;                // [s]; 0: from steps_per_period
   double steps_per_period = 0.0;  // dt = π √(m*/kp)/N on each collision's kp (model::fixed_step)
   int phases = 1;                 // start phases averaged (`phase: average`); 1: as given
+  dem::ObliqueLaw oblique;        // the tangential contact of oblique replays (dem.tangential, ratios)
 };
 
 struct SolverConfig {

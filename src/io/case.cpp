@@ -228,9 +228,10 @@ Case parse_case(const json& j, const Needs& needs, const std::string& path) {
   if (j.contains("dem")) {
     c.dem = parse_dem(j.at("dem"), join_path(path, "dem"));
     resolve_limit_force(c, conv, j.at("dem"), path);
-    // The engine's method dem:<code> (every caller of engine::collide gets the replay).
-    if (needs.mass) c.solver.dem = dem_config(c);
   }
+  resolve_oblique_dem(c, contact, j.contains("dem") ? j.at("dem") : json(), conv, path);  // oblique replays
+  // The engine's method dem:<code> (every caller of engine::collide gets the replay).
+  if (j.contains("dem") && needs.mass) c.solver.dem = dem_config(c);
   check_derived(c, needs, path);
   limits::check_case(c, path);
   if (model::has_non_contact(c.law))

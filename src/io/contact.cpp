@@ -21,6 +21,8 @@ std::vector<std::string> contact_keys() {
     if (p.symbol_in_contact) k.emplace_back(p.symbol);
   }
   for (const char* s : {"tangential_damping", "viscous", "useCharacteristicVelocity"}) k.emplace_back(s);
+  // LIGGGHTS tan_luding's ratio properties: read and checked by io/dem_oblique.cpp.
+  for (const char* s : {"coeffFrictionStiffness", "FrictionViscosity"}) k.emplace_back(s);
   return k;
 }
 
@@ -108,11 +110,7 @@ json parse_contact(const json& c, const std::string& path, const Geometry& g, mo
     throw InputError(join_path(path, e_row.name), "damping from eq. (10) needs the body densities");
   law.gamma_n = gamma ? *gamma : (e && *e < 1.0 ? model::gamma_from_restitution(*e, g.pair.m_eff, law.k1) : 0.0);
   tan.mu = quantity(c, path, row("mu")).value_or(row("mu").fallback);
-  if (const auto mr = quantity(c, path, row("mu_r")); mr && *mr != 0.0)  // issue 10 item 8: not silently ignored
-    throw InputError(
-        join_path(path, row("mu_r").name),
-        "rolling resistance is not implemented (no rolling model in any engine); only 0 is accepted, got " +
-            show(c.at(row("mu_r").name)));
+  quantity(c, path, row("mu_r"));  // its domain; where it acts (dem.rolling_friction): io/dem_oblique.cpp
   tan.k_t = two_sevenths ? model::two_sevenths(law.k1) : law.k1;  // eq. (12)
   const bool tdamp = optional_switch(c, "tangential_damping", path).value_or(true);
   tan.gamma_t = tdamp ? law.gamma_n : 0.0;

@@ -76,7 +76,8 @@ DemSection parse_dem(const json& j, const std::string& path) {
   expect_object(j, path);
   reject_unknown_keys(
       j, path,
-      {"code", "dt", "steps_per_period", "start_gap", "phase", "phases", "path_step", "adhesive_reset", "limit_force"});
+      {"code", "dt", "steps_per_period", "start_gap", "phase", "phases", "path_step", "adhesive_reset", "limit_force",
+       "tangential", "rolling_friction"});
   DemSection d;
   d.on = true;
   d.code = parse_code(j, path);
@@ -100,7 +101,7 @@ void check_dem(const Case& c) {
     throw InputError(
         contact_key(model::row("f0")),
         code + " has no pull-off force f0 (got " + number_text(c.law.f0) + "); use liggghts-luding or aspherix");
-  if (c.scene.angle_deg != 0.0)
+  if (c.scene.angle_deg != 0.0 && !dem::velocity_verlet(c.dem.code))  // oblique VV: io/dem_oblique.cpp
     throw InputError("impact.angle_deg", "dem replays are head-on only, got " + number_text(c.scene.angle_deg));
   if (c.law.phi_f > dem::traits(c.dem.code).phi_f_max)
     throw InputError(contact_key(model::row("phi_f")),
@@ -133,6 +134,7 @@ engine::DemConfig dem_config(const Case& c) {
   d.dt = c.dem.dt;
   d.steps_per_period = c.dem.steps_per_period;
   d.phases = c.dem.average ? c.dem.phases : 1;
+  d.oblique = c.dem.oblique;
   return d;
 }
 
@@ -209,6 +211,7 @@ dem::ExportInput export_input(const Case& c, const std::string& target) {
     in.limit_force = c.dem.limit_force;
     in.reset = c.dem.reset;
   }
+  in.oblique = c.dem.oblique;  // tangential model, tan_luding ratios, MercuryDPM's k_t (every case)
   return in;
 }
 

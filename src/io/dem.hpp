@@ -27,6 +27,12 @@ void check_dem(const Case& c);
 // that has no limitForce, is an InputError naming both keys. `conventions` / `dem`: the sections.
 void resolve_limit_force(Case& c, const nlohmann::json& conventions, const nlohmann::json& dem, const std::string& path);
 
+// dem.tangential, the tan_luding ratio properties in `contact` and conventions.tangential_stiffness
+// for oblique replays (io/dem_oblique.cpp): into c.dem.oblique; InputError for a key the code or
+// tangential model does not read. Called for every case (the ratio keys need a dem section).
+void resolve_oblique_dem(Case& c, const nlohmann::json& contact, const nlohmann::json& dem,
+                         const nlohmann::json& conventions, const std::string& path);
+
 // The engine's method dem:<code> for this case (c.solver.dem; the bodies must have masses).
 engine::DemConfig dem_config(const Case& c);
 // The same configuration with the replay off: the continuum answer of the case's own method.

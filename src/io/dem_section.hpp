@@ -2,6 +2,7 @@
 // The `dem` section of CASE.json (docs/cli.md "dem"): which DEM code to replay, at which step.
 // Parsed by io/dem.cpp; the replay itself is dem/replay.hpp.
 #include "dem/dialect.hpp"
+#include "dem/oblique.hpp"
 
 namespace luding::io {
 
@@ -16,6 +17,7 @@ struct DemSection {
   double path_step = 0.0;                     // curve [m]; 0: not given
   dem::Reset reset = dem::Reset::consistent;  // aspherix: documented default (docs/dialects.md)
   bool limit_force = dem::kLimitForceDefault;  // liggghts-luding / aspherix: the codes' default
+  dem::ObliqueLaw oblique;  // dem.tangential and the tan_luding ratios (io/dem_oblique.cpp)
 };
 
 }  // namespace luding::io

@@ -59,7 +59,7 @@ out=$("$bin" curve $'/none\n\e[2J.json' 2>&1); check "missing case file escaped"
 out=$("$bin" curve "$curve" -o $'/nodir\n\e]0;x\a/x.json' 2>&1); check "-o name escaped" 1 '/nodir\n\u001b]0;x\u0007/' $? "$out"
 [[ $(raw "$out") -eq 0 ]] || { echo "FAIL raw bytes in: $out"; fail=1; }
 out=$("$bin" check $'/no\ndir\xff' 2>&1); check "check directory escaped" 2 'no directory /no\ndir\xff' $? "$out"
-python3 -c 'import json,sys; c=json.load(open(sys.argv[1])); c["impact"]["angle_deg"]=1e-300; json.dump(c,open("angle.json","w"))' "$src/cases/collide-dem-liggghts.json"
+python3 -c 'import json,sys; c=json.load(open(sys.argv[1])); c["impact"]["angle_deg"]=1e-300; c["dem"]["code"]="yade"; json.dump(c,open("angle.json","w"))' "$src/cases/collide-dem-liggghts.json"
 out=$("$bin" collide angle.json 2>&1); check "dem angle shortest" 2 "head-on only, got 1e-300" $? "$out"
 rm -f angle.json
 

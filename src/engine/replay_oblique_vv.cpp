@@ -1,0 +1,171 @@
+// Oblique replays of the velocity-Verlet codes (replay_oblique.hpp): the code's step
+// (dem/oblique_runner.hpp) from the free approach to the exit, and the outcome in the
+// first-contact and the separation frame (model::frame_outcome).
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "dem/law.hpp"
+#include "dem/oblique_runner.hpp"
+#include "model/time_step.hpp"
+#include "replay.hpp"
+#include "replay_oblique.hpp"
+
+namespace luding::engine {
+
+namespace {
+using dem::Code;
+using model::Vec2;
+
+template <Code C>
+model::RelativeMotion motion(const dem::ObliqueRunner<C>& r) {
+  const dem::Body2 &i = r.i(), &j = r.j();
+  return {i.v - j.v, i.r * i.w + (r.wall() ? 0.0 : j.r * j.w)};
+}
+
+template <Code C>
+double kinetic(const dem::ObliqueRunner<C>& r) {
+  auto k = [](const dem::Body2& b) {
+    return 0.5 * b.m * model::dot(b.v, b.v) + 0.5 * 0.4 * b.m * b.r * b.r * b.w * b.w;
+  };
+  return k(r.i()) + (r.wall() ? 0.0 : k(r.j()));
+}
+
+// The work tally of the head-on replay (replay_loop.hpp Tally): trapezoids of f_hys and F_n
+// over the routine calls in δ.
+struct Work {
+  double d = 0.0, f = 0.0, fh = 0.0, hys = 0.0, total = 0.0;
+  void add(double d1, double f1, double fh1) {
+    if (std::isfinite(d)) hys += 0.5 * (d1 - d) * (fh1 + fh), total += 0.5 * (d1 - d) * (f1 + f);
+    d = d1, f = f1, fh = fh1;
+  }
+};
+
+template <Code C>
+model::CollisionResult run(const dem::ObliqueSetup& o) {
+  const dem::ReplaySetup& s = o.s;
+  dem::ObliqueRunner<C> r(o);
+  const model::RelativeMotion in = motion(r);
+  const double impact = kinetic(r);
+  const double level = C == Code::aspherix && s.law.f0 != 0.0 ? -s.law.delta_c : 0.0;
+  const long limit = static_cast<long>(std::ceil(s.max_periods * dem::contact_period(s, s.law.k1) / s.dt));
+  model::CollisionResult out;
+  out.solver.method = nullptr;
+  long steps = 0, touched = -1, in_contact = 0;
+  Work w;
+  w.d = r.overlap(), w.f = r.force(), w.fh = r.f_hys();
+  bool stuck = false;
+  Vec2 n_sep = r.normal();
+  while (true) {
+    r.step();
+    ++steps;
+    const double d = r.overlap();
+    w.add(d, r.force(), r.f_hys());
+    if (r.active()) {
+      ++in_contact, n_sep = r.normal();
+      out.max_overlap = std::fmax(out.max_overlap, d);
+      out.max_force = std::fmax(out.max_force, r.force());
+      if (touched < 0) {
+        touched = steps;
+        out.events.push_back({double(steps) * s.dt, model::EventKind::contact_start, model::Branch::loading, d,
+                              r.force()});
+      }
+    }
+    if (touched < 0) continue;
+    if (d <= level && r.rate() < 0.0) break;  // apart and separating: no force again
+    if (steps - touched > limit) {
+      stuck = true;  // still together after max_periods t_c (an oblique pair may roll on)
+      break;
+    }
+  }
+  const model::RelativeMotion end = motion(r);
+  const Vec2 n0{1.0, 0.0};
+  const model::FrameOutcome f0 = model::frame_outcome(in, end, n0);
+  out.stuck = stuck;
+  out.contact_time = stuck ? NAN : double(in_contact) * s.dt;
+  out.residual_overlap = dem::plastic_overlap(s.law, r.peak());
+  out.spin_out_i = r.i().w;
+  out.spin_out_j = r.wall() ? 0.0 : r.j().w;
+  if (!stuck) {
+    out.restitution = f0.restitution;
+    out.restitution_tangential = f0.restitution_tangential;
+    out.rebound_angle_deg = f0.rebound_angle_deg;
+    out.separation = model::frame_outcome(in, end, n_sep);
+    out.normal_turn_deg = model::turn_deg(n0, n_sep);
+    out.exit_velocity = -model::dot(end.g, n0);
+    out.events.push_back({double(steps) * s.dt, model::EventKind::separation, model::Branch::separated,
+                          r.overlap(), 0.0});
+  } else {
+    out.events.push_back({double(steps) * s.dt, model::EventKind::stuck, model::Branch::unloading, r.overlap(),
+                          r.force()});
+  }
+  // Energies [J]: the normal work as the head-on replay counts it; friction = the rest (the
+  // tangential spring, its dashpot and sliding, and the scheme's own error).
+  out.energy.impact = impact;
+  out.energy.rebound = stuck ? 0.0 : kinetic(r);
+  out.energy.left = stuck ? kinetic(r) : 0.0;
+  out.energy.plastic = w.hys;
+  out.energy.viscous = w.total - w.hys;
+  out.energy.friction = impact - out.energy.rebound - out.energy.left - w.total;
+  out.solver.steps = steps;
+  out.solver.rhs_evaluations = steps;
+  out.solver.events = static_cast<long>(out.events.size());
+  return out;
+}
+
+template <Code C>
+struct Run {
+  static model::CollisionResult run(const dem::ObliqueSetup& o) { return luding::engine::run<C>(o); }
+};
+
+// "dem:<code>" (the result keeps the pointer).
+const char* method_name(Code c) {
+  static const std::string names[] = {"dem:mercurydpm", "dem:liggghts-luding", "dem:liggghts-hysteresis",
+                                      "dem:liggghts-hysteresis-3.0.4", "dem:aspherix", "dem:yade", "dem:woo"};
+  return names[static_cast<int>(c)].c_str();
+}
+}  // namespace
+
+model::CollisionResult replay_oblique_vv(const dem::ObliqueSetup& o) {
+  dem::check_setup(o.s);
+  const Code c = o.s.law.code;
+  if (!dem::velocity_verlet(c))
+    throw std::invalid_argument(std::string("replay_oblique_vv: ") + dem::code_name(c) + " is a leapfrog code");
+  if (!(std::isfinite(o.v_t) && o.tan.kt > 0.0 && o.tan.mu >= 0.0 && o.tan.gamma_t >= 0.0))
+    throw std::invalid_argument("dem oblique replay: needs a finite v_t, k_t > 0, mu >= 0, gamma_t >= 0");
+  model::CollisionResult r = dem::dispatch<Run>(c, o);
+  r.solver.method = method_name(c);
+  return r;
+}
+
+model::CollisionResult collide_dem_oblique_vv(const model::LawParams& p, const model::Scene& s, const DemConfig& c) {
+  dem::ObliqueSetup o;
+  o.s = dem_setup(p, s, c);
+  o.v_t = s.tangential_speed();
+  o.tan = dem::resolve_tangential(o.s.law.code, c.oblique, s.tangential.mu, o.s.law.k1, o.s.law.gamma_n);
+  model::CollisionResult first;
+  double en = 0.0, et = 0.0, angle = 0.0;
+  int apart = 0;  // phases that separated: e_t and the angle are their mean
+  model::PhaseSpread spread{c.phases, 0, 0.0, 0.0};
+  for (int k = 0; k < c.phases; ++k) {  // the offsets of replay_phases_result
+    dem::ObliqueSetup ok = o;
+    ok.s.start_gap = o.s.start_gap + (double(k) / c.phases) * o.s.v0 * o.s.dt;
+    model::CollisionResult r = replay_oblique_vv(ok);
+    spread.min = k == 0 ? r.restitution : std::fmin(spread.min, r.restitution);
+    spread.max = k == 0 ? r.restitution : std::fmax(spread.max, r.restitution);
+    spread.stuck += r.stuck ? 1 : 0;
+    en += r.restitution;
+    if (!r.stuck) ++apart, et += r.restitution_tangential, angle += r.rebound_angle_deg;
+    if (k == 0) first = std::move(r);
+  }
+  if (c.phases > 1) {
+    first.restitution = en / c.phases;
+    first.restitution_tangential = apart > 0 ? et / apart : NAN;
+    first.rebound_angle_deg = apart > 0 ? angle / apart : NAN;
+    first.exit_velocity = first.restitution * o.s.v0;
+  }
+  first.phases = spread;
+  return first;
+}
+
+}  // namespace luding::engine
