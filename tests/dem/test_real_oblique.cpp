@@ -134,3 +134,28 @@ TEST_CASE("real liggghts: oblique runs with tan_luding and against the wall matc
   check(make_oblique("wall tan_luding 80 deg", 1e3, 5, 0.5, 0.3, 0.8, 0.2, 80.0, 1e-6, true,
                      TangentialModel::tan_luding, 0.5, 0.5, 0.8));
 }
+
+namespace {
+Oblique with_rolling(Oblique b, RollingModel m, double mu_r) {
+  b.scene.name += m == RollingModel::epsd2 ? ", rolling epsd2" : ", rolling cdt";
+  b.scene.in.oblique.rolling = m;
+  b.scene.in.oblique.mu_r = mu_r;
+  b.o.tan = resolve_tangential(Code::liggghts_luding, b.scene.in.oblique, b.scene.in.mu, b.o.s.law.k1,
+                               b.o.s.law.gamma_n);
+  return b;
+}
+}  // namespace
+
+TEST_CASE("real liggghts: rolling_friction epsd2 and cdt match the replay", "[dem][real][oblique]") {
+  REAL_RUNS_NEED_BINARY("liggghts");
+  for (const RollingModel m : {RollingModel::epsd2, RollingModel::cdt}) {
+    const Oblique pair = make_oblique("pair 45 deg", 1e4, 5, 0.5, 0.5, 0.8, 1.0, 45.0, 6.4e-7, false);
+    const Oblique wall = make_oblique("wall 60 deg", 1e3, 5, 0.0, 0.4, 0.8, 0.3, 60.0, 1e-6, true);
+    // Two equal spheres spin alike (ω_i − ω_j = 0): the pair checks that rolling stays silent.
+    check(with_rolling(pair, m, 0.2));
+    const luding::model::FrameOutcome a = check(with_rolling(wall, m, 0.3));
+    // Against the wall the rolling torque acts: e_t moves off the value without it.
+    const luding::model::CollisionResult none = luding::engine::replay_oblique_vv(wall.o);
+    CHECK(std::fabs(a.restitution_tangential - none.restitution_tangential) > 1e-4);
+  }
+}

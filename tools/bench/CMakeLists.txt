@@ -19,3 +19,6 @@ endif()
 
 add_executable(bench_profile profile.cpp)  # per-case cost, sweep CPU, callgrind driver (instructions.sh)
 target_link_libraries(bench_profile PRIVATE luding_bench_common luding_warnings)
+
+add_executable(bench_oblique_replay oblique_replay.cpp)  # oblique replay throughput (docs/dialects.md)
+target_link_libraries(bench_oblique_replay PRIVATE luding_engine luding_warnings)
