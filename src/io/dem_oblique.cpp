@@ -36,6 +36,10 @@ void resolve_rolling(Case& c, const json& contact, const json& dem, const std::s
                                      ? "its exported SlidingFrictionSpecies has none"
                                      : "its rolling model is not public or not replayed") +
                                 ", docs/dialects.md)");
+    const json& v = dem.at("rolling_friction");
+    if (v == "luding" || v == "epsd" || v == "epsd3")  // rolling_model_luding.h, _epsd.h, _epsd3.h
+      throw InputError(key, "\"" + v.get<std::string>() +
+                                "\" is a LIGGGHTS 3.8.0 rolling model that ludingcal does not replay (epsd2, cdt)");
     const std::string m = *optional_choice(dem, "rolling_friction", join_path(path, "dem"), {"off", "epsd2", "cdt"});
     o.rolling = m == "epsd2" ? dem::RollingModel::epsd2 : m == "cdt" ? dem::RollingModel::cdt : dem::RollingModel::none;
   }

@@ -62,6 +62,9 @@ TEST_CASE("oblique dem case: keys a code does not read are refused by name", "[d
   CHECK_THAT(error_of(oblique_case({{"code", "mercurydpm"}, {"dt", 6.4e-7}, {"rolling_friction", "epsd2"}})),
              Catch::Contains("dem.rolling_friction: only for liggghts-luding") &&
                  Catch::Contains("SlidingFrictionSpecies has none"));
+  CHECK_THAT(error_of(oblique_case({{"code", "liggghts-luding"}, {"dt", 6.4e-7}, {"rolling_friction", "luding"}})),
+             Catch::Contains("dem.rolling_friction: \"luding\" is a LIGGGHTS 3.8.0 rolling model that ludingcal "
+                             "does not replay"));
   json two7 = oblique_case(kLuding);
   two7["conventions"] = {{"tangential_stiffness", "two_sevenths"}};
   CHECK_THAT(error_of(two7), Catch::Contains("conventions.tangential_stiffness: two_sevenths, but liggghts-luding "
