@@ -25,9 +25,10 @@ struct Oblique {
 // make_scene's pair (R = 1 mm, ρ = 2500) at `angle` from the normal with normal speed v_n.
 Oblique make_oblique(const std::string& name, double k1, double kp_k1, double kc_k1, double mu, double e, double vn,
                      double angle_deg, double dt, bool wall, TangentialModel model = TangentialModel::history,
-                     double kt_ratio = 1.0, double gt_ratio = 1.0, double mud_ratio = 1.0) {
+                     double kt_ratio = 1.0, double gt_ratio = 1.0, double mud_ratio = 1.0,
+                     Code code = Code::liggghts_luding) {
   Oblique b;
-  b.scene = make_scene(name, Code::liggghts_luding, k1, kp_k1, kc_k1, 0.05, 0.0, e, vn, dt, 2e-6, kc_k1 == 0.0, wall);
+  b.scene = make_scene(name, code, k1, kp_k1, kc_k1, 0.05, 0.0, e, vn, dt, 2e-6, kc_k1 == 0.0, wall);
   b.scene.in.mu = mu;
   b.scene.in.oblique.model = model;
   b.scene.in.oblique.stiffness_ratio = kt_ratio;
@@ -35,7 +36,7 @@ Oblique make_oblique(const std::string& name, double k1, double kp_k1, double kc
   b.scene.in.oblique.dynamic_ratio = mud_ratio;
   b.o.s = b.scene.setup;
   b.o.v_t = vn * std::tan(angle_deg * M_PI / 180.0);
-  b.o.tan = resolve_tangential(Code::liggghts_luding, b.scene.in.oblique, mu, b.o.s.law.k1, b.o.s.law.gamma_n);
+  b.o.tan = resolve_tangential(code, b.scene.in.oblique, mu, b.o.s.law.k1, b.o.s.law.gamma_n);
   return b;
 }
 
@@ -122,6 +123,8 @@ TEST_CASE("real liggghts: oblique two-sphere runs (tangential history) match the
   CHECK(f.restitution < 0.35 * head_on);
   check(make_oblique("mu 0.5, 45 deg, adhesive", 1e4, 5, 0.5, 0.5, 0.8, 1.0, 45.0, 6.4e-7, false));
   check(make_oblique("mu 0.3, 80 deg, sliding", 1e3, 5, 0.0, 0.3, 0.8, v80, 80.0, 1e-6, false));
+  check(make_oblique("hooke/hysteresis, 45 deg", 1e4, 5, 0.5, 0.5, 0.8, 1.0, 45.0, 6.4e-7, false,
+                     TangentialModel::history, 1.0, 1.0, 1.0, Code::liggghts_hysteresis));
 }
 
 TEST_CASE("real liggghts: oblique runs with tan_luding and against the wall match the replay", "[dem][real][oblique]") {
