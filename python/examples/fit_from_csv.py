@@ -112,10 +112,7 @@ def main():
     case = fitted_case(target, result)
     plot(v, e, sigma, case, args.plot)
     print(f"plot: {args.plot}")
-    try:
-        print(f"--- {args.code} ---\n{ludingcal.export(result, args.code)}")
-    except NotImplementedError as err:
-        print(f"export for {args.code}: {err}", file=sys.stderr)
+    print(f"--- {args.code} ---\n{ludingcal.export(result, args.code)}")
     return 0
 
 

@@ -116,8 +116,6 @@ std::vector<double> restitution(const json& c, const std::vector<double>& veloci
   return e;
 }
 
-bool export_available() { return true; }
-
 // `ludingcal export` on a document: a CASE or a fit result (docs/dialects.md "Exports").
 std::string export_text(const json& document, const std::string& code) {
   return io::export_case(io::export_source(document, "the document"), code);

@@ -43,9 +43,7 @@ nlohmann::json params();
 std::vector<double> restitution(const nlohmann::json& c, const std::vector<double>& velocities, const SolverKeywords& k,
                                 unsigned threads);
 
-// The DEM-code export (ludingcal export FILE --to CODE); throws std::logic_error while the
-// library has none.
-bool export_available();
+// The DEM-code export (ludingcal export FILE --to CODE).
 std::string export_text(const nlohmann::json& result_or_case, const std::string& code);
 
 // The version the CLI reports (ludingcal --version).

@@ -29,8 +29,6 @@ void register_errors(py::module_& m) {
       py::object err = type(e.what());
       err.attr("path") = e.path();
       PyErr_SetObject(type.ptr(), err.ptr());
-    } catch (const NotAvailable& e) {
-      PyErr_SetString(PyExc_NotImplementedError, e.what());
     }
   });
 }

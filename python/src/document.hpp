@@ -3,7 +3,6 @@
 // reads it) and how library errors become Python exceptions:
 //   io::InputError        → ludingcal.InputError (a ValueError; .path = the JSON path)   [CLI exit 2]
 //   std::invalid_argument → ValueError                                                  [CLI exit 2]
-//   NotAvailable          → NotImplementedError
 //   any other exception   → RuntimeError                                                [CLI exit 1]
 #include <pybind11/pybind11.h>
 #include <nlohmann/json.hpp>
@@ -13,10 +12,6 @@
 #include "io/error.hpp"
 
 namespace luding::python {
-
-struct NotAvailable : std::logic_error {
-  using std::logic_error::logic_error;
-};
 
 struct Document {
   nlohmann::json json;

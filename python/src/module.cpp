@@ -125,7 +125,6 @@ py::array_t<double> restitution(py::handle c, py::array_t<double, py::array::c_s
 
 std::string export_text(py::handle doc, const std::string& code) {
   const Document d = document(doc);
-  if (!export_available()) throw NotAvailable("export: this build of ludingcal has no DEM-code export yet");
   return d.guard([&] { return python::export_text(d.json, code); });
 }
 
@@ -138,7 +137,6 @@ PYBIND11_MODULE(_core, m) {
       "ludingcal: the Luding (2008) adhesive elasto-plastic contact law - exact curves, collisions, "
       "sweeps, calibration (docs/python.md)";
   m.attr("__version__") = lp::version();
-  m.attr("_export_available") = lp::export_available();
   lp::register_errors(m);
   m.def("curve", &lp::bind::curve, "case"_a, "points"_a = 0,
         "Quasi-static force-overlap curve along case['path'] (ludingcal curve).");

@@ -80,7 +80,6 @@ FreeParameter* free_of(Problem& p, Param q) {
     if (f.param == q) return &f;
   return nullptr;
 }
-const FreeParameter* free_of(const Problem& p, Param q) { return free_of(const_cast<Problem&>(p), q); }
 
 std::string num(double x) {
   std::ostringstream s;
@@ -204,7 +203,7 @@ FitResult fit(const Problem& given, const FitOptions& o) {
   r.delta_star = model::delta_star(r.law);
   if (std::isfinite(p.m_eff)) {
     r.contact_time_kp = model::contact_period(p.m_eff, r.law.kp);
-    r.dem_time_step = r.contact_time_kp / 50.0;
+    r.dem_time_step = r.contact_time_kp / model::kMercuryStepsPerPeriod;
   }
   const auto sane = sanity_warnings(p, r.law, r.dem_time_step);
   r.warnings.insert(r.warnings.end(), sane.begin(), sane.end());

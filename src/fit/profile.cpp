@@ -145,14 +145,14 @@ std::string reason(Context& c, const Uncertainty& unc, std::size_t i, const Prof
 }
 
 Interval linearised(double x, double sd) {
-  return {"linearised", "", x - sd, x + sd, x - 2 * sd, x + 2 * sd, false, false};
+  return {IntervalKind::linearised, "", x - sd, x + sd, x - 2 * sd, x + 2 * sd, false, false};
 }
 
 // Both sides at Δχ² = s, then on to 4 s (2σ) from there.
 Interval profile(Context& c, std::size_t i, const Uncertainty& unc, const std::string& why) {
   const Coordinate& co = c.e.coordinates()[i];
   const double su = std::isfinite(unc.std[i]) ? unc.std[i] / std::fabs(co.dx_du(c.u0[i])) : 0.05;
-  Interval r{"profile", why, NAN, NAN, NAN, NAN, false, false};
+  Interval r{IntervalKind::profile, why, NAN, NAN, NAN, NAN, false, false};
   for (int dir : {-1, 1}) {
     std::vector<double> w = c.u0;
     bool b1 = false, b2 = false;
@@ -178,7 +178,7 @@ Profiles intervals(const Evaluator& e, const std::vector<double>& u, const Uncer
     if (why.empty()) {
       out.intervals.push_back(linearised(x[i], unc.std[i]));
       if (c.evals >= c.budget) out.intervals.back().reason = "profile budget used up";
-      if (!std::isfinite(unc.std[i])) out.intervals.back().kind = "undetermined";  // nothing to report
+      if (!std::isfinite(unc.std[i])) out.intervals.back().kind = IntervalKind::undetermined;  // nothing to report
       continue;
     }
     out.intervals.push_back(profile(c, i, unc, why));

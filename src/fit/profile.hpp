@@ -10,8 +10,15 @@
 
 namespace luding::fit {
 
+// Which interval it is: the linearised ±σ, a profile likelihood, or none (no finite σ).
+enum class IntervalKind { linearised, profile, undetermined };
+// Its name in the result (`interval_kind`, docs/fit.md "Intervals").
+constexpr const char* interval_kind_name(IntervalKind k) {
+  return k == IntervalKind::linearised ? "linearised" : k == IntervalKind::profile ? "profile" : "undetermined";
+}
+
 struct Interval {
-  std::string kind;                         // "linearised", "profile", "undetermined"
+  IntervalKind kind = IntervalKind::linearised;
   std::string reason;                       // why a profile: "bound", "non-linear", "degenerate" ("" for linearised)
   double lo = NAN, hi = NAN;                // 1σ: Δχ² = s (s = reduced χ² when the covariance is scaled)
   double lo_2sigma = NAN, hi_2sigma = NAN;  // Δχ² = 4 s

@@ -155,8 +155,8 @@ std::string parameter_line(fit::Param p, double x, const fit::Interval& iv) {
   const std::string unit = si.empty() ? "" : std::string(" ") + pre.symbol + si;
   const double f = pre.factor;
   std::string s = std::string(p == fit::Param::phi_f ? "φf" : fit::param_symbol(p)) + " = " + format("%.4g", x / f);
-  if (iv.kind == "undetermined" || !std::isfinite(iv.lo) || !std::isfinite(iv.hi)) return s + unit + " (undetermined)";
-  if (iv.kind == "linearised") return s + " ± " + format("%.2g", 0.5 * (iv.hi - iv.lo) / f) + unit + " (linearised)";
+  if (iv.kind == fit::IntervalKind::undetermined || !std::isfinite(iv.lo) || !std::isfinite(iv.hi)) return s + unit + " (undetermined)";
+  if (iv.kind == fit::IntervalKind::linearised) return s + " ± " + format("%.2g", 0.5 * (iv.hi - iv.lo) / f) + unit + " (linearised)";
   return s + format(" +%.2g/−%.2g", (iv.hi - x) / f, (x - iv.lo) / f) + unit + " (profile)";
 }
 

@@ -50,7 +50,7 @@ json intervals_json(const fit::FitResult& r) {
   json out = json::object();
   for (std::size_t i = 0; i < r.params.size() && i < r.profiles.intervals.size(); ++i) {
     const fit::Interval& v = r.profiles.intervals[i];
-    out[fit::param_symbol(r.params[i])] = {{"interval_kind", v.kind},
+    out[fit::param_symbol(r.params[i])] = {{"interval_kind", fit::interval_kind_name(v.kind)},
                                            {"reason", v.reason},
                                            {"lower", number_or_null(v.lo)},
                                            {"upper", number_or_null(v.hi)},
@@ -213,8 +213,8 @@ std::string symbol_unit(fit::Param q) {
 
 // "[2.906e+05, 3.297e+05] (profile, lower at bound)": the 1σ interval `intervals` reports.
 std::string interval_text(const fit::Interval& v) {
-  if (v.kind == "undetermined" || !std::isfinite(v.lo) || !std::isfinite(v.hi)) return "undetermined";
-  std::string s = "[" + fmt(v.lo) + ", " + fmt(v.hi) + "] (" + v.kind;
+  if (v.kind == fit::IntervalKind::undetermined || !std::isfinite(v.lo) || !std::isfinite(v.hi)) return "undetermined";
+  std::string s = "[" + fmt(v.lo) + ", " + fmt(v.hi) + "] (" + fit::interval_kind_name(v.kind);
   if (v.lo_at_bound || v.hi_at_bound)
     s += v.lo_at_bound && v.hi_at_bound ? ", both ends at bounds"
          : v.lo_at_bound                ? ", lower at bound"

@@ -120,7 +120,7 @@ TEST_CASE("a parameter on its bound gets a one-sided profile interval", "[materi
   const FitResult r = fit(p, {});
   REQUIRE(r.profiles.intervals.size() == 1);
   const Interval& iv = r.profiles.intervals[0];
-  CHECK(iv.kind == "profile");
+  CHECK(iv.kind == IntervalKind::profile);
   CHECK(iv.reason == "bound");
   CHECK(iv.hi_at_bound);
   // χ²/dof = 0.25 < 1: the intervals are scaled up only (docs/fit.md "Uncertainty"), so s = 1:

@@ -155,12 +155,7 @@ def test_restitution_velocities_are_checked_like_a_sweep(cli, lc, tmp_path):
         lc.restitution(case, np.ones((2, 2)))
 
 
-def test_export_is_the_cli_export_or_refused_clearly(cli, lc, tmp_path):
-    if not lc._core._export_available:
-        # The DEM-code export (issue 10) is not in this build's library: a clear refusal, not a stub.
-        with pytest.raises(NotImplementedError, match="no DEM-code export"):
-            lc.export(load(ADHESIVE), "yade")
-        return
+def test_export_is_the_cli_export(cli, lc, tmp_path):
     r = cli.run("export", ADHESIVE, "--to", "yade")
     assert r.returncode == 0, r.stderr
     assert lc.export(load(ADHESIVE), "yade") == r.stdout
