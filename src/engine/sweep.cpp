@@ -1,7 +1,5 @@
 #include "sweep.hpp"
 
-#include "placement.hpp"
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -17,81 +15,6 @@
 #include <thread>
 
 namespace luding::engine {
-
-unsigned worker_count(unsigned threads, std::size_t n) {
-  if (threads > kMaxThreads)
-    throw std::invalid_argument("threads: " + std::to_string(threads) + " is above the limit of " +
-                                std::to_string(kMaxThreads));
-  if (threads == 0) threads = std::clamp(std::thread::hardware_concurrency(), 1u, kMaxThreads);
-  return unsigned(std::min<std::size_t>(threads, std::max<std::size_t>(n, 1)));
-}
-
-namespace {
-// threads − 1 helpers running worker; when one cannot be created (EAGAIN: out of threads or
-// address space) the others are stopped and joined, and the failure is an error, never terminate.
-// Each helper starts on another CPU than the caller (engine/placement.hpp).
-template <class Worker, class Stop>
-std::vector<std::thread> start_pool(unsigned helpers, Worker& worker, Stop stop) {
-  std::vector<std::thread> pool;
-  pool.reserve(helpers);
-  const auto place = std::make_shared<const Placement>();  // the CPUs, and the one the caller is on
-  try {
-    for (unsigned t = 0; t < helpers; ++t) {
-      auto placed = std::make_shared<std::atomic<bool>>(false);  // outlives this function: the helper reads it
-      pool.emplace_back([&worker, place, placed] {
-        place->settle(*placed);
-        worker();
-      });
-      place->start_elsewhere(pool.back(), t, *placed);
-    }
-  } catch (const std::system_error& e) {
-    stop();
-    for (auto& t : pool) t.join();
-    throw std::runtime_error("cannot start worker thread " + std::to_string(pool.size() + 2) + " of " +
-                             std::to_string(helpers + 1) + " (" + e.what() + "); use fewer --threads");
-  }
-  return pool;
-}
-}  // namespace
-
-// Indices are handed out in contiguous chunks from one shared counter (one atomic operation per
-// chunk, not per index: an exact collision is ~1 µs, so a contended cache line per index costs a
-// measurable share of it); chunks of n / (32 threads), at most 256, keep the load balanced.
-// after_each runs under the lock only when it is set (a progress callback).
-void parallel_for(std::size_t n, unsigned threads, const std::function<void(std::size_t)>& task,
-                  const std::function<void()>& after_each) {
-  threads = worker_count(threads, n);
-  const std::size_t chunk = std::clamp<std::size_t>(n / (32 * std::size_t(threads)), 1, 256);
-  alignas(64) std::atomic<std::size_t> next{0};  // own cache line: written once per chunk
-  alignas(64) std::atomic<bool> stop{false};     // read before every index
-  std::mutex lock;
-  std::exception_ptr error;
-  const bool report = static_cast<bool>(after_each);
-  auto worker = [&] {
-    while (!stop.load(std::memory_order_relaxed)) {
-      const std::size_t begin = next.fetch_add(chunk, std::memory_order_relaxed);
-      if (begin >= n) return;
-      const std::size_t end = std::min(n, begin + chunk);
-      for (std::size_t i = begin; i < end && !stop.load(std::memory_order_relaxed); ++i) {
-        try {
-          task(i);
-        } catch (...) {
-          std::lock_guard<std::mutex> g(lock);
-          if (!error) error = std::current_exception();
-          stop = true;  // stop handing out work
-        }
-        if (report) {
-          std::lock_guard<std::mutex> g(lock);
-          after_each();
-        }
-      }
-    }
-  };
-  std::vector<std::thread> pool = start_pool(threads - 1, worker, [&] { stop = true; });
-  worker();
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
-}
 
 namespace {
 model::CollisionResult run(const model::LawParams& p, model::Scene s, double v, const SolverConfig& c, bool events) {
@@ -238,11 +161,7 @@ SweepSummary sweep_chunks(const model::LawParams& p, const model::Scene& base, c
     std::lock_guard<std::mutex> g(lock);
     collision_seconds = std::max(collision_seconds, seconds);
   };
-  {
-    std::vector<std::thread> pool = start_pool(threads - 1, worker, [&] { board.stop(nullptr); });
-    worker();
-    for (auto& t : pool) t.join();
-  }
+  run_workers(threads, worker, [&] { board.stop(nullptr); });
   board.rethrow();
   SweepSummary s;
   s.seconds = collision_seconds;

@@ -7,12 +7,10 @@
 #include <vector>
 
 #include "collide.hpp"
+#include "pool.hpp"  // kMaxThreads, parallel_for: the one thread mechanism
 
 namespace luding::engine {
 
-// Worker threads are capped: each costs a stack (8 MB of address space by default) and the
-// collisions are independent, so more threads than this only waste memory.
-inline constexpr unsigned kMaxThreads = 256;
 // Points a worker of sweep_chunks computes and hands over at a time: 256 results (~70 KB) stay in
 // its cache while the sink formats them, and the last chunks leave little imbalance.
 inline constexpr std::size_t kChunkPoints = 256;
@@ -62,14 +60,5 @@ SweepSummary sweep_chunks(const model::LawParams& p, const model::Scene& base, c
 // The whole sweep in memory (tests, small sweeps).
 SweepResult sweep(const model::LawParams& p, const model::Scene& base, const std::vector<double>& velocities,
                   const SolverConfig& c, const SweepOptions& o = {});
-
-// Threads parallel_for will use for n tasks: 0 means all cores; throws std::invalid_argument
-// above kMaxThreads.
-unsigned worker_count(unsigned threads, std::size_t n);
-
-// Runs task(i) for i in [0, n) on `threads` threads; the first exception is rethrown after all join.
-// A thread that cannot be created ends the run with std::runtime_error after the others joined.
-void parallel_for(std::size_t n, unsigned threads, const std::function<void(std::size_t)>& task,
-                  const std::function<void()>& after_each = {});
 
 }  // namespace luding::engine

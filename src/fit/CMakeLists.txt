@@ -2,7 +2,7 @@
 # The core (parameters … fit) depends on model/ only; targets.cpp and dem_targets.cpp are the
 # forward models on engine/ collisions and dem/ replays; mechanism.cpp reads an exact trajectory.
 set(fit_sources parameters.cpp problem.cpp manual.cpp material.cpp advice.cpp profile.cpp nlopt_stage.cpp optimizer.cpp multifidelity.cpp
-                uncertainty.cpp diagnostics.cpp fit.cpp synth.cpp workers.cpp targets.cpp dem_targets.cpp
+                uncertainty.cpp diagnostics.cpp fit.cpp synth.cpp targets.cpp dem_targets.cpp
                 mechanism.cpp)
 add_library(luding_fit STATIC ${fit_sources})
 find_package(Threads REQUIRED)

@@ -54,8 +54,8 @@ double ReplayWork::steps(double k1, double kp) const {
 Evaluator::Evaluator(Problem p) : problem_(std::move(p)) {
   validate(problem_);
   for (const auto& f : problem_.free) coords_.emplace_back(f);
-  if (const unsigned h = pool_helpers(problem_.threads, problem_.residuals.size()); h > 0)
-    pool_ = std::make_shared<WorkerPool>(h);
+  if (const unsigned h = engine::pool_helpers(problem_.threads, problem_.residuals.size()); h > 0)
+    pool_ = std::make_shared<engine::WorkerPool>(h);
 }
 
 // The model value of every residual, in order; a residual's exception becomes an EvaluationError

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "fit/parameters.hpp"
-#include "fit/workers.hpp"
+#include "engine/pool.hpp"
 #include "model/params.hpp"
 
 namespace luding::fit {
@@ -141,7 +141,7 @@ class Evaluator {
   bool tolerate_ = false;
   long failures_ = 0;
   std::string first_failure_;
-  std::shared_ptr<WorkerPool> pool_;  // Problem::threads != 1: the residuals in parallel
+  std::shared_ptr<engine::WorkerPool> pool_;  // Problem::threads != 1: the residuals in parallel
   std::vector<double> models(const model::LawParams& law, const std::vector<double>& u, std::string& failure) const;
   // The violation (kp ≤ k1, kp/k1 above max_kp_ratio); kp_le_k1: the kp ≤ k1 part alone.
   double assemble(const std::vector<double>& u, model::LawParams& law, double* kp_le_k1 = nullptr) const;

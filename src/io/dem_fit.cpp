@@ -118,7 +118,7 @@ void use_dem_forward_model(const Target& t, fit::Problem& p) {
   p.replay_work.dt = f.steps_per_period > 0.0 ? NAN : f.setup.dt;
   p.replay_work.steps_per_period = f.steps_per_period;
   p.replay_work.m_eff = dem::effective_mass(f.setup);
-  p.threads = 0;  // a replay datum costs ~75 µs (16 phases): the residuals on every core (fit/workers.hpp)
+  p.threads = 0;  // a replay datum costs ~75 µs (16 phases): the residuals on every core (engine/pool.hpp)
   p.continuum = std::move(p.residuals);  // the continuum law: the global search (fit/multifidelity.hpp)
   p.residuals.clear();
   for (std::size_t i = 0; i < t.restitution.size(); ++i) {

@@ -1,4 +1,4 @@
-// fit/workers: the residual pool hands out every index exactly once per run, on every thread,
+// engine/pool (the fit's residual pool): the pool hands out every index exactly once per run, on every thread,
 // and an objective evaluated through it is the same number as the serial one.
 #include <atomic>
 #include <catch2/catch.hpp>
@@ -10,9 +10,11 @@
 #include <vector>
 
 #include "fit/problem.hpp"
-#include "fit/workers.hpp"
+#include "engine/pool.hpp"
 
 using namespace luding::fit;
+using luding::engine::pool_helpers;
+using luding::engine::WorkerPool;
 
 TEST_CASE("fit/workers: every index exactly once, over many runs", "[fit][workers]") {
   for (unsigned helpers : {0u, 1u, 3u}) {
@@ -40,12 +42,13 @@ TEST_CASE("fit/workers: the helpers do part of the work", "[fit][workers]") {
   CHECK(elsewhere.load() > 0);
 }
 
-TEST_CASE("fit/workers: pool_helpers caps at the tasks and at 8 threads", "[fit][workers]") {
+TEST_CASE("fit/workers: pool_helpers caps at the tasks and at the engine's one thread limit", "[fit][workers]") {
   CHECK(pool_helpers(1, 100) == 0);
   CHECK(pool_helpers(4, 2) == 1);
   CHECK(pool_helpers(4, 100) == 3);
-  CHECK(pool_helpers(64, 100) == 7);
+  CHECK(pool_helpers(64, 100) == 63);  // the fit's own cap of 8 is gone: one limit, kMaxThreads
   CHECK(pool_helpers(0, 1) == 0);
+  CHECK_THROWS_AS(pool_helpers(luding::engine::kMaxThreads + 1, 1000), std::invalid_argument);
 }
 
 namespace {
