@@ -16,9 +16,9 @@ CLI::App* setup_export(CLI::App& app, ExportOptions& o) {
   cmd->add_option("--dt", o.dt,
                   "Time step [s]; needed when it is not the fit's (the shift in e is then replayed and stated)");
   add_output_options(*cmd, o.out, false);
-  cmd->footer(
-      "Codes: mercurydpm liggghts-luding liggghts-hysteresis liggghts-hysteresis-3.0.4 aspherix yade woo lammps "
-      "(lammps: elastic limit kp = k1, kc = 0, f0 = 0 only).");
+  std::string codes = "Codes:";
+  for (const std::string& t : dem::export_targets()) codes += " " + t;  // the rows of dem::kCodes, then lammps
+  cmd->footer(codes + " (lammps: elastic limit kp = k1, kc = 0, f0 = 0 only).");
   return cmd;
 }
 

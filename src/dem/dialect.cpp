@@ -13,17 +13,23 @@ const std::vector<std::string>& code_names() {
   return names;
 }
 
-Force contact_force(const Params& p, const State& s, double delta, double delta_dot) {
-  switch (p.code) {
-    case Code::mercurydpm: return detail::mercury(p, s, delta, delta_dot);
-    case Code::liggghts_luding: return detail::liggghts_luding(p, s, delta, delta_dot);
-    case Code::liggghts_hysteresis: return detail::liggghts_hysteresis(p, s, delta, delta_dot);
-    case Code::liggghts_hysteresis_304: return detail::liggghts_304(p, s, delta, delta_dot);
-    case Code::aspherix: return detail::aspherix(p, s, delta, delta_dot);
-    case Code::yade: return detail::yade(p, s, delta, delta_dot);
-    case Code::woo: return detail::woo(p, s, delta, delta_dot);
+const CodeTraits* code_by_name(const std::string& name) {
+  for (const CodeTraits& t : kCodes)
+    if (name == t.name) return &t;
+  return nullptr;
+}
+
+namespace {
+template <Code C>
+struct Call {
+  static Force run(const Params& p, const State& s, double delta, double delta_dot) {
+    return routine<C>(p, s, delta, delta_dot);
   }
-  return {};
+};
+}  // namespace
+
+Force contact_force(const Params& p, const State& s, double delta, double delta_dot) {
+  return dispatch<Call>(p.code, p, s, delta, delta_dot);
 }
 
 double plastic_overlap(const Params& p, const State& s) {

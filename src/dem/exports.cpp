@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "damping.hpp"
+#include "model/stiffness.hpp"
 #include "model/time_step.hpp"
 
 namespace luding::dem {
@@ -20,7 +21,9 @@ std::string num(double x) {
 }
 
 // dt, or MercuryDPM's t_c/50 on kp (model::fixed_step, as the replays and Verlet).
-double time_step(const ExportInput& in) { return model::fixed_step(in.dt, 50.0, in.m_eff, in.kp); }
+double time_step(const ExportInput& in) {
+  return model::fixed_step(in.dt, model::kMercuryStepsPerPeriod, in.m_eff, in.kp);
+}
 
 // The dt the source assumed (docs/dialects.md "Time step"): the fit's replay step, the continuum
 // limit of a fit without `dem`, or nothing for a plain case.
@@ -40,17 +43,8 @@ std::string assumed_line(const ExportInput& in) {
 // (LIGGGHTS' and Aspherix's compare dt with Rayleigh/Hertz times only: the advice line says so).
 std::string stability_line(const ExportInput& in) {
   const double limit = 2.0 * std::sqrt(in.m_eff / in.kp), dt = time_step(in);
-  std::string own;
-  if (in.target == "mercurydpm")
-    own = "MercuryDPM's criterion computeTimeStep(mHarm) = t_c/50 on kp = " +
-          num(mercury_time_step(in.kp, mercury_dissipation(in.restitution, 2.0 * in.m_eff, in.k1), 2.0 * in.m_eff)) +
-          " s; ";
-  else if (in.target == "woo")
-    own = "Woo's DynDt would set 0.9 sqrt(2 m/k2) = " +
-          num(0.9 * std::sqrt(2.0 * (4.0 * M_PI / 3.0 * std::pow(in.radius, 3) * in.density) / in.kp)) +
-          " s (m of body 1, k2 = kp); ";
-  else if (in.target == "yade")
-    own = "Yade has no criterion that sees LudingMat; ";
+  const CodeTraits* code = code_by_name(in.target);
+  const std::string own = code ? code->own_step(in) : "";  // LAMMPS: none stated
   return own + "stable (central differences on kp) for dt < 2 sqrt(m*/kp) = " + num(limit) + " s: dt = " +
          num(dt / limit) + " of it" + (dt < limit ? "." : ": UNSTABLE, lower dt.");
 }
@@ -96,11 +90,11 @@ std::string liggghts_luding(const ExportInput& in) {
          "fix m5 all property/global coefficientAdhesionStiffness peratomtypepair 1 " + num(in.kc / in.k1) + "\n" +
          "fix m6 all property/global coefficientPlasticityDepth peratomtypepair 1 " + num(in.phi_f) + "\n" +
          "fix m7 all property/global pullOffForce peratomtypepair 1 " + num(in.f0) + "\n" +
-         "pair_style gran model luding tangential history limitForce " + (in.limit_force ? "on" : "off") +
+         "pair_style gran model luding tangential history limitForce " + (in.conv.limit_force ? "on" : "off") +
          " tangential_damping on\npair_coeff * *\n" +
          "neigh_modify delay 0 contact_distance_factor 1.01   # so that surfacesClose clears delta_max\n" +
          "timestep " + num(time_step(in)) + "\n" +
-         liggghts_wall(in, "luding", std::string(" limitForce ") + (in.limit_force ? "on" : "off") +
+         liggghts_wall(in, "luding", std::string(" limitForce ") + (in.conv.limit_force ? "on" : "off") +
                                          " tangential_damping on");
 }
 
@@ -129,7 +123,7 @@ std::string liggghts_hysteresis(const ExportInput& in, bool v304) {
 }
 
 std::string aspherix(const ExportInput& in) {
-  const std::string reset = in.reset == Reset::consistent ? "consistent" : "fixed_k2";
+  const std::string reset = in.conv.adhesive_reset == model::AdhesiveReset::consistent ? "consistent" : "fixed_k2";
   return "# ludingcal export: Aspherix `normal luding` (manual names; the layout is inferred, check it)\n" +
          advice(in, "#", "Aspherix check_timestep compares dt with Rayleigh/Hertz times only.") +
          "# calibrated with dem.adhesive_reset = " + reset + " (Aspherix does not document its reset)\n" +
@@ -172,7 +166,7 @@ std::string yade(const ExportInput& in) {
          "import math\n"
          "mat = O.materials.append(LudingMat(density=" +
          num(in.density) + ", k1=" + num(in.k1) + ", kp=" + num(in.kp) + ", kc=" + num(in.kc) +
-         ", PhiF=" + num(in.phi_f) + ",\n    ks=" + num(2.0 / 7.0 * in.k1) + ", G0=" + num(in.gamma_n) +
+         ", PhiF=" + num(in.phi_f) + ",\n    ks=" + num(model::two_sevenths(in.k1)) + ", G0=" + num(in.gamma_n) +
          ", frictionAngle=math.atan(" + num(in.mu) + ")))\n" +
          (in.wall ? "# Yade sphere-wall contacts have delta* = 0: an elastic kp spring, no plasticity, no adhesion\n"
                   : "") +
@@ -206,7 +200,7 @@ std::string woo(const ExportInput& in) {
          "m = LudingMat(density=" +
          num(in.density) + ", young=" + num(woo_young(in.kp, in.radius, l2)) + ", k1DivKn=" + num(in.k1 / in.kp) +
          ", kaDivKn=" + num(in.kc / in.kp) + ", deltaLimRel=" + num(in.phi_f) + ",\n    viscN=" + num(in.gamma_n) +
-         ", tanPhi=" + num(in.mu) + ", ktDivKn=" + num(2.0 / 7.0 * in.k1 / in.kp) +
+         ", tanPhi=" + num(in.mu) + ", ktDivKn=" + num(model::two_sevenths(in.k1) / in.kp) +
          ", dynDivStat=1.0, viscT=0., krDivKn=0., statR=0., viscR=0., kwDivKn=0., statW=0., viscW=0.)\n" +
          "S = woo.master.scene = Scene(fields=[DemField(par=[])], dtSafety=0.9,\n"
          "      engines=DemField.minimalEngines(model=woo.models.ContactModelSelector(name='luding'), dynDtPeriod=0))\n"
@@ -226,17 +220,44 @@ std::string lammps(const ExportInput& in) {
         num(in.kp / in.k1) + ", kc = " + num(in.kc) + ", f0 = " + num(in.f0) + ")");
   return "# ludingcal export: LAMMPS pair_style granular, elastic limit only (hooke + coeff_restitution = eq. 10)\n" +
          advice(in, "#", "fix nve/sphere (velocity Verlet).") + "pair_style granular\npair_coeff * * hooke " +
-         num(in.k1) + " " + num(in.restitution) + " tangential linear_history " + num(2.0 / 7.0 * in.k1) + " 1.0 " +
+         num(in.k1) + " " + num(in.restitution) + " tangential linear_history " + num(model::two_sevenths(in.k1)) + " 1.0 " +
          num(in.mu) + " damping coeff_restitution\ntimestep " + num(time_step(in)) + "\n" +
          (in.wall ? "# Wall (body 2): the plane z = 0 (not run here: LAMMPS is not installed); move it: zplane Z NULL\n"
                     "fix wall all wall/gran granular hooke " +
                         num(in.k1) + " " + num(in.restitution) + " tangential linear_history " +
-                        num(2.0 / 7.0 * in.k1) + " 1.0 " + num(in.mu) + " damping coeff_restitution zplane 0.0 NULL\n"
+                        num(model::two_sevenths(in.k1)) + " 1.0 " + num(in.mu) + " damping coeff_restitution zplane 0.0 NULL\n"
                   : "");
 }
 }  // namespace
 
-const char* comment_marker(const std::string& target) { return target == "mercurydpm" ? "//" : "#"; }
+// The rows' writers (dialect.hpp kCodes) and the codes' own time-step criteria (stability_line).
+namespace writers {
+std::string mercurydpm(const ExportInput& in) { return mercury(in); }
+std::string liggghts_luding(const ExportInput& in) { return dem::liggghts_luding(in); }
+std::string liggghts_hysteresis(const ExportInput& in) { return dem::liggghts_hysteresis(in, false); }
+std::string liggghts_hysteresis_304(const ExportInput& in) { return dem::liggghts_hysteresis(in, true); }
+std::string aspherix(const ExportInput& in) { return dem::aspherix(in); }
+std::string yade(const ExportInput& in) { return dem::yade(in); }
+std::string woo(const ExportInput& in) { return dem::woo(in); }
+
+std::string mercury_step(const ExportInput& in) {
+  return "MercuryDPM's criterion computeTimeStep(mHarm) = t_c/50 on kp = " +
+         num(mercury_time_step(in.kp, mercury_dissipation(in.restitution, 2.0 * in.m_eff, in.k1), 2.0 * in.m_eff)) +
+         " s; ";
+}
+std::string woo_step(const ExportInput& in) {
+  return "Woo's DynDt would set 0.9 sqrt(2 m/k2) = " +
+         num(0.9 * std::sqrt(2.0 * (4.0 * M_PI / 3.0 * std::pow(in.radius, 3) * in.density) / in.kp)) +
+         " s (m of body 1, k2 = kp); ";
+}
+std::string yade_step(const ExportInput&) { return "Yade has no criterion that sees LudingMat; "; }
+std::string no_step(const ExportInput&) { return ""; }
+}  // namespace writers
+
+const char* comment_marker(const std::string& target) {
+  const CodeTraits* code = code_by_name(target);
+  return code ? code->comment : "#";  // LAMMPS: "#"
+}
 
 const std::vector<std::string>& export_targets() {
   static const std::vector<std::string> t = [] {
@@ -248,14 +269,8 @@ const std::vector<std::string>& export_targets() {
 }
 
 std::string export_text(const ExportInput& in) {
-  if (in.target == "lammps") return lammps(in);
-  if (in.target == "mercurydpm") return mercury(in);
-  if (in.target == "liggghts-luding") return liggghts_luding(in);
-  if (in.target == "liggghts-hysteresis") return liggghts_hysteresis(in, false);
-  if (in.target == "liggghts-hysteresis-3.0.4") return liggghts_hysteresis(in, true);
-  if (in.target == "aspherix") return aspherix(in);
-  if (in.target == "yade") return yade(in);
-  if (in.target == "woo") return woo(in);
+  if (in.target == "lammps") return lammps(in);  // not a replayed code: no row
+  if (const CodeTraits* code = code_by_name(in.target)) return code->writer(in);
   throw std::invalid_argument("unknown export target \"" + in.target + "\"");
 }
 

@@ -6,14 +6,17 @@
 #include <vector>
 
 #include "dialect.hpp"
+#include "model/params.hpp"
 
 namespace luding::dem {
 
-struct ExportInput {
-  std::string target;                                          // a code_names() entry or "lammps"
-  double k1 = 0.0, kp = 0.0, kc = 0.0, phi_f = 0.0, f0 = 0.0;  // absolute [N/m], [-], [N]
+// The law (model::LawParams: absolute k1, kp, kc [N/m], φf, f0 [N], γn [N s/m]; dem::with_law),
+// the code's switches in conv (limitForce of liggghts-luding / aspherix, default on; Aspherix's
+// reset, not an input of the code: stated in a comment) and the pair's data.
+struct ExportInput : model::LawParams {
+  ExportInput() { conv.limit_force = kLimitForceDefault; }
+  std::string target;        // a code_names() entry or "lammps"
   double restitution = 1.0;  // e of eq. (10) for this pair (derived from γ_n when γ_n is given)
-  double gamma_n = 0.0;      // [N s/m]
   double mu = 0.0;           // Coulomb friction
   double density = 0.0;      // [kg/m³] (body 1)
   double radius = 0.0;       // body 1 [m]
@@ -21,8 +24,6 @@ struct ExportInput {
   bool wall = false;         // body 2 is a wall
   double m_eff = 0.0, r_eff = 0.0;
   double dt = 0.0;                  // [s]; 0: the export proposes t_c/50 on kp
-  bool limit_force = kLimitForceDefault;  // liggghts-luding / aspherix
-  Reset reset = Reset::consistent;  // aspherix (not an input of the code: stated in a comment)
   double v_char = 1.0;              // hooke/hysteresis characteristicVelocity [m/s]
   double poisson = 0.45;            // hooke/hysteresis poissonsRatio
   // What the source assumed about the time step (docs/dialects.md "Time step"): a plain case

@@ -19,7 +19,7 @@ std::string num(double x) {  // as exports.cpp: the shortest of %.15g / %.17g th
   return b;
 }
 
-double step_of(const ExportInput& in) { return model::fixed_step(in.dt, 50.0, in.m_eff, in.kp); }
+double step_of(const ExportInput& in) { return model::fixed_step(in.dt, model::kMercuryStepsPerPeriod, in.m_eff, in.kp); }
 
 // (i, j) → pair, both orders.
 std::map<std::pair<int, int>, const PairExport*> by_types(const std::vector<PairExport>& pairs) {
@@ -62,7 +62,7 @@ std::string liggghts(const std::vector<PairExport>& pairs, int n) {
   s += matrix("m5", "coefficientAdhesionStiffness", n, m, [](const ExportInput& in) { return in.kc / in.k1; });
   s += matrix("m6", "coefficientPlasticityDepth", n, m, [](const ExportInput& in) { return in.phi_f; });
   s += matrix("m7", "pullOffForce", n, m, [](const ExportInput& in) { return in.f0; });
-  const std::string lf = pairs.front().in.limit_force ? "on" : "off";
+  const std::string lf = pairs.front().in.conv.limit_force ? "on" : "off";
   s += "pair_style gran model luding tangential history limitForce " + lf + " tangential_damping on\npair_coeff * *\n" +
        "neigh_modify delay 0 contact_distance_factor 1.01   # so that surfacesClose clears delta_max\n" +
        "timestep " + num(dt) + "\n";
@@ -117,7 +117,7 @@ std::string export_pairs_text(const std::vector<PairExport>& pairs, int types) {
     if (step_of(p.in) != step_of(first))
       throw std::invalid_argument("pairs \"" + pairs.front().name + "\" and \"" + p.name + "\" were fitted at different dt (" +
                                   num(step_of(first)) + " s, " + num(step_of(p.in)) + " s): give --dt");
-    if (p.in.limit_force != first.limit_force)
+    if (p.in.conv.limit_force != first.conv.limit_force)
       throw std::invalid_argument("pairs \"" + pairs.front().name + "\" and \"" + p.name +
                                   "\" differ in dem.limit_force: LIGGGHTS has one limitForce setting");
   }

@@ -3,13 +3,12 @@
 // which documents the same formulas (docs/dialects.md "LIGGGHTS", "Aspherix").
 #include <cmath>
 
-#include "routines.hpp"
+#include "branches.hpp"
 
 namespace luding::dem::detail {
 
+using model::AdhesiveReset;
 using model::Branch;
-
-enum class LigReset { singh, consistent, none };
 
 struct Hys {
   double f = 0.0;
@@ -17,22 +16,22 @@ struct Hys {
   double history = 0.0;
 };
 
-// δmax' that puts the line through (δ, −kc δ). singh: normal_model_luding.h:169,182 (k2 fixed);
+// δmax' that puts the line through (δ, −kc δ). fixed_k2 (Singh): normal_model_luding.h:169,182;
 // consistent: normal_model_hooke_hysteresis.h:175-177,190-192 (the quadratic, also above δ*).
-inline double reset(const Params& p, LigReset r, double k2, double delta, double history) {
+inline double reset(const Params& p, AdhesiveReset r, double k2, double delta, double history) {
   const double ds = delta_star(p);
   switch (r) {
-    case LigReset::singh: return (k2 + p.kc) / (k2 - p.k1) * delta;
-    case LigReset::consistent:
+    case AdhesiveReset::fixed_k2: return (k2 + p.kc) / (k2 - p.k1) * delta;
+    case AdhesiveReset::consistent:
       return 0.5 * (delta + std::sqrt(delta * delta + 4 * ((p.k1 + p.kc) * delta * ds / (p.kp - p.k1))));
-    case LigReset::none: return history;
+    case AdhesiveReset::none: return history;
   }
   return history;
 }
 
 // normal_model_luding.h:148-186 (and the ≥ 3.0.5 hysteresis model, which differs only in the
 // reset): history ← max(history, δ) uncapped; above δ* the kp line with no k1 test (iii).
-inline Hys core(const Params& p, double history, double delta, LigReset r) {
+inline Hys core(const Params& p, double history, double delta, AdhesiveReset r) {
   Hys h;
   const bool peak = delta > history;
   h.history = peak ? delta : history;
@@ -80,15 +79,15 @@ inline bool touching(const Params& p, double delta) { return delta > 0.0 || (p.t
 
 inline Force liggghts_luding(const Params& p, const State& s, double delta, double delta_dot) {
   if (!touching(p, delta)) return {};
-  Force out = assemble(p, core(p, s.delta_max, delta, LigReset::singh), delta_dot, p.f0);
+  Force out = assemble(p, core(p, s.delta_max, delta, traits(Code::liggghts_luding).reset), delta_dot, p.f0);
   // :191, limitForce (default on): no attraction when kc = 0 and f0 = 0.
-  if (p.limit_force && out.force < 0.0 && p.kc == 0.0 && p.f0 == 0.0) out.force = 0.0;
+  if (p.conv.limit_force && out.force < 0.0 && p.kc == 0.0 && p.f0 == 0.0) out.force = 0.0;
   return out;
 }
 
 inline Force liggghts_hysteresis(const Params& p, const State& s, double delta, double delta_dot) {
   if (!touching(p, delta)) return {};  // no f0, limitForce accepted but ignored (:140)
-  return assemble(p, core(p, s.delta_max, delta, LigReset::consistent), delta_dot, 0.0);
+  return assemble(p, core(p, s.delta_max, delta, traits(Code::liggghts_hysteresis).reset), delta_dot, 0.0);
 }
 
 inline Force liggghts_304(const Params& p, const State& s, double delta, double delta_dot) {
@@ -108,9 +107,9 @@ inline Force aspherix(const Params& p, const State& s, double delta, double delt
     }
     return out;
   }
-  const LigReset r = p.reset == Reset::consistent ? LigReset::consistent : LigReset::singh;
-  Force out = assemble(p, core(p, s.delta_max, delta, r), delta_dot, p.f0);
-  if (p.limit_force && out.force < 0.0 && p.kc == 0.0 && p.f0 == 0.0) out.force = 0.0;
+  // dem.adhesive_reset: consistent or fixed_k2 (Singh's, the luding model's)
+  Force out = assemble(p, core(p, s.delta_max, delta, p.conv.adhesive_reset), delta_dot, p.f0);
+  if (p.conv.limit_force && out.force < 0.0 && p.kc == 0.0 && p.f0 == 0.0) out.force = 0.0;
   return out;
 }
 

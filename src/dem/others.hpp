@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "routines.hpp"
+#include "branches.hpp"
 
 namespace luding::dem::detail {
 
@@ -57,11 +57,16 @@ inline State yade_update(const Params& p, const State& s, double delta) {
 // LudingPM.cpp:113-162 (Law2_ScGeom_LudingPhys_Basic::go). δ < 0 erases the interaction.
 inline Force yade(const Params& p, const State& s, double delta, double delta_dot) {
   if (delta < 0.0) return {};  // created at δ ≥ 0 (Ig2 / Cg2: distance ≤ r1 + r2)
-  State fresh;
-  fresh.active = true;
-  fresh.k1 = p.k1;
+  // A fresh interaction (k1 = p.k1) or the history, by value: a conditional reference to one
+  // of two objects (`s.active ? s : fresh`) kept the replay's history in memory (slower loop).
+  State from = s;
+  if (!from.active) {
+    from = State{};
+    from.active = true;
+    from.k1 = p.k1;
+  }
   Force out;
-  State n = yade_update(p, s.active ? s : fresh, delta);
+  State n = yade_update(p, from, delta);
   const double t = n.k2 * (delta - n.delta_null), k1d = n.k1 * delta, kcd = -p.kc * delta;
   const bool peak = delta >= n.delta_max;
   double f = 0.0;  // every comparison false (NaN): the force stays 0

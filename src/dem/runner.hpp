@@ -12,24 +12,6 @@
 
 namespace luding::dem {
 
-template <Code C>
-Force routine(const Params& p, const State& s, double delta, double delta_dot) {
-  if constexpr (C == Code::mercurydpm)
-    return detail::mercury(p, s, delta, delta_dot);
-  else if constexpr (C == Code::liggghts_luding)
-    return detail::liggghts_luding(p, s, delta, delta_dot);
-  else if constexpr (C == Code::liggghts_hysteresis)
-    return detail::liggghts_hysteresis(p, s, delta, delta_dot);
-  else if constexpr (C == Code::liggghts_hysteresis_304)
-    return detail::liggghts_304(p, s, delta, delta_dot);
-  else if constexpr (C == Code::aspherix)
-    return detail::aspherix(p, s, delta, delta_dot);
-  else if constexpr (C == Code::yade)
-    return detail::yade(p, s, delta, delta_dot);
-  else
-    return detail::woo(p, s, delta, delta_dot);
-}
-
 // Two bodies on a line: body 1 left, moving right; body 2 right (or a fixed wall surface).
 // Everything a step needs is copied into members (no indirection through the setup).
 template <Code C>
@@ -45,14 +27,14 @@ class Runner {
     x2_ = s.x1 + s.r1 + (wall_ ? 0.0 : s.r2) + s.start_gap;
     // t = 0: VV codes compute forces once before the loop (MercuryDPM DPMBase.cc:4259-4274,
     // LIGGGHTS `run` setup); Yade evaluates them in its first step; Woo's first step has none.
-    if constexpr (C != Code::yade && C != Code::woo) evaluate();
+    if constexpr (I == Integrator::velocity_verlet) evaluate();
   }
   void step() {
-    if constexpr (C == Code::yade) {  // ForceResetter → InteractionLoop (v_{n−½}) → NewtonIntegrator
+    if constexpr (I == Integrator::leapfrog_force_first) {  // ForceResetter → InteractionLoop (v_{n−½}) → NewtonIntegrator
       evaluate();
       kick(dt_);
       drift();
-    } else if constexpr (C == Code::woo) {  // Leapfrog (previous forces) → Collider → ContactLoop
+    } else if constexpr (I == Integrator::leapfrog_kick_first) {  // Leapfrog (previous forces) → Collider → ContactLoop
       kick(dt_);
       drift();
       evaluate();
@@ -75,6 +57,7 @@ class Runner {
   const State& peak() const { return peak_; }  // history after the last compression step
 
  private:
+  static constexpr Integrator I = integrator(C);
   void kick(double h) {  // F > 0 pushes the bodies apart (divisions kept: same round-off as before)
     v1_ -= h * f_ / m1_;
     if (!wall_) v2_ += h * f_ / m2_;
@@ -101,20 +84,5 @@ class Runner {
   double last_ = -INFINITY;  // the overlap of the last routine call
   State st_, peak_;
 };
-
-// The one switch on the code per replay: F<code>::run(a...).
-template <template <Code> class F, class... A>
-auto dispatch(Code c, A&&... a) {
-  switch (c) {
-    case Code::mercurydpm: return F<Code::mercurydpm>::run(a...);
-    case Code::liggghts_luding: return F<Code::liggghts_luding>::run(a...);
-    case Code::liggghts_hysteresis: return F<Code::liggghts_hysteresis>::run(a...);
-    case Code::liggghts_hysteresis_304: return F<Code::liggghts_hysteresis_304>::run(a...);
-    case Code::aspherix: return F<Code::aspherix>::run(a...);
-    case Code::yade: return F<Code::yade>::run(a...);
-    case Code::woo: break;
-  }
-  return F<Code::woo>::run(a...);
-}
 
 }  // namespace luding::dem

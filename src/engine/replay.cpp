@@ -34,7 +34,7 @@ bool look(const dem::Runner<C>& r, Loop& L, const Run0& k, model::Ledger& ledger
   const dem::ReplaySetup& s = k.s;
   const double d = L.d, rate = L.rate;
   if (r.branch() != L.b) {
-    const double te = double(C == Code::yade ? L.steps - 1 : L.steps) * s.dt;
+    const double te = double(dem::integrator(C) == dem::Integrator::leapfrog_force_first ? L.steps - 1 : L.steps) * s.dt;
     ledger.event(event_of(L.b, r.branch(), te, r.evaluated_at(), r.force()));
     L.b = r.branch();
   }
@@ -47,7 +47,7 @@ bool look(const dem::Runner<C>& r, Loop& L, const Run0& k, model::Ledger& ledger
   // still moves Δ q/(1 − q) after a step of Δ: it rests inside if that leaves δ > 0.
   if (L.b == Branch::free && r.f_hys() == 0.0 && s.law.f0 == 0.0 && r.force() < 0.0 && rate < 0.0 && k.q > 0.0 &&
       k.q < 1.0) {
-    const double last = C == Code::yade ? d - L.t.d : 2.0 * L.t.half_last;  // Yade calls before its drift
+    const double last = dem::integrator(C) == dem::Integrator::leapfrog_force_first ? d - L.t.d : 2.0 * L.t.half_last;  // Yade calls before its drift
     rest = d + last * k.q / (1.0 - k.q);
     if (rest > 1e-12 * d) return end = End::dent, true;
   }
@@ -71,7 +71,7 @@ void close(const dem::Runner<C>& r, const Loop& L, const Run0& k, double u0_star
   const double d = L.d, rate = L.rate, m = k.m;
   const model::Work w = work<C>(k, L.t, d, u0_start);
   const double impact = 0.5 * m * s.v0 * s.v0, ke = 0.5 * m * rate * rate;
-  const double te = double(C == Code::yade ? L.steps - 1 : L.steps) * s.dt;
+  const double te = double(dem::integrator(C) == dem::Integrator::leapfrog_force_first ? L.steps - 1 : L.steps) * s.dt;
   auto stuck = [&](const model::Kept& kept, const model::Ending& e, double tail_p, double tail_v) {
     ledger.capture(impact, {w.plastic + tail_p, w.viscous + tail_v, 0.0}, kept, e);
     ledger.event({te, EventKind::stuck, L.b, d, r.force()});
@@ -104,15 +104,15 @@ template <Code C>
 model::CollisionResult run(const dem::ReplaySetup& s) {
   dem::Runner<C> r(s);
   const double m = dem::effective_mass(s);
-  const Run0 k{s, m, C == Code::aspherix && s.law.f0 != 0.0 ? -s.law.delta_c : 0.0, 1.0 - s.law.gamma_n * s.dt / m,
+  const Run0 k{s, m, dem::has_delta_c(C) && s.law.f0 != 0.0 ? -s.law.delta_c : 0.0, 1.0 - s.law.gamma_n * s.dt / m,
                static_cast<long>(std::ceil(s.max_periods * dem::contact_period(s, s.law.k1) / s.dt)),
-               C == Code::mercurydpm || C == Code::liggghts_luding || C == Code::yade ||
-                   (C == Code::aspherix && s.law.reset == dem::Reset::fixed_k2),
+               (dem::traits(C).reset_input ? s.law.conv.adhesive_reset : dem::traits(C).reset) ==
+                   model::AdhesiveReset::fixed_k2,
                std::max(1L, static_cast<long>(std::ceil(5.0 * dem::contact_period(s, s.law.k1) / s.dt)))};
   // Yade and Woo have no force at t = 0: the work starts here. Yade's first kick (with the call
   // at t = 0, δ' = v0) acts over the half step before it too: from δ(0) − v0 dt.
   Loop L;
-  L.t.d = r.overlap() - (C == Code::yade ? s.v0 * s.dt : 0.0);
+  L.t.d = r.overlap() - (dem::integrator(C) == dem::Integrator::leapfrog_force_first ? s.v0 * s.dt : 0.0);
   L.t.f = r.force();
   L.t.fh = r.f_hys();
   L.prev_rate = L.rate = r.rate();

@@ -64,8 +64,8 @@ struct Tally {
 template <Code C>
 model::Work work(const Run0& k, const Tally& t, double d, double u0_start) {
   double half = 0.0;
-  if constexpr (C == Code::yade) half = 0.5 * (d - t.d);
-  if constexpr (C == Code::woo) half = -t.half_last;
+  if constexpr (dem::integrator(C) == dem::Integrator::leapfrog_force_first) half = 0.5 * (d - t.d);
+  if constexpr (dem::integrator(C) == dem::Integrator::leapfrog_kick_first) half = -t.half_last;
   const double hys = t.hys + half * t.fh, total = t.total + half * t.f;
   return {hys, total - hys - (f0_potential(k.s.law, d) - u0_start), 0.0};
 }
@@ -120,12 +120,21 @@ struct Loop {
 };
 
 // Steps until something is to be looked at: a branch change, or after the first contact an
-// exit, a turn, a step in the dent, the time limit. Out of line, with the loop's state in
-// locals: the step's doubles stay in registers (the caller's calls would spill them).
+// exit, a turn, a step in the dent, the time limit. Out of line, with the loop's state, the
+// Runner and the constants in locals: the step's doubles stay in registers (the caller's calls
+// would spill them). Through the references each step stored the Runner's state and the code's
+// Force went through the stack (store-to-load stalls): 2.45e5 liggghts-luding collisions per CPU
+// s against 4.4e5 with the local copy scalarized (engine/CMakeLists.txt, docs/dialects.md).
 template <Code C>
-[[gnu::noinline]] void advance(dem::Runner<C>& r, Loop& io, const Run0& k) {
+[[gnu::noinline]] void advance(dem::Runner<C>& runner, Loop& io, const Run0& k0) {
+  dem::Runner<C> r = runner;
   Loop L = io;
-  const double dt = k.s.dt;
+  const struct {
+    double dt, level;
+    long limit, check_every;
+    bool singh;
+  } k{k0.s.dt, k0.level, k0.limit, k0.check_every, k0.singh};
+  const double dt = k.dt;
   while (true) {
     r.step();
     ++L.steps;
@@ -143,6 +152,7 @@ template <Code C>
     L.prev_rate = L.rate;
   }
   io = L;
+  runner = r;
 }
 
 }  // namespace luding::engine::detail

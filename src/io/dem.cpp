@@ -56,12 +56,12 @@ void parse_phase(const json& j, const std::string& path, DemSection& d) {
 
 void parse_code_options(const json& j, const std::string& path, DemSection& d) {
   if (j.contains("adhesive_reset")) {
-    if (d.code != dem::Code::aspherix)
+    if (!dem::traits(d.code).reset_input)
       throw InputError(join_path(path, "adhesive_reset"), std::string("only for aspherix (") + dem::code_name(d.code) +
                                                               " has one reset rule, docs/dialects.md)");
     d.reset = *optional_choice(j, "adhesive_reset", path, {"consistent", "fixed_k2"}) == "consistent"
-                  ? dem::Reset::consistent
-                  : dem::Reset::fixed_k2;
+                  ? model::AdhesiveReset::consistent
+                  : model::AdhesiveReset::fixed_k2;
   }
   if (j.contains("limit_force")) {
     if (!dem::has_limit_force(d.code))
@@ -146,16 +146,14 @@ dem::Params dem_params(const Case& c) {
   dem::Params p;
   p.code = c.dem.code;
   p = dem::with_law(p, c.law);  // the law's values, f0 and δc only where the code has them
-  p.limit_force = c.dem.limit_force;
-  p.reset = c.dem.reset;
+  p.conv.limit_force = c.dem.limit_force;
+  p.conv.adhesive_reset = dem::traits(p.code).reset_input ? c.dem.reset : dem::traits(p.code).reset;
   const bool wall = c.bodies.size() == 2 && c.bodies[1].wall;
+  const dem::WallRule rule = dem::traits(p.code).wall;
   p.a12 = c.law.a12;  // 2R*; against a wall as the code forms it (dem::WallReach)
-  if (wall && dem::traits(p.code).wall == dem::WallReach::zero) p.a12 = 0.0;
-  if (wall && dem::traits(p.code).wall == dem::WallReach::r) p.a12 = c.bodies[0].radius;
-  // LIGGGHTS 3.8.0 wall/gran takes a sphere that just touches the wall (δ = 0) as a contact (seen
-  // with the real binary: `ludingcal verify`, docs/dialects.md); checked for these two models.
-  p.touch_is_contact =
-      wall && (p.code == dem::Code::liggghts_luding || p.code == dem::Code::liggghts_hysteresis);
+  if (wall && rule.reach == dem::WallReach::zero) p.a12 = 0.0;
+  if (wall && rule.reach == dem::WallReach::r) p.a12 = c.bodies[0].radius;
+  p.touch_is_contact = wall && rule.touch_is_contact;  // LIGGGHTS 3.8.0 wall/gran, docs/dialects.md
   return p;
 }
 
@@ -206,8 +204,8 @@ dem::ExportInput export_input(const Case& c, const std::string& target) {
   in.r_eff = c.pair.r_eff;
   if (c.dem.on) {
     in.dt = dem_dt(c);
-    in.limit_force = c.dem.limit_force;
-    in.reset = c.dem.reset;
+    in.conv.limit_force = c.dem.limit_force;
+    in.conv.adhesive_reset = c.dem.reset;
   }
   return in;
 }

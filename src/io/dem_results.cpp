@@ -35,10 +35,9 @@ json dem_block(const Case& c, const model::CollisionResult& r) {
     d["phases"] = c.dem.phases;
     d["phases_stuck"] = r.phases.stuck;
   }
-  if (c.dem.code == dem::Code::aspherix)
-    d["adhesive_reset"] = c.dem.reset == dem::Reset::consistent ? "consistent" : "fixed_k2";
-  if (c.dem.code == dem::Code::aspherix || c.dem.code == dem::Code::liggghts_luding)
-    d["limit_force"] = c.dem.limit_force;
+  if (dem::traits(c.dem.code).reset_input)
+    d["adhesive_reset"] = c.dem.reset == model::AdhesiveReset::consistent ? "consistent" : "fixed_k2";
+  if (dem::has_limit_force(c.dem.code)) d["limit_force"] = c.dem.limit_force;
   return d;
 }
 

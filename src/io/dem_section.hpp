@@ -14,7 +14,7 @@ struct DemSection {
   bool average = false;           // phase: "average"
   int phases = 16;
   double path_step = 0.0;                     // curve [m]; 0: not given
-  dem::Reset reset = dem::Reset::consistent;  // aspherix: documented default (docs/dialects.md)
+  model::AdhesiveReset reset = dem::traits(dem::Code::aspherix).reset;  // aspherix: documented default (docs/dialects.md)
   bool limit_force = dem::kLimitForceDefault;  // liggghts-luding / aspherix: the codes' default
 };
 

@@ -7,6 +7,7 @@
 
 #include "case.hpp"
 #include "model/params.hpp"
+#include "model/time_step.hpp"
 
 namespace luding::io {
 
@@ -28,7 +29,7 @@ nlohmann::json fitted_export(const Case& c, const model::LawParams& fitted, cons
 // and the head-on restitution data it was fitted to (a case: its impact velocity, no datum).
 // The steps per contact period t_c = pi sqrt(m*/kp) of the export of a continuum fit without --dt
 // (the DEM rule of thumb t_c/50, docs/dialects.md "Time step").
-inline constexpr double kContinuumStepsPerPeriod = 50.0;
+inline constexpr double kContinuumStepsPerPeriod = model::kMercuryStepsPerPeriod;
 
 struct ExportSource {
   Case c;  // the fitted law in the embedded case (its `dem` is what the fit assumed)

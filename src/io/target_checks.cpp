@@ -112,7 +112,7 @@ void check_dem_capabilities(const Target& t) {
   const std::string code = dem::code_name(t.c.dem.code);
   // docs/dialects.md: for a non-sphere Yade sets a = 0, so δ* = δ0* = 0 and the wall contact is
   // an elastic kp spring with a dashpot.
-  if (t.c.dem.code == dem::Code::yade && t.c.bodies.size() > 1 && t.c.bodies[1].wall)
+  if (dem::traits(t.c.dem.code).wall.reach == dem::WallReach::zero && t.c.bodies.size() > 1 && t.c.bodies[1].wall)
     for (const char* s : {"kp", "kc", "phi_f", "f0"})
       if (is_free(t, s))
         throw InputError(std::string("free.") + s,

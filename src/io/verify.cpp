@@ -227,7 +227,7 @@ void add_points(const PairSource& src, const std::string& text, int types, RealC
   const double dt = export_step(src.s, o.dt);  // the fit's dt unless --dt (docs/dialects.md "Time step")
   // dt = 0: a plain case without dem, exported at t_c/50 on kp (model::fixed_step, as the export).
   const Case d = replay_case(src.s.c, o.code,
-                             dt > 0.0 ? dt : model::fixed_step(0.0, 50.0, src.s.c.pair.m_eff, src.s.c.law.kp));
+                             dt > 0.0 ? dt : model::fixed_step(0.0, model::kMercuryStepsPerPeriod, src.s.c.pair.m_eff, src.s.c.law.kp));
   dt_used = dem_dt(d);
   for (std::size_t i = 0; i < src.s.velocities.size(); ++i) {
     Point p = make_point(d, src.s.velocities[i], src.s.measured[i], o.phases);

@@ -47,7 +47,7 @@ inline Scene make_scene(const std::string& name, luding::dem::Code code, double 
   x.m_eff = m_eff;
   x.r_eff = r_eff;
   x.dt = dt;
-  x.limit_force = limit;
+  x.conv.limit_force = limit;
   p.law.code = code;
   p.law.k1 = code == Code::liggghts_hysteresis
                  ? hysteresis_k1(hysteresis_young(k1, r_eff, m_eff, 1.0, 0.45) / (2.0 * (1.0 - 0.45 * 0.45)), r_eff,
@@ -59,7 +59,7 @@ inline Scene make_scene(const std::string& name, luding::dem::Code code, double 
   p.law.a12 = !wall ? 2.0 * r_eff : code == Code::yade ? 0.0 : code == Code::woo ? r : 2.0 * r;
   p.law.touch_is_contact = wall && (code == Code::liggghts_luding || code == Code::liggghts_hysteresis);
   p.law.f0 = f0;
-  p.law.limit_force = limit;
+  p.law.conv.limit_force = limit;
   p.law.gamma_n = liggghts_gamma(e, m_eff, p.law.k1);
   x.gamma_n = p.law.gamma_n;
   return s;

@@ -31,7 +31,7 @@ TEST_CASE("with_law(Params): the law's values, f0 and delta_c only where the cod
   for (std::size_t i = 0; i < dem::code_names().size(); ++i) {
     dem::Params in;
     in.code = static_cast<dem::Code>(i);
-    in.a12 = 0.25, in.limit_force = true, in.reset = dem::Reset::fixed_k2;
+    in.a12 = 0.25, in.conv.limit_force = true, in.conv.adhesive_reset = model::AdhesiveReset::fixed_k2;
     const dem::Params out = dem::with_law(in, p);
     CAPTURE(dem::code_name(in.code));
     CHECK(out.k1 == p.k1);
@@ -44,8 +44,8 @@ TEST_CASE("with_law(Params): the law's values, f0 and delta_c only where the cod
     // What is the code's, not the law's, is kept.
     CHECK(out.code == in.code);
     CHECK(out.a12 == 0.25);
-    CHECK(out.limit_force);
-    CHECK(out.reset == dem::Reset::fixed_k2);
+    CHECK(out.conv.limit_force);
+    CHECK(out.conv.adhesive_reset == model::AdhesiveReset::fixed_k2);
   }
 }
 

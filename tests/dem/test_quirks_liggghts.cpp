@@ -29,20 +29,20 @@ TEST_CASE("liggghts-luding: Singh fixed-k2 reset, f0 only in contact, limitForce
   CHECK(contact_force(p, State{}, -1e-12, 0.0).force == 0.0);
   Params q = table(Code::liggghts_luding, 0.0);
   q.gamma_n = 10.0;
-  q.limit_force = true;  // code default: a pulling dashpot is clipped when kc = f0 = 0
+  q.conv.limit_force = true;  // code default: a pulling dashpot is clipped when kc = f0 = 0
   CHECK(contact_force(q, State{}, 1e-3, -1.0).force == 0.0);
-  q.limit_force = false;
+  q.conv.limit_force = false;
   CHECK(contact_force(q, State{}, 1e-3, -1.0).force == Approx(0.1 - 10.0).epsilon(1e-15));
   Params r = table(Code::liggghts_luding, 50.0);
   r.gamma_n = 10.0;
-  r.limit_force = true;  // kc > 0: limitForce does nothing
+  r.conv.limit_force = true;  // kc > 0: limitForce does nothing
   CHECK(contact_force(r, State{}, 1e-3, -1.0).force < 0.0);
 }
 
 TEST_CASE("liggghts-hysteresis (>= 3.0.5): consistent quadratic reset, no f0, no limitForce", "[dem][quirk]") {
   Params p = table(Code::liggghts_hysteresis);
   p.f0 = -0.3;
-  p.limit_force = true;
+  p.conv.limit_force = true;
   State s;
   walk(p, s, 0, 0.02, 1);
   const Force f = contact_force(p, s, 0.005, 0.0);
@@ -66,14 +66,14 @@ TEST_CASE("liggghts-hysteresis-3.0.4: loading stays on k1 above delta* (i), no r
 
 TEST_CASE("aspherix: both readings of the reset differ on the model.md section 5 path", "[dem][quirk]") {
   Params p = table(Code::aspherix);
-  p.limit_force = false;
+  p.conv.limit_force = false;
   double f_of[2];
-  for (Reset r : {Reset::consistent, Reset::fixed_k2}) {
-    p.reset = r;
+  for (luding::model::AdhesiveReset r : {luding::model::AdhesiveReset::consistent, luding::model::AdhesiveReset::fixed_k2}) {
+    p.conv.adhesive_reset = r;
     State s;
     walk(p, s, 0, 0.02, 200);
     walk(p, s, 0.02, 0.005, 150);
-    f_of[r == Reset::consistent ? 0 : 1] = walk(p, s, 0.005, 0.01, 50).force;
+    f_of[r == luding::model::AdhesiveReset::consistent ? 0 : 1] = walk(p, s, 0.005, 0.01, 50).force;
   }
   CHECK(f_of[0] == Approx(0.747877538267963).epsilon(1e-12));  // model.md §5 table
   CHECK(std::fabs(f_of[1] - f_of[0]) > 1e-3);
