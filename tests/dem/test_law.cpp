@@ -3,6 +3,9 @@
 // target can refuse or note it.
 #include <catch2/catch.hpp>
 
+#include <string>
+
+#include "dem/exports.hpp"
 #include "dem/law.hpp"
 
 using namespace luding;
@@ -63,4 +66,35 @@ TEST_CASE("with_law(ExportInput): f0 as given, so a target without f0 refuses it
   CHECK(out.target == "liggghts-hysteresis");
   CHECK(out.m_eff == 1e-6);
   CHECK_THROWS_WITH(dem::export_text(out), Catch::Matchers::Contains("no pull-off force f0"));
+}
+
+// The one row per code (dem::kCodes): looked up by its name, it is the row export_text and
+// comment_marker use; each row's reset is the one its routine applies (docs/dialects.md: Singh's
+// fixed k2 in MercuryDPM, LIGGGHTS luding and Yade, the consistent quadratic in hooke/hysteresis
+// >= 3.0.5, none in 3.0.4 and Woo; Aspherix's from the input).
+TEST_CASE("kCodes: one row per code, found by name, driving the export", "[dem][law]") {
+  for (std::size_t i = 0; i < dem::code_names().size(); ++i) {
+    const auto c = static_cast<dem::Code>(i);
+    const dem::CodeTraits* row = dem::code_by_name(dem::code_name(c));
+    REQUIRE(row != nullptr);
+    CHECK(row->code == c);
+    CHECK(std::string(dem::comment_marker(row->name)) == row->comment);
+    dem::ExportInput in = dem::with_law(dem::ExportInput{}, law());
+    in.f0 = 0.0;  // every target can hold it
+    in.target = row->name;
+    in.restitution = 0.8, in.mu = 0.5, in.density = 2500, in.radius = 1e-3, in.m_eff = 5e-6, in.r_eff = 5e-4;
+    const std::string text = dem::export_text(in);
+    // The writer of the row is that code's: its first line names the code's model.
+    static const char* const kHeader[] = {"MercuryDPM", "`model luding`", ">= 3.0.5", "<= 3.0.4",
+                                          "Aspherix",   "Yade",           "Woo"};
+    const std::string first = text.substr(0, text.find('\n'));
+    CAPTURE(first);
+    CHECK(first.rfind(std::string(row->comment) + " ludingcal export: ", 0) == 0);
+    CHECK(first.find(kHeader[i]) != std::string::npos);
+    const bool singh = c == dem::Code::mercurydpm || c == dem::Code::liggghts_luding || c == dem::Code::yade;
+    CHECK((row->reset == model::AdhesiveReset::fixed_k2) == singh);
+    CHECK(row->reset_input == (c == dem::Code::aspherix));
+  }
+  CHECK(dem::code_by_name("lammps") == nullptr);  // an export target, not a replayed code
+  CHECK(std::string(dem::comment_marker("lammps")) == "#");
 }
