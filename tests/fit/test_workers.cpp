@@ -69,7 +69,7 @@ class Sine : public Residual {
 TEST_CASE("fit/workers: parallel residuals give the serial objective, errors name their datum", "[fit][workers]") {
   Problem p;
   p.base.k1 = 1000, p.base.kp = 5000, p.base.kc = 500, p.base.phi_f = 0.05;
-  p.free.push_back(FreeParameter{Param::k1, 100, 1e5});
+  p.free.push_back(FreeParameter{.param = Param::k1, .lo = 100, .hi = 1e5, .scale = {}});
   for (int i = 0; i < 40; ++i) p.residuals.push_back(std::make_shared<Sine>(i));
   Problem q = p;
   q.threads = 3;
