@@ -26,7 +26,7 @@ dem::ObliqueSetup setup(Code code, double k1, double kc_k1, double mu, double vn
   s.law.code = code;
   s.law.k1 = k1, s.law.kp = 5 * k1, s.law.kc = kc_k1 * k1, s.law.phi_f = 0.05;
   s.law.a12 = wall ? 2 * r : r;
-  s.law.limit_force = kc_k1 == 0.0;
+  s.law.conv.limit_force = kc_k1 == 0.0;
   s.law.gamma_n = dem::liggghts_gamma(0.8, m_eff, k1);
   o.v_t = vn * std::tan(angle_deg * M_PI / 180.0);
   o.tan = dem::resolve_tangential(code, {}, mu, k1, s.law.gamma_n);
