@@ -24,6 +24,7 @@ namespace {
 
 constexpr double kCapFraction = 0.25;  // a step spans at most this part of the fastest half period
 constexpr long kMaxEvents = 1000000;   // a chattering pair beyond this is refused, not run forever
+constexpr double kMaxPeriods = 1e4;    // the time limit in periods of the k1 oscillator (run())
 constexpr double kPhi0 = -M_PI / 2;    // n0 = (0, −1): body i above body j (or the wall)
 
 struct Guard {
@@ -328,12 +329,15 @@ model::CollisionResult Run::run() {
   configure(true);
   event(branch_ == model::Branch::loading ? model::EventKind::contact_start : model::EventKind::enter_range);
   mode_event();
-  const double t_limit = o_.max_time_periods * 2.0 * M_PI;
+  // No capture rule here: a pair still together after kMaxPeriods periods of the k1 oscillator is
+  // an error (a captured pair would otherwise orbit for max_time_periods, minutes of steps).
+  const double t_limit = std::fmin(o_.max_time_periods, kMaxPeriods) * 2.0 * M_PI;
   std::vector<double> ga;
   while (!done_) {
     if (t_ > t_limit || static_cast<long>(r_.events.size()) > kMaxEvents)
-      throw std::runtime_error("rigid_body: the pair did not separate (time or event limit); this engine has no "
-                               "capture rule, a stuck pair is not reported as stuck");
+      throw std::runtime_error(
+          "rigid_body: the pair did not separate within 1e4 periods 2 pi sqrt(m*/k1) (or 1e6 events); this engine "
+          "has no capture rule, so a captured pair is an error, not a `stuck` result (docs/oblique.md)");
     double ya[kDim];
     for (int i = 0; i < kDim; ++i) ya[i] = y_[i];
     const double ta = t_;

@@ -162,3 +162,13 @@ TEST_CASE("issue 22 figure: at 80 degrees the first-contact e_n drops below head
   CHECK(r.restitution < 0.6 * head.restitution);
   CHECK(std::fabs(r.normal_turn_deg) > 1.0);
 }
+
+TEST_CASE("rigid_body has no capture rule: a captured pair is an error, not stuck", "[rigid_body]") {
+  // kc = 100 at v0 = 0.25 is the exact solver's sticking orbit (cases.hpp); the engine must
+  // refuse it within its 1e4-period bound instead of reporting a guessed `stuck`.
+  const model::LawParams p = table(100);
+  REQUIRE(analytic::collide(p, scene(0.25)).stuck);
+  model::Scene s = rigid(0.25, 30.0, true);
+  s.tangential.mu = 0.3;
+  CHECK_THROWS_WITH(integrate::collide_rigid_body(p, s, {}), Catch::Matchers::Contains("did not separate"));
+}
