@@ -56,6 +56,12 @@ add_test(NAME cli/head_on_collide_csv_has_no_tangential_columns COMMAND sh -c
          "${LUDINGCAL} collide ${CASES}/collide-adhesive.json -q --csv | head -1 | grep -qx 't \\[s\\],overlap \\[m\\],rate \\[m/s\\],force \\[N\\],branch'")
 add_test(NAME cli/oblique_sweep_csv_has_tangential_columns COMMAND sh -c
          "${LUDINGCAL} sweep ${CMAKE_CURRENT_SOURCE_DIR}/oblique/sweep-oblique.json -q --csv > oblique_sweep.csv && head -1 oblique_sweep.csv | grep -q ',exit_velocity \\[m/s\\],restitution_tangential,spin_out_i \\[rad/s\\],spin_out_j \\[rad/s\\]$' && awk -F, 'NF != 11 { exit 1 }' oblique_sweep.csv && test $(wc -l < oblique_sweep.csv) -eq 8")
+# issue 22 items 1, 5: a rigid_body collide writes the separation frame; an angle sweep's CSV
+# starts with the angle and ends with the rebound angle (17 angles + the header, 14 columns).
+add_test(NAME cli/rigid_body_collide_writes_separation COMMAND sh -c
+         "${LUDINGCAL} collide ${CASES}/collide-oblique-rigid.json -q > rigid.json && grep -q '\"normal_turn_deg\": 5\\.' rigid.json && grep -q '\"rebound_angle_deg\": 88\\.' rigid.json")
+add_test(NAME cli/sweep_angles_csv_has_angle_columns COMMAND sh -c
+         "${LUDINGCAL} sweep ${CASES}/sweep-angles.json -q --csv > angles.csv && head -1 angles.csv | grep -q '^angle_deg \\[deg\\],velocity \\[m/s\\],.*,spin_out_j \\[rad/s\\],rebound_angle_deg \\[deg\\]$' && awk -F, 'NF != 13 { exit 1 }' angles.csv && test $(wc -l < angles.csv) -eq 18")
 # issue 20 item 4: the export of a continuum fit without --dt is written at t_c/50 and says so
 # (the shift in e at that step is replayed and stated); with --dt, at that step, the shift stated.
 add_test(NAME cli/export_continuum_fit_states_its_step COMMAND sh -c
