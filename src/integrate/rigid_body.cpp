@@ -49,11 +49,29 @@ Run::Run(const model::LawParams& p, const model::Scene& s, const GslOptions& o) 
   m_.mu = s.head_on() ? 0.0 : s.tangential.mu;
   m_.kc = p.kc / sc_.k1;
   m_.f0 = p.f0 / sc_.force_unit();
-  sys_ = {&Run::gsl_rhs, nullptr, kDim, this};
+  sys_ = {&Run::gsl_rhs, &Run::gsl_jacobian, kDim, this};
   drv_ = pooled_driver(0, &sys_, stepper_type(o.stepper), h_, o.abs_tol, o.rel_tol);
   locate_ = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, kDim);
   if (!locate_) throw std::runtime_error("GSL: cannot allocate the rigid_body locating stepper");
   gamma_si_ = p.gamma_n;
+}
+
+int Run::gsl_jacobian(double, const double y[], double* dfdy, double dfdt[], void* self) {
+  auto* r = static_cast<Run*>(self);
+  double yp[kDim], fp[kDim], fm[kDim];
+  for (int i = 0; i < kDim; ++i) yp[i] = y[i];
+  for (int j = 0; j < kDim; ++j) {
+    const double h = 1e-6 * std::fmax(1.0, std::fabs(y[j]));  // ~ε^(1/3): central differences
+    yp[j] = y[j] + h;
+    rhs(r->m_, yp, fp);
+    yp[j] = y[j] - h;
+    rhs(r->m_, yp, fm);
+    yp[j] = y[j];
+    for (int i = 0; i < kDim; ++i) dfdy[i * kDim + j] = (fp[i] - fm[i]) / (2.0 * h);
+  }
+  r->rhs_count_ += 2 * kDim;
+  for (int i = 0; i < kDim; ++i) dfdt[i] = 0.0;
+  return GSL_SUCCESS;
 }
 
 void Run::configure(bool decide) {

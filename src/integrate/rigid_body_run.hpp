@@ -42,6 +42,9 @@ class Run {
     rhs(r->m_, y, f);
     return GSL_SUCCESS;
   }
+  // The implicit steppers (msbdf, rk*imp, bsimp) need ∂f/∂y: central differences on the branch's
+  // right-hand side (f is smooth within a branch and mode; autonomous, so ∂f/∂t = 0).
+  static int gsl_jacobian(double, const double y[], double* dfdy, double dfdt[], void* self);
   void configure(bool decide);
   void arm();
   double value(const Guard& g, const double* y) const;

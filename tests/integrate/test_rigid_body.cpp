@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "analytic/collide.hpp"
 #include "cases.hpp"
@@ -171,4 +172,22 @@ TEST_CASE("rigid_body has no capture rule: a captured pair is an error, not stuc
   model::Scene s = rigid(0.25, 30.0, true);
   s.tangential.mu = 0.3;
   CHECK_THROWS_WITH(integrate::collide_rigid_body(p, s, {}), Catch::Matchers::Contains("did not separate"));
+}
+
+TEST_CASE("rigid_body runs on every GSL stepper (the implicit ones with its Jacobian)", "[rigid_body]") {
+  // The implicit steppers need ∂f/∂y (central differences of the right-hand side); before it
+  // was supplied, msbdf crashed. Each agrees with rk8pd within its order's reach at rel_tol 1e-8.
+  model::Scene s = rigid(0.1, 60.0, false);
+  s.tangential.mu = 0.3;
+  const model::CollisionResult ref = integrate::collide_rigid_body(table(30), s, {});
+  for (const std::string& name : integrate::gsl_steppers()) {
+    INFO(name);
+    integrate::GslOptions o;
+    o.stepper = name;
+    o.rel_tol = 1e-8;  // the low-order steppers take ~1e5 steps at 1e-10
+    const model::CollisionResult r = integrate::collide_rigid_body(table(30), s, o);
+    const double tol = name == "rk1imp" || name == "rk2" || name == "rk2imp" ? 1e-3 : 1e-5;
+    CHECK_THAT(r.restitution, WithinAbs(ref.restitution, tol));
+    CHECK_THAT(r.restitution_tangential, WithinAbs(ref.restitution_tangential, tol));
+  }
 }
