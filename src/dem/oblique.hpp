@@ -18,6 +18,10 @@ enum class TangentialModel { history, tan_luding };
 // (rolling_model_cdt.h: a constant torque μ_r k1 δ R* against the relative spin).
 enum class RollingModel { none, epsd2, cdt };
 
+// The codes replay_oblique_vv replays: the velocity-Verlet codes whose tangential model is read
+// (not LIGGGHTS <= 3.0.4, whose 2.x-era tangential history is not).
+constexpr bool has_oblique_vv(Code c) { return velocity_verlet(c) && c != Code::liggghts_hysteresis_304; }
+
 // What a case says about the tangential contact, independent of k1 and γn (which a fit moves):
 // the LIGGGHTS ratio properties of tan_luding and the switches.
 struct ObliqueLaw {

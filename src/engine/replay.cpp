@@ -181,7 +181,7 @@ dem::ReplaySetup dem_setup(const model::LawParams& p, const model::Scene& s, con
 
 model::CollisionResult collide_dem(const model::LawParams& p, const model::Scene& s, const DemConfig& c) {
   // Oblique, velocity-Verlet codes: their own loop (replay_oblique_vv.cpp); head-on as below.
-  if (!s.head_on() && dem::velocity_verlet(c.setup.law.code)) return collide_dem_oblique_vv(p, s, c);
+  if (!s.head_on() && dem::has_oblique_vv(c.setup.law.code)) return collide_dem_oblique_vv(p, s, c);
   if (!s.head_on()) throw std::invalid_argument("dem replays are head-on only (impact.angle_deg = 0)");
   return replay_phases_result(dem_setup(p, s, c), c.phases);
 }

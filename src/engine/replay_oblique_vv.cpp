@@ -129,8 +129,8 @@ const char* method_name(Code c) {
 model::CollisionResult replay_oblique_vv(const dem::ObliqueSetup& o) {
   dem::check_setup(o.s);
   const Code c = o.s.law.code;
-  if (!dem::velocity_verlet(c))
-    throw std::invalid_argument(std::string("replay_oblique_vv: ") + dem::code_name(c) + " is a leapfrog code");
+  if (!dem::has_oblique_vv(c))
+    throw std::invalid_argument(std::string("replay_oblique_vv: ") + dem::code_name(c) + " is not replayed oblique");
   if (!(std::isfinite(o.v_t) && o.tan.kt > 0.0 && o.tan.mu >= 0.0 && o.tan.gamma_t >= 0.0))
     throw std::invalid_argument("dem oblique replay: needs a finite v_t, k_t > 0, mu >= 0, gamma_t >= 0");
   model::CollisionResult r = dem::dispatch<Run>(c, o);

@@ -65,6 +65,8 @@ TEST_CASE("oblique dem case: keys a code does not read are refused by name", "[d
   CHECK_THAT(error_of(oblique_case({{"code", "liggghts-luding"}, {"dt", 6.4e-7}, {"rolling_friction", "luding"}})),
              Catch::Contains("dem.rolling_friction: \"luding\" is a LIGGGHTS 3.8.0 rolling model that ludingcal "
                              "does not replay"));
+  CHECK_THAT(error_of(oblique_case({{"code", "liggghts-hysteresis-3.0.4"}, {"dt", 6.4e-7}})),
+             Catch::Contains("impact.angle_deg: oblique replays of liggghts-hysteresis-3.0.4 are not done"));
   json two7 = oblique_case(kLuding);
   two7["conventions"] = {{"tangential_stiffness", "two_sevenths"}};
   CHECK_THAT(error_of(two7), Catch::Contains("conventions.tangential_stiffness: two_sevenths, but liggghts-luding "
