@@ -6,6 +6,7 @@
 #include "dem.hpp"
 #include "error.hpp"
 #include "json_read.hpp"
+#include "number_format.hpp"
 #include "parameters.hpp"
 #include "text.hpp"
 
@@ -57,11 +58,11 @@ void resolve_oblique_dem(Case& c, const json& contact, const json& dem, const js
   const bool on = c.dem.on;
   dem::ObliqueLaw& o = c.dem.oblique;
   // 2.x / 3.0.x tangential history (the LAMMPS-style total-force rule of that era) is not read.
-  if (on && c.scene.angle_deg != 0.0 && !dem::has_oblique_vv(c.dem.code))
+  if (on && c.scene.angle_deg != 0.0 && dem::velocity_verlet(c.dem.code) && !dem::has_oblique_vv(c.dem.code))
     throw InputError(join_path(path, "impact.angle_deg"),
                      std::string("oblique replays of ") + dem::code_name(c.dem.code) +
                          " are not done (its tangential model of LIGGGHTS <= 3.0.4 is not read); got " +
-                         std::to_string(c.scene.angle_deg));
+                         number_text(c.scene.angle_deg));
   if (on && dem.is_object() && dem.contains("tangential")) {
     const std::string key = join_path(path, "dem.tangential");
     if (!liggghts(c.dem.code))
