@@ -69,6 +69,8 @@ class ObliqueRunner {
     b.x.z += dt_ * b.v.z;
   }
   void evaluate();
+  void contact(const Force& nf, model::Vec2 en, model::Vec2 d, model::Vec2 vr, double vn, double deltan, double r);
+  double rolling(double wroll, double deltan, double fn);
   Params law_;
   TangentialLaw tan_;
   bool wall_;
@@ -107,6 +109,16 @@ void ObliqueRunner<C>::evaluate() {
     if (nf.force != 0.0) i_.f = nf.force * en, j_.f = -1.0 * i_.f;  // Aspherix' non-contact ramp
     return;
   }
+  contact(nf, en, d, vr, vn, deltan, r);
+}
+
+// The tangential model on the contact (after the normal routine), its torques, and the rolling
+// model's (tangential_model_history.h:237-251: torque = −cr (en × F_t), its y component).
+template <Code C>
+void ObliqueRunner<C>::contact(const Force& nf, model::Vec2 en, model::Vec2 d, model::Vec2 vr, double vn,
+                               double deltan, double r) {
+  using model::Vec2;
+  const double rinv = 1.0 / r;  // the same division as evaluate's
   const double cri = i_.r - 0.5 * deltan, crj = wall_ ? 0.0 : j_.r - 0.5 * deltan;
   const Vec2 vt{vr.x - vn * en.x, vr.z - vn * en.z};
   const double wr = (cri * i_.w + crj * j_.w) * rinv;  // (cri ω_i + crj ω_j)/r about y
@@ -122,27 +134,30 @@ void ObliqueRunner<C>::evaluate() {
   shear_ = tf.shear, slip_ = tf.slip;
   i_.f = {nf.force * en.x + tf.force.x, nf.force * en.z + tf.force.z};
   j_.f = -1.0 * i_.f;
-  // torque = −cr (en × F_t) (tangential_model_history.h:237-251), its y component.
   const double tor = en.z * tf.force.x - en.x * tf.force.z;
   i_.torque = -cri * tor;
   j_.torque = -crj * tor;
   if (tan_.rolling == RollingModel::none) return;
-  // rolling_model_epsd2.h:140-225 / rolling_model_cdt.h:95-160: against the wall the spin is
-  // sidata.wr = cr ω_i/r, for a pair ω_i − ω_j; R* = R_i (wall), R_i R_j/(R_i + R_j).
-  const double wroll = wall_ ? wr : i_.w - j_.w;
-  const double reff = wall_ ? i_.r : i_.r * j_.r / (i_.r + j_.r);
-  double rt = 0.0;
-  if (tan_.rolling == RollingModel::epsd2) {
-    rt = roll_ + wroll * (dt_ * (law_.k1 * reff * reff));  // kr = kt R*², kt = kn = k1
-    const double rmax = std::fabs(nf.force) * reff * tan_.mu_r;
-    if (std::fabs(rt) > rmax) rt *= rmax / std::fabs(rt);
-    roll_ = rt;
-  } else if (wroll != 0.0) {  // cdt: μ_r k1 δ R* along the relative spin
-    rt = wall_ ? tan_.mu_r * (deltan * law_.k1) * wroll / std::fabs(wroll) * reff
-               : wroll * (tan_.mu_r * law_.k1 * deltan * reff / std::fabs(wroll));
-  }
+  const double rt = rolling(wall_ ? wr : i_.w - j_.w, deltan, nf.force);
   i_.torque -= rt;
   j_.torque += rt;
+}
+
+// rolling_model_epsd2.h:140-225 / rolling_model_cdt.h:95-160 about y: `wroll` is the code's
+// relative spin (sidata.wr = cr ω_i/r against the wall, ω_i − ω_j for a pair); R* = R_i (wall),
+// R_i R_j/(R_i + R_j). Returns the torque taken off body i and given to body j.
+template <Code C>
+double ObliqueRunner<C>::rolling(double wroll, double deltan, double fn) {
+  const double reff = wall_ ? i_.r : i_.r * j_.r / (i_.r + j_.r);
+  if (tan_.rolling == RollingModel::epsd2) {
+    double rt = roll_ + wroll * (dt_ * (law_.k1 * reff * reff));  // kr = kt R*², kt = kn = k1
+    const double rmax = std::fabs(fn) * reff * tan_.mu_r;
+    if (std::fabs(rt) > rmax) rt *= rmax / std::fabs(rt);
+    return roll_ = rt;
+  }
+  if (wroll == 0.0) return 0.0;  // cdt: μ_r k1 δ R* along the relative spin
+  return wall_ ? tan_.mu_r * (deltan * law_.k1) * wroll / std::fabs(wroll) * reff
+               : wroll * (tan_.mu_r * law_.k1 * deltan * reff / std::fabs(wroll));
 }
 
 }  // namespace luding::dem

@@ -41,74 +41,82 @@ struct Work {
   }
 };
 
+// What the loop leaves for the outcome.
+struct Trace {
+  long steps = 0, touched = -1, in_contact = 0;
+  Work w;
+  bool stuck = false;
+  Vec2 n_sep{1.0, 0.0};  // the normal of the last call in contact
+};
+
+// Steps from the free approach to the exit (apart, δ ≤ level, and separating), or to stuck:
+// still together max_periods t_c after the first contact (an oblique pair may roll on; rotation
+// couples the directions, so no capture test from the motion as head-on).
+template <Code C>
+Trace drive(dem::ObliqueRunner<C>& r, const dem::ReplaySetup& s, model::CollisionResult& out) {
+  const double level = C == Code::aspherix && s.law.f0 != 0.0 ? -s.law.delta_c : 0.0;
+  const long limit = static_cast<long>(std::ceil(s.max_periods * dem::contact_period(s, s.law.k1) / s.dt));
+  Trace t;
+  t.w.d = r.overlap(), t.w.f = r.force(), t.w.fh = r.f_hys();
+  t.n_sep = r.normal();
+  while (true) {
+    r.step();
+    ++t.steps;
+    const double d = r.overlap();
+    t.w.add(d, r.force(), r.f_hys());
+    if (r.active()) {
+      ++t.in_contact, t.n_sep = r.normal();
+      out.max_overlap = std::fmax(out.max_overlap, d);
+      out.max_force = std::fmax(out.max_force, r.force());
+      if (t.touched < 0) {
+        t.touched = t.steps;
+        out.events.push_back({double(t.steps) * s.dt, model::EventKind::contact_start, model::Branch::loading, d,
+                              r.force()});
+      }
+    }
+    if (t.touched < 0) continue;
+    if (d <= level && r.rate() < 0.0) return t;
+    if (t.steps - t.touched > limit) return t.stuck = true, t;
+  }
+}
+
 template <Code C>
 model::CollisionResult run(const dem::ObliqueSetup& o) {
   const dem::ReplaySetup& s = o.s;
   dem::ObliqueRunner<C> r(o);
   const model::RelativeMotion in = motion(r);
   const double impact = kinetic(r);
-  const double level = C == Code::aspherix && s.law.f0 != 0.0 ? -s.law.delta_c : 0.0;
-  const long limit = static_cast<long>(std::ceil(s.max_periods * dem::contact_period(s, s.law.k1) / s.dt));
   model::CollisionResult out;
-  out.solver.method = nullptr;
-  long steps = 0, touched = -1, in_contact = 0;
-  Work w;
-  w.d = r.overlap(), w.f = r.force(), w.fh = r.f_hys();
-  bool stuck = false;
-  Vec2 n_sep = r.normal();
-  while (true) {
-    r.step();
-    ++steps;
-    const double d = r.overlap();
-    w.add(d, r.force(), r.f_hys());
-    if (r.active()) {
-      ++in_contact, n_sep = r.normal();
-      out.max_overlap = std::fmax(out.max_overlap, d);
-      out.max_force = std::fmax(out.max_force, r.force());
-      if (touched < 0) {
-        touched = steps;
-        out.events.push_back({double(steps) * s.dt, model::EventKind::contact_start, model::Branch::loading, d,
-                              r.force()});
-      }
-    }
-    if (touched < 0) continue;
-    if (d <= level && r.rate() < 0.0) break;  // apart and separating: no force again
-    if (steps - touched > limit) {
-      stuck = true;  // still together after max_periods t_c (an oblique pair may roll on)
-      break;
-    }
-  }
+  const Trace t = drive(r, s, out);
   const model::RelativeMotion end = motion(r);
   const Vec2 n0{1.0, 0.0};
-  const model::FrameOutcome f0 = model::frame_outcome(in, end, n0);
-  out.stuck = stuck;
-  out.contact_time = stuck ? NAN : double(in_contact) * s.dt;
+  out.stuck = t.stuck;
+  out.contact_time = t.stuck ? NAN : double(t.in_contact) * s.dt;
   out.residual_overlap = dem::plastic_overlap(s.law, r.peak());
   out.spin_out_i = r.i().w;
   out.spin_out_j = r.wall() ? 0.0 : r.j().w;
-  if (!stuck) {
+  const double te = double(t.steps) * s.dt;
+  if (!t.stuck) {
+    const model::FrameOutcome f0 = model::frame_outcome(in, end, n0);
     out.restitution = f0.restitution;
     out.restitution_tangential = f0.restitution_tangential;
     out.rebound_angle_deg = f0.rebound_angle_deg;
-    out.separation = model::frame_outcome(in, end, n_sep);
-    out.normal_turn_deg = model::turn_deg(n0, n_sep);
+    out.separation = model::frame_outcome(in, end, t.n_sep);
+    out.normal_turn_deg = model::turn_deg(n0, t.n_sep);
     out.exit_velocity = -model::dot(end.g, n0);
-    out.events.push_back({double(steps) * s.dt, model::EventKind::separation, model::Branch::separated,
-                          r.overlap(), 0.0});
+    out.events.push_back({te, model::EventKind::separation, model::Branch::separated, r.overlap(), 0.0});
   } else {
-    out.events.push_back({double(steps) * s.dt, model::EventKind::stuck, model::Branch::unloading, r.overlap(),
-                          r.force()});
+    out.events.push_back({te, model::EventKind::stuck, model::Branch::unloading, r.overlap(), r.force()});
   }
   // Energies [J]: the normal work as the head-on replay counts it; friction = the rest (the
-  // tangential spring, its dashpot and sliding, and the scheme's own error).
+  // tangential spring, its dashpot and sliding, rolling, and the scheme's own error).
   out.energy.impact = impact;
-  out.energy.rebound = stuck ? 0.0 : kinetic(r);
-  out.energy.left = stuck ? kinetic(r) : 0.0;
-  out.energy.plastic = w.hys;
-  out.energy.viscous = w.total - w.hys;
-  out.energy.friction = impact - out.energy.rebound - out.energy.left - w.total;
-  out.solver.steps = steps;
-  out.solver.rhs_evaluations = steps;
+  out.energy.rebound = t.stuck ? 0.0 : kinetic(r);
+  out.energy.left = t.stuck ? kinetic(r) : 0.0;
+  out.energy.plastic = t.w.hys;
+  out.energy.viscous = t.w.total - t.w.hys;
+  out.energy.friction = impact - out.energy.rebound - out.energy.left - t.w.total;
+  out.solver.steps = out.solver.rhs_evaluations = t.steps;
   out.solver.events = static_cast<long>(out.events.size());
   return out;
 }
