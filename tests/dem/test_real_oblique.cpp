@@ -129,8 +129,14 @@ TEST_CASE("real liggghts: oblique two-sphere runs (tangential history) match the
 
 TEST_CASE("real liggghts: oblique runs with tan_luding and against the wall match the replay", "[dem][real][oblique]") {
   REAL_RUNS_NEED_BINARY("liggghts");
-  check(make_oblique("tan_luding 45 deg adhesive", 1e4, 5, 0.5, 0.5, 0.8, 1.0, 45.0, 6.4e-7, false,
-                     TangentialModel::tan_luding, 0.4, 0.5, 0.7));
+  const Oblique tl = make_oblique("tan_luding 45 deg adhesive", 1e4, 5, 0.5, 0.5, 0.8, 1.0, 45.0, 6.4e-7, false,
+                                  TangentialModel::tan_luding, 0.4, 0.5, 0.7);
+  const luding::model::FrameOutcome code = check(tl);
+  // The comparison can tell the models apart: the history replay of the same pair is far off.
+  Oblique hist = tl;
+  hist.o.tan = resolve_tangential(Code::liggghts_luding, {}, 0.5, tl.o.s.law.k1, tl.o.s.law.gamma_n);
+  CHECK(std::fabs(luding::engine::replay_oblique_vv(hist.o).restitution_tangential - code.restitution_tangential) >
+        1e-3);
   check(make_oblique("tan_luding 80 deg", 1e3, 5, 0.0, 0.3, 0.8, 0.2, 80.0, 1e-6, false, TangentialModel::tan_luding,
                      2.0 / 7.0, 1.0, 0.8));
   check(make_oblique("wall history 45 deg", 1e4, 5, 0.5, 0.5, 0.8, 1.0, 45.0, 6.4e-7, true));
