@@ -166,13 +166,17 @@ std::string mercury(const ExportInput& in) {
                   : "");
 }
 
+// The tangential spring Yade's ks and Woo's ktDivKn kp carry: the case's
+// conventions.tangential_stiffness when it gives one, else 2/7 k1.
+double tangential_k(const ExportInput& in) { return std::isnan(in.k_t) ? 2.0 / 7.0 * in.k1 : in.k_t; }
+
 std::string yade(const ExportInput& in) {
   return "# ludingcal export: Yade 2023.02a LudingMat (pkg/dem/LudingPM)\n" +
          advice(in, "#", "PWaveTimeStep() does not see LudingMat (returns 1.0): O.dt is set by hand.") +
          "import math\n"
          "mat = O.materials.append(LudingMat(density=" +
          num(in.density) + ", k1=" + num(in.k1) + ", kp=" + num(in.kp) + ", kc=" + num(in.kc) +
-         ", PhiF=" + num(in.phi_f) + ",\n    ks=" + num(2.0 / 7.0 * in.k1) + ", G0=" + num(in.gamma_n) +
+         ", PhiF=" + num(in.phi_f) + ",\n    ks=" + num(tangential_k(in)) + ", G0=" + num(in.gamma_n) +
          ", frictionAngle=math.atan(" + num(in.mu) + ")))\n" +
          (in.wall ? "# Yade sphere-wall contacts have delta* = 0: an elastic kp spring, no plasticity, no adhesion\n"
                   : "") +
@@ -206,7 +210,7 @@ std::string woo(const ExportInput& in) {
          "m = LudingMat(density=" +
          num(in.density) + ", young=" + num(woo_young(in.kp, in.radius, l2)) + ", k1DivKn=" + num(in.k1 / in.kp) +
          ", kaDivKn=" + num(in.kc / in.kp) + ", deltaLimRel=" + num(in.phi_f) + ",\n    viscN=" + num(in.gamma_n) +
-         ", tanPhi=" + num(in.mu) + ", ktDivKn=" + num(2.0 / 7.0 * in.k1 / in.kp) +
+         ", tanPhi=" + num(in.mu) + ", ktDivKn=" + num(tangential_k(in) / in.kp) +
          ", dynDivStat=1.0, viscT=0., krDivKn=0., statR=0., viscR=0., kwDivKn=0., statW=0., viscW=0.)\n" +
          "S = woo.master.scene = Scene(fields=[DemField(par=[])], dtSafety=0.9,\n"
          "      engines=DemField.minimalEngines(model=woo.models.ContactModelSelector(name='luding'), dynDtPeriod=0))\n"

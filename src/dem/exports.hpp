@@ -15,6 +15,7 @@ struct ExportInput {
   double restitution = 1.0;  // e of eq. (10) for this pair (derived from γ_n when γ_n is given)
   double gamma_n = 0.0;      // [N s/m]
   double mu = 0.0;           // Coulomb friction
+  double k_t = NAN;          // tangential spring [N/m] (Yade ks, Woo ktDivKn kp); NaN: 2/7 k1
   double density = 0.0;      // [kg/m³] (body 1)
   double radius = 0.0;       // body 1 [m]
   double radius_other = NAN;  // body 2 [m] (NaN: unknown or a wall): Woo's l2, never r* r/(r − r*)

@@ -70,6 +70,19 @@ void parse_code_options(const json& j, const std::string& path, DemSection& d) {
     d.limit_force = *optional_switch(j, "limit_force", path);
   }
 }
+
+// Oblique yade / woo replays (engine/replay_oblique_leapfrog.cpp): one phase (the outcome is in
+// the first-contact frame of that run), and Yade shears with its one viscous coefficient G0 = γn
+// (LudingPM.cpp:185): a tangential damping other than γn is not Yade's.
+void check_oblique_leapfrog(const Case& c) {
+  const std::string code = dem::code_name(c.dem.code);
+  if (c.dem.average)
+    throw InputError("dem.phase", "\"average\" is head-on only; an oblique " + code + " replay runs one phase");
+  if (c.dem.code == dem::Code::yade && c.scene.tangential.gamma_t != c.law.gamma_n)
+    throw InputError("contact.tangential_damping",
+                     "false, but Yade's LudingPM shears with its normal viscosity G0 = gamma_n = " +
+                         number_text(c.law.gamma_n) + " (no separate tangential damping)");
+}
 }  // namespace
 
 DemSection parse_dem(const json& j, const std::string& path) {
@@ -100,8 +113,10 @@ void check_dem(const Case& c) {
     throw InputError(
         contact_key(model::row("f0")),
         code + " has no pull-off force f0 (got " + number_text(c.law.f0) + "); use liggghts-luding or aspherix");
-  if (c.scene.angle_deg != 0.0)
+  const bool leapfrog_oblique = c.dem.code == dem::Code::yade || c.dem.code == dem::Code::woo;
+  if (c.scene.angle_deg != 0.0 && !leapfrog_oblique)
     throw InputError("impact.angle_deg", "dem replays are head-on only, got " + number_text(c.scene.angle_deg));
+  if (c.scene.angle_deg != 0.0) check_oblique_leapfrog(c);
   if (c.law.phi_f > dem::traits(c.dem.code).phi_f_max)
     throw InputError(contact_key(model::row("phi_f")),
                      "MercuryDPM setPlasticParameters needs phi_f <= 1, got " + number_text(c.law.phi_f));
@@ -198,6 +213,10 @@ dem::ExportInput export_input(const Case& c, const std::string& target) {
   in.target = target;
   in.restitution = export_restitution(c);
   in.mu = c.scene.tangential.mu;
+  const json& input = c.resolved.contains("input") ? c.resolved.at("input") : json();
+  if (input.is_object() && input.contains("conventions") && input.at("conventions").is_object() &&
+      input.at("conventions").contains("tangential_stiffness"))
+    in.k_t = c.scene.tangential.k_t;  // given: the exports' ks / ktDivKn follow it (else 2/7 k1)
   in.density = c.bodies[0].density;
   in.radius = c.bodies[0].radius;
   in.wall = c.bodies[1].wall;

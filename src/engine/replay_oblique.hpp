@@ -1,0 +1,31 @@
+#pragma once
+// Oblique DEM replays with rigid_body kinematics (what the codes do), docs/dialects.md "Oblique
+// replays": the leapfrog codes here (Yade, Woo: replay_oblique_leapfrog.cpp).
+#include "dem/oblique.hpp"
+#include "model/collision.hpp"
+
+namespace luding::engine {
+
+// Whether replay_oblique_leapfrog runs this code.
+bool oblique_leapfrog_code(dem::Code c);
+
+// One oblique replay of Yade or Woo from the setup to separation. restitution,
+// restitution_tangential and rebound_angle_deg in the frame of the first contact normal
+// (model::frame_outcome), `separation` in the frame at separation, normal_turn_deg, both spins;
+// contact_time, max_overlap, max_force (normal); energy.impact and .rebound are the pair's
+// kinetic energy (translation and spin) before and after, the other energies are not tallied.
+// A pair still in contact max_periods contact periods (on k1) after the first contact is stuck
+// (restitution 0, the oblique fields NaN). Throws std::invalid_argument for a setup that cannot
+// run (dem::check_oblique).
+model::CollisionResult replay_oblique_leapfrog(const dem::ObliqueSetup& o);
+
+// The oblique setup of a scene: the normal replay r (engine::dem_setup), the scene's angle and
+// tangential spring (Scene::tangential: μ = tanφ, k_t, γ_t = Woo's viscT; Yade shears with G0 =
+// γn), inertias from Scene::body_i/j when given, else 2/5 m r² (a solid sphere); no rolling.
+dem::ObliqueSetup oblique_setup(const dem::ReplaySetup& r, const model::Scene& s);
+
+// Exactly n steps of the code's oblique step from the setup (for comparisons with real runs):
+// the planar state after them (mid-step velocities).
+dem::Planar oblique_steps(const dem::ObliqueSetup& o, long n);
+
+}  // namespace luding::engine

@@ -1,0 +1,183 @@
+// The oblique replay of the leapfrog codes (replay_oblique.hpp): the code's contact
+// (dem/tangential_yade.hpp, dem/tangential_woo.hpp) inside its leapfrog, with spins, until the
+// contact dissolves and the pair separates; the outcome in the first-contact frame and at
+// separation (model::frame_outcome). Separate from the head-on loop (replay.cpp), which stays as
+// it is.
+#include <algorithm>
+#include <cmath>
+
+#include "dem/tangential_woo.hpp"
+#include "dem/tangential_yade.hpp"
+#include "replay_oblique.hpp"
+
+namespace luding::engine {
+
+namespace {
+using dem::Code;
+using dem::Planar;
+using model::Vec2;
+
+// The pair's start: body 1 at (x1, 0) moving with its momentum share of the relative velocity
+// g = v0 (1, tan θ), body 2 (a sphere) placed so that the line of centres is along x when the
+// gap has closed (the first contact normal is x̂ for a touching start), or the wall x = x1 + r1 + gap.
+Planar start(const dem::ObliqueSetup& o) {
+  const dem::ReplaySetup& s = o.s;
+  const bool wall = s.m2 == 0.0;
+  const double tan_t = std::tan(o.angle_deg * M_PI / 180.0);
+  const Vec2 g{s.v0, s.v0 * tan_t};
+  const double share1 = wall ? 1.0 : s.m2 / (s.m1 + s.m2);
+  Planar p;
+  p.v1 = share1 * g;
+  p.v2 = wall ? Vec2{} : (-(1.0 - share1)) * g;
+  p.x1 = {s.x1, 0.0};
+  p.x2 = {s.x1 + s.r1 + (wall ? 0.0 : s.r2) + s.start_gap, wall ? 0.0 : s.start_gap * tan_t};
+  p.w1 = o.spin1;
+  p.w2 = wall ? 0.0 : o.spin2;
+  return p;
+}
+
+// One body's leapfrog (NewtonIntegrator / Leapfrog without damping, spherical rotation):
+// v += dt F/m, x += dt v, ω += dt T/I.
+struct Leapfrog {
+  double dt, m1, m2, i1, i2;
+  bool wall;
+  void kick(Planar& p, const dem::PairLoad& l) const {
+    p.v1 = p.v1 + dt * Vec2{l.f1.x / m1, l.f1.z / m1};  // linAccel = F/m (NewtonIntegrator)
+    p.w1 += dt * (l.t1 / i1);
+    if (wall) return;
+    p.v2 = p.v2 + dt * Vec2{-l.f1.x / m2, -l.f1.z / m2};
+    p.w2 += dt * (l.t2 / i2);
+  }
+  void drift(Planar& p) const {
+    p.x1 = p.x1 + dt * p.v1;
+    if (!wall) p.x2 = p.x2 + dt * p.v2;
+  }
+};
+
+// Yade: ForceResetter → InteractionLoop (x_n, v_{n−½}) → NewtonIntegrator. Woo: Leapfrog with the
+// previous step's forces → ContactLoop (Scene.step = the steps done before this one).
+template <Code C>
+struct Stepper {
+  using Contact = std::conditional_t<C == Code::yade, dem::YadeContact, dem::WooContact>;
+  Contact c;
+  Leapfrog lf;
+  dem::PairLoad load{};
+  void step(Planar& p, long done) {
+    if constexpr (C == Code::yade) {
+      load = c.evaluate(p);
+      lf.kick(p, load);
+      lf.drift(p);
+    } else {
+      lf.kick(p, load);
+      lf.drift(p);
+      load = c.evaluate(p, done);
+    }
+  }
+};
+
+template <Code C>
+Stepper<C> stepper(const dem::ObliqueSetup& o) {
+  const bool wall = o.s.m2 == 0.0;
+  return {typename Stepper<C>::Contact(o, wall), {o.s.dt, o.s.m1, o.s.m2, o.inertia1, o.inertia2, wall}, {}};
+}
+
+double kinetic(const dem::ObliqueSetup& o, const Planar& p) {
+  const double t = 0.5 * o.s.m1 * dot(p.v1, p.v1) + 0.5 * o.inertia1 * p.w1 * p.w1;
+  return o.s.m2 == 0.0 ? t : t + 0.5 * o.s.m2 * dot(p.v2, p.v2) + 0.5 * o.inertia2 * p.w2 * p.w2;
+}
+
+model::RelativeMotion motion(const dem::ObliqueSetup& o, const Planar& p) {
+  return {p.v1 - p.v2, o.s.r1 * p.w1 + (o.s.m2 == 0.0 ? 0.0 : o.s.r2 * p.w2)};
+}
+
+template <Code C>
+model::CollisionResult run(const dem::ObliqueSetup& o) {
+  Stepper<C> st = stepper<C>(o);
+  Planar p = start(o);
+  const model::RelativeMotion in = motion(o, p);
+  const double dt = o.s.dt;
+  const long limit = static_cast<long>(std::ceil(o.s.max_periods * dem::contact_period(o.s, o.s.law.k1) / dt));
+  model::CollisionResult out;
+  out.solver.method = C == Code::yade ? "dem:yade" : "dem:woo";
+  out.energy.impact = kinetic(o, p);
+  long steps = 0, touched = -1;
+  Vec2 n_sep;
+  while (true) {
+    st.step(p, steps);
+    ++steps;
+    const bool on = st.c.active();
+    if (on) {
+      if (touched < 0) {
+        touched = steps;
+        out.events.push_back({double(steps) * dt, model::EventKind::contact_start, st.c.branch(), st.c.overlap(),
+                              st.c.normal_force()});
+      }
+      out.contact_time += dt;
+      out.max_overlap = std::max(out.max_overlap, st.c.overlap());
+      out.max_force = std::max(out.max_force, st.c.normal_force());
+      n_sep = st.c.normal();
+    }
+    // Apart and separating after the contact: no force acts again (the velocities are final).
+    if (touched >= 0 && !on && st.c.overlap() < 0.0 && dot(p.v1 - p.v2, n_sep) < 0.0) break;
+    if (touched >= 0 && steps - touched > limit) {
+      out.stuck = true;
+      break;
+    }
+  }
+  out.solver.steps = out.solver.rhs_evaluations = steps;
+  out.contact_time = out.stuck ? NAN : out.contact_time;
+  if (out.stuck) return out;
+  out.events.push_back({double(steps) * dt, model::EventKind::separation, model::Branch::separated, st.c.overlap(), 0.0});
+  out.solver.events = static_cast<long>(out.events.size());
+  const model::RelativeMotion after = motion(o, p);
+  const Vec2 n0 = st.c.first_normal();
+  const model::FrameOutcome first = model::frame_outcome(in, after, n0);
+  out.restitution = first.restitution;
+  out.restitution_tangential = first.restitution_tangential;
+  out.rebound_angle_deg = first.rebound_angle_deg;
+  out.exit_velocity = -dot(after.g, n0);
+  out.separation = model::frame_outcome(in, after, n_sep);
+  out.normal_turn_deg = model::turn_deg(n0, n_sep);
+  out.spin_out_i = p.w1;
+  out.spin_out_j = p.w2;
+  out.energy.rebound = kinetic(o, p);
+  return out;
+}
+
+template <Code C>
+Planar steps(const dem::ObliqueSetup& o, long n) {
+  Stepper<C> st = stepper<C>(o);
+  Planar p = start(o);
+  for (long i = 0; i < n; ++i) st.step(p, i);
+  return p;
+}
+}  // namespace
+
+dem::ObliqueSetup oblique_setup(const dem::ReplaySetup& r, const model::Scene& s) {
+  auto inertia = [](const model::RigidBody& b, double m, double radius) {
+    return std::isfinite(b.inertia) && b.inertia > 0.0 ? b.inertia : 0.4 * m * radius * radius;
+  };
+  dem::ObliqueSetup o;
+  o.s = r;
+  o.angle_deg = s.angle_deg;
+  o.inertia1 = inertia(s.body_i, r.m1, r.r1);
+  o.inertia2 = r.m2 == 0.0 ? 0.0 : inertia(s.body_j, r.m2, r.r2);
+  o.tan_phi = s.tangential.mu;
+  o.k_t = s.tangential.k_t;
+  o.visc_t = s.tangential.gamma_t;
+  return o;
+}
+
+bool oblique_leapfrog_code(dem::Code c) { return c == Code::yade || c == Code::woo; }
+
+model::CollisionResult replay_oblique_leapfrog(const dem::ObliqueSetup& o) {
+  dem::check_oblique(o);
+  return o.s.law.code == Code::yade ? run<Code::yade>(o) : run<Code::woo>(o);
+}
+
+dem::Planar oblique_steps(const dem::ObliqueSetup& o, long n) {
+  dem::check_oblique(o);
+  return o.s.law.code == Code::yade ? steps<Code::yade>(o, n) : steps<Code::woo>(o, n);
+}
+
+}  // namespace luding::engine
