@@ -126,6 +126,7 @@ model::CollisionResult run(const dem::ObliqueSetup& o) {
   }
   out.solver.steps = out.solver.rhs_evaluations = steps;
   out.contact_time = out.stuck ? NAN : out.contact_time;
+  out.phases = {1, out.stuck ? 1 : 0, 0.0, 0.0};  // one phase (io refuses dem.phase average oblique)
   if (out.stuck) return out;
   out.events.push_back({double(steps) * dt, model::EventKind::separation, model::Branch::separated, st.c.overlap(), 0.0});
   out.solver.events = static_cast<long>(out.events.size());
@@ -138,6 +139,7 @@ model::CollisionResult run(const dem::ObliqueSetup& o) {
   out.exit_velocity = -dot(after.g, n0);
   out.separation = model::frame_outcome(in, after, n_sep);
   out.normal_turn_deg = model::turn_deg(n0, n_sep);
+  out.phases.min = out.phases.max = out.restitution;
   out.spin_out_i = p.w1;
   out.spin_out_j = p.w2;
   out.energy.rebound = kinetic(o, p);

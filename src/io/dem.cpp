@@ -83,6 +83,20 @@ void check_oblique_leapfrog(const Case& c) {
                      "false, but Yade's LudingPM shears with its normal viscosity G0 = gamma_n = " +
                          number_text(c.law.gamma_n) + " (no separate tangential damping)");
 }
+
+// Yade's LudingPM law (Law2_ScGeom_LudingPhys_Basic, on ScGeom: no bending state) has no rolling
+// resistance: a rolling friction for dem.code yade is refused with that reason.
+void refuse_yade_rolling(const Case& c) {
+  const json& input = c.resolved.contains("input") ? c.resolved.at("input") : json();
+  if (!input.is_object() || !input.contains("contact") || !input.at("contact").is_object()) return;
+  const json& contact = input.at("contact");
+  for (const char* key : {model::row("mu_r").name, model::row("mu_r").symbol}) {
+    if (!contact.contains(key) || (contact.at(key).is_number() && contact.at(key).get<double>() == 0.0)) continue;
+    throw InputError(std::string("contact.") + key,
+                     "Yade's LudingPM (Law2_ScGeom_LudingPhys_Basic) has no rolling resistance; only 0 for yade, got " +
+                         show(contact.at(key)));
+  }
+}
 }  // namespace
 
 DemSection parse_dem(const json& j, const std::string& path) {
@@ -117,6 +131,7 @@ void check_dem(const Case& c) {
   if (c.scene.angle_deg != 0.0 && !leapfrog_oblique)
     throw InputError("impact.angle_deg", "dem replays are head-on only, got " + number_text(c.scene.angle_deg));
   if (c.scene.angle_deg != 0.0) check_oblique_leapfrog(c);
+  if (c.dem.code == dem::Code::yade) refuse_yade_rolling(c);
   if (c.law.phi_f > dem::traits(c.dem.code).phi_f_max)
     throw InputError(contact_key(model::row("phi_f")),
                      "MercuryDPM setPlasticParameters needs phi_f <= 1, got " + number_text(c.law.phi_f));
