@@ -59,6 +59,8 @@ class WooContact {
   model::Branch branch() const { return branch_; }
   Vec2 normal() const { return n_; }
   Vec2 first_normal() const { return first_; }
+  Vec2 tangent() const { return t_; }              // the in-plane tangent column of trsf
+  bool in_plane_y() const { return in_plane_y_; }  // it is col 1 (else col 2)
 
  private:
   // L6Geom::setInitialLocalCoords: locY = n × (|n_y| < |n_z| ? ŷ : ẑ), normalised. In the plane

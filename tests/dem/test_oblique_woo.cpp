@@ -7,11 +7,13 @@
 #include <catch2/catch.hpp>
 
 #include "engine/replay.hpp"
+#include "dem/tangential_woo.hpp"
 #include "engine/replay_oblique.hpp"
 #include "scenes.hpp"
 
 using namespace luding;
 using namespace luding::dem;
+using luding::model::dot;
 
 namespace {
 ObliqueSetup woo(double angle, bool wall, double gamma_scale = 1.0) {
@@ -84,4 +86,46 @@ TEST_CASE("woo oblique: rolling resistance (kr = 0, viscous trial) brakes the sp
   const model::CollisionResult re = engine::replay_oblique_leapfrog(e);
   CHECK(re.restitution == Approx(engine::replay_oblique_leapfrog(woo(0.0, true)).restitution).epsilon(1e-14));
   CHECK(re.spin_out_i < o.spin1);
+}
+
+TEST_CASE("woo oblique: the local frame carried to first order stays orthonormal to the normal", "[dem][oblique]") {
+  // Woo's ContactLoop runs after the drift, so an oblique pair meets with n_z ≠ 0 and
+  // setInitialLocalCoords puts trsf's y axis in the plane: each step it is turned by n⁻ × n
+  // through the mid-step column (L6Geom.cpp:110,116, a midpoint rule: O(dθ³) a step) and
+  // re-orthonormalised every 100 steps. Driven here by hand (leapfrog: kick with the last load,
+  // drift, contact), with dθ ≈ 5e-4 rad a step over ~460 steps the tangent must stay a unit
+  // vector normal to n within 460 dθ³ ≈ 6e-8; a frame turned the wrong way would leave n by
+  // 2 dθ = 1e-3 in one step.
+  const Scene s = make_scene("woo", Code::woo, 1e3, 5, 0.2, 0.05, 0, 0.8, 1.0, 6.4e-7, 0);
+  ObliqueSetup o;
+  o.s = s.setup;
+  o.angle_deg = 60.0;
+  o.inertia1 = o.inertia2 = 0.4 * o.s.m1 * o.s.r1 * o.s.r1;
+  o.tan_phi = 0.3;
+  o.k_t = 2.0 / 7.0 * o.s.law.k1;
+  Planar p = engine::oblique_steps(o, 0);
+  WooContact c(o, false);
+  PairLoad load;
+  double worst_dot = 0.0, worst_len = 0.0, turn = 0.0;
+  long on = 0;
+  for (long k = 0; k < 100000 && (on == 0 || c.active()); ++k) {
+    p.v1 = p.v1 + o.s.dt * Vec2{load.f1.x / o.s.m1, load.f1.z / o.s.m1};
+    p.v2 = p.v2 + o.s.dt * Vec2{-load.f1.x / o.s.m2, -load.f1.z / o.s.m2};
+    p.w1 += o.s.dt * load.t1 / o.inertia1;
+    p.w2 += o.s.dt * load.t2 / o.inertia2;
+    p.x1 = p.x1 + o.s.dt * p.v1;
+    p.x2 = p.x2 + o.s.dt * p.v2;
+    load = c.evaluate(p, k);
+    if (!c.active()) continue;
+    ++on;
+    if (on == 1) CHECK(c.in_plane_y());  // the in-plane case from the first contact on
+    worst_dot = std::fmax(worst_dot, std::fabs(dot(c.tangent(), c.normal())));
+    worst_len = std::fmax(worst_len, std::fabs(std::sqrt(dot(c.tangent(), c.tangent())) - 1.0));
+    turn = std::fabs(model::turn_deg(c.first_normal(), c.normal()));
+  }
+  INFO("steps in contact " << on << ", turn " << turn << " deg, |t.n| " << worst_dot << ", ||t| - 1| " << worst_len);
+  CHECK(on > 100);
+  CHECK(turn > 1.0);
+  CHECK(worst_dot < 1e-7);
+  CHECK(worst_len < 1e-7);
 }
