@@ -90,6 +90,24 @@ model::RelativeMotion motion(const dem::ObliqueSetup& o, const Planar& p) {
   return {p.v1 - p.v2, o.s.r1 * p.w1 + (o.s.m2 == 0.0 ? 0.0 : o.s.r2 * p.w2)};
 }
 
+// The separated pair's outcome: e_n, e_t, rebound angle in the first-contact frame n0 and at
+// separation, the turn between them, the spins and the kinetic energy after.
+void outcome(const dem::ObliqueSetup& o, const model::RelativeMotion& in, const Planar& p, Vec2 n0, Vec2 n_sep,
+             model::CollisionResult& out) {
+  const model::RelativeMotion after = motion(o, p);
+  const model::FrameOutcome first = model::frame_outcome(in, after, n0);
+  out.restitution = first.restitution;
+  out.restitution_tangential = first.restitution_tangential;
+  out.rebound_angle_deg = first.rebound_angle_deg;
+  out.exit_velocity = -dot(after.g, n0);
+  out.separation = model::frame_outcome(in, after, n_sep);
+  out.normal_turn_deg = model::turn_deg(n0, n_sep);
+  out.phases.min = out.phases.max = out.restitution;
+  out.spin_out_i = p.w1;
+  out.spin_out_j = p.w2;
+  out.energy.rebound = kinetic(o, p);
+}
+
 template <Code C>
 model::CollisionResult run(const dem::ObliqueSetup& o) {
   Stepper<C> st = stepper<C>(o);
@@ -127,22 +145,11 @@ model::CollisionResult run(const dem::ObliqueSetup& o) {
   out.solver.steps = out.solver.rhs_evaluations = steps;
   out.contact_time = out.stuck ? NAN : out.contact_time;
   out.phases = {1, out.stuck ? 1 : 0, 0.0, 0.0};  // one phase (io refuses dem.phase average oblique)
-  if (out.stuck) return out;
-  out.events.push_back({double(steps) * dt, model::EventKind::separation, model::Branch::separated, st.c.overlap(), 0.0});
+  const model::EventKind last = out.stuck ? model::EventKind::stuck : model::EventKind::separation;
+  out.events.push_back({double(steps) * dt, last, st.c.branch(), st.c.overlap(), st.c.normal_force()});
   out.solver.events = static_cast<long>(out.events.size());
-  const model::RelativeMotion after = motion(o, p);
-  const Vec2 n0 = st.c.first_normal();
-  const model::FrameOutcome first = model::frame_outcome(in, after, n0);
-  out.restitution = first.restitution;
-  out.restitution_tangential = first.restitution_tangential;
-  out.rebound_angle_deg = first.rebound_angle_deg;
-  out.exit_velocity = -dot(after.g, n0);
-  out.separation = model::frame_outcome(in, after, n_sep);
-  out.normal_turn_deg = model::turn_deg(n0, n_sep);
-  out.phases.min = out.phases.max = out.restitution;
-  out.spin_out_i = p.w1;
-  out.spin_out_j = p.w2;
-  out.energy.rebound = kinetic(o, p);
+  if (out.stuck) return out;
+  outcome(o, in, p, st.c.first_normal(), n_sep, out);
   return out;
 }
 
