@@ -65,6 +65,18 @@ model::FrameOutcome outcome(const ObliqueSetup& o, const Planar& in, const std::
   return model::frame_outcome(a, b, {1.0, 0.0});
 }
 
+// Unequal spheres (r2 = r1/2): the mass shares, the levers r_i − δ/2 and Yade's a12 = 2 r1 r2/(r1 + r2).
+Oblique unequal() {
+  Scene s = make_scene("unequal", Code::yade, 1e3, 5, 0.2, 0.05, 0, 0.8, 1.0, 2e-6, 0);
+  const double r2 = 0.5 * s.setup.r1, V2 = 4.0 / 3.0 * M_PI * r2 * r2 * r2;
+  s.setup.r2 = r2;
+  s.setup.m2 = V2 * s.in.density;  // yade.utils.sphere: V ρ
+  s.setup.law.a12 = 2.0 * s.setup.r1 * r2 / (s.setup.r1 + r2);
+  Oblique b = oblique("unequal spheres r2 = r1/2: mu = 0.4, 60 deg, v_n = 1", s, 60.0, 0.4);
+  b.o.inertia2 = 2.0 / 5.0 * V2 * r2 * r2 * s.in.density;
+  return b;
+}
+
 std::vector<Oblique> scenes() {
   // Issue 22's soft pair: k1 = 1000 N/m, kp/k1 = 5, e = 0.8, 1 mm spheres, |v| = 1 m/s.
   auto soft = [](double vn, double kc, bool wall = false) {
@@ -76,6 +88,7 @@ std::vector<Oblique> scenes() {
           oblique("mu = 0.5, 45 deg, adhesive kc = k1/5, v_n = 1", soft(1.0, 0.2), 45.0, 0.5),
           oblique("mu = 0.2, 80 deg, stiff, slides then sticks", make_scene("stiff", Code::yade, 1e4, 5, 0.5, 0.05, 0,
                                                                              0.8, 0.5, 6.4e-7, 0), 80.0, 0.2),
+          unequal(),
           oblique("sphere-wall: mu = 0.3, 45 deg", soft(c45, 0.0, true), 45.0, 0.3),
           oblique("sphere-wall: mu = 0, 80 deg", soft(c80, 0.0, true), 80.0, 0.0)};
 }
@@ -134,5 +147,6 @@ TEST_CASE("real yade: oblique two-sphere and sphere-wall runs match the replay's
     CHECK(std::fabs(yade.restitution - results[i].restitution) <= 1e-9);
     CHECK(std::fabs(yade.restitution_tangential - results[i].restitution_tangential) <= 1e-9);
     CHECK(std::fabs(r[4] - mine.w1) <= 1e-9 * std::fmax(1.0, std::fabs(r[4])));
+    CHECK(std::fabs(r[7] - mine.w2) <= 1e-9 * std::fmax(1.0, std::fabs(r[7])));
   }
 }
