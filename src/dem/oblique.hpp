@@ -40,10 +40,13 @@ struct Planar {
 };
 
 // What one call of a code's contact gives the integrator: the force on body 1 (body 2 gets
-// −f1) and both torques about y.
+// −f1) and both torques about y; for the energy tally the normal force fn (repulsive positive,
+// its part on body 1 is −fn n) and its hysteretic part f_hys, the rest of f1 being tangential.
 struct PairLoad {
   Vec2 f1;
   double t1 = 0.0, t2 = 0.0;
+  double fn = 0.0, f_hys = 0.0;
+  Vec2 n;
 };
 
 // The contact geometry both codes form from the positions: the unit normal n from body 1 to

@@ -159,7 +159,7 @@ inline PairLoad WooContact::law(const Planar& p, const Geometry& g, double vel_n
   cp_ = cp;
   const Vec2 f1 = (-r.force) * n_ + (-ft) * t_;
   const double tr = e_ * (-mr);
-  return {f1, cross_y(cp - p.x1, f1) + tr, cross_y(cp - p.x2, -1.0 * f1) - tr};
+  return {f1, cross_y(cp - p.x1, f1) + tr, cross_y(cp - p.x2, -1.0 * f1) - tr, r.force, r.f_hys, n_};
 }
 
 }  // namespace luding::dem

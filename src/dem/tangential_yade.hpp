@@ -72,7 +72,7 @@ class YadeContact {
     }
     const Vec2 f = fnv + shear_ + visc;
     // addForce(id1, −f), addForce(id2, f), addTorque(id1, −c1 × f), addTorque(id2, c2 × f)
-    return {-1.0 * f, -cross_y(c1, f), cross_y(c2, f)};
+    return {-1.0 * f, -cross_y(c1, f), cross_y(c2, f), r.force, r.f_hys, g.n};
   }
   Params law_;
   bool wall_;

@@ -12,8 +12,12 @@ bool oblique_leapfrog_code(dem::Code c);
 // One oblique replay of Yade or Woo from the setup to separation. restitution,
 // restitution_tangential and rebound_angle_deg in the frame of the first contact normal
 // (model::frame_outcome), `separation` in the frame at separation, normal_turn_deg, both spins;
-// contact_time, max_overlap, max_force (normal); energy.impact and .rebound are the pair's
-// kinetic energy (translation and spin) before and after, the other energies are not tallied.
+// contact_time, max_overlap, max_force (normal). Energies: impact and rebound are the pair's
+// kinetic energy (translation and spin, the leapfrog's mid-step velocities) before and after;
+// plastic = −Σ f_hys n·Δ, viscous = the rest of the normal force's work, friction = the
+// tangential force's and the torques' (Δ = the kick's (v_{n−½} + v_{n+½}) dt/2, which makes the
+// balance exact to round-off); a stuck pair's left is its kinetic energy, its springs' stored
+// energy staying inside plastic and friction.
 // A pair still in contact max_periods contact periods (on k1) after the first contact is stuck
 // (restitution 0, the oblique fields NaN). Throws std::invalid_argument for a setup that cannot
 // run (dem::check_oblique).

@@ -36,17 +36,36 @@ Planar start(const dem::ObliqueSetup& o) {
   return p;
 }
 
+// The contact's work, split as the ledger reports it (plastic: −∫ f_hys dδ; viscous: the rest of
+// the normal force; friction: the tangential force and the torques). A kick with F_n changes
+// the leapfrog's mid-step kinetic energy by exactly F_n · (v_{n−½} + v_{n+½}) dt/2, so the three
+// sum to impact − rebound up to round-off.
+struct Work {
+  double plastic = 0.0, viscous = 0.0, friction = 0.0;
+  void add(const dem::PairLoad& l, Vec2 d1, Vec2 d2, double a1, double a2) {
+    const Vec2 rel = d1 - d2;
+    const double normal = -l.fn * dot(l.n, rel), hys = -l.f_hys * dot(l.n, rel);
+    plastic -= hys;
+    viscous -= normal - hys;
+    friction -= dot(l.f1, rel) - normal + l.t1 * a1 + l.t2 * a2;
+  }
+};
+
 // One body's leapfrog (NewtonIntegrator / Leapfrog without damping, spherical rotation):
 // v += dt F/m, x += dt v, ω += dt T/I.
 struct Leapfrog {
   double dt, m1, m2, i1, i2;
   bool wall;
-  void kick(Planar& p, const dem::PairLoad& l) const {
+  void kick(Planar& p, const dem::PairLoad& l, Work& w) const {
+    const Planar b = p;
     p.v1 = p.v1 + dt * Vec2{l.f1.x / m1, l.f1.z / m1};  // linAccel = F/m (NewtonIntegrator)
     p.w1 += dt * (l.t1 / i1);
-    if (wall) return;
-    p.v2 = p.v2 + dt * Vec2{-l.f1.x / m2, -l.f1.z / m2};
-    p.w2 += dt * (l.t2 / i2);
+    if (!wall) {
+      p.v2 = p.v2 + dt * Vec2{-l.f1.x / m2, -l.f1.z / m2};
+      p.w2 += dt * (l.t2 / i2);
+    }
+    const double h = 0.5 * dt;
+    w.add(l, h * (b.v1 + p.v1), h * (b.v2 + p.v2), h * (b.w1 + p.w1), h * (b.w2 + p.w2));
   }
   void drift(Planar& p) const {
     p.x1 = p.x1 + dt * p.v1;
@@ -62,13 +81,14 @@ struct Stepper {
   Contact c;
   Leapfrog lf;
   dem::PairLoad load{};
+  Work work{};
   void step(Planar& p, long done) {
     if constexpr (C == Code::yade) {
       load = c.evaluate(p);
-      lf.kick(p, load);
+      lf.kick(p, load, work);
       lf.drift(p);
     } else {
-      lf.kick(p, load);
+      lf.kick(p, load, work);
       lf.drift(p);
       load = c.evaluate(p, done);
     }
@@ -78,7 +98,7 @@ struct Stepper {
 template <Code C>
 Stepper<C> stepper(const dem::ObliqueSetup& o) {
   const bool wall = o.s.m2 == 0.0;
-  return {typename Stepper<C>::Contact(o, wall), {o.s.dt, o.s.m1, o.s.m2, o.inertia1, o.inertia2, wall}, {}};
+  return {typename Stepper<C>::Contact(o, wall), {o.s.dt, o.s.m1, o.s.m2, o.inertia1, o.inertia2, wall}, {}, {}};
 }
 
 double kinetic(const dem::ObliqueSetup& o, const Planar& p) {
@@ -148,7 +168,13 @@ model::CollisionResult run(const dem::ObliqueSetup& o) {
   const model::EventKind last = out.stuck ? model::EventKind::stuck : model::EventKind::separation;
   out.events.push_back({double(steps) * dt, last, st.c.branch(), st.c.overlap(), st.c.normal_force()});
   out.solver.events = static_cast<long>(out.events.size());
-  if (out.stuck) return out;
+  out.energy.plastic = st.work.plastic;
+  out.energy.viscous = st.work.viscous;
+  out.energy.friction = st.work.friction;
+  if (out.stuck) {
+    out.energy.left = kinetic(o, p);  // the kinetic part of what the pair keeps (not its spring's)
+    return out;
+  }
   outcome(o, in, p, st.c.first_normal(), n_sep, out);
   return out;
 }

@@ -129,3 +129,38 @@ TEST_CASE("woo oblique: the local frame carried to first order stays orthonormal
   CHECK(worst_dot < 1e-7);
   CHECK(worst_len < 1e-7);
 }
+
+TEST_CASE("oblique replays: the work tally closes the energy balance", "[dem][oblique]") {
+  // impact = rebound + plastic + viscous + friction to round-off (engine/replay_oblique.hpp);
+  // μ = 0 against a wall leaves no tangential work; a sliding contact's friction work is > 0.
+  for (Code code : {Code::yade, Code::woo}) {
+    for (bool wall : {false, true}) {
+      for (double mu : {0.0, 0.4}) {
+        const Scene s = make_scene("e", code, 1e3, 5, 0.2, 0.05, 0, 0.8, 1.0, 2e-6, 0, false, wall);
+        ObliqueSetup o;
+        o.s = s.setup;
+        o.angle_deg = 50.0;
+        o.inertia1 = o.inertia2 = 0.4 * o.s.m1 * o.s.r1 * o.s.r1;
+        o.tan_phi = mu;
+        o.k_t = 2.0 / 7.0 * o.s.law.k1;
+        o.visc_t = o.s.law.gamma_n;
+        const model::CollisionResult r = engine::replay_oblique_leapfrog(o);
+        const model::Energy& e = r.energy;
+        INFO(code_name(code) << (wall ? " wall" : " pair") << " mu " << mu << ": impact " << e.impact << " rebound "
+                             << e.rebound << " plastic " << e.plastic << " viscous " << e.viscous << " friction "
+                             << e.friction);
+        REQUIRE_FALSE(r.stuck);
+        CHECK(std::fabs(e.impact - e.rebound - e.plastic - e.viscous - e.friction) <= 1e-12 * e.impact);
+        // A Yade wall contact is an elastic kp spring (δ* = 0): its "plastic" work is only the
+        // scheme's O((ω dt)²) error of the spring's discrete work (ω dt ≈ 0.04 here).
+        if (code == Code::yade && wall)
+          CHECK(std::fabs(e.plastic) <= 1e-2 * e.impact);
+        else
+          CHECK(e.plastic > 0.0);
+        CHECK(e.viscous > 0.0);
+        if (mu == 0.0 && wall) CHECK(std::fabs(e.friction) <= 1e-14 * e.impact);
+        if (mu > 0.0) CHECK(e.friction > 0.0);
+      }
+    }
+  }
+}
