@@ -23,6 +23,12 @@ bool oblique_leapfrog_code(dem::Code c);
 // run (dem::check_oblique).
 model::CollisionResult replay_oblique_leapfrog(const dem::ObliqueSetup& o);
 
+// `dem.phase` average for an oblique replay: `phases` start offsets (k/phases) v0 dt added to
+// start_gap, as engine::replay_phases_result. The result of k = 0 with the mean e_n (stuck
+// phases count 0, as head-on), the mean e_t of the phases that separated, exit_velocity =
+// mean e_n × v0, and CollisionResult::phases (the spread of e_n); the other fields are k = 0's.
+model::CollisionResult replay_oblique_phases(const dem::ObliqueSetup& o, int phases);
+
 // The oblique setup of a scene: the normal replay r (engine::dem_setup), the scene's angle and
 // tangential spring (Scene::tangential: μ = tanφ, k_t, γ_t = Woo's viscT; Yade shears with G0 =
 // γn), inertias from Scene::body_i/j when given, else 2/5 m r² (a solid sphere); no rolling.

@@ -5,6 +5,7 @@
 // it is.
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "dem/tangential_woo.hpp"
 #include "dem/tangential_yade.hpp"
@@ -208,6 +209,30 @@ bool oblique_leapfrog_code(dem::Code c) { return c == Code::yade || c == Code::w
 model::CollisionResult replay_oblique_leapfrog(const dem::ObliqueSetup& o) {
   dem::check_oblique(o);
   return o.s.law.code == Code::yade ? run<Code::yade>(o) : run<Code::woo>(o);
+}
+
+model::CollisionResult replay_oblique_phases(const dem::ObliqueSetup& o, int phases) {
+  if (phases < 1) throw std::invalid_argument("dem oblique replay: phases must be >= 1");
+  model::CollisionResult first;
+  model::PhaseSpread spread{phases, 0, 0.0, 0.0};
+  double e_n = 0.0, e_t = 0.0;
+  for (int k = 0; k < phases; ++k) {  // the start offsets of engine::replay_phases_result
+    dem::ObliqueSetup ok = o;
+    ok.s.start_gap = o.s.start_gap + (double(k) / phases) * o.s.v0 * o.s.dt;
+    model::CollisionResult r = replay_oblique_leapfrog(ok);
+    if (k == 0) spread.min = spread.max = r.restitution;
+    spread.min = std::min(spread.min, r.restitution);
+    spread.max = std::max(spread.max, r.restitution);
+    spread.stuck += r.stuck ? 1 : 0;
+    e_n += r.restitution;
+    e_t += r.stuck ? 0.0 : r.restitution_tangential;
+    if (k == 0) first = std::move(r);
+  }
+  first.restitution = e_n / phases;
+  first.restitution_tangential = spread.stuck == phases ? NAN : e_t / (phases - spread.stuck);
+  first.exit_velocity = first.restitution * o.s.v0;
+  first.phases = spread;
+  return first;
 }
 
 dem::Planar oblique_steps(const dem::ObliqueSetup& o, long n) {

@@ -71,13 +71,10 @@ void parse_code_options(const json& j, const std::string& path, DemSection& d) {
   }
 }
 
-// Oblique yade / woo replays (engine/replay_oblique_leapfrog.cpp): one phase (the outcome is in
-// the first-contact frame of that run), and Yade shears with its one viscous coefficient G0 = γn
-// (LudingPM.cpp:185): a tangential damping other than γn is not Yade's.
+// Oblique yade / woo replays (engine/replay_oblique_leapfrog.cpp): Yade shears with its one
+// viscous coefficient G0 = γn (LudingPM.cpp, Law2_ScGeom_LudingPhys_Basic): a tangential damping
+// other than γn is not Yade's.
 void check_oblique_leapfrog(const Case& c) {
-  const std::string code = dem::code_name(c.dem.code);
-  if (c.dem.average)
-    throw InputError("dem.phase", "\"average\" is head-on only; an oblique " + code + " replay runs one phase");
   if (c.dem.code == dem::Code::yade && c.scene.tangential.gamma_t != c.law.gamma_n)
     throw InputError("contact.tangential_damping",
                      "false, but Yade's LudingPM shears with its normal viscosity G0 = gamma_n = " +

@@ -51,9 +51,6 @@ std::string error_of(const json& j) {
 TEST_CASE("oblique dem case: yade and woo accepted, their refusals name the key", "[dem][io][oblique]") {
   CHECK(error_of(oblique_case("yade", 45)).empty());
   CHECK(error_of(oblique_case("woo", 80)).empty());
-  json avg = oblique_case("woo", 30);
-  avg["dem"]["phase"] = "average";
-  CHECK_THAT(error_of(avg), Catch::Contains("dem.phase: \"average\" is head-on only"));
   json td = oblique_case("yade", 30);
   td["contact"]["tangential_damping"] = "off";
   CHECK_THAT(error_of(td), Catch::Contains("contact.tangential_damping") && Catch::Contains("G0 = gamma_n"));
@@ -84,5 +81,33 @@ TEST_CASE("oblique dem case: collide runs the code's oblique replay with the cas
       INFO(text);
       CHECK(exported(text, yade ? "ks=" : "ktDivKn=") == Approx(yade ? o.k_t : o.k_t / 5e4).epsilon(1e-15));
     }
+  }
+}
+
+TEST_CASE("oblique dem case: phase average is the mean over the start offsets", "[dem][io][oblique]") {
+  for (const char* code : {"yade", "woo"}) {
+    json j = oblique_case(code, 60);
+    j["dem"]["phase"] = "average";
+    j["dem"]["phases"] = 4;
+    const io::Case c = parsed(j);
+    const model::CollisionResult r = engine::collide(c.law, c.scene, c.solver);
+    const dem::ObliqueSetup o = engine::oblique_setup(engine::dem_setup(c.law, c.scene, c.solver.dem), c.scene);
+    double e_n = 0.0, e_t = 0.0, lo = INFINITY, hi = -INFINITY;
+    for (int k = 0; k < 4; ++k) {
+      dem::ObliqueSetup ok = o;
+      ok.s.start_gap = (k / 4.0) * o.s.v0 * o.s.dt;
+      const model::CollisionResult rk = engine::replay_oblique_leapfrog(ok);
+      e_n += rk.restitution / 4.0;
+      e_t += rk.restitution_tangential / 4.0;
+      lo = std::fmin(lo, rk.restitution);
+      hi = std::fmax(hi, rk.restitution);
+    }
+    INFO(code);
+    CHECK(r.phases.count == 4);
+    CHECK(r.restitution == Approx(e_n).epsilon(1e-14));
+    CHECK(r.restitution_tangential == Approx(e_t).epsilon(1e-14));
+    CHECK(r.phases.min == lo);
+    CHECK(r.phases.max == hi);
+    CHECK(hi > lo);  // the start phase matters at a finite step
   }
 }
