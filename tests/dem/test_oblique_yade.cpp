@@ -56,13 +56,22 @@ std::string block(const Oblique& b, int id, long steps) {
   return s;
 }
 
-// The first-contact frame outcome of final velocities (the first normal is x̂: a touching start).
+// The first contact normal: Yade's first InteractionLoop pass at δ ≥ 0 (x̂ for a touching start).
+Vec2 first_normal(const ObliqueSetup& o) {
+  const bool wall = o.s.m2 == 0.0;
+  for (long k = 0;; ++k) {
+    const Geometry g = geometry(engine::oblique_steps(o, k), o.s.r1, o.s.r2, wall);
+    if (g.delta >= 0.0) return g.n;
+  }
+}
+
+// The first-contact frame outcome of final velocities.
 model::FrameOutcome outcome(const ObliqueSetup& o, const Planar& in, const std::vector<double>& r) {
   const bool wall = o.s.m2 == 0.0;
   const model::RelativeMotion a{in.v1 - in.v2, o.s.r1 * in.w1 + (wall ? 0.0 : o.s.r2 * in.w2)};
   const model::RelativeMotion b{Vec2{r[2], r[3]} - (wall ? Vec2{} : Vec2{r[5], r[6]}),
                                 o.s.r1 * r[4] + (wall ? 0.0 : o.s.r2 * r[7])};
-  return model::frame_outcome(a, b, {1.0, 0.0});
+  return model::frame_outcome(a, b, first_normal(o));
 }
 
 // Unequal spheres (r2 = r1/2): the mass shares, the levers r_i − δ/2 and Yade's a12 = 2 r1 r2/(r1 + r2).
@@ -89,6 +98,8 @@ std::vector<Oblique> scenes() {
           oblique("mu = 0.2, 80 deg, stiff, slides then sticks", make_scene("stiff", Code::yade, 1e4, 5, 0.5, 0.05, 0,
                                                                              0.8, 0.5, 6.4e-7, 0), 80.0, 0.2),
           unequal(),
+          oblique("start gap 3e-7 m (first normal off x): mu = 0.3, 30 deg, v_n = 1",
+                  make_scene("gap", Code::yade, 1e3, 5, 0.2, 0.05, 0, 0.8, 1.0, 2e-6, 3e-7), 30.0, 0.3),
           oblique("sphere-wall: mu = 0.3, 45 deg", soft(c45, 0.0, true), 45.0, 0.3),
           oblique("sphere-wall: mu = 0, 80 deg", soft(c80, 0.0, true), 80.0, 0.0)};
 }
