@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "dem/tangential_woo.hpp"
 #include "dem/tangential_yade.hpp"
@@ -156,8 +157,17 @@ model::CollisionResult run(const dem::ObliqueSetup& o) {
       out.max_force = std::max(out.max_force, st.c.normal_force());
       n_sep = st.c.normal();
     }
-    // Apart and separating after the contact: no force acts again (the velocities are final).
-    if (touched >= 0 && !on && st.c.overlap() < 0.0 && dot(p.v1 - p.v2, n_sep) < 0.0) break;
+    // Apart and moving apart (the distance grows): no force acts again. After a contact the
+    // velocities are final; before any, the pair passes by without touching (at a steep angle
+    // Woo's first pass after the drift can miss the touching start).
+    if (!on) {
+      const dem::Geometry g = dem::geometry(p, o.s.r1, o.s.r2, o.s.m2 == 0.0);
+      if (g.delta < 0.0 && dot(p.v1 - p.v2, g.n) < 0.0) {
+        if (touched >= 0) break;
+        throw std::runtime_error("dem oblique replay: the pair passes by without a contact (impact.angle_deg " +
+                                 std::to_string(o.angle_deg) + ", no step found the bodies overlapping)");
+      }
+    }
     if (touched >= 0 && steps - touched > limit) {
       out.stuck = true;
       break;

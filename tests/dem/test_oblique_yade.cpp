@@ -161,3 +161,25 @@ TEST_CASE("real yade: oblique two-sphere and sphere-wall runs match the replay's
     CHECK(std::fabs(r[7] - mine.w2) <= 1e-9 * std::fmax(1.0, std::fabs(r[7])));
   }
 }
+
+TEST_CASE("oblique replays: a steep fly-by separates (the distance grows), never counts as stuck", "[dem][oblique]") {
+  for (Code code : {Code::yade, Code::woo}) {
+    for (double angle : {85.0, 89.0}) {
+      Oblique b = oblique("fly-by", make_scene("f", code, 1e3, 5, 0.2, 0.05, 0, 0.8, 0.01, 2e-6, 0), angle, 0.3);
+      const model::CollisionResult r = engine::replay_oblique_leapfrog(b.o);
+      INFO(code_name(code) << " " << angle << " deg: steps " << r.solver.steps << " e_n " << r.restitution);
+      CHECK_FALSE(r.stuck);
+      CHECK(r.solver.steps < 10000);
+      CHECK(std::isfinite(r.restitution_tangential));
+      CHECK(std::fabs(r.energy.impact - r.energy.rebound - r.energy.plastic - r.energy.viscous - r.energy.friction) <=
+            1e-12 * r.energy.impact);
+    }
+  }
+}
+
+TEST_CASE("oblique replays: a pair that never overlaps is an error, not a hang", "[dem][oblique]") {
+  // Woo's first contact pass is after the drift: at 89.99° and v_n = 0.01 m/s the touching
+  // start has moved 1.1e-4 m sideways by then, and the pair never overlaps.
+  Oblique b = oblique("miss", make_scene("m", Code::woo, 1e3, 5, 0.2, 0.05, 0, 0.8, 0.01, 2e-6, 0), 89.99, 0.3);
+  CHECK_THROWS_WITH(engine::replay_oblique_leapfrog(b.o), Catch::Contains("passes by without a contact"));
+}
