@@ -140,6 +140,7 @@ model::CollisionResult run(const dem::ObliqueSetup& o) {
   model::CollisionResult out;
   out.solver.method = C == Code::yade ? "dem:yade" : "dem:woo";
   out.energy.impact = kinetic(o, p);
+  out.contact_time = 0.0;  // CollisionResult's default is NaN (null)
   long steps = 0, touched = -1;
   Vec2 n_sep;
   while (true) {

@@ -115,6 +115,7 @@ TEST_CASE("yade oblique: at 0 deg the oblique replay is the head-on replay", "[d
       INFO("kc/k1 " << kc << (wall ? " wall" : " pair"));
       CHECK(o.restitution == Approx(h.restitution).epsilon(1e-12));
       CHECK(o.max_overlap == Approx(h.max_overlap).epsilon(1e-12));
+      CHECK(o.contact_time == Approx(h.contact_time).epsilon(1e-12));
       CHECK(o.spin_out_i == 0.0);
       CHECK(std::isnan(o.restitution_tangential));  // u_in·t = 0
     }
