@@ -71,22 +71,28 @@ void parse_code_options(const json& j, const std::string& path, DemSection& d) {
   }
 }
 
+// The case's input object ("input" of Case::resolved), or null.
+const json* case_input(const Case& c) {
+  const auto it = c.resolved.find("input");
+  return it != c.resolved.end() && it->is_object() ? &*it : nullptr;
+}
+
 // Oblique yade / woo replays (engine/replay_oblique_leapfrog.cpp): Yade shears with its one
 // viscous coefficient G0 = γn (LudingPM.cpp, Law2_ScGeom_LudingPhys_Basic): a tangential damping
 // other than γn is not Yade's.
 void check_oblique_leapfrog(const Case& c) {
   if (c.dem.code == dem::Code::yade && c.scene.tangential.gamma_t != c.law.gamma_n)
     throw InputError("contact.tangential_damping",
-                     "false, but Yade's LudingPM shears with its normal viscosity G0 = gamma_n = " +
+                     "off, but Yade's LudingPM shears with its normal viscosity G0 = gamma_n = " +
                          number_text(c.law.gamma_n) + " (no separate tangential damping)");
 }
 
 // Yade's LudingPM law (Law2_ScGeom_LudingPhys_Basic, on ScGeom: no bending state) has no rolling
 // resistance: a rolling friction for dem.code yade is refused with that reason.
 void refuse_yade_rolling(const Case& c) {
-  const json& input = c.resolved.contains("input") ? c.resolved.at("input") : json();
-  if (!input.is_object() || !input.contains("contact") || !input.at("contact").is_object()) return;
-  const json& contact = input.at("contact");
+  const json* input = case_input(c);
+  if (!input || !input->contains("contact") || !input->at("contact").is_object()) return;
+  const json& contact = input->at("contact");
   for (const char* key : {model::row("mu_r").name, model::row("mu_r").symbol}) {
     if (!contact.contains(key) || (contact.at(key).is_number() && contact.at(key).get<double>() == 0.0)) continue;
     throw InputError(std::string("contact.") + key,
@@ -225,9 +231,9 @@ dem::ExportInput export_input(const Case& c, const std::string& target) {
   in.target = target;
   in.restitution = export_restitution(c);
   in.mu = c.scene.tangential.mu;
-  const json& input = c.resolved.contains("input") ? c.resolved.at("input") : json();
-  if (input.is_object() && input.contains("conventions") && input.at("conventions").is_object() &&
-      input.at("conventions").contains("tangential_stiffness"))
+  const json* input = case_input(c);
+  if (input && input->contains("conventions") && input->at("conventions").is_object() &&
+      input->at("conventions").contains("tangential_stiffness"))
     in.k_t = c.scene.tangential.k_t;  // given: the exports' ks / ktDivKn follow it (else 2/7 k1)
   in.density = c.bodies[0].density;
   in.radius = c.bodies[0].radius;
