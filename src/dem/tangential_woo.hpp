@@ -5,7 +5,7 @@
 // Law2_L6Geom_LudingPhys::go (src/dem/Luding.cpp:141-232) with its sliding routine
 // (Luding.cpp:86-136) for the tangential force and the rolling torque. One ContactLoop pass at
 // x_{n+1}, v_{n+½} (after Leapfrog). Woo's defaults: approxMask 0, noRatch false, trsfRenorm 100.
-#include "oblique.hpp"
+#include "oblique_leapfrog.hpp"
 #include "routines.hpp"
 
 namespace luding::dem {
@@ -30,7 +30,7 @@ inline double woo_slide(double limit, double k, double visc, double v, double& x
 class WooContact {
  public:
   static constexpr long kTrsfRenorm = 100;  // L6Geom.hpp:37
-  WooContact(const ObliqueSetup& o, bool wall)
+  WooContact(const LeapfrogSetup& o, bool wall)
       : o_(o), law_(o.s.law), wall_(wall), r1_(o.s.r1), r2_(o.s.r2), dt_(o.s.dt) {}
 
   // One pass after step number `step` (Scene.step, for the renormalisation).
@@ -85,7 +85,7 @@ class WooContact {
   PairLoad update(const Planar& p, const Geometry& g, Vec2 cp, long step);
   PairLoad law(const Planar& p, const Geometry& g, double vel_n, double vel_t, double ang_r, Vec2 cp);
 
-  ObliqueSetup o_;
+  LeapfrogSetup o_;
   Params law_;
   bool wall_;
   double r1_, r2_, dt_;

@@ -2,14 +2,14 @@
 // Yade 2023.02a's oblique contact in the plane: Ig2_Sphere_Sphere_ScGeom / Ig2_Wall_Sphere_ScGeom
 // (geometry, ScGeom::precompute), then Law2_ScGeom_LudingPhys_Basic (pkg/dem/LudingPM.cpp:113-201),
 // one InteractionLoop pass at the bodies' x_n and v_{n−½} (docs/dialects.md "Oblique replays").
-#include "oblique.hpp"
+#include "oblique_leapfrog.hpp"
 #include "routines.hpp"
 
 namespace luding::dem {
 
 class YadeContact {
  public:
-  YadeContact(const ObliqueSetup& o, bool wall)
+  YadeContact(const LeapfrogSetup& o, bool wall)
       : law_(o.s.law), wall_(wall), r1_(o.s.r1), r2_(o.s.r2), ks_dt_(o.k_t * o.s.dt), tan2_(std::pow(o.tan_phi, 2)) {}
 
   // One pass: the load on the bodies (zero without an interaction).

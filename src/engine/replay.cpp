@@ -11,7 +11,7 @@
 #include "dem/law.hpp"
 #include "model/time_step.hpp"
 #include "replay_loop.hpp"
-#include "replay_oblique.hpp"
+#include "replay_oblique_leapfrog.hpp"
 
 namespace luding::engine {
 
@@ -181,7 +181,7 @@ dem::ReplaySetup dem_setup(const model::LawParams& p, const model::Scene& s, con
 
 model::CollisionResult collide_dem(const model::LawParams& p, const model::Scene& s, const DemConfig& c) {
   if (!s.head_on() && oblique_leapfrog_code(c.setup.law.code))  // Yade, Woo: replay_oblique_leapfrog.cpp
-    return replay_oblique_phases(oblique_setup(dem_setup(p, s, c), s), c.phases);
+    return replay_oblique_phases(leapfrog_setup(dem_setup(p, s, c), s), c.phases);
   if (!s.head_on()) throw std::invalid_argument("dem replays are head-on only (impact.angle_deg = 0)");
   return replay_phases_result(dem_setup(p, s, c), c.phases);
 }

@@ -10,7 +10,7 @@
 
 #include "dem/tangential_woo.hpp"
 #include "dem/tangential_yade.hpp"
-#include "replay_oblique.hpp"
+#include "replay_oblique_leapfrog.hpp"
 
 namespace luding::engine {
 
@@ -22,7 +22,7 @@ using model::Vec2;
 // The pair's start: body 1 at (x1, 0) moving with its momentum share of the relative velocity
 // g = v0 (1, tan θ), body 2 (a sphere) placed so that the line of centres is along x when the
 // gap has closed (the first contact normal is x̂ for a touching start), or the wall x = x1 + r1 + gap.
-Planar start(const dem::ObliqueSetup& o) {
+Planar start(const dem::LeapfrogSetup& o) {
   const dem::ReplaySetup& s = o.s;
   const bool wall = s.m2 == 0.0;
   const double tan_t = std::tan(o.angle_deg * M_PI / 180.0);
@@ -98,23 +98,23 @@ struct Stepper {
 };
 
 template <Code C>
-Stepper<C> stepper(const dem::ObliqueSetup& o) {
+Stepper<C> stepper(const dem::LeapfrogSetup& o) {
   const bool wall = o.s.m2 == 0.0;
   return {typename Stepper<C>::Contact(o, wall), {o.s.dt, o.s.m1, o.s.m2, o.inertia1, o.inertia2, wall}, {}, {}};
 }
 
-double kinetic(const dem::ObliqueSetup& o, const Planar& p) {
+double kinetic(const dem::LeapfrogSetup& o, const Planar& p) {
   const double t = 0.5 * o.s.m1 * dot(p.v1, p.v1) + 0.5 * o.inertia1 * p.w1 * p.w1;
   return o.s.m2 == 0.0 ? t : t + 0.5 * o.s.m2 * dot(p.v2, p.v2) + 0.5 * o.inertia2 * p.w2 * p.w2;
 }
 
-model::RelativeMotion motion(const dem::ObliqueSetup& o, const Planar& p) {
+model::RelativeMotion motion(const dem::LeapfrogSetup& o, const Planar& p) {
   return {p.v1 - p.v2, o.s.r1 * p.w1 + (o.s.m2 == 0.0 ? 0.0 : o.s.r2 * p.w2)};
 }
 
 // The separated pair's outcome: e_n, e_t, rebound angle in the first-contact frame n0 and at
 // separation, the turn between them, the spins and the kinetic energy after.
-void outcome(const dem::ObliqueSetup& o, const model::RelativeMotion& in, const Planar& p, Vec2 n0, Vec2 n_sep,
+void outcome(const dem::LeapfrogSetup& o, const model::RelativeMotion& in, const Planar& p, Vec2 n0, Vec2 n_sep,
              model::CollisionResult& out) {
   const model::RelativeMotion after = motion(o, p);
   const model::FrameOutcome first = model::frame_outcome(in, after, n0);
@@ -131,7 +131,7 @@ void outcome(const dem::ObliqueSetup& o, const model::RelativeMotion& in, const 
 }
 
 template <Code C>
-model::CollisionResult run(const dem::ObliqueSetup& o) {
+model::CollisionResult run(const dem::LeapfrogSetup& o) {
   Stepper<C> st = stepper<C>(o);
   Planar p = start(o);
   const model::RelativeMotion in = motion(o, p);
@@ -192,7 +192,7 @@ model::CollisionResult run(const dem::ObliqueSetup& o) {
 }
 
 template <Code C>
-Planar steps(const dem::ObliqueSetup& o, long n) {
+Planar steps(const dem::LeapfrogSetup& o, long n) {
   Stepper<C> st = stepper<C>(o);
   Planar p = start(o);
   for (long i = 0; i < n; ++i) st.step(p, i);
@@ -200,11 +200,11 @@ Planar steps(const dem::ObliqueSetup& o, long n) {
 }
 }  // namespace
 
-dem::ObliqueSetup oblique_setup(const dem::ReplaySetup& r, const model::Scene& s) {
+dem::LeapfrogSetup leapfrog_setup(const dem::ReplaySetup& r, const model::Scene& s) {
   auto inertia = [](const model::RigidBody& b, double m, double radius) {
     return std::isfinite(b.inertia) && b.inertia > 0.0 ? b.inertia : 0.4 * m * radius * radius;
   };
-  dem::ObliqueSetup o;
+  dem::LeapfrogSetup o;
   o.s = r;
   o.angle_deg = s.angle_deg;
   o.inertia1 = inertia(s.body_i, r.m1, r.r1);
@@ -217,18 +217,18 @@ dem::ObliqueSetup oblique_setup(const dem::ReplaySetup& r, const model::Scene& s
 
 bool oblique_leapfrog_code(dem::Code c) { return c == Code::yade || c == Code::woo; }
 
-model::CollisionResult replay_oblique_leapfrog(const dem::ObliqueSetup& o) {
+model::CollisionResult replay_oblique_leapfrog(const dem::LeapfrogSetup& o) {
   dem::check_oblique(o);
   return o.s.law.code == Code::yade ? run<Code::yade>(o) : run<Code::woo>(o);
 }
 
-model::CollisionResult replay_oblique_phases(const dem::ObliqueSetup& o, int phases) {
+model::CollisionResult replay_oblique_phases(const dem::LeapfrogSetup& o, int phases) {
   if (phases < 1) throw std::invalid_argument("dem oblique replay: phases must be >= 1");
   model::CollisionResult first;
   model::PhaseSpread spread{phases, 0, 0.0, 0.0};
   double e_n = 0.0, e_t = 0.0;
   for (int k = 0; k < phases; ++k) {  // the start offsets of engine::replay_phases_result
-    dem::ObliqueSetup ok = o;
+    dem::LeapfrogSetup ok = o;
     ok.s.start_gap = o.s.start_gap + (double(k) / phases) * o.s.v0 * o.s.dt;
     model::CollisionResult r = replay_oblique_leapfrog(ok);
     if (k == 0) spread.min = spread.max = r.restitution;
@@ -246,7 +246,7 @@ model::CollisionResult replay_oblique_phases(const dem::ObliqueSetup& o, int pha
   return first;
 }
 
-dem::Planar oblique_steps(const dem::ObliqueSetup& o, long n) {
+dem::Planar oblique_steps(const dem::LeapfrogSetup& o, long n) {
   dem::check_oblique(o);
   return o.s.law.code == Code::yade ? steps<Code::yade>(o, n) : steps<Code::woo>(o, n);
 }

@@ -6,13 +6,13 @@
 #include <cstdlib>
 #include <ctime>
 #include "scenes.hpp"
-#include "engine/replay_oblique.hpp"
+#include "engine/replay_oblique_leapfrog.hpp"
 using namespace luding::dem;
 int main(int argc, char** argv) {
   const long n = argc > 1 ? std::atol(argv[1]) : 20000;
   for (Code c : {Code::yade, Code::woo}) {
     const Scene s = make_scene("b", c, 1e4, 5, 0.5, 0.05, 0, 0.8, 1.0, 1.0, 0);
-    ObliqueSetup o;
+    LeapfrogSetup o;
     o.s = s.setup;
     o.s.dt = contact_period(o.s, o.s.law.kp) / 50;
     o.inertia1 = o.inertia2 = 0.4 * o.s.m1 * o.s.r1 * o.s.r1;

@@ -5,7 +5,7 @@
 #include "dem/exports.hpp"
 #include "engine/collide.hpp"
 #include "engine/replay.hpp"
-#include "engine/replay_oblique.hpp"
+#include "engine/replay_oblique_leapfrog.hpp"
 #include "io/dem.hpp"
 #include "io/error.hpp"
 
@@ -68,7 +68,7 @@ TEST_CASE("oblique dem case: collide runs the code's oblique replay with the cas
       j["conventions"] = {{"tangential_stiffness", kt}};
       const io::Case c = parsed(j);
       const model::CollisionResult r = engine::collide(c.law, c.scene, c.solver);
-      const dem::ObliqueSetup o = engine::oblique_setup(engine::dem_setup(c.law, c.scene, c.solver.dem), c.scene);
+      const dem::LeapfrogSetup o = engine::leapfrog_setup(engine::dem_setup(c.law, c.scene, c.solver.dem), c.scene);
       INFO(code << " " << kt);
       CHECK(o.k_t == (std::string(kt) == "k1" ? 1e4 : 2.0 / 7.0 * 1e4));
       CHECK(o.tan_phi == 0.3);
@@ -91,10 +91,10 @@ TEST_CASE("oblique dem case: phase average is the mean over the start offsets", 
     j["dem"]["phases"] = 4;
     const io::Case c = parsed(j);
     const model::CollisionResult r = engine::collide(c.law, c.scene, c.solver);
-    const dem::ObliqueSetup o = engine::oblique_setup(engine::dem_setup(c.law, c.scene, c.solver.dem), c.scene);
+    const dem::LeapfrogSetup o = engine::leapfrog_setup(engine::dem_setup(c.law, c.scene, c.solver.dem), c.scene);
     double e_n = 0.0, e_t = 0.0, lo = INFINITY, hi = -INFINITY;
     for (int k = 0; k < 4; ++k) {
-      dem::ObliqueSetup ok = o;
+      dem::LeapfrogSetup ok = o;
       ok.s.start_gap = (k / 4.0) * o.s.v0 * o.s.dt;
       const model::CollisionResult rk = engine::replay_oblique_leapfrog(ok);
       e_n += rk.restitution / 4.0;

@@ -8,7 +8,7 @@
 
 #include "engine/replay.hpp"
 #include "dem/tangential_woo.hpp"
-#include "engine/replay_oblique.hpp"
+#include "engine/replay_oblique_leapfrog.hpp"
 #include "scenes.hpp"
 
 using namespace luding;
@@ -16,9 +16,9 @@ using namespace luding::dem;
 using luding::model::dot;
 
 namespace {
-ObliqueSetup woo(double angle, bool wall, double gamma_scale = 1.0) {
+LeapfrogSetup woo(double angle, bool wall, double gamma_scale = 1.0) {
   const Scene s = make_scene("woo", Code::woo, 1e4, 5, 0.0, 0.05, 0, 0.8, 1.0, 6.4e-7, 0, false, wall);
-  ObliqueSetup o;
+  LeapfrogSetup o;
   o.s = s.setup;
   o.s.law.gamma_n *= gamma_scale;
   o.angle_deg = angle;
@@ -31,7 +31,7 @@ TEST_CASE("woo oblique: undamped at 0 deg the oblique replay is the head-on repl
   // Undamped only: the oblique replay gives the creation step no dashpot (L6Geom.vel = 0 on
   // creation), the head-on replay's Woo routine sees the approach speed there.
   for (bool wall : {false, true}) {
-    ObliqueSetup o = woo(0.0, wall, 0.0);
+    LeapfrogSetup o = woo(0.0, wall, 0.0);
     o.tan_phi = 0.5;
     o.k_t = 2.0 / 7.0 * o.s.law.k1;
     const model::CollisionResult a = engine::replay_oblique_leapfrog(o), h = engine::replay(o.s);
@@ -42,7 +42,7 @@ TEST_CASE("woo oblique: undamped at 0 deg the oblique replay is the head-on repl
 }
 
 TEST_CASE("woo oblique: a sphere sliding on a wall loses tan(phi) of the normal impulse", "[dem][oblique]") {
-  ObliqueSetup o = woo(60.0, true);
+  LeapfrogSetup o = woo(60.0, true);
   o.tan_phi = 0.1;
   o.k_t = 0.0;                        // kt = 0: ξ stays 0, the trial force is −viscT v
   o.visc_t = 1e3 * o.s.law.gamma_n;  // far beyond the limit while the contact point slips
@@ -66,7 +66,7 @@ TEST_CASE("woo oblique: a sphere sliding on a wall loses tan(phi) of the normal 
 }
 
 TEST_CASE("woo oblique: rolling resistance (kr = 0, viscous trial) brakes the spin by statR fn a12", "[dem][oblique]") {
-  ObliqueSetup o = woo(0.0, true);
+  LeapfrogSetup o = woo(0.0, true);
   o.spin1 = 200.0;  // rad/s: R ω = 0.2 m/s at the contact point
   o.stat_r = 0.05;
   o.visc_r = 1e3;  // N m s: the trial torque is far beyond statR fn a12
@@ -79,7 +79,7 @@ TEST_CASE("woo oblique: rolling resistance (kr = 0, viscous trial) brakes the sp
   CHECK(r.spin_out_i == Approx(out.w1).epsilon(1e-15));
   // The rolling spring alone (viscR = 0, statR large): an elastic torque −kr ξ, never sliding,
   // gives the spin back reversed in part and takes no energy from the normal motion.
-  ObliqueSetup e = o;
+  LeapfrogSetup e = o;
   e.visc_r = 0.0;
   e.stat_r = 1e3;
   e.k_r = 1e-6;
@@ -97,7 +97,7 @@ TEST_CASE("woo oblique: the local frame carried to first order stays orthonormal
   // vector normal to n within 460 dθ³ ≈ 6e-8; a frame turned the wrong way would leave n by
   // 2 dθ = 1e-3 in one step.
   const Scene s = make_scene("woo", Code::woo, 1e3, 5, 0.2, 0.05, 0, 0.8, 1.0, 6.4e-7, 0);
-  ObliqueSetup o;
+  LeapfrogSetup o;
   o.s = s.setup;
   o.angle_deg = 60.0;
   o.inertia1 = o.inertia2 = 0.4 * o.s.m1 * o.s.r1 * o.s.r1;
@@ -131,13 +131,13 @@ TEST_CASE("woo oblique: the local frame carried to first order stays orthonormal
 }
 
 TEST_CASE("oblique replays: the work tally closes the energy balance", "[dem][oblique]") {
-  // impact = rebound + plastic + viscous + friction to round-off (engine/replay_oblique.hpp);
+  // impact = rebound + plastic + viscous + friction to round-off (engine/replay_oblique_leapfrog.hpp);
   // μ = 0 against a wall leaves no tangential work; a sliding contact's friction work is > 0.
   for (Code code : {Code::yade, Code::woo}) {
     for (bool wall : {false, true}) {
       for (double mu : {0.0, 0.4}) {
         const Scene s = make_scene("e", code, 1e3, 5, 0.2, 0.05, 0, 0.8, 1.0, 2e-6, 0, false, wall);
-        ObliqueSetup o;
+        LeapfrogSetup o;
         o.s = s.setup;
         o.angle_deg = 50.0;
         o.inertia1 = o.inertia2 = 0.4 * o.s.m1 * o.s.r1 * o.s.r1;

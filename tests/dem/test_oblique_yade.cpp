@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "engine/replay.hpp"
-#include "engine/replay_oblique.hpp"
+#include "engine/replay_oblique_leapfrog.hpp"
 #include "real_runs.hpp"
 #include "scenes.hpp"
 
@@ -18,7 +18,7 @@ using real_runs::num;
 struct Oblique {
   std::string name;
   Scene base;
-  ObliqueSetup o;
+  LeapfrogSetup o;
 };
 
 // A scene of tests/dem/scenes.hpp turned oblique: θ, μ = tan φ, ks = 2/7 k1 (the export's).
@@ -57,7 +57,7 @@ std::string block(const Oblique& b, int id, long steps) {
 }
 
 // The first contact normal: Yade's first InteractionLoop pass at δ ≥ 0 (x̂ for a touching start).
-Vec2 first_normal(const ObliqueSetup& o) {
+Vec2 first_normal(const LeapfrogSetup& o) {
   const bool wall = o.s.m2 == 0.0;
   for (long k = 0;; ++k) {
     const Geometry g = geometry(engine::oblique_steps(o, k), o.s.r1, o.s.r2, wall);
@@ -66,7 +66,7 @@ Vec2 first_normal(const ObliqueSetup& o) {
 }
 
 // The first-contact frame outcome of final velocities.
-model::FrameOutcome outcome(const ObliqueSetup& o, const Planar& in, const std::vector<double>& r) {
+model::FrameOutcome outcome(const LeapfrogSetup& o, const Planar& in, const std::vector<double>& r) {
   const bool wall = o.s.m2 == 0.0;
   const model::RelativeMotion a{in.v1 - in.v2, o.s.r1 * in.w1 + (wall ? 0.0 : o.s.r2 * in.w2)};
   const model::RelativeMotion b{Vec2{r[2], r[3]} - (wall ? Vec2{} : Vec2{r[5], r[6]}),

@@ -1,11 +1,11 @@
-#include "oblique.hpp"
+#include "oblique_leapfrog.hpp"
 
 #include <stdexcept>
 #include <string>
 
 namespace luding::dem {
 
-void check_oblique(const ObliqueSetup& o) {
+void check_oblique(const LeapfrogSetup& o) {
   check_setup(o.s);
   auto need = [](bool ok, const char* what) {
     if (!ok) throw std::invalid_argument(std::string("dem oblique replay: ") + what);

@@ -18,7 +18,7 @@ using model::Vec2;
 // y component of a × b for in-plane a, b: (a × b)_y = a_z b_x − a_x b_z.
 inline double cross_y(Vec2 a, Vec2 b) { return a.z * b.x - a.x * b.z; }
 
-struct ObliqueSetup {
+struct LeapfrogSetup {
   ReplaySetup s;             // the normal law, masses, radii, v0 (normal approach speed), gap, dt
   double angle_deg = 0.0;    // impact angle of the relative velocity from the normal, 0 ≤ θ < 90
   double inertia1 = 0.0;     // [kg m²]
@@ -72,6 +72,6 @@ inline Geometry geometry(const Planar& p, double r1, double r2, bool wall) {
 }
 
 // Throws std::invalid_argument naming the field for a setup the oblique replay cannot run.
-void check_oblique(const ObliqueSetup& o);
+void check_oblique(const LeapfrogSetup& o);
 
 }  // namespace luding::dem
