@@ -70,6 +70,36 @@ void parse_code_options(const json& j, const std::string& path, DemSection& d) {
     d.limit_force = *optional_switch(j, "limit_force", path);
   }
 }
+
+// The case's input object ("input" of Case::resolved), or null.
+const json* case_input(const Case& c) {
+  const auto it = c.resolved.find("input");
+  return it != c.resolved.end() && it->is_object() ? &*it : nullptr;
+}
+
+// Oblique yade / woo replays (engine/replay_oblique_leapfrog.cpp): Yade shears with its one
+// viscous coefficient G0 = γn (LudingPM.cpp, Law2_ScGeom_LudingPhys_Basic): a tangential damping
+// other than γn is not Yade's.
+void check_oblique_leapfrog(const Case& c) {
+  if (c.dem.code == dem::Code::yade && c.scene.tangential.gamma_t != c.law.gamma_n)
+    throw InputError("contact.tangential_damping",
+                     "off, but Yade's LudingPM shears with its normal viscosity G0 = gamma_n = " +
+                         number_text(c.law.gamma_n) + " (no separate tangential damping)");
+}
+
+// Yade's LudingPM law (Law2_ScGeom_LudingPhys_Basic, on ScGeom: no bending state) has no rolling
+// resistance: a rolling friction for dem.code yade is refused with that reason.
+void refuse_yade_rolling(const Case& c) {
+  const json* input = case_input(c);
+  if (!input || !input->contains("contact") || !input->at("contact").is_object()) return;
+  const json& contact = input->at("contact");
+  for (const char* key : {model::row("mu_r").name, model::row("mu_r").symbol}) {
+    if (!contact.contains(key) || (contact.at(key).is_number() && contact.at(key).get<double>() == 0.0)) continue;
+    throw InputError(std::string("contact.") + key,
+                     "Yade's LudingPM (Law2_ScGeom_LudingPhys_Basic) has no rolling resistance; only 0 for yade, got " +
+                         show(contact.at(key)));
+  }
+}
 }  // namespace
 
 DemSection parse_dem(const json& j, const std::string& path) {
@@ -101,8 +131,12 @@ void check_dem(const Case& c) {
     throw InputError(
         contact_key(model::row("f0")),
         code + " has no pull-off force f0 (got " + number_text(c.law.f0) + "); use liggghts-luding or aspherix");
-  if (c.scene.angle_deg != 0.0 && !dem::velocity_verlet(c.dem.code))  // oblique VV: io/dem_oblique.cpp
+  const bool leapfrog_oblique = c.dem.code == dem::Code::yade || c.dem.code == dem::Code::woo;
+  // Oblique: the velocity-Verlet codes io/dem_oblique.cpp, the leapfrog codes check_oblique_leapfrog.
+  if (c.scene.angle_deg != 0.0 && !dem::velocity_verlet(c.dem.code) && !leapfrog_oblique)
     throw InputError("impact.angle_deg", "dem replays are head-on only, got " + number_text(c.scene.angle_deg));
+  if (c.scene.angle_deg != 0.0) check_oblique_leapfrog(c);
+  if (c.dem.code == dem::Code::yade) refuse_yade_rolling(c);
   if (c.law.phi_f > dem::traits(c.dem.code).phi_f_max)
     throw InputError(contact_key(model::row("phi_f")),
                      "MercuryDPM setPlasticParameters needs phi_f <= 1, got " + number_text(c.law.phi_f));
@@ -198,6 +232,10 @@ dem::ExportInput export_input(const Case& c, const std::string& target) {
   in.target = target;
   in.restitution = export_restitution(c);
   in.mu = c.scene.tangential.mu;
+  const json* input = case_input(c);
+  if (input && input->contains("conventions") && input->at("conventions").is_object() &&
+      input->at("conventions").contains("tangential_stiffness"))
+    in.k_t = c.scene.tangential.k_t;  // given: the exports' ks / ktDivKn follow it (else 2/7 k1)
   in.density = c.bodies[0].density;
   in.radius = c.bodies[0].radius;
   in.wall = c.bodies[1].wall;
