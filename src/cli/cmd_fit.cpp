@@ -16,6 +16,7 @@
 #include "io/plot.hpp"
 #include "io/error.hpp"
 #include "io/pairs.hpp"
+#include "io/pairs_fit.hpp"
 #include "io/target.hpp"
 #include "io/target_checks.hpp"
 
@@ -72,12 +73,15 @@ void report(const fit::FitResult& r) {
 
 // One single-pair fit of `t` with the command's overrides: its result document (plots and the
 // export when asked; a `pairs` TARGET passes `single = false` and does those over all pairs).
-static nlohmann::json fit_target(io::Target t, const FitCommandOptions& o, bool single) {
+static void prepare(io::Target& t, const FitCommandOptions& o) {
     apply(o.solver, t.c);
     if (o.algorithm) t.optimizer.algorithm = *o.algorithm;
     if (o.max_evaluations) t.optimizer.max_evaluations = *o.max_evaluations;
     if (o.seed) t.optimizer.seed = *o.seed;
     io::check_export_capabilities(t, o.export_code);  // before fitting: what the export can hold
+}
+
+static nlohmann::json fit_prepared(io::Target t, const FitCommandOptions& o, bool single) {
     fit::FitOptions fo = io::fit_options(t.optimizer);
     fit::Problem problem = io::build_problem(t);
     const long budget =
@@ -106,6 +110,11 @@ static nlohmann::json fit_target(io::Target t, const FitCommandOptions& o, bool 
     return j;
 }
 
+static nlohmann::json fit_target(io::Target t, const FitCommandOptions& o, bool single) {
+    prepare(t, o);
+    return fit_prepared(std::move(t), o, single);
+}
+
 int run_fit(const FitCommandOptions& o) {
   return guarded([&] {
     check_output_options(o.out);
@@ -121,18 +130,17 @@ int run_fit(const FitCommandOptions& o) {
     }
     // Several pairs (docs/fit.md "Several materials"): each pair's single-pair fit, one block each.
     if (!o.out.plot.empty()) throw io::InputError("--plot", "not drawn for a TARGET with pairs (fit one pair to plot it)");
-    std::vector<io::PairBlock> blocks;
-    for (const io::PairTarget& p : io::split_pairs(doc)) {
+    io::PairsFitHooks h;
+    h.prepare = [&](io::Target& t) { prepare(t, o); };
+    h.fit_one = [&](io::Target t) { return fit_prepared(std::move(t), o, false); };
+    h.started = [&](const io::PairTarget& p) {
       if (!o.out.quiet) std::cerr << "fit: pair \"" << p.name << "\" (types " << p.i << ", " << p.j << ")\n";
-      io::Target t;
-      try {
-        t = io::parse_target(p.target);
-      } catch (const io::InputError& e) {
-        throw io::InputError("pairs[" + std::to_string(p.index) + "]." + e.path(), e.message());
-      }
-      blocks.push_back({p, fit_target(std::move(t), o, false)});
-    }
-    nlohmann::json j = io::pairs_result(blocks);
+    };
+    h.progress = [&](long budget) { return progress_printer(o.out, budget); };
+    h.report = [&](const fit::FitResult& r) {
+      if (!o.out.quiet) report(r);
+    };
+    nlohmann::json j = io::fit_pairs(doc, h);
     if (o.export_code) {
       try {  // after the fits: a refused export (a continuum pair, another dt) must not lose them
         j["export"] = {{"code", *o.export_code}, {"text", io::export_pairs(j, *o.export_code, {})}};

@@ -13,7 +13,9 @@ namespace luding::fit {
 namespace {
 void validate(const Problem& p) {
   if (p.free.empty()) throw std::invalid_argument("free: at least one parameter must be fitted");
-  for (std::size_t i = 0; i < p.free.size(); ++i)
+  for (const auto& r : p.residuals)
+    if (r->pair() >= (p.joint ? p.joint->pairs() : 1)) throw std::invalid_argument("a residual of a pair beyond the problem's");
+  for (std::size_t i = 0; i < p.free.size() && !p.joint; ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (p.free[i].param == p.free[j].param)
         throw std::invalid_argument(std::string("free.") + param_symbol(p.free[i].param) + ": listed twice");
@@ -61,14 +63,14 @@ Evaluator::Evaluator(Problem p) : problem_(std::move(p)) {
 // The model value of every residual, in order; a residual's exception becomes an EvaluationError
 // naming its datum (the first in target order, whichever thread ran it) — or, when failures are
 // tolerated, NaN for that datum and the message in `failure`.
-std::vector<double> Evaluator::models(const model::LawParams& law, const std::vector<double>& u,
+std::vector<double> Evaluator::models(const std::vector<model::LawParams>& laws, const std::vector<double>& u,
                                       std::string& failure) const {
   const auto& res = problem_.residuals;
   std::vector<double> m(res.size(), NAN);
   std::vector<std::exception_ptr> error(res.size());
   const std::function<void(std::size_t)> one = [&](std::size_t i) {
     try {
-      m[i] = res[i]->model(law);
+      m[i] = res[i]->model(laws[res[i]->pair()]);
     } catch (...) {
       error[i] = std::current_exception();
     }
@@ -132,25 +134,34 @@ double Evaluator::assemble(const std::vector<double>& u, model::LawParams& law, 
   return violation;
 }
 
-model::LawParams Evaluator::law(const std::vector<double>& u) const {
-  model::LawParams law;
-  assemble(u, law);
-  return law;
+// A joint fit (Problem::joint): its map gives every pair's law; otherwise the one law above.
+double Evaluator::assemble_all(const std::vector<double>& u, std::vector<model::LawParams>& laws, double* kp_le_k1) const {
+  if (problem_.joint) return problem_.joint->laws(physical(u), laws, kp_le_k1);
+  laws.resize(1);
+  return assemble(u, laws[0], kp_le_k1);
 }
 
+std::vector<model::LawParams> Evaluator::laws(const std::vector<double>& u) const {
+  std::vector<model::LawParams> all;
+  assemble_all(u, all);
+  return all;
+}
+
+model::LawParams Evaluator::law(const std::vector<double>& u) const { return laws(u).at(0); }
+
 double Evaluator::evaluate_law_violation(const std::vector<double>& u) const {
-  model::LawParams law;
+  std::vector<model::LawParams> all;
   double kp_le_k1 = 0.0;
-  assemble(u, law, &kp_le_k1);
+  assemble_all(u, all, &kp_le_k1);
   return kp_le_k1;
 }
 
 Point Evaluator::evaluate(const std::vector<double>& u) const {
-  model::LawParams law;
+  std::vector<model::LawParams> all_laws;
   Point pt;
-  pt.violation = assemble(u, law);
+  pt.violation = assemble_all(u, all_laws);
   pt.chi2 = 0.0;
-  const std::vector<double> all = models(law, u, pt.failure);
+  const std::vector<double> all = models(all_laws, u, pt.failure);
   for (std::size_t i = 0; i < all.size(); ++i) {
     const Datum& d = problem_.residuals[i]->datum();
     const double m = all[i];

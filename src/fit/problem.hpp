@@ -43,6 +43,8 @@ class Residual {
   // Nominal CPU seconds of one model() call, a cost model rather than a clock (deterministic):
   // 3 µs for a collision datum, 1 µs for any other (fit/optimizer.hpp default_budget).
   virtual double nominal_seconds() const { return datum().abscissa_name == "velocity" ? 3e-6 : 1e-6; }
+  // Which pair's law it is evaluated with in a joint fit of several pairs (Problem::joint); 0 otherwise.
+  virtual std::size_t pair() const { return 0; }
 
  private:
   Datum datum_;
@@ -69,6 +71,17 @@ struct ReplayWork {
   double steps(double k1, double kp) const;  // the bound above
 };
 
+// Several pairs fitted as one (fit/joint.hpp): the free values map onto one LawParams per pair,
+// and each residual is evaluated with the law of its pair(). Absent: one law (a single pair).
+class LawMap {
+ public:
+  virtual ~LawMap() = default;
+  virtual std::size_t pairs() const = 0;
+  // Every pair's law from the physical free values, kp repaired and derived forms set; returns the
+  // summed violation (kp_le_k1: its kp ≤ k1 part alone).
+  virtual double laws(const std::vector<double>& x, std::vector<model::LawParams>& out, double* kp_le_k1) const = 0;
+};
+
 struct Problem {
   model::LawParams base;            // every parameter that is not fitted
   std::vector<FreeParameter> free;  // fitted parameters, in this order
@@ -85,6 +98,7 @@ struct Problem {
   bool f0_available = true;  // false: the forward model has no f0 (a DEM code without it): never advised
   ReplayWork replay_work;    // a DEM replay fit: its work per contact (set by io/dem_fit.cpp)
   double max_kp_ratio = INFINITY;  // kp/k1 above it is repaired to it and penalised, like kp ≤ k1
+  std::shared_ptr<const LawMap> joint;  // several pairs (fit/joint.hpp); free may then repeat a symbol
 };
 
 // A residual threw: names the datum and the parameters (the original message follows).
@@ -114,7 +128,8 @@ class Evaluator {
   const std::vector<Coordinate>& coordinates() const { return coords_; }
   std::vector<double> start() const;  // unit coordinates
   std::vector<double> physical(const std::vector<double>& u) const;
-  model::LawParams law(const std::vector<double>& u) const;           // derived, kp repaired
+  model::LawParams law(const std::vector<double>& u) const;           // derived, kp repaired (joint: pair 0's)
+  std::vector<model::LawParams> laws(const std::vector<double>& u) const;  // one per pair (Problem::joint)
   Point evaluate(const std::vector<double>& u) const;                 // not counted
   double evaluate_law_violation(const std::vector<double>& u) const;  // kp ≤ k1 measure alone, 0 if ok
 
@@ -142,9 +157,11 @@ class Evaluator {
   long failures_ = 0;
   std::string first_failure_;
   std::shared_ptr<WorkerPool> pool_;  // Problem::threads != 1: the residuals in parallel
-  std::vector<double> models(const model::LawParams& law, const std::vector<double>& u, std::string& failure) const;
+  std::vector<double> models(const std::vector<model::LawParams>& laws, const std::vector<double>& u,
+                             std::string& failure) const;
   // The violation (kp ≤ k1, kp/k1 above max_kp_ratio); kp_le_k1: the kp ≤ k1 part alone.
   double assemble(const std::vector<double>& u, model::LawParams& law, double* kp_le_k1 = nullptr) const;
+  double assemble_all(const std::vector<double>& u, std::vector<model::LawParams>& laws, double* kp_le_k1 = nullptr) const;
 };
 
 }  // namespace luding::fit

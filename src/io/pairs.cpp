@@ -81,9 +81,6 @@ bool has_pairs(const json& j) { return j.is_object() && j.contains("pairs"); }
 
 std::vector<PairTarget> split_pairs(const json& j) {
   reject_unknown_keys(j, "", {"description", "pairs", "shared", "optimizer"});
-  if (j.contains("shared"))
-    throw InputError("shared", "not available yet: each pair is fitted alone (issue 20 item 2); fix the shared "
-                               "parameter in every pair's case, or fit the pairs one by one");
   if (!j.at("pairs").is_array() || j.at("pairs").empty())
     throw InputError("pairs", "must be a non-empty list of {name, types, case, free, targets}");
   std::vector<PairTarget> out;
@@ -94,6 +91,24 @@ std::vector<PairTarget> split_pairs(const json& j) {
       throw InputError(join_path(join_path("pairs", k), "name"), "\"" + out.back().name + "\" is given twice");
   }
   check_types(out);
+  return out;
+}
+
+std::vector<fit::Param> shared_parameters(const json& j) {
+  std::vector<fit::Param> out;
+  if (!j.contains("shared")) return out;
+  const json& s = j.at("shared");
+  if (!s.is_array() || s.empty()) throw InputError("shared", "must be a non-empty list of parameter symbols, got " + show(s));
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const std::optional<fit::Param> q = s[k].is_string() ? fit::param_from_symbol(s[k].get<std::string>()) : std::nullopt;
+    if (!q) {
+      std::string names;
+      for (fit::Param p : fit::fittable()) names += std::string(names.empty() ? "" : ", ") + fit::param_symbol(p);
+      throw InputError(join_path("shared", k), "must be a fittable parameter (" + names + "), got " + show(s[k]));
+    }
+    if (std::find(out.begin(), out.end(), *q) != out.end()) throw InputError(join_path("shared", k), show(s[k]) + " is listed twice");
+    out.push_back(*q);
+  }
   return out;
 }
 

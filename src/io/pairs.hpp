@@ -1,12 +1,14 @@
 #pragma once
 // Several materials (issue 20 item 2, docs/fit.md "Several materials"): a TARGET with `pairs`, each
 // a pair of atom types with its own case, free parameters and data. A layer above the single-pair
-// fit: each pair is fitted by it, alone; `shared` (one value across pairs) is refused (exit 2),
-// not done. The result holds one block per pair; the export writes N × N matrices.
+// fit: each pair is fitted by it, alone, or, with `shared` (one value across pairs), all pairs as
+// one fit (fit/joint.hpp). The result holds one block per pair; the export writes N × N matrices.
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "fit/parameters.hpp"
 
 namespace luding::io {
 
@@ -19,8 +21,10 @@ struct PairTarget {
   nlohmann::json target;      // the single-pair TARGET: {description, case, free, targets, optimizer}
 };
 // Validates `pairs` (InputError naming pairs[k].key): names unique, types [i, j] >= 1 and each
-// unordered pair once, one radius/density/wall per type across pairs; `shared` is refused.
+// unordered pair once, one radius/density/wall per type across pairs.
 std::vector<PairTarget> split_pairs(const nlohmann::json& target);
+// `shared`: fittable symbols, each once (InputError("shared[k]") naming the value); empty if absent.
+std::vector<fit::Param> shared_parameters(const nlohmann::json& target);
 
 struct PairBlock {
   PairTarget pair;

@@ -9,3 +9,9 @@ catch_discover_tests(test_io TEST_PREFIX "io/")
 add_test(NAME io/verify_real_codes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/verify/verify.sh $<TARGET_FILE:ludingcal>
          ${CMAKE_CURRENT_SOURCE_DIR}/verify)
 set_tests_properties(io/verify_real_codes PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# `shared` naming a symbol that is not a fittable parameter: exit 2 naming shared[k] and the value,
+# no output file (docs/fit.md "Several materials").
+add_test(NAME io/pairs_shared_bad_symbol COMMAND sh -c
+         "python3 -c \"import json,sys; t=json.load(open(sys.argv[1])); t['shared']=['phi_f','stiffness']; json.dump(t,open('pairs_bad_shared.json','w'))\" ${CMAKE_CURRENT_SOURCE_DIR}/verify/fit-pairs.target.json && \
+          $<TARGET_FILE:ludingcal> fit pairs_bad_shared.json -q -o pairs_bad_shared_out.json 2> pairs_bad_shared.err; \
+          test $? -eq 2 && grep -q 'shared\\[1\\].*\"stiffness\"' pairs_bad_shared.err && test ! -e pairs_bad_shared_out.json")

@@ -1,0 +1,34 @@
+#pragma once
+// Several pairs fitted as one (issue 20, docs/fit.md "Several materials"): the `shared` parameters
+// take one value across all pairs, the others stay each pair's own. One parameter vector, one law
+// per pair (Problem::joint), the pairs' χ² summed, searched, bounded and profiled by fit() as any
+// single fit; the result is then split back into one FitResult per pair.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fit/fit.hpp"
+
+namespace luding::fit {
+
+struct JointProblem {
+  Problem problem;                                 // give it to fit()
+  std::vector<Problem> pairs;                      // each pair's problem, bounds resolved
+  std::vector<std::vector<std::size_t>> coords;    // pair k's parameters: their joint coordinates
+  std::vector<std::vector<Param>> params;          // ... and which parameter each is
+  std::vector<Param> shared;
+  std::vector<std::string> notes;                  // pairs that take a shared value they do not free
+  std::shared_ptr<const LawMap> map;
+};
+
+// pairs: each pair's problem as a single fit would have it. A shared parameter takes the bounds
+// common to the pairs that free it (their intersection) and applies to every pair. Throws
+// std::invalid_argument naming `shared` for a parameter no pair frees or with disjoint bounds.
+JointProblem joint_problem(const std::vector<Problem>& pairs, const std::vector<Param>& shared);
+
+// Pair k's result: its parameters (the shared ones included), values, bounds, law, residuals, own
+// χ², and the joint fit's uncertainty and intervals restricted to them; the joint optimizer
+// summary, convergence and warnings.
+std::vector<FitResult> split_result(const JointProblem& j, const FitResult& joint);
+
+}  // namespace luding::fit
