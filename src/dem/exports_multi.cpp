@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "damping.hpp"
+#include "exports_multi_types.hpp"
 #include "model/time_step.hpp"
 
 namespace luding::dem {
@@ -28,10 +29,13 @@ std::map<std::pair<int, int>, const PairExport*> by_types(const std::vector<Pair
   return m;
 }
 
+}  // namespace
+
 // One `fix property/global NAME peratomtypepair N` row-major matrix. A pair no contact can form
 // (two walls) repeats a value of a pair with type a: LIGGGHTS checks every entry (e in (0.05, 1]).
-std::string matrix(const std::string& id, const std::string& name, int n,
-                   const std::map<std::pair<int, int>, const PairExport*>& m, double (*value)(const ExportInput&)) {
+std::string pair_matrix(const std::string& id, const std::string& name, int n, const std::vector<PairExport>& pairs,
+                        double (*value)(const ExportInput&)) {
+  const auto m = by_types(pairs);
   std::string s = "fix " + id + " all property/global " + name + " peratomtypepair " + std::to_string(n);
   for (int a = 1; a <= n; ++a)
     for (int b = 1; b <= n; ++b) {
@@ -42,8 +46,8 @@ std::string matrix(const std::string& id, const std::string& name, int n,
   return s + "\n";
 }
 
+namespace {
 std::string liggghts(const std::vector<PairExport>& pairs, int n) {
-  const auto m = by_types(pairs);
   const double dt = step_of(pairs.front().in);
   std::string s = "# ludingcal export: LIGGGHTS-PUBLIC 3.8.0 `model luding`, " + std::to_string(pairs.size()) +
                   " pairs of " + std::to_string(n) + " atom types (create_box " + std::to_string(n) + " …)\n"
@@ -55,13 +59,13 @@ std::string liggghts(const std::vector<PairExport>& pairs, int n) {
          (p.in.assumed == ExportInput::Assumed::replay ? ", fitted at dt = " + num(p.in.assumed_dt) + " s" : "") + "\n";
   }
   s += "# coefficientRestitution gives each pair's gamma_n from its own m* (eq. 10): the e of a pair is its own.\n";
-  s += matrix("m1", "coefficientRestitution", n, m, [](const ExportInput& in) { return in.restitution; });
-  s += matrix("m2", "coefficientFriction", n, m, [](const ExportInput& in) { return in.mu; });
-  s += matrix("m3", "LoadingStiffness", n, m, [](const ExportInput& in) { return in.k1; });
-  s += matrix("m4", "UnloadingStiffness", n, m, [](const ExportInput& in) { return in.kp / in.k1; });
-  s += matrix("m5", "coefficientAdhesionStiffness", n, m, [](const ExportInput& in) { return in.kc / in.k1; });
-  s += matrix("m6", "coefficientPlasticityDepth", n, m, [](const ExportInput& in) { return in.phi_f; });
-  s += matrix("m7", "pullOffForce", n, m, [](const ExportInput& in) { return in.f0; });
+  s += pair_matrix("m1", "coefficientRestitution", n, pairs, [](const ExportInput& in) { return in.restitution; });
+  s += pair_matrix("m2", "coefficientFriction", n, pairs, [](const ExportInput& in) { return in.mu; });
+  s += pair_matrix("m3", "LoadingStiffness", n, pairs, [](const ExportInput& in) { return in.k1; });
+  s += pair_matrix("m4", "UnloadingStiffness", n, pairs, [](const ExportInput& in) { return in.kp / in.k1; });
+  s += pair_matrix("m5", "coefficientAdhesionStiffness", n, pairs, [](const ExportInput& in) { return in.kc / in.k1; });
+  s += pair_matrix("m6", "coefficientPlasticityDepth", n, pairs, [](const ExportInput& in) { return in.phi_f; });
+  s += pair_matrix("m7", "pullOffForce", n, pairs, [](const ExportInput& in) { return in.f0; });
   const std::string lf = pairs.front().in.limit_force ? "on" : "off";
   s += "pair_style gran model luding tangential history limitForce " + lf + " tangential_damping on\npair_coeff * *\n" +
        "neigh_modify delay 0 contact_distance_factor 1.01   # so that surfacesClose clears delta_max\n" +
@@ -123,15 +127,15 @@ std::string export_pairs_text(const std::vector<PairExport>& pairs, int types) {
   }
   if (first.target == "liggghts-luding") return liggghts(pairs, types);
   if (first.target == "mercurydpm") return mercury(pairs, types);
-  const std::string why =
-      first.target == "yade"   ? "Yade mixes every LudingMat parameter of two materials as 2ab/(a+b) (LudingPM.cpp:29-35)"
-      : first.target == "woo"  ? "Woo mixes the ratios as arithmetic means and the viscosities as minima (Luding.cpp:25-44)"
-      : first.target == "aspherix" ? "the Aspherix layout of per-pair properties is not public"
-      : first.target == "lammps"   ? "the LAMMPS export is the elastic limit of one pair only"
-                                   : "hooke/hysteresis takes k1 from a per-type youngsModulus (eq. 1), not per pair";
+  const double dt = step_of(first);
+  if (first.target == "liggghts-hysteresis") return hysteresis_pairs(pairs, types, dt);
+  if (first.target == "aspherix") return aspherix_pairs(pairs, types, dt);
+  if (first.target == "yade") return yade_pairs(pairs, types, dt);
+  if (first.target == "woo") return woo_pairs(pairs, types, dt);
+  const std::string why = first.target == "lammps" ? "the LAMMPS export is the elastic limit of one pair only"
+                                                   : "ludingcal writes that code for one pair only";
   throw std::invalid_argument("several pairs cannot be exported to " + first.target + ": " + why +
-                              ", so per-pair values are not expressible in general; export to liggghts-luding or "
-                              "mercurydpm, or export each pair's fit alone");
+                              "; export each pair's fit alone");
 }
 
 }  // namespace luding::dem

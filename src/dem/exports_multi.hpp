@@ -14,9 +14,11 @@ struct PairExport {
   ExportInput in;    // the pair's export input (its own m*, R*, e, dt)
 };
 
-// The matrices / species for all pairs. Throws std::invalid_argument naming the reason for a
-// target that cannot hold per-pair values (Yade, Woo: mixing rules; hooke/hysteresis: k1 from a
-// per-type Young's modulus; Aspherix, LAMMPS), and for pairs whose dt or limitForce differ.
+// The matrices / species / materials for all pairs: liggghts-luding, aspherix, liggghts-hysteresis
+// (N × N matrices; hysteresis' k1 through per-type youngsModulus), mercurydpm (mixed species),
+// yade, woo (one material per type, solved through the code's mixing rule, exports_mix.hpp).
+// Throws std::invalid_argument naming the pair a code's rule cannot reproduce, for LAMMPS and
+// the 3.0.4 dialect (one pair only), and for pairs whose dt or limitForce differ.
 std::string export_pairs_text(const std::vector<PairExport>& pairs, int types);
 
 }  // namespace luding::dem

@@ -85,9 +85,13 @@ std::string liggghts(const std::string& text, const std::vector<Phase>& ph, long
          std::to_string(steps) + "\n";
 }
 
-std::string yade(const std::string& text, const std::vector<Phase>& ph, long steps) {
+// Several types (a `pairs` export): each sphere takes its type's material mats[T], and sphere
+// pairs sit one pitch above the plane z = 0 of any wall in the export (as in LIGGGHTS).
+std::string yade(const std::string& text, const std::vector<Phase>& ph, long steps, int types) {
   const Layout l = layout(ph, steps);
   const bool w = wall(ph.front());
+  const auto mat = [&](int t) { return types > 1 ? "mats[" + std::to_string(t) + "]" : std::string("mat"); };
+  const std::string z = types > 1 ? num(l.pitch) : "0";
   std::string s = "# ludingcal verify: the export below, unchanged, with " + std::to_string(ph.size()) +
                   " head-on collisions side by side (one per start phase)\n" + text + "pairs = []\n";
   for (std::size_t k = 0; k < ph.size(); ++k) {
@@ -95,12 +99,12 @@ std::string yade(const std::string& text, const std::vector<Phase>& ph, long ste
     const std::string y = num(l.pitch * double(k));
     if (w) {
       s += "a = O.bodies.append(utils.sphere((" + y + ",0," + num(st.x1) + "), " + num(ph[k].setup.r1) +
-           ", material=mat))\nO.bodies[a].state.vel = (0,0," + num(st.v1) + ")\npairs.append((a, None))\n";
+           ", material=" + mat(ph[k].type1) + "))\nO.bodies[a].state.vel = (0,0," + num(st.v1) + ")\npairs.append((a, None))\n";
       continue;
     }
-    s += "a = O.bodies.append(utils.sphere((" + num(st.x1) + "," + y + ",0), " + num(ph[k].setup.r1) +
-         ", material=mat))\nb = O.bodies.append(utils.sphere((" + num(st.x2) + "," + y + ",0), " +
-         num(ph[k].setup.r2) + ", material=mat))\nO.bodies[a].state.vel = (" + num(st.v1) +
+    s += "a = O.bodies.append(utils.sphere((" + num(st.x1) + "," + y + "," + z + "), " + num(ph[k].setup.r1) +
+         ", material=" + mat(ph[k].type1) + "))\nb = O.bodies.append(utils.sphere((" + num(st.x2) + "," + y + "," + z +
+         "), " + num(ph[k].setup.r2) + ", material=" + mat(ph[k].type2) + "))\nO.bodies[a].state.vel = (" + num(st.v1) +
          ",0,0)\nO.bodies[b].state.vel = (" + num(st.v2) + ",0,0)\npairs.append((a, b))\n";
   }
   s += "O.run(" + std::to_string(steps) + ", True)\nfor k, (a, b) in enumerate(pairs):\n";
@@ -145,7 +149,7 @@ Script real_script(RealCode code, const std::string& export_text, const std::vec
   if (phases.empty()) throw std::invalid_argument("verify: a script needs at least one phase");
   if (code == RealCode::liggghts)
     return {liggghts(export_text, phases, steps, tag + ".dump", types), tag + ".dump"};
-  return {yade(export_text, phases, steps), ""};
+  return {yade(export_text, phases, steps, types), ""};
 }
 
 std::vector<std::string> real_command(RealCode code, const std::string& executable, const std::string& file) {

@@ -37,7 +37,7 @@ std::vector<double> row(const std::string& text, const std::string& name) {
 }
 }  // namespace
 
-TEST_CASE("pairs TARGET: names, types and bodies are checked, shared is refused", "[io][pairs]") {
+TEST_CASE("pairs TARGET: names, types and bodies are checked", "[io][pairs]") {
   const json t = read("fit-pairs.target.json");
   const auto pairs = io::split_pairs(t);
   REQUIRE(pairs.size() == 2);
@@ -46,9 +46,6 @@ TEST_CASE("pairs TARGET: names, types and bodies are checked, shared is refused"
   CHECK(pairs[1].j == 2);
   CHECK(pairs[1].target.at("case") == t.at("pairs")[1].at("case"));
   json bad = t;
-  bad["shared"] = json::array({"phi_f"});
-  CHECK(path_of(bad) == "shared");
-  bad = t;
   bad["pairs"][1]["name"] = "bead-bead";
   CHECK(path_of(bad) == "pairs[1].name");
   bad = t;
@@ -60,6 +57,31 @@ TEST_CASE("pairs TARGET: names, types and bodies are checked, shared is refused"
   bad = t;
   bad["pairs"][0]["types"] = {0, 1};
   CHECK(path_of(bad) == "pairs[0].types[0]");
+}
+
+TEST_CASE("pairs TARGET: shared symbols are fittable ones, each once, else named with the value", "[io][pairs]") {
+  json t = read("fit-pairs.target.json");
+  CHECK(io::shared_parameters(t).empty());
+  t["shared"] = json::array({"phi_f", "kc"});
+  CHECK(io::split_pairs(t).size() == 2);
+  const auto s = io::shared_parameters(t);
+  REQUIRE(s.size() == 2);
+  CHECK(s[0] == fit::Param::phi_f);
+  CHECK(s[1] == fit::Param::kc);
+  const auto message = [&](const json& shared) -> std::string {
+    t["shared"] = shared;
+    try {
+      io::shared_parameters(t);
+    } catch (const io::InputError& e) {
+      return e.path() + ": " + e.message();
+    }
+    return "";
+  };
+  CHECK_THAT(message(json::array({"phi_f", "phi"})), Catch::StartsWith("shared[1]: must be a fittable parameter") &&
+                                                         Catch::Contains("\"phi\""));
+  CHECK_THAT(message(json::array({"kc", "kc"})), Catch::StartsWith("shared[1]: \"kc\" is listed twice"));
+  CHECK_THAT(message("phi_f"), Catch::StartsWith("shared: must be a non-empty list"));
+  CHECK_THAT(message(json::array()), Catch::StartsWith("shared: must be a non-empty list"));
 }
 
 TEST_CASE("pairs export: symmetric N x N matrices, each pair own values, a missing pair named", "[io][pairs]") {
@@ -82,5 +104,13 @@ TEST_CASE("pairs export: symmetric N x N matrices, each pair own values, a missi
   } catch (const io::InputError& e) {
     CHECK(std::string(e.what()).find("types [1, 1]") != std::string::npos);
   }
-  CHECK_THROWS_WITH(io::export_pairs(r, "yade", std::nullopt), Catch::Matchers::Contains("2ab/(a+b)"));
+  // Yade: one material per type; the wall's solved from the bead-wall pair through 2ab/(a + b).
+  const std::string yade = io::export_pairs(r, "yade", std::nullopt);
+  CHECK(yade.find("utils.wall(0.0, axis=2, sense=0, material=mats[2])") != std::string::npos);
+  try {
+    io::export_pairs(missing, "yade", std::nullopt);
+    FAIL("exported to yade without the bead-bead pair");
+  } catch (const io::InputError& e) {
+    CHECK(std::string(e.what()).find("types [1, 1]") != std::string::npos);
+  }
 }

@@ -37,13 +37,15 @@ check "$tmp/ph.json" liggghts-hysteresis 3 2
 "$bin" verify "$dir/fit-wall.json" --code yade --phases 2 -q -o "$tmp/wy.json" || { echo "FAIL yade wall: exit $?"; fail=1; }
 check "$tmp/wy.json" yade 3 2
 # Several pairs (bead-bead types 1 1, bead-wall types 1 2): `fit` gives one block per pair, and
-# the N x N export runs in LIGGGHTS with every pair's replay matched; Yade cannot hold it (exit 2).
+# the N x N export runs in LIGGGHTS and Yade with every pair's replay matched.
 "$bin" fit "$dir/fit-pairs.target.json" -q -o "$tmp/pairs-fit.json" || { echo "FAIL fit pairs: exit $?"; fail=1; }
 python3 -c "import json,sys; r=json.load(open(sys.argv[1])); sys.exit(0 if [(p['name'], p['types']) for p in r['pairs']] == [('bead-bead', [1, 1]), ('bead-wall', [1, 2])] else 1)" "$tmp/pairs-fit.json" || { echo "FAIL fit pairs: blocks"; fail=1; }
 "$bin" verify "$tmp/pairs-fit.json" --code liggghts-luding --phases 2 -q -o "$tmp/pv.json" || { echo "FAIL verify pairs: exit $?"; fail=1; }
 check "$tmp/pv.json" liggghts-luding 6 2
-"$bin" verify "$tmp/pairs-fit.json" --code yade -q -o "$tmp/pvy.json" 2>/dev/null; rc=$?
-[ $rc -eq 2 ] && [ ! -e "$tmp/pvy.json" ] || { echo "FAIL verify pairs in yade: exit $rc (want 2)"; fail=1; }
+# Yade: one material per type, solved through its 2ab/(a+b) mixing; every run matches its replay.
+"$bin" verify "$tmp/pairs-fit.json" --code yade --phases 1 -q -o "$tmp/pvy.json" || { echo "FAIL verify pairs in yade: exit $?"; fail=1; }
+check "$tmp/pvy.json" yade 6 1
+grep -q 'material=mats\[2\]' "$tmp/pvy.json" || { echo "FAIL verify pairs in yade: the wall is not of type 2's material"; fail=1; }
 # A code that is not the export's (restitution 0.5 in place of the fitted one) must be caught.
 printf '#!/bin/sh\nsed -i "s/coefficientRestitution peratomtypepair 1 [0-9.e-]*/coefficientRestitution peratomtypepair 1 0.5/" "$2"\nexec liggghts "$@"\n' > "$tmp/tampered"
 chmod +x "$tmp/tampered"
