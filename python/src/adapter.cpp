@@ -14,6 +14,8 @@
 #include "io/fit_problem.hpp"
 #include "io/fit_result.hpp"
 #include "io/json_read.hpp"
+#include "io/pairs.hpp"
+#include "io/pairs_fit.hpp"
 #include "io/parameters.hpp"
 #include "io/synth.hpp"
 #include "io/target.hpp"
@@ -54,8 +56,8 @@ json sweep(const json& c, const SolverKeywords& k, unsigned threads, bool events
   return io::sweep_result(cs, so);
 }
 
-json fit(const json& target, const FitKeywords& k, const Poll& poll) {
-  io::Target t = io::parse_target(target);
+namespace {
+void apply_keywords(io::Target& t, const FitKeywords& k) {
   io::override_solver(t.c, k.solver.method, k.solver.rel_tol, k.solver.abs_tol);
   if (k.algorithm) t.optimizer.algorithm = *k.algorithm;
   if (k.max_evaluations) {  // the CLI's --max-evaluations range
@@ -65,6 +67,9 @@ json fit(const json& target, const FitKeywords& k, const Poll& poll) {
     t.optimizer.max_evaluations = *k.max_evaluations;
   }
   if (k.seed) t.optimizer.seed = *k.seed;
+}
+
+json fit_one(const io::Target& t, const Poll& poll) {
   fit::FitOptions fo = io::fit_options(t.optimizer);
   fit::Problem problem = io::build_problem(t);
   const bool given = fo.optimizer.max_evaluations > 0;  // the CLI's check (docs/cli.md "Work budget")
@@ -77,6 +82,21 @@ json fit(const json& target, const FitKeywords& k, const Poll& poll) {
   json j = io::fit_json(t, r, r.optimizer.max_evaluations, fo.optimizer.seed);  // the budget used, as the CLI
   io::add_dem_fit(t, r, j);  // case.dem: the dt-aware block and its warnings, as `ludingcal fit`
   return j;
+}
+}  // namespace
+
+// A TARGET with `pairs` goes through io::fit_pairs, as `ludingcal fit` (docs/fit.md "Several materials").
+json fit(const json& target, const FitKeywords& k, const Poll& poll) {
+  if (io::has_pairs(target)) {
+    io::PairsFitHooks h;
+    h.prepare = [&](io::Target& t) { apply_keywords(t, k); };
+    h.fit_one = [&](io::Target t) { return fit_one(t, poll); };
+    if (poll) h.progress = [&](long) { return std::function<void(const fit::Progress&)>([&](const fit::Progress&) { poll(); }); };
+    return io::fit_pairs(target, h);
+  }
+  io::Target t = io::parse_target(target);
+  apply_keywords(t, k);
+  return fit_one(t, poll);
 }
 
 json synth(const json& spec, const std::optional<bool>& noise, const std::optional<unsigned long long>& seed) {
@@ -118,9 +138,12 @@ std::vector<double> restitution(const json& c, const std::vector<double>& veloci
 
 bool export_available() { return true; }
 
-// `ludingcal export` on a document: a CASE or a fit result (docs/dialects.md "Exports").
-std::string export_text(const json& document, const std::string& code) {
-  return io::export_case(io::export_source(document, "the document"), code);
+// `ludingcal export` on a document: a CASE, a fit result or a `pairs` fit result, at the CLI's
+// step (io::export_step: the fit's dt, t_c/50 for a continuum fit, `dt` when given; docs/dialects.md
+// "Time step"), exactly the text `export FILE --to CODE [--dt DT]` prints.
+std::string export_text(const json& document, const std::string& code, std::optional<double> dt) {
+  if (io::is_pairs_result(document)) return io::export_pairs(document, code, dt);
+  return io::export_at(io::export_source_of(document, "the document"), code, dt);
 }
 
 std::string version() { return LUDINGCAL_VERSION; }

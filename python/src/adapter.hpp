@@ -46,7 +46,7 @@ std::vector<double> restitution(const nlohmann::json& c, const std::vector<doubl
 // The DEM-code export (ludingcal export FILE --to CODE); throws std::logic_error while the
 // library has none.
 bool export_available();
-std::string export_text(const nlohmann::json& result_or_case, const std::string& code);
+std::string export_text(const nlohmann::json& result_or_case, const std::string& code, std::optional<double> dt);
 
 // The version the CLI reports (ludingcal --version).
 std::string version();

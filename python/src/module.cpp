@@ -123,10 +123,10 @@ py::array_t<double> restitution(py::handle c, py::array_t<double, py::array::c_s
   return py::array_t<double>(py::ssize_t(e.size()), e.data());
 }
 
-std::string export_text(py::handle doc, const std::string& code) {
+std::string export_text(py::handle doc, const std::string& code, OptD dt) {
   const Document d = document(doc);
   if (!export_available()) throw NotAvailable("export: this build of ludingcal has no DEM-code export yet");
-  return d.guard([&] { return python::export_text(d.json, code); });
+  return d.guard([&] { return python::export_text(d.json, code, dt); });
 }
 
 }  // namespace
@@ -156,8 +156,9 @@ PYBIND11_MODULE(_core, m) {
   m.def("restitution", &lp::bind::restitution, "case"_a, "velocities"_a, py::kw_only(), "threads"_a = py::none(),
         "method"_a = py::none(), "rel_tol"_a = py::none(), "abs_tol"_a = py::none(),
         "Normal restitution at each velocity (NumPy float64 in and out), without JSON results.");
-  m.def("export", &lp::bind::export_text, "result_or_case"_a, "code"_a,
-        "Ready-to-paste DEM input text for a fit result or a case (ludingcal export).");
+  m.def("export", &lp::bind::export_text, "result_or_case"_a, "code"_a, py::kw_only(), "dt"_a = py::none(),
+        "Ready-to-paste DEM input text for a fit result (one pair or `pairs`) or a case, at the step "
+        "`ludingcal export` uses (the fit's dt; t_c/50 for a continuum fit; dt when given).");
   m.def(
       "_echo", [](py::handle doc) { return lp::to_python(lp::to_json(doc)); },
       "The document through the JSON conversion and back (tests, benchmarks).");

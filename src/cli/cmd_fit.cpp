@@ -137,8 +137,10 @@ int run_fit(const FitCommandOptions& o) {
       if (!o.out.quiet) std::cerr << "fit: pair \"" << p.name << "\" (types " << p.i << ", " << p.j << ")\n";
     };
     h.progress = [&](long budget) { return progress_printer(o.out, budget); };
-    h.report = [&](const fit::FitResult& r) {
-      if (!o.out.quiet) report(r);
+    h.report = [&](const io::PairTarget& p, const fit::FitResult& r) {
+      if (o.out.quiet) return;
+      std::cerr << "fit: pair \"" << p.name << "\" in the joint fit (shared parameters first):\n";
+      report(r);
     };
     nlohmann::json j = io::fit_pairs(doc, h);
     if (o.export_code) {

@@ -20,8 +20,8 @@ Target parse_pair(const PairTarget& p) {
 
 // All pairs as one fit: the optimizer settings are the first pair's; the work budget is checked
 // for every pair with the joint budget (its evaluations run every pair's data).
-std::vector<nlohmann::json> fit_shared(std::vector<Target> ts, const std::vector<fit::Param>& shared,
-                                       const PairsFitHooks& h) {
+std::vector<nlohmann::json> fit_shared(const std::vector<PairTarget>& pairs, std::vector<Target> ts,
+                                       const std::vector<fit::Param>& shared, const PairsFitHooks& h) {
   std::vector<fit::Problem> problems;
   std::size_t collisions = 0, others = 0;
   for (Target& t : ts) {
@@ -41,7 +41,7 @@ std::vector<nlohmann::json> fit_shared(std::vector<Target> ts, const std::vector
   for (std::size_t s = 0; s < shared.size(); ++s) values[fit::param_symbol(shared[s])] = r.values[s];
   std::vector<nlohmann::json> out;
   for (std::size_t k = 0; k < ts.size(); ++k) {
-    if (h.report) h.report(parts[k]);
+    if (h.report) h.report(pairs[k], parts[k]);
     nlohmann::json j = fit_json(ts[k], parts[k], r.optimizer.max_evaluations, fo.optimizer.seed);
     add_dem_fit(ts[k], parts[k], j);
     j["shared"] = values;
@@ -68,7 +68,7 @@ nlohmann::json fit_pairs(const nlohmann::json& doc, const PairsFitHooks& h) {
     blocks.push_back({p, h.fit_one(std::move(t))});
   }
   if (!shared.empty()) {
-    const std::vector<nlohmann::json> results = fit_shared(std::move(targets), shared, h);
+    const std::vector<nlohmann::json> results = fit_shared(pairs, std::move(targets), shared, h);
     for (std::size_t k = 0; k < pairs.size(); ++k) blocks.push_back({pairs[k], results[k]});
   }
   nlohmann::json j = pairs_result(blocks);

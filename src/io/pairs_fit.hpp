@@ -16,7 +16,7 @@ struct PairsFitHooks {
   std::function<nlohmann::json(Target)> fit_one;     // one pair alone, prepared: its result document
   std::function<void(const PairTarget&)> started;    // optional: a pair begins (alone) or is read (shared)
   std::function<std::function<void(const fit::Progress&)>(long budget)> progress;  // optional (joint fit)
-  std::function<void(const fit::FitResult&)> report;  // optional: each pair's part of the joint fit
+  std::function<void(const PairTarget&, const fit::FitResult&)> report;  // optional: each pair's part of the joint fit
 };
 
 // {"ludingcal", "pairs": [...], "shared"?}; InputError naming pairs[k]... / shared[k].

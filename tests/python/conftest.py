@@ -27,6 +27,8 @@ def without_timing(doc):
     for outer, inner in TIMING_FIELDS:
         if isinstance(doc.get(outer), dict):
             doc[outer].pop(inner, None)
+    if isinstance(doc.get("pairs"), list):  # a fit of a TARGET with pairs: the same fields per block
+        doc["pairs"] = [without_timing(b) if isinstance(b, dict) else b for b in doc["pairs"]]
     return doc
 
 
