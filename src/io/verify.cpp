@@ -129,11 +129,24 @@ json band(const std::vector<double>& e) {
 }
 
 // Runs the scripts; throws with the log's tail when a run failed or its output is unreadable.
+// LIGGGHTS' Open MPI sometimes fails to start under load ("Local abort before MPI_INIT
+// completed", measured once in ~50 verify runs at load 11): nothing of the script ran, so such
+// runs are started once more, one at a time; any other failure stands.
+void retry_startup_failures(const std::vector<Job>& jobs, std::vector<JobResult>& res, const fs::path& dir,
+                            const VerifyOptions& o) {
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    if (res[i].exit_code == 0 || res[i].timed_out || !res[i].error.empty()) continue;
+    if (read_text(dir / jobs[i].log).find("before MPI_INIT") == std::string::npos) continue;
+    res[i] = run_jobs({jobs[i]}, 1, o.time_limit).front();
+  }
+}
+
 std::vector<JobResult> run_points(std::vector<Point>& pts, RealCode rc, const std::string& exe, const fs::path& dir,
                                   const VerifyOptions& o) {
   std::vector<Job> jobs;
   for (const Point& p : pts) jobs.push_back({real_command(rc, exe, p.script), dir.string(), p.log});
-  const std::vector<JobResult> res = run_jobs(jobs, o.parallel, o.time_limit);
+  std::vector<JobResult> res = run_jobs(jobs, o.parallel, o.time_limit);
+  retry_startup_failures(jobs, res, dir, o);
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const std::string log = read_text(dir / pts[i].log);
     const std::string tail = log.substr(log.size() > 600 ? log.size() - 600 : 0);

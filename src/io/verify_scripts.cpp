@@ -80,6 +80,17 @@ std::string liggghts(const std::string& text, const std::vector<Phase>& ph, long
     s += "set atom " + std::to_string(++id) + " diameter " + num(2 * ph[k].setup.r2) + " density " +
          num(ph[k].density2) + " vx " + num(st.v2) + "\n";
   }
+  // LIGGGHTS 3.8.0 refuses a run whose atoms are all of types > 1 ("Atom types must start from 1
+  // for granular simulations", properties.cpp:120): a B-B or B-wall script gets one resting type-1
+  // atom, half a pitch off the first phase (never within reach), with the last id (not read back).
+  const bool type1 = std::any_of(ph.begin(), ph.end(), [&](const Phase& p) { return p.type1 == 1 || (!w && p.type2 == 1); });
+  if (!type1) {
+    const std::string at = w ? num(-0.5 * l.pitch) + " 0 " + num(start_of(ph.front().setup).x1)
+                             : "0 " + num(-0.5 * l.pitch) + " " + lift;
+    s += "# a resting type-1 atom: LIGGGHTS needs one (properties.cpp:120); it never touches the others\n"
+         "create_atoms 1 single " + at + " units box\nset atom " + std::to_string(++id) + " diameter " +
+         num(2 * ph.front().setup.r1) + " density " + num(ph.front().density1) + "\n";
+  }
   return s + "fix integr all nve/sphere\ndump d all custom " + std::to_string(steps) + " " + dump +
          (w ? " id z vz" : " id x vx") + "\ndump_modify d format \"%d %.17g %.17g\" sort id\nrun " +
          std::to_string(steps) + "\n";

@@ -51,6 +51,10 @@ printf '#!/bin/sh\nsed -i "s/coefficientRestitution peratomtypepair 1 [0-9.e-]*/
 chmod +x "$tmp/tampered"
 "$bin" verify "$dir/fit-wall.json" --code liggghts-luding --phases 1 --executable "$tmp/tampered" -q -o "$tmp/t.json"; rc=$?
 [ $rc -eq 1 ] && grep -q '"passed": false' "$tmp/t.json" || { echo "FAIL tampered code: exit $rc"; fail=1; }
+# An Open MPI start-up failure (nothing of the script ran) is retried once: the first run fails so, the rest run.
+printf '#!/bin/sh\nif mkdir "%s/flaky.once" 2>/dev/null; then echo "Local abort before MPI_INIT completed"; exit 1; fi\nexec liggghts "$@"\n' "$tmp" > "$tmp/flaky"
+chmod +x "$tmp/flaky"
+"$bin" verify "$dir/fit-wall.json" --code liggghts-luding --phases 1 --executable "$tmp/flaky" -q -o "$tmp/f.json" && [ -d "$tmp/flaky.once" ] || { echo "FAIL MPI start-up retry: exit $?"; fail=1; }
 # Not installed: exit 2 naming the option, nothing written.
 out=$("$bin" verify "$dir/fit-wall.json" --code liggghts-luding --executable /nonexistent/liggghts -o "$tmp/n.json" 2>&1); rc=$?
 [ $rc -eq 2 ] && [[ "$out" == *"--executable"*"not installed"* ]] && [ ! -e "$tmp/n.json" ] || { echo "FAIL missing executable: $rc $out"; fail=1; }
