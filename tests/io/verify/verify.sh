@@ -42,6 +42,9 @@ check "$tmp/wy.json" yade 3 2
 python3 -c "import json,sys; r=json.load(open(sys.argv[1])); sys.exit(0 if [(p['name'], p['types']) for p in r['pairs']] == [('bead-bead', [1, 1]), ('bead-wall', [1, 2])] else 1)" "$tmp/pairs-fit.json" || { echo "FAIL fit pairs: blocks"; fail=1; }
 "$bin" verify "$tmp/pairs-fit.json" --code liggghts-luding --phases 2 -q -o "$tmp/pv.json" || { echo "FAIL verify pairs: exit $?"; fail=1; }
 check "$tmp/pv.json" liggghts-luding 6 2
+# hooke/hysteresis: the per-type youngsModulus (solved through Y*) gives each pair its fitted k1.
+"$bin" verify "$tmp/pairs-fit.json" --code liggghts-hysteresis --phases 2 -q -o "$tmp/pvh.json" || { echo "FAIL verify pairs in hysteresis: exit $?"; fail=1; }
+check "$tmp/pvh.json" liggghts-hysteresis 6 2
 # Yade: one material per type, solved through its 2ab/(a+b) mixing; every run matches its replay.
 "$bin" verify "$tmp/pairs-fit.json" --code yade --phases 1 -q -o "$tmp/pvy.json" || { echo "FAIL verify pairs in yade: exit $?"; fail=1; }
 check "$tmp/pvy.json" yade 6 1
