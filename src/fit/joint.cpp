@@ -84,12 +84,13 @@ Problem resolved(const Problem& given) {
   return p;
 }
 
-// The shared parameter's coordinate: the bounds common to every pair that frees it.
-FreeParameter shared_free(const std::vector<Problem>& pairs, Param q, std::size_t index) {
+// The shared parameter's coordinate: the bounds common to its pairs that free it.
+FreeParameter shared_free(const std::vector<Problem>& pairs, const SharedParameter& sp, std::size_t index) {
   const std::string key = "shared[" + std::to_string(index) + "]";
+  const Param q = sp.param;
   std::optional<FreeParameter> f;
-  for (const Problem& p : pairs) {
-    const FreeParameter* g = free_of(p, q);
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const FreeParameter* g = sp.applies(k) ? free_of(pairs[k], q) : nullptr;
     if (!g) continue;
     if (!f) {
       f = *g;
@@ -97,7 +98,7 @@ FreeParameter shared_free(const std::vector<Problem>& pairs, Param q, std::size_
     }
     f->lo = std::max(f->lo, g->lo), f->hi = std::min(f->hi, g->hi);
   }
-  if (!f) throw std::invalid_argument(key + ": \"" + param_symbol(q) + "\" is free in no pair (list it in a pair's free)");
+  if (!f) throw std::invalid_argument(key + ": \"" + param_symbol(q) + "\" is free in none of its pairs (list it in a pair's free)");
   if (!(f->lo < f->hi))
     throw std::invalid_argument(key + ": \"" + param_symbol(q) + "\" has no bounds common to the pairs that free it");
   if (!(f->start >= f->lo && f->start <= f->hi)) f->start = NAN;
@@ -106,8 +107,18 @@ FreeParameter shared_free(const std::vector<Problem>& pairs, Param q, std::size_
 
 }  // namespace
 
-JointProblem joint_problem(const std::vector<Problem>& given, const std::vector<Param>& shared) {
+bool SharedParameter::applies(std::size_t k) const {
+  return pairs.empty() || std::find(pairs.begin(), pairs.end(), k) != pairs.end();
+}
+
+JointProblem joint_problem(const std::vector<Problem>& given, const std::vector<SharedParameter>& shared) {
   if (given.empty()) throw std::invalid_argument("pairs: no pair to fit");
+  for (std::size_t s = 0; s < shared.size(); ++s)
+    for (std::size_t t = 0; t < s; ++t)
+      for (std::size_t k = 0; k < given.size(); ++k)
+        if (shared[s].param == shared[t].param && shared[s].applies(k) && shared[t].applies(k))
+          throw std::invalid_argument("shared[" + std::to_string(s) + "]: pair " + std::to_string(k + 1) + " shares " +
+                                      param_symbol(shared[s].param) + " already in shared[" + std::to_string(t) + "]");
   JointProblem j;
   j.shared = shared;
   for (const Problem& p : given) j.pairs.push_back(resolved(p));
@@ -120,14 +131,18 @@ JointProblem joint_problem(const std::vector<Problem>& given, const std::vector<
     const Problem& p = j.pairs[k];
     PairLaws::Pair pl{p.base, {}, p.derive, p.m_eff, p.max_kp_ratio};
     j.coords.emplace_back(), j.params.emplace_back();
+    const auto shares = [&](Param q) {
+      return std::any_of(shared.begin(), shared.end(), [&](const SharedParameter& sp) { return sp.param == q && sp.applies(k); });
+    };
     for (std::size_t s = 0; s < shared.size(); ++s) {
-      pl.coords.push_back({s, shared[s]});
-      if (!free_of(p, shared[s]))
-        j.notes.push_back("pair " + std::to_string(k + 1) + " does not free " + param_symbol(shared[s]) +
+      if (!shared[s].applies(k)) continue;
+      pl.coords.push_back({s, shared[s].param});
+      if (!free_of(p, shared[s].param))
+        j.notes.push_back("pair " + std::to_string(k + 1) + " does not free " + param_symbol(shared[s].param) +
                           ": it takes the shared value, fitted to the other pairs' data with its own");
     }
     for (const FreeParameter& f : p.free) {
-      if (std::find(shared.begin(), shared.end(), f.param) != shared.end()) continue;
+      if (shares(f.param)) continue;
       pl.coords.push_back({jp.free.size(), f.param});
       jp.free.push_back(f);
     }

@@ -11,20 +11,28 @@
 
 namespace luding::fit {
 
+// One shared parameter: one value for the listed pairs (indices into the pairs; empty: all pairs).
+struct SharedParameter {
+  Param param = Param::k1;
+  std::vector<std::size_t> pairs;
+  bool applies(std::size_t k) const;
+};
+
 struct JointProblem {
   Problem problem;                                 // give it to fit()
   std::vector<Problem> pairs;                      // each pair's problem, bounds resolved
   std::vector<std::vector<std::size_t>> coords;    // pair k's parameters: their joint coordinates
   std::vector<std::vector<Param>> params;          // ... and which parameter each is
-  std::vector<Param> shared;
+  std::vector<SharedParameter> shared;              // coordinate s is shared[s]
   std::vector<std::string> notes;                  // pairs that take a shared value they do not free
   std::shared_ptr<const LawMap> map;
 };
 
 // pairs: each pair's problem as a single fit would have it. A shared parameter takes the bounds
-// common to the pairs that free it (their intersection) and applies to every pair. Throws
-// std::invalid_argument naming `shared` for a parameter no pair frees or with disjoint bounds.
-JointProblem joint_problem(const std::vector<Problem>& pairs, const std::vector<Param>& shared);
+// common to its pairs that free it (their intersection) and applies to all its pairs. Throws
+// std::invalid_argument naming `shared[s]` for a parameter none of its pairs frees, with disjoint
+// bounds, or shared twice by one pair.
+JointProblem joint_problem(const std::vector<Problem>& pairs, const std::vector<SharedParameter>& shared);
 
 // Pair k's result: its parameters (the shared ones included), values, bounds, law, residuals, own
 // χ², and the joint fit's uncertainty and intervals restricted to them; the joint optimizer

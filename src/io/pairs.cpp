@@ -94,20 +94,47 @@ std::vector<PairTarget> split_pairs(const json& j) {
   return out;
 }
 
-std::vector<fit::Param> shared_parameters(const json& j) {
-  std::vector<fit::Param> out;
+namespace {
+fit::Param shared_symbol(const json& v, const std::string& path) {
+  const std::optional<fit::Param> q = v.is_string() ? fit::param_from_symbol(v.get<std::string>()) : std::nullopt;
+  if (q) return *q;
+  std::string names;
+  for (fit::Param p : fit::fittable()) names += std::string(names.empty() ? "" : ", ") + fit::param_symbol(p);
+  throw InputError(path, "must be a fittable parameter (" + names + "), got " + show(v));
+}
+
+// {"symbol", "pairs": [names]}: the pairs' indices.
+fit::SharedParameter shared_entry(const json& e, const std::string& path, const std::vector<PairTarget>& pairs) {
+  if (!e.is_object()) return {shared_symbol(e, path), {}};
+  reject_unknown_keys(e, path, {"symbol", "pairs"});
+  if (!e.contains("symbol")) throw InputError(join_path(path, "symbol"), "missing");
+  fit::SharedParameter sp{shared_symbol(e.at("symbol"), join_path(path, "symbol")), {}};
+  const json& names = e.contains("pairs") ? e.at("pairs") : json();
+  if (!names.is_array() || names.empty())
+    throw InputError(join_path(path, "pairs"), "must be a non-empty list of pair names, got " + show(names));
+  for (std::size_t m = 0; m < names.size(); ++m) {
+    const auto it = std::find_if(pairs.begin(), pairs.end(), [&](const PairTarget& p) { return json(p.name) == names[m]; });
+    if (it == pairs.end()) throw InputError(join_path(join_path(path, "pairs"), m), show(names[m]) + " is not the name of a pair");
+    sp.pairs.push_back(std::size_t(it - pairs.begin()));
+  }
+  return sp;
+}
+}  // namespace
+
+std::vector<fit::SharedParameter> shared_parameters(const json& j, const std::vector<PairTarget>& pairs) {
+  std::vector<fit::SharedParameter> out;
   if (!j.contains("shared")) return out;
   const json& s = j.at("shared");
-  if (!s.is_array() || s.empty()) throw InputError("shared", "must be a non-empty list of parameter symbols, got " + show(s));
+  if (!s.is_array() || s.empty())
+    throw InputError("shared", "must be a non-empty list of parameter symbols or {symbol, pairs}, got " + show(s));
   for (std::size_t k = 0; k < s.size(); ++k) {
-    const std::optional<fit::Param> q = s[k].is_string() ? fit::param_from_symbol(s[k].get<std::string>()) : std::nullopt;
-    if (!q) {
-      std::string names;
-      for (fit::Param p : fit::fittable()) names += std::string(names.empty() ? "" : ", ") + fit::param_symbol(p);
-      throw InputError(join_path("shared", k), "must be a fittable parameter (" + names + "), got " + show(s[k]));
-    }
-    if (std::find(out.begin(), out.end(), *q) != out.end()) throw InputError(join_path("shared", k), show(s[k]) + " is listed twice");
-    out.push_back(*q);
+    out.push_back(shared_entry(s[k], join_path("shared", k), pairs));
+    for (std::size_t t = 0; t < k; ++t)
+      for (std::size_t p = 0; p < pairs.size(); ++p)
+        if (out[t].param == out[k].param && out[t].applies(p) && out[k].applies(p))
+          throw InputError(join_path("shared", k), "\"" + std::string(fit::param_symbol(out[k].param)) +
+                                                       "\" is shared twice by pair \"" + pairs[p].name + "\" (see shared[" +
+                                                       std::to_string(t) + "])");
   }
   return out;
 }

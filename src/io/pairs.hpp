@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "fit/parameters.hpp"
+#include "fit/joint.hpp"
 
 namespace luding::io {
 
@@ -23,8 +23,10 @@ struct PairTarget {
 // Validates `pairs` (InputError naming pairs[k].key): names unique, types [i, j] >= 1 and each
 // unordered pair once, one radius/density/wall per type across pairs.
 std::vector<PairTarget> split_pairs(const nlohmann::json& target);
-// `shared`: fittable symbols, each once (InputError("shared[k]") naming the value); empty if absent.
-std::vector<fit::Param> shared_parameters(const nlohmann::json& target);
+// `shared`: each entry a fittable symbol (one value for all pairs) or {"symbol", "pairs": [names]}
+// (one value for those pairs); no pair shares a symbol twice. InputError("shared[k]…") naming the
+// value; empty if absent.
+std::vector<fit::SharedParameter> shared_parameters(const nlohmann::json& target, const std::vector<PairTarget>& pairs);
 
 struct PairBlock {
   PairTarget pair;

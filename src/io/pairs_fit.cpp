@@ -1,5 +1,7 @@
 #include "pairs_fit.hpp"
 
+#include <algorithm>
+
 #include "fit/joint.hpp"
 #include "io/budget.hpp"
 #include "io/dem_fit.hpp"
@@ -21,7 +23,8 @@ Target parse_pair(const PairTarget& p) {
 // All pairs as one fit: the optimizer settings are the first pair's; the work budget is checked
 // for every pair with the joint budget (its evaluations run every pair's data).
 std::vector<nlohmann::json> fit_shared(const std::vector<PairTarget>& pairs, std::vector<Target> ts,
-                                       const std::vector<fit::Param>& shared, const PairsFitHooks& h) {
+                                       const std::vector<fit::SharedParameter>& shared, const PairsFitHooks& h,
+                                       nlohmann::json& all_shared) {
   std::vector<fit::Problem> problems;
   std::size_t collisions = 0, others = 0;
   for (Target& t : ts) {
@@ -37,14 +40,23 @@ std::vector<nlohmann::json> fit_shared(const std::vector<PairTarget>& pairs, std
   if (h.progress) fo.optimizer.progress = h.progress(budget);
   const fit::FitResult r = fit::fit(jp.problem, fo);
   const std::vector<fit::FitResult> parts = fit::split_result(jp, r);
-  nlohmann::json values = nlohmann::json::object();
-  for (std::size_t s = 0; s < shared.size(); ++s) values[fit::param_symbol(shared[s])] = r.values[s];
+  // [{symbol, pairs, value}]: every shared value once; each block lists those of its pair.
+  std::vector<nlohmann::json> values;
+  for (std::size_t s = 0; s < shared.size(); ++s) {
+    nlohmann::json names = nlohmann::json::array();
+    for (std::size_t k = 0; k < pairs.size(); ++k)
+      if (shared[s].applies(k)) names.push_back(pairs[k].name);
+    values.push_back({{"symbol", fit::param_symbol(shared[s].param)}, {"pairs", names}, {"value", r.values[s]}});
+  }
+  all_shared = values;
   std::vector<nlohmann::json> out;
   for (std::size_t k = 0; k < ts.size(); ++k) {
     if (h.report) h.report(pairs[k], parts[k]);
     nlohmann::json j = fit_json(ts[k], parts[k], r.optimizer.max_evaluations, fo.optimizer.seed);
     add_dem_fit(ts[k], parts[k], j);
-    j["shared"] = values;
+    j["shared"] = nlohmann::json::array();
+    for (std::size_t s = 0; s < shared.size(); ++s)
+      if (shared[s].applies(k)) j["shared"].push_back(values[s]);
     j["joint_objective"] = r.objective;
     out.push_back(std::move(j));
   }
@@ -54,9 +66,10 @@ std::vector<nlohmann::json> fit_shared(const std::vector<PairTarget>& pairs, std
 
 nlohmann::json fit_pairs(const nlohmann::json& doc, const PairsFitHooks& h) {
   const std::vector<PairTarget> pairs = split_pairs(doc);
-  const std::vector<fit::Param> shared = shared_parameters(doc);
+  const std::vector<fit::SharedParameter> shared = shared_parameters(doc, pairs);
   std::vector<PairBlock> blocks;
   std::vector<Target> targets;
+  nlohmann::json all_shared;
   for (const PairTarget& p : pairs) {
     if (h.started) h.started(p);
     Target t = parse_pair(p);
@@ -68,11 +81,11 @@ nlohmann::json fit_pairs(const nlohmann::json& doc, const PairsFitHooks& h) {
     blocks.push_back({p, h.fit_one(std::move(t))});
   }
   if (!shared.empty()) {
-    const std::vector<nlohmann::json> results = fit_shared(pairs, std::move(targets), shared, h);
+    const std::vector<nlohmann::json> results = fit_shared(pairs, std::move(targets), shared, h, all_shared);
     for (std::size_t k = 0; k < pairs.size(); ++k) blocks.push_back({pairs[k], results[k]});
   }
   nlohmann::json j = pairs_result(blocks);
-  if (!shared.empty()) j["shared"] = blocks.front().result.at("shared");
+  if (!shared.empty()) j["shared"] = all_shared;  // every shared value once
   return j;
 }
 

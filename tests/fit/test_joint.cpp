@@ -54,7 +54,7 @@ TEST_CASE("joint fit: phi_f shared by three pairs, each its own k1, the truth re
       synthetic(pair_target(1.5e-3, 4000, k1[2], {0.2, 0.8}, false, false))};
   std::vector<fit::Problem> problems;
   for (const auto& t : ts) problems.push_back(io::build_problem(t));
-  const fit::JointProblem j = fit::joint_problem(problems, {fit::Param::phi_f});
+  const fit::JointProblem j = fit::joint_problem(problems, {{fit::Param::phi_f, {}}});
   REQUIRE(j.problem.free.size() == 4);  // φf once, then k1 of each pair
   REQUIRE(j.notes.size() == 1);
   CHECK(j.notes[0].find("pair 3 does not free phi_f") != std::string::npos);
@@ -78,13 +78,35 @@ TEST_CASE("joint fit: phi_f shared by three pairs, each its own k1, the truth re
   CHECK(parts[0].objective + parts[1].objective + parts[2].objective == Approx(r.objective).margin(1e-12));
 }
 
+TEST_CASE("joint fit: phi_f shared by pairs 1 and 2 only, pair 3 fits its own", "[fit][joint]") {
+  const std::vector<io::Target> ts = {synthetic(pair_target(1e-3, 2500, 1000, {0.05, 0.3, 1.0, 2.0}, true)),
+                                      synthetic(pair_target(2e-3, 7800, 3000, {0.1, 0.5, 1.5}, true)),
+                                      synthetic(pair_target(1.5e-3, 4000, 2000, {0.1, 0.5, 1.5}, true))};
+  std::vector<fit::Problem> problems;
+  for (const auto& t : ts) problems.push_back(io::build_problem(t));
+  const fit::JointProblem j = fit::joint_problem(problems, {{fit::Param::phi_f, {0, 1}}});
+  REQUIRE(j.problem.free.size() == 5);  // φf of pairs 1-2, k1, k1, then pair 3's k1 and φf
+  CHECK(j.coords[2] == std::vector<std::size_t>{3, 4});
+  CHECK(j.params[2] == std::vector<fit::Param>{fit::Param::k1, fit::Param::phi_f});
+  const fit::FitResult r = fit::fit(j.problem, io::fit_options(ts[0].optimizer));
+  CHECK(r.converged);
+  const std::vector<fit::FitResult> parts = fit::split_result(j, r);
+  CHECK(parts[0].law.phi_f == parts[1].law.phi_f);
+  CHECK(parts[0].law.phi_f == Approx(0.08).epsilon(1e-5));
+  CHECK(parts[2].law.phi_f == Approx(0.08).epsilon(1e-5));  // its own coordinate, its own data
+  CHECK(parts[2].law.phi_f != parts[0].law.phi_f);
+  CHECK(parts[2].law.k1 == Approx(2000).epsilon(1e-5));
+}
+
 TEST_CASE("joint fit: a shared symbol free in no pair, or with disjoint bounds, is refused naming shared", "[fit][joint]") {
   const io::Target a = synthetic(pair_target(1e-3, 2500, 1000, {0.1, 1.0}, true));
   const io::Target b = synthetic(pair_target(1e-3, 2500, 1000, {0.1, 1.0}, false));
   const std::vector<fit::Problem> p = {io::build_problem(a), io::build_problem(b)};
-  CHECK_THROWS_WITH(fit::joint_problem(p, {fit::Param::kc}), Catch::Contains("shared[0]: \"kc\" is free in no pair"));
+  CHECK_THROWS_WITH(fit::joint_problem(p, {{fit::Param::kc, {}}}), Catch::Contains("shared[0]: \"kc\" is free in none of its pairs"));
+  CHECK_THROWS_WITH(fit::joint_problem(p, {{fit::Param::phi_f, {}}, {fit::Param::phi_f, {1}}}),
+                    Catch::Contains("shared[1]: pair 2 shares phi_f already in shared[0]"));
   json c = pair_target(1e-3, 2500, 1000, {0.1, 1.0}, true);
   c["free"]["phi_f"] = {0.6, 0.9};
   const std::vector<fit::Problem> q = {p[0], io::build_problem(synthetic(c))};
-  CHECK_THROWS_WITH(fit::joint_problem(q, {fit::Param::phi_f}), Catch::Contains("shared[0]: \"phi_f\" has no bounds common"));
+  CHECK_THROWS_WITH(fit::joint_problem(q, {{fit::Param::phi_f, {}}}), Catch::Contains("shared[0]: \"phi_f\" has no bounds common"));
 }

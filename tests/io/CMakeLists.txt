@@ -20,6 +20,6 @@ add_test(NAME io/pairs_shared_bad_symbol COMMAND sh -c
 add_test(NAME io/pairs_shared_dem COMMAND sh -c
          "python3 -c \"import json,sys; t=json.load(open(sys.argv[1])); t['shared']=['k1']; json.dump(t,open('pairs_shared_dem.json','w'))\" ${CMAKE_CURRENT_SOURCE_DIR}/verify/fit-pairs.target.json && \
           $<TARGET_FILE:ludingcal> fit pairs_shared_dem.json -q -o pairs_shared_dem_out.json && \
-          python3 -c \"import json; r=json.load(open('pairs_shared_dem_out.json')); b=r['pairs']; k=r['shared']['k1']; \
+          python3 -c \"import json; r=json.load(open('pairs_shared_dem_out.json')); b=r['pairs']; k=r['shared'][0]['value']; \
 assert [p['parameters']['k1'] for p in b] == [k, k] and all(p['converged'] and p['method'] == 'dem:liggghts-luding' for p in b), b; \
 assert abs(k / 1e4 - 1) < 0.01 and abs(b[0]['joint_objective'] - b[0]['objective'] - b[1]['objective']) <= 1e-12 * b[0]['joint_objective'], k\"")

@@ -59,19 +59,21 @@ TEST_CASE("pairs TARGET: names, types and bodies are checked", "[io][pairs]") {
   CHECK(path_of(bad) == "pairs[0].types[0]");
 }
 
-TEST_CASE("pairs TARGET: shared symbols are fittable ones, each once, else named with the value", "[io][pairs]") {
+TEST_CASE("pairs TARGET: shared symbols are fittable ones, for all or named pairs, once a pair", "[io][pairs]") {
   json t = read("fit-pairs.target.json");
-  CHECK(io::shared_parameters(t).empty());
-  t["shared"] = json::array({"phi_f", "kc"});
-  CHECK(io::split_pairs(t).size() == 2);
-  const auto s = io::shared_parameters(t);
+  const auto pairs = io::split_pairs(t);
+  CHECK(io::shared_parameters(t, pairs).empty());
+  t["shared"] = json::array({"phi_f", {{"symbol", "kc"}, {"pairs", {"bead-wall"}}}});
+  const auto s = io::shared_parameters(t, pairs);
   REQUIRE(s.size() == 2);
-  CHECK(s[0] == fit::Param::phi_f);
-  CHECK(s[1] == fit::Param::kc);
+  CHECK(s[0].param == fit::Param::phi_f);
+  CHECK(s[0].pairs.empty());  // all pairs
+  CHECK(s[1].param == fit::Param::kc);
+  CHECK(s[1].pairs == std::vector<std::size_t>{1});
   const auto message = [&](const json& shared) -> std::string {
     t["shared"] = shared;
     try {
-      io::shared_parameters(t);
+      io::shared_parameters(t, pairs);
     } catch (const io::InputError& e) {
       return e.path() + ": " + e.message();
     }
@@ -79,7 +81,11 @@ TEST_CASE("pairs TARGET: shared symbols are fittable ones, each once, else named
   };
   CHECK_THAT(message(json::array({"phi_f", "phi"})), Catch::StartsWith("shared[1]: must be a fittable parameter") &&
                                                          Catch::Contains("\"phi\""));
-  CHECK_THAT(message(json::array({"kc", "kc"})), Catch::StartsWith("shared[1]: \"kc\" is listed twice"));
+  CHECK_THAT(message(json::array({"kc", {{"symbol", "kc"}, {"pairs", {"bead-wall"}}}})),
+             Catch::StartsWith("shared[1]: \"kc\" is shared twice by pair \"bead-wall\""));
+  CHECK_THAT(message(json::array({{{"symbol", "kc"}, {"pairs", {"bead-steel"}}}})),
+             Catch::StartsWith("shared[0].pairs[0]: \"bead-steel\" is not the name of a pair"));
+  CHECK_THAT(message(json::array({{{"symbol", "kc"}}})), Catch::StartsWith("shared[0].pairs: must be a non-empty list"));
   CHECK_THAT(message("phi_f"), Catch::StartsWith("shared: must be a non-empty list"));
   CHECK_THAT(message(json::array()), Catch::StartsWith("shared: must be a non-empty list"));
 }
