@@ -130,7 +130,7 @@ JointProblem joint_problem(const std::vector<Problem>& given, const std::vector<
   for (std::size_t k = 0; k < j.pairs.size(); ++k) {
     const Problem& p = j.pairs[k];
     PairLaws::Pair pl{p.base, {}, p.derive, p.m_eff, p.max_kp_ratio};
-    j.coords.emplace_back(), j.params.emplace_back();
+    j.coords.emplace_back(), j.params.emplace_back(), j.notes.emplace_back();
     const auto shares = [&](Param q) {
       return std::any_of(shared.begin(), shared.end(), [&](const SharedParameter& sp) { return sp.param == q && sp.applies(k); });
     };
@@ -138,7 +138,7 @@ JointProblem joint_problem(const std::vector<Problem>& given, const std::vector<
       if (!shared[s].applies(k)) continue;
       pl.coords.push_back({s, shared[s].param});
       if (!free_of(p, shared[s].param))
-        j.notes.push_back("pair " + std::to_string(k + 1) + " does not free " + param_symbol(shared[s].param) +
+        j.notes.back().push_back("pair " + std::to_string(k + 1) + " does not free " + param_symbol(shared[s].param) +
                           ": it takes the shared value, fitted to the other pairs' data with its own");
     }
     for (const FreeParameter& f : p.free) {
@@ -232,7 +232,7 @@ std::vector<FitResult> split_result(const JointProblem& j, const FitResult& join
     r.profiles = joint.profiles;
     r.profiles.intervals = pick(joint.profiles.intervals, c);
     r.warnings = joint.warnings;
-    r.warnings.insert(r.warnings.end(), j.notes.begin(), j.notes.end());
+    r.warnings.insert(r.warnings.end(), j.notes[k].begin(), j.notes[k].end());
     r.optimizer = joint.optimizer;
     for (Basin& b : r.optimizer.basins) b.values = b.values.empty() ? b.values : pick(b.values, c);
     r.delta_star = model::delta_star(r.law);

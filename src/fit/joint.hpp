@@ -24,7 +24,7 @@ struct JointProblem {
   std::vector<std::vector<std::size_t>> coords;    // pair k's parameters: their joint coordinates
   std::vector<std::vector<Param>> params;          // ... and which parameter each is
   std::vector<SharedParameter> shared;              // coordinate s is shared[s]
-  std::vector<std::string> notes;                  // pairs that take a shared value they do not free
+  std::vector<std::vector<std::string>> notes;     // per pair: a shared value it takes without freeing it
   std::shared_ptr<const LawMap> map;
 };
 

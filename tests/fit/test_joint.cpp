@@ -56,8 +56,11 @@ TEST_CASE("joint fit: phi_f shared by three pairs, each its own k1, the truth re
   for (const auto& t : ts) problems.push_back(io::build_problem(t));
   const fit::JointProblem j = fit::joint_problem(problems, {{fit::Param::phi_f, {}}});
   REQUIRE(j.problem.free.size() == 4);  // φf once, then k1 of each pair
-  REQUIRE(j.notes.size() == 1);
-  CHECK(j.notes[0].find("pair 3 does not free phi_f") != std::string::npos);
+  REQUIRE(j.notes.size() == 3);
+  CHECK(j.notes[0].empty());
+  CHECK(j.notes[1].empty());
+  REQUIRE(j.notes[2].size() == 1);
+  CHECK(j.notes[2][0].find("pair 3 does not free phi_f") != std::string::npos);
   const fit::FitResult r = fit::fit(j.problem, io::fit_options(ts[0].optimizer));
   CHECK(r.converged);
   CHECK(r.objective < 1e-8);
