@@ -31,7 +31,11 @@ int run_export(const ExportOptions& o) {
       throw io::InputError(e.path(), e.message() + " (in " + o.file + ")");
     }
     if (io::is_pairs_result(doc)) {  // several pairs: N × N matrices (docs/dialects.md "Several materials")
-      emit(o.out, io::export_pairs(doc, o.to, o.dt));
+      std::vector<std::string> shift;
+      const std::string text = io::export_pairs(doc, o.to, o.dt, &shift);
+      if (!o.out.quiet)
+        for (const std::string& line : shift) std::cerr << "export: " << line << "\n";
+      emit(o.out, text);
       return;
     }
     const io::ExportSource s = io::read_export_source(o.file);

@@ -155,8 +155,10 @@ bool is_pairs_result(const json& d) {
          d.at("ludingcal").is_object() && d.at("ludingcal").value("command", "") == "fit";
 }
 
-std::string export_pairs(const json& result, const std::string& target, std::optional<double> dt) {
+std::string export_pairs(const json& result, const std::string& target, std::optional<double> dt,
+                         std::vector<std::string>* shift) {
   std::vector<dem::PairExport> pairs;
+  std::vector<std::string> notes;  // the replayed shift in e, pair by pair (export_at's lines)
   std::map<int, bool> wall;  // type → wall
   int n = 0;
   for (std::size_t k = 0; k < result.at("pairs").size(); ++k) {
@@ -172,6 +174,9 @@ std::string export_pairs(const json& result, const std::string& target, std::opt
       p.in.assumed = dem::ExportInput::Assumed::replay;
       p.in.assumed_dt = dem_dt(s.c);
     }
+    std::vector<std::string> lines;
+    export_at(s, target, dt, &lines);  // the pair's own export at this step: only its shift lines are kept
+    for (const std::string& l : lines) notes.push_back(p.name + ": " + l);
     wall[p.i] = false;
     wall[p.j] = p.in.wall;
     n = std::max({n, p.i, p.j});
@@ -188,7 +193,10 @@ std::string export_pairs(const json& result, const std::string& target, std::opt
         throw InputError("pairs", "no fitted pair for types [" + std::to_string(a) + ", " + std::to_string(b) +
                                       "]: every pair of types that can touch needs its data");
     }
-  return dem::export_pairs_text(pairs, n);
+  std::string text = dem::export_pairs_text(pairs, n);
+  for (const std::string& l : notes) text += std::string(dem::comment_marker(target)) + " " + l + "\n";
+  if (shift) *shift = notes;
+  return text;
 }
 
 }  // namespace luding::io

@@ -37,7 +37,10 @@ nlohmann::json pairs_result(const std::vector<PairBlock>& blocks);
 
 bool is_pairs_result(const nlohmann::json& document);
 // The export of every pair of a `pairs` result (dem/exports_multi.hpp); InputError("pairs") naming
-// a pair of types without data, and the dt rule of export_step for each pair.
-std::string export_pairs(const nlohmann::json& result, const std::string& target, std::optional<double> dt);
+// a pair of types without data, and the dt rule of export_step for each pair. When the step or
+// the code is not the one a pair was fitted with, the replayed shift in e of each such pair is
+// written as comment lines at the end (as export_at) and given in `shift` (for stderr).
+std::string export_pairs(const nlohmann::json& result, const std::string& target, std::optional<double> dt,
+                         std::vector<std::string>* shift = nullptr);
 
 }  // namespace luding::io

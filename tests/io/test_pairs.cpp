@@ -110,6 +110,15 @@ TEST_CASE("pairs export: symmetric N x N matrices, each pair own values, a missi
   } catch (const io::InputError& e) {
     CHECK(std::string(e.what()).find("types [1, 1]") != std::string::npos);
   }
+  // Fitted at LIGGGHTS' 1 us: at that step no shift is stated; at 2 us each pair's replayed shift in e.
+  std::vector<std::string> shift;
+  CHECK(io::export_pairs(r, "liggghts-luding", 1e-6, &shift).find("shift in e") == std::string::npos);
+  CHECK(shift.empty());
+  const std::string at2 = io::export_pairs(r, "liggghts-luding", 2e-6, &shift);
+  REQUIRE(shift.size() == 8);  // per pair: the heading and its 3 velocities
+  CHECK(shift[0].rfind("bead-bead: shift in e at dt = 2e-06 s", 0) == 0);
+  CHECK(shift[4].rfind("bead-wall: shift in e", 0) == 0);
+  CHECK(at2.find("# " + shift[7] + "\n") != std::string::npos);
   // Yade: one material per type; the wall's solved from the bead-wall pair through 2ab/(a + b).
   const std::string yade = io::export_pairs(r, "yade", std::nullopt);
   CHECK(yade.find("utils.wall(0.0, axis=2, sense=0, material=mats[2])") != std::string::npos);
