@@ -43,8 +43,8 @@ nlohmann::json params();
 std::vector<double> restitution(const nlohmann::json& c, const std::vector<double>& velocities, const SolverKeywords& k,
                                 unsigned threads);
 
-// The DEM-code export (ludingcal export FILE --to CODE).
-std::string export_text(const nlohmann::json& result_or_case, const std::string& code);
+// The DEM-code export (ludingcal export FILE --to CODE [--dt DT]).
+std::string export_text(const nlohmann::json& result_or_case, const std::string& code, std::optional<double> dt);
 
 // The version the CLI reports (ludingcal --version).
 std::string version();

@@ -81,9 +81,6 @@ bool has_pairs(const json& j) { return j.is_object() && j.contains("pairs"); }
 
 std::vector<PairTarget> split_pairs(const json& j) {
   reject_unknown_keys(j, "", {"description", "pairs", "shared", "optimizer"});
-  if (j.contains("shared"))
-    throw InputError("shared", "not available yet: each pair is fitted alone (issue 20 item 2); fix the shared "
-                               "parameter in every pair's case, or fit the pairs one by one");
   if (!j.at("pairs").is_array() || j.at("pairs").empty())
     throw InputError("pairs", "must be a non-empty list of {name, types, case, free, targets}");
   std::vector<PairTarget> out;
@@ -94,6 +91,51 @@ std::vector<PairTarget> split_pairs(const json& j) {
       throw InputError(join_path(join_path("pairs", k), "name"), "\"" + out.back().name + "\" is given twice");
   }
   check_types(out);
+  return out;
+}
+
+namespace {
+fit::Param shared_symbol(const json& v, const std::string& path) {
+  const std::optional<fit::Param> q = v.is_string() ? fit::param_from_symbol(v.get<std::string>()) : std::nullopt;
+  if (q) return *q;
+  std::string names;
+  for (fit::Param p : fit::fittable()) names += std::string(names.empty() ? "" : ", ") + fit::param_symbol(p);
+  throw InputError(path, "must be a fittable parameter (" + names + "), got " + show(v));
+}
+
+// {"symbol", "pairs": [names]}: the pairs' indices.
+fit::SharedParameter shared_entry(const json& e, const std::string& path, const std::vector<PairTarget>& pairs) {
+  if (!e.is_object()) return {shared_symbol(e, path), {}};
+  reject_unknown_keys(e, path, {"symbol", "pairs"});
+  if (!e.contains("symbol")) throw InputError(join_path(path, "symbol"), "missing");
+  fit::SharedParameter sp{shared_symbol(e.at("symbol"), join_path(path, "symbol")), {}};
+  const json& names = e.contains("pairs") ? e.at("pairs") : json();
+  if (!names.is_array() || names.empty())
+    throw InputError(join_path(path, "pairs"), "must be a non-empty list of pair names, got " + show(names));
+  for (std::size_t m = 0; m < names.size(); ++m) {
+    const auto it = std::find_if(pairs.begin(), pairs.end(), [&](const PairTarget& p) { return json(p.name) == names[m]; });
+    if (it == pairs.end()) throw InputError(join_path(join_path(path, "pairs"), m), show(names[m]) + " is not the name of a pair");
+    sp.pairs.push_back(std::size_t(it - pairs.begin()));
+  }
+  return sp;
+}
+}  // namespace
+
+std::vector<fit::SharedParameter> shared_parameters(const json& j, const std::vector<PairTarget>& pairs) {
+  std::vector<fit::SharedParameter> out;
+  if (!j.contains("shared")) return out;
+  const json& s = j.at("shared");
+  if (!s.is_array() || s.empty())
+    throw InputError("shared", "must be a non-empty list of parameter symbols or {symbol, pairs}, got " + show(s));
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    out.push_back(shared_entry(s[k], join_path("shared", k), pairs));
+    for (std::size_t t = 0; t < k; ++t)
+      for (std::size_t p = 0; p < pairs.size(); ++p)
+        if (out[t].param == out[k].param && out[t].applies(p) && out[k].applies(p))
+          throw InputError(join_path("shared", k), "\"" + std::string(fit::param_symbol(out[k].param)) +
+                                                       "\" is shared twice by pair \"" + pairs[p].name + "\" (see shared[" +
+                                                       std::to_string(t) + "])");
+  }
   return out;
 }
 
@@ -113,8 +155,10 @@ bool is_pairs_result(const json& d) {
          d.at("ludingcal").is_object() && d.at("ludingcal").value("command", "") == "fit";
 }
 
-std::string export_pairs(const json& result, const std::string& target, std::optional<double> dt) {
+std::string export_pairs(const json& result, const std::string& target, std::optional<double> dt,
+                         std::vector<std::string>* shift) {
   std::vector<dem::PairExport> pairs;
+  std::vector<std::string> notes;  // the replayed shift in e, pair by pair (export_at's lines)
   std::map<int, bool> wall;  // type → wall
   int n = 0;
   for (std::size_t k = 0; k < result.at("pairs").size(); ++k) {
@@ -130,6 +174,9 @@ std::string export_pairs(const json& result, const std::string& target, std::opt
       p.in.assumed = dem::ExportInput::Assumed::replay;
       p.in.assumed_dt = dem_dt(s.c);
     }
+    std::vector<std::string> lines;
+    export_at(s, target, dt, &lines);  // the pair's own export at this step: only its shift lines are kept
+    for (const std::string& l : lines) notes.push_back(p.name + ": " + l);
     wall[p.i] = false;
     wall[p.j] = p.in.wall;
     n = std::max({n, p.i, p.j});
@@ -146,7 +193,10 @@ std::string export_pairs(const json& result, const std::string& target, std::opt
         throw InputError("pairs", "no fitted pair for types [" + std::to_string(a) + ", " + std::to_string(b) +
                                       "]: every pair of types that can touch needs its data");
     }
-  return dem::export_pairs_text(pairs, n);
+  std::string text = dem::export_pairs_text(pairs, n);
+  for (const std::string& l : notes) text += std::string(dem::comment_marker(target)) + " " + l + "\n";
+  if (shift) *shift = notes;
+  return text;
 }
 
 }  // namespace luding::io

@@ -37,7 +37,7 @@ std::vector<double> row(const std::string& text, const std::string& name) {
 }
 }  // namespace
 
-TEST_CASE("pairs TARGET: names, types and bodies are checked, shared is refused", "[io][pairs]") {
+TEST_CASE("pairs TARGET: names, types and bodies are checked", "[io][pairs]") {
   const json t = read("fit-pairs.target.json");
   const auto pairs = io::split_pairs(t);
   REQUIRE(pairs.size() == 2);
@@ -46,9 +46,6 @@ TEST_CASE("pairs TARGET: names, types and bodies are checked, shared is refused"
   CHECK(pairs[1].j == 2);
   CHECK(pairs[1].target.at("case") == t.at("pairs")[1].at("case"));
   json bad = t;
-  bad["shared"] = json::array({"phi_f"});
-  CHECK(path_of(bad) == "shared");
-  bad = t;
   bad["pairs"][1]["name"] = "bead-bead";
   CHECK(path_of(bad) == "pairs[1].name");
   bad = t;
@@ -60,6 +57,37 @@ TEST_CASE("pairs TARGET: names, types and bodies are checked, shared is refused"
   bad = t;
   bad["pairs"][0]["types"] = {0, 1};
   CHECK(path_of(bad) == "pairs[0].types[0]");
+}
+
+TEST_CASE("pairs TARGET: shared symbols are fittable ones, for all or named pairs, once a pair", "[io][pairs]") {
+  json t = read("fit-pairs.target.json");
+  const auto pairs = io::split_pairs(t);
+  CHECK(io::shared_parameters(t, pairs).empty());
+  t["shared"] = json::array({"phi_f", {{"symbol", "kc"}, {"pairs", {"bead-wall"}}}});
+  const auto s = io::shared_parameters(t, pairs);
+  REQUIRE(s.size() == 2);
+  CHECK(s[0].param == fit::Param::phi_f);
+  CHECK(s[0].pairs.empty());  // all pairs
+  CHECK(s[1].param == fit::Param::kc);
+  CHECK(s[1].pairs == std::vector<std::size_t>{1});
+  const auto message = [&](const json& shared) -> std::string {
+    t["shared"] = shared;
+    try {
+      io::shared_parameters(t, pairs);
+    } catch (const io::InputError& e) {
+      return e.path() + ": " + e.message();
+    }
+    return "";
+  };
+  CHECK_THAT(message(json::array({"phi_f", "phi"})), Catch::StartsWith("shared[1]: must be a fittable parameter") &&
+                                                         Catch::Contains("\"phi\""));
+  CHECK_THAT(message(json::array({"kc", {{"symbol", "kc"}, {"pairs", {"bead-wall"}}}})),
+             Catch::StartsWith("shared[1]: \"kc\" is shared twice by pair \"bead-wall\""));
+  CHECK_THAT(message(json::array({{{"symbol", "kc"}, {"pairs", {"bead-steel"}}}})),
+             Catch::StartsWith("shared[0].pairs[0]: \"bead-steel\" is not the name of a pair"));
+  CHECK_THAT(message(json::array({{{"symbol", "kc"}}})), Catch::StartsWith("shared[0].pairs: must be a non-empty list"));
+  CHECK_THAT(message("phi_f"), Catch::StartsWith("shared: must be a non-empty list"));
+  CHECK_THAT(message(json::array()), Catch::StartsWith("shared: must be a non-empty list"));
 }
 
 TEST_CASE("pairs export: symmetric N x N matrices, each pair own values, a missing pair named", "[io][pairs]") {
@@ -82,5 +110,22 @@ TEST_CASE("pairs export: symmetric N x N matrices, each pair own values, a missi
   } catch (const io::InputError& e) {
     CHECK(std::string(e.what()).find("types [1, 1]") != std::string::npos);
   }
-  CHECK_THROWS_WITH(io::export_pairs(r, "yade", std::nullopt), Catch::Matchers::Contains("2ab/(a+b)"));
+  // Fitted at LIGGGHTS' 1 us: at that step no shift is stated; at 2 us each pair's replayed shift in e.
+  std::vector<std::string> shift;
+  CHECK(io::export_pairs(r, "liggghts-luding", 1e-6, &shift).find("shift in e") == std::string::npos);
+  CHECK(shift.empty());
+  const std::string at2 = io::export_pairs(r, "liggghts-luding", 2e-6, &shift);
+  REQUIRE(shift.size() == 8);  // per pair: the heading and its 3 velocities
+  CHECK(shift[0].rfind("bead-bead: shift in e at dt = 2e-06 s", 0) == 0);
+  CHECK(shift[4].rfind("bead-wall: shift in e", 0) == 0);
+  CHECK(at2.find("# " + shift[7] + "\n") != std::string::npos);
+  // Yade: one material per type; the wall's solved from the bead-wall pair through 2ab/(a + b).
+  const std::string yade = io::export_pairs(r, "yade", std::nullopt);
+  CHECK(yade.find("utils.wall(0.0, axis=2, sense=0, material=mats[2])") != std::string::npos);
+  try {
+    io::export_pairs(missing, "yade", std::nullopt);
+    FAIL("exported to yade without the bead-bead pair");
+  } catch (const io::InputError& e) {
+    CHECK(std::string(e.what()).find("types [1, 1]") != std::string::npos);
+  }
 }
