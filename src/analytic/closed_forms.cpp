@@ -73,4 +73,13 @@ double e_damped_elastic(const LawParams& p, double m) {
   return std::exp(-eta * M_PI / std::sqrt(w * w - eta * eta));
 }
 
+double e_t_sliding(double mass_ratio, double mu, double e_n, double angle_deg) {
+  return -1.0 + mass_ratio * mu * (1.0 + e_n) / std::tan(angle_deg * M_PI / 180.0);
+}
+
+// g_out·t = v_n (tan θ − μ (1 + e_n)) (the impulse over m*), g_out·n = −e_n v_n.
+double rebound_angle_sliding_deg(double mu, double e_n, double angle_deg) {
+  return std::atan2(std::tan(angle_deg * M_PI / 180.0) - mu * (1.0 + e_n), e_n) * 180.0 / M_PI;
+}
+
 }  // namespace luding::analytic::closed

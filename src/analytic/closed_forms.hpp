@@ -44,4 +44,13 @@ bool captured_f0(const model::LawParams& p, double m, double v0);
 // Damped elastic limit (k2 → k1): e = exp(−η π/ω1d), η = γn/(2m*), ω1d = √(ω1² − η²).
 double e_damped_elastic(const model::LawParams& p, double m);
 
+// Oblique impact of a body that slides throughout the contact (Coulomb, kc = f0 = 0, γ_t = 0;
+// Maw, Barber & Fawcett 1976; Kharaz et al. 2001 eq. for the sliding regime): the tangential impulse is
+// μ times the normal one, m* (1 + e_n) v_n, so with m*/m_t = 1 + m* Σ R²/I (`mass_ratio`) and impact
+// angle θ from the normal, e_t = −1 + mass_ratio μ (1 + e_n) cot θ, and the rebound angle of the
+// centres atan[(tan θ − μ (1 + e_n))/e_n]. Valid while the contact point never sticks:
+// mass_ratio μ (1 + e_n) cot θ < 2 (a bound, e_t < 1; the sliding regime proper is narrower).
+double e_t_sliding(double mass_ratio, double mu, double e_n, double angle_deg);
+double rebound_angle_sliding_deg(double mu, double e_n, double angle_deg);
+
 }  // namespace luding::analytic::closed

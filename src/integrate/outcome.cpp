@@ -43,6 +43,20 @@ void Recorder::peak(const model::History& after) {
   ledger_.residual(model::unloading_line(p_, after.delta_max).delta0);
 }
 
+// fixed_normal: the normal never turns, so the frame at separation is the first contact's
+// (normal_turn_deg = 0). The normal n = ẑ, t = x̂ (model/oblique.hpp); the centres move in with
+// g = (u_in, v0) and no spin, and the tangential impulse J changes g·t by J/m* and R_i ω_i + R_j ω_j
+// by Σ R²/I J = (1/m_t − 1/m*) J (eq. 12), so u_out = u_in + J/m_t.
+void Recorder::fixed_normal_frame(model::CollisionResult& r, double v0, double exit_speed, double u_in,
+                                  double impulse) const {
+  const double m = s_.pair.m_eff, mt = s_.tangential.m_t;
+  const model::RelativeMotion in{{u_in, v0}, 0.0};
+  const model::RelativeMotion out{{u_in + impulse / m, -exit_speed}, (1.0 / mt - 1.0 / m) * impulse};
+  r.separation = model::frame_outcome(in, out, {0.0, 1.0});
+  r.rebound_angle_deg = r.separation.rebound_angle_deg;
+  r.normal_turn_deg = 0.0;
+}
+
 void Recorder::finish_exit(double, double exit_speed, double u_out, const Work& w) {
   const double m = s_.pair.m_eff, v0 = s_.approach_speed;
   double impact = 0.5 * m * v0 * v0, rebound = 0.5 * m * exit_speed * exit_speed;
@@ -54,6 +68,7 @@ void Recorder::finish_exit(double, double exit_speed, double u_out, const Work& 
     r.restitution_tangential = -u_out / u_in;
     r.spin_out_i = s_.tangential.lever_i * impulse;
     r.spin_out_j = s_.tangential.lever_j * impulse;
+    fixed_normal_frame(r, v0, exit_speed, u_in, impulse);
     impact += 0.5 * mt * u_in * u_in;
     rebound += 0.5 * mt * u_out * u_out;
   }

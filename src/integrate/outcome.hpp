@@ -50,6 +50,8 @@ class Recorder {
   bool closed() const { return ledger_.closed(); }  // finish_exit or finish_stuck was called
 
  private:
+  // The oblique outcome in the first-contact frame (model::frame_outcome): rebound angle, separation.
+  void fixed_normal_frame(model::CollisionResult& r, double v0, double exit_speed, double u_in, double impulse) const;
   const model::LawParams& p_;
   const model::Scene& s_;
   bool trajectory_;
