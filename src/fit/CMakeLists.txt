@@ -3,7 +3,7 @@
 # forward models on engine/ collisions and dem/ replays; mechanism.cpp reads an exact trajectory.
 set(fit_sources parameters.cpp problem.cpp manual.cpp material.cpp advice.cpp profile.cpp nlopt_stage.cpp optimizer.cpp multifidelity.cpp
                 uncertainty.cpp diagnostics.cpp fit.cpp synth.cpp workers.cpp targets.cpp dem_targets.cpp
-                mechanism.cpp)
+                mechanism.cpp friction.cpp)
 add_library(luding_fit STATIC ${fit_sources})
 find_package(Threads REQUIRED)
 target_link_libraries(luding_fit PUBLIC luding_model luding_engine luding_dem Threads::Threads PRIVATE luding_warnings

@@ -1,5 +1,7 @@
 #include "parameters.hpp"
 
+#include "tangential.hpp"
+
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
@@ -27,14 +29,17 @@ std::optional<Param> param_from_symbol(std::string_view s) {
 // A parameter that is not a LawParams field has no value of its own in the law. The one such
 // fittable row, e, sets γ_n by eq. (10) with m* and the fitted k1: Evaluator::assemble applies it
 // (fit/damping.hpp), so here get gives NaN and set leaves the law alone.
+// The tangential rows (μ, k_t/k1, γ_t/γ_n) live in law.tangential (fit/friction.hpp).
 double get(const model::LawParams& law, Param p) {
   if (p == Param::e) return NAN;
+  if (double* t = tangential_field(const_cast<model::LawParams&>(law), p)) return *t;
   if (!p.spec().field) throw std::logic_error(std::string("fit: cannot read ") + param_symbol(p) + " from the law");
   return law.*(p.spec().field);
 }
 
 void set(model::LawParams& law, Param p, double value) {
   if (p == Param::e) return;
+  if (double* t = tangential_field(law, p)) return void(*t = value);
   if (!p.spec().field) throw std::logic_error(std::string("fit: cannot set ") + param_symbol(p) + " in the law");
   law.*(p.spec().field) = value;
 }

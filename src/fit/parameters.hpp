@@ -24,7 +24,7 @@ class Param {
   constexpr explicit operator std::size_t() const { return row_; }  // as the former enum's value
   const model::ParameterRow& spec() const { return model::kParameters[row_]; }
   friend constexpr bool operator==(Param, Param) = default;
-  static const Param k1, kp, kc, phi_f, f0, e, gamma_n;
+  static const Param k1, kp, kc, phi_f, f0, e, gamma_n, mu, kt_k1, gt_gn;
 
  private:
   std::size_t row_;
@@ -36,6 +36,9 @@ inline constexpr Param Param::phi_f{model::row_index("phi_f")};
 inline constexpr Param Param::f0{model::row_index("f0")};
 inline constexpr Param Param::e{model::row_index("e")};
 inline constexpr Param Param::gamma_n{model::row_index("gamma_n")};
+inline constexpr Param Param::mu{model::row_index("mu")};
+inline constexpr Param Param::kt_k1{model::row_index("kt_k1")};
+inline constexpr Param Param::gt_gn{model::row_index("gt_gn")};
 
 // The parameters marked Free::yes, in table order (the order of `free` in results).
 const std::vector<Param>& fittable();

@@ -84,6 +84,36 @@ void parse_viscous(const json& c, const std::string& path, model::Viscous& v) {
 }
 }  // namespace
 
+namespace {
+// μ, k_t/k1 and γ_t/γ_n (model::TangentialLaw): LIGGGHTS tan_luding's ratio properties
+// (shared/spec dialects.md: kt = k1 coeffFrictionStiffness, γ_t = γ_n FrictionViscosity) where given,
+// else k_t = k1 (2/7 k1 with conventions.tangential_stiffness two_sevenths) and γ_t = γ_n (0 with
+// tangential_damping off). A ratio that contradicts its convention is refused, not overridden.
+model::TangentialLaw tangential_law(const json& c, const std::string& path, double mu, bool two_sevenths, bool tdamp,
+                                    json& echo) {
+  model::TangentialLaw t;
+  t.mu = mu;
+  const ParameterRow &kt = row("kt_k1"), &gt = row("gt_gn");
+  if (const auto x = quantity(c, path, kt)) {
+    if (two_sevenths)
+      throw InputError(join_path(path, kt.name),
+                       "given together with conventions.tangential_stiffness two_sevenths: give one of them");
+    t.kt_ratio = *x;
+    echo[kt.name] = *x;
+  } else if (two_sevenths) {
+    t.kt_ratio = model::two_sevenths(1.0);
+  }
+  if (const auto x = quantity(c, path, gt)) {
+    if (!tdamp) throw InputError(join_path(path, gt.name), "given together with tangential_damping off: give one of them");
+    t.gt_ratio = *x;
+    echo[gt.name] = *x;
+  } else if (!tdamp) {
+    t.gt_ratio = 0.0;
+  }
+  return t;
+}
+}  // namespace
+
 json parse_contact(const json& c, const std::string& path, const Geometry& g, model::LawParams& law,
                    model::Tangential& tan, const model::Conventions& conv, bool two_sevenths) {
   expect_object(c, path);
@@ -113,9 +143,10 @@ json parse_contact(const json& c, const std::string& path, const Geometry& g, mo
         join_path(path, row("mu_r").name),
         "rolling resistance is not implemented (no rolling model in any engine); only 0 is accepted, got " +
             show(c.at(row("mu_r").name)));
-  tan.k_t = two_sevenths ? model::two_sevenths(law.k1) : law.k1;  // eq. (12)
   const bool tdamp = optional_switch(c, "tangential_damping", path).value_or(true);
-  tan.gamma_t = tdamp ? law.gamma_n : 0.0;
+  law.tangential = tangential_law(c, path, tan.mu, two_sevenths, tdamp, echo);
+  tan.k_t = law.tangential.kt_ratio * law.k1;  // eq. (12): k1, or (2/7) k1 = model::two_sevenths(k1) exactly
+  tan.gamma_t = law.tangential.gt_ratio * law.gamma_n;
   echo.update(json{{"k1", law.k1},
                    {"kp", law.kp},
                    {"kc", law.kc},

@@ -3,6 +3,7 @@
 
 #include "fit/targets.hpp"
 #include "io/dem_fit.hpp"
+#include "io/friction_problem.hpp"
 
 namespace luding::io {
 
@@ -35,8 +36,9 @@ fit::Problem build_problem(const Target& t) {
   const model::Pair& pair = t.c.pair;
   for (std::size_t i = 0; i < t.restitution.size(); ++i) {
     const auto& d = t.restitution[i];
+    const int index = d.index >= 0 ? d.index : int(i);  // its place among oblique entries too
     p.residuals.push_back(
-        std::make_shared<fit::RestitutionTarget>(int(i), d.velocity, d.value, d.sigma, pair, continuum(t.c.solver)));
+        std::make_shared<fit::RestitutionTarget>(index, d.velocity, d.value, d.sigma, pair, continuum(t.c.solver)));
   }
   for (std::size_t i = 0; i < t.pull_off.size(); ++i) {
     const auto& d = t.pull_off[i];
@@ -56,6 +58,7 @@ fit::Problem build_problem(const Target& t) {
   p.m_eff = pair.m_eff;
   set_material(t, p);
   use_dem_forward_model(t, p);  // case.dem: the replay at the user's dt (docs/fit.md "dt-aware fit")
+  add_oblique_residuals(t, p);  // friction calibration (io/friction_problem.cpp)
   return p;
 }
 

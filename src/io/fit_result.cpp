@@ -10,6 +10,7 @@
 #include "fit/damping.hpp"
 #include "fit/manual.hpp"
 #include "fit/mechanism.hpp"
+#include "fit/tangential.hpp"
 #include "fit/text.hpp"
 #include "results.hpp"
 #include "warning_merge.hpp"
@@ -29,19 +30,27 @@ json restitution_of(const model::LawParams& p, double m_eff) {
   return std::isfinite(m_eff) ? number_or_null(fit::restitution_from_gamma(p.gamma_n, m_eff, p.k1)) : json(nullptr);
 }
 
-json parameters_json(const model::LawParams& p, double m_eff) {
+// The tangential rows (μ, k_t/k1, γ_t/γ_n) only in a friction calibration (oblique data): a
+// head-on fit's result is as it was. In `manual` (the DEM code's names: coefficientFriction, and
+// tan_luding's coeffFrictionStiffness, FrictionViscosity) the ratios only when fitted, so that the
+// case `export` rebuilds keeps its conventions.tangential_stiffness / tangential_damping.
+json parameters_json(const model::LawParams& p, double m_eff, bool oblique) {
   json j = json::object();
   for (fit::Param q : fit::fittable())
-    j[fit::param_symbol(q)] = q == fit::Param::e ? restitution_of(p, m_eff) : json(fit::get(p, q));
+    if (oblique || !fit::is_tangential(q))
+      j[fit::param_symbol(q)] = q == fit::Param::e ? restitution_of(p, m_eff) : json(fit::get(p, q));
   return j;
 }
 
-json manual_json(const std::vector<fit::ManualValue>& m, const model::LawParams& p, double m_eff) {
+json manual_json(const std::vector<fit::ManualValue>& m, const fit::FitResult& r, double m_eff, bool oblique) {
   json j = json::object();
+  auto fitted = [&](fit::Param q) { return std::find(r.params.begin(), r.params.end(), q) != r.params.end(); };
   // One damping form in the manual's names: coefficientRestitution (γ_n has no manual-page name).
-  for (const auto& v : m)
-    if (v.param != fit::Param::gamma_n)
-      j[v.param.spec().name] = v.param == fit::Param::e ? restitution_of(p, m_eff) : json(v.value);
+  for (const auto& v : m) {
+    if (v.param == fit::Param::gamma_n) continue;
+    if (fit::is_tangential(v.param) && !(oblique && (v.param == fit::Param::mu || fitted(v.param)))) continue;
+    j[v.param.spec().name] = v.param == fit::Param::e ? restitution_of(r.law, m_eff) : json(v.value);
+  }
   return j;
 }
 
@@ -70,10 +79,13 @@ json bounds_json(const fit::FitResult& r) {
   return b;
 }
 
-json manual_std_json(const std::vector<fit::ManualValue>& m) {
+json manual_std_json(const fit::FitResult& r) {
   json j = json::object();
-  for (const auto& v : m)
-    if (v.param != fit::Param::gamma_n) j[v.param.spec().name] = number_or_null(v.std);
+  for (const auto& v : fit::manual_form(r)) {
+    const bool fitted = std::find(r.params.begin(), r.params.end(), v.param) != r.params.end();
+    if (v.param != fit::Param::gamma_n && (fitted || !fit::is_tangential(v.param)))  // as `manual`
+      j[v.param.spec().name] = number_or_null(v.std);
+  }
   return j;
 }
 
@@ -109,7 +121,7 @@ json uncertainty_json(const fit::FitResult& r) {
           {"order", order},
           {"correlation", matrix_json(u.correlation)},
           {"covariance", matrix_json(u.covariance)},
-          {"manual_std", manual_std_json(fit::manual_form(r))},
+          {"manual_std", manual_std_json(r)},
           {"chi2", u.chi2},
           {"dof", u.dof},
           {"reduced_chi2", number_or_null(u.reduced_chi2)},
@@ -266,8 +278,9 @@ json fit_json(const Target& t, const fit::FitResult& r, long max_evaluations, un
   json free = json::array();
   for (auto q : r.params) free.push_back(fit::param_symbol(q));
   const double m = t.c.pair.m_eff;
-  j.update(json{{"parameters", parameters_json(r.law, m)},
-                {"manual", manual_json(fit::manual_form(r), r.law, m)},
+  const bool oblique = !t.oblique.empty();
+  j.update(json{{"parameters", parameters_json(r.law, m, oblique)},
+                {"manual", manual_json(fit::manual_form(r), r, m, oblique)},
                 {"free", free},
                 {"bounds", bounds_json(r)},
                 {"k1_hertz", number_or_null(r.k1_hertz)},

@@ -8,6 +8,7 @@
 #include "fit/damping.hpp"
 #include "fit/dem_targets.hpp"
 #include "fit/parameters.hpp"
+#include "fit/tangential.hpp"
 #include "fit/synth.hpp"
 #include "io/dem.hpp"
 #include "json_read.hpp"
@@ -25,7 +26,8 @@ namespace {
 json truth_of(const model::LawParams& law, double m_eff) {
   json t = json::object();
   for (fit::Param q : fit::fittable())
-    if (q != fit::Param::e && q != fit::Param::gamma_n) t[fit::param_symbol(q)] = fit::get(law, q);
+    if (q != fit::Param::e && q != fit::Param::gamma_n && !fit::is_tangential(q))  // synth: head-on data
+      t[fit::param_symbol(q)] = fit::get(law, q);
   if (law.gamma_n > 0.0 && std::isfinite(m_eff))
     t.update(json{{"gamma_n", law.gamma_n}, {"e", fit::restitution_from_gamma(law.gamma_n, m_eff, law.k1)}});
   return t;

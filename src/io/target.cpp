@@ -112,6 +112,7 @@ std::string symbol_list() {
 std::vector<FreeBound> parse_free(const json& j) {
   expect_object(j, "free");
   if (j.empty()) throw InputError("free", "must list at least one parameter (" + symbol_list() + ")");
+  refuse_rolling(j);
   point_to_symbols(j);
   reject_unknown_keys(j, "free", fit_symbols());
   std::vector<FreeBound> out;
@@ -145,11 +146,24 @@ std::vector<T> parse_list(const json& t, const char* name, const std::vector<std
 
 void parse_targets(const json& t, Target& out) {
   expect_object(t, "targets");
-  reject_unknown_keys(t, "targets", {"restitution", "pull_off", "contact_time"});
+  reject_unknown_keys(t, "targets", {"restitution", "pull_off", "contact_time", "restitution_tangential", "rebound_angle"});
+  // An entry with angle_deg is oblique (io/friction_targets.cpp): `velocity` the normal approach
+  // speed, or `speed` the impact speed |v| (then velocity = |v| cos θ).
   out.restitution = parse_list<RestitutionDatum>(
-      t, "restitution", {"velocity", "value", "sigma"}, [](const json&, const std::string&, auto need, auto positive) {
-        return RestitutionDatum{positive("velocity"), need("value"), positive("sigma")};
+      t, "restitution", {"velocity", "speed", "angle_deg", "value", "sigma"},
+      [](const json& e, const std::string& p, auto need, auto positive) {
+        RestitutionDatum d;
+        if (e.contains("angle_deg"))
+          d.angle_deg = check_bound(join_path(p, "angle_deg"), Bound::closed_open(0, 90), need("angle_deg"));
+        if (e.contains("speed") && (e.contains("velocity") || !e.contains("angle_deg")))
+          throw InputError(join_path(p, "speed"), "speed (|v| of an oblique impact) goes with angle_deg, instead of "
+                                                  "velocity (the normal approach speed)");
+        d.velocity = e.contains("speed") ? positive("speed") * std::cos(d.angle_deg * M_PI / 180.0) : positive("velocity");
+        d.value = need("value");
+        d.sigma = positive("sigma");
+        return d;
       });
+  parse_oblique_targets(t, out);
   out.contact_time = parse_list<ContactTimeDatum>(
       t, "contact_time", {"velocity", "value", "sigma"}, [](const json&, const std::string&, auto, auto positive) {
         return ContactTimeDatum{positive("velocity"), positive("value"), positive("sigma")};
@@ -169,8 +183,9 @@ void parse_targets(const json& t, Target& out) {
         d.sigma = positive("sigma");
         return d;
       });
-  if (out.restitution.empty() && out.pull_off.empty() && out.contact_time.empty())
-    throw InputError("targets", "no data: give restitution, pull_off or contact_time entries");
+  if (out.restitution.empty() && out.pull_off.empty() && out.contact_time.empty() && out.oblique.empty())
+    throw InputError("targets",
+                     "no data: give restitution, pull_off, contact_time, restitution_tangential or rebound_angle entries");
   limits::check_target(out);
 }
 
@@ -210,6 +225,7 @@ json complete_contact(json contact, const std::vector<FreeBound>& free, std::vec
   if (!contact.is_object()) return contact;  // parse_case reports it
   for (const auto& f : free) {
     if (f.symbol == "e" || f.symbol == "gamma_n") continue;  // damping is optional in a case
+    if (f.symbol == "mu" || f.symbol == "kt_k1" || f.symbol == "gt_gn") continue;  // so is the tangential law
     const auto keys = contact_keys_of(f.symbol);
     if (std::any_of(keys.begin(), keys.end(), [&](const std::string& k) { return contact.contains(k); })) continue;
     placeholders.push_back(f.symbol);
@@ -309,7 +325,7 @@ Target parse_target(const json& j) {
   json c = require_object(j, "case", "");
   std::vector<std::string> placeholders;
   if (c.contains("contact")) c["contact"] = complete_contact(c.at("contact"), t.free, placeholders);
-  const bool collisions = !t.restitution.empty() || !t.contact_time.empty();
+  const bool collisions = !t.restitution.empty() || !t.contact_time.empty() || !t.oblique.empty();
   t.c = case_with_placeholders(c, Needs{.mass = collisions}, placeholders, t.free);
   for (const auto& s : placeholders) t.c.law.*(parameter(s).field) = NAN;
   const json& contact = c.at("contact");
@@ -321,6 +337,8 @@ Target parse_target(const json& j) {
   material(contact, t);
   parse_metadata(j, t);
   t.input_warnings = check_units(t);  // exit 2 for data no parameter set reaches (docs/fit.md)
+  move_oblique_restitution(t);
+  check_tangential_free(contact, t);
   check_dem_capabilities(t);
   t.c.resolved["fit"] = {{"placeholders", placeholders}};
   return t;

@@ -22,6 +22,16 @@ struct FreeBound {
 
 struct RestitutionDatum {
   double velocity = NAN, value = NAN, sigma = NAN;
+  double angle_deg = 0.0;  // > 0: oblique, moved to Target::oblique after the checks
+  int index = -1;          // position in targets.restitution (-1: its position in Target::restitution)
+};
+// An oblique-impact datum (io/friction_targets.cpp, docs/fit.md "Friction calibration"): e_n
+// (`restitution` with angle_deg), e_t or the rebound angle at impact angle θ from the normal;
+// normal_speed = |v| cos θ for data given at an impact speed |v|.
+struct ObliqueDatum {
+  std::string quantity;  // "restitution", "restitution_tangential", "rebound_angle"
+  int index = 0;         // position in its targets list
+  double normal_speed = NAN, angle_deg = NAN, value = NAN, sigma = NAN;
 };
 struct ContactTimeDatum {
   double velocity = NAN, value = NAN, sigma = NAN;
@@ -52,6 +62,7 @@ struct Target {
   std::vector<RestitutionDatum> restitution;
   std::vector<PullOffDatum> pull_off;
   std::vector<ContactTimeDatum> contact_time;
+  std::vector<ObliqueDatum> oblique;  // friction calibration data
   OptimizerSettings optimizer;
   // How case.contact gave the parameters that stay fixed (they follow a fitted k1 when given as
   // ratios: docs/fit.md "Fixed parameters"). NaN: absolute, or not applicable.
@@ -65,6 +76,14 @@ struct Target {
 
 // Throws InputError naming the JSON path (exit 2).
 Target parse_target(const nlohmann::json& j);
+
+// io/friction_targets.cpp: targets.restitution_tangential and targets.rebound_angle into
+// t.oblique; after the checks, the oblique `restitution` entries (angle_deg > 0) moved there too;
+// free.mu_r refused (no rolling model); the tangential free parameters checked against the case.
+void parse_oblique_targets(const nlohmann::json& targets, Target& t);
+void move_oblique_restitution(Target& t);
+void refuse_rolling(const nlohmann::json& free);
+void check_tangential_free(const nlohmann::json& contact, const Target& t);
 Target load_target(const std::string& file);
 
 // The symbols a fit can free, in output order.

@@ -26,6 +26,16 @@ struct Viscous {
   double max_restitution = 1.0;  // e_max [-]
 };
 
+// The tangential law of eq. (12) relative to the normal one: Coulomb μ, k_t/k1 and γ_t/γ_n (io/
+// fills it from the case: coefficientFriction, coeffFrictionStiffness or conventions.tangential_stiffness,
+// FrictionViscosity or tangential_damping). Engines read the absolute model::Tangential of the scene;
+// the friction fit (fit/friction.hpp) rebuilds that from these ratios at the fitted k1 and γ_n.
+struct TangentialLaw {
+  double mu = 0.0;
+  double kt_ratio = 1.0;  // k_t/k1
+  double gt_ratio = 1.0;  // γ_t/γ_n
+};
+
 // Everything the force law needs. a12 = 2R*, delta_c = range of the non-contact force (0 = off).
 struct LawParams {
   double k1 = 0.0;       // loading stiffness [N/m]
@@ -38,6 +48,7 @@ struct LawParams {
   double gamma_n = 0.0;  // normal viscous damping [N s/m], eq. (10)
   Viscous viscous;
   Conventions conv;
+  TangentialLaw tangential;  // oblique impacts only
 };
 
 // Inertia and geometry of the pair (docs/model.md §1).

@@ -1,9 +1,9 @@
 # Fit core on closed-form forward models, and the engine- and replay-backed targets.
 set(fit_tests test_parameters.cpp test_fit_closed_form.cpp test_identifiability.cpp test_optimizer.cpp
               test_study.cpp test_synth.cpp test_material.cpp test_workers.cpp test_targets.cpp test_dem_targets.cpp
-              test_mechanism.cpp test_advice.cpp)
+              test_mechanism.cpp test_advice.cpp test_friction.cpp)
 add_executable(test_fit ${fit_tests})
-target_link_libraries(test_fit PRIVATE luding_fit luding_model luding_test_main luding_warnings)
+target_link_libraries(test_fit PRIVATE luding_fit luding_model luding_analytic luding_test_main luding_warnings)
 catch_discover_tests(test_fit TEST_PREFIX "fit/")
 
 # The fit command end to end (TARGET.json → result, SPEC.json → TARGET.json) and the worked
