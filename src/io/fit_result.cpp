@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "echo.hpp"
+#include "friction_problem.hpp"
 #include "fit/damping.hpp"
 #include "fit/manual.hpp"
 #include "fit/mechanism.hpp"
@@ -212,6 +213,7 @@ json truth_json(const Target& t, const fit::FitResult& r) {
 Case fitted_case(const Target& t, const fit::FitResult& r) {
   Case c = t.c;
   c.law = r.law;
+  if (!t.oblique.empty()) apply_tangential(c, t.c.law);  // μ and the ratios in the echo too
   return c;
 }
 
@@ -260,6 +262,7 @@ std::string fit_table(const fit::FitResult& r) {
 std::vector<std::string> all_warnings(const Target& t, const fit::FitResult& r) {
   std::vector<std::string> w = t.input_warnings;
   w.insert(w.end(), r.warnings.begin(), r.warnings.end());
+  if (const std::string f = tangential_export_warning(t, r.law); !f.empty()) w.push_back(f);
   if (!t.restitution.empty() && !t.c.dem.on && std::isfinite(t.c.pair.m_eff)) {
     const auto slowest = std::min_element(t.restitution.begin(), t.restitution.end(),
                                           [](const auto& a, const auto& b) { return a.velocity < b.velocity; });

@@ -60,6 +60,7 @@ void parse_block(const json& b, const std::string& path, const std::string& quan
     ObliqueDatum d;
     d.quantity = quantity;
     d.index = index++;
+    d.path = p;
     d.angle_deg = check_bound(join_path(p, "angle_deg"), kAngle, need(a[i], "angle_deg", p));
     if (d.angle_deg == 0.0)
       throw InputError(join_path(p, "angle_deg"), "0 is head-on: " + quantity + " needs an oblique impact (> 0)");
@@ -92,8 +93,7 @@ void check_replayable(const Target& t) {
     try {
       check_dem(probe);
     } catch (const InputError& e) {
-      throw InputError(join_path(join_path("targets", d.quantity), std::size_t(d.index)),
-                       "this oblique datum cannot be replayed by case.dem: " + e.message());
+      throw InputError(join_path(d.path, "angle_deg"), "this oblique datum cannot be replayed by case.dem: " + e.message());
     }
   }
 }
@@ -117,6 +117,7 @@ void move_oblique_restitution(Target& t) {
     ObliqueDatum o;
     o.quantity = "restitution";
     o.index = int(i);
+    o.path = join_path("targets.restitution", i);
     o.normal_speed = d.velocity;
     o.angle_deg = d.angle_deg;
     o.value = d.value;

@@ -31,6 +31,7 @@ struct RestitutionDatum {
 struct ObliqueDatum {
   std::string quantity;  // "restitution", "restitution_tangential", "rebound_angle"
   int index = 0;         // position in its targets list
+  std::string path;      // JSON path of the datum (messages)
   double normal_speed = NAN, angle_deg = NAN, value = NAN, sigma = NAN;
 };
 struct ContactTimeDatum {

@@ -9,7 +9,7 @@ catch_discover_tests(test_fit TEST_PREFIX "fit/")
 # The fit command end to end (TARGET.json → result, SPEC.json → TARGET.json) and the worked
 # examples of cases/, once the command-line library exists.
 if(TARGET luding_cli)
-  add_executable(test_fit_cli test_fit_cli.cpp test_global_minimum.cpp)
+  add_executable(test_fit_cli test_fit_cli.cpp test_global_minimum.cpp test_friction_cli.cpp)
   target_link_libraries(test_fit_cli PRIVATE luding_cli luding_fit luding_test_main luding_warnings)
   target_compile_definitions(test_fit_cli PRIVATE LUDINGCAL_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
   catch_discover_tests(test_fit_cli TEST_PREFIX "fit/cli/")
