@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "fit/tangential.hpp"
 #include "fit/text.hpp"
 #include "model/stiffness.hpp"
 
@@ -82,6 +83,10 @@ std::pair<double, double> default_box(const Problem& p, Param q, double k_lo, do
     if (!(p.m_eff > 0.0)) no_scale(q, "the effective mass is unknown");
     return {0.0, 2.0 * std::sqrt(p.m_eff * k_hi)};
   }
+  // The tangential law (fit/tangential.hpp): μ of particles 0–1; k_t/k1 around 2/7 and 1; γ_t/γ_n to 2.
+  if (q == Param::mu) return {0.0, 1.0};
+  if (q == Param::kt_k1) return {0.05, 2.0};
+  if (q == Param::gt_gn) return {0.0, 2.0};
   if (q == Param::f0) {
     const double f = largest_pull_off(p);
     if (!(f > 0.0)) no_scale(q, "there are no pull_off targets to scale them");
@@ -103,7 +108,10 @@ Problem resolve_bounds(Problem p) {
   for (const auto& f : p.free) need |= f.param != Param::k1 && std::isnan(f.lo);
   if (need) {
     const auto [k_lo, k_hi] = k1 != p.free.end() ? std::pair{k1->lo, k1->hi} : std::pair{p.base.k1, p.base.k1};
-    if (!(k_lo > 0.0)) no_scale(Param::kp, "k1 gives no stiffness scale");
+    const bool stiffness = std::any_of(p.free.begin(), p.free.end(), [](const FreeParameter& f) {
+      return std::isnan(f.lo) && !is_tangential(f.param);  // the tangential boxes are dimensionless
+    });
+    if (stiffness && !(k_lo > 0.0)) no_scale(Param::kp, "k1 gives no stiffness scale");
     for (auto& f : p.free)
       if (std::isnan(f.lo)) std::tie(f.lo, f.hi) = default_box(p, f.param, k_lo, k_hi), f.origin = "derived";
   }
