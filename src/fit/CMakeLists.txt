@@ -3,7 +3,7 @@
 # forward models on engine/ collisions and dem/ replays; mechanism.cpp reads an exact trajectory.
 set(fit_sources parameters.cpp problem.cpp manual.cpp material.cpp advice.cpp profile.cpp nlopt_stage.cpp optimizer.cpp multifidelity.cpp
                 uncertainty.cpp diagnostics.cpp fit.cpp synth.cpp targets.cpp dem_targets.cpp
-                mechanism.cpp)
+                mechanism.cpp friction.cpp)
 list(APPEND fit_sources joint.cpp)  # several pairs as one fit (issue 20 `shared`)
 add_library(luding_fit STATIC ${fit_sources})
 find_package(Threads REQUIRED)
