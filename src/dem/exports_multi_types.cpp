@@ -13,6 +13,7 @@
 
 #include "damping.hpp"
 #include "exports_mix.hpp"
+#include "model/stiffness.hpp"
 #include "model/time_step.hpp"
 
 namespace luding::dem {
@@ -99,7 +100,7 @@ std::string yade_pairs(const std::vector<PairExport>& pairs, int n, double dt) {
     const double density = body.count(t) ? body.at(t)->density : body.begin()->second->density;  // a wall's is unused
     s += "mats[" + str(t) + "] = O.materials.append(LudingMat(density=" + num(density) + ", k1=" + num(k1.at(t)) +
          ", kp=" + num(kp.at(t)) + ", kc=" + num(kc.at(t)) + ", PhiF=" + num(phi.at(t)) + ",\n    ks=" +
-         num(2.0 / 7.0 * k1.at(t)) + ", G0=" + num(g0.at(t)) + ", frictionAngle=math.atan(" + num(mu.at(t)) + ")))" +
+         num(model::two_sevenths(k1.at(t))) + ", G0=" + num(g0.at(t)) + ", frictionAngle=math.atan(" + num(mu.at(t)) + ")))" +
          (walls.count(t) ? "  # the wall's" : "") + "\n";
   }
   s += "mat = mats[1]   # a sphere of type t: utils.sphere(center, radius, material=mats[t])\n";
@@ -228,7 +229,7 @@ std::string woo_pairs(const std::vector<PairExport>& pairs, int n, double dt) {
     const double density = body.count(t) ? body.at(t)->density : body.begin()->second->density;
     s += "m[" + str(t) + "] = LudingMat(density=" + num(density) + ", young=" + num(young.at(t)) + ", k1DivKn=" + num(r1.at(t)) +
          ", kaDivKn=" + num(ra.at(t)) + ", deltaLimRel=" + num(dl.at(t)) + ",\n    viscN=" + num(vn.at(t)) + ", tanPhi=" +
-         num(tp.at(t)) + ", ktDivKn=" + num(2.0 / 7.0 * r1.at(t)) +
+         num(tp.at(t)) + ", ktDivKn=" + num(model::two_sevenths(r1.at(t))) +
          ", dynDivStat=1.0, viscT=0., krDivKn=0., statR=0., viscR=0., kwDivKn=0., statW=0., viscW=0.)" +
          (walls.count(t) ? "  # the wall's" : "") + "\n";
   }

@@ -5,6 +5,7 @@
 // tangential spring carried and limited as its source reads (tangential_liggghts.hpp,
 // tangential_mercury.hpp). The normal force is the code's routine of the head-on replay.
 #include "model/oblique.hpp"
+#include "model/stiffness.hpp"
 #include "replay.hpp"
 
 namespace luding::dem {
@@ -62,7 +63,7 @@ inline TangentialLaw resolve_tangential(Code c, const ObliqueLaw& law, double mu
   t.gamma_t = gt;
   t.rolling = law.rolling;
   t.mu_r = law.mu_r;
-  if (c == Code::mercurydpm && law.two_sevenths) t.kt = 2.0 / 7.0 * k1;
+  if (c == Code::mercurydpm && law.two_sevenths) t.kt = model::two_sevenths(k1);
   if (law.model == TangentialModel::tan_luding) {  // tangential_model_luding_tn.h:107-125
     t.kt = k1 * law.stiffness_ratio;
     t.gamma_t = gt * law.viscosity_ratio;

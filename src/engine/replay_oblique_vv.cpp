@@ -151,6 +151,10 @@ model::CollisionResult collide_dem_oblique_vv(const model::LawParams& p, const m
   o.s = dem_setup(p, s, c);
   o.v_t = s.tangential_speed();
   o.tan = dem::resolve_tangential(o.s.law.code, c.oblique, s.tangential.mu, o.s.law.k1, o.s.law.gamma_n);
+  // tan_luding: k_t = coeffFrictionStiffness k1 and γ_t = FrictionViscosity γn are the scene's
+  // (io/contact.cpp builds them from the same keys; the same products), so that a friction fit's
+  // free kt_k1 / gt_gn reaches the replay.
+  if (o.tan.model == dem::TangentialModel::tan_luding) o.tan.kt = s.tangential.k_t, o.tan.gamma_t = s.tangential.gamma_t;
   model::CollisionResult first;
   double en = 0.0, et = 0.0, angle = 0.0;
   int apart = 0;  // phases that separated: e_t and the angle are their mean

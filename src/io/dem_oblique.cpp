@@ -79,7 +79,7 @@ void resolve_oblique_dem(Case& c, const json& contact, const json& dem, const js
   }
   const bool tan_luding = on && o.model == dem::TangentialModel::tan_luding;
   for (const char* k : {"coeffFrictionStiffness", "FrictionViscosity"})
-    if (contact.is_object() && contact.contains(k) && !tan_luding)
+    if (on && contact.is_object() && contact.contains(k) && !tan_luding)  // continuum: fit/tangential.hpp
       throw InputError(join_path(cp, k), std::string("a ratio property of LIGGGHTS tan_luding, read only with "
                                                      "dem.code liggghts-luding and dem.tangential tan_luding; got ") +
                                              show(contact.at(k)));

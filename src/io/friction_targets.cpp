@@ -137,6 +137,23 @@ void refuse_rolling(const json& free) {
                            std::string(r.name) + " must be 0), so it cannot be fitted");
 }
 
+// With `dem`, a free k_t/k1 or γ_t/γ_n must reach the code's replay: LIGGGHTS tan_luding takes both
+// (its ratio properties, engine/replay_oblique_vv.cpp), Woo both (ktDivKn, viscT), Yade k_t only
+// (ks; it shears with G0 = γn); LIGGGHTS history, Aspherix and MercuryDPM fix k_t and γ_t.
+void refuse_unreplayed(const Target& t, const model::ParameterRow& r, const std::string& path) {
+  if (!t.c.dem.on || &r == &model::row("mu")) return;
+  const dem::Code c = t.c.dem.code;
+  const bool tan_luding = c == dem::Code::liggghts_luding && t.c.dem.oblique.model == dem::TangentialModel::tan_luding;
+  const bool kt = &r == &model::row("kt_k1");
+  if (tan_luding || c == dem::Code::woo || (kt && c == dem::Code::yade)) return;
+  throw InputError(path, std::string("the ") + dem::code_name(c) + " replay does not take " +
+                             (kt ? "k_t/k1" : "gamma_t/gamma_n") + " from the fit (" +
+                             (c == dem::Code::yade ? "Yade shears with G0 = gamma_n"
+                                                   : "the code fixes it; give dem.tangential tan_luding with "
+                                                     "liggghts-luding") +
+                             ", docs/dialects.md)");
+}
+
 // A free tangential parameter must act: γ_t/γ_n needs tangential damping and a γ_n to scale
 // (e < 1 or e free); any of them needs oblique data (head-on impacts have no tangential motion).
 void check_tangential_free(const json& contact, const Target& t) {
@@ -151,6 +168,7 @@ void check_tangential_free(const json& contact, const Target& t) {
     if (&r == &model::row("kt_k1") && !contact.contains(r.name) && t.c.law.tangential.kt_ratio != 1.0)
       throw InputError(path, "case.conventions.tangential_stiffness two_sevenths fixes k_t = 2/7 k1: remove it to "
                              "fit k_t/k1 (coeffFrictionStiffness)");
+    refuse_unreplayed(t, r, path);
     if (&r != &model::row("gt_gn")) continue;
     if (!optional_switch(contact, "tangential_damping", "case.contact").value_or(true)) throw InputError(path, "case.contact.tangential_damping is off: gamma_t = 0 whatever gt_gn");
     const bool e_free = std::any_of(t.free.begin(), t.free.end(),

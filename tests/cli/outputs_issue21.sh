@@ -59,8 +59,8 @@ out=$("$bin" curve $'/none\n\e[2J.json' 2>&1); check "missing case file escaped"
 out=$("$bin" curve "$curve" -o $'/nodir\n\e]0;x\a/x.json' 2>&1); check "-o name escaped" 1 '/nodir\n\u001b]0;x\u0007/' $? "$out"
 [[ $(raw "$out") -eq 0 ]] || { echo "FAIL raw bytes in: $out"; fail=1; }
 out=$("$bin" check $'/no\ndir\xff' 2>&1); check "check directory escaped" 2 'no directory /no\ndir\xff' $? "$out"
-python3 -c 'import json,sys; c=json.load(open(sys.argv[1])); c["impact"]["angle_deg"]=1e-300; c["dem"]["code"]="yade"; json.dump(c,open("angle.json","w"))' "$src/cases/collide-dem-liggghts.json"
-out=$("$bin" collide angle.json 2>&1); check "dem angle shortest" 2 "head-on only, got 1e-300" $? "$out"
+python3 -c 'import json,sys; c=json.load(open(sys.argv[1])); c["impact"]["angle_deg"]=1e-300; c["dem"]["code"]="liggghts-hysteresis-3.0.4"; json.dump(c,open("angle.json","w"))' "$src/cases/collide-dem-liggghts.json"
+out=$("$bin" collide angle.json 2>&1); check "dem angle shortest" 2 "are not done (its tangential model of LIGGGHTS <= 3.0.4 is not read); got 1e-300" $? "$out"
 rm -f angle.json
 
 # check: a FIFO among the reference files is skipped with a note, never opened (it would block).

@@ -154,7 +154,7 @@ TEST_CASE("mu and k_t/k1 from e_t and rebound angles made by the engine: truth w
     for (std::size_t k = 0; k < 2; ++k) {
       const Interval& v = r.profiles.intervals[k];
       INFO(param_symbol(r.params[k]) << " = " << r.values[k] << " in [" << v.lo_2sigma << ", " << v.hi_2sigma
-                                     << "] (" << v.kind << ")");
+                                     << "] (" << fit::interval_kind_name(v.kind) << ")");
       CHECK(v.lo_2sigma < v.lo);
       CHECK(v.lo_2sigma <= t[k]);
       CHECK(t[k] <= v.hi_2sigma);
