@@ -117,6 +117,7 @@ double fixed_steps(const Case& c, const std::vector<double>& velocities) {
 }
 
 void check_case(const Case& c, const std::vector<double>& velocities) {
+  if (!std::isfinite(c.law.k1)) return;  // a fit's case with k1 free: check_fit bounds its work
   const Stepper one = stepper(c);
   if (c.dem.on && one.dt > 0.0 && !velocities.empty()) {
     // dem::replay refuses a replay that could run 1e9 steps before it is declared stuck; the

@@ -47,8 +47,10 @@ const json kLuding = {{"code", "liggghts-luding"}, {"dt", 6.4e-7}};
 TEST_CASE("oblique dem case: keys a code does not read are refused by name", "[dem][io][oblique]") {
   CHECK_THAT(error_of(oblique_case(kLuding, {{"coeffFrictionStiffness", 0.4}})),
              Catch::Contains("contact.coeffFrictionStiffness: a ratio property of LIGGGHTS tan_luding"));
-  CHECK_THAT(error_of(oblique_case(json(nullptr), {{"FrictionViscosity", 0.4}})),
+  CHECK_THAT(error_of(oblique_case({{"code", "yade"}, {"dt", 6.4e-7}}, {{"FrictionViscosity", 0.4}})),
              Catch::Contains("contact.FrictionViscosity"));
+  // Without dem the two ratios are the continuum's k_t/k1 and γ_t/γ_n (docs/fit.md "Friction calibration").
+  CHECK(error_of(oblique_case(json(nullptr), {{"FrictionViscosity", 0.4}})).empty());
   CHECK_THAT(error_of(oblique_case({{"code", "mercurydpm"}, {"dt", 6.4e-7}, {"tangential", "history"}})),
              Catch::Contains("dem.tangential: only for liggghts-luding and liggghts-hysteresis (mercurydpm"));
   CHECK_THAT(error_of(oblique_case({{"code", "liggghts-hysteresis"}, {"dt", 6.4e-7}, {"tangential", "tan_luding"}})),
