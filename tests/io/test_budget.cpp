@@ -118,3 +118,13 @@ TEST_CASE("a long dem sweep is estimated by its replays' own steps, not refused 
   CHECK(estimate < 2.0 * taken);
   CHECK(refusal(c, v).empty());
 }
+
+TEST_CASE("a fit's case with k1 free and an impact block is left to the fit's budget", "[budget]") {
+  // A TARGET's case may carry `impact` (the friction fit's angle, a user's habit) while k1 is
+  // free: check_case then has no k1 to estimate with and once refused with "nan steps".
+  io::Case c = dem_case({{"code", "liggghts-luding"}, {"steps_per_period", 50}});
+  c.law.k1 = NAN;
+  CHECK(refusal(c, {1.0}).empty());
+  c.law.k1 = 1000.0;  // the same case with k1 known is still estimated (and far inside the limit)
+  CHECK(refusal(c, {1.0}).empty());
+}
