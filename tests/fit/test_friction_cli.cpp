@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <fstream>
 
 #include "io/fit_problem.hpp"
 #include "io/fit_result.hpp"
@@ -57,4 +58,27 @@ TEST_CASE("a head-on fit's result has no tangential rows", "[fit_cli][friction]"
     CHECK_FALSE(j.at("manual").contains(k));
     CHECK_FALSE(j.at("uncertainty").at("manual_std").contains(k));
   }
+}
+
+TEST_CASE("a dt-aware friction fit frees only what the code's replay takes", "[fit_cli][friction]") {
+  // engine/replay_oblique_vv.cpp: LIGGGHTS `tangential history` fixes k_t = k1 (a free kt_k1
+  // would be silently ignored); tan_luding takes k_t = coeffFrictionStiffness k1 from the scene.
+  // Yade shears with G0 = γn: its k_t (ks) is the fit's, its γ_t is not.
+  std::ifstream in(case_file("fit-friction.json"));
+  const json base = json::parse(in);
+  auto with_dem = [&](const json& dem, const json& free) {
+    json t = base;
+    t["case"]["dem"] = dem;
+    t["free"] = free;
+    return t;
+  };
+  const json kt = {{"mu", {0.01, 0.5}}, {"kt_k1", {0.05, 2.0}}};
+  CHECK_THROWS_WITH(io::parse_target(with_dem({{"code", "liggghts-luding"}, {"steps_per_period", 50}}, kt)),
+                    Catch::Contains("free.kt_k1: the liggghts-luding replay does not take k_t/k1"));
+  CHECK_NOTHROW(io::parse_target(
+      with_dem({{"code", "liggghts-luding"}, {"steps_per_period", 50}, {"tangential", "tan_luding"}}, kt)));
+  CHECK_NOTHROW(io::parse_target(with_dem({{"code", "yade"}, {"steps_per_period", 50}}, kt)));
+  CHECK_THROWS_WITH(io::parse_target(with_dem({{"code", "yade"}, {"steps_per_period", 50}},
+                                              {{"mu", {0.01, 0.5}}, {"gt_gn", {0.1, 2.0}}})),
+                    Catch::Contains("free.gt_gn: the yade replay does not take gamma_t/gamma_n"));
 }
