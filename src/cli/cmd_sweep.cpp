@@ -31,10 +31,8 @@ int run_sweep(const SweepOptions& o) {
     so.progress = [&](std::size_t done, std::size_t total) {
       progress(o.out, "sweep: collisions", done, total, shown);
     };
-    if (c.dem.on && !c.sweep_angles.angles_deg.empty())
-      throw std::invalid_argument("sweep.angles with dem: not available yet (the angle sweep runs the continuum engines)");
-    if (c.dem.on && !o.out.plot.empty())  // docs/dialects.md "How to replay"
-      throw std::invalid_argument("sweep with dem: --plot is not available");
+    if (c.dem.on && !o.out.plot.empty() && c.sweep_angles.angles_deg.empty())  // docs/dialects.md "How to replay"
+      throw std::invalid_argument("sweep with dem: --plot is not available (except for sweep.angles)");
     // Streamed into the output as computed; a file appears (rename) only after the plot.
     io::Output out = open_output(o.out);
     std::vector<double> e;  // e(v) for the plot

@@ -98,6 +98,17 @@ void format_points(std::string& t, const SweepRequest& q, bool csv, std::size_t 
   for (std::size_t i = from; i < to; ++i) {
     const std::size_t k = first + i;
     try {
+      if (q.dem && !q.options.angles_deg.empty()) {  // an angle sweep of a replay: the angle columns
+        if (csv) {
+          append_angle_sweep_csv(t, q.options.angles_deg[k], q.velocities[k], block[i]);
+        } else {
+          element_prefix(t, k);
+          nlohmann::json j = dem_point_json(*q.dem, block[i], q.velocities[k]);
+          j["angle_deg"] = q.options.angles_deg[k];
+          js.value(j);
+        }
+        continue;
+      }
       if (q.dem) {
         if (csv) {
           append_dem_sweep_csv(t, q.velocities[k], block[i]);
@@ -197,10 +208,10 @@ class ChunkWriter {
 engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& head, bool csv, Output& out,
                                   const engine::BlockSink& also) {
   std::string text;
-  if (csv && q.dem)
-    text = kDemSweepCsvHeader;
-  else if (csv && !q.options.angles_deg.empty())
+  if (csv && !q.options.angles_deg.empty())
     text = angle_sweep_csv_header();
+  else if (csv && q.dem)
+    text = kDemSweepCsvHeader;
   else if (csv)
     text = q.scene.head_on() ? kSweepCsvHeader : kSweepObliqueCsvHeader;
   else

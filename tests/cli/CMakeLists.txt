@@ -69,3 +69,6 @@ add_test(NAME cli/export_continuum_fit_states_its_step COMMAND sh -c
 # Issue 21 output classes: -o and --plot one file, descriptors written through, stdout of every
 # command, 248-255-byte names, a FIFO in a check directory, check's replay options.
 add_test(NAME cli/outputs_issue21 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outputs_issue21.sh ${LUDINGCAL} ${PROJECT_SOURCE_DIR})
+# sweep.angles with dem: each point is the replay collide gives at that angle (JSON and CSV).
+add_test(NAME cli/dem_angle_sweep_is_collide_per_angle COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/oblique/dem_angle_sweep.sh
+         ${LUDINGCAL} ${CMAKE_CURRENT_SOURCE_DIR}/oblique/sweep-angles-yade.json)
