@@ -20,6 +20,9 @@ std::string num(double x) {
   return b;
 }
 
+// Woo's rolling properties (io/dem_oblique.cpp): "0." (Python's float) when off, as before.
+std::string zero_dot(double x) { return x == 0.0 ? "0." : num(x); }
+
 // dt, or MercuryDPM's t_c/50 on kp (model::fixed_step, as the replays and Verlet).
 double time_step(const ExportInput& in) {
   return model::fixed_step(in.dt, model::kMercuryStepsPerPeriod, in.m_eff, in.kp);
@@ -232,7 +235,9 @@ std::string woo(const ExportInput& in) {
          num(in.density) + ", young=" + num(woo_young(in.kp, in.radius, l2)) + ", k1DivKn=" + num(in.k1 / in.kp) +
          ", kaDivKn=" + num(in.kc / in.kp) + ", deltaLimRel=" + num(in.phi_f) + ",\n    viscN=" + num(in.gamma_n) +
          ", tanPhi=" + num(in.mu) + ", ktDivKn=" + num(tangential_k(in) / in.kp) +
-         ", dynDivStat=1.0, viscT=0., krDivKn=0., statR=0., viscR=0., kwDivKn=0., statW=0., viscW=0.)\n" +
+         ", dynDivStat=1.0, viscT=0., krDivKn=" + zero_dot(in.oblique.kr_div_kn) +
+         ", statR=" + zero_dot(in.oblique.mu_r) + ", viscR=" + zero_dot(in.oblique.visc_r) +
+         ", kwDivKn=0., statW=0., viscW=0.)\n" +
          "S = woo.master.scene = Scene(fields=[DemField(par=[])], dtSafety=0.9,\n"
          "      engines=DemField.minimalEngines(model=woo.models.ContactModelSelector(name='luding'), dynDtPeriod=0))\n"
          "S.dt = " +

@@ -33,7 +33,11 @@ struct ObliqueLaw {
   bool tangential_damping = true;  // γ_t = γn (on) or 0
   bool two_sevenths = false;       // MercuryDPM slidingStiffness = 2/7 k1 (conventions.tangential_stiffness)
   RollingModel rolling = RollingModel::none;  // dem.rolling_friction (LIGGGHTS)
-  double mu_r = 0.0;                          // coefficientRollingFriction
+  double mu_r = 0.0;                          // coefficientRollingFriction (Woo: statR)
+  // Woo's rolling spring and viscosity (LudingMat krDivKn, viscR; dem.krDivKn, dem.viscR): 0
+  // with μ_r = 0 (statR = 0 makes the rolling torque zero whatever they are, Luding.cpp:215).
+  double kr_div_kn = 0.0;
+  double visc_r = 0.0;  // [N m s]
 };
 
 // The resolved tangential law of one replay.

@@ -184,7 +184,7 @@ model::CollisionResult collide_dem(const model::LawParams& p, const model::Scene
   // Oblique, velocity-Verlet codes: their own loop (replay_oblique_vv.cpp); head-on as below.
   if (!s.head_on() && dem::has_oblique_vv(c.setup.law.code)) return collide_dem_oblique_vv(p, s, c);
   if (!s.head_on() && oblique_leapfrog_code(c.setup.law.code))  // Yade, Woo: replay_oblique_leapfrog.cpp
-    return replay_oblique_phases(leapfrog_setup(dem_setup(p, s, c), s), c.phases);
+    return replay_oblique_phases(leapfrog_setup(dem_setup(p, s, c), s, c.oblique), c.phases);
   if (!s.head_on()) throw std::invalid_argument("dem replays are head-on only (impact.angle_deg = 0)");
   return replay_phases_result(dem_setup(p, s, c), c.phases);
 }

@@ -200,7 +200,7 @@ Planar steps(const dem::LeapfrogSetup& o, long n) {
 }
 }  // namespace
 
-dem::LeapfrogSetup leapfrog_setup(const dem::ReplaySetup& r, const model::Scene& s) {
+dem::LeapfrogSetup leapfrog_setup(const dem::ReplaySetup& r, const model::Scene& s, const dem::ObliqueLaw& law) {
   auto inertia = [](const model::RigidBody& b, double m, double radius) {
     return std::isfinite(b.inertia) && b.inertia > 0.0 ? b.inertia : 0.4 * m * radius * radius;
   };
@@ -212,6 +212,11 @@ dem::LeapfrogSetup leapfrog_setup(const dem::ReplaySetup& r, const model::Scene&
   o.tan_phi = s.tangential.mu;
   o.k_t = s.tangential.k_t;
   o.visc_t = s.tangential.gamma_t;
+  if (r.law.code == Code::woo) {
+    o.stat_r = law.mu_r;
+    o.k_r = r.law.kp * law.kr_div_kn * r.law.a12;
+    o.visc_r = law.visc_r;
+  }
   return o;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Oblique DEM replays with rigid_body kinematics (what the codes do), docs/dialects.md "Oblique
 // replays": the leapfrog codes here (Yade, Woo: replay_oblique_leapfrog.cpp).
+#include "dem/oblique.hpp"
 #include "dem/oblique_leapfrog.hpp"
 #include "model/collision.hpp"
 
@@ -31,8 +32,10 @@ model::CollisionResult replay_oblique_phases(const dem::LeapfrogSetup& o, int ph
 
 // The oblique setup of a scene: the normal replay r (engine::dem_setup), the scene's angle and
 // tangential spring (Scene::tangential: μ = tanφ, k_t, γ_t = Woo's viscT; Yade shears with G0 =
-// γn), inertias from Scene::body_i/j when given, else 2/5 m r² (a solid sphere); no rolling.
-dem::LeapfrogSetup leapfrog_setup(const dem::ReplaySetup& r, const model::Scene& s);
+// γn), inertias from Scene::body_i/j when given, else 2/5 m r² (a solid sphere). Woo's rolling
+// from `law` (Cp2_LudingMat_LudingPhys, Luding.cpp:35,40,43): statR = μ_r, kr = kp krDivKn a12
+// (k2hat = kp, as the Woo export makes it), viscR; Yade has none (law.mu_r is refused for it).
+dem::LeapfrogSetup leapfrog_setup(const dem::ReplaySetup& r, const model::Scene& s, const dem::ObliqueLaw& law = {});
 
 // Exactly n steps of the code's oblique step from the setup (for comparisons with real runs):
 // the planar state after them (mid-step velocities).

@@ -107,7 +107,7 @@ DemSection parse_dem(const json& j, const std::string& path) {
   reject_unknown_keys(
       j, path,
       {"code", "dt", "steps_per_period", "start_gap", "phase", "phases", "path_step", "adhesive_reset", "limit_force",
-       "tangential", "rolling_friction"});
+       "tangential", "rolling_friction", "krDivKn", "viscR"});
   DemSection d;
   d.on = true;
   d.code = parse_code(j, path);

@@ -21,9 +21,28 @@ double ratio(const json& contact, const std::string& path, const char* key) {
   if (!contact.contains(key)) return 1.0;
   return check_bound(join_path(path, key), Bound::open(0.0, 1e6), *optional_number(contact, key, path));
 }
+// Woo's rolling spring and viscosity: dem.krDivKn (≥ 0) and dem.viscR (≥ 0, N m s), only for
+// dem.code woo. With μ_r = statR > 0 and a key not given, Woo's LudingMat default
+// (Luding.hpp:16 krDivKn = 0.2, :18 viscR = 0.1); with μ_r = 0 they stay 0 unless given (the
+// torque is zero then, Luding.cpp:215).
+void resolve_woo_rolling(dem::ObliqueLaw& o, const json& dem, const std::string& dp, bool woo) {
+  for (const char* k : {"krDivKn", "viscR"})
+    if (dem.is_object() && dem.contains(k) && !woo)
+      throw InputError(join_path(dp, k), std::string("Woo's LudingMat rolling property, only for dem.code woo; got ") +
+                                             show(dem.at(k)));
+  if (!woo) return;
+  const bool on = o.mu_r != 0.0;
+  auto get = [&](const char* k, double woo_default) {
+    if (!dem.is_object() || !dem.contains(k)) return on ? woo_default : 0.0;
+    return check_bound(join_path(dp, k), Bound::closed(0.0, 1e12), *optional_number(dem, k, dp));
+  };
+  o.kr_div_kn = get("krDivKn", 0.2);
+  o.visc_r = get("viscR", 0.1);
+}
+
 // dem.rolling_friction (LIGGGHTS pair_style keyword) and contact.coefficientRollingFriction: μ_r
-// acts only in a replay of a LIGGGHTS code with epsd2 or cdt; everywhere else a μ_r ≠ 0 is
-// refused with the reason.
+// acts only in a replay of a LIGGGHTS code with epsd2 or cdt, or of Woo (statR = μ_r);
+// everywhere else a μ_r ≠ 0 is refused with the reason.
 void resolve_rolling(Case& c, const json& contact, const json& dem, const std::string& path) {
   const char* mu_key = "coefficientRollingFriction";
   const double mu_r = contact.is_object() && contact.contains(mu_key) ? *optional_number(contact, mu_key, path) : 0.0;
@@ -45,10 +64,13 @@ void resolve_rolling(Case& c, const json& contact, const json& dem, const std::s
     o.rolling = m == "epsd2" ? dem::RollingModel::epsd2 : m == "cdt" ? dem::RollingModel::cdt : dem::RollingModel::none;
   }
   o.mu_r = mu_r;
-  if (mu_r != 0.0 && o.rolling == dem::RollingModel::none)
+  const bool woo = c.dem.on && c.dem.code == dem::Code::woo;
+  resolve_woo_rolling(o, dem, join_path(path, "dem"), woo);
+  if (mu_r != 0.0 && o.rolling == dem::RollingModel::none && !woo)
     throw InputError(join_path(join_path(path, "contact"), mu_key),
                      "acts only in a dem replay of liggghts-luding / liggghts-hysteresis with dem.rolling_friction "
-                     "epsd2 or cdt (no continuum engine has a rolling model); got " + show(contact.at(mu_key)));
+                     "epsd2 or cdt, or of woo (its statR; no continuum engine has a rolling model); got " +
+                         show(contact.at(mu_key)));
 }
 }  // namespace
 
