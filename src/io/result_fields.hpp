@@ -39,6 +39,9 @@ struct ResultField {
 };
 
 using R = model::CollisionResult;
+// The spin and oblique rows write a negative zero as 0 (a rebound with no spin gives −0.0 from
+// products such as −(I⁻¹ τ) dt with τ = 0); every other value, and every other row, as computed.
+constexpr double unsigned_zero(double x) { return x == 0.0 ? 0.0 : x; }
 inline constexpr ResultField kResultFields[] = {
     {"angle_deg", "deg", FieldNull::never, FieldWhen::angle, FieldGroup::angle, nullptr},
     {"capture", "", FieldNull::never, FieldWhen::stuck, FieldGroup::capture, nullptr},
@@ -52,13 +55,13 @@ inline constexpr ResultField kResultFields[] = {
     {"max_overlap", "m", FieldNull::never, FieldWhen::always, FieldGroup::none,
      [](const R& r) { return r.max_overlap; }},
     {"rebound_angle_deg", "deg", FieldNull::when_undefined, FieldWhen::oblique, FieldGroup::none,
-     [](const R& r) { return r.rebound_angle_deg; }},
+     [](const R& r) { return unsigned_zero(r.rebound_angle_deg); }},
     {"residual_overlap", "m", FieldNull::never, FieldWhen::always, FieldGroup::none,
      [](const R& r) { return r.residual_overlap; }},
     {"restitution", "", FieldNull::never, FieldWhen::always, FieldGroup::none,
      [](const R& r) { return r.restitution; }},
     {"restitution_tangential", "", FieldNull::when_undefined, FieldWhen::always, FieldGroup::none,
-     [](const R& r) { return r.restitution_tangential; }},
+     [](const R& r) { return unsigned_zero(r.restitution_tangential); }},
     {"separation", "", FieldNull::when_undefined, FieldWhen::oblique, FieldGroup::separation, nullptr},
     {"solver", "", FieldNull::never, FieldWhen::always, FieldGroup::solver, nullptr},
     {"spin_out", "rad/s", FieldNull::never, FieldWhen::oblique, FieldGroup::spin_out, nullptr},
@@ -70,13 +73,13 @@ inline constexpr ResultField kResultFields[] = {
 // angle the normal turned through since the first contact, in key order; null when not filled.
 inline constexpr ResultField kSeparationFields[] = {
     {"normal_turn_deg", "deg", FieldNull::when_undefined, FieldWhen::oblique, FieldGroup::none,
-     [](const R& r) { return r.normal_turn_deg; }},
+     [](const R& r) { return unsigned_zero(r.normal_turn_deg); }},
     {"rebound_angle_deg", "deg", FieldNull::when_undefined, FieldWhen::oblique, FieldGroup::none,
-     [](const R& r) { return r.separation.rebound_angle_deg; }},
+     [](const R& r) { return unsigned_zero(r.separation.rebound_angle_deg); }},
     {"restitution", "", FieldNull::when_undefined, FieldWhen::oblique, FieldGroup::none,
-     [](const R& r) { return r.separation.restitution; }},
+     [](const R& r) { return unsigned_zero(r.separation.restitution); }},
     {"restitution_tangential", "", FieldNull::when_undefined, FieldWhen::oblique, FieldGroup::none,
-     [](const R& r) { return r.separation.restitution_tangential; }},
+     [](const R& r) { return unsigned_zero(r.separation.restitution_tangential); }},
 };
 
 // An oblique result that separated carries spin_out (and the oblique rows); head-on none.
@@ -128,8 +131,8 @@ inline constexpr CsvCell kSweepCsvCells[] = {csv_cell("restitution"),      csv_c
 // Oblique sweeps go on with these (empty cells for a capture).
 inline constexpr CsvCell kTangentialSweepCsvCells[] = {
     csv_cell("restitution_tangential"),
-    {"spin_out_i", result_field("spin_out").unit, [](const R& r) { return r.spin_out_i; }},
-    {"spin_out_j", result_field("spin_out").unit, [](const R& r) { return r.spin_out_j; }}};
+    {"spin_out_i", result_field("spin_out").unit, [](const R& r) { return unsigned_zero(r.spin_out_i); }},
+    {"spin_out_j", result_field("spin_out").unit, [](const R& r) { return unsigned_zero(r.spin_out_j); }}};
 
 // Visits the rows written for r in key order: v.number(row, value) for a scalar, v.group(row).
 // Unrolled at compile time over the table (each row a constant: its accessor inlined, its key's

@@ -62,7 +62,10 @@ struct StreamWriter {
         js.key(f.key).begin_object().member("events", r.solver.events).member("method", r.solver.method);
         js.member("rhs_evaluations", r.solver.rhs_evaluations).member("steps", r.solver.steps).end_object();
         break;
-      case FieldGroup::spin_out: js.key(f.key).begin_array().number(r.spin_out_i).number(r.spin_out_j).end_array(); break;
+      case FieldGroup::spin_out:
+        js.key(f.key).begin_array().number(unsigned_zero(r.spin_out_i)).number(unsigned_zero(r.spin_out_j));
+        js.end_array();
+        break;
       case FieldGroup::stuck: js.member(f.key, r.stuck); break;
       case FieldGroup::velocity: js.member(f.key, *velocity); break;
       case FieldGroup::angle: js.member(f.key, *angle); break;

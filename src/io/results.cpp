@@ -77,7 +77,9 @@ struct DomWriter {
                     {"rhs_evaluations", r.solver.rhs_evaluations},
                     {"events", r.solver.events}};
         break;
-      case FieldGroup::spin_out: j[f.key] = {number_or_null(r.spin_out_i), number_or_null(r.spin_out_j)}; break;
+      case FieldGroup::spin_out:
+        j[f.key] = {number_or_null(unsigned_zero(r.spin_out_i)), number_or_null(unsigned_zero(r.spin_out_j))};
+        break;
       case FieldGroup::stuck: j[f.key] = r.stuck; break;
       case FieldGroup::velocity:
       case FieldGroup::angle:

@@ -120,8 +120,8 @@ struct PointWriter {
         break;
       case FieldGroup::solver: p = solver(key_only(), r.solver); break;
       case FieldGroup::spin_out:
-        p = put(json_number(put(key(f.key), "[\n        "), r.spin_out_i), ",\n        ");
-        p = put(json_number(p, r.spin_out_j), "\n      ]");
+        p = put(json_number(put(key(f.key), "[\n        "), unsigned_zero(r.spin_out_i)), ",\n        ");
+        p = put(json_number(p, unsigned_zero(r.spin_out_j)), "\n      ]");
         break;
       case FieldGroup::stuck: p = put(key(f.key), r.stuck ? std::string_view("true") : std::string_view("false")); break;
       case FieldGroup::velocity: p = json_number(key(f.key), velocity); break;

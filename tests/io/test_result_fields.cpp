@@ -74,6 +74,33 @@ TEST_CASE("rigid_body: the oblique rows in every JSON writer, none head-on", "[r
   CHECK(head.at("restitution_tangential").is_null());
 }
 
+TEST_CASE("rigid_body, mu = 0: a zero spin is written 0 in every JSON writer, never -0.0", "[result_fields]") {
+  // cases/collide-oblique-rigid.json (μ = 0, 80°): no tangential force, so both spins are zero;
+  // the replay's products give them as −0.0, which the spin/oblique rows write as 0.
+  json j = rigid_case(80);
+  j["contact"]["coefficientFriction"] = 0;
+  const model::CollisionResult r = run(io::parse_case(j, io::Needs{.mass = true, .impact = true}));
+  REQUIRE(r.spin_out_i == 0.0);
+  REQUIRE(r.spin_out_j == 0.0);
+  const json dom = io::collision_json(r, false);
+  CHECK_FALSE(std::signbit(dom.at("spin_out")[0].get<double>()));
+  CHECK_FALSE(std::signbit(dom.at("spin_out")[1].get<double>()));
+  std::string text, fast;
+  io::JsonStream js(text);
+  io::write_collision(js, r, false, nullptr);
+  REQUIRE(io::append_sweep_point_json(fast, r, 0.5, true));
+  for (const std::string& t : {text, fast, dom.dump(2)}) {
+    INFO(t);
+    CHECK(t.find("-0.0") == std::string::npos);
+    CHECK(t.find("\"spin_out\"") != std::string::npos);
+  }
+  // Other rows are written as computed: the nonzero e_n has its sign and digits.
+  CHECK(dom.at("restitution").get<double>() == r.restitution);
+  CHECK(io::unsigned_zero(-0.0) == 0.0);
+  CHECK_FALSE(std::signbit(io::unsigned_zero(-0.0)));
+  CHECK(io::unsigned_zero(-1e-300) == -1e-300);
+}
+
 TEST_CASE("sweep.angles: each angle at |v| cos(angle), its angle written first", "[result_fields]") {
   json j = rigid_case(0);
   j.erase("impact");
