@@ -10,6 +10,7 @@
 #include "engine/collide.hpp"
 #include "engine/pull_off.hpp"
 #include "io/dem_fit.hpp"
+#include "io/fit_plot_oblique.hpp"
 #include "plot.hpp"
 
 namespace luding::io {
@@ -212,6 +213,7 @@ void plot_fit(const Target& t, const fit::FitResult& r, const std::string& file)
   if (!t.restitution.empty()) panels.push_back(velocity_panel(t, r, t.restitution, false));
   if (!t.pull_off.empty()) panels.push_back(pull_off_panel(t, r));
   if (!t.contact_time.empty()) panels.push_back(velocity_panel(t, r, t.contact_time, true));
+  for (Plot& p : oblique_fit_panels(t, r)) panels.push_back(std::move(p));  // friction: against θ
   for (auto& p : panels) p.extra.push_back(kMargin);
   if (!r.residuals.empty()) panels.push_back(residual_panel(r));
   render(panels, file, t.description);

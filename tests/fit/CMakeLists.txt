@@ -9,7 +9,7 @@ catch_discover_tests(test_fit TEST_PREFIX "fit/")
 # The fit command end to end (TARGET.json → result, SPEC.json → TARGET.json) and the worked
 # examples of cases/, once the command-line library exists.
 if(TARGET luding_cli)
-  add_executable(test_fit_cli test_fit_cli.cpp test_global_minimum.cpp test_joint.cpp test_friction_cli.cpp)
+  add_executable(test_fit_cli test_fit_cli.cpp test_global_minimum.cpp test_joint.cpp test_friction_cli.cpp test_friction_plot.cpp)
   target_link_libraries(test_fit_cli PRIVATE luding_cli luding_fit luding_test_main luding_warnings)
   target_compile_definitions(test_fit_cli PRIVATE LUDINGCAL_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
   catch_discover_tests(test_fit_cli TEST_PREFIX "fit/cli/")
@@ -34,6 +34,12 @@ if(TARGET ludingcal)
   add_test(NAME fit/cli/noisy_example_with_plot COMMAND sh -c
            "${LUDINGCAL} fit ${CASES}/fit-noisy.json --plot fit_cli_plot.svg -o fit_cli_noisy.json && grep -q '<svg' fit_cli_plot.svg && grep -q '\"uncertainty\"' fit_cli_noisy.json && \
             grep -q 'Normalised residuals' fit_cli_plot.svg && grep -q 'dof = ' fit_cli_plot.svg && grep -q 'k1 = ' fit_cli_plot.svg")
+  # A friction fit's plot: e_t (with e_n) and the rebound angle against the impact angle, data
+  # and fitted model, before the residuals (io/fit_plot_oblique.cpp).
+  add_test(NAME fit/cli/friction_plot COMMAND sh -c
+           "${LUDINGCAL} fit ${CASES}/fit-friction.json -q --plot fit_cli_friction.svg -o fit_cli_friction.json && \
+            grep -q 'Restitution vs impact angle' fit_cli_friction.svg && grep -q 'Rebound angle of the centres vs impact angle' fit_cli_friction.svg && \
+            grep -q 'e_t data (1 sigma)' fit_cli_friction.svg && grep -q 'fitted model e_t' fit_cli_friction.svg && grep -q 'Normalised residuals' fit_cli_friction.svg")
   # Without gnuplot on PATH the plot is skipped with a message and the fit still succeeds.
   add_test(NAME fit/cli/plot_without_gnuplot COMMAND sh -c
            "PATH=/nonexistent ${LUDINGCAL} fit ${CASES}/fit-noisy.json --plot fit_cli_none.svg -o fit_cli_none.json 2>&1 | grep -q 'plot skipped' && test -s fit_cli_none.json && test ! -e fit_cli_none.svg")
