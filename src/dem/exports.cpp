@@ -91,6 +91,9 @@ std::string liggghts_common(const ExportInput& in) {
                     "\n" + "fix m2 all property/global coefficientFriction peratomtypepair 1 " + num(in.mu) + "\n";
   if (in.oblique.rolling != RollingModel::none)
     out += "fix r1 all property/global coefficientRollingFriction peratomtypepair 1 " + num(in.oblique.mu_r) + "\n";
+  else if (in.oblique.mu_r != 0.0)  // a Woo case's statR: LIGGGHTS needs a rolling model for it
+    out += "# coefficientRollingFriction " + num(in.oblique.mu_r) +
+           " (Woo statR) is not exported: give dem.rolling_friction epsd2 or cdt for LIGGGHTS rolling\n";
   if (in.oblique.model == TangentialModel::tan_luding)  // tangential_model_luding_tn.h:95-102, ratios
     out += "fix t1 all property/global coeffFrictionStiffness peratomtypepair 1 " + num(in.oblique.stiffness_ratio) +
            "   # k_t/k1\nfix t2 all property/global FrictionViscosity peratomtypepair 1 " +
@@ -228,6 +231,10 @@ std::string woo(const ExportInput& in) {
   return "# ludingcal export: Woo LudingMat (src/dem/Luding.cpp); ratios are to kp\n" +
          advice(in, "#",
                 "DynDt would use the current k2 with 0.9 of the stability limit: dynDtPeriod=0 and S.dt by hand.") +
+         (in.oblique.mu_r != 0.0 && !in.oblique.woo_rolling
+              ? "# coefficientRollingFriction " + num(in.oblique.mu_r) +
+                    " is a LIGGGHTS rolling model's, not Woo's: statR = 0 (give dem.code woo for Woo's)\n"
+              : std::string()) +
          "# young gives k2hat = kp = " + num(in.kp) + " N/m for this pair only" +
          (in.wall ? " (Woo wall: a12 = R, half of the other codes)\n" : "\n") +
          "import woo, woo.models\nfrom woo.core import *; from woo.dem import *\n"
@@ -236,7 +243,7 @@ std::string woo(const ExportInput& in) {
          ", kaDivKn=" + num(in.kc / in.kp) + ", deltaLimRel=" + num(in.phi_f) + ",\n    viscN=" + num(in.gamma_n) +
          ", tanPhi=" + num(in.mu) + ", ktDivKn=" + num(tangential_k(in) / in.kp) +
          ", dynDivStat=1.0, viscT=0., krDivKn=" + zero_dot(in.oblique.kr_div_kn) +
-         ", statR=" + zero_dot(in.oblique.mu_r) + ", viscR=" + zero_dot(in.oblique.visc_r) +
+         ", statR=" + zero_dot(in.oblique.woo_rolling ? in.oblique.mu_r : 0.0) + ", viscR=" + zero_dot(in.oblique.visc_r) +
          ", kwDivKn=0., statW=0., viscW=0.)\n" +
          "S = woo.master.scene = Scene(fields=[DemField(par=[])], dtSafety=0.9,\n"
          "      engines=DemField.minimalEngines(model=woo.models.ContactModelSelector(name='luding'), dynDtPeriod=0))\n"

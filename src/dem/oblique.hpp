@@ -37,7 +37,8 @@ struct ObliqueLaw {
   // Woo's rolling spring and viscosity (LudingMat krDivKn, viscR; dem.krDivKn, dem.viscR): 0
   // with μ_r = 0 (statR = 0 makes the rolling torque zero whatever they are, Luding.cpp:215).
   double kr_div_kn = 0.0;
-  double visc_r = 0.0;  // [N m s]
+  double visc_r = 0.0;       // [N m s]
+  bool woo_rolling = false;  // μ_r is Woo's statR (dem.code woo); else the Woo export writes statR 0
 };
 
 // The resolved tangential law of one replay.

@@ -32,6 +32,7 @@ void resolve_woo_rolling(dem::ObliqueLaw& o, const json& dem, const std::string&
                                              show(dem.at(k)));
   if (!woo) return;
   const bool on = o.mu_r != 0.0;
+  o.woo_rolling = on;
   auto get = [&](const char* k, double woo_default) {
     if (!dem.is_object() || !dem.contains(k)) return on ? woo_default : 0.0;
     return check_bound(join_path(dp, k), Bound::closed(0.0, 1e12), *optional_number(dem, k, dp));

@@ -72,6 +72,14 @@ TEST_CASE("woo rolling from a case: statR = mu_r, Woo's defaults, the export car
   CHECK(setup_of(off).stat_r == 0.0);
   CHECK(setup_of(off).k_r == 0.0);
   CHECK_THAT(dem::export_text(io::export_input(off, "woo")), Catch::Contains("krDivKn=0., statR=0., viscR=0."));
+  // Across codes μ_r is not carried into another code's rolling model: LIGGGHTS without a rolling
+  // model says so; a LIGGGHTS epsd2 case's μ_r is not Woo's statR.
+  CHECK_THAT(dem::export_text(io::export_input(c, "liggghts-luding")),
+             Catch::Contains("coefficientRollingFriction 0.05 (Woo statR) is not exported"));
+  json lg = woo_case(45, 0.05);
+  lg["dem"] = {{"code", "liggghts-luding"}, {"dt", 6.4e-7}, {"rolling_friction", "epsd2"}};
+  const std::string to_woo = dem::export_text(io::export_input(parsed(lg), "woo"));
+  CHECK_THAT(to_woo, Catch::Contains("statR=0.,") && Catch::Contains("not Woo's: statR = 0"));
   // The Woo keys elsewhere, and out of range, name the key.
   json y = woo_case(45, 0.0);
   y["dem"]["code"] = "yade";
