@@ -66,7 +66,10 @@ std::string advice(const ExportInput& in, const std::string& c, const std::strin
 std::string tangential_name(const ExportInput& in) {
   const RollingModel r = in.oblique.rolling;
   return std::string(in.oblique.model == TangentialModel::tan_luding ? "tan_luding" : "history") +
-         (r == RollingModel::epsd2 ? " rolling_friction epsd2" : r == RollingModel::cdt ? " rolling_friction cdt" : "");
+         (r == RollingModel::epsd2    ? " rolling_friction epsd2"
+          : r == RollingModel::cdt    ? " rolling_friction cdt"
+          : r == RollingModel::luding ? " rolling_friction luding"
+                                      : "");
 }
 
 // The wall (body 2 of the pair) of LIGGGHTS / Aspherix: `primitive` must come before the model
@@ -88,6 +91,10 @@ std::string liggghts_common(const ExportInput& in) {
                     "\n" + "fix m2 all property/global coefficientFriction peratomtypepair 1 " + num(in.mu) + "\n";
   if (in.oblique.rolling != RollingModel::none)
     out += "fix r1 all property/global coefficientRollingFriction peratomtypepair 1 " + num(in.oblique.mu_r) + "\n";
+  if (in.oblique.rolling == RollingModel::luding)  // rolling_model_luding.h:80-82
+    out += "fix r2 all property/global coeffRollingStiffness peratomtypepair 1 " + num(in.oblique.roll_stiffness) +
+           "   # kr = k1 * this * R*^2\nfix r3 all property/global coefficientRollingViscousDamping peratomtypepair 1 " +
+           num(in.oblique.roll_visc) + "\n";
   if (in.oblique.model == TangentialModel::tan_luding)  // tangential_model_luding_tn.h:95-102, ratios
     out += "fix t1 all property/global coeffFrictionStiffness peratomtypepair 1 " + num(in.oblique.stiffness_ratio) +
            "   # k_t/k1\nfix t2 all property/global FrictionViscosity peratomtypepair 1 " +

@@ -16,8 +16,10 @@ enum class TangentialModel { history, tan_luding };
 
 // LIGGGHTS `rolling_friction` (pair_style gran … rolling_friction NAME): none, epsd2
 // (rolling_model_epsd2.h: a spring k1 R*² on the relative spin, limited by μ_r |F_n| R*) or cdt
-// (rolling_model_cdt.h: a constant torque μ_r k1 δ R* against the relative spin).
-enum class RollingModel { none, epsd2, cdt };
+// (rolling_model_cdt.h: a constant torque μ_r k1 δ R* against the relative spin) or luding
+// (rolling_model_luding.h: a spring k1 k_R R*² limited by μ_r |F_n + kc δ − f0| R*, with a dashpot
+// γt c_R 2 sqrt(I_r k_r) while it holds).
+enum class RollingModel { none, epsd2, cdt, luding };
 
 // The codes replay_oblique_vv replays: the velocity-Verlet codes whose tangential model is read
 // (not LIGGGHTS <= 3.0.4, whose 2.x-era tangential history is not).
@@ -34,6 +36,8 @@ struct ObliqueLaw {
   bool two_sevenths = false;       // MercuryDPM slidingStiffness = 2/7 k1 (conventions.tangential_stiffness)
   RollingModel rolling = RollingModel::none;  // dem.rolling_friction (LIGGGHTS)
   double mu_r = 0.0;                          // coefficientRollingFriction
+  double roll_stiffness = 0.0;                // coeffRollingStiffness k_R (luding: kr = k1 k_R R*²)
+  double roll_visc = 0.0;                     // coefficientRollingViscousDamping c_R (luding)
 };
 
 // The resolved tangential law of one replay.
@@ -45,6 +49,9 @@ struct TangentialLaw {
   double gamma_t = 0.0;  // [N s/m]
   RollingModel rolling = RollingModel::none;
   double mu_r = 0.0;  // coefficientRollingFriction
+  double roll_stiffness = 0.0;  // coeffRollingStiffness (luding)
+  double roll_visc = 0.0;       // coefficientRollingViscousDamping (luding)
+  double gamma_roll = 0.0;      // sidata.gammat: γn or 0, before tan_luding's ratio (luding)
 };
 
 struct ObliqueSetup {
@@ -63,6 +70,9 @@ inline TangentialLaw resolve_tangential(Code c, const ObliqueLaw& law, double mu
   t.gamma_t = gt;
   t.rolling = law.rolling;
   t.mu_r = law.mu_r;
+  t.roll_stiffness = law.roll_stiffness;
+  t.roll_visc = law.roll_visc;
+  t.gamma_roll = gt;  // normal_model_luding.h:138-140,200; tan_luding scales a copy (:134)
   if (c == Code::mercurydpm && law.two_sevenths) t.kt = model::two_sevenths(k1);
   if (law.model == TangentialModel::tan_luding) {  // tangential_model_luding_tn.h:107-125
     t.kt = k1 * law.stiffness_ratio;

@@ -71,6 +71,7 @@ class ObliqueRunner {
   void evaluate();
   void contact(const Force& nf, model::Vec2 en, model::Vec2 d, model::Vec2 vr, double vn, double deltan, double r);
   double rolling(double wroll, double deltan, double fn);
+  double rolling_luding(double wroll, double deltan, double fn, double reff);
   Params law_;
   TangentialLaw tan_;
   bool wall_;
@@ -149,6 +150,7 @@ void ObliqueRunner<C>::contact(const Force& nf, model::Vec2 en, model::Vec2 d, m
 template <Code C>
 double ObliqueRunner<C>::rolling(double wroll, double deltan, double fn) {
   const double reff = wall_ ? i_.r : i_.r * j_.r / (i_.r + j_.r);
+  if (tan_.rolling == RollingModel::luding) return rolling_luding(wroll, deltan, fn, reff);
   if (tan_.rolling == RollingModel::epsd2) {
     double rt = roll_ + wroll * (dt_ * (law_.k1 * reff * reff));  // kr = kt R*², kt = kn = k1
     const double rmax = std::fabs(fn) * reff * tan_.mu_r;
@@ -158,6 +160,27 @@ double ObliqueRunner<C>::rolling(double wroll, double deltan, double fn) {
   if (wroll == 0.0) return 0.0;  // cdt: μ_r k1 δ R* along the relative spin
   return wall_ ? tan_.mu_r * (deltan * law_.k1) * wroll / std::fabs(wroll) * reff
                : wroll * (tan_.mu_r * law_.k1 * deltan * reff / std::fabs(wroll));
+}
+
+// rolling_model_luding.h:286-348 (calcRollTorque) about y, torsion off (the planar spin is normal
+// to en, so wr_t = wr exactly). kr = sidata.kt k_R R*² (:312) with sidata.kt = k1
+// (normal_model_luding.h:123,196); the spring is limited by μ_r |F_n + kc δ − f0| R* (:325; kc, f0
+// the normal model's history slots, normal_model_luding.h:197-198); below the limit the dashpot
+// γt c_R 2 sqrt(I_r kr) ω (:343) is added, not stored. I_r (3D, :145, :218-221): 1.4 m_i R*² against the wall, 1.4 (m_i R_i²)(m_j R_j²)/(m_i R_i² + m_j R_j²) for a pair.
+template <Code C>
+double ObliqueRunner<C>::rolling_luding(double wroll, double deltan, double fn, double reff) {
+  const double kr = law_.k1 * tan_.roll_stiffness * reff * reff;
+  double rt = roll_ + wroll * (dt_ * kr);
+  const double rmax = tan_.mu_r * std::fabs(fn + law_.kc * deltan - law_.f0) * reff;
+  if (std::fabs(rt) > rmax) {  // full mobilisation: no dashpot
+    rt *= rmax / std::fabs(rt);
+    return roll_ = rt;
+  }
+  roll_ = rt;
+  const double ii = i_.m * i_.r * i_.r, ij = wall_ ? 0.0 : j_.m * j_.r * j_.r;
+  const double inertia = wall_ ? 1.4 * i_.m * reff * reff : 1.4 * ii * ij / (ii + ij);
+  const double coef = tan_.gamma_roll * tan_.roll_visc * 2 * std::sqrt(inertia * kr);
+  return rt + coef * wroll;
 }
 
 }  // namespace luding::dem

@@ -23,6 +23,8 @@ std::vector<std::string> contact_keys() {
   for (const char* s : {"tangential_damping", "viscous", "useCharacteristicVelocity"}) k.emplace_back(s);
   // LIGGGHTS tan_luding's ratio properties: read and checked by io/dem_oblique.cpp.
   for (const char* s : {"coeffFrictionStiffness", "FrictionViscosity"}) k.emplace_back(s);
+  // LIGGGHTS rolling_friction luding's properties: read and checked by io/dem_oblique.cpp.
+  for (const char* s : {"coeffRollingStiffness", "coefficientRollingViscousDamping"}) k.emplace_back(s);
   return k;
 }
 

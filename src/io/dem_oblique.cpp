@@ -21,6 +21,25 @@ double ratio(const json& contact, const std::string& path, const char* key) {
   if (!contact.contains(key)) return 1.0;
   return check_bound(join_path(path, key), Bound::open(0.0, 1e6), *optional_number(contact, key, path));
 }
+// coeffRollingStiffness and coefficientRollingViscousDamping (global_properties.cpp:73,102): read
+// by rolling_model_luding.h:80-82 (LIGGGHTS stops without them), refused everywhere else.
+void resolve_rolling_luding(Case& c, const json& contact, const std::string& path) {
+  const std::string cp = join_path(path, "contact");
+  const bool luding = c.dem.on && c.dem.oblique.rolling == dem::RollingModel::luding;
+  const char* keys[] = {"coeffRollingStiffness", "coefficientRollingViscousDamping"};
+  double* slots[] = {&c.dem.oblique.roll_stiffness, &c.dem.oblique.roll_visc};
+  for (int k = 0; k < 2; ++k) {
+    const bool given = contact.is_object() && contact.contains(keys[k]);
+    if (given && !luding)
+      throw InputError(join_path(cp, keys[k]), "a property of LIGGGHTS rolling_friction luding, read only with "
+                                               "dem.code liggghts-luding and dem.rolling_friction luding; got " +
+                                                   show(contact.at(keys[k])));
+    if (!luding) continue;
+    if (!given) throw InputError(join_path(cp, keys[k]), "required by dem.rolling_friction luding; missing");
+    *slots[k] = check_bound(join_path(cp, keys[k]), Bound::closed(0.0, 1e6), *optional_number(contact, keys[k], cp));
+  }
+}
+
 // dem.rolling_friction (LIGGGHTS pair_style keyword) and contact.coefficientRollingFriction: μ_r
 // acts only in a replay of a LIGGGHTS code with epsd2 or cdt; everywhere else a μ_r ≠ 0 is
 // refused with the reason.
@@ -38,17 +57,26 @@ void resolve_rolling(Case& c, const json& contact, const json& dem, const std::s
                                      : "its rolling model is not public or not replayed") +
                                 ", docs/dialects.md)");
     const json& v = dem.at("rolling_friction");
-    if (v == "luding" || v == "epsd" || v == "epsd3")  // rolling_model_luding.h, _epsd.h, _epsd3.h
+    if (v == "epsd" || v == "epsd3")  // rolling_model_epsd.h, _epsd3.h
       throw InputError(key, "\"" + v.get<std::string>() +
-                                "\" is a LIGGGHTS 3.8.0 rolling model that ludingcal does not replay (epsd2, cdt)");
-    const std::string m = *optional_choice(dem, "rolling_friction", join_path(path, "dem"), {"off", "epsd2", "cdt"});
-    o.rolling = m == "epsd2" ? dem::RollingModel::epsd2 : m == "cdt" ? dem::RollingModel::cdt : dem::RollingModel::none;
+                                "\" is a LIGGGHTS 3.8.0 rolling model that ludingcal does not replay (epsd2, cdt, luding)");
+    const std::string m =
+        *optional_choice(dem, "rolling_friction", join_path(path, "dem"), {"off", "epsd2", "cdt", "luding"});
+    o.rolling = m == "epsd2"    ? dem::RollingModel::epsd2
+                : m == "cdt"    ? dem::RollingModel::cdt
+                : m == "luding" ? dem::RollingModel::luding
+                                : dem::RollingModel::none;
+    // rolling_model_luding.h:70-71 reads kc/f0 from slots only model luding registers.
+    if (o.rolling == dem::RollingModel::luding && c.dem.code != dem::Code::liggghts_luding)
+      throw InputError(key, "luding needs LIGGGHTS model luding (its kc/f0 history slots); got " +
+                                std::string(dem::code_name(c.dem.code)));
   }
+  resolve_rolling_luding(c, contact, path);
   o.mu_r = mu_r;
   if (mu_r != 0.0 && o.rolling == dem::RollingModel::none)
     throw InputError(join_path(join_path(path, "contact"), mu_key),
                      "acts only in a dem replay of liggghts-luding / liggghts-hysteresis with dem.rolling_friction "
-                     "epsd2 or cdt (no continuum engine has a rolling model); got " + show(contact.at(mu_key)));
+                     "epsd2, cdt or luding (no continuum engine has a rolling model); got " + show(contact.at(mu_key)));
 }
 }  // namespace
 

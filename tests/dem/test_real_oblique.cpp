@@ -168,3 +168,36 @@ TEST_CASE("real liggghts: rolling_friction epsd2 and cdt match the replay", "[de
     CHECK(std::fabs(a.restitution_tangential - none.restitution_tangential) > 1e-4);
   }
 }
+
+TEST_CASE("real liggghts: rolling_friction luding matches the replay", "[dem][real][oblique]") {
+  REAL_RUNS_NEED_BINARY("liggghts");
+  // rolling_model_luding.h: kr = k1 k_R R*², dashpot γt c_R 2 sqrt(I_r kr), limit μ_r |Fn + kc δ − f0| R*.
+  auto luding = [](Oblique b, double mu_r, double k_r, double c_r) {
+    b.scene.name += ", rolling luding mu_r " + std::to_string(mu_r) + " k_R " + std::to_string(k_r);
+    b.scene.in.oblique.rolling = RollingModel::luding;
+    b.scene.in.oblique.mu_r = mu_r;
+    b.scene.in.oblique.roll_stiffness = k_r;
+    b.scene.in.oblique.roll_visc = c_r;
+    b.o.tan = resolve_tangential(Code::liggghts_luding, b.scene.in.oblique, b.scene.in.mu, b.o.s.law.k1,
+                                 b.o.s.law.gamma_n);
+    return b;
+  };
+  const Oblique pair = make_oblique("pair 45 deg", 1e4, 5, 0.5, 0.5, 0.8, 1.0, 45.0, 6.4e-7, false);
+  const Oblique wall = make_oblique("wall 60 deg", 1e3, 5, 0.5, 0.4, 0.8, 0.3, 60.0, 1e-6, true);
+  // Two equal spheres spin alike (ω_i − ω_j = 0): the pair checks that rolling stays silent.
+  check(luding(pair, 0.2, 0.5, 0.3));
+  const luding::model::CollisionResult none = luding::engine::replay_oblique_vv(wall.o);
+  // A spring that stays below the limit (with its dashpot) and one limited by μ_r.
+  for (const auto& [mu_r, k_r] : {std::pair{1.0, 0.05}, std::pair{0.05, 1.0}}) {
+    const luding::model::FrameOutcome a = check(luding(wall, mu_r, k_r, 0.3));
+    CHECK(std::fabs(a.restitution_tangential - none.restitution_tangential) > 1e-4);
+    // The dashpot acts while the spring holds (the soft spring) and not when μ_r limits it.
+    const double dashpot = std::fabs(
+        luding::engine::replay_oblique_vv(luding(wall, mu_r, k_r, 0.3).o).restitution_tangential -
+        luding::engine::replay_oblique_vv(luding(wall, mu_r, k_r, 0.0).o).restitution_tangential);
+    INFO("c_R 0.3 against 0: e_t moves by " << dashpot);
+    WARN("rolling luding mu_r " << mu_r << " k_R " << k_r << ": e_t " << a.restitution_tangential << " (none "
+                                << none.restitution_tangential << "), dashpot moves e_t by " << dashpot);
+    if (k_r < 0.1) CHECK(dashpot > 1e-6);
+  }
+}
