@@ -64,9 +64,22 @@ TEST_CASE("oblique dem case: keys a code does not read are refused by name", "[d
   CHECK_THAT(error_of(oblique_case({{"code", "mercurydpm"}, {"dt", 6.4e-7}, {"rolling_friction", "epsd2"}})),
              Catch::Contains("dem.rolling_friction: only for liggghts-luding") &&
                  Catch::Contains("SlidingFrictionSpecies has none"));
-  CHECK_THAT(error_of(oblique_case({{"code", "liggghts-luding"}, {"dt", 6.4e-7}, {"rolling_friction", "luding"}})),
-             Catch::Contains("dem.rolling_friction: \"luding\" is a LIGGGHTS 3.8.0 rolling model that ludingcal "
+  CHECK_THAT(error_of(oblique_case({{"code", "liggghts-luding"}, {"dt", 6.4e-7}, {"rolling_friction", "epsd3"}})),
+             Catch::Contains("dem.rolling_friction: \"epsd3\" is a LIGGGHTS 3.8.0 rolling model that ludingcal "
                              "does not replay"));
+  // rolling_friction luding: its two properties are required, refused where they do not act.
+  const json rl = {{"code", "liggghts-luding"}, {"dt", 6.4e-7}, {"rolling_friction", "luding"}};
+  CHECK_THAT(error_of(oblique_case(rl, {{"coeffRollingStiffness", 0.5}})),
+             Catch::Contains("contact.coefficientRollingViscousDamping: required by dem.rolling_friction luding"));
+  CHECK_THAT(error_of(oblique_case(rl, {{"coeffRollingStiffness", -1}, {"coefficientRollingViscousDamping", 0.3}})),
+             Catch::Contains("contact.coeffRollingStiffness"));
+  CHECK_THAT(error_of(oblique_case({{"code", "liggghts-luding"}, {"dt", 6.4e-7}, {"rolling_friction", "epsd2"}},
+                                   {{"coeffRollingStiffness", 0.5}})),
+             Catch::Contains("contact.coeffRollingStiffness: a property of LIGGGHTS rolling_friction luding"));
+  CHECK_THAT(error_of(oblique_case(json(nullptr), {{"coefficientRollingViscousDamping", 0.5}})),
+             Catch::Contains("contact.coefficientRollingViscousDamping: a property of LIGGGHTS"));
+  CHECK_THAT(error_of(oblique_case({{"code", "liggghts-hysteresis"}, {"dt", 6.4e-7}, {"rolling_friction", "luding"}})),
+             Catch::Contains("dem.rolling_friction: luding needs LIGGGHTS model luding"));
   CHECK_THAT(error_of(oblique_case({{"code", "liggghts-hysteresis-3.0.4"}, {"dt", 6.4e-7}})),
              Catch::Contains("impact.angle_deg: oblique replays of liggghts-hysteresis-3.0.4 are not done"));
   json two7 = oblique_case(kLuding);
@@ -101,4 +114,23 @@ TEST_CASE("oblique dem case: tan_luding's ratios and rolling reach the replay", 
                        Catch::Contains("coeffFrictionStiffness peratomtypepair 1 0.4") &&
                        Catch::Contains("FluidViscosity peratomtypepair 1 0.7") &&
                        Catch::Contains("coefficientRollingFriction peratomtypepair 1 0.2"));
+}
+
+TEST_CASE("oblique dem case: rolling_friction luding's properties reach the replay and the export",
+          "[dem][io][oblique]") {
+  json dem = kLuding;
+  dem["rolling_friction"] = "luding";
+  const io::Case c = parse(oblique_case(dem, {{"coefficientRollingFriction", 0.2}, {"coeffRollingStiffness", 0.5},
+                                               {"coefficientRollingViscousDamping", 0.3}}));
+  const dem::ObliqueLaw& o = c.solver.dem.oblique;
+  CHECK(o.rolling == dem::RollingModel::luding);
+  CHECK(o.roll_stiffness == 0.5);
+  CHECK(o.roll_visc == 0.3);
+  const model::CollisionResult r = engine::collide(c.law, c.scene, c.solver);
+  REQUIRE_FALSE(r.stuck);
+  CHECK(std::isfinite(r.restitution_tangential));
+  const std::string text = dem::export_text(io::export_input(c, "liggghts-luding"));
+  CHECK_THAT(text, Catch::Contains("tangential history rolling_friction luding") &&
+                       Catch::Contains("coeffRollingStiffness peratomtypepair 1 0.5") &&
+                       Catch::Contains("coefficientRollingViscousDamping peratomtypepair 1 0.3"));
 }
