@@ -69,6 +69,7 @@ std::string tangential_name(const ExportInput& in) {
          (r == RollingModel::epsd2    ? " rolling_friction epsd2"
           : r == RollingModel::cdt    ? " rolling_friction cdt"
           : r == RollingModel::luding ? " rolling_friction luding"
+          : r == RollingModel::epsd   ? " rolling_friction epsd"
                                       : "");
 }
 
@@ -93,7 +94,9 @@ std::string liggghts_common(const ExportInput& in) {
     out += "fix r1 all property/global coefficientRollingFriction peratomtypepair 1 " + num(in.oblique.mu_r) + "\n";
   if (in.oblique.rolling == RollingModel::luding)  // rolling_model_luding.h:80-82
     out += "fix r2 all property/global coeffRollingStiffness peratomtypepair 1 " + num(in.oblique.roll_stiffness) +
-           "   # kr = k1 * this * R*^2\nfix r3 all property/global coefficientRollingViscousDamping peratomtypepair 1 " +
+           "   # kr = k1 * this * R*^2\n";
+  if (in.oblique.rolling == RollingModel::luding || in.oblique.rolling == RollingModel::epsd)  // _epsd.h:89-92
+    out += "fix r3 all property/global coefficientRollingViscousDamping peratomtypepair 1 " +
            num(in.oblique.roll_visc) + "\n";
   if (in.oblique.model == TangentialModel::tan_luding)  // tangential_model_luding_tn.h:95-102, ratios
     out += "fix t1 all property/global coeffFrictionStiffness peratomtypepair 1 " + num(in.oblique.stiffness_ratio) +

@@ -15,11 +15,12 @@ namespace luding::dem {
 enum class TangentialModel { history, tan_luding };
 
 // LIGGGHTS `rolling_friction` (pair_style gran … rolling_friction NAME): none, epsd2
-// (rolling_model_epsd2.h: a spring k1 R*² on the relative spin, limited by μ_r |F_n| R*) or cdt
-// (rolling_model_cdt.h: a constant torque μ_r k1 δ R* against the relative spin) or luding
+// (rolling_model_epsd2.h: a spring k1 R*² on the relative spin, limited by μ_r |F_n| R*), cdt
+// (rolling_model_cdt.h: a constant torque μ_r k1 δ R* against the relative spin), luding
 // (rolling_model_luding.h: a spring k1 k_R R*² limited by μ_r |F_n + kc δ − f0| R*, with a dashpot
-// γt c_R 2 sqrt(I_r k_r) while it holds).
-enum class RollingModel { none, epsd2, cdt, luding };
+// γt c_R 2 sqrt(I_r k_r) while it holds) or epsd (rolling_model_epsd.h: a spring 2.25 k1 μ_r² R*²
+// limited by μ_r |F_n| R*, with a dashpot c_R 2 sqrt(I_r kr) while it holds).
+enum class RollingModel { none, epsd2, cdt, luding, epsd };
 
 // The codes replay_oblique_vv replays: the velocity-Verlet codes whose tangential model is read
 // (not LIGGGHTS <= 3.0.4, whose 2.x-era tangential history is not).
@@ -37,7 +38,7 @@ struct ObliqueLaw {
   RollingModel rolling = RollingModel::none;  // dem.rolling_friction (LIGGGHTS)
   double mu_r = 0.0;                          // coefficientRollingFriction
   double roll_stiffness = 0.0;                // coeffRollingStiffness k_R (luding: kr = k1 k_R R*²)
-  double roll_visc = 0.0;                     // coefficientRollingViscousDamping c_R (luding)
+  double roll_visc = 0.0;                     // coefficientRollingViscousDamping c_R (luding, epsd)
 };
 
 // The resolved tangential law of one replay.
@@ -50,7 +51,7 @@ struct TangentialLaw {
   RollingModel rolling = RollingModel::none;
   double mu_r = 0.0;  // coefficientRollingFriction
   double roll_stiffness = 0.0;  // coeffRollingStiffness (luding)
-  double roll_visc = 0.0;       // coefficientRollingViscousDamping (luding)
+  double roll_visc = 0.0;       // coefficientRollingViscousDamping (luding, epsd)
   double gamma_roll = 0.0;      // sidata.gammat: γn or 0, before tan_luding's ratio (luding)
 };
 

@@ -71,7 +71,7 @@ class ObliqueRunner {
   void evaluate();
   void contact(const Force& nf, model::Vec2 en, model::Vec2 d, model::Vec2 vr, double vn, double deltan, double r);
   double rolling(double wroll, double deltan, double fn);
-  double rolling_luding(double wroll, double deltan, double fn, double reff);
+  double rolling_spring(double wroll, double kr, double rmax, double damp, double reff);
   Params law_;
   TangentialLaw tan_;
   bool wall_;
@@ -150,7 +150,13 @@ void ObliqueRunner<C>::contact(const Force& nf, model::Vec2 en, model::Vec2 d, m
 template <Code C>
 double ObliqueRunner<C>::rolling(double wroll, double deltan, double fn) {
   const double reff = wall_ ? i_.r : i_.r * j_.r / (i_.r + j_.r);
-  if (tan_.rolling == RollingModel::luding) return rolling_luding(wroll, deltan, fn, reff);
+  if (tan_.rolling == RollingModel::luding)  // rolling_model_luding.h:312,325,343
+    return rolling_spring(wroll, law_.k1 * tan_.roll_stiffness * reff * reff,
+                          tan_.mu_r * std::fabs(fn + law_.kc * deltan - law_.f0) * reff,
+                          tan_.gamma_roll * tan_.roll_visc, reff);
+  if (tan_.rolling == RollingModel::epsd)  // rolling_model_epsd.h:282,292,324 (sidata.kn = k1)
+    return rolling_spring(wroll, 2.25 * law_.k1 * tan_.mu_r * tan_.mu_r * reff * reff,
+                          std::fabs(fn) * reff * tan_.mu_r, tan_.roll_visc, reff);
   if (tan_.rolling == RollingModel::epsd2) {
     double rt = roll_ + wroll * (dt_ * (law_.k1 * reff * reff));  // kr = kt R*², kt = kn = k1
     const double rmax = std::fabs(fn) * reff * tan_.mu_r;
@@ -162,16 +168,17 @@ double ObliqueRunner<C>::rolling(double wroll, double deltan, double fn) {
                : wroll * (tan_.mu_r * law_.k1 * deltan * reff / std::fabs(wroll));
 }
 
-// rolling_model_luding.h:286-348 (calcRollTorque) about y, torsion off (the planar spin is normal
-// to en, so wr_t = wr exactly). kr = sidata.kt k_R R*² (:312) with sidata.kt = k1
-// (normal_model_luding.h:123,196); the spring is limited by μ_r |F_n + kc δ − f0| R* (:325; kc, f0
-// the normal model's history slots, normal_model_luding.h:197-198); below the limit the dashpot
-// γt c_R 2 sqrt(I_r kr) ω (:343) is added, not stored. I_r (3D, :145, :218-221): 1.4 m_i R*² against the wall, 1.4 (m_i R_i²)(m_j R_j²)/(m_i R_i² + m_j R_j²) for a pair.
+// The spring-dashpot rolling torque of rolling_model_luding.h:286-348 and rolling_model_epsd.h:
+// 247-331 (calcRollTorque) about y. The planar spin is normal to en, so wr_t = wr exactly (and
+// epsd's torsionTorque on/off and luding's torsion part ω·en are the same/zero). The stored
+// torque gains kr ω dt and is limited by rmax; below the limit the dashpot damp·2 sqrt(I_r kr) ω
+// is added, not stored. luding: kr = sidata.kt k_R R*², sidata.kt = k1 (normal_model_luding.h:
+// 123,196), rmax = μ_r |F_n + kc δ − f0| R* (kc, f0 the normal model's history slots :197-198),
+// damp = γt c_R; epsd: kr = 2.25 kn μ_r² R*², rmax = |F_n| R* μ_r, damp = c_R. I_r (3D,
+// luding :145, :218-221): 1.4 m_i R*² against the wall, 1.4 (m_i R_i²)(m_j R_j²)/(Σ) for a pair.
 template <Code C>
-double ObliqueRunner<C>::rolling_luding(double wroll, double deltan, double fn, double reff) {
-  const double kr = law_.k1 * tan_.roll_stiffness * reff * reff;
+double ObliqueRunner<C>::rolling_spring(double wroll, double kr, double rmax, double damp, double reff) {
   double rt = roll_ + wroll * (dt_ * kr);
-  const double rmax = tan_.mu_r * std::fabs(fn + law_.kc * deltan - law_.f0) * reff;
   if (std::fabs(rt) > rmax) {  // full mobilisation: no dashpot
     rt *= rmax / std::fabs(rt);
     return roll_ = rt;
@@ -179,7 +186,7 @@ double ObliqueRunner<C>::rolling_luding(double wroll, double deltan, double fn, 
   roll_ = rt;
   const double ii = i_.m * i_.r * i_.r, ij = wall_ ? 0.0 : j_.m * j_.r * j_.r;
   const double inertia = wall_ ? 1.4 * i_.m * reff * reff : 1.4 * ii * ij / (ii + ij);
-  const double coef = tan_.gamma_roll * tan_.roll_visc * 2 * std::sqrt(inertia * kr);
+  const double coef = damp * 2 * std::sqrt(inertia * kr);
   return rt + coef * wroll;
 }
 

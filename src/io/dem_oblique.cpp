@@ -21,21 +21,25 @@ double ratio(const json& contact, const std::string& path, const char* key) {
   if (!contact.contains(key)) return 1.0;
   return check_bound(join_path(path, key), Bound::open(0.0, 1e6), *optional_number(contact, key, path));
 }
-// coeffRollingStiffness and coefficientRollingViscousDamping (global_properties.cpp:73,102): read
-// by rolling_model_luding.h:80-82 (LIGGGHTS stops without them), refused everywhere else.
-void resolve_rolling_luding(Case& c, const json& contact, const std::string& path) {
+// coeffRollingStiffness and coefficientRollingViscousDamping (global_properties.cpp:73,102): the
+// first read by rolling_model_luding.h:80-82, the second by it and rolling_model_epsd.h:89-92
+// (LIGGGHTS stops without them); refused everywhere else.
+void resolve_rolling_spring(Case& c, const json& contact, const std::string& path) {
   const std::string cp = join_path(path, "contact");
-  const bool luding = c.dem.on && c.dem.oblique.rolling == dem::RollingModel::luding;
+  const dem::RollingModel m = c.dem.on ? c.dem.oblique.rolling : dem::RollingModel::none;
   const char* keys[] = {"coeffRollingStiffness", "coefficientRollingViscousDamping"};
+  const bool reads[] = {m == dem::RollingModel::luding, m == dem::RollingModel::luding || m == dem::RollingModel::epsd};
+  const char* who[] = {"luding", "luding or epsd"};
   double* slots[] = {&c.dem.oblique.roll_stiffness, &c.dem.oblique.roll_visc};
   for (int k = 0; k < 2; ++k) {
     const bool given = contact.is_object() && contact.contains(keys[k]);
-    if (given && !luding)
-      throw InputError(join_path(cp, keys[k]), "a property of LIGGGHTS rolling_friction luding, read only with "
-                                               "dem.code liggghts-luding and dem.rolling_friction luding; got " +
-                                                   show(contact.at(keys[k])));
-    if (!luding) continue;
-    if (!given) throw InputError(join_path(cp, keys[k]), "required by dem.rolling_friction luding; missing");
+    if (given && !reads[k])
+      throw InputError(join_path(cp, keys[k]), std::string("a property of LIGGGHTS rolling_friction ") + who[k] +
+                                                   ", read only with dem.code liggghts-luding and dem.rolling_friction " +
+                                                   who[k] + "; got " + show(contact.at(keys[k])));
+    if (!reads[k]) continue;
+    if (!given)
+      throw InputError(join_path(cp, keys[k]), std::string("required by dem.rolling_friction ") + who[k] + "; missing");
     *slots[k] = check_bound(join_path(cp, keys[k]), Bound::closed(0.0, 1e6), *optional_number(contact, keys[k], cp));
   }
 }
@@ -57,26 +61,30 @@ void resolve_rolling(Case& c, const json& contact, const json& dem, const std::s
                                      : "its rolling model is not public or not replayed") +
                                 ", docs/dialects.md)");
     const json& v = dem.at("rolling_friction");
-    if (v == "epsd" || v == "epsd3")  // rolling_model_epsd.h, _epsd3.h
+    if (v == "epsd3")  // rolling_model_epsd3.h
       throw InputError(key, "\"" + v.get<std::string>() +
-                                "\" is a LIGGGHTS 3.8.0 rolling model that ludingcal does not replay (epsd2, cdt, luding)");
+                                "\" is a LIGGGHTS 3.8.0 rolling model that ludingcal does not replay (epsd2, cdt, luding, epsd)");
     const std::string m =
-        *optional_choice(dem, "rolling_friction", join_path(path, "dem"), {"off", "epsd2", "cdt", "luding"});
+        *optional_choice(dem, "rolling_friction", join_path(path, "dem"), {"off", "epsd2", "cdt", "luding", "epsd"});
     o.rolling = m == "epsd2"    ? dem::RollingModel::epsd2
                 : m == "cdt"    ? dem::RollingModel::cdt
                 : m == "luding" ? dem::RollingModel::luding
+                : m == "epsd"   ? dem::RollingModel::epsd
                                 : dem::RollingModel::none;
-    // rolling_model_luding.h:70-71 reads kc/f0 from slots only model luding registers.
-    if (o.rolling == dem::RollingModel::luding && c.dem.code != dem::Code::liggghts_luding)
-      throw InputError(key, "luding needs LIGGGHTS model luding (its kc/f0 history slots); got " +
-                                std::string(dem::code_name(c.dem.code)));
+    // rolling_model_luding.h:70-71 reads kc/f0 from slots only model luding registers; epsd's
+    // kr takes sidata.kn (rolling_model_epsd.h:282), = k1 only in model luding (:195).
+    if ((o.rolling == dem::RollingModel::luding || o.rolling == dem::RollingModel::epsd) &&
+        c.dem.code != dem::Code::liggghts_luding)
+      throw InputError(key, m + " needs LIGGGHTS model luding (" +
+                                (m == "luding" ? "its kc/f0 history slots" : "kr from sidata.kn = k1, not replayed for hooke/hysteresis") +
+                                "); got " + std::string(dem::code_name(c.dem.code)));
   }
-  resolve_rolling_luding(c, contact, path);
+  resolve_rolling_spring(c, contact, path);
   o.mu_r = mu_r;
   if (mu_r != 0.0 && o.rolling == dem::RollingModel::none)
     throw InputError(join_path(join_path(path, "contact"), mu_key),
                      "acts only in a dem replay of liggghts-luding / liggghts-hysteresis with dem.rolling_friction "
-                     "epsd2, cdt or luding (no continuum engine has a rolling model); got " + show(contact.at(mu_key)));
+                     "epsd2, cdt, luding or epsd (no continuum engine has a rolling model); got " + show(contact.at(mu_key)));
 }
 }  // namespace
 

@@ -80,6 +80,15 @@ TEST_CASE("oblique dem case: keys a code does not read are refused by name", "[d
              Catch::Contains("contact.coefficientRollingViscousDamping: a property of LIGGGHTS"));
   CHECK_THAT(error_of(oblique_case({{"code", "liggghts-hysteresis"}, {"dt", 6.4e-7}, {"rolling_friction", "luding"}})),
              Catch::Contains("dem.rolling_friction: luding needs LIGGGHTS model luding"));
+  // rolling_friction epsd reads coefficientRollingViscousDamping only.
+  const json re = {{"code", "liggghts-luding"}, {"dt", 6.4e-7}, {"rolling_friction", "epsd"}};
+  CHECK_THAT(error_of(oblique_case(re)),
+             Catch::Contains("contact.coefficientRollingViscousDamping: required by dem.rolling_friction luding or epsd"));
+  CHECK_THAT(error_of(oblique_case(re, {{"coefficientRollingViscousDamping", 0.3}, {"coeffRollingStiffness", 0.5}})),
+             Catch::Contains("contact.coeffRollingStiffness: a property of LIGGGHTS rolling_friction luding"));
+  CHECK(error_of(oblique_case(re, {{"coefficientRollingViscousDamping", 0.3}})).empty());
+  CHECK_THAT(error_of(oblique_case({{"code", "liggghts-hysteresis"}, {"dt", 6.4e-7}, {"rolling_friction", "epsd"}})),
+             Catch::Contains("dem.rolling_friction: epsd needs LIGGGHTS model luding"));
   CHECK_THAT(error_of(oblique_case({{"code", "liggghts-hysteresis-3.0.4"}, {"dt", 6.4e-7}})),
              Catch::Contains("impact.angle_deg: oblique replays of liggghts-hysteresis-3.0.4 are not done"));
   json two7 = oblique_case(kLuding);

@@ -201,3 +201,29 @@ TEST_CASE("real liggghts: rolling_friction luding matches the replay", "[dem][re
     if (k_r < 0.1) CHECK(dashpot > 1e-6);
   }
 }
+
+TEST_CASE("real liggghts: rolling_friction epsd matches the replay", "[dem][real][oblique]") {
+  REAL_RUNS_NEED_BINARY("liggghts");
+  // rolling_model_epsd.h: kr = 2.25 kn μ_r² R*², limit μ_r |Fn| R*, dashpot c_R 2 sqrt(I_r kr).
+  auto epsd = [](Oblique b, double mu_r, double c_r) {
+    b.scene.name += ", rolling epsd mu_r " + std::to_string(mu_r) + " c_R " + std::to_string(c_r);
+    b.scene.in.oblique.rolling = RollingModel::epsd;
+    b.scene.in.oblique.mu_r = mu_r;
+    b.scene.in.oblique.roll_visc = c_r;
+    b.o.tan = resolve_tangential(Code::liggghts_luding, b.scene.in.oblique, b.scene.in.mu, b.o.s.law.k1,
+                                 b.o.s.law.gamma_n);
+    return b;
+  };
+  const Oblique pair = make_oblique("pair 45 deg", 1e4, 5, 0.5, 0.5, 0.8, 1.0, 45.0, 6.4e-7, false);
+  const Oblique wall = make_oblique("wall 60 deg", 1e3, 5, 0.5, 0.4, 0.8, 0.3, 60.0, 1e-6, true);
+  check(epsd(pair, 0.2, 0.3));  // equal spheres: no relative spin, rolling silent
+  const luding::model::CollisionResult none = luding::engine::replay_oblique_vv(wall.o);
+  for (const double mu_r : {0.05, 0.3}) {
+    const luding::model::FrameOutcome a = check(epsd(wall, mu_r, 0.3));
+    const double dashpot = std::fabs(luding::engine::replay_oblique_vv(epsd(wall, mu_r, 0.3).o).restitution_tangential -
+                                     luding::engine::replay_oblique_vv(epsd(wall, mu_r, 0.0).o).restitution_tangential);
+    WARN("rolling epsd mu_r " << mu_r << ": e_t " << a.restitution_tangential << " (none "
+                              << none.restitution_tangential << "), dashpot c_R 0.3 moves e_t by " << dashpot);
+    CHECK(std::fabs(a.restitution_tangential - none.restitution_tangential) > 1e-4);
+  }
+}
