@@ -69,7 +69,11 @@ std::string advice(const ExportInput& in, const std::string& c, const std::strin
 std::string tangential_name(const ExportInput& in) {
   const RollingModel r = in.oblique.rolling;
   return std::string(in.oblique.model == TangentialModel::tan_luding ? "tan_luding" : "history") +
-         (r == RollingModel::epsd2 ? " rolling_friction epsd2" : r == RollingModel::cdt ? " rolling_friction cdt" : "");
+         (r == RollingModel::epsd2    ? " rolling_friction epsd2"
+          : r == RollingModel::cdt    ? " rolling_friction cdt"
+          : r == RollingModel::luding ? " rolling_friction luding"
+          : r == RollingModel::epsd   ? " rolling_friction epsd"
+                                      : "");
 }
 
 // The wall (body 2 of the pair) of LIGGGHTS / Aspherix: `primitive` must come before the model
@@ -94,6 +98,12 @@ std::string liggghts_common(const ExportInput& in) {
   else if (in.oblique.mu_r != 0.0)  // a Woo case's statR: LIGGGHTS needs a rolling model for it
     out += "# coefficientRollingFriction " + num(in.oblique.mu_r) +
            " (Woo statR) is not exported: give dem.rolling_friction epsd2 or cdt for LIGGGHTS rolling\n";
+  if (in.oblique.rolling == RollingModel::luding)  // rolling_model_luding.h:80-82
+    out += "fix r2 all property/global coeffRollingStiffness peratomtypepair 1 " + num(in.oblique.roll_stiffness) +
+           "   # kr = k1 * this * R*^2\n";
+  if (in.oblique.rolling == RollingModel::luding || in.oblique.rolling == RollingModel::epsd)  // _epsd.h:89-92
+    out += "fix r3 all property/global coefficientRollingViscousDamping peratomtypepair 1 " +
+           num(in.oblique.roll_visc) + "\n";
   if (in.oblique.model == TangentialModel::tan_luding)  // tangential_model_luding_tn.h:95-102, ratios
     out += "fix t1 all property/global coeffFrictionStiffness peratomtypepair 1 " + num(in.oblique.stiffness_ratio) +
            "   # k_t/k1\nfix t2 all property/global FrictionViscosity peratomtypepair 1 " +
