@@ -31,8 +31,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/pic.cmake)
 ludingcal_position_independent(${PROJECT_SOURCE_DIR}/src)
 
 pybind11_add_module(_core MODULE
-  src/adapter.cpp src/arrays.cpp src/convert.cpp src/document.cpp src/interrupt.cpp src/module.cpp)
-target_link_libraries(_core PRIVATE luding_io luding_warnings)
+  src/arrays.cpp src/convert.cpp src/document.cpp src/interrupt.cpp src/keywords.cpp src/module.cpp)
+target_link_libraries(_core PRIVATE luding_app luding_warnings)
 set(LUDINGCAL_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/ludingcal)
 set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${LUDINGCAL_PYTHON_DIR})
 

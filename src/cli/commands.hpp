@@ -1,36 +1,36 @@
 #pragma once
-// The one registration table of subcommands.
+// The subcommands: one CLI11 subcommand per row of the command table (app/command.hpp), its
+// options and their ranges taken from the row; running one builds the row's Request.
 #include <CLI/CLI.hpp>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
-#include "cmd_check.hpp"
-#include "cmd_collide.hpp"
-#include "cmd_curve.hpp"
-#include "cmd_export.hpp"
-#include "cmd_fit.hpp"
-#include "cmd_sweep.hpp"
-#include "cmd_synth.hpp"
-#include "cmd_verify.hpp"
+#include "app/command.hpp"
+#include "common.hpp"
 
 namespace luding::cli {
 
+// What CLI11 parses an option of the table into (one of the members, by its kind).
+struct Slot {
+  std::optional<long long> integer;
+  std::optional<double> real;
+  std::optional<std::string> text;
+  bool flag = false;
+};
+
+struct Subcommand {
+  const app::Command* row = nullptr;
+  CLI::App* app = nullptr;
+  std::string input;  // the positional: the file or directory
+  std::map<std::string, Slot> slots;  // by option key
+  OutputOptions out;
+};
+
 struct Commands {
-  CurveOptions curve;
-  CheckOptions check;
-  CollideOptions collide;
-  SweepOptions sweep;
-  FitCommandOptions fit;
-  SynthOptions synth;
-  ExportOptions export_;
-  VerifyCmdOptions verify;
-  CLI::App* curve_cmd = nullptr;
-  CLI::App* collide_cmd = nullptr;
-  CLI::App* sweep_cmd = nullptr;
-  CLI::App* fit_cmd = nullptr;
-  CLI::App* synth_cmd = nullptr;
-  CLI::App* check_cmd = nullptr;
-  CLI::App* params_cmd = nullptr;
-  CLI::App* export_cmd = nullptr;
-  CLI::App* verify_cmd = nullptr;
+  std::vector<std::unique_ptr<Subcommand>> all;
 };
 
 void setup_all(CLI::App& app, Commands& c);

@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "plot.hpp"
-#include "verify.hpp"
+#include "verify_report.hpp"
 
 namespace luding::io {
 

@@ -3,7 +3,7 @@ file(GLOB DEM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(test_dem ${DEM_TESTS})
 target_link_libraries(test_dem PRIVATE luding_dem luding_engine luding_test_main luding_warnings)
 catch_discover_tests(test_dem TEST_PREFIX "dem/")
-target_link_libraries(test_dem PRIVATE luding_io)
+target_link_libraries(test_dem PRIVATE luding_app)
 # The docs/dialects.md table generator (not a test).
 add_executable(dem_table dem_table.cpp)
 target_link_libraries(dem_table PRIVATE luding_dem luding_engine luding_warnings)

@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "io/verify_process.hpp"
+#include "app/verify_process.hpp"
 
 namespace real_runs {
 
-// The process runner of `ludingcal verify` (io/verify_process.hpp): one way of starting the codes.
-inline bool on_path(const std::string& exe) { return !luding::io::find_executable(exe).empty(); }
+// The process runner of `ludingcal verify` (app/verify_process.hpp): one way of starting the codes.
+inline bool on_path(const std::string& exe) { return !luding::app::find_executable(exe).empty(); }
 
 // Skips the running test case (with a message) when the binary `exe` is not on PATH.
 #define REAL_RUNS_NEED_BINARY(exe)                                    \
@@ -59,7 +59,7 @@ inline std::string read(const std::string& path) {
 // Runs `cmd` (through sh) in `dir`, at most 10 minutes; returns its exit status (output goes to
 // dir/run.log; -1 when it was killed at the limit or could not start).
 inline int run(const Scratch& s, const std::string& cmd) {
-  return luding::io::run_jobs({luding::io::Job{{"sh", "-c", cmd}, s.dir.string(), "run.log"}}, 1, 600.0)[0].exit_code;
+  return luding::app::run_jobs({luding::app::Job{{"sh", "-c", cmd}, s.dir.string(), "run.log"}}, 1, 600.0)[0].exit_code;
 }
 
 // Writes `script` to dir/`name` and runs `cmd` on it in dir; returns its exit status.

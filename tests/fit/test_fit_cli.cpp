@@ -9,7 +9,7 @@
 
 #include "io/fit_problem.hpp"
 #include "io/fit_result.hpp"
-#include "io/synth.hpp"
+#include "app/synth.hpp"
 
 #include "io/case.hpp"
 #include "io/error.hpp"
@@ -38,7 +38,7 @@ TEST_CASE("worked examples: noise-free synthetic data are recovered to 1e-6", "[
   for (const char* name : kExamples) {
     SECTION(name) {
       const json spec = io::read_json_file(case_file(std::string(name) + ".synth.json"));
-      const io::Target t = io::parse_target(io::synthesize(spec, false));  // --noise off
+      const io::Target t = io::parse_target(app::synthesize(spec, false));  // --noise off
       const auto t0 = std::chrono::steady_clock::now();
       const fit::FitResult r = fit::fit(io::build_problem(t), io::fit_options(t.optimizer));
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -62,7 +62,7 @@ TEST_CASE("f0 free and damping that follows k1: noise-free data recovered", "[fi
     "synth": {"seed": 3, "restitution": {"velocities": {"from": 0.05, "to": 3, "count": 14}, "sigma": 0.005},
               "pull_off": {"preload_forces": [0.005, 0.02, 0.05, 0.1], "relative_sigma": 0.01}}})");
   SECTION("f0") {
-    const io::Target t = io::parse_target(io::synthesize(spec, false));
+    const io::Target t = io::parse_target(app::synthesize(spec, false));
     const fit::FitResult r = fit::fit(io::build_problem(t), io::fit_options(t.optimizer));
     CHECK(r.params.size() == 5);
     CHECK(max_truth_error(t, r) <= 1e-6);
@@ -72,7 +72,7 @@ TEST_CASE("f0 free and damping that follows k1: noise-free data recovered", "[fi
     spec["case"]["contact"]["coefficientRestitution"] = 0.8;
     spec["free"].erase("f0");
     spec["free"].erase("kp");  // kp = 5 k1 follows the fitted k1
-    const io::Target t = io::parse_target(io::synthesize(spec, false));
+    const io::Target t = io::parse_target(app::synthesize(spec, false));
     REQUIRE(t.kp_ratio == 5);
     REQUIRE(t.restitution_coefficient == 0.8);
     const fit::FitResult r = fit::fit(io::build_problem(t), io::fit_options(t.optimizer));
@@ -86,7 +86,7 @@ TEST_CASE("checked-in TARGET files are exactly what `ludingcal synth` makes of t
   for (const char* name : kExamples) {
     INFO(name);
     const json spec = io::read_json_file(case_file(std::string(name) + ".synth.json"));
-    json expected = io::synthesize(spec);
+    json expected = app::synthesize(spec);
     json actual = io::read_json_file(case_file(std::string(name) + ".json"));
     expected["synthetic"].erase("generator");  // the version string may move on
     actual["synthetic"].erase("generator");
@@ -147,7 +147,7 @@ TEST_CASE("robustness study on the engine: worked examples x seeds x pipelines",
     for (bool noise : {false, true}) {
       const json spec = io::read_json_file(case_file(std::string(name) + ".synth.json"));
       std::vector<io::Target> data;
-      for (int s = 1; s <= seeds; ++s) data.push_back(io::parse_target(io::synthesize(spec, noise, 100 + s)));
+      for (int s = 1; s <= seeds; ++s) data.push_back(io::parse_target(app::synthesize(spec, noise, 100 + s)));
       std::vector<double> ref;
       for (const auto& t : data) {
         fit::Problem p = io::build_problem(t);
@@ -198,7 +198,7 @@ TEST_CASE("stage detail of one engine fit", "[.detail]") {
   const int s = std::getenv("SEED") ? std::atoi(std::getenv("SEED")) : 1;
   const bool noise = !std::getenv("NOISE_OFF");
   const json spec = io::read_json_file(case_file(name + ".synth.json"));
-  const io::Target t = io::parse_target(io::synthesize(spec, noise, 100 + s));
+  const io::Target t = io::parse_target(app::synthesize(spec, noise, 100 + s));
   fit::FitOptions o = io::fit_options(t.optimizer);
   if (std::getenv("ALG")) o.optimizer.algorithm = std::getenv("ALG");
   o.optimizer.seed = static_cast<unsigned>(s);
@@ -222,7 +222,7 @@ TEST_CASE("2 sigma coverage on the engine, worked examples re-synthesised with o
     const json spec = io::read_json_file(case_file(std::string(name) + ".synth.json"));
     int in1 = 0, in2 = 0, all2 = 0, n = 0;
     for (int s = 1; s <= reps; ++s) {
-      const io::Target t = io::parse_target(io::synthesize(spec, true, 5000 + s));
+      const io::Target t = io::parse_target(app::synthesize(spec, true, 5000 + s));
       const fit::FitResult r = fit::fit(io::build_problem(t), io::fit_options(t.optimizer));
       bool every = true;
       for (std::size_t i = 0; i < r.params.size(); ++i) {
@@ -264,7 +264,7 @@ TEST_CASE("recovery study: fits that ended in a wrong basin reach chi^2 at or be
     spec["case"]["contact"] = json::parse(contact[k]);
     spec["case"]["contact"]["contact_distance_factor"] = 1.0;
     spec["synth"]["seed"] = seeds[k];
-    const json noisy = io::synthesize(spec), exact = io::synthesize(spec, false);
+    const json noisy = app::synthesize(spec), exact = app::synthesize(spec, false);
     double chi2_truth = 0.0;
     for (const auto& [target, list] : noisy.at("targets").items())
       for (std::size_t i = 0; i < list.size(); ++i) {
@@ -313,7 +313,7 @@ TEST_CASE("the shipped example (tools/example.sh): material-derived k1, no warni
           "[fit_cli]") {
   // Regenerate: ludingcal synth cases/fit-example.synth.json -o cases/fit-example.json.
   const json spec = io::read_json_file(case_file("fit-example.synth.json"));
-  json expected = io::synthesize(spec), actual = io::read_json_file(case_file("fit-example.json"));
+  json expected = app::synthesize(spec), actual = io::read_json_file(case_file("fit-example.json"));
   expected["synthetic"].erase("generator");
   actual["synthetic"].erase("generator");
   CHECK(actual == expected);

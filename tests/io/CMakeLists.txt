@@ -1,6 +1,6 @@
 file(GLOB IO_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(test_io ${IO_TESTS})
-target_link_libraries(test_io PRIVATE luding_io luding_test_main luding_warnings)
+target_link_libraries(test_io PRIVATE luding_app luding_test_main luding_warnings)
 target_compile_definitions(test_io PRIVATE LUDINGCAL_MALFORMED_DIR="${CMAKE_CURRENT_SOURCE_DIR}/malformed"
                                    LUDINGCAL_VERIFY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/verify")
 catch_discover_tests(test_io TEST_PREFIX "io/")

@@ -10,7 +10,7 @@
 
 #include "engine/collide.hpp"
 #include "io/case.hpp"
-#include "io/command_results.hpp"
+#include "app/results.hpp"
 #include "io/json_stream.hpp"
 #include "io/output.hpp"
 #include "io/result_fields.hpp"
@@ -107,7 +107,7 @@ TEST_CASE("sweep.angles: each angle at |v| cos(angle), its angle written first",
   j["sweep"] = {{"angles", {20, 45, 70}}, {"speed", 1.0}};
   const io::Case c = io::parse_case(j, io::Needs{.mass = true, .sweep = true});
   REQUIRE(c.sweep_velocities.size() == 3);
-  const json doc = io::sweep_result(c, engine::SweepOptions{});
+  const json doc = app::sweep_result(c, engine::SweepOptions{});
   const json& pts = doc.at("points");
   REQUIRE(pts.size() == 3);
   CHECK(doc.at("sticking_windows").empty());

@@ -132,9 +132,13 @@ def test_a_document_must_be_a_dict_or_a_file(lc):
         lc.collide("/nonexistent/case.json")
 
 
-def test_keyword_ranges_are_the_cli_ranges(lc):
-    with pytest.raises(ValueError, match=r"threads: must be an integer in \[1, 256\]"):
-        lc.sweep(load(SOURCE / "cases" / "sweep-sticking.json"), threads=0)
+def test_keyword_ranges_are_the_cli_ranges(cli, lc):
+    # One declaration (the command table, src/app/table.cpp): the CLI refuses with the same words.
+    refused = cli.run("sweep", str(SOURCE / "cases" / "sweep-sticking.json"), "--threads", "300")
+    assert refused.returncode == 2 and "--threads: must be an integer in [0, 256] (0 or None: all cores), got 300" in refused.stderr
+    with pytest.raises(ValueError, match=r"^threads: must be an integer in \[0, 256\] \(0 or None: all cores\), got 300"):
+        lc.sweep(load(SOURCE / "cases" / "sweep-sticking.json"), threads=300)
+    assert lc.sweep(load(SOURCE / "cases" / "sweep-sticking.json"), threads=0)["points"]  # 0: all cores, as --threads 0
     with pytest.raises(ValueError, match=r"points: must be an integer in \[0, 100000\]"):
         lc.curve(load(SOURCE / "cases" / "curve-section5.json"), points=-1)
     with pytest.raises(ValueError, match=r"max_evaluations: must be an integer in \[10, 100000000\]"):
@@ -219,7 +223,7 @@ def test_result_keys_holding_nul_are_kept_whole(lc):
 def test_integer_keywords_are_refused_out_of_range_never_wrapped(lc):
     sweep = load(SOURCE / "cases" / "sweep-sticking.json")
     for threads in (2**32 + 1, 2**32, 300, 2**70, True, 1.5):
-        with pytest.raises(lc.InputError, match=r"^threads: must be an integer in \[1, 256\]"):
+        with pytest.raises(lc.InputError, match=r"^threads: must be an integer in \[0, 256\]"):
             lc.sweep(sweep, threads=threads)
     assert lc.sweep(sweep, threads=np.int64(1))["points"]  # a NumPy integer is an integer
     with pytest.raises(lc.InputError, match=r"^seed: must be an integer in \[0, 4294967295\]"):
