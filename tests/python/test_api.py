@@ -40,3 +40,35 @@ def test_results_are_fresh_objects(lc):
     a["restitution"] = -1.0
     assert lc.collide(case)["restitution"] != -1.0
     assert case == load(SOURCE / "cases" / "collide-adhesive.json")  # the input dict is not modified
+
+
+def test_functions_and_options_are_the_command_table(cli, lc):
+    # One table (src/app/table.cpp) builds both front ends: each row shown in Python is a function
+    # whose parameters are the row's Python options; each command-line option is in its --help.
+    rows = lc._core.commands()
+    assert {r["name"] for r in rows} >= {"curve", "collide", "sweep", "fit", "synth", "export", "params"}
+    for row in rows:
+        help_text = cli.run(row["name"], "--help").stdout
+        for o in row["options"]:
+            if o["cli"]:
+                assert o["cli"].split(",")[-1] in help_text, (row["name"], o)
+            if o["range"]:
+                lo, hi = o["range"]
+                assert f"[{lo}, {hi}]" in help_text or not o["cli"], (row["name"], o)
+        if not row["python"]:
+            assert not hasattr(lc._core, row["name"]), row["name"]
+            continue
+        params = list(inspect.signature(getattr(lc._core, row["name"])).parameters)
+        expected = [o["python"] for o in row["options"] if o["python"]]
+        assert params[-len(expected):] == expected if expected else True, (row["name"], params)
+
+
+def test_unknown_and_repeated_keywords_are_type_errors(lc):
+    import pytest
+    case = load(SOURCE / "cases" / "sweep-sticking.json")
+    with pytest.raises(TypeError, match="unexpected keyword argument 'thread'"):
+        lc.sweep(case, thread=1)
+    with pytest.raises(TypeError, match="multiple values for argument 'threads'"):
+        lc.sweep(case, 1, threads=1)
+    with pytest.raises(TypeError, match="missing required argument 'code'"):
+        lc.export(load(SOURCE / "cases" / "collide-adhesive.json"))

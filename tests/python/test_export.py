@@ -1,4 +1,4 @@
-"""export() (python/src/adapter.cpp): exactly the text `ludingcal export` prints, for fit results of
+"""export() (src/app/run_export.cpp, through the command table): exactly the text `ludingcal export` prints, for fit results of
 one pair and of several (`pairs`, N x N), at the CLI's step (io/export_step.cpp: the fit's dt, or
 dt=), with the CLI's refusals (issue 20 items 2 and 4)."""
 import pytest
