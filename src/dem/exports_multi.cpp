@@ -125,13 +125,17 @@ std::string export_pairs_text(const std::vector<PairExport>& pairs, int types) {
       throw std::invalid_argument("pairs \"" + pairs.front().name + "\" and \"" + p.name +
                                   "\" differ in dem.limit_force: LIGGGHTS has one limitForce setting");
   }
-  if (first.target == "liggghts-luding") return liggghts(pairs, types);
-  if (first.target == "mercurydpm") return mercury(pairs, types);
   const double dt = step_of(first);
-  if (first.target == "liggghts-hysteresis") return hysteresis_pairs(pairs, types, dt);
-  if (first.target == "aspherix") return aspherix_pairs(pairs, types, dt);
-  if (first.target == "yade") return yade_pairs(pairs, types, dt);
-  if (first.target == "woo") return woo_pairs(pairs, types, dt);
+  // The target by its kCodes row (its name is the `--to` string); lammps has no row.
+  if (const CodeTraits* code = code_by_name(first.target)) switch (code->code) {
+      case Code::liggghts_luding: return liggghts(pairs, types);
+      case Code::mercurydpm: return mercury(pairs, types);
+      case Code::liggghts_hysteresis: return hysteresis_pairs(pairs, types, dt);
+      case Code::aspherix: return aspherix_pairs(pairs, types, dt);
+      case Code::yade: return yade_pairs(pairs, types, dt);
+      case Code::woo: return woo_pairs(pairs, types, dt);
+      case Code::liggghts_hysteresis_304: break;  // the 3.0.4 dialect: one pair only
+    }
   const std::string why = first.target == "lammps" ? "the LAMMPS export is the elastic limit of one pair only"
                                                    : "ludingcal writes that code for one pair only";
   throw std::invalid_argument("several pairs cannot be exported to " + first.target + ": " + why +
