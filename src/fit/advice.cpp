@@ -17,16 +17,22 @@ bool is_free(const Evaluator& e, Param q) {
 }
 
 struct Series {
+  Quantity target = Quantity::restitution;
   std::vector<std::size_t> rows;  // residual indices, sorted by abscissa
   int sign_changes = 0;
   double chi2 = 0.0;
 };
 
 std::map<std::string, Series> by_target(const Evaluator& e, const Point& pt) {
-  std::map<std::string, Series> out;
+  std::map<std::string, Series> out;  // by name: the diagnosis takes the kinds in that order
   const auto& res = e.problem().residuals;
-  for (std::size_t i = 0; i < res.size(); ++i)
-    if (res[i]->datum().target != "prior") out[res[i]->datum().target].rows.push_back(i);
+  for (std::size_t i = 0; i < res.size(); ++i) {
+    const Quantity q = res[i]->datum().target;
+    if (q == Quantity::prior) continue;
+    Series& s = out[quantity_name(q)];
+    s.target = q;
+    s.rows.push_back(i);
+  }
   for (auto& [name, s] : out) {
     std::sort(s.rows.begin(), s.rows.end(),
               [&](auto a, auto b) { return res[a]->datum().abscissa < res[b]->datum().abscissa; });
@@ -40,21 +46,21 @@ std::map<std::string, Series> by_target(const Evaluator& e, const Point& pt) {
 }
 
 // The change that would let the law follow this kind of data.
-std::string shape_advice(const Evaluator& e, const std::string& target) {
-  if (target == "restitution") {
+std::string shape_advice(const Evaluator& e, Quantity target) {
+  if (target == Quantity::restitution) {
     if (!is_free(e, Param::e) && !is_free(e, Param::gamma_n))
       return "free e (damping: restitution below 1 at low speed needs it)";
     return "check the restitution data: the law gives e(v) constant below v* and, with adhesion, rising from "
            "sticking at low v; a trend it cannot make points at another mechanism (or a misread velocity)";
   }
-  if (target == "pull_off") {
+  if (target == Quantity::pull_off) {
     if (!is_free(e, Param::f0) && e.problem().f0_available) return "free f0 (a preload-independent pull-off, eq. 5)";
     // eq. (5) with k2 of eq. (3): -kc*delta_min = -kc (k2 - k1) delta_max / (k2 + kc), k2 - k1 proportional
     // to delta_max below delta*: quadratic in the preload there, linear beyond delta* (k2 = kp).
     return "add pull_off at another preload or check the preloads: the law's pull-off f0 - kc*delta_min grows "
            "as the square of the preload well below delta* and linearly beyond it";
   }
-  if (target == "contact_time") return "free k1 or check the contact times (they set sqrt(m*/k1))";
+  if (target == Quantity::contact_time) return "free k1 or check the contact times (they set sqrt(m*/k1))";
   return "check these data";
 }
 
@@ -76,10 +82,10 @@ std::string poor_fit_diagnosis(const Evaluator& e, const Point& pt, double reduc
     shape += (shape.empty() ? "" : "; ") + std::string("the law cannot follow the shape of the ") + name +
              " data (inconsistent with the law "
              "together with the other data): from " +
-             a.abscissa_name + " " + num(a.abscissa) + " to " + num(b.abscissa) + " the measured values go " +
-             num(a.measured) + " to " + num(b.measured) + ", the fitted model " + num(pt.model[s.rows.front()]) +
-             " to " + num(pt.model[s.rows.back()]) + " (residuals change sign " + std::to_string(s.sign_changes) +
-             " times): " + shape_advice(e, name);
+             abscissa_name(a.abscissa_kind) + " " + num(a.abscissa) + " to " + num(b.abscissa) +
+             " the measured values go " + num(a.measured) + " to " + num(b.measured) + ", the fitted model " +
+             num(pt.model[s.rows.front()]) + " to " + num(pt.model[s.rows.back()]) + " (residuals change sign " +
+             std::to_string(s.sign_changes) + " times): " + shape_advice(e, s.target);
   }
   if (!shape.empty()) return shape;
   return "the residuals have no pattern along the velocity or preload: the sigmas look too small by about a factor " +

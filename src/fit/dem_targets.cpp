@@ -12,7 +12,7 @@
 namespace luding::fit {
 
 namespace {
-Datum make_datum(const char* target, int index, double value, double sigma, const char* x_name, double x) {
+Datum make_datum(Quantity target, int index, double value, double sigma, Abscissa x_name, double x) {
   return {target, index, value, sigma, x_name, x};
 }
 
@@ -44,7 +44,8 @@ dem::ReplaySetup dem_setup(const DemForward& f, const model::LawParams& p, doubl
 }
 
 DemRestitutionTarget::DemRestitutionTarget(int index, double velocity, double value, double sigma, DemForward forward)
-    : Residual(make_datum("restitution", index, value, sigma, "velocity", velocity)), forward_(std::move(forward)) {}
+    : Residual(make_datum(Quantity::restitution, index, value, sigma, Abscissa::velocity, velocity)),
+      forward_(std::move(forward)) {}
 
 dem::PhaseSummary DemRestitutionTarget::summary(const model::LawParams& p) const {
   return engine::replay_phases(dem_setup(forward_, p, datum().abscissa), forward_.phases);
@@ -100,8 +101,8 @@ double dem_pull_off(const dem::Params& law, const engine::Preload& preload, int 
 
 DemPullOffTarget::DemPullOffTarget(int index, engine::Preload preload, double value, double sigma, dem::Params law)
     : Residual(std::isnan(preload.force)
-                   ? make_datum("pull_off", index, value, sigma, "preload_overlap", preload.overlap)
-                   : make_datum("pull_off", index, value, sigma, "preload_force", preload.force)),
+                   ? make_datum(Quantity::pull_off, index, value, sigma, Abscissa::preload_overlap, preload.overlap)
+                   : make_datum(Quantity::pull_off, index, value, sigma, Abscissa::preload_force, preload.force)),
       preload_(preload),
       law_(law) {}
 

@@ -34,7 +34,7 @@ std::vector<Param> params_of(const Evaluator& e) {
   return p;
 }
 
-bool has_target(const Problem& p, const std::string& t) {
+bool has_target(const Problem& p, Quantity t) {
   return std::any_of(p.residuals.begin(), p.residuals.end(), [&](const auto& r) { return r->datum().target == t; });
 }
 
@@ -48,15 +48,16 @@ std::string advice(const Evaluator& e, const Degeneracy& d, const model::LawPara
     return false;
   };
   std::vector<std::string> tips;
-  if (involves(Param::k1) && !has_target(p, "contact_time"))
+  if (involves(Param::k1) && !has_target(p, Quantity::contact_time))
     tips.push_back("contact_time targets (they set the time scale sqrt(m*/k1))");
   if ((involves(Param::kc) || involves(Param::phi_f) || involves(Param::k1) || involves(Param::f0)) &&
-      !has_target(p, "pull_off"))
+      !has_target(p, Quantity::pull_off))
     tips.push_back("pull_off targets (the pull-off force f0 - kc*delta_min after a known preload is a force scale)");
   if (involves(Param::kp) && std::isfinite(p.m_eff)) {
     const double v_star = model::delta_star(law) * std::sqrt(law.k1 / p.m_eff);
     bool beyond = false;
-    for (const auto& r : p.residuals) beyond |= r->datum().abscissa_name == "velocity" && r->datum().abscissa > v_star;
+    for (const auto& r : p.residuals)
+      beyond |= r->datum().abscissa_kind == Abscissa::velocity && r->datum().abscissa > v_star;
     if (!beyond)
       tips.push_back("restitution above v* = " + num(v_star, 4) +
                      " m/s (beyond delta*, where kp separates from phi_f)");
@@ -122,8 +123,9 @@ std::vector<std::string> reachability_warnings(const Problem& p) {
     const Datum& d = r->datum();
     const auto [lo, hi] = r->attainable();
     if (d.measured < lo - 3 * d.sigma || d.measured > hi + 3 * d.sigma)
-      w.push_back("unreachable: targets." + d.target + "[" + std::to_string(d.index) + "] value " + num(d.measured, 6) +
-                  " lies more than 3 sigma outside what the law can give [" + num(lo, 6) + ", " + num(hi, 6) +
+      w.push_back("unreachable: targets." + std::string(quantity_name(d.target)) + "[" + std::to_string(d.index) +
+                  "] value " + num(d.measured, 6) + " lies more than 3 sigma outside what the law can give [" +
+                  num(lo, 6) + ", " + num(hi, 6) +
                   "]; check its sign and units (pull-off forces are negative, "
                   "0 <= e <= 1, contact times > 0) or drop it");
   }
@@ -148,12 +150,14 @@ void bound_warnings(const Evaluator& e, const std::vector<double>& u, std::vecto
   for (std::size_t i = 0; i < u.size(); ++i) {
     if (!(u[i] < 1e-6 || u[i] > 1.0 - 1e-6)) continue;
     const Coordinate& c = e.coordinates()[i];
-    const std::string sym = param_symbol(c.param()), origin = e.problem().free[i].origin;
+    const std::string sym = param_symbol(c.param());
+    const BoundOrigin origin = e.problem().free[i].origin;
     const bool lower = u[i] < 0.5;
     w.push_back("on bound: " + sym + " = " + num(x[i], 8) + " is at its " + (lower ? "lower" : "upper") +
                 " bound (free." + sym + " = [" + num(c.lo(), 6) + ", " + num(c.hi(), 6) + "]" +
-                (origin == "given" ? "" : ", " + origin) + "); its interval is a profile (one-sided at the bound); " +
-                bound_advice({c.param(), lower, c.lo(), c.hi(), x[i], k1, k_hertz, origin == "derived"}));
+                (origin == BoundOrigin::given ? "" : ", " + std::string(bound_origin_name(origin))) +
+                "); its interval is a profile (one-sided at the bound); " +
+                bound_advice({c.param(), lower, c.lo(), c.hi(), x[i], k1, k_hertz, origin == BoundOrigin::derived}));
   }
 }
 
@@ -169,8 +173,9 @@ void poor_fit_warning(const Evaluator& e, const std::vector<double>& u, const Un
   std::string worst;
   for (std::size_t k = 0; k < std::min<std::size_t>(3, order.size()); ++k) {
     const Datum& d = e.problem().residuals[order[k]]->datum();
-    worst += (k ? ", " : "") + d.target + "[" + std::to_string(d.index) + "] (measured " + num(d.measured, 6) +
-             ", model " + num(pt.model[order[k]], 6) + ", " + num(pt.weighted[order[k]], 3) + " sigma)";
+    worst += (k ? ", " : "") + std::string(quantity_name(d.target)) + "[" + std::to_string(d.index) + "] (measured " +
+             num(d.measured, 6) + ", model " + num(pt.model[order[k]], 6) + ", " + num(pt.weighted[order[k]], 3) +
+             " sigma)";
   }
   w.push_back("poor fit: reduced chi^2 = " + num(unc.reduced_chi2, 4) + " with " + std::to_string(unc.dof) +
               " degrees of freedom; worst: " + worst + "; " + poor_fit_diagnosis(e, pt, unc.reduced_chi2));

@@ -4,13 +4,13 @@
 
 namespace luding::fit {
 
-const char* oblique_name(Oblique q) {
+Quantity quantity_of(Oblique q) {
   switch (q) {
-    case Oblique::restitution: return "restitution";
-    case Oblique::restitution_tangential: return "restitution_tangential";
-    case Oblique::rebound_angle: return "rebound_angle";
+    case Oblique::restitution: return Quantity::restitution;
+    case Oblique::restitution_tangential: return Quantity::restitution_tangential;
+    case Oblique::rebound_angle: return Quantity::rebound_angle;
   }
-  return "restitution";
+  return Quantity::restitution;
 }
 
 namespace {
@@ -23,7 +23,7 @@ model::Scene at_angle(model::Scene s, double normal_speed, double angle_deg) {
 
 ObliqueTarget::ObliqueTarget(Oblique q, int index, double normal_speed, double angle_deg, double value, double sigma,
                              const model::Scene& scene, engine::SolverConfig solver)
-    : Residual(Datum{oblique_name(q), index, value, sigma, "angle_deg", angle_deg}),
+    : Residual(Datum{quantity_of(q), index, value, sigma, Abscissa::angle_deg, angle_deg}),
       quantity_(q),
       scene_(at_angle(scene, normal_speed, angle_deg)),
       solver_(std::move(solver)) {

@@ -15,7 +15,7 @@ namespace luding::fit {
 // What an oblique datum measures, in the first-contact frame (model::frame_outcome, issue 22):
 // e_n = restitution, e_t = restitution_tangential, the centres' rebound angle from the normal.
 enum class Oblique { restitution, restitution_tangential, rebound_angle };
-const char* oblique_name(Oblique q);  // the targets key: "restitution", ...
+Quantity quantity_of(Oblique q);  // its targets list (quantity_name: the key)
 
 // One impact at impact angle θ from the normal with normal approach speed v_n (the case's scene
 // otherwise: bodies, inertia, kinematics). e_n is 0 when the pair sticks (as head-on); e_t and the

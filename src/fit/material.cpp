@@ -13,18 +13,18 @@ namespace luding::fit {
 
 namespace {
 
-// Largest abscissa of the data of one abscissa kind ("velocity", "preload_force"), 0 if none.
-double largest(const Problem& p, const char* abscissa) {
+// Largest abscissa of the data of one abscissa kind (velocity, preload force), 0 if none.
+double largest(const Problem& p, Abscissa abscissa) {
   double x = 0.0;
   for (const auto& r : p.residuals)
-    if (r->datum().abscissa_name == abscissa) x = std::max(x, r->datum().abscissa);
+    if (r->datum().abscissa_kind == abscissa) x = std::max(x, r->datum().abscissa);
   return x;
 }
 
 double largest_pull_off(const Problem& p) {
   double f = 0.0;
   for (const auto& r : p.residuals)
-    if (r->datum().target == "pull_off") f = std::max(f, std::fabs(r->datum().measured));
+    if (r->datum().target == Quantity::pull_off) f = std::max(f, std::fabs(r->datum().measured));
   return f;
 }
 
@@ -42,7 +42,7 @@ std::pair<double, double> k1_box(const Problem& p) {
                "hertz_factor needs youngsModulus/poissonsRatio on the bodies, their densities and a velocity");
     return {kh / f, kh * f};
   }
-  const double r = p.material.r_eff, v = largest(p, "velocity"), force = largest(p, "preload_force");
+  const double r = p.material.r_eff, v = largest(p, Abscissa::velocity), force = largest(p, Abscissa::preload_force);
   if (!(r > 0.0)) no_scale(Param::k1, "the radius is unknown");
   if (v > 0.0 && p.m_eff > 0.0) {  // δ = v √(m*/k1) ⇒ k1 = m* v² / δ²
     const double mv2 = p.m_eff * v * v;
@@ -56,13 +56,13 @@ std::pair<double, double> k1_box(const Problem& p) {
 
 double hertz_k1(const Problem& p) {
   const Material& m = p.material;
-  const double v = std::isfinite(m.hertz_velocity) ? m.hertz_velocity : largest(p, "velocity");
+  const double v = std::isfinite(m.hertz_velocity) ? m.hertz_velocity : largest(p, Abscissa::velocity);
   if (!(m.y_eff > 0.0 && m.r_eff > 0.0 && p.m_eff > 0.0 && v > 0.0)) return NAN;
   return model::k1_from_characteristic_velocity(m.y_eff, m.r_eff, p.m_eff, v);
 }
 
 HertzPrior::HertzPrior(double k_hertz, double factor)
-    : Residual(Datum{"prior", 0, std::log(k_hertz), std::log(factor), "hertz_k1", k_hertz}) {}
+    : Residual(Datum{Quantity::prior, 0, std::log(k_hertz), std::log(factor), Abscissa::hertz_k1, k_hertz}) {}
 
 namespace {
 
@@ -73,7 +73,7 @@ std::pair<double, double> default_box(const Problem& p, Param q, double k_lo, do
                          // the kc that gives the largest |pull-off| at overlap F/k1 (eq. 5)
     double ratio = 0.0;
     for (const auto& r : p.residuals)
-      if (r->datum().target == "pull_off" && r->datum().abscissa_name == "preload_force")
+      if (r->datum().target == Quantity::pull_off && r->datum().abscissa_kind == Abscissa::preload_force)
         ratio = std::max(ratio, std::fabs(r->datum().measured) / r->datum().abscissa);
     return {0.0, ratio > 0.0 ? std::min(10.0 * k_hi, 100.0 * ratio * k_hi) : 10.0 * k_hi};
   }
@@ -102,7 +102,7 @@ Problem resolve_bounds(Problem p) {
   const bool hertz = !std::isnan(p.material.k1_hertz_factor);
   if (k1 != p.free.end() && (std::isnan(k1->lo) || hertz)) {
     std::tie(k1->lo, k1->hi) = k1_box(p);
-    k1->origin = hertz ? "hertz_factor" : "derived";
+    k1->origin = hertz ? BoundOrigin::hertz_factor : BoundOrigin::derived;
   }
   bool need = false;
   for (const auto& f : p.free) need |= f.param != Param::k1 && std::isnan(f.lo);
@@ -113,7 +113,7 @@ Problem resolve_bounds(Problem p) {
     });
     if (stiffness && !(k_lo > 0.0)) no_scale(Param::kp, "k1 gives no stiffness scale");
     for (auto& f : p.free)
-      if (std::isnan(f.lo)) std::tie(f.lo, f.hi) = default_box(p, f.param, k_lo, k_hi), f.origin = "derived";
+      if (std::isnan(f.lo)) std::tie(f.lo, f.hi) = default_box(p, f.param, k_lo, k_hi), f.origin = BoundOrigin::derived;
   }
   if (!std::isnan(p.material.k1_hertz_prior)) {
     const double kh = hertz_k1(p);
@@ -164,7 +164,8 @@ std::vector<std::string> sanity_warnings(const Problem& p, const model::LawParam
     w.push_back(
         "far from Hertz: k1 = " + num(law.k1) + " N/m is " + num(law.k1 / kh) + " times the Hertz-equivalent " +
         num(kh) + " N/m of the given material (eq. 1 at v = " +
-        num(std::isfinite(p.material.hertz_velocity) ? p.material.hertz_velocity : largest(p, "velocity")) + " m/s); " +
+        num(std::isfinite(p.material.hertz_velocity) ? p.material.hertz_velocity : largest(p, Abscissa::velocity)) +
+        " m/s); " +
         (std::isnan(p.material.k1_hertz_factor)
              ? std::string("check youngsModulus/poissonsRatio, or bound k1 with free.k1 = {\"hertz_factor\": 10}")
              : std::string("the data pull k1 that far from the material (free.k1.hertz_factor = ") +

@@ -18,7 +18,7 @@ Problem continuum_problem(const Problem& p) {
   Problem c = p;
   c.residuals = p.continuum;
   for (const auto& r : p.residuals)  // the Hertz prior (fit/material.cpp) belongs to both
-    if (r->datum().target == "prior") c.residuals.push_back(r);
+    if (r->datum().target == Quantity::prior) c.residuals.push_back(r);
   c.continuum.clear();
   c.threads = 1;  // a continuum datum is µs: threads would only wait
   return c;
@@ -58,7 +58,7 @@ long replay_budget(const Evaluator& e, double seconds, long floor, double scale)
   std::size_t collisions = 0;
   for (const auto& r : e.problem().residuals) {
     per_eval += r->nominal_seconds();
-    collisions += r->datum().abscissa_name == "velocity";
+    collisions += r->datum().abscissa_kind == Abscissa::velocity;
   }
   const long by_default = default_budget(e.size(), collisions, e.problem().residuals.size() - collisions);
   per_eval *= scale;

@@ -67,7 +67,7 @@ class Driver {
   double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
   std::size_t count(bool collision) const {
     std::size_t k = 0;
-    for (const auto& r : e_.problem().residuals) k += (r->datum().abscissa_name == "velocity") == collision;
+    for (const auto& r : e_.problem().residuals) k += (r->datum().abscissa_kind == Abscissa::velocity) == collision;
     return k;
   }
 

@@ -49,6 +49,14 @@ double get(const model::LawParams& law, Param p);
 void set(model::LawParams& law, Param p, double value);
 
 enum class Scale { linear, log, shifted_log };
+
+// How a free parameter's bounds came about (fit/material.cpp): given by the user, derived from
+// the bodies and the data, or hertz_factor around k_H (eq. 1). The on-bound advice depends on it
+// (fit/advice.cpp); the name appears in its text.
+enum class BoundOrigin { given, derived, hertz_factor };
+constexpr const char* bound_origin_name(BoundOrigin o) {
+  return o == BoundOrigin::given ? "given" : o == BoundOrigin::derived ? "derived" : "hertz_factor";
+}
 const char* scale_name(Scale s);
 
 struct FreeParameter {
@@ -57,9 +65,7 @@ struct FreeParameter {
   double start = NAN;          // NaN: the base value if inside the bounds, else the centre
   std::optional<Scale> scale;  // empty: default_scale()
   double shift = NAN;          // shifted_log's s (NaN: Coordinate::shift_fraction · hi)
-  // How the bounds came about (fit/material.cpp): "given" by the user, "derived" from the bodies
-  // and the data, "hertz_factor" around k_H. The on-bound advice depends on it (fit/advice.cpp).
-  const char* origin = "given";
+  BoundOrigin origin = BoundOrigin::given;
 };
 
 // log when 0 < lo and hi/lo ≥ 10, shifted_log when lo = 0 and hi > 0, linear otherwise.

@@ -32,7 +32,7 @@ void validate(const Problem& p) {
     const Datum& d = r->datum();
     if (!(d.sigma > 0.0) || !std::isfinite(d.sigma) || !std::isfinite(d.measured)) {
       std::ostringstream msg;
-      msg << "targets." << d.target << "[" << d.index << "]: needs a finite value and sigma > 0";
+      msg << "targets." << quantity_name(d.target) << "[" << d.index << "]: needs a finite value and sigma > 0";
       throw std::invalid_argument(msg.str());
     }
   }
@@ -83,7 +83,7 @@ std::vector<double> Evaluator::models(const std::vector<model::LawParams>& laws,
     if (!error[i]) continue;
     const Datum& d = res[i]->datum();
     std::ostringstream msg;
-    msg << "targets." << d.target << "[" << d.index << "] at " << describe(*this, u) << ": ";
+    msg << "targets." << quantity_name(d.target) << "[" << d.index << "] at " << describe(*this, u) << ": ";
     try {
       std::rethrow_exception(error[i]);
     } catch (const std::exception& ex) {

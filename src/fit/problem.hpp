@@ -15,12 +15,40 @@
 
 namespace luding::fit {
 
+// What a datum measures: its `targets` list in TARGET.json (docs/fit.md), or the Hertz prior on
+// ln k1 (fit/material.cpp). The names are those keys: they appear only in results and messages.
+enum class Quantity { restitution, contact_time, pull_off, restitution_tangential, rebound_angle, prior };
+constexpr const char* quantity_name(Quantity q) {
+  switch (q) {
+    case Quantity::restitution: return "restitution";
+    case Quantity::contact_time: return "contact_time";
+    case Quantity::pull_off: return "pull_off";
+    case Quantity::restitution_tangential: return "restitution_tangential";
+    case Quantity::rebound_angle: return "rebound_angle";
+    case Quantity::prior: return "prior";
+  }
+  return "prior";
+}
+
+// What a datum is measured against; the name is its key in the datum and in results.
+enum class Abscissa { velocity, preload_force, preload_overlap, angle_deg, hertz_k1 };
+constexpr const char* abscissa_name(Abscissa a) {
+  switch (a) {
+    case Abscissa::velocity: return "velocity";
+    case Abscissa::preload_force: return "preload_force";
+    case Abscissa::preload_overlap: return "preload_overlap";
+    case Abscissa::angle_deg: return "angle_deg";
+    case Abscissa::hertz_k1: return "hertz_k1";
+  }
+  return "velocity";
+}
+
 struct Datum {
-  std::string target;  // "restitution", "pull_off", "contact_time", ...
-  int index = 0;       // position in its target list
+  Quantity target = Quantity::restitution;
+  int index = 0;  // position in its target list
   double measured = 0.0;
-  double sigma = 1.0;         // > 0
-  std::string abscissa_name;  // "velocity", "preload_force", ... (reports and plots)
+  double sigma = 1.0;                           // > 0
+  Abscissa abscissa_kind = Abscissa::velocity;  // reports and plots: abscissa_name
   double abscissa = NAN;
 };
 
@@ -42,7 +70,7 @@ class Residual {
   virtual double peak_overlap(const model::LawParams&) const { return NAN; }
   // Nominal CPU seconds of one model() call, a cost model rather than a clock (deterministic):
   // 3 µs for a collision datum, 1 µs for any other (fit/optimizer.hpp default_budget).
-  virtual double nominal_seconds() const { return datum().abscissa_name == "velocity" ? 3e-6 : 1e-6; }
+  virtual double nominal_seconds() const { return datum().abscissa_kind == Abscissa::velocity ? 3e-6 : 1e-6; }
   // Which pair's law it is evaluated with in a joint fit of several pairs (Problem::joint); 0 otherwise.
   virtual std::size_t pair() const { return 0; }
 

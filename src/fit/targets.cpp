@@ -8,7 +8,7 @@
 namespace luding::fit {
 
 namespace {
-Datum make_datum(const char* target, int index, double value, double sigma, const char* x_name, double x) {
+Datum make_datum(Quantity target, int index, double value, double sigma, Abscissa x_name, double x) {
   return {target, index, value, sigma, x_name, x};
 }
 model::Scene head_on(const model::Pair& pair, double velocity) {
@@ -35,11 +35,13 @@ std::string CollisionTarget::method(const model::LawParams& p) const {
 
 RestitutionTarget::RestitutionTarget(int index, double velocity, double value, double sigma, const model::Pair& pair,
                                      const engine::SolverConfig& solver)
-    : CollisionTarget(make_datum("restitution", index, value, sigma, "velocity", velocity), pair, solver) {}
+    : CollisionTarget(make_datum(Quantity::restitution, index, value, sigma, Abscissa::velocity, velocity), pair,
+                      solver) {}
 
 ContactTimeTarget::ContactTimeTarget(int index, double velocity, double value, double sigma, const model::Pair& pair,
                                      const engine::SolverConfig& solver)
-    : CollisionTarget(make_datum("contact_time", index, value, sigma, "velocity", velocity), pair, solver) {}
+    : CollisionTarget(make_datum(Quantity::contact_time, index, value, sigma, Abscissa::velocity, velocity), pair,
+                      solver) {}
 
 double ContactTimeTarget::model(const model::LawParams& p) const {
   const model::CollisionResult r = run(p);
@@ -52,8 +54,8 @@ std::pair<double, double> ContactTimeTarget::attainable() const {
 
 PullOffTarget::PullOffTarget(int index, engine::Preload preload, double value, double sigma)
     : Residual(std::isnan(preload.force)
-                   ? make_datum("pull_off", index, value, sigma, "preload_overlap", preload.overlap)
-                   : make_datum("pull_off", index, value, sigma, "preload_force", preload.force)),
+                   ? make_datum(Quantity::pull_off, index, value, sigma, Abscissa::preload_overlap, preload.overlap)
+                   : make_datum(Quantity::pull_off, index, value, sigma, Abscissa::preload_force, preload.force)),
       preload_(preload) {}
 
 double PullOffTarget::model(const model::LawParams& p) const { return engine::pull_off(p, preload_); }

@@ -94,7 +94,7 @@ std::string keys_of(const Case& c, std::size_t velocities) {
 double start_k1(const Target& t) {
   if (std::isfinite(t.c.law.k1)) return t.c.law.k1;
   for (const auto& f : t.free)
-    if (f.symbol == "k1") {
+    if (f.param == fit::Param::k1) {
       if (std::isfinite(f.start)) return f.start;
       if (f.lo > 0.0 && std::isfinite(f.hi)) return std::sqrt(f.lo) * std::sqrt(f.hi);
     }

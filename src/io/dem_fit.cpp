@@ -111,7 +111,7 @@ void use_dem_forward_model(const Target& t, fit::Problem& p) {
                      "not fitted through a DEM replay (case.dem): remove case.dem or the "
                      "contact_time data");
   for (const auto& f : t.free)
-    if (f.symbol == "f0" && !dem::has_f0(t.c.dem.code))
+    if (f.param == fit::Param::f0 && !dem::has_f0(t.c.dem.code))
       throw InputError("free.f0", std::string(dem::code_name(t.c.dem.code)) + " has no pull-off force f0");
   const fit::DemForward f = forward_of(t.c);
   p.f0_available = dem::has_f0(t.c.dem.code);

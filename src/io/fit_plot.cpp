@@ -181,15 +181,16 @@ std::vector<std::string> parameter_box(const fit::FitResult& r) {
 Plot residual_panel(const fit::FitResult& r) {
   Plot p{"Normalised residuals", "datum (in target order)", "(model − data)/σ", false, false, {}, {}, "", ""};
   static constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"};
-  std::map<std::string, std::size_t> series;
+  std::map<fit::Quantity, std::size_t> series;
   double largest = 2.5;
   for (std::size_t i = 0; i < r.residuals.size(); ++i) {
     const auto& res = r.residuals[i];
     if (!std::isfinite(res.model)) continue;
     auto [it, fresh] = series.emplace(res.datum.target, p.series.size());
     if (fresh)
-      p.series.push_back(
-          {res.datum.target, std::string("impulses lw 6 lc rgb '") + kColours[it->second % 5] + "'", {}});
+      p.series.push_back({fit::quantity_name(res.datum.target),
+                          std::string("impulses lw 6 lc rgb '") + kColours[it->second % 5] + "'",
+                          {}});
     p.series[it->second].rows.push_back({double(i + 1), res.weighted});
     largest = std::max(largest, std::fabs(res.weighted));
   }

@@ -14,7 +14,8 @@ void set_material(const Target& t, fit::Problem& p) {
   p.material.y_eff = t.y_eff;
   p.material.hertz_velocity = t.characteristic_velocity;
   for (const auto& f : t.free)
-    if (f.symbol == "k1") p.material.k1_hertz_factor = f.hertz_factor, p.material.k1_hertz_prior = f.hertz_prior;
+    if (f.param == fit::Param::k1)
+      p.material.k1_hertz_factor = f.hertz_factor, p.material.k1_hertz_prior = f.hertz_prior;
 }
 }  // namespace
 
@@ -23,14 +24,11 @@ fit::Problem build_problem(const Target& t) {
   p.base = t.c.law;
   for (const auto& f : t.free) {
     fit::FreeParameter q;
-    q.param = *fit::param_from_symbol(f.symbol);
+    q.param = f.param;
     q.lo = f.lo;
     q.hi = f.hi;
     q.start = f.start;
-    if (f.scale)
-      q.scale = *f.scale == "log"      ? fit::Scale::log
-                : *f.scale == "linear" ? fit::Scale::linear
-                                       : fit::Scale::shifted_log;
+    q.scale = f.scale;
     p.free.push_back(q);
   }
   const model::Pair& pair = t.c.pair;

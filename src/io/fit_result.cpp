@@ -139,10 +139,10 @@ json uncertainty_json(const fit::FitResult& r) {
 json residuals_json(const fit::FitResult& r) {
   json a = json::array();
   for (const auto& res : r.residuals) {
-    json e{{"target", res.datum.target},     {"index", res.datum.index},
+    json e{{"target", fit::quantity_name(res.datum.target)},     {"index", res.datum.index},
            {"measured", res.datum.measured}, {"model", number_or_null(res.model)},
            {"sigma", res.datum.sigma},       {"normalized", number_or_null(res.weighted)}};
-    e[res.datum.abscissa_name] = res.datum.abscissa;
+    e[fit::abscissa_name(res.datum.abscissa_kind)] = res.datum.abscissa;
     if (!res.method.empty()) e["method"] = res.method;
     a.push_back(e);
   }

@@ -158,10 +158,10 @@ void refuse_unreplayed(const Target& t, const model::ParameterRow& r, const std:
 // (e < 1 or e free); any of them needs oblique data (head-on impacts have no tangential motion).
 void check_tangential_free(const json& contact, const Target& t) {
   for (const FreeBound& f : t.free) {
-    const model::ParameterRow& r = parameter(f.symbol);
+    const model::ParameterRow& r = f.param.spec();
     const bool tangential = &r == &model::row("mu") || &r == &model::row("kt_k1") || &r == &model::row("gt_gn");
     if (!tangential) continue;
-    const std::string path = join_path("free", f.symbol);
+    const std::string path = join_path("free", f.symbol());
     if (t.oblique.empty())
       throw InputError(path, "needs oblique data (targets.restitution_tangential, targets.rebound_angle or "
                              "restitution with angle_deg): head-on impacts have no tangential motion");
@@ -171,8 +171,9 @@ void check_tangential_free(const json& contact, const Target& t) {
     refuse_unreplayed(t, r, path);
     if (&r != &model::row("gt_gn")) continue;
     if (!optional_switch(contact, "tangential_damping", "case.contact").value_or(true)) throw InputError(path, "case.contact.tangential_damping is off: gamma_t = 0 whatever gt_gn");
-    const bool e_free = std::any_of(t.free.begin(), t.free.end(),
-                                    [](const FreeBound& g) { return g.symbol == "e" || g.symbol == "gamma_n"; });
+    const bool e_free = std::any_of(t.free.begin(), t.free.end(), [](const FreeBound& g) {
+      return g.param == fit::Param::e || g.param == fit::Param::gamma_n;
+    });
     if (!e_free && !(t.c.law.gamma_n > 0.0))
       throw InputError(path, "gamma_t = gt_gn gamma_n and gamma_n is 0 here (no coefficientRestitution < 1, e not "
                              "free): gt_gn has no effect");

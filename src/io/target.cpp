@@ -22,7 +22,8 @@ const Bound kPositive = Bound::open_closed(0, kInf);
 
 double centre(const FreeBound& f) {
   if (!std::isnan(f.start)) return f.start;
-  if (std::isnan(f.lo)) return f.symbol == "f0" ? 0.0 : f.symbol == "phi_f" ? 0.05 : 1.0;  // any valid value
+  if (std::isnan(f.lo))
+    return f.param == fit::Param::f0 ? 0.0 : f.param == fit::Param::phi_f ? 0.05 : 1.0;  // any valid value
   // √lo √hi, not √(lo hi): [1e200, 1e300] would overflow to inf; halves likewise for the mean.
   return f.lo > 0.0 ? std::sqrt(f.lo) * std::sqrt(f.hi) : 0.5 * f.lo + 0.5 * f.hi;
 }
@@ -32,7 +33,7 @@ void check_domain(const FreeBound& f, const std::string& path) {
   auto fail = [&](const std::string& what, double x) { throw InputError(path, what + ", got " + show(json(x))); };
   if (!(f.lo < f.hi))
     throw InputError(path, "bounds must satisfy lo < hi, got [" + show(json(f.lo)) + ", " + show(json(f.hi)) + "]");
-  const model::Domain& d = parameter(f.symbol).fit_domain;
+  const model::Domain& d = f.param.spec().fit_domain;
   auto limit = [](double x) {
     std::ostringstream s;
     s.precision(15);
@@ -48,7 +49,8 @@ void check_domain(const FreeBound& f, const std::string& path) {
   if (!std::isnan(f.start) && !(f.start >= f.lo && f.start <= f.hi))
     throw InputError(join_path(path, "start"), "must lie inside the bounds [" + show(json(f.lo)) + ", " +
                                                    show(json(f.hi)) + "], got " + show(json(f.start)));
-  if (f.scale == "log" && !(f.lo > 0.0)) throw InputError(join_path(path, "scale"), "log needs a lower bound > 0");
+  if (f.scale == fit::Scale::log && !(f.lo > 0.0))
+    throw InputError(join_path(path, "scale"), "log needs a lower bound > 0");
 }
 
 std::pair<double, double> parse_bounds(const json& b, const std::string& path) {
@@ -61,7 +63,7 @@ void parse_hertz(const json& v, const std::string& path, FreeBound& f) {
   for (const char* k : {"hertz_factor", "hertz_prior"}) {
     const auto x = optional_number(v, k, path);
     if (!x) continue;
-    if (f.symbol != "k1") throw InputError(join_path(path, k), "only k1 has a Hertz-equivalent value (eq. 1)");
+    if (f.param != fit::Param::k1) throw InputError(join_path(path, k), "only k1 has a Hertz-equivalent value (eq. 1)");
     (std::string(k) == "hertz_factor" ? f.hertz_factor : f.hertz_prior) =
         check_bound(join_path(path, k), {1, 1e6, true, false}, *x);
   }
@@ -72,7 +74,7 @@ void parse_hertz(const json& v, const std::string& path, FreeBound& f) {
 // [lo, hi], "auto" or an object; without bounds the fit derives them (docs/fit.md "Bounds").
 FreeBound parse_free_entry(const std::string& symbol, const json& v, const std::string& path) {
   FreeBound f;
-  f.symbol = symbol;
+  f.param = *fit::param_from_symbol(symbol);  // a key of fit_symbols()
   if (v.is_array()) {
     std::tie(f.lo, f.hi) = parse_bounds(v, path);
   } else if (!(v.is_string() && v.get<std::string>() == "auto")) {
@@ -80,7 +82,8 @@ FreeBound parse_free_entry(const std::string& symbol, const json& v, const std::
     reject_unknown_keys(v, path, {"bounds", "start", "scale", "hertz_factor", "hertz_prior"});
     if (v.contains("bounds")) std::tie(f.lo, f.hi) = parse_bounds(v.at("bounds"), join_path(path, "bounds"));
     f.start = optional_number(v, "start", path).value_or(NAN);
-    f.scale = optional_choice(v, "scale", path, {"log", "linear", "shifted_log"});
+    if (const auto s = optional_choice(v, "scale", path, {"log", "linear", "shifted_log"}))
+      f.scale = *s == "log" ? fit::Scale::log : *s == "linear" ? fit::Scale::linear : fit::Scale::shifted_log;
     parse_hertz(v, path, f);
   }
   if (!std::isnan(f.lo)) check_domain(f, path);
@@ -221,34 +224,36 @@ OptimizerSettings parse_optimizer(const json& j) {
 
 // case.contact with a placeholder for each free parameter it does not give (parse_case needs a
 // complete contact); those parameters are NaN afterwards, so the fit starts from the box.
-json complete_contact(json contact, const std::vector<FreeBound>& free, std::vector<std::string>& placeholders) {
+json complete_contact(json contact, const std::vector<FreeBound>& free, std::vector<fit::Param>& placeholders) {
   if (!contact.is_object()) return contact;  // parse_case reports it
   for (const auto& f : free) {
-    if (f.symbol == "e" || f.symbol == "gamma_n") continue;  // damping is optional in a case
-    if (f.symbol == "mu" || f.symbol == "kt_k1" || f.symbol == "gt_gn") continue;  // so is the tangential law
-    const auto keys = contact_keys_of(f.symbol);
+    if (f.param == fit::Param::e || f.param == fit::Param::gamma_n) continue;  // damping is optional in a case
+    if (f.param == fit::Param::mu || f.param == fit::Param::kt_k1 || f.param == fit::Param::gt_gn)
+      continue;  // so is the tangential law
+    const auto keys = contact_keys_of(f.symbol());
     if (std::any_of(keys.begin(), keys.end(), [&](const std::string& k) { return contact.contains(k); })) continue;
-    placeholders.push_back(f.symbol);
-    if (f.symbol == "kp")
+    placeholders.push_back(f.param);
+    if (f.param == fit::Param::kp)
       contact[model::row("kp").name] = 2.0;  // any valid kp > k1
     else
-      contact[f.symbol] = centre(f);
+      contact[f.symbol()] = centre(f);
   }
   return contact;
 }
 
 // parse_case of the completed case; a refusal of a placeholder names the key the user wrote
 // (free.SYMBOL, whose bounds gave it), never case.contact.SYMBOL, which the user did not write.
-Case case_with_placeholders(const json& c, const Needs& needs, const std::vector<std::string>& placeholders,
+Case case_with_placeholders(const json& c, const Needs& needs, const std::vector<fit::Param>& placeholders,
                             const std::vector<FreeBound>& free) {
   try {
     return parse_case(c, needs, "case");
   } catch (const InputError& e) {
     for (const auto& f : free)
-      if (std::find(placeholders.begin(), placeholders.end(), f.symbol) != placeholders.end() &&
-          e.path() == "case.contact." + (f.symbol == "kp" ? std::string(model::row("kp").name) : f.symbol))
-        throw InputError("free." + f.symbol, "the start the fit takes from these bounds (case.contact does not give " +
-                                                 f.symbol + ") is refused: " + e.message());
+      if (std::find(placeholders.begin(), placeholders.end(), f.param) != placeholders.end() &&
+          e.path() == "case.contact." + (f.param == fit::Param::kp ? std::string(model::row("kp").name) : f.symbol()))
+        throw InputError("free." + f.symbol(),
+                         "the start the fit takes from these bounds (case.contact does not give " + f.symbol() +
+                             ") is refused: " + e.message());
     throw;
   }
 }
@@ -285,7 +290,7 @@ void material(const json& contact, Target& t) {
   t.characteristic_velocity = number_at(contact, model::row("V").name);
   const double e = number_at(contact, model::row("e").name);
   for (auto& f : t.free)
-    if (f.symbol == "e" && std::isnan(f.start) && e > 0.0 && (std::isnan(f.lo) || (e >= f.lo && e <= f.hi)))
+    if (f.param == fit::Param::e && std::isnan(f.start) && e > 0.0 && (std::isnan(f.lo) || (e >= f.lo && e <= f.hi)))
       f.start = e;
 }
 
@@ -323,24 +328,26 @@ Target parse_target(const json& j) {
   parse_targets(j.at("targets"), t);
   t.optimizer = parse_optimizer(j.contains("optimizer") ? j.at("optimizer") : json());
   json c = require_object(j, "case", "");
-  std::vector<std::string> placeholders;
+  std::vector<fit::Param> placeholders;
   if (c.contains("contact")) c["contact"] = complete_contact(c.at("contact"), t.free, placeholders);
   const bool collisions = !t.restitution.empty() || !t.contact_time.empty() || !t.oblique.empty();
   t.c = case_with_placeholders(c, Needs{.mass = collisions}, placeholders, t.free);
-  for (const auto& s : placeholders) t.c.law.*(parameter(s).field) = NAN;
+  for (const fit::Param s : placeholders) t.c.law.*(s.spec().field) = NAN;
   const json& contact = c.at("contact");
   t.kp_ratio = number_at(contact, model::row("kp").name);
   t.kc_ratio = number_at(contact, model::row("kc").name);
   const double e = number_at(contact, model::row("e").name);
   t.restitution_coefficient = e < 1.0 ? e : NAN;
-  if (std::find(placeholders.begin(), placeholders.end(), "kp") != placeholders.end()) t.kp_ratio = NAN;
+  if (std::find(placeholders.begin(), placeholders.end(), fit::Param::kp) != placeholders.end()) t.kp_ratio = NAN;
   material(contact, t);
   parse_metadata(j, t);
   t.input_warnings = check_units(t);  // exit 2 for data no parameter set reaches (docs/fit.md)
   move_oblique_restitution(t);
   check_tangential_free(contact, t);
   check_dem_capabilities(t);
-  t.c.resolved["fit"] = {{"placeholders", placeholders}};
+  json symbols = json::array();  // by their `free` keys
+  for (const fit::Param s : placeholders) symbols.push_back(fit::param_symbol(s));
+  t.c.resolved["fit"] = {{"placeholders", symbols}};
   return t;
 }
 

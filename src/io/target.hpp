@@ -7,17 +7,19 @@
 #include <string>
 #include <vector>
 
+#include "fit/parameters.hpp"
 #include "io/case.hpp"
 
 namespace luding::io {
 
 struct FreeBound {
-  std::string symbol;                // k1, kp, kc, phi_f, f0, e, gamma_n
+  fit::Param param = fit::Param::k1;  // k1, kp, kc, phi_f, f0, e, gamma_n, mu, kt_k1, gt_gn
   double lo = NAN, hi = NAN;         // NaN: derived by the fit from the bodies and data (docs/fit.md)
   double hertz_factor = NAN;         // k1 only: bounds [k_H/f, k_H f] around eq. (1)
   double hertz_prior = NAN;          // k1 only: Gaussian prior on ln k1 around eq. (1), sigma ln(f)
   double start = NAN;                // NaN: the case's value when inside, else the box centre
-  std::optional<std::string> scale;  // "log", "linear", "shifted_log" (default: by the bounds)
+  std::optional<fit::Scale> scale;   // default: by the bounds
+  std::string symbol() const { return fit::param_symbol(param); }  // its `free` key (messages, JSON)
 };
 
 struct RestitutionDatum {

@@ -82,8 +82,8 @@ void check_pull_off(const Target& t) {
   }
 }
 
-bool is_free(const Target& t, const std::string& symbol) {
-  return std::any_of(t.free.begin(), t.free.end(), [&](const FreeBound& f) { return f.symbol == symbol; });
+bool is_free(const Target& t, fit::Param q) {
+  return std::any_of(t.free.begin(), t.free.end(), [&](const FreeBound& f) { return f.param == q; });
 }
 
 }  // namespace
@@ -113,16 +113,16 @@ void check_dem_capabilities(const Target& t) {
   // docs/dialects.md: for a non-sphere Yade sets a = 0, so δ* = δ0* = 0 and the wall contact is
   // an elastic kp spring with a dashpot.
   if (dem::traits(t.c.dem.code).wall.reach == dem::WallReach::zero && t.c.bodies.size() > 1 && t.c.bodies[1].wall)
-    for (const char* s : {"kp", "kc", "phi_f", "f0"})
+    for (const fit::Param s : {fit::Param::kp, fit::Param::kc, fit::Param::phi_f, fit::Param::f0})
       if (is_free(t, s))
-        throw InputError(std::string("free.") + s,
+        throw InputError(std::string("free.") + fit::param_symbol(s),
                          "cannot be fitted through yade with a wall: Yade's sphere-wall Luding contact has no "
                          "plasticity and no adhesion (a = 0 for a non-sphere, so delta* = 0: an elastic kp spring "
                          "with a dashpot, docs/dialects.md), so " +
-                             std::string(s) +
+                             std::string(fit::param_symbol(s)) +
                              " has no effect there; fit the wall in another code (case.dem.code mercurydpm, "
                              "liggghts-luding, woo), a sphere-sphere pair in yade, or only the damping (free e)");
-  if (is_free(t, "f0") && !dem::has_f0(t.c.dem.code))
+  if (is_free(t, fit::Param::f0) && !dem::has_f0(t.c.dem.code))
     throw InputError("free.f0", code +
                                     " has no pull-off force f0 in its routine (only liggghts-luding and aspherix "
                                     "have one): remove f0 from free, or fit through case.dem.code liggghts-luding");
@@ -134,8 +134,8 @@ void check_export_capabilities(const Target& t, const std::optional<std::string>
   // elastic limit kp = k1, kc = 0, f0 = 0, which a Luding contact (kp > k1, model.md §2) never is:
   // refused before the fit rather than after it, naming the first free parameter LAMMPS lacks.
   std::string key = "--export";
-  for (const char* s : {"kp", "kc", "phi_f", "f0"})
-    if (key == "--export" && is_free(t, s)) key = std::string("free.") + s;
+  for (const fit::Param s : {fit::Param::kp, fit::Param::kc, fit::Param::phi_f, fit::Param::f0})
+    if (key == "--export" && is_free(t, s)) key = std::string("free.") + fit::param_symbol(s);
   throw InputError(key, std::string(key == "--export" ? "lammps" : "--export lammps") +
                             ": LAMMPS pair_style granular has no Luding (hysteretic-linear) normal model, it takes "
                             "only the elastic limit kp = k1, kc = 0, f0 = 0, and a Luding contact has kp > k1: no "

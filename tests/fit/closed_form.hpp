@@ -68,8 +68,10 @@ class Residual : public luding::fit::Residual {
 
  private:
   static luding::fit::Datum datum(Kind k, double x, double value, double sigma, int index) {
-    const char* names[] = {"restitution", "contact_time", "pull_off"};
-    return {names[static_cast<int>(k)], index, value, sigma, k == Kind::pull_off ? "preload_force" : "velocity", x};
+    using luding::fit::Abscissa, luding::fit::Quantity;
+    const Quantity names[] = {Quantity::restitution, Quantity::contact_time, Quantity::pull_off};
+    return {names[static_cast<int>(k)], index, value, sigma,
+            k == Kind::pull_off ? Abscissa::preload_force : Abscissa::velocity, x};
   }
   Kind kind_;
   double m_, x_;

@@ -80,8 +80,8 @@ TEST_CASE("oblique targets: the friction parameters reach the engine through the
   const auto ra = target(Oblique::rebound_angle, 0, 0.15, 20, 0.0, 1.0);
   const double en = target(Oblique::restitution, 0, 0.15, 20, 0.0, 1.0)->model(frictionless);
   CHECK_THAT(ra->model(frictionless), WithinAbs(std::atan(std::tan(20 * M_PI / 180) / en) * 180 / M_PI, 1e-9));
-  CHECK(et->datum().abscissa_name == "angle_deg");
-  CHECK(et->datum().target == "restitution_tangential");
+  CHECK(et->datum().abscissa_kind == fit::Abscissa::angle_deg);
+  CHECK(et->datum().target == fit::Quantity::restitution_tangential);
 }
 
 TEST_CASE("sliding limit: e_t = -1 + (1 + m* R^2/I) mu (1 + e_n) cot(theta), engine against closed form",

@@ -37,7 +37,7 @@ json pair_target(double radius, double density, double k1, const std::vector<dou
 io::Target synthetic(json t) {
   const fit::Problem truth = io::build_problem(io::parse_target(t));
   for (const auto& r : truth.residuals)
-    t["targets"][r->datum().target][std::size_t(r->datum().index)]["value"] = r->model(truth.base);
+    t["targets"][fit::quantity_name(r->datum().target)][std::size_t(r->datum().index)]["value"] = r->model(truth.base);
   t["case"]["contact"]["elasticStiffness"] = 10000.0;
   t["case"]["contact"]["coefficientPlasticityDepth"] = 0.2;
   return io::parse_target(t);

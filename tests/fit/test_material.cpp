@@ -20,7 +20,7 @@ namespace {
 class LinearSpring : public Residual {
  public:
   LinearSpring(int i, double velocity, double value, double sigma, double m)
-      : Residual(Datum{"restitution", i, value, sigma, "velocity", velocity}), m_(m) {}
+      : Residual(Datum{Quantity::restitution, i, value, sigma, Abscissa::velocity, velocity}), m_(m) {}
   double model(const luding::model::LawParams& p) const override { return p.k1; }
   double peak_overlap(const luding::model::LawParams& p) const override {
     return datum().abscissa * std::sqrt(m_ / p.k1);
@@ -77,7 +77,7 @@ TEST_CASE("hertz_factor bounds k1 around eq. (1); the prior is one more datum", 
   CHECK_THAT(q.free[0].lo, WithinRel(kh / 10.0, 1e-12));
   CHECK_THAT(q.free[0].hi, WithinRel(kh * 10.0, 1e-12));
   REQUIRE(q.residuals.size() == 3);
-  CHECK(q.residuals.back()->datum().target == "prior");
+  CHECK(q.residuals.back()->datum().target == Quantity::prior);
   CHECK_THAT(q.residuals.back()->datum().sigma, WithinRel(std::log(3.0), 1e-12));
   p.material.y_eff = NAN;
   CHECK_THROWS_WITH(resolve_bounds(p), Contains("free.k1") && Contains("youngsModulus"));
@@ -100,7 +100,7 @@ namespace {
 // y = x, three data 0.05, −0.05, 0 with σ = 0.1: χ²(x) = 0.5 + 300 x², optimum x = 0 on its bound.
 class Identity : public Residual {
  public:
-  Identity(int i, double y) : Residual(Datum{"pull_off", i, y, 0.1, "preload_force", 1.0 + i}) {}
+  Identity(int i, double y) : Residual(Datum{Quantity::pull_off, i, y, 0.1, Abscissa::preload_force, 1.0 + i}) {}
   double model(const luding::model::LawParams& p) const override { return -p.f0; }
 };
 }  // namespace

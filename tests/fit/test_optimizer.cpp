@@ -12,7 +12,8 @@ namespace {
 // A residual that fails for stiff contacts (an engine hitting a real limit, say).
 class Throwing : public Residual {
  public:
-  explicit Throwing(double above = 1000) : Residual({"restitution", 7, 0.5, 0.01, "velocity", 1.0}), above_(above) {}
+  explicit Throwing(double above = 1000)
+      : Residual({Quantity::restitution, 7, 0.5, 0.01, Abscissa::velocity, 1.0}), above_(above) {}
   double model(const luding::model::LawParams& p) const override {
     if (p.k1 > above_) throw std::runtime_error("time limit reached");
     return 0.5;

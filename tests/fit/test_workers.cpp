@@ -55,7 +55,7 @@ namespace {
 // r_i(k1) = sin(i k1): cheap, distinct per datum, so a wrong order or a lost value shows.
 class Sine : public Residual {
  public:
-  explicit Sine(int i) : Residual({"restitution", i, 0.1 * i, 0.01, "velocity", double(i)}), i_(i) {}
+  explicit Sine(int i) : Residual({Quantity::restitution, i, 0.1 * i, 0.01, Abscissa::velocity, double(i)}), i_(i) {}
   double model(const luding::model::LawParams& p) const override {
     if (i_ == 13 && p.k1 > 1e4) throw std::runtime_error("datum 13 fails above k1 = 1e4");
     return std::sin(i_ * p.k1 * 1e-3);

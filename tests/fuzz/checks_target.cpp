@@ -27,18 +27,21 @@ void check_free(const io::Target& t) {
   require(!t.free.empty(), "no free parameter");
   std::set<std::string> seen;
   for (const io::FreeBound& f : t.free) {
-    const std::string at = "free." + f.symbol + ": ";
-    require(seen.insert(f.symbol).second, at + "listed twice");
-    require(f.symbol == "k1" || f.symbol == "kp" || f.symbol == "kc" || f.symbol == "phi_f" || f.symbol == "f0",
+    const std::string at = "free." + f.symbol() + ": ";
+    require(seen.insert(f.symbol()).second, at + "listed twice");
+    using luding::fit::Param;
+    require(f.param == Param::k1 || f.param == Param::kp || f.param == Param::kc || f.param == Param::phi_f ||
+                f.param == Param::f0,
             at + "unknown symbol");
     require(std::isfinite(f.lo) && std::isfinite(f.hi) && f.lo < f.hi,
             at + "bounds [" + num(f.lo) + ", " + num(f.hi) + "] must be finite with lo < hi");
-    if (f.symbol == "k1" || f.symbol == "kp" || f.symbol == "phi_f") require(f.lo > 0.0, at + "lower bound <= 0");
-    if (f.symbol == "kc") require(f.lo >= 0.0, at + "lower bound < 0");
-    if (f.symbol == "f0") require(f.hi <= 0.0, at + "upper bound > 0");
+    if (f.param == Param::k1 || f.param == Param::kp || f.param == Param::phi_f)
+      require(f.lo > 0.0, at + "lower bound <= 0");
+    if (f.param == Param::kc) require(f.lo >= 0.0, at + "lower bound < 0");
+    if (f.param == Param::f0) require(f.hi <= 0.0, at + "upper bound > 0");
     require(std::isnan(f.start) || (f.start >= f.lo && f.start <= f.hi),
             at + "start " + num(f.start) + " outside the bounds");
-    if (f.scale && *f.scale == "log") require(f.lo > 0.0, at + "log scale with lo <= 0");
+    if (f.scale == luding::fit::Scale::log) require(f.lo > 0.0, at + "log scale with lo <= 0");
   }
 }
 
@@ -87,7 +90,7 @@ void check_target_input(const std::uint8_t* data, std::size_t size) {
   check_free(t);
   check_data(t);
   std::string free;
-  for (const io::FreeBound& f : t.free) free += f.symbol + " ";
+  for (const io::FreeBound& f : t.free) free += f.symbol() + " ";
   const bool collisions = !t.restitution.empty() || !t.contact_time.empty();
   check_case(kTarget, t.c, io::Needs{.mass = collisions}, free);
 }

@@ -38,12 +38,12 @@ std::string error_of(const json& j) {
 TEST_CASE("a complete TARGET.json", "[target]") {
   const io::Target t = io::parse_target(base());
   REQUIRE(t.free.size() == 2);
-  CHECK(t.free[0].symbol == "k1");
+  CHECK(t.free[0].param == fit::Param::k1);
   CHECK(t.free[0].lo == 100);
   CHECK(std::isnan(t.free[0].start));
-  CHECK(t.free[1].symbol == "phi_f");
+  CHECK(t.free[1].param == fit::Param::phi_f);
   CHECK(t.free[1].start == 0.1);
-  CHECK(t.free[1].scale == "log");
+  CHECK(t.free[1].scale == fit::Scale::log);
   CHECK(t.restitution.size() == 1);
   CHECK(t.pull_off.size() == 2);
   CHECK(t.pull_off[0].preload_force == 1e-3);
