@@ -1,6 +1,5 @@
 #include "collide.hpp"
 
-#include <algorithm>
 #include <stdexcept>
 
 #include "analytic/collide.hpp"
@@ -9,17 +8,24 @@
 
 namespace luding::engine {
 
+namespace {
+// What `auto` stands for here. Where the exact solver cannot go (oblique impacts, local Stokes
+// number): the default stepper.
+Method concrete(const model::LawParams& p, const model::Scene& s, const Method& m) {
+  if (m.family != MethodFamily::automatic) return m;
+  return analytic::supports(p, s) ? Method{MethodFamily::exact} : Method{MethodFamily::gsl, integrate::kDefaultStepper};
+}
+}  // namespace
+
 std::string resolve_method(const model::LawParams& p, const model::Scene& s, const SolverConfig& c) {
   if (c.dem.on) return std::string("dem:") + dem::code_name(c.dem.setup.law.code);
-  if (c.method != "auto") return c.method;
-  // Where the exact solver cannot go (oblique impacts, local Stokes number): the default stepper.
-  return analytic::supports(p, s) ? "exact" : integrate::kDefaultStepper;
+  return method_name(concrete(p, s, c.method));
 }
 
 model::CollisionResult collide(const model::LawParams& p, const model::Scene& s, const SolverConfig& c) {
   if (c.dem.on) return collide_dem(p, s, c.dem);
-  const std::string m = resolve_method(p, s, c);
-  if (m == "exact") {
+  const Method m = concrete(p, s, c.method);
+  if (m.family == MethodFamily::exact) {
     analytic::ExactOptions o;
     o.record_trajectory = c.record_trajectory;
     // analytic::collide checks analytic::supports itself (a second check here would cost ~5 % of
@@ -33,18 +39,15 @@ model::CollisionResult collide(const model::LawParams& p, const model::Scene& s,
           "number); use a GSL method such as rk8pd, or conventions.stokes = impact");
     }
   }
-  if (m == "verlet") {
+  if (m.family == MethodFamily::verlet) {
     integrate::VerletOptions o;
     o.dt = c.dt;
     o.steps_per_period = c.steps_per_period;
     o.record_trajectory = c.record_trajectory;
     return integrate::collide_verlet(p, s, o);
   }
-  const std::vector<std::string>& names = known_methods();
-  if (std::find(names.begin(), names.end(), m) == names.end())
-    throw std::invalid_argument("solver.method: unknown method \"" + m + "\"");
   integrate::GslOptions o;
-  o.stepper = m;
+  o.stepper = m.stepper;
   o.rel_tol = c.rel_tol;
   o.abs_tol = c.abs_tol;
   o.record_trajectory = c.record_trajectory;

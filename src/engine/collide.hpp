@@ -4,7 +4,9 @@
 // `auto` takes the exact solver where the scene allows it and the default GSL stepper otherwise.
 // With SolverConfig::dem on, the method is `dem:<code>`: the code's fixed-step replay (dem/,
 // engine/replay.hpp), whatever `method` says (that stays the continuum's method).
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dem/oblique.hpp"
@@ -27,8 +29,20 @@ struct DemConfig {
   dem::ObliqueLaw oblique;        // the tangential contact of oblique replays (dem.tangential, ratios)
 };
 
+// What `solver.method` asks for: the exact solver, the DEM baseline, a GSL stepper, or auto.
+// The string is read once at the JSON edge (io/case.cpp: method_by_name) and written back by
+// method_name, the same string.
+enum class MethodFamily { automatic, exact, verlet, gsl };
+struct Method {
+  MethodFamily family = MethodFamily::automatic;
+  integrate::Stepper stepper = integrate::kDefaultStepper;  // family gsl only
+  friend bool operator==(const Method&, const Method&) = default;
+};
+std::string method_name(const Method& m);                     // "auto", "exact", "verlet", "rk8pd", ...
+std::optional<Method> method_by_name(std::string_view name);  // nullopt: not in known_methods()
+
 struct SolverConfig {
-  std::string method = "auto";                 // auto | exact | verlet | a GSL stepper name
+  Method method;                               // auto | exact | verlet | a GSL stepper
   double rel_tol = integrate::kDefaultRelTol;  // GSL, on scaled variables
   double abs_tol = integrate::kDefaultAbsTol;
   double dt = 0.0;                                              // verlet: fixed step [s] (0: use steps_per_period)
@@ -40,11 +54,11 @@ struct SolverConfig {
 // Every accepted value of SolverConfig::method.
 const std::vector<std::string>& known_methods();
 
-// The method `auto` resolves to for this scene ("exact" or the default GSL stepper); with dem
-// on, "dem:<code>".
+// The name of the method `auto` resolves to for this scene ("exact" or the default GSL
+// stepper), else of c.method; with dem on, "dem:<code>".
 std::string resolve_method(const model::LawParams& p, const model::Scene& s, const SolverConfig& c);
 
-// Throws std::invalid_argument for an unknown method or a scene the chosen method cannot solve,
+// Throws std::invalid_argument for a scene the chosen method cannot solve,
 // std::runtime_error when a real limit (time, events, steps) is hit.
 model::CollisionResult collide(const model::LawParams& p, const model::Scene& s, const SolverConfig& c);
 

@@ -13,4 +13,22 @@ const std::vector<std::string>& known_methods() {
   return m;
 }
 
+std::string method_name(const Method& m) {
+  switch (m.family) {
+    case MethodFamily::automatic: return "auto";
+    case MethodFamily::exact: return "exact";
+    case MethodFamily::verlet: return "verlet";
+    case MethodFamily::gsl: return integrate::stepper_name(m.stepper);
+  }
+  return "auto";
+}
+
+std::optional<Method> method_by_name(std::string_view name) {
+  if (name == "auto") return Method{};
+  if (name == "exact") return Method{MethodFamily::exact};
+  if (name == "verlet") return Method{MethodFamily::verlet};
+  if (const auto s = integrate::stepper_by_name(name)) return Method{MethodFamily::gsl, *s};
+  return std::nullopt;
+}
+
 }  // namespace luding::engine

@@ -49,7 +49,8 @@ double ObliqueTarget::model(const model::LawParams& p) const {
 std::string ObliqueTarget::method(const model::LawParams& p) const {
   model::Scene s = scene_;
   s.tangential = tangential_of(p, scene_.tangential);
-  return solver_.method == "auto" ? engine::resolve_method(p, s, solver_) : solver_.method;
+  return solver_.method.family == engine::MethodFamily::automatic ? engine::resolve_method(p, s, solver_)
+                                                                  : engine::method_name(solver_.method);
 }
 
 // e_n ∈ [0, 1]; |e_t| ≤ 1 (the tangential force takes energy out of the contact-point motion, for

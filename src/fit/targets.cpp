@@ -30,7 +30,8 @@ model::CollisionResult CollisionTarget::run(const model::LawParams& p) const {
 }
 
 std::string CollisionTarget::method(const model::LawParams& p) const {
-  return solver_.method == "auto" ? engine::resolve_method(p, scene_, solver_) : solver_.method;
+  return solver_.method.family == engine::MethodFamily::automatic ? engine::resolve_method(p, scene_, solver_)
+                                                                  : engine::method_name(solver_.method);
 }
 
 RestitutionTarget::RestitutionTarget(int index, double velocity, double value, double sigma, const model::Pair& pair,

@@ -3,7 +3,9 @@
 // is fixed to the current branch of the law (switches located as events with the switching table
 // of model/switching.hpp), and the fixed-step velocity-Verlet baseline that DEM codes run.
 // Both return the same model::CollisionResult as the exact solver (analytic/).
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "model/collision.hpp"
@@ -15,14 +17,17 @@ namespace luding::integrate {
 // The defaults of the numerical engines, here only (engine::SolverConfig takes them too). The
 // stepper and tolerances are those of the work-precision benchmark (docs/benchmarks.md); N = 50
 // steps per contact time is MercuryDPM's dt = (π/50) √(m*/kp) (model.md §6).
-inline constexpr const char* kDefaultStepper = "rk8pd";
+// GSL odeiv2's steppers (gsl_odeiv2_step_<name>; integrate/gsl_handles.cpp maps each to its
+// type). The names are the `solver.method` strings: stepper_name / stepper_by_name.
+enum class Stepper { rk2, rk4, rkf45, rkck, rk8pd, msadams, msbdf, rk4imp, rk2imp, rk1imp, bsimp };
+inline constexpr Stepper kDefaultStepper = Stepper::rk8pd;
 inline constexpr double kDefaultRelTol = 1e-10;
 inline constexpr double kDefaultAbsTol = 1e-14;
 inline constexpr double kDefaultStepsPerPeriod = model::kMercuryStepsPerPeriod;
 
 struct GslOptions {
-  std::string stepper = kDefaultStepper;  // any name of gsl_steppers()
-  double rel_tol = kDefaultRelTol;        // on the scaled variables (δ/D, δ'/v0, energies/(m* v0²))
+  Stepper stepper = kDefaultStepper;
+  double rel_tol = kDefaultRelTol;  // on the scaled variables (δ/D, δ'/v0, energies/(m* v0²))
   double abs_tol = kDefaultAbsTol;
   bool record_trajectory = false;
   double max_time_periods = 1e7;  // real time limit in units of 2π√(m*/k1): hitting it throws
@@ -56,7 +61,9 @@ model::CollisionResult collide_verlet(const model::LawParams& p, const model::Sc
 model::CollisionResult collide_verlet(const model::LawParams& p, const model::Scene& s, const VerletOptions& o,
                                       IntegrateReport& report);
 
-// Names accepted by GslOptions::stepper.
+// The names of every Stepper, in the order of the enum.
 std::vector<std::string> gsl_steppers();
+const char* stepper_name(Stepper s);
+std::optional<Stepper> stepper_by_name(std::string_view name);  // nullopt: no such stepper
 
 }  // namespace luding::integrate

@@ -16,6 +16,7 @@ struct NamedStepper {
   const char* name;
   const gsl_odeiv2_step_type* const* type;  // GSL's types are globals: take their address
 };
+// In the order of Stepper.
 const std::vector<NamedStepper>& table() {
   static const std::vector<NamedStepper> t = {
       {"rk2", &gsl_odeiv2_step_rk2},       {"rk4", &gsl_odeiv2_step_rk4},       {"rkf45", &gsl_odeiv2_step_rkf45},
@@ -24,13 +25,7 @@ const std::vector<NamedStepper>& table() {
       {"rk1imp", &gsl_odeiv2_step_rk1imp}, {"bsimp", &gsl_odeiv2_step_bsimp}};
   return t;
 }
-const NamedStepper& find(const std::string& name) {
-  for (const NamedStepper& s : table())
-    if (name == s.name) return s;
-  std::string known;
-  for (const NamedStepper& s : table()) known += std::string(known.empty() ? "" : ", ") + s.name;
-  throw std::invalid_argument("unknown GSL stepper '" + name + "' (known: " + known + ")");
-}
+const NamedStepper& row(Stepper s) { return table().at(static_cast<std::size_t>(s)); }
 }  // namespace
 
 std::vector<std::string> gsl_steppers() {
@@ -39,10 +34,17 @@ std::vector<std::string> gsl_steppers() {
   return names;
 }
 
+const char* stepper_name(Stepper s) { return row(s).name; }
+
+std::optional<Stepper> stepper_by_name(std::string_view name) {
+  for (std::size_t i = 0; i < table().size(); ++i)
+    if (name == table()[i].name) return static_cast<Stepper>(i);
+  return std::nullopt;
+}
+
 namespace detail {
 
-const gsl_odeiv2_step_type* stepper_type(const std::string& name) { return *find(name).type; }
-const char* stepper_name(const std::string& name) { return find(name).name; }
+const gsl_odeiv2_step_type* stepper_type(Stepper s) { return *row(s).type; }
 
 Driver make_driver(const gsl_odeiv2_system* sys, const gsl_odeiv2_step_type* type, double h0, double abs_tol,
                    double rel_tol) {

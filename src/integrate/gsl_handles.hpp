@@ -5,6 +5,8 @@
 #include <memory>
 #include <string>
 
+#include "collide.hpp"
+
 namespace luding::integrate::detail {
 
 struct DriverDeleter {
@@ -12,10 +14,8 @@ struct DriverDeleter {
 };
 using Driver = std::unique_ptr<gsl_odeiv2_driver, DriverDeleter>;
 
-// The stepper type of a name of gsl_steppers(); std::invalid_argument otherwise.
-const gsl_odeiv2_step_type* stepper_type(const std::string& name);
-// The table's name (a static string, for SolverStats::method).
-const char* stepper_name(const std::string& name);
+// GSL's stepper type of a Stepper.
+const gsl_odeiv2_step_type* stepper_type(Stepper s);
 
 // A driver (stepper + y_new control + evolve, linked as msadams/msbdf require), never null.
 Driver make_driver(const gsl_odeiv2_system* sys, const gsl_odeiv2_step_type* type, double h0, double abs_tol,

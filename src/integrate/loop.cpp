@@ -121,9 +121,9 @@ void EventLoop::configure(bool decide_tangential) {
 void EventLoop::check(int status, const char* what) {
   if (ctx_.error) std::rethrow_exception(std::exchange(ctx_.error, nullptr));
   if (status == GSL_SUCCESS) return;
-  throw_gsl(
-      what, status,
-      "stepper " + o_.stepper + ", t = " + std::to_string(t_ * sc_.T) + " s on branch " + model::branch_name(branch_));
+  throw_gsl(what, status,
+            std::string("stepper ") + stepper_name(o_.stepper) + ", t = " + std::to_string(t_ * sc_.T) +
+                " s on branch " + model::branch_name(branch_));
 }
 
 bool EventLoop::step() {

@@ -26,7 +26,7 @@ struct Stepper {
 // The fixed-step engine of the case, or dt = 0 when it has none (exact, GSL).
 Stepper stepper(const Case& c) {
   if (c.dem.on) return {dem_dt(c), c.dem.start_gap, c.dem.average ? double(c.dem.phases) : 1.0};
-  if (c.solver.method == "verlet") return {verlet_dt(c), 0.0, 1.0};
+  if (c.solver.method.family == engine::MethodFamily::verlet) return {verlet_dt(c), 0.0, 1.0};
   return {};
 }
 

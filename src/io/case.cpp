@@ -61,13 +61,13 @@ engine::SolverConfig parse_solver(const json& j, const std::string& path) {
 void override_solver(engine::SolverConfig& s, const std::optional<std::string>& method,
                      const std::optional<double>& rel_tol, const std::optional<double>& abs_tol) {
   if (method) {
-    const auto& known = engine::known_methods();
-    if (std::find(known.begin(), known.end(), *method) == known.end()) {
-      const std::string hint = closest(*method, known);
+    const std::optional<engine::Method> m = engine::method_by_name(*method);
+    if (!m) {
+      const std::string hint = closest(*method, engine::known_methods());
       throw InputError("solver.method", "unknown method \"" + *method + "\"" +
                                             (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
     }
-    s.method = *method;
+    s.method = *m;
   }
   if (rel_tol) s.rel_tol = check_bound("solver.rel_tol", Bound::closed_open(1e-16, 1), *rel_tol);
   if (abs_tol) s.abs_tol = check_bound("solver.abs_tol", Bound::open(0, 1), *abs_tol);

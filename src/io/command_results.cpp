@@ -20,7 +20,7 @@ json collide_result(const Case& c, model::CollisionResult* out) {
   json body = collision_json(r, true);
   for (auto& [key, value] : body.items()) j[key] = std::move(value);  // as update(), without copies
   j["derived"] = derived_json(c.law, c.pair);
-  j["solver"]["requested"] = c.solver.method;
+  j["solver"]["requested"] = engine::method_name(c.solver.method);
   if (r.solver.method == std::string("verlet")) j["solver"]["dt"] = number_or_null(verlet_dt(c));
   if (out) *out = r;
   return j;

@@ -11,7 +11,7 @@ namespace luding::io {
 using nlohmann::json;
 
 double verlet_dt(const Case& c) {
-  if (c.solver.method != "verlet") return NAN;
+  if (c.solver.method.family != engine::MethodFamily::verlet) return NAN;
   return model::fixed_step(c.solver.dt, c.solver.steps_per_period, c.pair.m_eff, c.law.kp);
 }
 
@@ -23,8 +23,9 @@ json to_json(const Case& c) {
     if (row.field) contact[row.symbol] = p.*(row.field);
   contact.update(json{{"delta_c", p.delta_c}, {"delta_star", model::delta_star(p)}});
   j["pair"] = {{"m_eff", c.pair.m_eff}, {"r_eff", c.pair.r_eff}};
-  j["solver"] = {{"method", c.solver.method}, {"rel_tol", c.solver.rel_tol}, {"abs_tol", c.solver.abs_tol}};
-  if (c.solver.method == "verlet") j["solver"]["dt"] = number_or_null(verlet_dt(c));
+  j["solver"] = {
+      {"method", engine::method_name(c.solver.method)}, {"rel_tol", c.solver.rel_tol}, {"abs_tol", c.solver.abs_tol}};
+  if (c.solver.method.family == engine::MethodFamily::verlet) j["solver"]["dt"] = number_or_null(verlet_dt(c));
   return j;
 }
 

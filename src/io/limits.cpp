@@ -92,7 +92,7 @@ void check_damping(const Case& c, const std::string& path) {
 }  // namespace
 
 void check_solver(const Case& c, const std::string& path) {
-  if (c.solver.method != "verlet" || !(c.pair.m_eff > 0.0)) return;
+  if (c.solver.method.family != engine::MethodFamily::verlet || !(c.pair.m_eff > 0.0)) return;
   const double w = std::sqrt(c.law.kp / c.pair.m_eff);
   const double zeta = c.law.gamma_n / (2.0 * std::sqrt(c.pair.m_eff * c.law.kp));
   const double limit = 2.0 * (std::sqrt(1.0 + zeta * zeta) - zeta) / w;  // largest stable dt

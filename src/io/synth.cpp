@@ -150,7 +150,7 @@ json synthesize(const json& spec, const std::optional<bool>& noise, const std::o
                {{"generator", "ludingcal synth " LUDINGCAL_VERSION},
                 {"seed", sd},
                 {"noise", on ? "on" : "off"},
-                {"method", c.solver.method}}}};
+                {"method", engine::method_name(c.solver.method)}}}};
   if (spec.contains("free")) {
     // The fit must not start from the truth: the free parameters leave case.contact.
     target["free"] = spec.at("free");

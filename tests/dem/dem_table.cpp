@@ -61,7 +61,7 @@ double continuum_e(double v) {
   sc.pair = {make_scene("t", dem::Code::mercurydpm, 1e3, 5, 2.0, 0.05, 0, 0.9, v, 1.0, 0).in.m_eff, 0.0005};
   sc.approach_speed = v;
   engine::SolverConfig c;
-  c.method = "exact";
+  c.method = {engine::MethodFamily::exact};
   return engine::collide(continuum(), sc, c).restitution;
 }
 

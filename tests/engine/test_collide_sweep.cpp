@@ -36,10 +36,9 @@ TEST_CASE("auto picks the exact solver head-on and a GSL stepper when oblique", 
   x.s.angle_deg = 30;
   x.s.tangential = {0.3, 1000, 0, 2.0 / 7 * x.s.pair.m_eff, 1, 1};
   CHECK(engine::resolve_method(x.p, x.s, c) != "exact");
-  c.method = "exact";
+  c.method = {engine::MethodFamily::exact};
   CHECK_THROWS_AS(engine::collide(x.p, x.s, c), std::invalid_argument);
-  c.method = "rk9000";
-  CHECK_THROWS_AS(engine::collide(x.p, x.s, c), std::invalid_argument);
+  CHECK_FALSE(engine::method_by_name("rk9000"));  // an unknown name never reaches the engine
 }
 
 TEST_CASE("sweep: sticking window bounds match the closed forms to 1e-9", "[sweep]") {

@@ -23,7 +23,7 @@ Problem engine_problem(const synthetic::Example& ex, const std::string& method =
   for (const auto& f : p.free) set(p.base, f.param, NAN);
   p.m_eff = closed_form::m_eff();
   luding::engine::SolverConfig cfg;
-  cfg.method = method;
+  cfg.method = *luding::engine::method_by_name(method);
   for (std::size_t i = 0; i < ex.velocities.size(); ++i) {
     const double e = closed_form::restitution(ex.truth, p.m_eff, ex.velocities[i]);
     p.residuals.push_back(std::make_shared<RestitutionTarget>(int(i), ex.velocities[i], e, ex.sigma_e, pair(), cfg));

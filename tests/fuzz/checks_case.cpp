@@ -68,7 +68,9 @@ void check_curve(const io::Case& c) {
 // The work budget (io/budget.hpp, issue 21) of a validated case at its impact: a finite,
 // non-negative estimate, and a refusal only as InputError (exit 2), never another exception.
 void check_budget(const io::Case& c, const io::Needs& n) {
-  if (!n.impact || !(c.scene.approach_speed > 0.0) || !(c.dem.on || c.solver.method == "verlet")) return;
+  if (!n.impact || !(c.scene.approach_speed > 0.0) ||
+      !(c.dem.on || c.solver.method.family == engine::MethodFamily::verlet))
+    return;
   try {
     const double steps = io::budget::fixed_steps(c, {c.scene.approach_speed});
     require(steps >= 0.0, "budget: estimate " + num(steps) + " steps");

@@ -17,9 +17,7 @@ using namespace itest;
 using Catch::Matchers::Contains;
 
 TEST_CASE("unknown stepper and invalid input are invalid_argument", "[errors]") {
-  integrate::GslOptions o;
-  o.stepper = "euler";
-  CHECK_THROWS_WITH(integrate::collide_gsl(table(), scene(0.1), o), Contains("unknown GSL stepper 'euler'"));
+  CHECK_FALSE(integrate::stepper_by_name("euler"));  // GslOptions::stepper is one of the table's
   model::LawParams p = table();
   p.kp = 50;  // kp < k1
   CHECK_THROWS_AS(integrate::collide_gsl(p, scene(0.1)), std::invalid_argument);

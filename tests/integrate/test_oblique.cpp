@@ -104,7 +104,7 @@ TEST_CASE("oblique energy balance through stick/slip switches, every stepper", "
   for (double v0 : {0.1, 0.6}) {
     for (const std::string& name : integrate::gsl_steppers()) {
       integrate::GslOptions o;
-      o.stepper = name;
+      o.stepper = *integrate::stepper_by_name(name);
       if (name == "rk1imp") o.rel_tol = 1e-6;
       INFO(name << " v0 " << v0);
       integrate::IntegrateReport rep;

@@ -183,7 +183,7 @@ TEST_CASE("rigid_body runs on every GSL stepper (the implicit ones with its Jaco
   for (const std::string& name : integrate::gsl_steppers()) {
     INFO(name);
     integrate::GslOptions o;
-    o.stepper = name;
+    o.stepper = *integrate::stepper_by_name(name);
     o.rel_tol = 1e-8;  // the low-order steppers take ~1e5 steps at 1e-10
     const model::CollisionResult r = integrate::collide_rigid_body(table(30), s, o);
     const double tol = name == "rk1imp" || name == "rk2" || name == "rk2imp" ? 1e-3 : 1e-5;

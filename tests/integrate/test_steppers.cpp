@@ -21,13 +21,19 @@ TEST_CASE("the stepper list", "[steppers]") {
     CHECK(std::find(s.begin(), s.end(), name) != s.end());
   }
   CHECK(s.size() == 11);
+  for (std::size_t i = 0; i < s.size(); ++i) {  // the enum and the names agree both ways
+    REQUIRE(integrate::stepper_by_name(s[i]));
+    CHECK(static_cast<std::size_t>(*integrate::stepper_by_name(s[i])) == i);
+    CHECK(integrate::stepper_name(static_cast<integrate::Stepper>(i)) == s[i]);
+  }
+  CHECK_FALSE(integrate::stepper_by_name("rk8"));
 }
 
 namespace {
 // Same outcome and event sequence as the exact solver, accuracy `tol` on e_n and δmax.
 void check_stepper(const std::string& name, double rel_tol, double tol) {
   integrate::GslOptions o;
-  o.stepper = name;
+  o.stepper = *integrate::stepper_by_name(name);
   o.rel_tol = rel_tol;
   for (const Case& c : standard_cases()) {
     INFO(name << ": " << c.name);
@@ -79,7 +85,7 @@ bool same_run(const model::CollisionResult& a, const model::CollisionResult& b) 
 TEST_CASE("pooled drivers: a collision does not depend on the thread's previous runs", "[steppers]") {
   integrate::GslOptions o;  // rk8pd, 1e-10
   integrate::GslOptions other;
-  other.stepper = "msbdf";
+  other.stepper = integrate::Stepper::msbdf;
   other.rel_tol = 1e-6;
   model::Scene oblique = scene(0.1);
   oblique.angle_deg = 30.0;

@@ -120,7 +120,7 @@ TEST_CASE("streamed collisions of every engine parse to collision_json", "[outpu
     for (double v : {1e-3, 0.1, 3.0}) {
       s.approach_speed = v;
       engine::SolverConfig c;
-      c.method = method;
+      c.method = *engine::method_by_name(method);
       const model::CollisionResult r = engine::collide(p, s, c);
       json dom = io::collision_json(r, true);
       dom["velocity"] = v;
@@ -176,7 +176,7 @@ TEST_CASE("a sweep point from fixed pieces is write_collision's text, byte for b
     for (double v : {1e-3, 0.1, 3.0}) {                    // 1e-3 sticks (a capture)
       s.approach_speed = v;
       engine::SolverConfig c;
-      c.method = method;
+      c.method = *engine::method_by_name(method);
       shapes.push_back(engine::collide(p, s, c));
     }
   shapes.push_back(shapes.back());

@@ -85,7 +85,7 @@ TEST_CASE("trajectory_csv of a real collision: every cell is the sample's shorte
   engine::SolverConfig cfg;
   cfg.record_trajectory = true;
   for (const char* method : {"exact", "rk8pd", "verlet"}) {
-    cfg.method = method;
+    cfg.method = *engine::method_by_name(method);
     const model::CollisionResult r = engine::collide(testing::table(), testing::scene(0.2), cfg);
     CAPTURE(method);
     REQUIRE(r.trajectory.size() > 10);

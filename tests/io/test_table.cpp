@@ -64,7 +64,7 @@ TEST_CASE("to_json echoes the case's law, the solver and the pair, whoever calls
   CHECK(e["pair"]["m_eff"] == c.pair.m_eff);
   CHECK_FALSE(e["solver"].contains("dt"));
   c.law.k1 = 2000;  // a fitted law is echoed, not the parsed one
-  c.solver.method = "verlet";
+  c.solver.method = {engine::MethodFamily::verlet};
   e = io::to_json(c);
   CHECK(e["contact"]["k1"] == 2000.0);
   CHECK(e["contact"]["kp"] == 5000.0);

@@ -73,7 +73,7 @@ struct Run {
 inline Run run(const model::LawParams& p, const model::Scene& s, const std::string& method) {
   Run out;
   engine::SolverConfig c;
-  c.method = method;
+  c.method = *engine::method_by_name(method);
   const std::clock_t t0 = std::clock();
   try {
     out.r = engine::collide(p, s, c);

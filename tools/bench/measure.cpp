@@ -6,7 +6,7 @@ namespace luding::bench {
 
 engine::SolverConfig gsl_config(const std::string& stepper, double rel_tol, double abs_tol) {
   engine::SolverConfig c;
-  c.method = stepper;
+  c.method = *engine::method_by_name(stepper);
   c.rel_tol = rel_tol;
   c.abs_tol = abs_tol;
   return c;
@@ -14,14 +14,14 @@ engine::SolverConfig gsl_config(const std::string& stepper, double rel_tol, doub
 
 engine::SolverConfig verlet_config(double n) {
   engine::SolverConfig c;
-  c.method = "verlet";
+  c.method = {engine::MethodFamily::verlet};
   c.steps_per_period = n;
   return c;
 }
 
 engine::SolverConfig exact_config() {
   engine::SolverConfig c;
-  c.method = "exact";
+  c.method = {engine::MethodFamily::exact};
   return c;
 }
 
