@@ -1,24 +1,17 @@
 #include "exports.hpp"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 
 #include "damping.hpp"
+#include "export_number.hpp"
 #include "model/stiffness.hpp"
 #include "model/time_step.hpp"
 
 namespace luding::dem {
 
 namespace {
-// Shortest of %.15g / %.17g that reads back to the same double (exact, and readable).
-std::string num(double x) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.15g", x);
-  if (std::strtod(b, nullptr) != x) std::snprintf(b, sizeof b, "%.17g", x);
-  return b;
-}
+using text::num;  // export_number.hpp
 
 // Woo's rolling properties (io/dem_oblique.cpp): "0." (Python's float) when off, as before.
 std::string zero_dot(double x) { return x == 0.0 ? "0." : num(x); }

@@ -1,24 +1,18 @@
 #include "exports_multi.hpp"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <stdexcept>
 
 #include "damping.hpp"
+#include "export_number.hpp"
 #include "exports_multi_types.hpp"
 #include "model/time_step.hpp"
 
 namespace luding::dem {
 
 namespace {
-std::string num(double x) {  // as exports.cpp: the shortest of %.15g / %.17g that reads back exactly
-  char b[40];
-  std::snprintf(b, sizeof b, "%.15g", x);
-  if (std::strtod(b, nullptr) != x) std::snprintf(b, sizeof b, "%.17g", x);
-  return b;
-}
+using text::num;  // export_number.hpp
 
 double step_of(const ExportInput& in) { return model::fixed_step(in.dt, model::kMercuryStepsPerPeriod, in.m_eff, in.kp); }
 

@@ -5,13 +5,12 @@
 #include "exports_multi_types.hpp"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <set>
 #include <stdexcept>
 
 #include "damping.hpp"
+#include "export_number.hpp"
 #include "exports_mix.hpp"
 #include "model/stiffness.hpp"
 #include "model/time_step.hpp"
@@ -19,12 +18,7 @@
 namespace luding::dem {
 
 namespace {
-std::string num(double x) {  // as exports.cpp: the shortest of %.15g / %.17g that reads back exactly
-  char b[40];
-  std::snprintf(b, sizeof b, "%.15g", x);
-  if (std::strtod(b, nullptr) != x) std::snprintf(b, sizeof b, "%.17g", x);
-  return b;
-}
+using text::num;  // export_number.hpp
 std::string str(int t) { return std::to_string(t); }
 
 using Value = double (*)(const ExportInput&);
