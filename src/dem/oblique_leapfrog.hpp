@@ -71,6 +71,35 @@ inline Geometry geometry(const Planar& p, double r1, double r2, bool wall) {
   return g;
 }
 
+// What a pass of either code's contact (tangential_yade.hpp, tangential_woo.hpp) leaves for the
+// loop to read (engine/replay_oblique_leapfrog.cpp), and the two steps both make on it: keeping
+// the normal law's result, and erasing the interaction when Law2 returns false (δ < 0).
+class LeapfrogContact {
+ public:
+  bool active() const { return st_.active; }
+  double overlap() const { return delta_; }  // δ of the last pass
+  double normal_force() const { return fn_; }
+  model::Branch branch() const { return branch_; }
+  Vec2 normal() const { return n_; }
+  Vec2 first_normal() const { return first_; }  // n when the contact was made
+
+ protected:
+  void keep(const Force& r) {
+    st_ = r.next;
+    fn_ = r.force;
+    branch_ = r.branch;
+  }
+  void erase() {
+    st_ = {};
+    branch_ = model::Branch::separated;
+    fn_ = 0.0;
+  }
+  State st_;
+  Vec2 n_, first_;
+  double delta_ = -INFINITY, fn_ = 0.0;
+  model::Branch branch_ = model::Branch::separated;
+};
+
 // Throws std::invalid_argument naming the field for a setup the oblique replay cannot run.
 void check_oblique(const LeapfrogSetup& o);
 

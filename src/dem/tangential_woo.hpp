@@ -27,7 +27,7 @@ inline double woo_slide(double limit, double k, double visc, double v, double& x
 }
 }  // namespace detail
 
-class WooContact {
+class WooContact : public LeapfrogContact {
  public:
   static constexpr long kTrsfRenorm = 100;  // L6Geom.hpp:37
   WooContact(const LeapfrogSetup& o, bool wall)
@@ -46,19 +46,11 @@ class WooContact {
       return law(p, g, 0.0, 0.0, 0.0, cp);  // the new geometry's vel and angVel are zero
     }
     if (g.delta < 0.0) {  // uN > 0: Law2 returns false, the contact dissolves
-      st_ = {};
-      branch_ = model::Branch::separated;
-      fn_ = 0.0;
+      erase();
       return {};
     }
     return update(p, g, cp, step);
   }
-  bool active() const { return st_.active; }
-  double overlap() const { return delta_; }
-  double normal_force() const { return fn_; }
-  model::Branch branch() const { return branch_; }
-  Vec2 normal() const { return n_; }
-  Vec2 first_normal() const { return first_; }
   Vec2 tangent() const { return t_; }              // the in-plane tangent column of trsf
   bool in_plane_y() const { return in_plane_y_; }  // it is col 1 (else col 2)
 
@@ -89,13 +81,10 @@ class WooContact {
   Params law_;
   bool wall_;
   double r1_, r2_, dt_;
-  State st_;
-  Vec2 n_, first_, cp_, t_;  // trsf col 0, the in-plane tangent column, node->pos
+  Vec2 cp_, t_;              // node->pos, the in-plane tangent column (n_ is trsf col 0)
   double e_ = 0.0;           // y of the out-of-plane column
   bool in_plane_y_ = false;  // the in-plane tangent is trsf col 1 (else col 2)
   double xi_ = 0.0, xi_r_ = 0.0;
-  double delta_ = -INFINITY, fn_ = 0.0;
-  model::Branch branch_ = model::Branch::separated;
 };
 
 // handleSpheresLikeContact's update (L6Geom.cpp:75-190) in the plane. normRotVec = n⁻ × n = a ŷ;
@@ -149,9 +138,7 @@ inline PairLoad WooContact::update(const Planar& p, const Geometry& g, Vec2 cp, 
 inline PairLoad WooContact::law(const Planar& p, const Geometry& g, double vel_n, double vel_t, double ang_r,
                                 Vec2 cp) {
   const Force r = detail::woo(law_, st_, g.delta, -vel_n);
-  st_ = r.next;
-  fn_ = r.force;
-  branch_ = r.branch;
+  keep(r);
   const double adh = r.force + law_.kc * g.delta;
   const double ft = detail::woo_slide(o_.tan_phi * adh, o_.k_t, o_.visc_t, vel_t, xi_, o_.dyn_div_stat, dt_);
   const double mr =

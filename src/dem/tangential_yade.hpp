@@ -7,7 +7,7 @@
 
 namespace luding::dem {
 
-class YadeContact {
+class YadeContact : public LeapfrogContact {
  public:
   YadeContact(const LeapfrogSetup& o, bool wall)
       : law_(o.s.law), wall_(wall), r1_(o.s.r1), r2_(o.s.r2), ks_dt_(o.k_t * o.s.dt), tan2_(std::pow(o.tan_phi, 2)) {}
@@ -18,9 +18,7 @@ class YadeContact {
     delta_ = g.delta;
     if (!st_.active && g.delta < 0.0) return {};  // Ig2: no new interaction while apart
     if (st_.active && g.delta < 0.0) {            // Law2 returns false: the interaction is erased
-      st_ = {};
-      branch_ = model::Branch::separated;
-      fn_ = 0.0;
+      erase();
       return {};
     }
     if (!st_.active) {
@@ -36,12 +34,6 @@ class YadeContact {
     const Vec2 c2 = c1 + p.x1 - p.x2;
     return law(p, g, c1, c2);
   }
-  bool active() const { return st_.active; }
-  double overlap() const { return delta_; }
-  double normal_force() const { return fn_; }
-  model::Branch branch() const { return branch_; }
-  Vec2 normal() const { return n_; }
-  Vec2 first_normal() const { return first_; }
 
  private:
   // ScGeom::rotate (ScGeom.cpp:14-21): shearForce −= shearForce × (n_old × n_new); the twist
@@ -59,9 +51,7 @@ class YadeContact {
     const Vec2 vs = rel - vn * g.n;
     shear_ = shear_ + ks_dt_ * vs;  // shearForce += ks dt v_s
     const Force r = detail::yade(law_, st_, g.delta, vn);  // F_n = f_hys + G0 n·(v1 − v2)
-    st_ = r.next;
-    fn_ = r.force;
-    branch_ = r.branch;
+    keep(r);
     const Vec2 fnv = r.force * g.n;
     const double max_fs = dot(fnv, fnv) * tan2_;  // |F_n|² tan²φ: damping and cohesion included
     Vec2 visc;
@@ -77,10 +67,7 @@ class YadeContact {
   Params law_;
   bool wall_;
   double r1_, r2_, ks_dt_, tan2_;
-  State st_;
-  Vec2 shear_, n_, first_;
-  double delta_ = -INFINITY, fn_ = 0.0;
-  model::Branch branch_ = model::Branch::separated;
+  Vec2 shear_;
 };
 
 }  // namespace luding::dem
