@@ -10,6 +10,7 @@
 
 #include "dem/law.hpp"
 #include "model/time_step.hpp"
+#include "phase_runs.hpp"
 #include "replay_loop.hpp"
 #include "replay_oblique.hpp"
 #include "replay_oblique_leapfrog.hpp"
@@ -150,25 +151,35 @@ model::CollisionResult replay(const dem::ReplaySetup& s) {
   return dem::dispatch<Run>(s.law.code, s);
 }
 
-model::CollisionResult replay_phases_result(const dem::ReplaySetup& s, int phases) {
-  if (phases < 1) throw std::invalid_argument("dem replay: phases must be >= 1");
-  model::CollisionResult first;
-  model::PhaseSpread spread{phases, 0, 0.0, 0.0};
-  double total = 0.0;
-  for (int k = 0; k < phases; ++k) {
+namespace {
+PhaseRuns phase_runs(const dem::ReplaySetup& s, int phases) {
+  return run_phases(s, phases, "dem replay", [&s](double gap) {
     dem::ReplaySetup sk = s;
-    sk.start_gap = s.start_gap + (double(k) / phases) * s.v0 * s.dt;
-    model::CollisionResult r = replay(sk);
-    if (k == 0) spread.min = spread.max = r.restitution;
-    spread.min = std::min(spread.min, r.restitution);
-    spread.max = std::max(spread.max, r.restitution);
-    spread.stuck += r.stuck ? 1 : 0;
-    total += r.restitution;
-    if (k == 0) first = std::move(r);
-  }
-  first.restitution = total / phases;
+    sk.start_gap = gap;
+    return replay(sk);
+  });
+}
+
+dem::ReplayResult replay_result_of(const model::CollisionResult& c) {
+  dem::ReplayResult r;
+  r.restitution = c.restitution;
+  r.stuck = c.stuck;
+  r.contact_time = c.contact_time;
+  r.max_overlap = c.max_overlap;
+  r.max_force = c.max_force;
+  r.exit_velocity = c.exit_velocity;
+  r.residual_overlap = c.residual_overlap;
+  r.steps = c.solver.steps;
+  return r;
+}
+}  // namespace
+
+model::CollisionResult replay_phases_result(const dem::ReplaySetup& s, int phases) {
+  PhaseRuns runs = phase_runs(s, phases);
+  model::CollisionResult first = std::move(runs.first);
+  first.restitution = runs.mean_e_n();
   first.exit_velocity = first.restitution * s.v0;  // consistent with the (phase-averaged) restitution
-  first.phases = spread;
+  first.phases = runs.spread;
   return first;
 }
 
@@ -194,38 +205,17 @@ double dem_unbalanced_energy(const model::CollisionResult& r) {
   return e.impact - (e.rebound + e.plastic + e.viscous + e.friction + e.left);
 }
 
-dem::ReplayResult replay_result(const dem::ReplaySetup& s) {
-  const model::CollisionResult c = replay(s);
-  dem::ReplayResult r;
-  r.restitution = c.restitution;
-  r.stuck = c.stuck;
-  r.contact_time = c.contact_time;
-  r.max_overlap = c.max_overlap;
-  r.max_force = c.max_force;
-  r.exit_velocity = c.exit_velocity;
-  r.residual_overlap = c.residual_overlap;
-  r.steps = c.solver.steps;
-  return r;
-}
+dem::ReplayResult replay_result(const dem::ReplaySetup& s) { return replay_result_of(replay(s)); }
 
+// The replays of replay_phases_result, k = 0's as it ran.
 dem::PhaseSummary replay_phases(const dem::ReplaySetup& s, int phases) {
-  if (phases < 1) throw std::invalid_argument("dem replay: phases must be >= 1");
+  const PhaseRuns runs = phase_runs(s, phases);
   dem::PhaseSummary sum;
-  double total = 0.0;
-  for (int k = 0; k < phases; ++k) {  // the offsets of replay_phases_result
-    dem::ReplaySetup sk = s;
-    sk.start_gap = s.start_gap + (double(k) / phases) * s.v0 * s.dt;
-    const dem::ReplayResult r = replay_result(sk);
-    if (k == 0) {
-      sum.first = r;
-      sum.min = sum.max = r.restitution;
-    }
-    sum.min = std::min(sum.min, r.restitution);
-    sum.max = std::max(sum.max, r.restitution);
-    sum.stuck += r.stuck ? 1 : 0;
-    total += r.restitution;
-  }
-  sum.mean = total / phases;
+  sum.first = replay_result_of(runs.first);
+  sum.min = runs.spread.min;
+  sum.max = runs.spread.max;
+  sum.stuck = runs.spread.stuck;
+  sum.mean = runs.mean_e_n();
   return sum;
 }
 

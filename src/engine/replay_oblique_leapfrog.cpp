@@ -10,6 +10,7 @@
 
 #include "dem/tangential_woo.hpp"
 #include "dem/tangential_yade.hpp"
+#include "phase_runs.hpp"
 #include "replay_oblique_leapfrog.hpp"
 
 namespace luding::engine {
@@ -228,26 +229,16 @@ model::CollisionResult replay_oblique_leapfrog(const dem::LeapfrogSetup& o) {
 }
 
 model::CollisionResult replay_oblique_phases(const dem::LeapfrogSetup& o, int phases) {
-  if (phases < 1) throw std::invalid_argument("dem oblique replay: phases must be >= 1");
-  model::CollisionResult first;
-  model::PhaseSpread spread{phases, 0, 0.0, 0.0};
-  double e_n = 0.0, e_t = 0.0;
-  for (int k = 0; k < phases; ++k) {  // the start offsets of engine::replay_phases_result
+  PhaseRuns runs = run_phases(o.s, phases, "dem oblique replay", [&o](double gap) {
     dem::LeapfrogSetup ok = o;
-    ok.s.start_gap = o.s.start_gap + (double(k) / phases) * o.s.v0 * o.s.dt;
-    model::CollisionResult r = replay_oblique_leapfrog(ok);
-    if (k == 0) spread.min = spread.max = r.restitution;
-    spread.min = std::min(spread.min, r.restitution);
-    spread.max = std::max(spread.max, r.restitution);
-    spread.stuck += r.stuck ? 1 : 0;
-    e_n += r.restitution;
-    e_t += r.stuck ? 0.0 : r.restitution_tangential;
-    if (k == 0) first = std::move(r);
-  }
-  first.restitution = e_n / phases;
-  first.restitution_tangential = spread.stuck == phases ? NAN : e_t / (phases - spread.stuck);
+    ok.s.start_gap = gap;
+    return replay_oblique_leapfrog(ok);
+  });
+  model::CollisionResult first = std::move(runs.first);
+  first.restitution = runs.mean_e_n();
+  first.restitution_tangential = runs.apart() == 0 ? NAN : runs.e_t / runs.apart();
   first.exit_velocity = first.restitution * o.s.v0;
-  first.phases = spread;
+  first.phases = runs.spread;
   return first;
 }
 

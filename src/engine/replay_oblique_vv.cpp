@@ -8,6 +8,7 @@
 #include "dem/law.hpp"
 #include "dem/oblique_runner.hpp"
 #include "model/time_step.hpp"
+#include "phase_runs.hpp"
 #include "replay.hpp"
 #include "replay_oblique.hpp"
 
@@ -155,28 +156,19 @@ model::CollisionResult collide_dem_oblique_vv(const model::LawParams& p, const m
   // (io/contact.cpp builds them from the same keys; the same products), so that a friction fit's
   // free kt_k1 / gt_gn reaches the replay.
   if (o.tan.model == dem::TangentialModel::tan_luding) o.tan.kt = s.tangential.k_t, o.tan.gamma_t = s.tangential.gamma_t;
-  model::CollisionResult first;
-  double en = 0.0, et = 0.0, angle = 0.0;
-  int apart = 0;  // phases that separated: e_t and the angle are their mean
-  model::PhaseSpread spread{c.phases, 0, 0.0, 0.0};
-  for (int k = 0; k < c.phases; ++k) {  // the offsets of replay_phases_result
+  PhaseRuns runs = run_phases(o.s, c.phases, "dem oblique replay", [&o](double gap) {
     dem::ObliqueSetup ok = o;
-    ok.s.start_gap = o.s.start_gap + (double(k) / c.phases) * o.s.v0 * o.s.dt;
-    model::CollisionResult r = replay_oblique_vv(ok);
-    spread.min = k == 0 ? r.restitution : std::fmin(spread.min, r.restitution);
-    spread.max = k == 0 ? r.restitution : std::fmax(spread.max, r.restitution);
-    spread.stuck += r.stuck ? 1 : 0;
-    en += r.restitution;
-    if (!r.stuck) ++apart, et += r.restitution_tangential, angle += r.rebound_angle_deg;
-    if (k == 0) first = std::move(r);
-  }
-  if (c.phases > 1) {
-    first.restitution = en / c.phases;
-    first.restitution_tangential = apart > 0 ? et / apart : NAN;
-    first.rebound_angle_deg = apart > 0 ? angle / apart : NAN;
+    ok.s.start_gap = gap;
+    return replay_oblique_vv(ok);
+  });
+  model::CollisionResult first = std::move(runs.first);
+  if (c.phases > 1) {  // e_t and the angle: the mean of the phases that separated
+    first.restitution = runs.mean_e_n();
+    first.restitution_tangential = runs.apart() > 0 ? runs.e_t / runs.apart() : NAN;
+    first.rebound_angle_deg = runs.apart() > 0 ? runs.angle / runs.apart() : NAN;
     first.exit_velocity = first.restitution * o.s.v0;
   }
-  first.phases = spread;
+  first.phases = runs.spread;
   return first;
 }
 
