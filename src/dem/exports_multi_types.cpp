@@ -23,27 +23,27 @@ std::string str(int t) { return std::to_string(t); }
 
 using Value = double (*)(const ExportInput&);
 
-// A per-type parameter mixed by 2ab/(a + b) as Yade's `reduced` (and LIGGGHTS' Y* for youngsModulus).
-MixedParameter harmonic(const std::string& name, const std::string& rule, Value v) {
+// A per-type parameter of the pair value v that the code mixes by mix(a, b); other(known, c):
+// the other type's value that mixes with `known` to c (NaN: none).
+MixedParameter per_type(const std::string& name, const std::string& rule, Value v, double (*mix)(double, double),
+                        double (*other)(double, double)) {
   return {name, rule, [v](const PairExport& p) { return v(p.in); },
-          [](const PairExport&, double a, double b) { return yade_reduced(a, b); },
+          [mix](const PairExport&, double a, double b) { return mix(a, b); },
           [v](const PairExport& p) { return v(p.in); },
-          [v](const PairExport& p, double known, bool) { return yade_reduced_other(known, v(p.in)); }};
+          [v, other](const PairExport& p, double known, bool) { return other(known, v(p.in)); }};
+}
+// Mixed by 2ab/(a + b) as Yade's `reduced` (and LIGGGHTS' Y* for youngsModulus).
+MixedParameter harmonic(const std::string& name, const std::string& rule, Value v) {
+  return per_type(name, rule, v, yade_reduced, yade_reduced_other);
 }
 MixedParameter minimum(const std::string& name, const std::string& rule, Value v) {
-  return {name, rule, [v](const PairExport& p) { return v(p.in); },
-          [](const PairExport&, double a, double b) { return std::min(a, b); },
-          [v](const PairExport& p) { return v(p.in); },
-          [v](const PairExport& p, double known, bool) { return min_other(known, v(p.in)); }};
+  return per_type(name, rule, v, [](double a, double b) { return std::min(a, b); }, min_other);
 }
 MixedParameter mean(const std::string& name, const std::string& rule, Value v) {
-  return {name, rule, [v](const PairExport& p) { return v(p.in); },
-          [](const PairExport&, double a, double b) { return 0.5 * (a + b); },
-          [v](const PairExport& p) { return v(p.in); },
-          [v](const PairExport& p, double known, bool) {
-            const double x = 2.0 * v(p.in) - known;
-            return x >= 0.0 ? x : NAN;
-          }};
+  return per_type(name, rule, v, [](double a, double b) { return 0.5 * (a + b); }, [](double known, double c) {
+    const double x = 2.0 * c - known;
+    return x >= 0.0 ? x : NAN;
+  });
 }
 
 // Density and radius of each particle type, from a pair whose body 1 it is (every particle type has
@@ -52,6 +52,11 @@ std::map<int, const ExportInput*> particle_types(const std::vector<PairExport>& 
   std::map<int, const ExportInput*> m;
   for (const PairExport& p : pairs) m.emplace(p.i, &p.in);
   return m;
+}
+
+// A type's density; a wall type has none of its own (the codes ignore it): the first particle's.
+double density_of(const std::map<int, const ExportInput*>& body, int t) {
+  return body.count(t) ? body.at(t)->density : body.begin()->second->density;
 }
 
 std::string dt_lines(const std::vector<PairExport>& pairs, double dt) {
@@ -91,7 +96,7 @@ std::string yade_pairs(const std::vector<PairExport>& pairs, int n, double dt) {
                   "# its fitted value (checked to 1e-9). PWaveTimeStep() does not see LudingMat: O.dt is set by hand.\n" +
                   dt_lines(pairs, dt) + "import math\nmats = {}\n";
   for (int t = 1; t <= n; ++t) {
-    const double density = body.count(t) ? body.at(t)->density : body.begin()->second->density;  // a wall's is unused
+    const double density = density_of(body, t);
     s += "mats[" + str(t) + "] = O.materials.append(LudingMat(density=" + num(density) + ", k1=" + num(k1.at(t)) +
          ", kp=" + num(kp.at(t)) + ", kc=" + num(kc.at(t)) + ", PhiF=" + num(phi.at(t)) + ",\n    ks=" +
          num(model::two_sevenths(k1.at(t))) + ", G0=" + num(g0.at(t)) + ", frictionAngle=math.atan(" + num(mu.at(t)) + ")))" +
@@ -220,7 +225,7 @@ std::string woo_pairs(const std::vector<PairExport>& pairs, int n, double dt) {
                   "# DynDt would use the current k2: dynDtPeriod=0 and S.dt by hand. Woo walls: a12 = R.\n" +
                   dt_lines(pairs, dt) + "import woo, woo.models\nfrom woo.core import *; from woo.dem import *\nm = {}\n";
   for (int t = 1; t <= n; ++t) {
-    const double density = body.count(t) ? body.at(t)->density : body.begin()->second->density;
+    const double density = density_of(body, t);
     s += "m[" + str(t) + "] = LudingMat(density=" + num(density) + ", young=" + num(young.at(t)) + ", k1DivKn=" + num(r1.at(t)) +
          ", kaDivKn=" + num(ra.at(t)) + ", deltaLimRel=" + num(dl.at(t)) + ",\n    viscN=" + num(vn.at(t)) + ", tanPhi=" +
          num(tp.at(t)) + ", ktDivKn=" + num(model::two_sevenths(r1.at(t))) +
