@@ -2,11 +2,12 @@
 // replay's convergence to the continuum answer of the exact solver as dt → 0.
 #include <catch2/catch.hpp>
 
-#include "io/dem.hpp"
-#include "io/error.hpp"
+#include "dem_case.hpp"
 
 using namespace luding;
 using nlohmann::json;
+
+using dem_case::error_of;
 
 namespace {
 json base_case(const json& dem) {
@@ -19,16 +20,6 @@ json base_case(const json& dem) {
             {"coefficientRestitution", 0.8}}},
           {"impact", {{"velocity", 1.0}}},
           {"dem", dem}};
-}
-
-std::string error_of(const json& j) {
-  try {
-    io::Case c = io::parse_case(j, io::Needs{.mass = true, .impact = true});
-    io::check_dem(c);
-  } catch (const io::InputError& e) {
-    return e.path() + ": " + e.message();
-  }
-  return "";
 }
 }  // namespace
 

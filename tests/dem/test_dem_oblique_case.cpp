@@ -4,11 +4,13 @@
 #include <catch2/catch.hpp>
 
 #include "engine/collide.hpp"
-#include "io/dem.hpp"
-#include "io/error.hpp"
+#include "dem_case.hpp"
 
 using namespace luding;
 using nlohmann::json;
+
+using dem_case::error_of;
+using dem_case::parsed;
 
 namespace {
 json oblique_case(const json& dem, const json& contact_extra = json::object(), double angle = 45.0) {
@@ -27,20 +29,6 @@ json oblique_case(const json& dem, const json& contact_extra = json::object(), d
   return c;
 }
 
-io::Case parse(const json& j) {
-  io::Case c = io::parse_case(j, io::Needs{.mass = true, .impact = true});
-  io::check_dem(c);
-  return c;
-}
-
-std::string error_of(const json& j) {
-  try {
-    parse(j);
-  } catch (const io::InputError& e) {
-    return e.path() + ": " + e.message();
-  }
-  return "";
-}
 const json kLuding = {{"code", "liggghts-luding"}, {"dt", 6.4e-7}};
 }  // namespace
 
@@ -102,7 +90,7 @@ TEST_CASE("oblique dem case: tan_luding's ratios and rolling reach the replay", 
   json dem = kLuding;
   dem["tangential"] = "tan_luding";
   dem["rolling_friction"] = "epsd2";
-  const io::Case c = parse(oblique_case(
+  const io::Case c = parsed(oblique_case(
       dem, {{"coeffFrictionStiffness", 0.4}, {"FrictionViscosity", 0.5}, {"FluidViscosity", 0.7},
             {"coefficientRollingFriction", 0.2}}));
   const dem::ObliqueLaw& o = c.solver.dem.oblique;
@@ -129,7 +117,7 @@ TEST_CASE("oblique dem case: rolling_friction luding's properties reach the repl
           "[dem][io][oblique]") {
   json dem = kLuding;
   dem["rolling_friction"] = "luding";
-  const io::Case c = parse(oblique_case(dem, {{"coefficientRollingFriction", 0.2}, {"coeffRollingStiffness", 0.5},
+  const io::Case c = parsed(oblique_case(dem, {{"coefficientRollingFriction", 0.2}, {"coeffRollingStiffness", 0.5},
                                                {"coefficientRollingViscousDamping", 0.3}}));
   const dem::ObliqueLaw& o = c.solver.dem.oblique;
   CHECK(o.rolling == dem::RollingModel::luding);

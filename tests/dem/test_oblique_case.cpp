@@ -6,11 +6,14 @@
 #include "engine/collide.hpp"
 #include "engine/replay.hpp"
 #include "engine/replay_oblique_leapfrog.hpp"
-#include "io/dem.hpp"
-#include "io/error.hpp"
+#include "dem_case.hpp"
 
 using namespace luding;
 using nlohmann::json;
+
+using dem_case::error_of;
+using dem_case::exported;
+using dem_case::parsed;
 
 namespace {
 json oblique_case(const char* code, double angle) {
@@ -24,27 +27,6 @@ json oblique_case(const char* code, double angle) {
             {"coefficientFriction", 0.3}}},
           {"impact", {{"velocity", 1.0}, {"angle_deg", angle}}},
           {"dem", {{"code", code}, {"dt", 6.4e-7}}}};
-}
-
-io::Case parsed(const json& j) {
-  io::Case c = io::parse_case(j, io::Needs{.mass = true, .impact = true});
-  io::check_dem(c);
-  return c;
-}
-
-// The number after `key` in an export's text.
-double exported(const std::string& text, const std::string& key) {
-  const auto at = text.find(key);
-  return at == std::string::npos ? NAN : std::stod(text.substr(at + key.size()));
-}
-
-std::string error_of(const json& j) {
-  try {
-    parsed(j);
-  } catch (const io::InputError& e) {
-    return e.path() + ": " + e.message();
-  }
-  return "";
 }
 }  // namespace
 

@@ -10,11 +10,14 @@
 #include "engine/collide.hpp"
 #include "engine/replay.hpp"
 #include "engine/replay_oblique_leapfrog.hpp"
-#include "io/dem.hpp"
-#include "io/error.hpp"
+#include "dem_case.hpp"
 
 using namespace luding;
 using nlohmann::json;
+
+using dem_case::error_of;
+using dem_case::exported;
+using dem_case::parsed;
 
 namespace {
 json woo_case(double angle, double mu_r) {
@@ -31,28 +34,8 @@ json woo_case(double angle, double mu_r) {
           {"dem", {{"code", "woo"}, {"dt", 6.4e-7}}}};
 }
 
-io::Case parsed(const json& j) {
-  io::Case c = io::parse_case(j, io::Needs{.mass = true, .impact = true});
-  io::check_dem(c);
-  return c;
-}
-
 dem::LeapfrogSetup setup_of(const io::Case& c) {
   return engine::leapfrog_setup(engine::dem_setup(c.law, c.scene, c.solver.dem), c.scene, c.solver.dem.oblique);
-}
-
-double exported(const std::string& text, const std::string& key) {
-  const auto at = text.find(key);
-  return at == std::string::npos ? NAN : std::stod(text.substr(at + key.size()));
-}
-
-std::string error_of(const json& j) {
-  try {
-    parsed(j);
-  } catch (const io::InputError& e) {
-    return e.path() + ": " + e.message();
-  }
-  return "";
 }
 }  // namespace
 
