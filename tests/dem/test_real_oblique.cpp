@@ -145,13 +145,18 @@ TEST_CASE("real liggghts: oblique runs with tan_luding and against the wall matc
 }
 
 namespace {
-Oblique with_rolling(Oblique b, RollingModel m, double mu_r) {
-  b.scene.name += m == RollingModel::epsd2 ? ", rolling epsd2" : ", rolling cdt";
+// b with the rolling model m and μ_r (its other rolling fields as b has them), `label` added to
+// its name, the tangential parameters resolved again from them.
+Oblique rolling(Oblique b, const std::string& label, RollingModel m, double mu_r) {
+  b.scene.name += label;
   b.scene.in.oblique.rolling = m;
   b.scene.in.oblique.mu_r = mu_r;
   b.o.tan = resolve_tangential(Code::liggghts_luding, b.scene.in.oblique, b.scene.in.mu, b.o.s.law.k1,
                                b.o.s.law.gamma_n);
   return b;
+}
+Oblique with_rolling(Oblique b, RollingModel m, double mu_r) {
+  return rolling(b, m == RollingModel::epsd2 ? ", rolling epsd2" : ", rolling cdt", m, mu_r);
 }
 }  // namespace
 
@@ -173,14 +178,10 @@ TEST_CASE("real liggghts: rolling_friction luding matches the replay", "[dem][re
   REAL_RUNS_NEED_BINARY("liggghts");
   // rolling_model_luding.h: kr = k1 k_R R*², dashpot γt c_R 2 sqrt(I_r kr), limit μ_r |Fn + kc δ − f0| R*.
   auto luding = [](Oblique b, double mu_r, double k_r, double c_r) {
-    b.scene.name += ", rolling luding mu_r " + std::to_string(mu_r) + " k_R " + std::to_string(k_r);
-    b.scene.in.oblique.rolling = RollingModel::luding;
-    b.scene.in.oblique.mu_r = mu_r;
     b.scene.in.oblique.roll_stiffness = k_r;
     b.scene.in.oblique.roll_visc = c_r;
-    b.o.tan = resolve_tangential(Code::liggghts_luding, b.scene.in.oblique, b.scene.in.mu, b.o.s.law.k1,
-                                 b.o.s.law.gamma_n);
-    return b;
+    return rolling(b, ", rolling luding mu_r " + std::to_string(mu_r) + " k_R " + std::to_string(k_r),
+                   RollingModel::luding, mu_r);
   };
   const Oblique pair = make_oblique("pair 45 deg", 1e4, 5, 0.5, 0.5, 0.8, 1.0, 45.0, 6.4e-7, false);
   const Oblique wall = make_oblique("wall 60 deg", 1e3, 5, 0.5, 0.4, 0.8, 0.3, 60.0, 1e-6, true);
@@ -206,13 +207,9 @@ TEST_CASE("real liggghts: rolling_friction epsd matches the replay", "[dem][real
   REAL_RUNS_NEED_BINARY("liggghts");
   // rolling_model_epsd.h: kr = 2.25 kn μ_r² R*², limit μ_r |Fn| R*, dashpot c_R 2 sqrt(I_r kr).
   auto epsd = [](Oblique b, double mu_r, double c_r) {
-    b.scene.name += ", rolling epsd mu_r " + std::to_string(mu_r) + " c_R " + std::to_string(c_r);
-    b.scene.in.oblique.rolling = RollingModel::epsd;
-    b.scene.in.oblique.mu_r = mu_r;
     b.scene.in.oblique.roll_visc = c_r;
-    b.o.tan = resolve_tangential(Code::liggghts_luding, b.scene.in.oblique, b.scene.in.mu, b.o.s.law.k1,
-                                 b.o.s.law.gamma_n);
-    return b;
+    return rolling(b, ", rolling epsd mu_r " + std::to_string(mu_r) + " c_R " + std::to_string(c_r),
+                   RollingModel::epsd, mu_r);
   };
   const Oblique pair = make_oblique("pair 45 deg", 1e4, 5, 0.5, 0.5, 0.8, 1.0, 45.0, 6.4e-7, false);
   const Oblique wall = make_oblique("wall 60 deg", 1e3, 5, 0.5, 0.4, 0.8, 0.3, 60.0, 1e-6, true);
