@@ -9,6 +9,7 @@
 #include "engine/collide.hpp"
 #include "engine/replay.hpp"
 #include "model/time_step.hpp"
+#include "section5.hpp"
 
 using namespace luding;
 
@@ -31,6 +32,40 @@ dem::ReplaySetup pair_setup(dem::Code code, double kc, double gamma, double v0, 
   s.dt = model::contact_period(dem::effective_mass(s), s.law.kp) / n;
   return s;
 }
+
+// Seeded random two-sphere setups (1 mm, ρ = 2500 kg/m³) of a code, for the capture test: k1,
+// kp/k1, kc/k1, φf, v0 log-uniform over wide ranges, e in [0.6, 0.95] (undamped every fifth,
+// k % 5 == 0), f0 where the code has it, 8 … 58 steps per period on kp. The draws are in a fixed
+// order, so a seed is a fixed sample.
+struct RandomSetups {
+  std::mt19937_64 rng;
+  std::uniform_real_distribution<double> u{0.0, 1.0};
+  explicit RandomSetups(unsigned seed) : rng(seed) {}
+  double logu(double lo, double hi) { return lo * std::pow(hi / lo, u(rng)); }
+  dem::ReplaySetup next(dem::Code code, int k) {
+    const double r = 0.001, mass = 4.0 * M_PI / 3.0 * r * r * r * 2500.0;
+    model::LawParams p;
+    p.k1 = logu(300, 3e4);
+    p.kp = p.k1 * logu(1.5, 8);
+    p.kc = p.k1 * logu(0.2, 3);
+    p.phi_f = logu(0.02, 0.3);
+    p.a12 = r;
+    const double e = 0.6 + 0.35 * u(rng), le = std::log(e);
+    p.gamma_n = k % 5 == 0 ? 0.0 : 2.0 * std::sqrt(0.5 * mass * p.k1) * std::fabs(le) / std::sqrt(M_PI * M_PI + le * le);
+    dem::Params d;
+    d.code = code;
+    d.a12 = r;
+    if (dem::has_f0(d.code)) p.f0 = -logu(1e-5, 1e-3);
+    dem::ReplaySetup s;
+    s.law = dem::with_law(d, p);
+    s.m1 = s.m2 = mass;
+    s.r1 = s.r2 = r;
+    s.x1 = -r;
+    s.v0 = logu(1e-4, 0.05);
+    s.dt = model::fixed_step(0.0, 8.0 + 50.0 * u(rng), 0.5 * mass, p.kp);
+    return s;
+  }
+};
 
 double balance(const model::CollisionResult& r) { return engine::dem_unbalanced_energy(r) / r.energy.impact; }
 }  // namespace
@@ -114,12 +149,7 @@ TEST_CASE("dem replay: phases average e over the step grid and keep the spread",
 }
 
 TEST_CASE("engine::collide with dem on is the replay (method dem:<code>)", "[engine][replay]") {
-  model::LawParams p;
-  p.k1 = 1e3;
-  p.kp = 5e3;
-  p.kc = 2e3;
-  p.phi_f = 0.05;
-  p.a12 = 1e-3;
+  model::LawParams p = testing::sticking_law();  // k1 = 1e3, kp = 5 k1, kc = 2 k1, φf = 0.05, a12 = 1 mm
   p.gamma_n = 4e-3;
   engine::SolverConfig c;
   c.dem.on = true;
@@ -145,32 +175,11 @@ TEST_CASE("dem replay: a pair called captured is still in contact after 100 t_c 
   // against the code's own steps run on (dem::replay_steps): on seeded random setups of every
   // code — many sticking, damped and undamped, coarse and fine steps — no pair the engine calls
   // stuck leaves the interaction range within 100 contact periods after its first contact.
-  const double r = 0.001, mass = 4.0 * M_PI / 3.0 * r * r * r * 2500.0;
-  std::mt19937_64 rng(18);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const auto logu = [&](double lo, double hi) { return lo * std::pow(hi / lo, u(rng)); };
+  RandomSetups draw(18);
   int stuck = 0;
   for (int c = 0; c < 7; ++c)
     for (int k = 0; k < 40; ++k) {
-      model::LawParams p;
-      p.k1 = logu(300, 3e4);
-      p.kp = p.k1 * logu(1.5, 8);
-      p.kc = p.k1 * logu(0.2, 3);
-      p.phi_f = logu(0.02, 0.3);
-      p.a12 = r;
-      const double e = 0.6 + 0.35 * u(rng), le = std::log(e);
-      p.gamma_n = k % 5 == 0 ? 0.0 : 2.0 * std::sqrt(0.5 * mass * p.k1) * std::fabs(le) / std::sqrt(M_PI * M_PI + le * le);
-      dem::Params d;
-      d.code = static_cast<dem::Code>(c);
-      d.a12 = r;
-      if (dem::has_f0(d.code)) p.f0 = -logu(1e-5, 1e-3);
-      dem::ReplaySetup s;
-      s.law = dem::with_law(d, p);
-      s.m1 = s.m2 = mass;
-      s.r1 = s.r2 = r;
-      s.x1 = -r;
-      s.v0 = logu(1e-4, 0.05);
-      s.dt = model::fixed_step(0.0, 8.0 + 50.0 * u(rng), 0.5 * mass, p.kp);
+      const dem::ReplaySetup s = draw.next(static_cast<dem::Code>(c), k);
       model::CollisionResult res;
       try {
         res = engine::replay(s);
@@ -182,8 +191,8 @@ TEST_CASE("dem replay: a pair called captured is still in contact after 100 t_c 
       const double tc = dem::contact_period(s, s.law.k1);
       const long n = static_cast<long>(s.start_gap / (s.v0 * s.dt) + 101.0 * tc / s.dt) + 1;
       const dem::Kinematics end = dem::replay_steps(s, n);
-      INFO("code " << dem::code_name(d.code) << " k1 " << p.k1 << " kp " << p.kp << " kc " << p.kc << " v0 " << s.v0
-                   << " dt " << s.dt);
+      INFO("code " << dem::code_name(s.law.code) << " k1 " << s.law.k1 << " kp " << s.law.kp << " kc " << s.law.kc
+                   << " v0 " << s.v0 << " dt " << s.dt);
       CHECK(end.x2 - end.x1 < s.r1 + s.r2);  // still overlapping: it never separated
     }
   INFO(stuck << " captured replays");
