@@ -15,10 +15,10 @@ namespace luding::engine {
 
 // The replays at `phases` start offsets and their sums.
 struct PhaseRuns {
-  model::CollisionResult first;    // k = 0's (start_gap as given), as it ran
-  model::PhaseSpread spread;       // count, stuck, min and max of e_n
-  double e_n = 0.0;                // Σ e_n over every phase (a stuck one counts 0)
-  double e_t = 0.0, angle = 0.0;   // Σ e_t and Σ rebound angle over the phases that separated
+  model::CollisionResult first;   // k = 0's (start_gap as given), as it ran
+  model::PhaseSpread spread;      // count, stuck, min and max of e_n
+  double e_n = 0.0;               // Σ e_n over every phase (a stuck one counts 0)
+  double e_t = 0.0, angle = 0.0;  // Σ e_t and Σ rebound angle over the phases that separated
   int apart() const { return spread.count - spread.stuck; }
   double mean_e_n() const { return e_n / spread.count; }
 };

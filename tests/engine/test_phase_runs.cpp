@@ -65,7 +65,6 @@ TEST_CASE("phase runs: one phase is the replay as given; fewer is refused by nam
   CHECK(calls == 1);
   CHECK(runs.first.restitution == s.start_gap);
   CHECK(runs.spread.min == runs.spread.max);
-  CHECK_THROWS_WITH(engine::run_phases(s, 0, "dem oblique replay", one),
-                    "dem oblique replay: phases must be >= 1");
+  CHECK_THROWS_WITH(engine::run_phases(s, 0, "dem oblique replay", one), "dem oblique replay: phases must be >= 1");
   CHECK(calls == 1);
 }
