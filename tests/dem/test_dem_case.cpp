@@ -7,7 +7,7 @@
 using namespace luding;
 using nlohmann::json;
 
-using dem_case::error_of;
+using namespace dem_case;  // parsed, error_of, exported
 
 namespace {
 json base_case(const json& dem) {

@@ -9,8 +9,7 @@
 using namespace luding;
 using nlohmann::json;
 
-using dem_case::error_of;
-using dem_case::parsed;
+using namespace dem_case;  // parsed, error_of, exported
 
 namespace {
 json oblique_case(const json& dem, const json& contact_extra = json::object(), double angle = 45.0) {

@@ -15,9 +15,7 @@
 using namespace luding;
 using nlohmann::json;
 
-using dem_case::error_of;
-using dem_case::exported;
-using dem_case::parsed;
+using namespace dem_case;  // parsed, error_of, exported
 
 namespace {
 json woo_case(double angle, double mu_r) {
