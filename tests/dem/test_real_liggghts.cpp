@@ -31,25 +31,8 @@ struct Frame {
   double x1, v1, x2, v2;
 };
 
-std::vector<Frame> frames(const std::string& dump) {
-  std::vector<Frame> out;
-  std::istringstream in(dump);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line == "ITEM: TIMESTEP") {
-      Frame f{};
-      in >> f.step;
-      out.push_back(f);
-    } else if (line.rfind("ITEM: ATOMS", 0) == 0 && !out.empty()) {
-      int id;
-      in >> id >> out.back().x1 >> out.back().v1 >> id >> out.back().x2 >> out.back().v2;
-    }
-  }
-  return out;
-}
-
-// Frames of a one-atom dump (id z vz): x1, v1 hold z, vz.
-std::vector<Frame> frames1(const std::string& dump) {
+// The frames of a dump of `atoms` atoms: id x vx per atom (two), or id z vz (one: in x1, v1).
+std::vector<Frame> frames(const std::string& dump, int atoms = 2) {
   std::vector<Frame> out;
   std::istringstream in(dump);
   std::string line;
@@ -61,6 +44,7 @@ std::vector<Frame> frames1(const std::string& dump) {
     } else if (line.rfind("ITEM: ATOMS", 0) == 0 && !out.empty()) {
       int id;
       in >> id >> out.back().x1 >> out.back().v1;
+      if (atoms == 2) in >> id >> out.back().x2 >> out.back().v2;
     }
   }
   return out;
@@ -145,7 +129,7 @@ TEST_CASE("real liggghts: the export's wall (primitive and mesh) matches the sph
     real_runs::write(dir.file("wall.stl"), kSquare);
     REQUIRE(real_runs::run_script(dir, "in.wall", wall_driver(s, steps, mesh),
                                   "liggghts -in in.wall -echo none -log none") == 0);
-    const std::vector<Frame> fr = frames1(real_runs::read(dir.file("out.dump")));
+    const std::vector<Frame> fr = frames(real_runs::read(dir.file("out.dump")), 1);
     REQUIRE(fr.size() == std::size_t(steps / 10 + 1));
     double worst = 0.0;
     for (const Frame& f : fr) worst = std::fmax(worst, std::fabs(replay_steps(s.setup, f.step).v1 + f.v1));
