@@ -10,7 +10,6 @@
 
 #include "dem/law.hpp"
 #include "model/time_step.hpp"
-#include "phase_runs.hpp"
 #include "replay_loop.hpp"
 #include "replay_oblique.hpp"
 #include "replay_oblique_leapfrog.hpp"
@@ -151,38 +150,6 @@ model::CollisionResult replay(const dem::ReplaySetup& s) {
   return dem::dispatch<Run>(s.law.code, s);
 }
 
-namespace {
-PhaseRuns phase_runs(const dem::ReplaySetup& s, int phases) {
-  return run_phases(s, phases, "dem replay", [&s](double gap) {
-    dem::ReplaySetup sk = s;
-    sk.start_gap = gap;
-    return replay(sk);
-  });
-}
-
-dem::ReplayResult replay_result_of(const model::CollisionResult& c) {
-  dem::ReplayResult r;
-  r.restitution = c.restitution;
-  r.stuck = c.stuck;
-  r.contact_time = c.contact_time;
-  r.max_overlap = c.max_overlap;
-  r.max_force = c.max_force;
-  r.exit_velocity = c.exit_velocity;
-  r.residual_overlap = c.residual_overlap;
-  r.steps = c.solver.steps;
-  return r;
-}
-}  // namespace
-
-model::CollisionResult replay_phases_result(const dem::ReplaySetup& s, int phases) {
-  PhaseRuns runs = phase_runs(s, phases);
-  model::CollisionResult first = std::move(runs.first);
-  first.restitution = runs.mean_e_n();
-  first.exit_velocity = first.restitution * s.v0;  // consistent with the (phase-averaged) restitution
-  first.phases = runs.spread;
-  return first;
-}
-
 dem::ReplaySetup dem_setup(const model::LawParams& p, const model::Scene& s, const DemConfig& c) {
   dem::ReplaySetup r = c.setup;
   r.law = dem::with_law(c.setup.law, p);  // f0 and δc only where the code has them
@@ -203,20 +170,6 @@ model::CollisionResult collide_dem(const model::LawParams& p, const model::Scene
 double dem_unbalanced_energy(const model::CollisionResult& r) {
   const model::Energy& e = r.energy;
   return e.impact - (e.rebound + e.plastic + e.viscous + e.friction + e.left);
-}
-
-dem::ReplayResult replay_result(const dem::ReplaySetup& s) { return replay_result_of(replay(s)); }
-
-// The replays of replay_phases_result, k = 0's as it ran.
-dem::PhaseSummary replay_phases(const dem::ReplaySetup& s, int phases) {
-  const PhaseRuns runs = phase_runs(s, phases);
-  dem::PhaseSummary sum;
-  sum.first = replay_result_of(runs.first);
-  sum.min = runs.spread.min;
-  sum.max = runs.spread.max;
-  sum.stuck = runs.spread.stuck;
-  sum.mean = runs.mean_e_n();
-  return sum;
 }
 
 }  // namespace luding::engine
