@@ -73,31 +73,37 @@ inline Geometry geometry(const Planar& p, double r1, double r2, bool wall) {
 
 // What a pass of either code's contact (tangential_yade.hpp, tangential_woo.hpp) leaves for the
 // loop to read (engine/replay_oblique_leapfrog.cpp), and the two steps both make on it: keeping
-// the normal law's result, and erasing the interaction when Law2 returns false (δ < 0).
+// the normal law's result, and erasing the interaction when Law2 returns false (δ < 0). CRTP over
+// the contact's own members st_, n_, first_, delta_, fn_, branch_ (a friend), so that they stay
+// where each contact lays them out: a base holding them moved them to the front and cost Yade's
+// step 0.5 % more instructions (callgrind, tests/dem/oblique_bench).
+template <class Contact>
 class LeapfrogContact {
  public:
-  bool active() const { return st_.active; }
-  double overlap() const { return delta_; }  // δ of the last pass
-  double normal_force() const { return fn_; }
-  model::Branch branch() const { return branch_; }
-  Vec2 normal() const { return n_; }
-  Vec2 first_normal() const { return first_; }  // n when the contact was made
+  bool active() const { return self().st_.active; }
+  double overlap() const { return self().delta_; }  // δ of the last pass
+  double normal_force() const { return self().fn_; }
+  model::Branch branch() const { return self().branch_; }
+  Vec2 normal() const { return self().n_; }
+  Vec2 first_normal() const { return self().first_; }  // n when the contact was made
 
  protected:
   void keep(const Force& r) {
-    st_ = r.next;
-    fn_ = r.force;
-    branch_ = r.branch;
+    Contact& c = self();
+    c.st_ = r.next;
+    c.fn_ = r.force;
+    c.branch_ = r.branch;
   }
   void erase() {
-    st_ = {};
-    branch_ = model::Branch::separated;
-    fn_ = 0.0;
+    Contact& c = self();
+    c.st_ = {};
+    c.branch_ = model::Branch::separated;
+    c.fn_ = 0.0;
   }
-  State st_;
-  Vec2 n_, first_;
-  double delta_ = -INFINITY, fn_ = 0.0;
-  model::Branch branch_ = model::Branch::separated;
+
+ private:
+  const Contact& self() const { return static_cast<const Contact&>(*this); }
+  Contact& self() { return static_cast<Contact&>(*this); }
 };
 
 // Throws std::invalid_argument naming the field for a setup the oblique replay cannot run.

@@ -27,7 +27,9 @@ inline double woo_slide(double limit, double k, double visc, double v, double& x
 }
 }  // namespace detail
 
-class WooContact : public LeapfrogContact {
+class WooContact : public LeapfrogContact<WooContact> {
+  friend class LeapfrogContact<WooContact>;
+
  public:
   static constexpr long kTrsfRenorm = 100;  // L6Geom.hpp:37
   WooContact(const LeapfrogSetup& o, bool wall)
@@ -81,10 +83,13 @@ class WooContact : public LeapfrogContact {
   Params law_;
   bool wall_;
   double r1_, r2_, dt_;
-  Vec2 cp_, t_;              // node->pos, the in-plane tangent column (n_ is trsf col 0)
+  State st_;
+  Vec2 n_, first_, cp_, t_;  // trsf col 0, the in-plane tangent column, node->pos
   double e_ = 0.0;           // y of the out-of-plane column
   bool in_plane_y_ = false;  // the in-plane tangent is trsf col 1 (else col 2)
   double xi_ = 0.0, xi_r_ = 0.0;
+  double delta_ = -INFINITY, fn_ = 0.0;
+  model::Branch branch_ = model::Branch::separated;
 };
 
 // handleSpheresLikeContact's update (L6Geom.cpp:75-190) in the plane. normRotVec = n⁻ × n = a ŷ;

@@ -7,7 +7,9 @@
 
 namespace luding::dem {
 
-class YadeContact : public LeapfrogContact {
+class YadeContact : public LeapfrogContact<YadeContact> {
+  friend class LeapfrogContact<YadeContact>;
+
  public:
   YadeContact(const LeapfrogSetup& o, bool wall)
       : law_(o.s.law), wall_(wall), r1_(o.s.r1), r2_(o.s.r2), ks_dt_(o.k_t * o.s.dt), tan2_(std::pow(o.tan_phi, 2)) {}
@@ -67,7 +69,10 @@ class YadeContact : public LeapfrogContact {
   Params law_;
   bool wall_;
   double r1_, r2_, ks_dt_, tan2_;
-  Vec2 shear_;
+  State st_;
+  Vec2 shear_, n_, first_;
+  double delta_ = -INFINITY, fn_ = 0.0;
+  model::Branch branch_ = model::Branch::separated;
 };
 
 }  // namespace luding::dem
