@@ -150,28 +150,6 @@ model::CollisionResult replay(const dem::ReplaySetup& s) {
   return dem::dispatch<Run>(s.law.code, s);
 }
 
-model::CollisionResult replay_phases_result(const dem::ReplaySetup& s, int phases) {
-  if (phases < 1) throw std::invalid_argument("dem replay: phases must be >= 1");
-  model::CollisionResult first;
-  model::PhaseSpread spread{phases, 0, 0.0, 0.0};
-  double total = 0.0;
-  for (int k = 0; k < phases; ++k) {
-    dem::ReplaySetup sk = s;
-    sk.start_gap = s.start_gap + (double(k) / phases) * s.v0 * s.dt;
-    model::CollisionResult r = replay(sk);
-    if (k == 0) spread.min = spread.max = r.restitution;
-    spread.min = std::min(spread.min, r.restitution);
-    spread.max = std::max(spread.max, r.restitution);
-    spread.stuck += r.stuck ? 1 : 0;
-    total += r.restitution;
-    if (k == 0) first = std::move(r);
-  }
-  first.restitution = total / phases;
-  first.exit_velocity = first.restitution * s.v0;  // consistent with the (phase-averaged) restitution
-  first.phases = spread;
-  return first;
-}
-
 dem::ReplaySetup dem_setup(const model::LawParams& p, const model::Scene& s, const DemConfig& c) {
   dem::ReplaySetup r = c.setup;
   r.law = dem::with_law(c.setup.law, p);  // f0 and δc only where the code has them
@@ -192,41 +170,6 @@ model::CollisionResult collide_dem(const model::LawParams& p, const model::Scene
 double dem_unbalanced_energy(const model::CollisionResult& r) {
   const model::Energy& e = r.energy;
   return e.impact - (e.rebound + e.plastic + e.viscous + e.friction + e.left);
-}
-
-dem::ReplayResult replay_result(const dem::ReplaySetup& s) {
-  const model::CollisionResult c = replay(s);
-  dem::ReplayResult r;
-  r.restitution = c.restitution;
-  r.stuck = c.stuck;
-  r.contact_time = c.contact_time;
-  r.max_overlap = c.max_overlap;
-  r.max_force = c.max_force;
-  r.exit_velocity = c.exit_velocity;
-  r.residual_overlap = c.residual_overlap;
-  r.steps = c.solver.steps;
-  return r;
-}
-
-dem::PhaseSummary replay_phases(const dem::ReplaySetup& s, int phases) {
-  if (phases < 1) throw std::invalid_argument("dem replay: phases must be >= 1");
-  dem::PhaseSummary sum;
-  double total = 0.0;
-  for (int k = 0; k < phases; ++k) {  // the offsets of replay_phases_result
-    dem::ReplaySetup sk = s;
-    sk.start_gap = s.start_gap + (double(k) / phases) * s.v0 * s.dt;
-    const dem::ReplayResult r = replay_result(sk);
-    if (k == 0) {
-      sum.first = r;
-      sum.min = sum.max = r.restitution;
-    }
-    sum.min = std::min(sum.min, r.restitution);
-    sum.max = std::max(sum.max, r.restitution);
-    sum.stuck += r.stuck ? 1 : 0;
-    total += r.restitution;
-  }
-  sum.mean = total / phases;
-  return sum;
 }
 
 }  // namespace luding::engine
