@@ -89,18 +89,6 @@ inline bool oblique_result(const R& r) { return std::isfinite(r.spin_out_i); }
 struct FieldContext {
   bool events = false, velocity = false, angle = false;
 };
-// Whether row f is written for r.
-inline bool field_present(const ResultField& f, const R& r, FieldContext x) {
-  switch (f.when) {
-    case FieldWhen::always: return true;
-    case FieldWhen::stuck: return r.stuck;
-    case FieldWhen::oblique: return oblique_result(r);
-    case FieldWhen::events: return x.events;
-    case FieldWhen::velocity: return x.velocity;
-    case FieldWhen::angle: return x.angle;
-  }
-  return false;
-}
 // A scalar row's value is written as null (else a number, which must then be finite).
 inline bool field_null(const ResultField& f, const R& r, double x) {
   if (std::isfinite(x)) return false;
@@ -134,25 +122,51 @@ inline constexpr CsvCell kTangentialSweepCsvCells[] = {
     {"spin_out_i", result_field("spin_out").unit, [](const R& r) { return unsigned_zero(r.spin_out_i); }},
     {"spin_out_j", result_field("spin_out").unit, [](const R& r) { return unsigned_zero(r.spin_out_j); }}};
 
-// Visits the rows written for r in key order: v.number(row, value) for a scalar, v.group(row).
+// Row I of kResultFields as a type. A visitor takes it as a `const ResultField&` (the conversion)
+// or, to fold the row's properties at compile time, as Row<I> (the fixed-piece sweep point).
+template <std::size_t I>
+struct Row {
+  static constexpr const ResultField& field = kResultFields[I];
+  constexpr operator const ResultField&() const { return field; }
+};
+
+// What decides which rows are written, read from the result once per visit (a writer's stores
+// into its text may alias the result, so a test repeated per row is a reload per row).
+struct FieldState {
+  bool stuck, oblique;
+  FieldContext x;
+};
+constexpr bool row_present(const ResultField& f, FieldState s) {
+  switch (f.when) {
+    case FieldWhen::always: return true;
+    case FieldWhen::stuck: return s.stuck;
+    case FieldWhen::oblique: return s.oblique;
+    case FieldWhen::events: return s.x.events;
+    case FieldWhen::velocity: return s.x.velocity;
+    case FieldWhen::angle: return s.x.angle;
+  }
+  return false;
+}
+
+// Visits the rows written for r in key order: v.number(Row<I>, value) for a scalar, v.group(Row<I>).
 // Unrolled at compile time over the table (each row a constant: its accessor inlined, its key's
 // length known), so a writer that visits costs what the hand-written sequence cost.
 template <std::size_t I, class V>
-void visit_row(const R& r, FieldContext x, V& v) {
+[[gnu::always_inline]] inline void visit_row(const R& r, FieldState s, V& v) {
   constexpr const ResultField& f = kResultFields[I];
-  if (!field_present(f, r, x)) return;
+  if (!row_present(f, s)) return;
   if constexpr (f.group == FieldGroup::none)
-    v.number(f, f.get(r));
+    v.number(Row<I>{}, f.get(r));
   else
-    v.group(f);
+    v.group(Row<I>{});
 }
 template <class V, std::size_t... I>
-void visit_rows(const R& r, FieldContext x, V& v, std::index_sequence<I...>) {
-  (visit_row<I>(r, x, v), ...);
+[[gnu::always_inline]] inline void visit_rows(const R& r, FieldState s, V& v, std::index_sequence<I...>) {
+  (visit_row<I>(r, s, v), ...);
 }
 template <class V>
-void visit_result(const R& r, FieldContext x, V&& v) {
-  visit_rows(r, x, v, std::make_index_sequence<std::size(kResultFields)>{});
+[[gnu::always_inline]] inline void visit_result(const R& r, FieldContext x, V&& v) {
+  visit_rows(r, FieldState{r.stuck, oblique_result(r), x}, v, std::make_index_sequence<std::size(kResultFields)>{});
 }
 
 }  // namespace luding::io

@@ -1,6 +1,7 @@
 // append_sweep_point_json (result_stream.hpp): write_collision's text of a sweep point, from
 // fixed pieces (tests/io/test_output_format.cpp compares the two byte for byte).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <string_view>
@@ -24,6 +25,11 @@ char* put(char* p, const char (&text)[N]) {
   std::memcpy(p, text, N - 1);
   return p + N - 1;
 }
+template <std::size_t N>
+char* put(char* p, const std::array<char, N>& piece) {
+  std::memcpy(p, piece.data(), N);
+  return p + N;
+}
 char* put(char* p, std::string_view s) {
   std::memcpy(p, s.data(), s.size());
   return p + s.size();
@@ -36,18 +42,27 @@ constexpr bool plain_name(std::string_view s) {
          });
 }
 
+// numbers_finite's visitor: the scalar rows of a sweep point; a row that may be null needs nothing.
+struct FiniteCheck {
+  const model::CollisionResult& r;
+  bool& ok;
+  template <std::size_t I>
+  void number(Row<I>, double x) {
+    if constexpr (Row<I>::field.null == FieldNull::never)
+      ok = ok && std::isfinite(x);
+    else if constexpr (Row<I>::field.null == FieldNull::when_stuck)
+      ok = ok && (std::isfinite(x) || r.stuck);
+  }
+  template <std::size_t I>
+  void group(Row<I>) {}
+};
+
 // The numbers a point needs finite: the field table's rows that may not be null, and the groups'.
 bool numbers_finite(const model::CollisionResult& r, double velocity) {
   const model::Energy& e = r.energy;
   bool ok = std::isfinite(velocity) && std::isfinite(e.friction) && std::isfinite(e.impact) &&
             std::isfinite(e.left) && std::isfinite(e.plastic) && std::isfinite(e.rebound) && std::isfinite(e.viscous);
-  struct Check {  // the scalar rows written for a sweep point
-    const model::CollisionResult& r;
-    bool& ok;
-    void number(const ResultField& f, double x) { ok = ok && (std::isfinite(x) || field_null(f, r, x)); }
-    void group(const ResultField&) {}
-  };
-  visit_result(r, {false, true, false}, Check{r, ok});
+  visit_result(r, {false, true, false}, FiniteCheck{r, ok});
   if (r.stuck)
     ok = ok && (r.orbit ? std::isfinite(r.orbit_high) && std::isfinite(r.orbit_low) : std::isfinite(r.rest_overlap));
   if (std::isfinite(r.spin_out_i)) ok = ok && std::isfinite(r.spin_out_j);
@@ -55,8 +70,6 @@ bool numbers_finite(const model::CollisionResult& r, double velocity) {
 }
 
 static_assert(plain_name(kVerletEnergyNote));
-
-char* number_or_null(char* p, double x) { return std::isfinite(x) ? json_number(p, x) : put(p, "null"); }
 
 char* capture(char* p, const model::CollisionResult& r) {
   p = put(p, LUDING_M3 "capture\": {");
@@ -90,48 +103,63 @@ char* solver(char* p, const model::SolverStats& s) {
   return put(integer_text(p, s.steps), "\n      }");
 }
 
-// The visitor of the field table (io/result_fields.hpp): each member after a separator.
+// The separation group's object (its key already written): kSeparationFields in key order.
+char* separation(char* p, const model::CollisionResult& r) {
+  p = put(p, "{");
+  for (std::size_t i = 0; i < std::size(kSeparationFields); ++i) {
+    const ResultField& s = kSeparationFields[i];
+    p = put(put(put(p, i == 0 ? std::string_view(LUDING_M4) : std::string_view("," LUDING_M4)), std::string_view(s.key)),
+            "\": ");
+    p = json_number(p, s.get(r));
+  }
+  return put(p, "\n      }");
+}
+
+// The separator, key and colon of row I as one constant piece (",\n      \"max_force\": "): one
+// fixed-size copy per member, as the hand-written sequence had.
+template <std::size_t I>
+inline constexpr auto kMemberPiece = [] {
+  constexpr std::string_view open = "," LUDING_M3, key = Row<I>::field.key, close = "\": ";
+  std::array<char, open.size() + key.size() + close.size()> piece{};
+  std::copy(close.begin(), close.end(), std::copy(key.begin(), key.end(), std::copy(open.begin(), open.end(), piece.begin())));
+  return piece;
+}();
+
+// The visitor of the field table (io/result_fields.hpp): each member after a separator (the
+// point's first one becomes its '{'). Each row is a type here, so its piece, its group and
+// whether it may be null are constants: no switch, no key length, no test left per point.
 struct PointWriter {
   const model::CollisionResult& r;
   double velocity;
   char* p;
-  // Every member starts with its separator; the point's first one becomes its '{'.
-  [[gnu::always_inline]] char* key(const char* k) {
-    return put(put(put(p, "," LUDING_M3), std::string_view(k)), "\": ");
+  // json_number writes a non-finite value as null; numbers_finite let through only the rows
+  // that may be null, so one call serves every scalar row.
+  template <std::size_t I>
+  [[gnu::always_inline]] void number(Row<I>, double x) {
+    p = json_number(put(p, kMemberPiece<I>), x);
   }
-  // Inlined into each row of visit_result (a constant there): the switch and the key's length fold
-  // to the one piece of that row, as the hand-written sequence was (measured: +8 % instructions
-  // per sweep point when the switch was called).
-  [[gnu::always_inline]] void number(const ResultField& f, double x) { p = number_or_null(key(f.key), x); }
-  [[gnu::always_inline]] void group(const ResultField& f) {
-    switch (f.group) {
-      case FieldGroup::capture: p = capture(key_only(), r); break;
-      case FieldGroup::energy: p = energy(key_only(), r.energy, std::string_view(r.solver.method) == "verlet"); break;
-      case FieldGroup::separation:
-        p = put(key(f.key), "{");
-        for (std::size_t i = 0; i < std::size(kSeparationFields); ++i) {
-          const ResultField& s = kSeparationFields[i];
-          p = put(put(put(p, i == 0 ? std::string_view(LUDING_M4) : std::string_view("," LUDING_M4)),
-                      std::string_view(s.key)),
-                  "\": ");
-          p = number_or_null(p, s.get(r));
-        }
-        p = put(p, "\n      }");
-        break;
-      case FieldGroup::solver: p = solver(key_only(), r.solver); break;
-      case FieldGroup::spin_out:
-        p = put(json_number(put(key(f.key), "[\n        "), unsigned_zero(r.spin_out_i)), ",\n        ");
-        p = put(json_number(p, unsigned_zero(r.spin_out_j)), "\n      ]");
-        break;
-      case FieldGroup::stuck: p = put(key(f.key), r.stuck ? std::string_view("true") : std::string_view("false")); break;
-      case FieldGroup::velocity: p = json_number(key(f.key), velocity); break;
-      case FieldGroup::events:
-      case FieldGroup::angle:
-      case FieldGroup::none: break;
+  template <std::size_t I>
+  [[gnu::always_inline]] void group(Row<I>) {
+    constexpr FieldGroup g = Row<I>::field.group;
+    if constexpr (g == FieldGroup::capture) {
+      p = capture(put(p, ","), r);  // the group writers put their own key
+    } else if constexpr (g == FieldGroup::energy) {
+      p = energy(put(p, ","), r.energy, std::string_view(r.solver.method) == "verlet");
+    } else if constexpr (g == FieldGroup::solver) {
+      p = solver(put(p, ","), r.solver);
+    } else if constexpr (g == FieldGroup::separation) {
+      p = separation(put(p, kMemberPiece<I>), r);
+    } else if constexpr (g == FieldGroup::spin_out) {
+      p = put(json_number(put(put(p, kMemberPiece<I>), "[\n        "), unsigned_zero(r.spin_out_i)), ",\n        ");
+      p = put(json_number(p, unsigned_zero(r.spin_out_j)), "\n      ]");
+    } else if constexpr (g == FieldGroup::stuck) {
+      p = r.stuck ? put(put(p, kMemberPiece<I>), "true") : put(put(p, kMemberPiece<I>), "false");
+    } else if constexpr (g == FieldGroup::velocity) {
+      p = json_number(put(p, kMemberPiece<I>), velocity);
+    } else {
+      static_assert(g == FieldGroup::events || g == FieldGroup::angle, "a group row the point does not write");
     }
   }
-  // The group writers put their own key: only the separator here.
-  char* key_only() { return put(p, ","); }
 };
 }  // namespace
 

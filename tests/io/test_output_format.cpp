@@ -13,6 +13,7 @@
 #include "engine/collide.hpp"
 #include "io/json_stream.hpp"
 #include "io/number_format.hpp"
+#include "io/result_fields.hpp"
 #include "io/result_stream.hpp"
 #include "io/results.hpp"
 #include "section5.hpp"
@@ -215,4 +216,29 @@ TEST_CASE("the fixed-piece sweep point leaves a non-finite number or an odd name
   CHECK(declines(r));
   std::string text;
   CHECK_FALSE(io::append_sweep_point_json(text, every_block(false), NAN, true));  // the velocity
+}
+
+TEST_CASE("the fixed-piece sweep point tests each table row as its null rule says", "[output]") {
+  // Row by row (io/result_fields.hpp): a `never` row that is not finite sends the point to
+  // write_collision (which names it); a `when_undefined` row is written null, as there.
+  using R = model::CollisionResult;
+  for (const io::ResultField& f : io::kResultFields) {
+    if (f.group != io::FieldGroup::none || f.when != io::FieldWhen::always) continue;
+    INFO(f.key);
+    model::CollisionResult r = every_block(false);
+    r.stuck = false, r.contact_time = 1e-6, r.residual_overlap = 2e-9;  // every value distinct
+    for (double R::*m : {&R::contact_time, &R::exit_velocity, &R::max_force, &R::max_overlap, &R::residual_overlap,
+                         &R::restitution, &R::restitution_tangential})
+      if (f.get(r) == r.*m) r.*m = NAN;  // the member this row reads (their test values differ)
+    REQUIRE(std::isnan(f.get(r)));
+    std::string fast;
+    const bool wrote = io::append_sweep_point_json(fast, r, 0.5, true);
+    CHECK(wrote == (f.null == io::FieldNull::when_undefined));
+    if (wrote) {
+      CHECK(fast == general_point(r, 0.5, true));
+      CHECK(fast.find("\"" + std::string(f.key) + "\": null") != std::string::npos);
+    } else {
+      CHECK(fast.empty());
+    }
+  }
 }
