@@ -132,11 +132,14 @@ struct PointWriter {
   const model::CollisionResult& r;
   double velocity;
   char* p;
-  // json_number writes a non-finite value as null; numbers_finite let through only the rows
-  // that may be null, so one call serves every scalar row.
+  // numbers_finite let through non-finite values only in the rows that may be null: those
+  // write null inline (json_number would too, after a call), the others call json_number.
   template <std::size_t I>
   [[gnu::always_inline]] void number(Row<I>, double x) {
-    p = json_number(put(p, kMemberPiece<I>), x);
+    if constexpr (Row<I>::field.null == FieldNull::never)
+      p = json_number(put(p, kMemberPiece<I>), x);
+    else
+      p = std::isfinite(x) ? json_number(put(p, kMemberPiece<I>), x) : put(put(p, kMemberPiece<I>), "null");
   }
   template <std::size_t I>
   [[gnu::always_inline]] void group(Row<I>) {
