@@ -15,8 +15,8 @@
 namespace luding::io {
 
 enum class FieldNull {
-  never,         // a non-finite value is an error (the output is abandoned)
-  when_stuck,    // null for a capture (contact_time)
+  never,          // a non-finite value is an error (the output is abandoned)
+  when_stuck,     // null for a capture (contact_time)
   when_undefined  // null whenever it is not finite (head-on e_t, fixed_normal frames not filled)
 };
 enum class FieldWhen {

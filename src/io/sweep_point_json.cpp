@@ -7,8 +7,8 @@
 #include <string_view>
 
 #include "number_format.hpp"
-#include "result_stream.hpp"
 #include "result_fields.hpp"
+#include "result_stream.hpp"
 #include "results.hpp"
 
 namespace luding::io {
@@ -60,8 +60,8 @@ struct FiniteCheck {
 // The numbers a point needs finite: the field table's rows that may not be null, and the groups'.
 bool numbers_finite(const model::CollisionResult& r, double velocity) {
   const model::Energy& e = r.energy;
-  bool ok = std::isfinite(velocity) && std::isfinite(e.friction) && std::isfinite(e.impact) &&
-            std::isfinite(e.left) && std::isfinite(e.plastic) && std::isfinite(e.rebound) && std::isfinite(e.viscous);
+  bool ok = std::isfinite(velocity) && std::isfinite(e.friction) && std::isfinite(e.impact) && std::isfinite(e.left) &&
+            std::isfinite(e.plastic) && std::isfinite(e.rebound) && std::isfinite(e.viscous);
   visit_result(r, {false, true, false}, FiniteCheck{r, ok});
   if (r.stuck)
     ok = ok && (r.orbit ? std::isfinite(r.orbit_high) && std::isfinite(r.orbit_low) : std::isfinite(r.rest_overlap));
@@ -108,8 +108,8 @@ char* separation(char* p, const model::CollisionResult& r) {
   p = put(p, "{");
   for (std::size_t i = 0; i < std::size(kSeparationFields); ++i) {
     const ResultField& s = kSeparationFields[i];
-    p = put(put(put(p, i == 0 ? std::string_view(LUDING_M4) : std::string_view("," LUDING_M4)), std::string_view(s.key)),
-            "\": ");
+    p = put(p, i == 0 ? std::string_view(LUDING_M4) : std::string_view("," LUDING_M4));
+    p = put(put(p, std::string_view(s.key)), "\": ");
     p = json_number(p, s.get(r));
   }
   return put(p, "\n      }");
@@ -121,13 +121,14 @@ template <std::size_t I>
 inline constexpr auto kMemberPiece = [] {
   constexpr std::string_view open = "," LUDING_M3, key = Row<I>::field.key, close = "\": ";
   std::array<char, open.size() + key.size() + close.size()> piece{};
-  std::copy(close.begin(), close.end(), std::copy(key.begin(), key.end(), std::copy(open.begin(), open.end(), piece.begin())));
+  std::copy(close.begin(), close.end(),
+            std::copy(key.begin(), key.end(), std::copy(open.begin(), open.end(), piece.begin())));
   return piece;
 }();
 
 // The visitor of the field table (io/result_fields.hpp): each member after a separator (the
 // point's first one becomes its '{'). Each row is a type here, so its piece, its group and
-// whether it may be null are constants: no switch, no key length, no test left per point.
+// whether it may be null are constants: no switch and no key length left per point.
 struct PointWriter {
   const model::CollisionResult& r;
   double velocity;
