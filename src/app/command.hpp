@@ -36,18 +36,18 @@ enum class Surface : unsigned { cli = 1, python = 2, both = 3 };
 constexpr bool shows(Surface s, Surface front) { return (unsigned(s) & unsigned(front)) != 0; }
 
 struct Option {
-  std::string key;  // Python keyword; the command line's --key with '_' → '-' unless `flag_name`
-  OptionKind kind;
-  std::string help;
+  std::string key = {};  // Python keyword; the command line's --key with '_' → '-' unless `flag_name`
+  OptionKind kind = {};
+  std::string help = {};
   long long lo = std::numeric_limits<long long>::min(), hi = std::numeric_limits<long long>::max();  // integer
-  std::string range_note;           // after the range in messages, e.g. " (or None: all cores)"
+  std::string range_note = {};           // after the range in messages, e.g. " (or None: all cores)"
   Surface surface = Surface::both;
   const std::vector<std::string>& (*choices)() = nullptr;  // choice
-  std::string flag_name;            // the command line's spelling when not --key ("-v,--verbose")
-  std::string python_name;          // the Python keyword when not key
+  std::string flag_name = {};            // the command line's spelling when not --key ("-v,--verbose")
+  std::string python_name = {};          // the Python keyword when not key
   bool python_positional = false;   // also taken by position in Python, after the document
   bool required = false;
-  std::optional<double> fallback;   // the value when not given (integer / real)
+  std::optional<double> fallback = {};   // the value when not given (integer / real)
 
   std::string cli_name() const;     // "--max-evaluations"
   std::string py_name() const { return python_name.empty() ? key : python_name; }
@@ -81,10 +81,10 @@ struct Hooks {
 enum class InputKind { none, document, directory, file };
 struct Input {
   InputKind kind = InputKind::none;
-  std::string name;  // "case", "target", ... (the positional argument and the Python parameter)
-  std::string help;
+  std::string name = {};  // "case", "target", ... (the positional argument and the Python parameter)
+  std::string help = {};
   bool required = true;
-  std::string fallback;  // a directory when none is given
+  std::string fallback = {};  // a directory when none is given
   std::string python_name = {};  // the Python parameter when not `name`
 };
 
@@ -110,15 +110,15 @@ struct Reply {
 };
 
 struct Command {
-  std::string name;
-  std::string summary;
-  Input input;
-  std::vector<Option> options;
+  std::string name = {};
+  std::string summary = {};
+  Input input = {};
+  std::vector<Option> options = {};
   Surface surface = Surface::both;
   bool csv = false, plot = false, output = true;  // which output options the command line adds
   bool streams = false;    // writes into Request::stream as it computes (curve, sweep)
   bool long_running = false;  // the Python module releases the GIL and polls for Ctrl-C
-  std::string footer;
+  std::string footer = {};
   Reply (*run)(const Request&) = nullptr;
 
   const Option* option(std::string_view key) const;
