@@ -54,6 +54,10 @@ Run::Run(const model::LawParams& p, const model::Scene& s, const GslOptions& o) 
   locate_ = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, kDim);
   if (!locate_) throw std::runtime_error("GSL: cannot allocate the rigid_body locating stepper");
   gamma_si_ = p.gamma_n;
+  // The energy E of the capture bound never grows: head-on and μ = 0 (no tangential force), μ = ∞
+  // (always sticking: −γ_t u_s²) or γ_t = 0 (slip on the cone: S ≥ 0 bounds the spring's gain
+  // by the slip work). Sliding with γ_t > 0 can feed the spring reset at the end of a slip.
+  proof_holds_ = s.head_on() || m_.mu == 0.0 || std::isinf(m_.mu) || m_.gt == 0.0;
 }
 
 int Run::gsl_jacobian(double, const double y[], double* dfdy, double dfdt[], void* self) {
@@ -163,6 +167,7 @@ void Run::step(double t_limit, std::vector<double>& ga) {
   ++steps_;
   h_ = h;
   const double taken = t - ta;
+  entered_ = false;
   // The earliest crossing of any armed guard inside the step.
   int best = -1;
   double best_tau = INFINITY, best_y[kDim];
@@ -207,16 +212,18 @@ model::CollisionResult Run::run() {
   configure(true);
   event(branch_ == model::Branch::loading ? model::EventKind::contact_start : model::EventKind::enter_range);
   mode_event();
-  // No capture rule here: a pair still together after kMaxPeriods periods of the k1 oscillator is
-  // an error (a captured pair would otherwise orbit for max_time_periods, minutes of steps).
+  // Capture is decided from the dynamics after every step (try_capture); a pair still together
+  // after kMaxPeriods periods of the k1 oscillator without that proof is an error, not `stuck`.
   const double t_limit = std::fmin(o_.max_time_periods, kMaxPeriods) * 2.0 * M_PI;
   std::vector<double> ga;
   while (!done_) {
     if (t_ > t_limit || static_cast<long>(r_.events.size()) > kMaxEvents)
       throw std::runtime_error(
-          "rigid_body: the pair did not separate within 1e4 periods 2 pi sqrt(m*/k1) (or 1e6 events); this engine "
-          "has no capture rule, so a captured pair is an error, not a `stuck` result (docs/oblique.md)");
+          "rigid_body: the pair did not separate within 1e4 periods 2 pi sqrt(m*/k1) (or 1e6 events) and no "
+          "capture was proven (the energy bound of docs/oblique.md \"Capture\" never held); a time-out is an "
+          "error, not a `stuck` result");
     step(t_limit, ga);
+    if (!done_ && try_capture(entered_)) return r_;
   }
   finish();
   return r_;

@@ -10,6 +10,7 @@
 
 #include "gsl_handles.hpp"
 #include "model/scaling.hpp"
+#include "model/trap.hpp"
 #include "rigid_body.hpp"
 
 namespace luding::integrate::detail::rigid {
@@ -35,7 +36,7 @@ class Run {
   model::CollisionResult run();
 
  private:
-  void step(double t_limit, std::vector<double>& ga);
+  void step(double t_limit, std::vector<double>& ga);  // sets entered_ when it applied a normal event
   static int gsl_rhs(double, const double y[], double f[], void* self) {
     auto* r = static_cast<Run*>(self);
     ++r->rhs_count_;
@@ -64,6 +65,11 @@ class Run {
   void finish();
   model::RelativeMotion motion(const double* y) const;
   double kinetic(const double* y) const;
+  // Capture (docs/oblique.md "Capture"): the energy bound of model::trap_with_energy, where the
+  // engine's tangential law is proven not to add energy (proof_holds_).
+  double spring_energy(const double* y) const;
+  bool try_capture(bool at_entry);
+  void finish_stuck(const model::Trap& tr);
 
   const model::LawParams& p_;
   const model::Scene& s_;
@@ -80,6 +86,8 @@ class Run {
   std::vector<Guard> armed_;
   long rhs_count_ = 0, steps_ = 0;
   bool touched_ = false, done_ = false, mode_changed_ = false;
+  bool entered_ = false;       // the last step applied a normal event (a line entry)
+  bool proof_holds_ = false;  // E never grows under this tangential law (rigid_body_events.cpp)
   model::CollisionResult r_;
 };
 

@@ -62,6 +62,10 @@ add_test(NAME cli/rigid_body_collide_writes_separation COMMAND sh -c
          "${LUDINGCAL} collide ${CASES}/collide-oblique-rigid.json -q > rigid.json && grep -q '\"normal_turn_deg\": 5\\.' rigid.json && grep -q '\"rebound_angle_deg\": 88\\.' rigid.json")
 add_test(NAME cli/sweep_angles_csv_has_angle_columns COMMAND sh -c
          "${LUDINGCAL} sweep ${CASES}/sweep-angles.json -q --csv > angles.csv && head -1 angles.csv | grep -q '^angle_deg \\[deg\\],velocity \\[m/s\\],.*,spin_out_j \\[rad/s\\],rebound_angle_deg \\[deg\\]$' && awk -F, 'NF != 13 { exit 1 }' angles.csv && test $(wc -l < angles.csv) -eq 18")
+# A rigid_body angle sweep with one captured angle completes (docs/oblique.md "Capture"): 40° is
+# stuck (stuck column 1, e = 0), 60° and 80° separate; before the capture rule the sweep failed.
+add_test(NAME cli/rigid_body_angle_sweep_with_a_capture COMMAND sh -c
+         "${LUDINGCAL} sweep ${CMAKE_CURRENT_SOURCE_DIR}/oblique/sweep-angles-capture.json -q --csv > capture_angles.csv && awk -F, 'NR > 1 { n += $4; if ($4 == 1) a = $1 } END { exit !(NR == 4 && n == 1 && a == 40) }' capture_angles.csv")
 # issue 20 item 4: the export of a continuum fit without --dt is written at t_c/50 and says so
 # (the shift in e at that step is replayed and stated); with --dt, at that step, the shift stated.
 add_test(NAME cli/export_continuum_fit_states_its_step COMMAND sh -c

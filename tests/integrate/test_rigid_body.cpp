@@ -164,14 +164,110 @@ TEST_CASE("issue 22 figure: at 80 degrees the first-contact e_n drops below head
   CHECK(std::fabs(r.normal_turn_deg) > 1.0);
 }
 
-TEST_CASE("rigid_body has no capture rule: a captured pair is an error, not stuck", "[rigid_body]") {
-  // kc = 100 at v0 = 0.25 is the exact solver's sticking orbit (cases.hpp); the engine must
-  // refuse it within its 1e4-period bound instead of reporting a guessed `stuck`.
+// Capture (docs/oblique.md "Capture"): decided from the energy bound, never by the time-out.
+namespace {
+// What a capture fills, as the head-on engines' (model::Ledger::capture) and fixed_normal's.
+void check_captured(const model::CollisionResult& r) {
+  CHECK(r.stuck);
+  CHECK(r.restitution == 0.0);
+  CHECK(r.exit_velocity == 0.0);
+  CHECK(std::isnan(r.contact_time));
+  CHECK(std::isnan(r.restitution_tangential));
+  CHECK(std::isnan(r.rebound_angle_deg));
+  CHECK(std::isnan(r.separation.restitution));
+  CHECK(r.events.back().kind == model::EventKind::stuck);
+  CHECK(r.energy.rebound == 0.0);
+  CHECK(r.energy.left > 0.0);
+  CHECK(std::fabs(ledger_gap(r)) < 1e-9);
+}
+}  // namespace
+
+TEST_CASE("rigid_body captures an adhesive pair on a wall; a little faster it separates", "[rigid_body][capture]") {
+  // On a wall the normal motion is the head-on one exactly (δ'' = −F_n): kc = 100 at v_n = 0.35 is
+  // inside the exact solver's sticking window, 0.4 above it. At 30° with μ = 0.3 (and ∞) the
+  // engine reports the exact solver's orbit; before the capture rule it was a time-out error.
+  const model::LawParams p = table(100);
+  const model::CollisionResult ex = analytic::collide(p, scene(0.35));
+  REQUIRE(ex.stuck);
+  REQUIRE(!analytic::collide(p, scene(0.4)).stuck);
+  for (double mu : {0.3, double(INFINITY)}) {
+    INFO("mu " << mu);
+    model::Scene s = rigid(0.35, 30.0, true);
+    s.tangential.mu = mu;
+    const model::CollisionResult r = integrate::collide_rigid_body(p, s, {});
+    check_captured(r);
+    REQUIRE(r.orbit);
+    CHECK_THAT(r.orbit_low, WithinRel(ex.orbit_low, 1e-8));
+    CHECK_THAT(r.orbit_high, WithinRel(ex.orbit_high, 1e-8));
+    CHECK_THAT(r.max_overlap, WithinRel(ex.max_overlap, 1e-8));
+    s.approach_speed = 0.4;
+    const model::CollisionResult faster = integrate::collide_rigid_body(p, s, {});
+    CHECK(!faster.stuck);
+    CHECK(faster.restitution > 0.0);
+  }
+}
+
+TEST_CASE("rigid_body head-on capture is the exact solver's around the sticking window", "[rigid_body][capture]") {
+  // Angle 0, kc = 100 (onset v_s1 = 0.15625, cases.hpp) undamped and damped (γ_n = 1: rest at
+  // δeq): the same stuck flag as the exact solver at each velocity, the same orbit or rest.
+  for (double gamma : {0.0, 1.0})
+    for (double v : {0.15, 0.155, 0.157, 0.16, 0.25, 0.35, 0.4, 0.5})
+      for (bool wall : {true, false}) {
+        INFO("gamma " << gamma << " v " << v << (wall ? " wall" : " two spheres"));
+        model::LawParams p = table(100);
+        p.gamma_n = gamma;
+        model::Scene s = rigid(v, 0.0, wall);
+        s.pair = scene(v).pair;
+        const model::CollisionResult ex = analytic::collide(p, scene(v));
+        const model::CollisionResult r = integrate::collide_rigid_body(p, s, tight());
+        REQUIRE(r.stuck == ex.stuck);
+        if (!ex.stuck) continue;
+        CHECK(r.orbit == ex.orbit);
+        if (ex.orbit) {
+          CHECK_THAT(r.orbit_low, WithinRel(ex.orbit_low, 1e-9));
+          CHECK_THAT(r.orbit_high, WithinRel(ex.orbit_high, 1e-9));
+        } else {
+          CHECK_THAT(r.rest_overlap, WithinRel(ex.rest_overlap, 1e-9));
+        }
+        CHECK(std::fabs(ledger_gap(r)) < 1e-9);
+      }
+}
+
+TEST_CASE("rigid_body captures two spheres by the energy bound, orbiting (mu 0) and with friction", "[rigid_body][capture]") {
+  // Two spheres at 10°, kc = 100, γ_n = 1: the orbit exchanges energy with δ (−ℓ²/d³), so the
+  // bound δ ∈ {U ≤ E} is all that is claimed (orbit_low/high enclose the exact head-on orbit's
+  // δeq); at v_n = 0.5 the pair separates. μ = 0 keeps ℓ (the pair orbits for ever); μ = 0.3, ∞
+  // dissipate the orbit by slip / spin it up.
+  model::LawParams p = table(100);
+  p.gamma_n = 1.0;
+  const double eq = analytic::collide(p, scene(0.35)).rest_overlap;
+  REQUIRE(std::isfinite(eq));
+  for (double mu : {0.0, 0.3, double(INFINITY)}) {
+    INFO("mu " << mu);
+    model::Scene s = rigid(0.35, 10.0, false);
+    s.tangential.mu = mu;
+    const model::CollisionResult r = integrate::collide_rigid_body(p, s, {});
+    check_captured(r);
+    REQUIRE(r.orbit);
+    CHECK(r.orbit_low < eq);
+    CHECK(r.orbit_high > eq);
+    CHECK(r.events.back().overlap >= r.orbit_low);  // the decision state lies inside its own bound
+    CHECK(r.events.back().overlap <= r.orbit_high);
+    if (mu == 0.0) CHECK(r.energy.friction == 0.0);
+    s.approach_speed = 0.5;
+    CHECK(!integrate::collide_rigid_body(p, s, {}).stuck);
+  }
+}
+
+TEST_CASE("rigid_body without a proof of capture is still an error, not stuck", "[rigid_body][capture]") {
+  // Two undamped spheres at 30° with μ = 0.3 at kc = 100, v_n = 0.25 (the exact solver's sticking
+  // orbit): slip dissipates, yet the rolling pair keeps more energy than the line's depth, so the
+  // bound never holds; the time-out says no capture was proven.
   const model::LawParams p = table(100);
   REQUIRE(analytic::collide(p, scene(0.25)).stuck);
-  model::Scene s = rigid(0.25, 30.0, true);
+  model::Scene s = rigid(0.25, 30.0, false);
   s.tangential.mu = 0.3;
-  CHECK_THROWS_WITH(integrate::collide_rigid_body(p, s, {}), Catch::Matchers::Contains("did not separate"));
+  CHECK_THROWS_WITH(integrate::collide_rigid_body(p, s, {}), Catch::Matchers::Contains("no capture was proven"));
 }
 
 TEST_CASE("rigid_body runs on every GSL stepper (the implicit ones with its Jacobian)", "[rigid_body]") {
@@ -191,3 +287,4 @@ TEST_CASE("rigid_body runs on every GSL stepper (the implicit ones with its Jaco
     CHECK_THAT(r.restitution_tangential, WithinAbs(ref.restitution_tangential, tol));
   }
 }
+
