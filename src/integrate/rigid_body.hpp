@@ -16,8 +16,8 @@
 namespace luding::integrate {
 
 // Throws std::invalid_argument for a scene it cannot run (local Stokes number: γ varies with the
-// speed, not supported here), std::runtime_error when GSL fails or the pair does not separate
-// within the time limit (the engine has no capture rule: it says so instead of guessing).
+// speed, not supported here), std::runtime_error when GSL fails or the pair neither separates
+// nor is proven captured (the energy bound of docs/oblique.md "Capture") within the time limit.
 model::CollisionResult collide_rigid_body(const model::LawParams& p, const model::Scene& s, const GslOptions& o);
 
 namespace detail::rigid {
