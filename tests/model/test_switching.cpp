@@ -99,3 +99,27 @@ TEST_CASE("trap: undamped orbit inside the line, escape when it reaches an end",
   CHECK(t.trapped);
   CHECK_THAT(t.rest, WithinAbs(l.delta0, 1e-15));
 }
+
+#include "model/trap_energy.hpp"
+
+TEST_CASE("trap_with_energy: energy outside the normal motion widens the bound", "[trap]") {
+  // At rest at the line's equilibrium δ0 (f0 = 0) with energy `other` elsewhere: the bound is
+  // δ0 ± √(2 other/k2) (½ k2 A² = other), trapped while that stays inside (δmin, δmax).
+  const LawParams p = table();
+  const History h{0.02};
+  const Line l = unloading_line(p, 0.02);
+  const double room = std::fmin(0.02 - l.delta0, l.delta0 - delta_min(p, l));  // to the nearer end
+  const double fits = 0.5 * l.k2 * (0.9 * room) * (0.9 * room), escapes = 0.5 * l.k2 * (1.1 * room) * (1.1 * room);
+  Trap t = trap_with_energy(p, h, Branch::unloading, l.delta0, 0.0, fits, 1.0, 1e-12);
+  REQUIRE(t.trapped);
+  CHECK_THAT(t.high - l.delta0, WithinAbs(0.9 * room, 1e-15));
+  CHECK(std::isnan(t.rest));  // a bound, never a rest point
+  CHECK_FALSE(trap_with_energy(p, h, Branch::unloading, l.delta0, 0.0, escapes, 1.0, 1e-12).trapped);
+  // other = 0 is trap_on_line undamped; a normal rate and the same energy elsewhere are alike.
+  const double v = std::sqrt(2.0 * fits);  // m* = 1
+  const Trap a = trap_with_energy(p, h, Branch::unloading, l.delta0, v, 0.0, 1.0, 1e-12);
+  const Trap b = trap_on_line(p, h, Branch::unloading, l.delta0, v, 1.0, 0.0, 1e-12);
+  CHECK(a.high == b.high);
+  CHECK_THAT(a.high, WithinAbs(t.high, 1e-15));
+  CHECK_THAT(energy_rate(0.0, fits, 1.0), WithinAbs(v, 1e-15));
+}
