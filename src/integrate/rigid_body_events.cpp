@@ -160,13 +160,16 @@ void Run::finish_stuck(const model::Trap& tr) {
   r_.energy.rebound = 0.0;
   r_.energy.plastic = (y_[WC] - stored - potential) * u;
   r_.energy.friction = (y_[WF] - spring) * u;
-  // A damped head-on capture comes to rest at δeq (tr.rest): the tail keeps `plastic` (the line
-  // is conservative up to its damping) and gives the rest of its energy to `viscous`.
+  // A damped head-on (wall) capture's normal motion comes to rest at δeq (tr.rest): the tail keeps
+  // `plastic` (the line is conservative up to its damping) and gives its normal energy above the
+  // rest to `viscous`; the tangential motion and spring keep theirs (a wall's normal law does not
+  // read them).
   const double now = kinetic(y_) + stored + potential + spring;
   double left = now;
   if (std::isfinite(tr.rest)) {
     const double fr = m_.k * tr.rest / sc_.D + m_.c - m_.f0;
-    left = 0.5 * fr * fr / m_.k + model::conservative_potential(p_, tr.rest) / u;
+    const double normal_now = 0.5 * y_[VEL] * y_[VEL] + stored + potential;
+    left = now - normal_now + 0.5 * fr * fr / m_.k + model::conservative_potential(p_, tr.rest) / u;
   }
   r_.energy.viscous = (y_[WV] + now - left) * u;
   r_.energy.left = left * u;

@@ -205,6 +205,19 @@ TEST_CASE("rigid_body captures an adhesive pair on a wall; a little faster it se
     CHECK(!faster.stuck);
     CHECK(faster.restitution > 0.0);
   }
+  // Damped (γ_n = 1): the normal motion comes to the exact solver's rest; the sphere keeps rolling
+  // (its tangential energy stays in `left`, the ledger closes).
+  model::LawParams damped = p;
+  damped.gamma_n = 1.0;
+  const model::CollisionResult ex_d = analytic::collide(damped, scene(0.35));
+  REQUIRE(std::isfinite(ex_d.rest_overlap));
+  model::Scene s = rigid(0.35, 30.0, true);
+  s.tangential.mu = 0.3;
+  const model::CollisionResult r = integrate::collide_rigid_body(damped, s, {});
+  check_captured(r);
+  CHECK(!r.orbit);
+  CHECK_THAT(r.rest_overlap, WithinRel(ex_d.rest_overlap, 1e-8));
+  CHECK(r.energy.left > ex_d.energy.left);
 }
 
 TEST_CASE("rigid_body head-on capture is the exact solver's around the sticking window", "[rigid_body][capture]") {
