@@ -5,6 +5,7 @@
 #include <string>
 
 #include "case.hpp"
+#include "columns.hpp"
 #include "dem/exports.hpp"
 #include "dem/replay.hpp"
 #include "dem_section.hpp"
@@ -59,10 +60,14 @@ std::string dem_sweep_text(const Case& c, bool csv, bool plot);
 nlohmann::json dem_block(const Case& c, const model::CollisionResult& r);
 // One sweep point: the replay's collision (no events) + "dem" + "velocity".
 nlohmann::json dem_point_json(const Case& c, const model::CollisionResult& r, double v);
-// Its CSV row (kDemSweepCsvHeader).
-void append_dem_sweep_csv(std::string& out, double v, const model::CollisionResult& r);
+// Its CSV row (kDemSweepCsvHeader); an oblique replay (`oblique`: impact.angle_deg ≠ 0) goes on
+// with the continuum oblique sweep's cells (kTangentialSweepCsvCells, empty for a pair that sticks).
+void append_dem_sweep_csv(std::string& out, double v, const model::CollisionResult& r, bool oblique = false);
 inline const std::string kDemSweepCsvHeader =
     "velocity,restitution,stuck,contact_time,max_overlap,max_force,exit_velocity,restitution_min,restitution_max\n";
+// An oblique replay's: the same, then the columns of kTangentialSweepColumns (io/columns.hpp).
+inline const std::string kDemSweepObliqueCsvHeader =
+    kDemSweepCsvHeader.substr(0, kDemSweepCsvHeader.size() - 1) + "," + csv_header(kTangentialSweepColumns);
 // `curve` with dem: the "dem" block; the points (one routine call per path step, {overlap, force,
 // delta_max}) are streamed by stream_curve through engine::dem_curve.
 nlohmann::json dem_curve_head(const Case& c);

@@ -48,10 +48,21 @@ json dem_point_json(const Case& c, const model::CollisionResult& r, double v) {
   return j;
 }
 
-void append_dem_sweep_csv(std::string& out, double v, const model::CollisionResult& r) {
+void append_dem_sweep_csv(std::string& out, double v, const model::CollisionResult& r, bool oblique) {
   CsvRow row(out);
   row << v << r.restitution << (r.stuck ? "1" : "0") << r.contact_time << r.max_overlap << r.max_force
       << r.exit_velocity << r.phases.min << r.phases.max;
+  if (oblique) {  // as append_sweep_csv: undefined only for a pair that sticks (an empty cell)
+    for (const CsvCell& c : kTangentialSweepCsvCells) {
+      const double x = c.get(r);
+      if (std::isfinite(x))
+        row << x;
+      else if (r.stuck)
+        row << "";
+      else
+        throw NonFiniteNumber(c.name);
+    }
+  }
   row.end();
 }
 

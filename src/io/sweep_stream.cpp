@@ -111,7 +111,7 @@ void format_points(std::string& t, const SweepRequest& q, bool csv, std::size_t 
       }
       if (q.dem) {
         if (csv) {
-          append_dem_sweep_csv(t, q.velocities[k], block[i]);
+          append_dem_sweep_csv(t, q.velocities[k], block[i], !q.scene.head_on());
         } else {
           element_prefix(t, k);
           js.value(dem_point_json(*q.dem, block[i], q.velocities[k]));
@@ -211,7 +211,7 @@ engine::SweepSummary stream_sweep(const SweepRequest& q, const nlohmann::json& h
   if (csv && !q.options.angles_deg.empty())
     text = angle_sweep_csv_header();
   else if (csv && q.dem)
-    text = kDemSweepCsvHeader;
+    text = q.scene.head_on() ? kDemSweepCsvHeader : kDemSweepObliqueCsvHeader;
   else if (csv)
     text = q.scene.head_on() ? kSweepCsvHeader : kSweepObliqueCsvHeader;
   else

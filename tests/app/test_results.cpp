@@ -188,3 +188,53 @@ TEST_CASE("fitted_export is the export of the case with the fitted law", "[io][r
   CHECK(j.at("text").get<std::string>().find("the fit assumed the continuum law") != std::string::npos);
   CHECK(j.at("text").get<std::string>() != io::export_case(c, "yade"));  // the fitted k1 is written
 }
+
+TEST_CASE("dem_sweep_text: an oblique replay's CSV carries the oblique sweep's columns, head-on its own",
+          "[io][results][dem]") {
+  // Yade's oblique replay at 30 degrees, mu = 0.3 (docs/dialects.md "Oblique replays"): the CSV
+  // goes on after restitution_max with the columns of the continuum oblique sweep (io/columns.hpp
+  // kTangentialSweepColumns), each cell the JSON point's value.
+  json in = base();
+  in["contact"]["coefficientFriction"] = 0.3;
+  in["impact"] = {{"velocity", 0.5}, {"angle_deg", 30}};
+  in["dem"] = {{"code", "yade"}, {"steps_per_period", 30}};
+  const io::Case c = io::parse_case(in, io::Needs{.mass = true, .impact = true, .sweep = true});
+  REQUIRE_FALSE(c.scene.head_on());
+  const json j = json::parse(io::dem_sweep_text(c, false, false));
+  std::istringstream csv(io::dem_sweep_text(c, true, false));
+  std::string line;
+  std::getline(csv, line);
+  CHECK(line + "\n" == io::kDemSweepCsvHeader.substr(0, io::kDemSweepCsvHeader.size() - 1) +
+                           ",restitution_tangential,spin_out_i [rad/s],spin_out_j [rad/s]\n");
+  std::size_t i = 0, stuck = 0;
+  for (; std::getline(csv, line); ++i) {
+    REQUIRE(i < j.at("points").size());
+    const json& p = j.at("points")[i];
+    std::vector<std::string> cells;
+    std::istringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    if (p.at("stuck").get<bool>()) {  // v = 1 m/s sticks here: empty cells, as the continuum's
+      ++stuck;
+      CHECK(p.at("restitution_tangential").is_null());
+      CHECK(line.substr(line.size() - 3) == ",,,");  // getline drops the trailing empty cells
+      continue;
+    }
+    REQUIRE(cells.size() == 12);
+    const double et = p.at("restitution_tangential").get<double>();
+    CHECK(std::strtod(cells[9].c_str(), nullptr) == et);
+    CHECK(std::strtod(cells[10].c_str(), nullptr) == p.at("spin_out")[0].get<double>());
+    CHECK(std::strtod(cells[11].c_str(), nullptr) == p.at("spin_out")[1].get<double>());
+    // e_t is the replay's own (not the continuum's, not the head-on null).
+    model::Scene s = c.scene;
+    s.approach_speed = c.sweep_velocities[i];
+    CHECK(et == engine::collide(c.law, s, c.solver).restitution_tangential);
+  }
+  CHECK(i == c.sweep_velocities.size());
+  CHECK(stuck == 1);
+  // Head-on: the nine columns, no tangential cells.
+  in.erase("impact");
+  const io::Case h = io::parse_case(in, io::Needs{.mass = true, .sweep = true});
+  const std::string text = io::dem_sweep_text(h, true, false);
+  CHECK(text.rfind(io::kDemSweepCsvHeader, 0) == 0);
+  CHECK(text.find("restitution_tangential") == std::string::npos);
+}
