@@ -88,11 +88,35 @@ std::string num(double x) {
   return s.str();
 }
 
-// Bounded replay work (docs/fit.md "dt-aware fit"): before the search, bounds that allow more
-// than max_steps steps per contact are narrowed — at a fixed dt k1 ≥ m* (π/(max_steps dt))² (the
-// contact is at most π √(m*/k1) long), with dt = π √(m*/kp)/N the ratio kp/k1 ≤ (2 max_steps/N − 1)²
-// (repaired and penalised like kp ≤ k1) — and each narrowing is stated; a box with no admissible
-// k1 is refused naming free.k1.
+// The start point (the case's parameters where given, else the box centre) must evaluate: a
+// forward model that fails there is an input error naming the datum (exit 2). Elsewhere in the
+// search a failure is an infeasible point (Evaluator::tolerate_failures).
+void check_start(Evaluator& e) {
+  try {
+    e.evaluate(e.start());
+  } catch (const EvaluationError& ex) {
+    throw std::invalid_argument(std::string(ex.what()) + " (at the start point of the fit: check this datum and the "
+                                "parameters the case gives)");
+  }
+  e.tolerate_failures(true);
+}
+
+// Derived ("auto") kc bounds span up to 10¹³ N/m above 0; the shifted-log map's default shift
+// 10⁻³·hi then puts every kc below ~10⁷ N/m within 10⁻⁶ of u = 0, out of the search's reach (the
+// global-minimum study, docs/fit.md: 39 of 50 auto-bounded fits missed the truth; with kc in
+// [0, 1e5] they reach it). The shift becomes 10⁻³ of k1's lower bound: kc/k1 ≥ 10⁻³ resolved.
+void shift_derived_kc(const Problem& given, Problem& p) {
+  const FreeParameter* k1 = free_of(p, Param::k1);
+  const double k_lo = k1 ? k1->lo : p.base.k1;
+  for (std::size_t i = 0; i < p.free.size(); ++i)
+    if (p.free[i].param == Param::kc && std::isnan(given.free[i].lo) && std::isnan(p.free[i].shift) && k_lo > 0.0)
+      p.free[i].shift = 1e-3 * k_lo;
+}
+
+}  // namespace
+
+// At a fixed dt k1 ≥ m* (π/(max_steps dt))² (the contact is at most π √(m*/k1) long); with
+// dt = π √(m*/kp)/N the ratio kp/k1 ≤ (2 max_steps/N − 1)² (repaired and penalised like kp ≤ k1).
 std::vector<std::string> bound_replay_work(Problem& p) {
   const ReplayWork& w = p.replay_work;
   std::vector<std::string> notes;
@@ -123,33 +147,6 @@ std::vector<std::string> bound_replay_work(Problem& p) {
   }
   return notes;
 }
-
-// The start point (the case's parameters where given, else the box centre) must evaluate: a
-// forward model that fails there is an input error naming the datum (exit 2). Elsewhere in the
-// search a failure is an infeasible point (Evaluator::tolerate_failures).
-void check_start(Evaluator& e) {
-  try {
-    e.evaluate(e.start());
-  } catch (const EvaluationError& ex) {
-    throw std::invalid_argument(std::string(ex.what()) + " (at the start point of the fit: check this datum and the "
-                                "parameters the case gives)");
-  }
-  e.tolerate_failures(true);
-}
-
-// Derived ("auto") kc bounds span up to 10¹³ N/m above 0; the shifted-log map's default shift
-// 10⁻³·hi then puts every kc below ~10⁷ N/m within 10⁻⁶ of u = 0, out of the search's reach (the
-// global-minimum study, docs/fit.md: 39 of 50 auto-bounded fits missed the truth; with kc in
-// [0, 1e5] they reach it). The shift becomes 10⁻³ of k1's lower bound: kc/k1 ≥ 10⁻³ resolved.
-void shift_derived_kc(const Problem& given, Problem& p) {
-  const FreeParameter* k1 = free_of(p, Param::k1);
-  const double k_lo = k1 ? k1->lo : p.base.k1;
-  for (std::size_t i = 0; i < p.free.size(); ++i)
-    if (p.free[i].param == Param::kc && std::isnan(given.free[i].lo) && std::isnan(p.free[i].shift) && k_lo > 0.0)
-      p.free[i].shift = 1e-3 * k_lo;
-}
-
-}  // namespace
 
 FitResult fit(const Problem& given, const FitOptions& o) {
   Problem p = resolve_bounds(given);

@@ -45,6 +45,13 @@ struct FitResult {
   double dem_time_step = NAN;        // t_c / 50 (model.md §6)
 };
 
+// Bounded replay work (docs/fit.md "dt-aware fit"), applied by fit() and, pair by pair, by
+// joint_problem (fit/joint.hpp): bounds of p that allow a replay more than
+// p.replay_work.max_steps steps per contact are narrowed (free.k1's lower bound, p.max_kp_ratio),
+// and each narrowing is returned as a note; no-op without a replay (replay_work.m_eff NaN).
+// Throws std::invalid_argument naming free.k1 when no k1 within its bounds is admissible.
+std::vector<std::string> bound_replay_work(Problem& p);
+
 // Throws std::invalid_argument for a malformed problem (bounds, kp > k1 impossible) or
 // algorithm, EvaluationError when the forward model fails.
 FitResult fit(const Problem& p, const FitOptions& o);

@@ -105,6 +105,35 @@ FreeParameter shared_free(const std::vector<Problem>& pairs, const SharedParamet
   return *f;
 }
 
+// Pair k's bound on replay work (fit.cpp bound_replay_work), as its single fit would have it but
+// on the joint coordinates it takes: the shared ones (jp_free[s]) in place of its own. Narrowed
+// bounds go back to those coordinates (a shared k1 takes the highest lower bound of its pairs),
+// the kp/k1 limit to the pair; the notes are the pair's, after `who` (its name). An error names
+// pairs[k].
+std::vector<std::string> bound_pair_work(Problem& pair, std::size_t k, const std::vector<SharedParameter>& shared,
+                                         std::vector<FreeParameter>& jp_free, const std::string& who) {
+  Problem q;
+  q.base = pair.base, q.replay_work = pair.replay_work, q.max_kp_ratio = pair.max_kp_ratio;
+  std::vector<FreeParameter*> origin;  // q.free[i] is a copy of *origin[i]
+  for (std::size_t s = 0; s < shared.size(); ++s)
+    if (shared[s].applies(k)) q.free.push_back(jp_free[s]), origin.push_back(&jp_free[s]);
+  for (FreeParameter& f : pair.free) {
+    const bool taken = std::any_of(shared.begin(), shared.end(),
+                                   [&](const SharedParameter& sp) { return sp.param == f.param && sp.applies(k); });
+    if (!taken) q.free.push_back(f), origin.push_back(&f);
+  }
+  std::vector<std::string> notes;
+  try {
+    notes = bound_replay_work(q);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("pairs[" + std::to_string(k) + "]." + e.what());
+  }
+  for (std::size_t i = 0; i < q.free.size(); ++i) *origin[i] = q.free[i];
+  pair.max_kp_ratio = q.max_kp_ratio;
+  for (std::string& n : notes) n = who + ": " + n;
+  return notes;
+}
+
 }  // namespace
 
 bool SharedParameter::applies(std::size_t k) const {
@@ -112,6 +141,7 @@ bool SharedParameter::applies(std::size_t k) const {
 }
 
 JointProblem joint_problem(const std::vector<Problem>& given, const std::vector<SharedParameter>& shared) {
+  const auto pair_name = [](std::size_t k) { return "pair " + std::to_string(k + 1); };
   if (given.empty()) throw std::invalid_argument("pairs: no pair to fit");
   for (std::size_t s = 0; s < shared.size(); ++s)
     for (std::size_t t = 0; t < s; ++t)
@@ -126,11 +156,13 @@ JointProblem joint_problem(const std::vector<Problem>& given, const std::vector<
   jp.base = j.pairs[0].base;
   jp.m_eff = j.pairs[0].m_eff;
   for (std::size_t s = 0; s < shared.size(); ++s) jp.free.push_back(shared_free(j.pairs, shared[s], s));
+  j.notes.resize(j.pairs.size());
+  for (std::size_t k = 0; k < j.pairs.size(); ++k) j.notes[k] = bound_pair_work(j.pairs[k], k, shared, jp.free, pair_name(k));
   std::vector<PairLaws::Pair> laws;
   for (std::size_t k = 0; k < j.pairs.size(); ++k) {
     const Problem& p = j.pairs[k];
     PairLaws::Pair pl{p.base, {}, p.derive, p.m_eff, p.max_kp_ratio};
-    j.coords.emplace_back(), j.params.emplace_back(), j.notes.emplace_back();
+    j.coords.emplace_back(), j.params.emplace_back();
     const auto shares = [&](Param q) {
       return std::any_of(shared.begin(), shared.end(), [&](const SharedParameter& sp) { return sp.param == q && sp.applies(k); });
     };
@@ -138,7 +170,7 @@ JointProblem joint_problem(const std::vector<Problem>& given, const std::vector<
       if (!shared[s].applies(k)) continue;
       pl.coords.push_back({s, shared[s].param});
       if (!free_of(p, shared[s].param))
-        j.notes.back().push_back("pair " + std::to_string(k + 1) + " does not free " + param_symbol(shared[s].param) +
+        j.notes[k].push_back("pair " + std::to_string(k + 1) + " does not free " + param_symbol(shared[s].param) +
                           ": it takes the shared value, fitted to the other pairs' data with its own");
     }
     for (const FreeParameter& f : p.free) {

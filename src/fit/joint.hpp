@@ -31,7 +31,8 @@ struct JointProblem {
 // pairs: each pair's problem as a single fit would have it. A shared parameter takes the bounds
 // common to its pairs that free it (their intersection) and applies to all its pairs. Throws
 // std::invalid_argument naming `shared[s]` for a parameter none of its pairs frees, with disjoint
-// bounds, or shared twice by one pair.
+// bounds, or shared twice by one pair. Each pair's bound on replay work (bound_replay_work)
+// applies to the coordinates it takes.
 JointProblem joint_problem(const std::vector<Problem>& pairs, const std::vector<SharedParameter>& shared);
 
 // Pair k's result: its parameters (the shared ones included), values, bounds, law, residuals, own

@@ -1,9 +1,14 @@
 // Several pairs fitted as one (fit/joint.cpp, issue 20 `shared`): noise-free data of three pairs
-// made by the continuum forward model at a stated truth, fitted with φf shared.
+// made by the continuum forward model at a stated truth, fitted with φf shared; the joint DEM
+// fit's bound on replay work.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
 
 #include "fit/joint.hpp"
+#include "fit/material.hpp"
+#include "io/case.hpp"
 #include "io/fit_problem.hpp"
 #include "io/target.hpp"
 
@@ -112,4 +117,74 @@ TEST_CASE("joint fit: a shared symbol free in no pair, or with disjoint bounds, 
   c["free"]["phi_f"] = {0.6, 0.9};
   const std::vector<fit::Problem> q = {p[0], io::build_problem(synthetic(c))};
   CHECK_THROWS_WITH(fit::joint_problem(q, {{fit::Param::phi_f, {}}}), Catch::Contains("shared[0]: \"phi_f\" has no bounds common"));
+}
+
+namespace {
+// cases/fit-dem-liggghts.json at dem.dt = 1e-7 s (as the single fit's test in
+// test_global_minimum.cpp): m* = 5.236e-6 kg, k1 >= m* (pi/(300 dt))^2 = 5.742e4 N/m keeps a
+// contact within 300 replay steps; its free.k1 = [100, 1e5].
+json dem_pair(double density = 2500) {
+  json t = io::read_json_file(std::string(LUDINGCAL_CASES_DIR) + "/fit-dem-liggghts.json");
+  t["case"]["dem"]["dt"] = 1e-7;
+  for (auto& b : t["case"]["bodies"]) b["density"] = density;
+  return t;
+}
+fit::Problem problem_of(const json& t) { return io::build_problem(io::parse_target(t)); }
+// What the single fit of t does to its bounds (fit.cpp: resolve_bounds, then bound_replay_work).
+fit::Problem single_bounded(const json& t, std::vector<std::string>& notes) {
+  fit::Problem p = fit::resolve_bounds(problem_of(t));
+  notes = fit::bound_replay_work(p);
+  return p;
+}
+const fit::FreeParameter& free_k1(const fit::Problem& p) {
+  for (const auto& f : p.free)
+    if (f.param == fit::Param::k1) return f;
+  throw std::logic_error("k1 not free");
+}
+}  // namespace
+
+TEST_CASE("joint DEM fit: each pair's replay work is bounded as its single fit's", "[fit][joint][dem]") {
+  std::vector<std::string> single_notes;
+  const fit::Problem single = single_bounded(dem_pair(), single_notes);
+  REQUIRE(free_k1(single).lo == Approx(5.742e4).epsilon(2e-3));
+  REQUIRE(single_notes.size() == 1);
+  // k1 of each pair its own (phi_f shared): each k1 coordinate narrowed as the single fit narrows
+  // it, the note in that pair's block after its name.
+  const std::vector<fit::Problem> two = {problem_of(dem_pair()), problem_of(dem_pair())};
+  const fit::JointProblem own = fit::joint_problem(two, {{fit::Param::phi_f, {}}});
+  for (std::size_t k = 0; k < 2; ++k) {
+    for (std::size_t i = 0; i < own.params[k].size(); ++i)
+      if (own.params[k][i] == fit::Param::k1) CHECK(own.problem.free.at(own.coords[k][i]).lo == free_k1(single).lo);
+    REQUIRE(own.notes[k].size() == 1);
+    CHECK(own.notes[k][0] == std::string(k ? "pair 2: " : "pair 1: ") + single_notes[0]);
+  }
+  // k1 shared, pair 2 does not free it and is 1.5x heavier (its k1 >= 1.5 x 5.742e4): the shared
+  // k1 takes the bound of the pair that only takes it.
+  json heavy = dem_pair(1.5 * 2500.0);
+  heavy["free"].erase("k1");
+  heavy["case"]["contact"]["elasticStiffness"] = 1000;  // replaced by the shared value
+  std::vector<std::string> heavy_notes;
+  json heavy_free = dem_pair(1.5 * 2500.0);
+  const double heavy_lo = free_k1(single_bounded(heavy_free, heavy_notes)).lo;
+  CHECK(heavy_lo == Approx(1.5 * free_k1(single).lo));
+  const fit::JointProblem taken = fit::joint_problem({problem_of(dem_pair()), problem_of(heavy)}, {{fit::Param::k1, {}}});
+  CHECK(taken.problem.free.at(0).lo == heavy_lo);
+  // No admissible k1: refused as the single fit, naming the pair.
+  json narrow = dem_pair();
+  narrow["free"]["k1"] = json::array({100, 1000});
+  narrow["free"]["kp"] = json::array({101, 5000});
+  CHECK_THROWS_WITH(fit::joint_problem({problem_of(dem_pair()), problem_of(narrow)}, {{fit::Param::phi_f, {}}}),
+                    Catch::Contains("pairs[1].free.k1: every k1 up to 1000 N/m needs more than 300"));
+}
+
+TEST_CASE("joint DEM fit at a fixed steps_per_period: each pair's kp/k1 limited as its single fit's", "[fit][joint][dem]") {
+  // dt = pi sqrt(m*/kp)/N with N = 20: kp/k1 <= (2 x 300/20 - 1)^2 = 841 (fit.cpp).
+  json t = dem_pair();
+  t["case"]["dem"].erase("dt");
+  t["case"]["dem"]["steps_per_period"] = 20;
+  std::vector<std::string> notes;
+  const fit::Problem single = single_bounded(t, notes);
+  REQUIRE(single.max_kp_ratio == Approx(841.0));
+  const fit::JointProblem j = fit::joint_problem({problem_of(t), problem_of(t)}, {{fit::Param::k1, {}}});
+  for (const fit::Problem& p : j.pairs) CHECK(p.max_kp_ratio == single.max_kp_ratio);
 }
