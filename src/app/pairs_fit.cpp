@@ -34,7 +34,9 @@ std::vector<nlohmann::json> fit_shared(const std::vector<PairTarget>& pairs, std
     problems.push_back(build_problem(t));
     collisions += t.restitution.size() + t.contact_time.size(), others += t.pull_off.size();
   }
-  const fit::JointProblem jp = fit::joint_problem(problems, shared);
+  std::vector<std::string> names;  // the joint fit's warnings say which pair's parameter
+  for (const PairTarget& p : pairs) names.push_back(p.name);
+  const fit::JointProblem jp = fit::joint_problem(problems, shared, names);
   fit::FitOptions fo = fit_options(ts.front().optimizer);
   const bool given = fo.optimizer.max_evaluations > 0;
   const long budget = given ? fo.optimizer.max_evaluations : fit::default_budget(jp.problem.free.size(), collisions, others);

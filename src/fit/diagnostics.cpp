@@ -34,6 +34,13 @@ std::vector<Param> params_of(const Evaluator& e) {
   return p;
 }
 
+// The coordinates' names in warnings (free_name: a joint fit's say which pair's).
+std::vector<std::string> names_of(const Evaluator& e) {
+  std::vector<std::string> n;
+  for (std::size_t i = 0; i < e.size(); ++i) n.push_back(free_name(e.problem(), i));
+  return n;
+}
+
 bool has_target(const Problem& p, Quantity t) {
   return std::any_of(p.residuals.begin(), p.residuals.end(), [&](const auto& r) { return r->datum().target == t; });
 }
@@ -70,25 +77,26 @@ std::string advice(const Evaluator& e, const Degeneracy& d, const model::LawPara
 
 std::string degeneracy_warning(const Evaluator& e, const std::vector<double>& u, const Degeneracy& d) {
   const auto params = params_of(e);
+  const auto names = names_of(e);
   const auto x = e.physical(u);
   const model::LawParams law = e.law(u);
   if (d.single) {
     std::size_t j = 0;
     while (j < d.direction.size() && d.direction[j] == 0.0) ++j;
-    return std::string("not identifiable: ") + param_symbol(params[j]) +
+    return "not identifiable: " + names[j] +
            " has no influence on the fitted data at the optimum; " + advice(e, d, law);
   }
   std::map<double, std::string> by_exponent;
   for (std::size_t j = 0; j < params.size(); ++j)
     if (d.direction[j] != 0.0) {
-      std::string& names = by_exponent[snap(d.direction[j])];
-      if (!names.empty()) names += ", ";
-      names += param_symbol(params[j]);
+      std::string& list = by_exponent[snap(d.direction[j])];
+      if (!list.empty()) list += ", ";
+      list += names[j];
     }
   std::string moves;
   for (auto it = by_exponent.rbegin(); it != by_exponent.rend(); ++it)
     moves += (moves.empty() ? "" : " and ") + it->second + " by s" + (it->first == 1.0 ? "" : "^" + num(it->first, 3));
-  return "not identifiable: the data fix only " + determined_combinations(d, params, x) + " (scaling " + moves +
+  return "not identifiable: the data fix only " + determined_combinations(d, params, x, names) + " (scaling " + moves +
          " leaves every model value unchanged, relative singular value " + num(d.singular_value, 2) + "); " +
          advice(e, d, law);
 }
@@ -96,7 +104,10 @@ std::string degeneracy_warning(const Evaluator& e, const std::vector<double>& u,
 }  // namespace
 
 std::string determined_combinations(const Degeneracy& d, const std::vector<Param>& params,
-                                    const std::vector<double>& x) {
+                                    const std::vector<double>& x, const std::vector<std::string>& names) {
+  const auto name = [&](std::size_t j) {
+    return j < names.size() && !names[j].empty() ? names[j] : std::string(param_symbol(params[j]));
+  };
   std::vector<std::size_t> inv;
   for (std::size_t j = 0; j < params.size(); ++j)
     if (d.direction[j] != 0.0) inv.push_back(j);
@@ -109,9 +120,8 @@ std::string determined_combinations(const Degeneracy& d, const std::vector<Param
   for (std::size_t j : inv) {
     if (j == ref) continue;
     const std::string term =
-        at_zero ? "a combination of " + std::string(param_symbol(params[j])) + " and " + param_symbol(params[ref])
-                : param_symbol(params[j]) +
-                      times_power(param_symbol(params[ref]), snap(-d.direction[j] / d.direction[ref]));
+        at_zero ? "a combination of " + name(j) + " and " + name(ref)
+                : name(j) + times_power(name(ref), snap(-d.direction[j] / d.direction[ref]));
     out += (out.empty() ? "" : ", ") + term;
   }
   return out;
@@ -134,11 +144,11 @@ std::vector<std::string> reachability_warnings(const Problem& p) {
 
 namespace {
 
-void correlation_warnings(const std::vector<Param>& params, const Uncertainty& unc, std::vector<std::string>& w) {
-  for (std::size_t i = 0; i < params.size(); ++i)
-    for (std::size_t j = i + 1; j < params.size(); ++j)
+void correlation_warnings(const std::vector<std::string>& names, const Uncertainty& unc, std::vector<std::string>& w) {
+  for (std::size_t i = 0; i < names.size(); ++i)
+    for (std::size_t j = i + 1; j < names.size(); ++j)
       if (std::fabs(unc.correlation[i][j]) > 0.99)
-        w.push_back(std::string("strongly correlated: ") + param_symbol(params[i]) + " and " + param_symbol(params[j]) +
+        w.push_back("strongly correlated: " + names[i] + " and " + names[j] +
                     " (correlation " + num(unc.correlation[i][j], 5) +
                     "): only a combination of them is well determined; fix one of them, or add data of another "
                     "kind (contact_time targets, pull_off at another preload)");
@@ -153,7 +163,7 @@ void bound_warnings(const Evaluator& e, const std::vector<double>& u, std::vecto
     const std::string sym = param_symbol(c.param());
     const BoundOrigin origin = e.problem().free[i].origin;
     const bool lower = u[i] < 0.5;
-    w.push_back("on bound: " + sym + " = " + num(x[i], 8) + " is at its " + (lower ? "lower" : "upper") +
+    w.push_back("on bound: " + free_name(e.problem(), i) + " = " + num(x[i], 8) + " is at its " + (lower ? "lower" : "upper") +
                 " bound (free." + sym + " = [" + num(c.lo(), 6) + ", " + num(c.hi(), 6) + "]" +
                 (origin == BoundOrigin::given ? "" : ", " + std::string(bound_origin_name(origin))) +
                 "); its interval is a profile (one-sided at the bound); " +
@@ -198,7 +208,7 @@ void start_warnings(const Evaluator& e, const std::vector<double>& u, const Opti
     const auto xm = e.physical(m.u);
     std::string at;
     for (std::size_t i = 0; i < xm.size(); ++i)
-      at += (i ? ", " : "") + std::string(param_symbol(e.coordinates()[i].param())) + " = " + num(xm[i], 6);
+      at += (i ? ", " : "") + free_name(e.problem(), i) + " = " + num(xm[i], 6);
     std::string& list = m.objective - s.objective < 1.0 ? equal : worse;
     ++(m.objective - s.objective < 1.0 ? n_equal : n_worse);
     list += (list.empty() ? "" : "; ") + m.origin + ": objective " + num(m.objective, 6) + " at " + at;
@@ -222,7 +232,7 @@ std::vector<std::string> fit_warnings(const Evaluator& e, const std::vector<doub
                                       const Uncertainty& unc, long max_evaluations) {
   std::vector<std::string> w;
   for (const auto& d : unc.degeneracies) w.push_back(degeneracy_warning(e, u, d));
-  correlation_warnings(params_of(e), unc, w);
+  correlation_warnings(names_of(e), unc, w);
   bound_warnings(e, u, w);
   poor_fit_warning(e, u, unc, w);
   if (!s.converged)

@@ -14,9 +14,10 @@ namespace luding::fit {
 // Before fitting: data farther than 3σ outside Residual::attainable().
 std::vector<std::string> reachability_warnings(const Problem& p);
 
-// "kp/k1, kc/k1, phi_f*sqrt(k1)": the combinations a degeneracy leaves determined.
+// "kp/k1, kc/k1, phi_f*sqrt(k1)": the combinations a degeneracy leaves determined; `names` (where
+// given and not empty) replace the symbols (Problem::names).
 std::string determined_combinations(const Degeneracy& d, const std::vector<Param>& params,
-                                    const std::vector<double>& x);
+                                    const std::vector<double>& x, const std::vector<std::string>& names = {});
 
 // After fitting, at the best point u.
 std::vector<std::string> fit_warnings(const Evaluator& e, const std::vector<double>& u, const OptimizerSummary& s,

@@ -134,14 +134,28 @@ std::vector<std::string> bound_pair_work(Problem& pair, std::size_t k, const std
   return notes;
 }
 
+// `phi_f shared by "A-A", "A-wall"` (pairs without a name: by their number, 1-based).
+std::string shared_name(const SharedParameter& sp, const std::vector<std::string>& names) {
+  std::string s = std::string(param_symbol(sp.param)) + " shared by ";
+  if (names.size() <= *std::max_element(sp.pairs.begin(), sp.pairs.end())) s += "pairs ";
+  for (std::size_t i = 0; i < sp.pairs.size(); ++i) {
+    const std::size_t k = sp.pairs[i];
+    s += (i ? ", " : "") + (k < names.size() ? "\"" + names[k] + "\"" : std::to_string(k + 1));
+  }
+  return s;
+}
+
 }  // namespace
 
 bool SharedParameter::applies(std::size_t k) const {
   return pairs.empty() || std::find(pairs.begin(), pairs.end(), k) != pairs.end();
 }
 
-JointProblem joint_problem(const std::vector<Problem>& given, const std::vector<SharedParameter>& shared) {
-  const auto pair_name = [](std::size_t k) { return "pair " + std::to_string(k + 1); };
+JointProblem joint_problem(const std::vector<Problem>& given, const std::vector<SharedParameter>& shared,
+                           const std::vector<std::string>& names) {
+  const auto pair_name = [&](std::size_t k) {
+    return k < names.size() ? "pair \"" + names[k] + "\"" : "pair " + std::to_string(k + 1);
+  };
   if (given.empty()) throw std::invalid_argument("pairs: no pair to fit");
   for (std::size_t s = 0; s < shared.size(); ++s)
     for (std::size_t t = 0; t < s; ++t)
@@ -155,7 +169,10 @@ JointProblem joint_problem(const std::vector<Problem>& given, const std::vector<
   Problem& jp = j.problem;
   jp.base = j.pairs[0].base;
   jp.m_eff = j.pairs[0].m_eff;
-  for (std::size_t s = 0; s < shared.size(); ++s) jp.free.push_back(shared_free(j.pairs, shared[s], s));
+  for (std::size_t s = 0; s < shared.size(); ++s) {
+    jp.free.push_back(shared_free(j.pairs, shared[s], s));
+    jp.names.push_back(shared[s].pairs.empty() ? "" : shared_name(shared[s], names));
+  }
   j.notes.resize(j.pairs.size());
   for (std::size_t k = 0; k < j.pairs.size(); ++k) j.notes[k] = bound_pair_work(j.pairs[k], k, shared, jp.free, pair_name(k));
   std::vector<PairLaws::Pair> laws;
@@ -177,6 +194,7 @@ JointProblem joint_problem(const std::vector<Problem>& given, const std::vector<
       if (shares(f.param)) continue;
       pl.coords.push_back({jp.free.size(), f.param});
       jp.free.push_back(f);
+      jp.names.push_back(std::string(param_symbol(f.param)) + " of " + pair_name(k));
     }
     for (const auto& [c, q] : pl.coords) j.coords.back().push_back(c), j.params.back().push_back(q);
     for (const auto& r : p.residuals) jp.residuals.push_back(std::make_shared<PairResidual>(r, k));

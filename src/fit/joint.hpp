@@ -31,9 +31,12 @@ struct JointProblem {
 // pairs: each pair's problem as a single fit would have it. A shared parameter takes the bounds
 // common to its pairs that free it (their intersection) and applies to all its pairs. Throws
 // std::invalid_argument naming `shared[s]` for a parameter none of its pairs frees, with disjoint
-// bounds, or shared twice by one pair. Each pair's bound on replay work (bound_replay_work)
-// applies to the coordinates it takes.
-JointProblem joint_problem(const std::vector<Problem>& pairs, const std::vector<SharedParameter>& shared);
+// bounds, or shared twice by one pair. `names` (one per pair; missing: "pair k", 1-based) name
+// the parameters in the joint fit's warnings (Problem::names): a pair's own `k1 of pair "A-wall"`,
+// one shared by some pairs only `phi_f shared by "A-A", "A-wall"`, one shared by all its symbol.
+// Each pair's bound on replay work (bound_replay_work) applies to the coordinates it takes.
+JointProblem joint_problem(const std::vector<Problem>& pairs, const std::vector<SharedParameter>& shared,
+                           const std::vector<std::string>& names = {});
 
 // Pair k's result: its parameters (the shared ones included), values, bounds, law, residuals, own
 // χ², and the joint fit's uncertainty and intervals restricted to them; the joint optimizer

@@ -43,10 +43,15 @@ std::string describe(const Evaluator& e, const std::vector<double>& u) {
   s.precision(10);
   const auto x = e.physical(u);
   for (std::size_t i = 0; i < x.size(); ++i)
-    s << (i ? ", " : "") << param_symbol(e.coordinates()[i].param()) << " = " << x[i];
+    s << (i ? ", " : "") << free_name(e.problem(), i) << " = " << x[i];
   return s.str();
 }
 }  // namespace
+
+std::string free_name(const Problem& p, std::size_t i) {
+  if (i < p.names.size() && !p.names[i].empty()) return p.names[i];
+  return param_symbol(p.free.at(i).param);
+}
 
 double ReplayWork::steps(double k1, double kp) const {
   const double contact = 0.5 * M_PI * (std::sqrt(m_eff / k1) + std::sqrt(m_eff / kp));

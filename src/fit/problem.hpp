@@ -127,7 +127,13 @@ struct Problem {
   ReplayWork replay_work;    // a DEM replay fit: its work per contact (set by io/dem_fit.cpp)
   double max_kp_ratio = INFINITY;  // kp/k1 above it is repaired to it and penalised, like kp ≤ k1
   std::shared_ptr<const LawMap> joint;  // several pairs (fit/joint.hpp); free may then repeat a symbol
+  // Per free parameter: its name in warnings and messages ("" or missing: its symbol). A joint fit
+  // names a pair's own parameter after its pair (`k1 of pair "A-wall"`, fit/joint.cpp).
+  std::vector<std::string> names;
 };
+
+// Free parameter i's name in warnings: Problem::names[i], else its symbol.
+std::string free_name(const Problem& p, std::size_t i);
 
 // A residual threw: names the datum and the parameters (the original message follows).
 class EvaluationError : public std::runtime_error {

@@ -28,11 +28,14 @@ bool number_start(const std::string& s, std::size_t i) {
   return !(std::isalnum(static_cast<unsigned char>(p)) || p == '_' || p == '^' || p == '.' || p == '-');
 }
 
+// Text between double quotes (a pair's name, `pair "1-2"`; a JSON key) holds no numbers.
 Split split(const std::string& s) {
   Split out;
   std::string piece;
+  bool quoted = false;
   for (std::size_t i = 0; i < s.size();) {
-    if (number_start(s, i)) {
+    if (s[i] == '"') quoted = !quoted;
+    if (!quoted && number_start(s, i)) {
       char* end = nullptr;
       std::strtod(s.c_str() + i, &end);
       const std::size_t n = static_cast<std::size_t>(end - (s.c_str() + i));

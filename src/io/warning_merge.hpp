@@ -6,10 +6,11 @@
 
 namespace luding::io {
 
-// Groups `w` by the text with every number replaced by a placeholder, in order of first
-// appearance. In a merged line the number that names the datum (after "v = " or "[", else the
-// first that differs) lists every value ("at v = 0.05, 0.1, 0.2 m/s"), other numbers that differ
-// give their range ("by 0.0324 to 0.0344"); numbers that agree are printed once.
+// Groups `w` by the text with every number replaced by a placeholder (not within double quotes:
+// `pair "1-2"` is a name), in order of first appearance. In a merged line the number that names
+// the datum (after "v = " or "[", else the first that differs) lists every value ("at v = 0.05,
+// 0.1, 0.2 m/s"), other numbers that differ give their range ("by 0.0324 to 0.0344"); numbers
+// that agree are printed once.
 std::vector<std::string> merge_warnings(const std::vector<std::string>& w);
 
 }  // namespace luding::io

@@ -1,6 +1,6 @@
 // Several pairs fitted as one (fit/joint.cpp, issue 20 `shared`): noise-free data of three pairs
 // made by the continuum forward model at a stated truth, fitted with φf shared; the joint DEM
-// fit's bound on replay work.
+// fit's bound on replay work; the names of the parameters in the joint fit's warnings.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -151,12 +151,12 @@ TEST_CASE("joint DEM fit: each pair's replay work is bounded as its single fit's
   // k1 of each pair its own (phi_f shared): each k1 coordinate narrowed as the single fit narrows
   // it, the note in that pair's block after its name.
   const std::vector<fit::Problem> two = {problem_of(dem_pair()), problem_of(dem_pair())};
-  const fit::JointProblem own = fit::joint_problem(two, {{fit::Param::phi_f, {}}});
+  const fit::JointProblem own = fit::joint_problem(two, {{fit::Param::phi_f, {}}}, {"A-A", "A-wall"});
   for (std::size_t k = 0; k < 2; ++k) {
     for (std::size_t i = 0; i < own.params[k].size(); ++i)
       if (own.params[k][i] == fit::Param::k1) CHECK(own.problem.free.at(own.coords[k][i]).lo == free_k1(single).lo);
     REQUIRE(own.notes[k].size() == 1);
-    CHECK(own.notes[k][0] == std::string(k ? "pair 2: " : "pair 1: ") + single_notes[0]);
+    CHECK(own.notes[k][0] == std::string(k ? "pair \"A-wall\": " : "pair \"A-A\": ") + single_notes[0]);
   }
   // k1 shared, pair 2 does not free it and is 1.5x heavier (its k1 >= 1.5 x 5.742e4): the shared
   // k1 takes the bound of the pair that only takes it.
@@ -187,4 +187,32 @@ TEST_CASE("joint DEM fit at a fixed steps_per_period: each pair's kp/k1 limited 
   REQUIRE(single.max_kp_ratio == Approx(841.0));
   const fit::JointProblem j = fit::joint_problem({problem_of(t), problem_of(t)}, {{fit::Param::k1, {}}});
   for (const fit::Problem& p : j.pairs) CHECK(p.max_kp_ratio == single.max_kp_ratio);
+}
+
+TEST_CASE("joint fit: the warnings that name a parameter say which pair's", "[fit][joint]") {
+  const io::Target a = synthetic(pair_target(1e-3, 2500, 1000, {0.1, 1.0}, true));
+  const io::Target b = synthetic(pair_target(1e-3, 2500, 2000, {0.3, 1.5}, true));
+  // Pair B-B's k1 box [5000, 1e5] lies above its truth 3000: the fit ends on its lower bound.
+  json bb = pair_target(1e-3, 2500, 3000, {0.2, 0.8}, true);
+  bb["free"]["k1"] = {5000.0, 1e5};
+  const io::Target c = synthetic(bb);
+  const std::vector<fit::Problem> p = {io::build_problem(a), io::build_problem(b), io::build_problem(c)};
+  const fit::JointProblem j = fit::joint_problem(p, {{fit::Param::phi_f, {0, 1}}}, {"A-A", "A-wall", "B-B"});
+  REQUIRE(j.problem.names.size() == j.problem.free.size());
+  CHECK(fit::free_name(j.problem, 0) == "phi_f shared by \"A-A\", \"A-wall\"");
+  CHECK(fit::free_name(j.problem, 1) == "k1 of pair \"A-A\"");
+  CHECK(fit::free_name(j.problem, 2) == "k1 of pair \"A-wall\"");
+  CHECK(fit::free_name(j.problem, 4) == "phi_f of pair \"B-B\"");
+  // Shared by all: its symbol; a single fit: every symbol as before.
+  CHECK(fit::free_name(fit::joint_problem(p, {{fit::Param::phi_f, {}}}).problem, 0) == "phi_f");
+  CHECK(fit::free_name(p[0], 0) == "k1");
+  // The fit: B-B's k1 on its bound, and the warning says whose k1.
+  const fit::FitResult r = fit::fit(j.problem, io::fit_options(a.optimizer));
+  bool named = false;
+  for (const auto& w : r.warnings) {
+    INFO(w);
+    if (w.rfind("on bound: ", 0) == 0) CHECK(w.find(" of pair \"") != std::string::npos);
+    named |= w.rfind("on bound: k1 of pair \"B-B\" = 5000 is at its lower bound", 0) == 0;
+  }
+  CHECK(named);
 }

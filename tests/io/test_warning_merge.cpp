@@ -43,3 +43,17 @@ TEST_CASE("warnings: the velocity names the datum even when another number diffe
   REQUIRE(m.size() == 1);
   CHECK(m[0] == "code at this dt: 6 to 7 steps per contact at v = 0.1, 0.3 m/s (fewer than 10)");
 }
+
+TEST_CASE("warnings: a joint fit's pairs never merge, their names are text", "[io][warnings]") {
+  // fit/joint.cpp names a pair's own parameter after its pair; names with digits ("1-2", types)
+  // stay text, so the warnings of two pairs stay two lines, each saying whose k1.
+  const std::vector<std::string> w{"on bound: k1 of pair \"1-1\" = 5000 is at its lower bound",
+                                   "on bound: k1 of pair \"1-2\" = 5000 is at its lower bound",
+                                   "on bound: k1 of pair \"A-wall\" = 100 is at its lower bound",
+                                   "on bound: k1 of pair \"A-wall\" = 200 is at its lower bound"};
+  const auto m = merge_warnings(w);
+  REQUIRE(m.size() == 3);
+  CHECK(m[0] == w[0]);
+  CHECK(m[1] == w[1]);
+  CHECK(m[2] == "on bound: k1 of pair \"A-wall\" = 100, 200 is at its lower bound");  // numbers outside still merge
+}
