@@ -72,3 +72,5 @@ add_test(NAME cli/outputs_issue21 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outputs_is
 # sweep.angles with dem: each point is the replay collide gives at that angle (JSON and CSV).
 add_test(NAME cli/dem_angle_sweep_is_collide_per_angle COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/oblique/dem_angle_sweep.sh
          ${LUDINGCAL} ${CMAKE_CURRENT_SOURCE_DIR}/oblique/sweep-angles-yade.json)
+# docs/walkthrough-new-powder.md: its commands on cases/walkthrough-*.json, its pasted output checked.
+add_test(NAME cli/walkthrough_new_powder COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/walkthrough_new_powder.sh ${LUDINGCAL} ${PROJECT_SOURCE_DIR})

@@ -17,8 +17,10 @@ TIMING_FIELDS = [("timing", "seconds"), ("optimizer", "seconds")]
 
 
 def command_of(path):
-    """The CLI command a case file is for: its name up to the first '-', 'synth' for *.synth.json."""
-    return "synth" if path.name.endswith(".synth.json") else path.name.split("-")[0]
+    """The CLI command a case file is for: its name up to the first '-' (after a 'walkthrough-'
+    prefix, docs/walkthrough-new-powder.md), 'synth' for *.synth.json."""
+    name = path.name.removeprefix("walkthrough-")
+    return "synth" if name.endswith(".synth.json") else name.split("-")[0]
 
 
 def without_timing(doc):
