@@ -1,9 +1,11 @@
 // `export FILE --to CODE [--dt DT]` (docs/dialects.md "Exports"): ready-to-paste input for a DEM
 // code from a CASE, a fit result or a `pairs` fit result.
 #include "app/runs.hpp"
+#include "dem/dialect.hpp"
 #include "dem/exports.hpp"
 #include "io/export.hpp"
 #include "io/pairs.hpp"
+#include "io/text.hpp"
 
 namespace luding::app {
 
@@ -24,6 +26,13 @@ Reply run_export(const Request& r) {
     const io::ExportSource s =
         in_source(r, [&] { return io::export_source_of(r.doc, r.source.empty() ? "the document" : r.source); });
     out.text = io::export_at(s, code, dt, &shift);
+    // A code without a constant pull-off force writes the law without it (a comment in the text
+    // at most): say so where the user looks, with what to do instead.
+    const dem::CodeTraits* t = dem::code_by_name(code);
+    if (t && !t->f0 && s.c.law.f0 != 0.0)
+      shift.push_back(code + " has no pull-off force f0: f0 = " + io::printable(io::show(nlohmann::json(s.c.law.f0))) +
+                      " N is not in the text, so its pull-off is not reproduced; to calibrate for " + code +
+                      ", fit through its replay (case.dem.code) with f0 fixed to 0");
   }
   if (r.hooks.note)
     for (const std::string& line : shift) r.hooks.note("export: " + line);

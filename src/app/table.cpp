@@ -109,7 +109,7 @@ std::vector<Command> build() {
                            {.key = "phases", .kind = OptionKind::integer, .help = "Start gaps per velocity (k/N v0 dt)",
                             .lo = 1, .hi = 4096, .fallback = 8},
                            {.key = "dt", .kind = OptionKind::real,
-                            .help = "Time step [s] (needed when the fit assumed the continuum law)"},
+                            .help = "Time step [s] (default: the fit's dem.dt; t_c/50 on kp for a continuum fit)"},
                            {.key = "jobs", .kind = OptionKind::integer, .help = "Real runs at a time", .lo = 1,
                             .hi = engine::kMaxThreads, .fallback = 2},
                            {.key = "time_limit", .kind = OptionKind::real, .help = "Seconds per real run",

@@ -18,10 +18,17 @@ void check_kp_feasible(const Evaluator& e) {
   std::vector<double> u(e.size(), 0.0);
   for (std::size_t i = 0; i < e.size(); ++i) u[i] = e.coordinates()[i].param() == Param::kp ? 1.0 : 0.0;
   if (e.evaluate_law_violation(u) > 0.0) {
-    const model::LawParams law = e.law(u);
+    // The box's largest kp against its smallest k1 (the coordinates' own bounds; a fixed k1 is
+    // the law's). Bounds of kp are absolute stiffnesses, not kp/k1: say so, it is the usual slip.
+    double kp_hi = NAN, k1_lo = e.law(u).k1;
+    for (const Coordinate& c : e.coordinates()) {
+      if (c.param() == Param::kp) kp_hi = c.hi();
+      if (c.param() == Param::k1) k1_lo = c.lo();
+    }
     std::ostringstream msg;
-    msg << "free: kp > k1 is impossible within the bounds (largest kp " << law.kp
-        << " N/m does not exceed the smallest k1)";
+    msg << "free.kp: kp > k1 is impossible within the bounds: the largest kp is " << kp_hi
+        << " N/m and the smallest k1 " << k1_lo
+        << " N/m (kp's bounds are absolute stiffnesses in N/m, not the ratio kp/k1)";
     throw std::invalid_argument(msg.str());
   }
 }

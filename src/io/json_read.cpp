@@ -48,7 +48,11 @@ std::string closest(const std::string& word, const std::vector<std::string>& can
 void reject_unknown_keys(const json& object, const std::string& path, const std::vector<std::string>& known) {
   for (auto it = object.begin(); it != object.end(); ++it) {
     if (std::find(known.begin(), known.end(), it.key()) != known.end()) continue;
-    const std::string hint = closest(it.key(), known);
+    std::string hint = closest(it.key(), known);
+    if (hint.empty() && it.key().size() >= 4)  // a shortened key: the keys it begins ("preload")
+      for (const auto& k : known)
+        if (k.size() > it.key().size() && k.compare(0, it.key().size(), it.key()) == 0)
+          hint += (hint.empty() ? "" : "\" or \"") + k;
     throw InputError(join_path(path, it.key()),
                      "unknown key" + (hint.empty() ? std::string() : " (did you mean \"" + hint + "\"?)"));
   }

@@ -100,7 +100,7 @@ inline constexpr ParameterRow kParameters[] = {
      {0, 10, true, false},
      kRequired,
      Free::yes,
-     {0, kNoLimit, true, false},
+     {0, 10, true, false},  // the fit's box stays inside the contact key's domain (a case with φf > 10 is refused)
      FitScale::by_bounds,
      "plasticity depth φf"},
     {"pullOffForce",

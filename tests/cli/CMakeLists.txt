@@ -78,3 +78,8 @@ add_test(NAME cli/dem_angle_sweep_is_collide_per_angle COMMAND sh ${CMAKE_CURREN
          ${LUDINGCAL} ${CMAKE_CURRENT_SOURCE_DIR}/oblique/sweep-angles-yade.json)
 # docs/walkthrough-new-powder.md: its commands on cases/walkthrough-*.json, its pasted output checked.
 add_test(NAME cli/walkthrough_new_powder COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/walkthrough_new_powder.sh ${LUDINGCAL} ${PROJECT_SOURCE_DIR})
+# An export to a code without a constant pull-off force says on stderr that f0 is not in the text,
+# and what to do (docs/dialects.md "Exports"); a code with f0 says nothing of it.
+add_test(NAME cli/export_without_f0_says_so COMMAND sh -c
+         "${LUDINGCAL} export ${PROJECT_SOURCE_DIR}/cases/collide-f0.json --to yade 2>&1 >/dev/null | grep -q 'yade has no pull-off force f0: f0 = -' && \
+          ! ${LUDINGCAL} export ${PROJECT_SOURCE_DIR}/cases/collide-f0.json --to liggghts-luding 2>&1 >/dev/null | grep -q 'no pull-off'")

@@ -97,7 +97,9 @@ TEST_CASE("bad options and impossible bounds are errors with the key", "[optimiz
   auto q = p;
   q.free[0].lo = 2e7;  // k1 ≥ 2e7 > largest kp 1e7
   q.free[0].hi = 3e7;
-  CHECK_THROWS_WITH(fit(q, FitOptions{}), Contains("kp > k1 is impossible within the bounds"));
+  CHECK_THROWS_WITH(fit(q, FitOptions{}), Contains("free.kp: kp > k1 is impossible within the bounds: the largest kp "
+                                                       "is 1e+07 N/m and the smallest k1 2e+07 N/m") &&
+                                              Contains("not the ratio kp/k1"));
   auto r = p;
   r.free.push_back(r.free[0]);
   CHECK_THROWS_WITH(fit(r, FitOptions{}), Contains("free.k1: listed twice"));

@@ -96,6 +96,12 @@ TEST_CASE("malformed TARGET.json names the key", "[target]") {
   CHECK_THAT(error_of(with("/free/kc", json::array({-1, 2}))), Contains("free.kc: lower bound must be >= 0"));
   CHECK_THAT(error_of(with("/free/f0", json::array({-1, 1}))), Contains("free.f0: upper bound must be <= 0"));
   CHECK_THAT(error_of(with("/free/phi_f/start", 0.9)), Contains("free.phi_f.start: must lie inside the bounds"));
+  // φf's box stays inside the contact key's domain (0, 10] (`ludingcal params`)
+  CHECK_THAT(error_of(with("/free/phi_f", json::array({0.001, 20}))),
+             Contains("free.phi_f: upper bound must be <= 10, got 20"));
+  // a shortened key names the keys it begins
+  CHECK_THAT(error_of(with("/targets/pull_off/0/preload", 1e-3)),
+             Contains("targets.pull_off[0].preload: unknown key (did you mean \"preload_force\" or \"preload_overlap\"?)"));
   CHECK_THAT(error_of(with("/free/phi_f/bound", json::array({1, 2}))),
              Contains("free.phi_f.bound: unknown key (did you mean \"bounds\"?)"));
   CHECK_THAT(error_of(with("/targets/restitution/0/sigma", 0)),
