@@ -80,7 +80,8 @@ json fit_all_pairs(const Request& r) {
     try {  // after the fits: a refused export (a continuum pair, another dt) must not lose them
       j["export"] = {{"code", *code}, {"text", io::export_pairs(j, *code, {})}};
     } catch (const std::exception& e) {
-      note(r, "fit: warning: --export " + *code + " not written: " + e.what());
+      note(r, "fit: warning: --export " + *code + " not written: " + e.what() +
+                  " (write it from the result: ludingcal export RESULT --to " + *code + " --dt DT)");
     }
   }
   return j;

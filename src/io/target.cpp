@@ -329,7 +329,10 @@ Target parse_target(const json& j) {
   t.optimizer = parse_optimizer(j.contains("optimizer") ? j.at("optimizer") : json());
   json c = require_object(j, "case", "");
   std::vector<fit::Param> placeholders;
-  if (c.contains("contact")) c["contact"] = complete_contact(c.at("contact"), t.free, placeholders);
+  // A case without `contact` in a TARGET is an empty one: every parameter then comes from `free`
+  // (or is missing, which parse_case names); docs/fit.md "TARGET.json".
+  if (!c.contains("contact")) c["contact"] = json::object();
+  c["contact"] = complete_contact(c.at("contact"), t.free, placeholders);
   const bool collisions = !t.restitution.empty() || !t.contact_time.empty() || !t.oblique.empty();
   t.c = case_with_placeholders(c, Needs{.mass = collisions}, placeholders, t.free);
   for (const fit::Param s : placeholders) t.c.law.*(s.spec().field) = NAN;

@@ -74,6 +74,24 @@ TEST_CASE("free parameters the case leaves out get a placeholder and start from 
   CHECK(std::isnan(t.kp_ratio));  // kp is free: no ratio to follow
 }
 
+TEST_CASE("a TARGET's case without contact is an empty contact: the free parameters fill it", "[target]") {
+  json j = base();
+  j["case"].erase("contact");
+  j["free"]["kp"] = json::array({1.01e2, 1e7});
+  const io::Target t = io::parse_target(j);
+  CHECK(std::isnan(t.c.law.k1));
+  CHECK(std::isnan(t.c.law.kp));
+  CHECK(std::isnan(t.c.law.phi_f));
+  j["free"].erase("kp");  // kp is required and now neither given nor free: named, not "contact: missing"
+  std::string message;
+  try {
+    io::parse_target(j);
+  } catch (const io::InputError& e) {
+    message = e.what();
+  }
+  CHECK_THAT(message, Contains("coefficientMaxElasticStiffness") && !Contains("case.contact: missing"));
+}
+
 TEST_CASE("malformed TARGET.json names the key", "[target]") {
   auto with = [](const char* pointer, json v) {
     json j = base();
